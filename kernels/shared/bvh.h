@@ -1,0 +1,113 @@
+// The device BVH: a binary tree whose nodes hold both children's boxes (Aila and Laine 2009), so
+// one node fetch tests two boxes. Built and flattened on the host (host/bvh/), traversed here by
+// the extend (closest hit) and connect (any hit) kernels and by the C++ tests.
+#ifndef TIDE_SHARED_BVH_H
+#define TIDE_SHARED_BVH_H
+#include "geometry.h"
+
+// 64 bytes. A child with count == 0 is an inner node: `index` is its node index. A child with
+// count > 0 is a leaf: triangles [index, index + count) in leaf order. An empty child (only in a
+// tree of one leaf) has an inverted box (min > max), which no ray hits.
+typedef struct {
+    float l_min_x, l_min_y, l_min_z;
+    uint l_index;
+    float l_max_x, l_max_y, l_max_z;
+    uint l_count;
+    float r_min_x, r_min_y, r_min_z;
+    uint r_index;
+    float r_max_x, r_max_y, r_max_z;
+    uint r_count;
+} BvhNode;
+
+#define TIDE_BVH_STACK 64
+
+// Per-ray constants of the slab test. Zero direction components become tiny ones with the same
+// sign, so (bound - org) * inv never forms 0 * inf.
+typedef struct {
+    Vec3 org, inv;
+} SlabRay;
+
+TIDE_FN float safe_inverse(float d) { return 1.0f / (fabs(d) > 1e-30f ? d : copysign(1e-30f, d)); }
+TIDE_FN SlabRay slab_setup(Vec3 org, Vec3 dir) {
+    SlabRay s;
+    s.org = org;
+    s.inv = vec3(safe_inverse(dir.x), safe_inverse(dir.y), safe_inverse(dir.z));
+    return s;
+}
+
+// Entry distance of the ray into the box, or TIDE_INF for a miss within (0, tmax). The far
+// distance is scaled by 1 + 2 gamma(3) (Ize 2013) so rounding never culls a box the ray touches.
+TIDE_FN float slab_entry(SlabRay s, float mnx, float mny, float mnz, float mxx, float mxy,
+                         float mxz, float tmax) {
+    float tx0 = (mnx - s.org.x) * s.inv.x, tx1 = (mxx - s.org.x) * s.inv.x;
+    float ty0 = (mny - s.org.y) * s.inv.y, ty1 = (mxy - s.org.y) * s.inv.y;
+    float tz0 = (mnz - s.org.z) * s.inv.z, tz1 = (mxz - s.org.z) * s.inv.z;
+    float tn = fmax(fmax(fmin(tx0, tx1), fmin(ty0, ty1)), fmax(fmin(tz0, tz1), 0.0f));
+    float tf = fmin(fmin(fmax(tx0, tx1), fmax(ty0, ty1)), fmin(fmax(tz0, tz1), tmax));
+    return tn <= tf * 1.0000004f ? tn : TIDE_INF;
+}
+
+typedef struct {
+    float t, b1, b2;
+    uint prim;  // index in leaf order, TIDE_NO_HIT for a miss
+} Hit;
+#define TIDE_NO_HIT 0xffffffffu
+
+// Closest hit with t in (0, tmax). any_hit != 0 stops at the first hit found (shadow rays).
+TIDE_FN Hit bvh_trace(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triangle* tris, Vec3 org,
+                      Vec3 dir, float tmax, int any_hit) {
+    Hit best;
+    best.t = tmax;
+    best.b1 = 0.0f;
+    best.b2 = 0.0f;
+    best.prim = TIDE_NO_HIT;
+    WatertightRay wr = watertight_setup(org, dir);
+    SlabRay sr = slab_setup(org, dir);
+    uint stack[TIDE_BVH_STACK];
+    int sp = 0;
+    uint node = 0;
+    for (;;) {
+        BvhNode nd = nodes[node];
+        float tl = slab_entry(sr, nd.l_min_x, nd.l_min_y, nd.l_min_z, nd.l_max_x, nd.l_max_y,
+                              nd.l_max_z, best.t);
+        float tr = slab_entry(sr, nd.r_min_x, nd.r_min_y, nd.r_min_z, nd.r_max_x, nd.r_max_y,
+                              nd.r_max_z, best.t);
+        // Leaves are intersected at once; inner children are visited nearest first.
+        uint next[2];
+        int n_next = 0;
+        for (int side = 0; side < 2; ++side) {
+            float te = side == 0 ? tl : tr;
+            uint index = side == 0 ? nd.l_index : nd.r_index;
+            uint count = side == 0 ? nd.l_count : nd.r_count;
+            if (te == TIDE_INF) continue;
+            if (count == 0) {
+                next[n_next++] = index;
+                continue;
+            }
+            for (uint i = index; i < index + count; ++i) {
+                TriHit h = watertight_intersect(wr, tris[i], best.t);
+                if (h.t > 0.0f) {
+                    best.t = h.t;
+                    best.b1 = h.b1;
+                    best.b2 = h.b2;
+                    best.prim = i;
+                    if (any_hit) return best;
+                }
+            }
+        }
+        if (n_next == 2) {
+            int left_first = tl <= tr;
+            uint near_child = left_first ? next[0] : next[1];
+            uint far_child = left_first ? next[1] : next[0];
+            if (sp < TIDE_BVH_STACK) stack[sp++] = far_child;
+            node = near_child;
+        } else if (n_next == 1) {
+            node = next[0];
+        } else {
+            if (sp == 0) break;
+            node = stack[--sp];
+        }
+    }
+    return best;
+}
+#endif

@@ -1,0 +1,78 @@
+// One header, two languages: the shared headers in kernels/shared/ compile as OpenCL C 1.2 (inside
+// the stage kernels) and as C++17 (inside the host, the unit tests and the native bench baseline).
+// This file maps the few things that differ. Everything else in kernels/shared/ is plain C that
+// both compilers accept: structs of scalars (never float3 in a shared layout), `TIDE_FN` functions.
+//
+// Math protocol: `fast_*` are the functions where OpenCL's native_* accuracy is enough (directions,
+// sampling, shading); they keep PoCL's work-item loops vectorizable (see POCL_NOTES.md). Plain
+// sqrt/fmin/fmax/fabs/copysign/floor are used where exact IEEE results matter (intersection).
+#ifndef TIDE_SHARED_COMPAT_H
+#define TIDE_SHARED_COMPAT_H
+
+#ifdef __OPENCL_C_VERSION__
+#define TIDE_FN static inline
+#define TIDE_GLOBAL __global
+#define TIDE_CONSTANT __constant
+#define fast_sqrt native_sqrt
+#define fast_rsqrt native_rsqrt
+#define fast_sin native_sin
+#define fast_cos native_cos
+#define fast_exp native_exp
+#define fast_log native_log
+#define fast_recip native_recip
+#define bits_of_float as_uint
+#define float_of_bits as_float
+#define int_bits_of_float as_int
+#define float_of_int_bits as_float
+TIDE_FN long sat_add_long(long a, long b) { return add_sat(a, b); }
+#else
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+typedef uint32_t uint;
+typedef uint64_t ulong;
+#define TIDE_FN static inline
+#define TIDE_GLOBAL
+#define TIDE_CONSTANT
+using std::copysign;
+using std::fabs;
+using std::floor;
+using std::fmax;
+using std::fmin;
+using std::sqrt;
+TIDE_FN float fast_sqrt(float x) { return std::sqrt(x); }
+TIDE_FN float fast_rsqrt(float x) { return 1.0f / std::sqrt(x); }
+TIDE_FN float fast_sin(float x) { return std::sin(x); }
+TIDE_FN float fast_cos(float x) { return std::cos(x); }
+TIDE_FN float fast_exp(float x) { return std::exp(x); }
+TIDE_FN float fast_log(float x) { return std::log(x); }
+TIDE_FN float fast_recip(float x) { return 1.0f / x; }
+TIDE_FN uint bits_of_float(float f) {
+    uint u;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
+TIDE_FN float float_of_bits(uint u) {
+    float f;
+    std::memcpy(&f, &u, sizeof f);
+    return f;
+}
+TIDE_FN int int_bits_of_float(float f) { return (int)bits_of_float(f); }
+TIDE_FN float float_of_int_bits(int i) { return float_of_bits((uint)i); }
+TIDE_FN int64_t sat_add_long(int64_t a, int64_t b) {
+    int64_t r;
+    if (__builtin_add_overflow(a, b, &r))
+        return b > 0 ? std::numeric_limits<int64_t>::max() : std::numeric_limits<int64_t>::min();
+    return r;
+}
+#endif
+
+#define TIDE_PI 3.14159265358979323846f
+#define TIDE_INV_PI 0.31830988618379067154f
+#define TIDE_INF (1.0f / 0.0f)
+
+// NaN/Inf test on the bits: -cl-fast-relaxed-math (and -ffast-math) may assume isnan() is false.
+TIDE_FN int is_finite_bits(float x) { return (bits_of_float(x) & 0x7f800000u) != 0x7f800000u; }
+
+#endif

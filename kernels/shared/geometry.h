@@ -1,0 +1,99 @@
+// Triangles and rays: the device triangle layout, the watertight ray-triangle test and the
+// ray-origin offset. Shared by the extend/connect kernels, the shade kernels and the C++ tests.
+#ifndef TIDE_SHARED_GEOMETRY_H
+#define TIDE_SHARED_GEOMETRY_H
+#include "vec.h"
+
+// One triangle in BVH leaf order: its three vertices (36 bytes, no padding).
+typedef struct {
+    float v0x, v0y, v0z;
+    float v1x, v1y, v1z;
+    float v2x, v2y, v2z;
+} Triangle;
+
+TIDE_FN Vec3 tri_v0(Triangle t) { return vec3(t.v0x, t.v0y, t.v0z); }
+TIDE_FN Vec3 tri_v1(Triangle t) { return vec3(t.v1x, t.v1y, t.v1z); }
+TIDE_FN Vec3 tri_v2(Triangle t) { return vec3(t.v2x, t.v2y, t.v2z); }
+// Unnormalized geometric normal; its direction follows the winding (v0, v1, v2).
+TIDE_FN Vec3 tri_normal(Triangle t) {
+    return v_cross(v_sub(tri_v1(t), tri_v0(t)), v_sub(tri_v2(t), tri_v0(t)));
+}
+// Point from barycentrics (b1 weights v1, b2 weights v2): more precise than o + t d.
+TIDE_FN Vec3 tri_point(Triangle t, float b1, float b2) {
+    Vec3 p = v_scale(tri_v0(t), 1.0f - b1 - b2);
+    return v_add(p, v_add(v_scale(tri_v1(t), b1), v_scale(tri_v2(t), b2)));
+}
+
+// Per-ray constants of the watertight test: Woop, Benthin and Wald 2013, "Watertight
+// Ray/Triangle Intersection". The ray is sheared so that it runs along +z of a permuted space.
+typedef struct {
+    Vec3 org;
+    int kx, ky, kz;
+    float sx, sy, sz;
+} WatertightRay;
+
+TIDE_FN WatertightRay watertight_setup(Vec3 org, Vec3 dir) {
+    WatertightRay r;
+    r.org = org;
+    float ax = fabs(dir.x), ay = fabs(dir.y), az = fabs(dir.z);
+    r.kz = (ax > ay) ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
+    r.kx = r.kz == 2 ? 0 : r.kz + 1;
+    r.ky = r.kx == 2 ? 0 : r.kx + 1;
+    float dz = v_get(dir, r.kz);
+    if (dz < 0.0f) {  // keep the winding of the permuted space
+        int k = r.kx;
+        r.kx = r.ky;
+        r.ky = k;
+    }
+    r.sx = v_get(dir, r.kx) / dz;
+    r.sy = v_get(dir, r.ky) / dz;
+    r.sz = 1.0f / dz;
+    return r;
+}
+
+// Hit with t in (0, tmax): returns t and the barycentrics of v1 and v2, or t < 0 for a miss.
+// Edges shared by two triangles are hit by exactly one or both, never by neither; degenerate
+// triangles (det == 0) are never hit.
+typedef struct {
+    float t, b1, b2;
+} TriHit;
+
+TIDE_FN TriHit watertight_intersect(WatertightRay r, Triangle tri, float tmax) {
+    TriHit h;
+    h.t = -1.0f;
+    h.b1 = 0.0f;
+    h.b2 = 0.0f;
+    Vec3 a = v_sub(tri_v0(tri), r.org), b = v_sub(tri_v1(tri), r.org), c = v_sub(tri_v2(tri), r.org);
+    float az = v_get(a, r.kz), bz = v_get(b, r.kz), cz = v_get(c, r.kz);
+    float ax = v_get(a, r.kx) - r.sx * az, ay = v_get(a, r.ky) - r.sy * az;
+    float bx = v_get(b, r.kx) - r.sx * bz, by = v_get(b, r.ky) - r.sy * bz;
+    float cx = v_get(c, r.kx) - r.sx * cz, cy = v_get(c, r.ky) - r.sy * cz;
+    float u = cx * by - cy * bx;
+    float v = ax * cy - ay * cx;
+    float w = bx * ay - by * ax;
+    if ((u < 0.0f || v < 0.0f || w < 0.0f) && (u > 0.0f || v > 0.0f || w > 0.0f)) return h;
+    float det = u + v + w;
+    if (det == 0.0f) return h;
+    float tt = u * (r.sz * az) + v * (r.sz * bz) + w * (r.sz * cz);
+    float sdet = copysign(1.0f, det);
+    if (tt * sdet <= 0.0f || tt * sdet > tmax * fabs(det)) return h;
+    float inv = 1.0f / det;
+    h.t = tt * inv;
+    h.b1 = v * inv;
+    h.b2 = w * inv;
+    return h;
+}
+
+// Ray origin offset along the geometric normal by an integer number of float ULPs, so that the
+// offset scales with the coordinates' magnitude: Waechter and Binder, "A Fast and Robust Method
+// for Avoiding Self-Intersection", Ray Tracing Gems ch. 6. n points to the side the ray leaves on.
+TIDE_FN float offset_component(float p, float n) {
+    const float origin = 1.0f / 32.0f, float_scale = 1.0f / 65536.0f, int_scale = 256.0f;
+    int of_i = (int)(int_scale * n);
+    float p_i = float_of_int_bits(int_bits_of_float(p) + (p < 0.0f ? -of_i : of_i));
+    return fabs(p) < origin ? p + float_scale * n : p_i;
+}
+TIDE_FN Vec3 offset_ray_origin(Vec3 p, Vec3 n) {
+    return vec3(offset_component(p.x, n.x), offset_component(p.y, n.y), offset_component(p.z, n.z));
+}
+#endif
