@@ -6,8 +6,8 @@
 #include "geometry.h"
 
 // 64 bytes. A child with count == 0 is an inner node: `index` is its node index. A child with
-// count > 0 is a leaf: triangles [index, index + count) in leaf order. An empty child (only in a
-// tree of one leaf) has an inverted box (min > max), which no ray hits.
+// count > 0 is a leaf: triangles [index, index + count) in leaf order. A tree that is one leaf
+// has that leaf as both children of its root node.
 typedef struct {
     float l_min_x, l_min_y, l_min_z;
     uint l_index;

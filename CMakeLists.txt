@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.22)
+project(tide VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(OpenCL REQUIRED)
+find_package(glm REQUIRED)
+# OpenImageIO through pkg-config: Debian 12's CMake config for it names /usr/include/opencv4,
+# which exists only with the (large) OpenCV headers installed.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Kernels are embedded at build time (cmake/embed_kernels.cmake); TIDE_KERNEL_DIR loads them
+# from disk instead while developing.
+file(GLOB_RECURSE TIDE_KERNEL_FILES CONFIGURE_DEPENDS
+     ${CMAKE_SOURCE_DIR}/kernels/*.cl ${CMAKE_SOURCE_DIR}/kernels/*.h)
+set(TIDE_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
+add_custom_command(
+  OUTPUT ${TIDE_EMBEDDED}
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR}/kernels -DOUT=${TIDE_EMBEDDED}
+          -P ${CMAKE_SOURCE_DIR}/cmake/embed_kernels.cmake
+  DEPENDS ${TIDE_KERNEL_FILES} ${CMAKE_SOURCE_DIR}/cmake/embed_kernels.cmake
+  COMMENT "Embedding OpenCL kernels")
+
+add_library(tide_core STATIC
+  host/cl/device.cpp
+  host/cl/program.cpp
+  host/bvh/bvh.cpp
+  host/scene/scene.cpp
+  host/scene/builtin.cpp
+  host/scene/device_scene.cpp
+  host/render/wavefront.cpp
+  host/render/film.cpp
+  host/render/image_io.cpp
+  host/render/render.cpp
+  ${TIDE_EMBEDDED})
+target_include_directories(tide_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR})
+target_compile_definitions(tide_core PUBLIC
+  CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS
+  TIDE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(tide_core PUBLIC OpenCL::OpenCL glm::glm PkgConfig::OIIO
+                      Threads::Threads)
+target_compile_options(tide_core PRIVATE -Wall -Wextra)
+
+add_executable(tide host/app/main.cpp)
+target_link_libraries(tide PRIVATE tide_core CLI11::CLI11)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

@@ -1,0 +1,164 @@
+// tide: the command line. `tide render [SCENE] [options]`, `tide devices`.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <unistd.h>
+
+#include "cl/device.h"
+#include "error.h"
+#include "render/image_io.h"
+#include "render/render.h"
+#include "scene/scene.h"
+
+namespace {
+using namespace tide;
+
+struct RenderArgs {
+    std::string scene = "cornell";
+    std::vector<std::string> outputs;
+    std::string device;
+    int width = 0, height = 0;
+    uint32_t spp = 16;
+    int max_depth = 16;
+    uint32_t seed = 0;
+    double time_limit = 0.0;
+    size_t paths = 0;
+    bool quiet = false;
+};
+
+std::string format_count(double v) {
+    char buf[32];
+    if (v >= 1e6)
+        std::snprintf(buf, sizeof buf, "%.2fM", v / 1e6);
+    else if (v >= 1e3)
+        std::snprintf(buf, sizeof buf, "%.1fk", v / 1e3);
+    else
+        std::snprintf(buf, sizeof buf, "%.0f", v);
+    return buf;
+}
+
+int run_devices() {
+    std::vector<DeviceInfo> all = list_devices();
+    if (all.empty()) throw Error("no OpenCL device found (is an ICD such as pocl-opencl-icd installed?)");
+    std::string platform;
+    for (const DeviceInfo& d : all) {
+        if (d.platform_name != platform) {
+            platform = d.platform_name;
+            std::printf("platform: %s\n", platform.c_str());
+        }
+        std::printf("  %d: %s (%s, %u compute units, %llu MiB, %s, driver %s)\n", d.index,
+                    d.name.c_str(), d.is_gpu ? "GPU" : "not a GPU", d.compute_units,
+                    static_cast<unsigned long long>(d.global_mem >> 20), d.c_version.c_str(),
+                    d.driver.c_str());
+    }
+    return 0;
+}
+
+int run_render(const RenderArgs& a) {
+    if (a.spp == 0) throw Error("--spp must be at least 1");
+    if (a.max_depth == 0 || a.max_depth < -1) throw Error("--max-depth must be -1 (unlimited) or >= 1");
+    Scene scene = load_scene(a.scene);
+    DeviceInfo device = select_device(a.device);
+    RenderOptions o;
+    o.width = a.width;
+    o.height = a.height;
+    o.spp = a.spp;
+    o.integrator.max_depth = a.max_depth < 0 ? UINT32_MAX : static_cast<uint32_t>(a.max_depth);
+    o.integrator.seed = a.seed;
+    o.paths = a.paths;
+    o.time_limit = a.time_limit;
+    bool tty = !a.quiet && isatty(fileno(stderr));
+    if (!a.quiet)
+        std::printf("tide %s: %s on %s (%s)\n", TIDE_VERSION, a.scene.c_str(),
+                    device.name.c_str(), device.platform_name.c_str());
+    std::fflush(stdout);
+    ProgressFn progress;
+    if (tty)
+        progress = [&](uint64_t done, uint64_t total, double s) {
+            double rate = s > 0.0 ? done / s : 0.0;
+            double eta = rate > 0.0 ? (total - done) / rate : 0.0;
+            std::fprintf(stderr, "\r  %s / %s samples, %s samples/s, ETA %.0f s   ",
+                         format_count(done).c_str(), format_count(total).c_str(),
+                         format_count(rate).c_str(), eta);
+            std::fflush(stderr);
+        };
+    RenderResult r = render(scene, device, o, progress);
+    if (tty) std::fprintf(stderr, "\n");
+    Film::Summary e = r.film.summary();
+    int w = r.film.width, h = r.film.height;
+    uint64_t npix = static_cast<uint64_t>(w) * h;
+    if (!a.quiet) {
+        std::printf("paths in flight: %zu (%zu bytes per path, device memory %llu MiB)\n", r.paths,
+                    Wavefront::bytes_per_path(),
+                    static_cast<unsigned long long>(device.global_mem >> 20));
+        std::printf("rendered %dx%d, %.2f spp in %.2f s (setup %.2f s): %s samples/s\n", w, h,
+                    static_cast<double>(r.samples) / npix, r.seconds, r.setup_seconds,
+                    format_count(r.samples / r.seconds).c_str());
+        std::printf("estimated error: mean radiance %.5g +- %.2g (1 s.e.), rms per-pixel "
+                    "standard error %.3g (%.2f%% of the mean)\n",
+                    e.mean, e.mean_std_error, e.rms_std_error,
+                    e.mean > 0.0 ? 100.0 * e.rms_std_error / e.mean : 0.0);
+        if (r.nan_dropped)
+            std::printf("warning: %u samples were NaN or Inf and were counted as black\n",
+                        r.nan_dropped);
+    }
+    Metadata md = {{"tide:scene", a.scene},
+                   {"tide:spp", std::to_string(static_cast<double>(r.samples) / npix)},
+                   {"tide:seed", std::to_string(a.seed)},
+                   {"tide:max_depth", std::to_string(a.max_depth)},
+                   {"tide:render_time", std::to_string(r.seconds)},
+                   {"tide:device", device.name + " (" + device.platform_name + ")"},
+                   {"tide:version", TIDE_VERSION},
+                   {"tide:nan_dropped", std::to_string(r.nan_dropped)},
+                   {"Software", std::string("tide ") + TIDE_VERSION}};
+    for (const std::string& path : a.outputs) {
+        write_image(path, r.film, md);
+        if (!a.quiet) std::printf("wrote %s\n", path.c_str());
+    }
+    return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"tide: an OpenCL wavefront path tracer"};
+    app.require_subcommand(1);
+    RenderArgs ra;
+    CLI::App* render = app.add_subcommand("render", "render a scene to images");
+    render->add_option("scene", ra.scene, "scene file or built-in name (cornell, furnace)")
+        ->capture_default_str();
+    render->add_option("--spp", ra.spp, "samples per pixel")->capture_default_str();
+    render->add_option("--width", ra.width, "image width (default: the scene's)")
+        ->check(CLI::PositiveNumber);
+    render->add_option("--height", ra.height, "image height (default: the scene's)")
+        ->check(CLI::PositiveNumber);
+    render->add_option("--max-depth", ra.max_depth,
+                       "longest path in vertices after the camera, as Mitsuba's max_depth "
+                       "(1: emitters only, 2: direct light, -1: unlimited)")
+        ->capture_default_str();
+    render->add_option("--seed", ra.seed, "random seed")->capture_default_str();
+    render->add_option("--out", ra.outputs, "output image, format from the extension "
+                       "(.exr keeps float radiance and metadata); repeatable");
+    render->add_option("--device", ra.device, "device index or name substring (see tide devices)");
+    render->add_option("--time-limit", ra.time_limit, "stop after this many seconds")
+        ->check(CLI::NonNegativeNumber);
+    render->add_option("--paths", ra.paths, "paths in flight (default: sized from device memory)")
+        ->check(CLI::PositiveNumber);
+    render->add_flag("--quiet,-q", ra.quiet, "print nothing but errors");
+    CLI::App* devices = app.add_subcommand("devices", "list OpenCL platforms and devices");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    try {
+        if (*devices) return run_devices();
+        return run_render(ra);
+    } catch (const tide::Error& e) {
+        std::string msg = e.what();
+        std::fprintf(stderr, "tide: error: %s\n", msg.c_str());
+        return 1;
+    } catch (const cl::Error& e) {
+        std::fprintf(stderr, "tide: OpenCL error: %s (%d)\n", e.what(), e.err());
+        return 1;
+    }
+}

@@ -1,0 +1,213 @@
+#include "bvh/bvh.h"
+
+#include <algorithm>
+#include <glm/glm.hpp>
+#include <limits>
+#include <stdexcept>
+
+namespace tide {
+namespace {
+struct Box {
+    glm::vec3 lo{std::numeric_limits<float>::infinity()};
+    glm::vec3 hi{-std::numeric_limits<float>::infinity()};
+    void grow(const glm::vec3& p) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    void grow(const Box& b) {
+        lo = glm::min(lo, b.lo);
+        hi = glm::max(hi, b.hi);
+    }
+    float area() const {
+        glm::vec3 d = hi - lo;
+        return d.x < 0.0f ? 0.0f : 2.0f * (d.x * d.y + d.y * d.z + d.z * d.x);
+    }
+};
+
+struct BuildNode {
+    Box box;
+    int left = -1, right = -1;  // children in `nodes`; -1 for a leaf
+    uint32_t first = 0, count = 0;
+};
+
+class Builder {
+public:
+    Builder(const std::vector<Triangle>& tris, const BvhOptions& o) : opt_(o) {
+        for (const Triangle& t : tris) {
+            Box b;
+            b.grow(glm::vec3(t.v0x, t.v0y, t.v0z));
+            b.grow(glm::vec3(t.v1x, t.v1y, t.v1z));
+            b.grow(glm::vec3(t.v2x, t.v2y, t.v2z));
+            boxes_.push_back(b);
+            centroids_.push_back(0.5f * (b.lo + b.hi));
+        }
+        index_.resize(tris.size());
+        for (size_t i = 0; i < tris.size(); ++i) index_[i] = static_cast<uint32_t>(i);
+    }
+
+    int build(uint32_t first, uint32_t count, int depth) {
+        int id = static_cast<int>(nodes_.size());
+        nodes_.emplace_back();
+        Box box, cbox;
+        for (uint32_t i = first; i < first + count; ++i) {
+            box.grow(boxes_[index_[i]]);
+            cbox.grow(centroids_[index_[i]]);
+        }
+        nodes_[id].box = box;
+        max_depth_ = std::max(max_depth_, depth);
+        uint32_t mid = split(first, count, box, cbox, depth);
+        if (mid == first) {  // leaf
+            nodes_[id].first = first;
+            nodes_[id].count = count;
+            return id;
+        }
+        int l = build(first, mid - first, depth + 1);
+        int r = build(mid, first + count - mid, depth + 1);
+        nodes_[id].left = l;
+        nodes_[id].right = r;
+        return id;
+    }
+
+    const std::vector<BuildNode>& nodes() const { return nodes_; }
+    const std::vector<uint32_t>& index() const { return index_; }
+    int max_depth() const { return max_depth_; }
+
+private:
+    // Returns the first index of the right half, or `first` to make a leaf.
+    uint32_t split(uint32_t first, uint32_t count, const Box& box, const Box& cbox, int depth) {
+        if (count <= 1) return first;
+        glm::vec3 ext = cbox.hi - cbox.lo;
+        int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
+        auto begin = index_.begin() + first, end = begin + count;
+        if (ext[axis] <= 0.0f || depth >= opt_.max_depth) {
+            // All centroids coincide (or the tree is too deep): split by index if too many.
+            if (count <= static_cast<uint32_t>(opt_.max_leaf) && depth < opt_.max_depth)
+                return first;
+            std::nth_element(begin, begin + count / 2, end, [&](uint32_t a, uint32_t b) {
+                return centroids_[a][axis] < centroids_[b][axis];
+            });
+            return first + count / 2;
+        }
+        const int nb = opt_.bins;
+        float best_cost = std::numeric_limits<float>::infinity();
+        int best_axis = -1, best_bin = 0;
+        std::vector<Box> bin_box(nb);
+        std::vector<uint32_t> bin_count(nb);
+        std::vector<float> right_cost(nb);
+        for (int a = 0; a < 3; ++a) {
+            if (ext[a] <= 0.0f) continue;
+            std::fill(bin_box.begin(), bin_box.end(), Box{});
+            std::fill(bin_count.begin(), bin_count.end(), 0u);
+            float scale = nb / ext[a];
+            for (auto it = begin; it != end; ++it) {
+                int b = std::min(nb - 1, static_cast<int>((centroids_[*it][a] - cbox.lo[a]) * scale));
+                bin_box[b].grow(boxes_[*it]);
+                bin_count[b]++;
+            }
+            Box acc;
+            uint32_t n = 0;
+            for (int b = nb - 1; b > 0; --b) {  // right side of the plane before bin b
+                acc.grow(bin_box[b]);
+                n += bin_count[b];
+                right_cost[b] = acc.area() * n;
+            }
+            acc = Box{};
+            n = 0;
+            for (int b = 1; b < nb; ++b) {
+                acc.grow(bin_box[b - 1]);
+                n += bin_count[b - 1];
+                float cost = acc.area() * n + right_cost[b];
+                if (n > 0 && n < count && cost < best_cost) {
+                    best_cost = cost;
+                    best_axis = a;
+                    best_bin = b;
+                }
+            }
+        }
+        float leaf_cost = static_cast<float>(count);
+        float split_cost = opt_.trav_cost + best_cost / std::max(box.area(), 1e-30f);
+        if (best_axis < 0 || (split_cost >= leaf_cost && count <= static_cast<uint32_t>(opt_.max_leaf)))
+            return count <= static_cast<uint32_t>(opt_.max_leaf) ? first
+                                                                 : median(first, count, axis);
+        float scale = nb / ext[best_axis];
+        auto pivot = std::partition(begin, end, [&](uint32_t t) {
+            int b = std::min(nb - 1, static_cast<int>((centroids_[t][best_axis] - cbox.lo[best_axis]) * scale));
+            return b < best_bin;
+        });
+        return first + static_cast<uint32_t>(pivot - begin);
+    }
+
+    uint32_t median(uint32_t first, uint32_t count, int axis) {
+        auto begin = index_.begin() + first;
+        std::nth_element(begin, begin + count / 2, begin + count, [&](uint32_t a, uint32_t b) {
+            return centroids_[a][axis] < centroids_[b][axis];
+        });
+        return first + count / 2;
+    }
+
+    BvhOptions opt_;
+    std::vector<Box> boxes_;
+    std::vector<glm::vec3> centroids_;
+    std::vector<uint32_t> index_;
+    std::vector<BuildNode> nodes_;
+    int max_depth_ = 0;
+};
+
+void set_child(BvhNode& n, int side, const Box& b, uint32_t index, uint32_t count) {
+    float* f = side == 0 ? &n.l_min_x : &n.r_min_x;  // 8 words: min xyz, index, max xyz, count
+    f[0] = b.lo.x;
+    f[1] = b.lo.y;
+    f[2] = b.lo.z;
+    f[4] = b.hi.x;
+    f[5] = b.hi.y;
+    f[6] = b.hi.z;
+    if (side == 0) {
+        n.l_index = index;
+        n.l_count = count;
+    } else {
+        n.r_index = index;
+        n.r_count = count;
+    }
+}
+}  // namespace
+
+Bvh build_bvh(const std::vector<Triangle>& tris, const BvhOptions& options) {
+    Bvh out;
+    if (tris.empty()) throw std::invalid_argument("build_bvh: no triangles");
+    Builder b(tris, options);
+    b.build(0, static_cast<uint32_t>(tris.size()), 0);
+    out.depth = b.max_depth();
+    out.order = b.index();
+    for (uint32_t i : out.order) out.tris.push_back(tris[i]);
+
+    // Flatten: one device node per inner build node, children stored inline (Aila-Laine).
+    const std::vector<BuildNode>& bn = b.nodes();
+    std::vector<int> flat_of(bn.size(), -1);
+    std::vector<int> inner;
+    for (size_t i = 0; i < bn.size(); ++i)
+        if (bn[i].left >= 0) {
+            flat_of[i] = static_cast<int>(inner.size());
+            inner.push_back(static_cast<int>(i));
+        }
+    if (inner.empty()) {  // the root is a leaf: both children are that leaf (tested twice, rare)
+        BvhNode n{};
+        set_child(n, 0, bn[0].box, bn[0].first, bn[0].count);
+        set_child(n, 1, bn[0].box, bn[0].first, bn[0].count);
+        out.nodes.push_back(n);
+        return out;
+    }
+    for (int i : inner) {
+        BvhNode n{};
+        int kids[2] = {bn[i].left, bn[i].right};
+        for (int side = 0; side < 2; ++side) {
+            const BuildNode& c = bn[kids[side]];
+            if (c.left >= 0)
+                set_child(n, side, c.box, static_cast<uint32_t>(flat_of[kids[side]]), 0);
+            else
+                set_child(n, side, c.box, c.first, c.count);
+        }
+        out.nodes.push_back(n);
+    }
+    return out;
+}
+}  // namespace tide

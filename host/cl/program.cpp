@@ -1,0 +1,89 @@
+#include "cl/program.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "cl/embedded.h"
+#include "error.h"
+
+namespace tide {
+namespace {
+std::string dirname_of(const std::string& path) {
+    size_t slash = path.rfind('/');
+    return slash == std::string::npos ? "" : path.substr(0, slash + 1);
+}
+
+// Collapses "a/../b" left by includes such as "../shared/x.h".
+std::string normalize(const std::string& path) {
+    std::vector<std::string> parts;
+    std::stringstream ss(path);
+    for (std::string part; std::getline(ss, part, '/');) {
+        if (part == "..") {
+            if (!parts.empty()) parts.pop_back();
+        } else if (!part.empty() && part != ".") {
+            parts.push_back(part);
+        }
+    }
+    std::string out;
+    for (const std::string& p : parts) out += (out.empty() ? "" : "/") + p;
+    return out;
+}
+
+void expand(const std::string& path, std::set<std::string>& seen, std::string& out) {
+    if (!seen.insert(path).second) return;
+    std::stringstream in(kernel_file(path));
+    out += "#line 1 \"kernels/" + path + "\"\n";
+    int line_no = 0;
+    for (std::string line; std::getline(in, line);) {
+        ++line_no;
+        size_t p = line.find_first_not_of(" \t");
+        if (p != std::string::npos && line.compare(p, 8, "#include") == 0) {
+            size_t q0 = line.find('"', p), q1 = line.find('"', q0 + 1);
+            if (q0 != std::string::npos && q1 != std::string::npos) {
+                expand(normalize(dirname_of(path) + line.substr(q0 + 1, q1 - q0 - 1)), seen, out);
+                out += "#line " + std::to_string(line_no + 1) + " \"kernels/" + path + "\"\n";
+                continue;
+            }
+        }
+        out += line;
+        out += '\n';
+    }
+}
+}  // namespace
+
+std::string kernel_file(const std::string& path) {
+    if (const char* dir = std::getenv("TIDE_KERNEL_DIR"); dir && *dir) {
+        std::ifstream f(std::string(dir) + "/" + path);
+        if (!f) throw Error(std::string("TIDE_KERNEL_DIR=") + dir + ": cannot read " + path);
+        std::stringstream ss;
+        ss << f.rdbuf();
+        return ss.str();
+    }
+    for (int i = 0; i < kEmbeddedKernelCount; ++i)
+        if (path == kEmbeddedKernels[i].path) return kEmbeddedKernels[i].text;
+    throw Error("kernel file not embedded: " + path);
+}
+
+std::string assemble_source(const std::vector<std::string>& files) {
+    std::set<std::string> seen;
+    std::string out;
+    for (const std::string& f : files) expand(f, seen, out);
+    return out;
+}
+
+cl::Program build_program(const cl::Context& context, const cl::Device& device,
+                          const std::vector<std::string>& files, const std::string& options) {
+    cl::Program program(context, assemble_source(files));
+    std::string opts = "-cl-std=CL1.2 " + options;
+    try {
+        program.build(std::vector<cl::Device>{device}, opts.c_str());
+    } catch (const cl::Error& e) {
+        std::string log = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device);
+        throw Error("OpenCL program build failed (" + std::to_string(e.err()) + ", options \"" +
+                    opts + "\"):\n" + log);
+    }
+    return program;
+}
+}  // namespace tide

@@ -1,0 +1,35 @@
+// The film read back from the device: exact fixed-point sums per pixel (kernels/shared/
+// scene_types.h, FilmPixel), and the estimates made from them: the mean radiance per pixel and
+// its standard error, from the per-pixel sample variance.
+#pragma once
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <vector>
+
+#include "kernels/shared/scene_types.h"
+
+namespace tide {
+struct Film {
+    int width = 0, height = 0;
+    std::vector<FilmPixel> pixels;
+
+    size_t size() const { return pixels.size(); }
+    uint64_t samples() const;                // total over all pixels
+    glm::dvec3 mean(size_t i) const;         // mean radiance of pixel i
+    glm::dvec3 variance(size_t i) const;     // sample variance of pixel i (n - 1 denominator)
+    glm::dvec3 std_error(size_t i) const;    // standard error of mean(i)
+    std::vector<float> rgb() const;          // mean radiance, 3 floats per pixel, row by row
+
+    // Whole-image error estimate: the mean over pixels of the channel-averaged radiance, its
+    // standard error (pixels are independent), and the root mean square over pixels and
+    // channels of the per-pixel standard errors.
+    struct Summary {
+        double mean = 0.0, mean_std_error = 0.0, rms_std_error = 0.0;
+    };
+    Summary summary() const;
+
+    // Adds another film of the same size: exact, so merging partial renders gives the bits of
+    // one render of all their samples.
+    void merge(const Film& other);
+};
+}  // namespace tide

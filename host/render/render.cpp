@@ -1,0 +1,49 @@
+#include "render/render.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "error.h"
+#include "scene/device_scene.h"
+
+namespace tide {
+RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOptions& o,
+                    const ProgressFn& progress) {
+    using clock = std::chrono::steady_clock;
+    int width = o.width > 0 ? o.width : scene.width;
+    int height = o.height > 0 ? o.height : scene.height;
+    if (width <= 0 || height <= 0 || static_cast<uint64_t>(width) * height > (1u << 28))
+        throw Error("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                    " out of range (1 to 2^28 pixels)");
+    if (o.spp == 0) throw Error("--spp must be at least 1");
+    auto t0 = clock::now();
+    DeviceScene ds = prepare_scene(scene);
+    Camera cam = make_camera(scene.camera, width, height);
+    uint64_t npix = static_cast<uint64_t>(width) * height;
+    uint64_t total = npix * o.spp;
+    size_t paths = o.paths ? o.paths : 0;
+    Wavefront wf(device, ds, cam, o.integrator, paths, o.profile);
+    size_t pool = std::min<uint64_t>(wf.paths(), total);
+    RenderResult r;
+    r.paths = pool;
+    r.device = device.name;
+    auto t1 = clock::now();
+    r.setup_seconds = std::chrono::duration<double>(t1 - t0).count();
+
+    uint64_t begin = npix * o.first_sample, done = 0;
+    while (done < total) {
+        uint32_t n = static_cast<uint32_t>(std::min<uint64_t>(pool, total - done));
+        wf.run_wave(begin + done, n);
+        done += n;
+        double elapsed = std::chrono::duration<double>(clock::now() - t1).count();
+        if (progress) progress(done, total, elapsed);
+        if (o.time_limit > 0.0 && elapsed >= o.time_limit) break;
+    }
+    r.film = wf.read_film();
+    r.seconds = std::chrono::duration<double>(clock::now() - t1).count();
+    r.samples = done;
+    r.nan_dropped = wf.nan_dropped();
+    r.stats = wf.stats();
+    return r;
+}
+}  // namespace tide

@@ -1,0 +1,40 @@
+// One render from start to finish: scene to device, waves of samples until the sample count
+// or the time limit is reached, film back. Used by `tide render`, the tests and the bench.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "cl/device.h"
+#include "render/film.h"
+#include "render/wavefront.h"
+#include "scene/scene.h"
+
+namespace tide {
+struct RenderOptions {
+    int width = 0, height = 0;  // 0: the scene's default
+    uint32_t spp = 16;          // samples per pixel
+    uint32_t first_sample = 0;  // renders sample indices [first_sample, first_sample + spp)
+    IntegratorSettings integrator;
+    size_t paths = 0;           // paths in flight; 0: sized from device memory
+    double time_limit = 0.0;    // seconds; 0: none. Stops after the wave that passes it.
+    bool profile = false;       // per-stage times from OpenCL profiling events
+};
+
+struct RenderResult {
+    Film film;
+    double seconds = 0.0;          // waves only (no compile, no upload)
+    double setup_seconds = 0.0;    // BVH build, program build, upload
+    uint64_t samples = 0;
+    uint32_t nan_dropped = 0;
+    size_t paths = 0;  // pool used: --paths or the memory-sized default, at most the samples
+    std::string device;
+    StageStats stats;
+};
+
+// Called after each wave with samples done so far, samples requested, seconds elapsed.
+using ProgressFn = std::function<void(uint64_t, uint64_t, double)>;
+
+RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOptions& options,
+                    const ProgressFn& progress = {});
+}  // namespace tide

@@ -1,0 +1,192 @@
+#include "render/wavefront.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "cl/program.h"
+#include "error.h"
+
+namespace tide {
+namespace {
+constexpr size_t kLocalSize = 64;             // every stage; compact requires exactly this
+constexpr size_t kDefaultMaxPaths = 1u << 20;  // >= 1M rays per launch saturates PoCL
+
+std::string mib(uint64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
+
+std::vector<std::string> stage_files() {
+    std::vector<std::string> files;
+    for (Stage s : kAllStages) files.push_back(std::string(stage_name(s)) + ".cl");
+    return files;
+}
+}  // namespace
+
+size_t Wavefront::bytes_per_path() {
+    // Path state plus the slot index in both extension queues and the shadow queue.
+    return PathStateBuffers::bytes_per_path() + 3 * sizeof(uint32_t);
+}
+
+Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
+                     const IntegratorSettings& settings, size_t paths, bool profile)
+    : device_(device), camera_(camera), settings_(settings), lights_(scene.lights),
+      profile_(profile) {
+    uint64_t budget = device.global_mem / 2;  // leave room for the scene and the film
+    size_t fit = static_cast<size_t>(std::min<uint64_t>(budget / bytes_per_path(),
+                                                        device.max_alloc / sizeof(float)));
+    paths_ = paths ? paths : std::min(fit, kDefaultMaxPaths);
+    if (paths_ > fit || paths_ > UINT32_MAX)
+        throw Error("--paths " + std::to_string(paths_) + " needs " +
+                    mib(paths_ * bytes_per_path()) + " of device memory (" +
+                    std::to_string(bytes_per_path()) + " bytes per path); the device has " +
+                    mib(device.global_mem) + ", largest buffer " + mib(device.max_alloc) +
+                    ": at most " + std::to_string(fit) + " paths");
+    context_ = cl::Context(device.device);
+    queue_ = cl::CommandQueue(context_, device.device,
+                              profile ? CL_QUEUE_PROFILING_ENABLE : cl_command_queue_properties(0));
+    auto t0 = std::chrono::steady_clock::now();
+    cl::Program program = build_program(context_, device.device, stage_files(),
+                                        scene.build_options());
+    compile_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (Stage s : kAllStages) kernel(s) = cl::Kernel(program, stage_name(s));
+
+    size_t npix = static_cast<size_t>(camera.width) * camera.height;
+    try {
+        scene_ = upload_scene(context_, scene);
+        state_.allocate(context_, paths_);
+        for (cl::Buffer& q : queues_) q = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
+        shadow_queue_ = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
+        counters_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(Counters));
+        film_ = cl::Buffer(context_, CL_MEM_READ_WRITE, npix * sizeof(FilmPixel));
+        queue_.enqueueFillBuffer(counters_, cl_uint(0), 0, sizeof(Counters));
+        queue_.enqueueFillBuffer(film_, cl_uint(0), 0, npix * sizeof(FilmPixel));
+        queue_.finish();
+    } catch (const cl::Error& e) {
+        throw Error(std::string("device memory allocation failed (") + e.what() + " " +
+                    std::to_string(e.err()) + "): " + std::to_string(paths_) + " paths x " +
+                    std::to_string(bytes_per_path()) + " bytes + film " +
+                    mib(npix * sizeof(FilmPixel)) + " on a device with " + mib(device.global_mem));
+    }
+    for (cl::Kernel& k : kernels_) state_.set_args(k);
+}
+
+// One wave: the bounce loop. Every stage reads and writes the path state of queued slots.
+void Wavefront::run_wave(uint64_t begin, uint32_t n) {
+    generate(begin, n);  // camera rays; the current queue holds all n slots
+    for (uint32_t count = n; count > 0;) {
+        extend(count);                // closest hits
+        shade(count);                 // emission, shadow ray, continuation or termination
+        Counters c = compact(count);  // flags -> next extension queue, shadow queue
+        connect(c.shadow_count);      // unoccluded shadow rays add their light
+        swap_queues();
+        count = c.next_count;
+    }
+    accumulate(begin, n);  // finished radiance into the film
+}
+
+void Wavefront::generate(uint64_t begin, uint32_t n) {
+    cl::Kernel& k = kernel(Stage::Generate);
+    cl_uint a = PathStateBuffers::field_count();
+    k.setArg(a++, queues_[current_]);
+    k.setArg(a++, n);
+    k.setArg(a++, cl_ulong(begin));
+    k.setArg(a++, camera_);
+    k.setArg(a++, settings_.seed);
+    launch(Stage::Generate, n);
+}
+
+void Wavefront::extend(uint32_t n) {
+    cl::Kernel& k = kernel(Stage::Extend);
+    cl_uint a = PathStateBuffers::field_count();
+    k.setArg(a++, queues_[current_]);
+    k.setArg(a++, n);
+    k.setArg(a++, scene_.nodes);
+    k.setArg(a++, scene_.tris);
+    launch(Stage::Extend, n);
+}
+
+void Wavefront::shade(uint32_t n) {
+    cl::Kernel& k = kernel(Stage::ShadeLambert);
+    cl_uint a = PathStateBuffers::field_count();
+    k.setArg(a++, queues_[current_]);
+    k.setArg(a++, n);
+    k.setArg(a++, scene_.tris);
+    k.setArg(a++, scene_.tri_material);
+    k.setArg(a++, scene_.materials);
+    k.setArg(a++, scene_.light_prim);
+    k.setArg(a++, scene_.light_cdf);
+    k.setArg(a++, lights_);
+    k.setArg(a++, settings_.max_depth);
+    k.setArg(a++, settings_.rr_depth);
+    k.setArg(a++, settings_.seed);
+    launch(Stage::ShadeLambert, n);
+}
+
+Counters Wavefront::compact(uint32_t n) {
+    queue_.enqueueFillBuffer(counters_, cl_uint(0), 0, 2 * sizeof(cl_uint));  // queue counts
+    cl::Kernel& k = kernel(Stage::Compact);
+    cl_uint a = PathStateBuffers::field_count();
+    k.setArg(a++, queues_[current_]);
+    k.setArg(a++, n);
+    k.setArg(a++, queues_[next_]);
+    k.setArg(a++, shadow_queue_);
+    k.setArg(a++, counters_);
+    launch(Stage::Compact, n);
+    Counters c{};
+    queue_.enqueueReadBuffer(counters_, CL_TRUE, 0, sizeof(Counters), &c);
+    return c;
+}
+
+void Wavefront::connect(uint32_t n) {
+    if (n == 0) return;
+    cl::Kernel& k = kernel(Stage::Connect);
+    cl_uint a = PathStateBuffers::field_count();
+    k.setArg(a++, shadow_queue_);
+    k.setArg(a++, n);
+    k.setArg(a++, scene_.nodes);
+    k.setArg(a++, scene_.tris);
+    launch(Stage::Connect, n);
+}
+
+void Wavefront::accumulate(uint64_t begin, uint32_t n) {
+    cl::Kernel& k = kernel(Stage::Accumulate);
+    cl_uint a = PathStateBuffers::field_count();
+    cl_uint npix = camera_.width * camera_.height;
+    k.setArg(a++, n);
+    k.setArg(a++, cl_ulong(begin));
+    k.setArg(a++, npix);
+    k.setArg(a++, film_);
+    k.setArg(a++, counters_);
+    launch(Stage::Accumulate, std::min(n, npix));
+}
+
+void Wavefront::launch(Stage s, uint32_t n) {
+    size_t global = (n + kLocalSize - 1) / kLocalSize * kLocalSize;
+    cl::Event ev;
+    queue_.enqueueNDRangeKernel(kernel(s), cl::NullRange, cl::NDRange(global),
+                                cl::NDRange(kLocalSize), nullptr, profile_ ? &ev : nullptr);
+    int i = static_cast<int>(s);
+    stats_.items[i] += n;
+    stats_.launches[i] += 1;
+    if (profile_) {
+        ev.wait();
+        cl_ulong t0 = ev.getProfilingInfo<CL_PROFILING_COMMAND_START>();
+        cl_ulong t1 = ev.getProfilingInfo<CL_PROFILING_COMMAND_END>();
+        stats_.seconds[i] += static_cast<double>(t1 - t0) * 1e-9;
+    }
+}
+
+Film Wavefront::read_film() {
+    Film f;
+    f.width = static_cast<int>(camera_.width);
+    f.height = static_cast<int>(camera_.height);
+    f.pixels.resize(static_cast<size_t>(f.width) * f.height);
+    queue_.enqueueReadBuffer(film_, CL_TRUE, 0, f.pixels.size() * sizeof(FilmPixel),
+                             f.pixels.data());
+    return f;
+}
+
+uint32_t Wavefront::nan_dropped() {
+    Counters c{};
+    queue_.enqueueReadBuffer(counters_, CL_TRUE, 0, sizeof(Counters), &c);
+    return c.nan_dropped;
+}
+}  // namespace tide

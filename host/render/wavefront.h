@@ -1,0 +1,75 @@
+// The wavefront integrator: path-state pool, queues and stage kernels on one device, and the
+// bounce loop that launches them. A wave is a run of consecutive linear sample indices
+// j = sample * npix + pixel; each slot of the pool traces the path of one j.
+#pragma once
+#include <CL/opencl.hpp>
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "cl/device.h"
+#include "cl/stage.h"
+#include "render/film.h"
+#include "render/path_state.h"
+#include "scene/device_scene.h"
+
+namespace tide {
+struct IntegratorSettings {
+    uint32_t max_depth = 16;  // Mitsuba's max_depth: 1 = emitters only, 2 = direct light
+    uint32_t rr_depth = 5;    // bounce from which Russian roulette applies
+    uint32_t seed = 0;
+};
+
+// Per-stage totals from OpenCL profiling events (only when profiling is on).
+struct StageStats {
+    std::array<double, kStageCount> seconds{};
+    std::array<uint64_t, kStageCount> items{};  // work-items (rays, paths) processed
+    std::array<uint64_t, kStageCount> launches{};
+};
+
+class Wavefront {
+public:
+    // `paths` is the pool size (paths in flight); 0 sizes it from device memory.
+    Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
+              const IntegratorSettings& settings, size_t paths, bool profile = false);
+
+    size_t paths() const { return paths_; }
+    static size_t bytes_per_path();
+    double compile_seconds() const { return compile_seconds_; }
+
+    // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film.
+    void run_wave(uint64_t begin, uint32_t n);
+
+    Film read_film();
+    uint32_t nan_dropped();  // samples zeroed for NaN/Inf so far
+    const StageStats& stats() const { return stats_; }
+    void wait() { queue_.finish(); }
+
+private:
+    void generate(uint64_t begin, uint32_t n);
+    void extend(uint32_t n);
+    void shade(uint32_t n);
+    Counters compact(uint32_t n);
+    void connect(uint32_t n);
+    void accumulate(uint64_t begin, uint32_t n);
+    void swap_queues() { std::swap(current_, next_); }
+    void launch(Stage s, uint32_t n);
+    cl::Kernel& kernel(Stage s) { return kernels_[static_cast<int>(s)]; }
+
+    DeviceInfo device_;
+    cl::Context context_;
+    cl::CommandQueue queue_;
+    Camera camera_;
+    IntegratorSettings settings_;
+    LightInfo lights_;
+    size_t paths_ = 0;
+    bool profile_ = false;
+    double compile_seconds_ = 0.0;
+    std::array<cl::Kernel, kStageCount> kernels_;
+    SceneBuffers scene_;
+    PathStateBuffers state_;
+    cl::Buffer queues_[2], shadow_queue_, counters_, film_;
+    int current_ = 0, next_ = 1;
+    StageStats stats_;
+};
+}  // namespace tide

@@ -1,0 +1,138 @@
+#include "scene/builtin.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+
+namespace tide {
+namespace {
+using glm::vec3;
+
+// Adds quad q with its winding turned so that its normal points towards (inward) or away from
+// (outward) `ref`.
+void add_oriented_quad(Scene& s, std::array<vec3, 4> q, vec3 ref, bool towards, uint32_t mat) {
+    vec3 n = glm::cross(q[1] - q[0], q[2] - q[0]);
+    vec3 c = 0.25f * (q[0] + q[1] + q[2] + q[3]);
+    bool faces_ref = glm::dot(n, ref - c) > 0.0f;
+    if (faces_ref != towards) std::swap(q[1], q[3]);
+    s.add_quad(q[0], q[1], q[2], q[3], mat);
+}
+
+void add_block(Scene& s, const std::array<std::array<vec3, 4>, 5>& faces, uint32_t mat) {
+    vec3 center(0.0f);
+    for (const auto& f : faces)
+        for (const vec3& v : f) center += v / 20.0f;
+    center.y = faces[0][0].y * 0.5f;  // faces[0] is the top
+    for (const auto& f : faces) add_oriented_quad(s, f, center, false, mat);
+}
+}  // namespace
+
+Scene make_cornell_box() {
+    Scene s;
+    s.name = "cornell";
+    uint32_t white = s.add_material({"white", TIDE_BRDF_LAMBERT, {0.725f, 0.71f, 0.68f}, {}});
+    uint32_t red = s.add_material({"red", TIDE_BRDF_LAMBERT, {0.63f, 0.065f, 0.05f}, {}});
+    uint32_t green = s.add_material({"green", TIDE_BRDF_LAMBERT, {0.14f, 0.45f, 0.091f}, {}});
+    uint32_t light =
+        s.add_material({"light", TIDE_BRDF_LAMBERT, {0.78f, 0.78f, 0.78f}, {17.0f, 12.0f, 4.0f}});
+    const vec3 room(278.0f, 274.4f, 279.6f);
+    auto wall = [&](std::array<vec3, 4> q, uint32_t m) { add_oriented_quad(s, q, room, true, m); };
+    wall({vec3(552.8f, 0, 0), vec3(0, 0, 0), vec3(0, 0, 559.2f), vec3(549.6f, 0, 559.2f)}, white);
+    wall({vec3(556, 548.8f, 0), vec3(556, 548.8f, 559.2f), vec3(0, 548.8f, 559.2f),
+          vec3(0, 548.8f, 0)},
+         white);
+    wall({vec3(549.6f, 0, 559.2f), vec3(0, 0, 559.2f), vec3(0, 548.8f, 559.2f),
+          vec3(556, 548.8f, 559.2f)},
+         white);
+    wall({vec3(0, 0, 559.2f), vec3(0, 0, 0), vec3(0, 548.8f, 0), vec3(0, 548.8f, 559.2f)}, green);
+    wall({vec3(552.8f, 0, 0), vec3(549.6f, 0, 559.2f), vec3(556, 548.8f, 559.2f),
+          vec3(556, 548.8f, 0)},
+         red);
+    // The light, just below the ceiling, facing down.
+    add_oriented_quad(s,
+                      {vec3(343, 548.7f, 227), vec3(343, 548.7f, 332), vec3(213, 548.7f, 332),
+                       vec3(213, 548.7f, 227)},
+                      vec3(278, 0, 279.5f), true, light);
+    add_block(s,
+              {{{vec3(130, 165, 65), vec3(82, 165, 225), vec3(240, 165, 272), vec3(290, 165, 114)},
+                {vec3(290, 0, 114), vec3(290, 165, 114), vec3(240, 165, 272), vec3(240, 0, 272)},
+                {vec3(130, 0, 65), vec3(130, 165, 65), vec3(290, 165, 114), vec3(290, 0, 114)},
+                {vec3(82, 0, 225), vec3(82, 165, 225), vec3(130, 165, 65), vec3(130, 0, 65)},
+                {vec3(240, 0, 272), vec3(240, 165, 272), vec3(82, 165, 225), vec3(82, 0, 225)}}},
+              white);
+    add_block(s,
+              {{{vec3(423, 330, 247), vec3(265, 330, 296), vec3(314, 330, 456), vec3(472, 330, 406)},
+                {vec3(423, 0, 247), vec3(423, 330, 247), vec3(472, 330, 406), vec3(472, 0, 406)},
+                {vec3(472, 0, 406), vec3(472, 330, 406), vec3(314, 330, 456), vec3(314, 0, 456)},
+                {vec3(314, 0, 456), vec3(314, 330, 456), vec3(265, 330, 296), vec3(265, 0, 296)},
+                {vec3(265, 0, 296), vec3(265, 330, 296), vec3(423, 330, 247), vec3(423, 0, 247)}}},
+              white);
+    // Focal length 0.035 and a 0.025 x 0.025 film: vfov = 2 atan(0.0125 / 0.035).
+    s.camera.position = vec3(278, 273, -800);
+    s.camera.target = vec3(278, 273, -799);
+    s.camera.up = vec3(0, 1, 0);
+    s.camera.vfov_deg = 2.0f * std::atan(0.0125f / 0.035f) * 180.0f / 3.14159265f;
+    return s;
+}
+
+Scene make_furnace(float albedo, float le) {
+    Scene s;
+    s.name = "furnace";
+    uint32_t m = s.add_material({"furnace", TIDE_BRDF_LAMBERT, vec3(albedo), vec3(le)});
+    // Icosphere: an icosahedron subdivided twice (320 triangles), wound to face inwards.
+    const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
+    std::vector<vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                           {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    std::vector<std::array<int, 3>> f = {
+        {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+        {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+        {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+    for (vec3& p : v) p = glm::normalize(p);
+    for (int level = 0; level < 2; ++level) {
+        std::map<std::pair<int, int>, int> mid;
+        auto midpoint = [&](int a, int b) {
+            auto key = std::minmax(a, b);
+            auto it = mid.find(key);
+            if (it != mid.end()) return it->second;
+            v.push_back(glm::normalize(v[a] + v[b]));
+            return mid[key] = static_cast<int>(v.size() - 1);
+        };
+        std::vector<std::array<int, 3>> g;
+        for (const auto& tri : f) {
+            int a = midpoint(tri[0], tri[1]);
+            int b = midpoint(tri[1], tri[2]);
+            int c = midpoint(tri[2], tri[0]);
+            g.push_back({tri[0], a, c});
+            g.push_back({tri[1], b, a});
+            g.push_back({tri[2], c, b});
+            g.push_back({a, b, c});
+        }
+        f = g;
+    }
+    for (const auto& tri : f) {
+        vec3 a = v[tri[0]], b = v[tri[1]], c = v[tri[2]];
+        if (glm::dot(glm::cross(b - a, c - a), a + b + c) > 0.0f) std::swap(b, c);  // inwards
+        s.add_triangle(a, b, c, m);
+    }
+    s.camera.position = vec3(0.0f);
+    s.camera.target = vec3(0, 0, 1);
+    s.camera.vfov_deg = 60.0f;
+    s.width = s.height = 64;
+    return s;
+}
+
+std::vector<std::string> builtin_scene_names() { return {"cornell", "furnace"}; }
+
+bool make_builtin(const std::string& name, Scene& out) {
+    if (name == "cornell") {
+        out = make_cornell_box();
+        return true;
+    }
+    if (name == "furnace") {
+        out = make_furnace(0.8f, 1.0f);
+        return true;
+    }
+    return false;
+}
+}  // namespace tide

@@ -1,0 +1,40 @@
+// The scene in device layout: BVH nodes and triangles in leaf order, a material index per
+// triangle, the material table, the light table, and the -D options the kernels need for it.
+#pragma once
+#include <CL/opencl.hpp>
+#include <string>
+#include <vector>
+
+#include "bvh/bvh.h"
+#include "kernels/shared/scene_types.h"
+#include "scene/scene.h"
+
+namespace tide {
+static_assert(sizeof(Triangle) == 36, "Triangle layout differs between C++ and OpenCL");
+static_assert(sizeof(BvhNode) == 64, "BvhNode layout differs between C++ and OpenCL");
+static_assert(sizeof(Material) == 32, "Material layout differs between C++ and OpenCL");
+static_assert(sizeof(Camera) == 64, "Camera layout differs between C++ and OpenCL");
+static_assert(sizeof(LightInfo) == 16, "LightInfo layout differs between C++ and OpenCL");
+static_assert(sizeof(FilmPixel) == 64, "FilmPixel layout differs between C++ and OpenCL");
+static_assert(sizeof(Counters) == 16, "Counters layout differs between C++ and OpenCL");
+
+struct DeviceScene {
+    Bvh bvh;
+    std::vector<uint32_t> tri_material;  // leaf order
+    std::vector<Material> materials;
+    std::vector<uint32_t> light_prim;    // emissive triangles, leaf order
+    std::vector<float> light_cdf;        // by area, last entry 1
+    LightInfo lights{};
+    double build_seconds = 0.0;          // BVH build time
+
+    std::string build_options() const;  // -D options for this scene's features
+};
+
+// Throws tide::Error for scenes the device cannot render (no triangles, bad material index).
+DeviceScene prepare_scene(const Scene& scene);
+
+struct SceneBuffers {
+    cl::Buffer nodes, tris, tri_material, materials, light_prim, light_cdf;
+};
+SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s);
+}  // namespace tide

@@ -1,0 +1,70 @@
+#include "scene/scene.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "error.h"
+#include "scene/builtin.h"
+
+namespace tide {
+uint32_t Scene::add_material(const SceneMaterial& m) {
+    materials.push_back(m);
+    return static_cast<uint32_t>(materials.size() - 1);
+}
+
+void Scene::add_triangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
+                         uint32_t mat) {
+    triangles.push_back(Triangle{a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z});
+    material_of.push_back(mat);
+}
+
+void Scene::add_quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
+                     const glm::vec3& d, uint32_t mat) {
+    add_triangle(a, b, c, mat);
+    add_triangle(a, c, d, mat);
+}
+
+Camera make_camera(const CameraDesc& desc, int width, int height) {
+    glm::vec3 fwd = glm::normalize(desc.target - desc.position);
+    glm::vec3 right = glm::normalize(glm::cross(fwd, desc.up));
+    glm::vec3 up = glm::cross(right, fwd);
+    float half_h = std::tan(glm::radians(desc.vfov_deg) * 0.5f);
+    float half_w = half_h * static_cast<float>(width) / static_cast<float>(height);
+    right *= half_w;
+    up *= half_h;
+    Camera c{};
+    c.pos_x = desc.position.x;
+    c.pos_y = desc.position.y;
+    c.pos_z = desc.position.z;
+    c.fwd_x = fwd.x;
+    c.fwd_y = fwd.y;
+    c.fwd_z = fwd.z;
+    c.right_x = right.x;
+    c.right_y = right.y;
+    c.right_z = right.z;
+    c.up_x = up.x;
+    c.up_y = up.y;
+    c.up_z = up.z;
+    c.width = static_cast<uint32_t>(width);
+    c.height = static_cast<uint32_t>(height);
+    return c;
+}
+
+Scene load_scene(const std::string& spec) {
+    Scene s;
+    if (make_builtin(spec, s)) return s;
+    std::string names;
+    for (const std::string& n : builtin_scene_names()) names += (names.empty() ? "" : ", ") + n;
+    std::error_code ec;
+    if (!std::filesystem::exists(spec, ec))
+        throw Error("scene '" + spec + "': no such file and no built-in scene of that name (" +
+                    "built-in: " + names + ")");
+    std::ifstream f(spec);
+    if (!f) throw Error(spec + ": cannot read scene file: " + std::strerror(errno));
+    throw Error(spec + ": unsupported scene file format (this build reads only the built-in " +
+                "scenes: " + names + ")");
+}
+}  // namespace tide

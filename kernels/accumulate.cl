@@ -1,0 +1,38 @@
+// accumulate: adds one finished wave into the film. Work-item i owns one pixel and adds that
+// pixel's slots i, i + npix, ... in order, so no two work-items touch one pixel and no atomics
+// are needed; the sums are exact fixed-point integers, so the image does not depend on --paths.
+// NaN/Inf samples are zeroed and counted. Inputs: rad of slots [0, n). Outputs: film, counters.
+#include "shared/path_state.h"
+#include "shared/scene_types.h"
+
+// Fixed-point value of one sample (already finite, >= 0 and clamped).
+long fixed_sum(float v) { return convert_long_rte(v * TIDE_FILM_SUM_SCALE); }
+long fixed_sq(float v) { return convert_long_rte(v * v * TIDE_FILM_SQ_SCALE); }
+float film_value(float v) { return clamp(v, 0.0f, TIDE_FILM_MAX_VALUE); }
+
+__kernel void accumulate(TIDE_PS_PARAMS uint n, ulong wave_begin, uint npix,
+                         __global FilmPixel* restrict film, __global Counters* restrict counters) {
+    TIDE_PS_BIND;
+    uint i = get_global_id(0);
+    if (i >= n || i >= npix) return;
+    uint pixel = (uint)((wave_begin + i) % npix);
+    FilmPixel fp = film[pixel];
+    for (uint s = i; s < n; s += npix) {
+        float r = ps.rad_r[s], g = ps.rad_g[s], b = ps.rad_b[s];
+        if (!is_finite_bits(r) || !is_finite_bits(g) || !is_finite_bits(b)) {
+            atomic_inc(&counters->nan_dropped);
+            r = g = b = 0.0f;
+        }
+        r = film_value(r);
+        g = film_value(g);
+        b = film_value(b);
+        fp.sum_r = add_sat(fp.sum_r, fixed_sum(r));
+        fp.sum_g = add_sat(fp.sum_g, fixed_sum(g));
+        fp.sum_b = add_sat(fp.sum_b, fixed_sum(b));
+        fp.sq_r = add_sat(fp.sq_r, fixed_sq(r));
+        fp.sq_g = add_sat(fp.sq_g, fixed_sq(g));
+        fp.sq_b = add_sat(fp.sq_b, fixed_sq(b));
+        fp.count += 1;
+    }
+    film[pixel] = fp;
+}

@@ -1,0 +1,21 @@
+// connect: any-hit test of every shadow ray in the shadow queue; an unoccluded ray adds its
+// precomputed contribution sh_rgb to the path's radiance.
+// Inputs: shadow queue[0, n) of slots; their sh_org/sh_dir (tmax 1). Outputs: rad_rgb.
+#include "shared/bvh.h"
+#include "shared/path_state.h"
+
+__kernel void connect(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
+                      __global const BvhNode* restrict nodes,
+                      __global const Triangle* restrict tris) {
+    TIDE_PS_BIND;
+    uint i = get_global_id(0);
+    if (i >= n) return;
+    uint slot = queue[i];
+    Vec3 org = vec3(ps.sh_org_x[slot], ps.sh_org_y[slot], ps.sh_org_z[slot]);
+    Vec3 dir = vec3(ps.sh_dir_x[slot], ps.sh_dir_y[slot], ps.sh_dir_z[slot]);
+    Hit h = bvh_trace(nodes, tris, org, dir, 1.0f, 1);
+    if (h.prim != TIDE_NO_HIT) return;
+    ps.rad_r[slot] += ps.sh_r[slot];
+    ps.rad_g[slot] += ps.sh_g[slot];
+    ps.rad_b[slot] += ps.sh_b[slot];
+}

@@ -1,0 +1,60 @@
+// The path state, declared once. Each X(type, name, doc) entry becomes:
+//  - in every stage kernel, a parameter `__global type* restrict ps_<name>` (TIDE_PS_PARAMS),
+//    gathered into a private struct of pointers (TIDE_PS_BIND) so code reads `ps.name[slot]`;
+//  - on the host, one device buffer per field, the setArg order and the bytes per path
+//    (host/render/path_state.h).
+// Fields are SoA columns indexed by the path's slot in the pool. Queues hold slot indices.
+#ifndef TIDE_SHARED_PATH_STATE_H
+#define TIDE_SHARED_PATH_STATE_H
+#include "compat.h"
+
+#define TIDE_PATH_STATE(X)                                                                 \
+    X(uint, pixel, "film pixel index (y * width + x)")                                     \
+    X(uint, sample, "sample index within the pixel")                                       \
+    X(uint, depth, "bounces so far: 0 for the camera ray")                                 \
+    X(uint, flags, "TIDE_PATH_* bits")                                                     \
+    X(float, org_x, "origin of the ray to extend")                                         \
+    X(float, org_y, "")                                                                    \
+    X(float, org_z, "")                                                                    \
+    X(float, dir_x, "unit direction of the ray to extend")                                 \
+    X(float, dir_y, "")                                                                    \
+    X(float, dir_z, "")                                                                    \
+    X(float, tp_r, "throughput: product of BRDF x cos / pdf (and 1 / RR survival)")        \
+    X(float, tp_g, "")                                                                     \
+    X(float, tp_b, "")                                                                     \
+    X(float, rad_r, "radiance gathered so far")                                            \
+    X(float, rad_g, "")                                                                    \
+    X(float, rad_b, "")                                                                    \
+    X(float, pdf_prev, "solid-angle pdf of the direction sampled at the last vertex")      \
+    X(float, hit_t, "extend: distance to the closest hit")                                 \
+    X(uint, hit_prim, "extend: triangle hit (leaf order), TIDE_NO_HIT on a miss")           \
+    X(float, hit_b1, "extend: barycentric of v1")                                          \
+    X(float, hit_b2, "extend: barycentric of v2")                                          \
+    X(float, sh_org_x, "shadow ray origin (offset off the surface)")                       \
+    X(float, sh_org_y, "")                                                                 \
+    X(float, sh_org_z, "")                                                                 \
+    X(float, sh_dir_x, "shadow ray: light point minus origin, unnormalized; tmax is 1")    \
+    X(float, sh_dir_y, "")                                                                 \
+    X(float, sh_dir_z, "")                                                                 \
+    X(float, sh_r, "shadow ray: radiance it adds when unoccluded (MIS-weighted)")           \
+    X(float, sh_g, "")                                                                     \
+    X(float, sh_b, "")
+
+#define TIDE_PATH_ALIVE 1u    // set by shade: continue with the ray in org/dir
+#define TIDE_PATH_SHADOW 2u   // set by shade: trace the shadow ray in sh_*
+
+#ifdef __OPENCL_C_VERSION__
+#define TIDE_PS_PARAM(type, name, doc) __global type* restrict ps_##name,
+#define TIDE_PS_FIELD(type, name, doc) __global type* name;
+#define TIDE_PS_ASSIGN(type, name, doc) ps.name = ps_##name;
+typedef struct {
+    TIDE_PATH_STATE(TIDE_PS_FIELD)
+} PathState;
+// First parameters of every stage kernel: `__kernel void k(TIDE_PS_PARAMS int other, ...)`.
+#define TIDE_PS_PARAMS TIDE_PATH_STATE(TIDE_PS_PARAM)
+// First statement of every stage kernel: binds the parameters to `PathState ps`.
+#define TIDE_PS_BIND \
+    PathState ps;    \
+    TIDE_PATH_STATE(TIDE_PS_ASSIGN)
+#endif
+#endif
