@@ -12,13 +12,12 @@ float film_value(float v) { return clamp(v, 0.0f, TIDE_FILM_MAX_VALUE); }
 
 __kernel void accumulate(TIDE_PS_PARAMS uint n, ulong wave_begin, uint npix,
                          __global FilmPixel* restrict film, __global Counters* restrict counters) {
-    TIDE_PS_BIND;
     uint i = get_global_id(0);
     if (i >= n || i >= npix) return;
     uint pixel = (uint)((wave_begin + i) % npix);
     FilmPixel fp = film[pixel];
     for (uint s = i; s < n; s += npix) {
-        float r = ps.rad_r[s], g = ps.rad_g[s], b = ps.rad_b[s];
+        float r = ps_rad_r[s], g = ps_rad_g[s], b = ps_rad_b[s];
         if (!is_finite_bits(r) || !is_finite_bits(g) || !is_finite_bits(b)) {
             atomic_inc(&counters->nan_dropped);
             r = g = b = 0.0f;

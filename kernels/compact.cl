@@ -10,13 +10,12 @@
 __kernel __attribute__((reqd_work_group_size(TIDE_COMPACT_GROUP, 1, 1))) void compact(
     TIDE_PS_PARAMS __global const uint* restrict queue, uint n, __global uint* restrict next_queue,
     __global uint* restrict shadow_queue, __global Counters* restrict counters) {
-    TIDE_PS_BIND;
     __local uint flags_l[TIDE_COMPACT_GROUP];
     __local uint off_next[TIDE_COMPACT_GROUP], off_shadow[TIDE_COMPACT_GROUP];
     __local uint base_next, base_shadow;
     uint i = get_global_id(0), lid = get_local_id(0);
     uint slot = i < n ? queue[i] : 0u;
-    uint f = i < n ? ps.flags[slot] : 0u;
+    uint f = i < n ? ps_flags[slot] : 0u;
     flags_l[lid] = f;
     barrier(CLK_LOCAL_MEM_FENCE);
     if (lid == 0) {

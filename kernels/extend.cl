@@ -6,15 +6,14 @@
 __kernel void extend(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
                      __global const BvhNode* restrict nodes,
                      __global const Triangle* restrict tris) {
-    TIDE_PS_BIND;
     uint i = get_global_id(0);
     if (i >= n) return;
     uint slot = queue[i];
-    Vec3 org = vec3(ps.org_x[slot], ps.org_y[slot], ps.org_z[slot]);
-    Vec3 dir = vec3(ps.dir_x[slot], ps.dir_y[slot], ps.dir_z[slot]);
+    Vec3 org = vec3(ps_org_x[slot], ps_org_y[slot], ps_org_z[slot]);
+    Vec3 dir = vec3(ps_dir_x[slot], ps_dir_y[slot], ps_dir_z[slot]);
     Hit h = bvh_trace(nodes, tris, org, dir, TIDE_INF, 0);
-    ps.hit_t[slot] = h.t;
-    ps.hit_prim[slot] = h.prim;
-    ps.hit_b1[slot] = h.b1;
-    ps.hit_b2[slot] = h.b2;
+    ps_hit_t[slot] = h.t;
+    ps_hit_prim[slot] = h.prim;
+    ps_hit_b1[slot] = h.b1;
+    ps_hit_b2[slot] = h.b2;
 }

@@ -6,38 +6,40 @@
 #include "shared/scene_types.h"
 #include "shared/vec.h"
 
+// Remainders are computed from the quotients: LLVM turns a div/rem pair into a `freeze`
+// instruction that Oclgrind 21.10's uninitialized-value checker cannot handle.
 __kernel void generate(TIDE_PS_PARAMS __global uint* restrict queue, uint n, ulong wave_begin,
                        Camera cam, uint seed) {
-    TIDE_PS_BIND;
     uint slot = get_global_id(0);
     if (slot >= n) return;
     uint npix = cam.width * cam.height;
     ulong j = wave_begin + slot;
-    uint pixel = (uint)(j % npix);
     uint sample = (uint)(j / npix);
+    uint pixel = (uint)(j - (ulong)sample * npix);
     Rand4 r = rand4(seed, pixel, sample, 0u, TIDE_RNG_CAMERA);
-    float s = ((float)(pixel % cam.width) + r.a) / (float)cam.width;
-    float t = ((float)(pixel / cam.width) + r.b) / (float)cam.height;
+    uint py = pixel / cam.width, px = pixel - py * cam.width;
+    float s = ((float)px + r.a) / (float)cam.width;
+    float t = ((float)py + r.b) / (float)cam.height;
     Vec3 d = vec3(cam.fwd_x, cam.fwd_y, cam.fwd_z);
     d = v_add(d, v_scale(vec3(cam.right_x, cam.right_y, cam.right_z), 2.0f * s - 1.0f));
     d = v_add(d, v_scale(vec3(cam.up_x, cam.up_y, cam.up_z), 1.0f - 2.0f * t));
     d = v_normalize(d);
-    ps.pixel[slot] = pixel;
-    ps.sample[slot] = sample;
-    ps.depth[slot] = 0u;
-    ps.flags[slot] = TIDE_PATH_ALIVE;
-    ps.org_x[slot] = cam.pos_x;
-    ps.org_y[slot] = cam.pos_y;
-    ps.org_z[slot] = cam.pos_z;
-    ps.dir_x[slot] = d.x;
-    ps.dir_y[slot] = d.y;
-    ps.dir_z[slot] = d.z;
-    ps.tp_r[slot] = 1.0f;
-    ps.tp_g[slot] = 1.0f;
-    ps.tp_b[slot] = 1.0f;
-    ps.rad_r[slot] = 0.0f;
-    ps.rad_g[slot] = 0.0f;
-    ps.rad_b[slot] = 0.0f;
-    ps.pdf_prev[slot] = 0.0f;
+    ps_pixel[slot] = pixel;
+    ps_sample[slot] = sample;
+    ps_depth[slot] = 0u;
+    ps_flags[slot] = TIDE_PATH_ALIVE;
+    ps_org_x[slot] = cam.pos_x;
+    ps_org_y[slot] = cam.pos_y;
+    ps_org_z[slot] = cam.pos_z;
+    ps_dir_x[slot] = d.x;
+    ps_dir_y[slot] = d.y;
+    ps_dir_z[slot] = d.z;
+    ps_tp_r[slot] = 1.0f;
+    ps_tp_g[slot] = 1.0f;
+    ps_tp_b[slot] = 1.0f;
+    ps_rad_r[slot] = 0.0f;
+    ps_rad_g[slot] = 0.0f;
+    ps_rad_b[slot] = 0.0f;
+    ps_pdf_prev[slot] = 0.0f;
     queue[slot] = slot;
 }

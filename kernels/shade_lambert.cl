@@ -19,40 +19,39 @@ __kernel void shade_lambert(TIDE_PS_PARAMS __global const uint* restrict queue, 
                             __global const uint* restrict light_prim,
                             __global const float* restrict light_cdf, LightInfo lights,
                             uint max_depth, uint rr_depth, uint seed) {
-    TIDE_PS_BIND;
     uint i = get_global_id(0);
     if (i >= n) return;
     uint slot = queue[i];
-    uint prim = ps.hit_prim[slot];
+    uint prim = ps_hit_prim[slot];
     if (prim == TIDE_NO_HIT) {  // escaped: no environment light yet
-        ps.flags[slot] = 0u;
+        ps_flags[slot] = 0u;
         return;
     }
-    uint depth = ps.depth[slot], pixel = ps.pixel[slot], sample = ps.sample[slot];
+    uint depth = ps_depth[slot], pixel = ps_pixel[slot], sample = ps_sample[slot];
     Triangle tri = tris[prim];
     Material mat = materials[tri_material[prim]];
-    Vec3 dir = vec3(ps.dir_x[slot], ps.dir_y[slot], ps.dir_z[slot]);
+    Vec3 dir = vec3(ps_dir_x[slot], ps_dir_y[slot], ps_dir_z[slot]);
     Vec3 ng = v_normalize(tri_normal(tri));
-    Vec3 p = tri_point(tri, ps.hit_b1[slot], ps.hit_b2[slot]);
-    Vec3 tp = vec3(ps.tp_r[slot], ps.tp_g[slot], ps.tp_b[slot]);
-    Vec3 rad = vec3(ps.rad_r[slot], ps.rad_g[slot], ps.rad_b[slot]);
+    Vec3 p = tri_point(tri, ps_hit_b1[slot], ps_hit_b2[slot]);
+    Vec3 tp = vec3(ps_tp_r[slot], ps_tp_g[slot], ps_tp_b[slot]);
+    Vec3 rad = vec3(ps_rad_r[slot], ps_rad_g[slot], ps_rad_b[slot]);
 
     // Emission, one-sided along the winding normal. BRDF-sampled hits are weighted against
     // the chance that next-event estimation picked the same point.
     float cos_emit = -v_dot(ng, dir);
     Vec3 le = vec3(mat.emit_r, mat.emit_g, mat.emit_b);
     if (cos_emit > 0.0f && v_max_component(le) > 0.0f) {
-        float t = ps.hit_t[slot];
+        float t = ps_hit_t[slot];
         float w = depth == 0u ? 1.0f
-                              : power_heuristic(ps.pdf_prev[slot],
+                              : power_heuristic(ps_pdf_prev[slot],
                                                 light_pdf_solid_angle(lights, t * t, cos_emit));
         rad = v_add(rad, v_scale(v_mul(tp, le), w));
     }
-    ps.rad_r[slot] = rad.x;
-    ps.rad_g[slot] = rad.y;
-    ps.rad_b[slot] = rad.z;
+    ps_rad_r[slot] = rad.x;
+    ps_rad_g[slot] = rad.y;
+    ps_rad_b[slot] = rad.z;
     if (depth + 2u > max_depth) {  // no longer path may reach the film
-        ps.flags[slot] = 0u;
+        ps_flags[slot] = 0u;
         return;
     }
 
@@ -80,15 +79,15 @@ __kernel void shade_lambert(TIDE_PS_PARAMS __global const uint* restrict queue, 
             float k = power_heuristic(pdf_l, pdf_b) * cos_s * TIDE_INV_PI / pdf_l;
             Vec3 c = v_scale(v_mul(v_mul(tp, albedo), vec3(lmat.emit_r, lmat.emit_g, lmat.emit_b)), k);
             Vec3 target = offset_ray_origin(y, nl);
-            ps.sh_org_x[slot] = org.x;
-            ps.sh_org_y[slot] = org.y;
-            ps.sh_org_z[slot] = org.z;
-            ps.sh_dir_x[slot] = target.x - org.x;
-            ps.sh_dir_y[slot] = target.y - org.y;
-            ps.sh_dir_z[slot] = target.z - org.z;
-            ps.sh_r[slot] = c.x;
-            ps.sh_g[slot] = c.y;
-            ps.sh_b[slot] = c.z;
+            ps_sh_org_x[slot] = org.x;
+            ps_sh_org_y[slot] = org.y;
+            ps_sh_org_z[slot] = org.z;
+            ps_sh_dir_x[slot] = target.x - org.x;
+            ps_sh_dir_y[slot] = target.y - org.y;
+            ps_sh_dir_z[slot] = target.z - org.z;
+            ps_sh_r[slot] = c.x;
+            ps_sh_g[slot] = c.y;
+            ps_sh_b[slot] = c.z;
             flags |= TIDE_PATH_SHADOW;
         }
     }
@@ -102,18 +101,18 @@ __kernel void shade_lambert(TIDE_PS_PARAMS __global const uint* restrict queue, 
     float q = depth + 1u >= rr_depth ? fmin(1.0f, v_max_component(albedo)) : 1.0f;
     if (rb.c < q && v_max_component(tp) > 0.0f) {
         tp = v_scale(tp, 1.0f / q);
-        ps.org_x[slot] = org.x;
-        ps.org_y[slot] = org.y;
-        ps.org_z[slot] = org.z;
-        ps.dir_x[slot] = wi.x;
-        ps.dir_y[slot] = wi.y;
-        ps.dir_z[slot] = wi.z;
-        ps.tp_r[slot] = tp.x;
-        ps.tp_g[slot] = tp.y;
-        ps.tp_b[slot] = tp.z;
-        ps.pdf_prev[slot] = pdf_cosine_hemisphere(wl.z);
-        ps.depth[slot] = depth + 1u;
+        ps_org_x[slot] = org.x;
+        ps_org_y[slot] = org.y;
+        ps_org_z[slot] = org.z;
+        ps_dir_x[slot] = wi.x;
+        ps_dir_y[slot] = wi.y;
+        ps_dir_z[slot] = wi.z;
+        ps_tp_r[slot] = tp.x;
+        ps_tp_g[slot] = tp.y;
+        ps_tp_b[slot] = tp.z;
+        ps_pdf_prev[slot] = pdf_cosine_hemisphere(wl.z);
+        ps_depth[slot] = depth + 1u;
         flags |= TIDE_PATH_ALIVE;
     }
-    ps.flags[slot] = flags;
+    ps_flags[slot] = flags;
 }

@@ -1,3 +1,23 @@
 find_package(GTest REQUIRED)
-add_executable(tide_tests placeholder_test.cpp)
+include(GoogleTest)
+
+add_executable(tide_tests test_util.cpp bvh_test.cpp render_test.cpp)
 target_link_libraries(tide_tests PRIVATE tide_core GTest::gtest_main)
+
+# PoCL's kernel cache inside the build tree, so test runs never share state with a user's cache.
+set(TIDE_TEST_ENV "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache")
+gtest_discover_tests(tide_tests PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
+add_test(NAME cli_bad_input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:tide>)
+set_tests_properties(cli_bad_input PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
+
+find_program(OCLGRIND oclgrind)
+if(OCLGRIND)
+  add_test(NAME oclgrind_memory_safety
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/oclgrind_check.sh ${OCLGRIND}
+                   $<TARGET_FILE:tide> $<TARGET_FILE:tide_tests> ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(oclgrind_memory_safety PROPERTIES TIMEOUT 1200)
+else()
+  message(WARNING "oclgrind not found: the memory-safety test is not registered")
+endif()

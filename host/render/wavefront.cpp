@@ -56,9 +56,11 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
         shadow_queue_ = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         counters_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(Counters));
         film_ = cl::Buffer(context_, CL_MEM_READ_WRITE, npix * sizeof(FilmPixel));
-        queue_.enqueueFillBuffer(counters_, cl_uint(0), 0, sizeof(Counters));
-        queue_.enqueueFillBuffer(film_, cl_uint(0), 0, npix * sizeof(FilmPixel));
-        queue_.finish();
+        // Writes, not clEnqueueFillBuffer: Oclgrind 21.10 does not count fills as initialization.
+        Counters zero{};
+        std::vector<FilmPixel> black(npix);
+        queue_.enqueueWriteBuffer(counters_, CL_TRUE, 0, sizeof(Counters), &zero);
+        queue_.enqueueWriteBuffer(film_, CL_TRUE, 0, npix * sizeof(FilmPixel), black.data());
     } catch (const cl::Error& e) {
         throw Error(std::string("device memory allocation failed (") + e.what() + " " +
                     std::to_string(e.err()) + "): " + std::to_string(paths_) + " paths x " +
@@ -121,7 +123,8 @@ void Wavefront::shade(uint32_t n) {
 }
 
 Counters Wavefront::compact(uint32_t n) {
-    queue_.enqueueFillBuffer(counters_, cl_uint(0), 0, 2 * sizeof(cl_uint));  // queue counts
+    static const cl_uint zero[2] = {0, 0};  // reset the queue counts, keep nan_dropped
+    queue_.enqueueWriteBuffer(counters_, CL_FALSE, 0, sizeof zero, zero);
     cl::Kernel& k = kernel(Stage::Compact);
     cl_uint a = PathStateBuffers::field_count();
     k.setArg(a++, queues_[current_]);

@@ -62,8 +62,12 @@ Scene load_scene(const std::string& spec) {
     if (!std::filesystem::exists(spec, ec))
         throw Error("scene '" + spec + "': no such file and no built-in scene of that name (" +
                     "built-in: " + names + ")");
+    if (std::filesystem::is_directory(spec, ec))
+        throw Error(spec + ": cannot read scene file: it is a directory");
     std::ifstream f(spec);
-    if (!f) throw Error(spec + ": cannot read scene file: " + std::strerror(errno));
+    if (!f || f.peek() == std::ifstream::traits_type::eof())
+        throw Error(spec + ": cannot read scene file" +
+                    (errno ? std::string(": ") + std::strerror(errno) : std::string(" (empty)")));
     throw Error(spec + ": unsupported scene file format (this build reads only the built-in " +
                 "scenes: " + names + ")");
 }

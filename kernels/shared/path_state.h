@@ -1,6 +1,7 @@
 // The path state, declared once. Each X(type, name, doc) entry becomes:
 //  - in every stage kernel, a parameter `__global type* restrict ps_<name>` (TIDE_PS_PARAMS),
-//    gathered into a private struct of pointers (TIDE_PS_BIND) so code reads `ps.name[slot]`;
+//    read and written as `ps_<name>[slot]` (not through a struct of pointers: Oclgrind's
+//    uninitialized-value checker loses track of pointers copied through private structs);
 //  - on the host, one device buffer per field, the setArg order and the bytes per path
 //    (host/render/path_state.h).
 // Fields are SoA columns indexed by the path's slot in the pool. Queues hold slot indices.
@@ -45,16 +46,7 @@
 
 #ifdef __OPENCL_C_VERSION__
 #define TIDE_PS_PARAM(type, name, doc) __global type* restrict ps_##name,
-#define TIDE_PS_FIELD(type, name, doc) __global type* name;
-#define TIDE_PS_ASSIGN(type, name, doc) ps.name = ps_##name;
-typedef struct {
-    TIDE_PATH_STATE(TIDE_PS_FIELD)
-} PathState;
 // First parameters of every stage kernel: `__kernel void k(TIDE_PS_PARAMS int other, ...)`.
 #define TIDE_PS_PARAMS TIDE_PATH_STATE(TIDE_PS_PARAM)
-// First statement of every stage kernel: binds the parameters to `PathState ps`.
-#define TIDE_PS_BIND \
-    PathState ps;    \
-    TIDE_PATH_STATE(TIDE_PS_ASSIGN)
 #endif
 #endif

@@ -1,0 +1,226 @@
+// Device BVH traversal (the real extend and connect kernels) against brute force over every
+// triangle with the same watertight test compiled as C++.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <thread>
+
+#include "bvh/bvh.h"
+#include "cl/program.h"
+#include "cl/stage.h"
+#include "render/path_state.h"
+#include "test_util.h"
+
+namespace tide {
+namespace {
+// A soup of small random triangles around [-1, 1]^3: deep trees, overlapping boxes, many ties
+// of nearly equal distance.
+std::vector<Triangle> random_mesh(int n, std::mt19937& rng, float size = 0.08f) {
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f), s(-size, size);
+    std::vector<Triangle> tris;
+    for (int i = 0; i < n; ++i) {
+        float cx = u(rng), cy = u(rng), cz = u(rng);
+        tris.push_back({cx + s(rng), cy + s(rng), cz + s(rng), cx + s(rng), cy + s(rng),
+                        cz + s(rng), cx + s(rng), cy + s(rng), cz + s(rng)});
+    }
+    return tris;
+}
+
+Hit brute_force(const std::vector<Triangle>& tris, Vec3 org, Vec3 dir, float tmax, bool any) {
+    Hit best{tmax, 0.0f, 0.0f, TIDE_NO_HIT};
+    WatertightRay wr = watertight_setup(org, dir);
+    for (uint32_t i = 0; i < tris.size(); ++i) {
+        TriHit h = watertight_intersect(wr, tris[i], best.t);
+        if (h.t > 0.0f) {
+            best = {h.t, h.b1, h.b2, i};
+            if (any) break;
+        }
+    }
+    return best;
+}
+
+// 1e-4 relative, with an absolute floor for hits next to the origin: there t comes from the
+// difference of coordinates of size 1, and the device may contract a * b + c into an FMA
+// where the host does not, so differences of a few ulps of 1 (1e-7) are expected.
+float t_tol(float t) { return 1e-4f * t + 1e-6f; }
+
+struct Rays {
+    std::vector<float> ox, oy, oz, dx, dy, dz, tmax;
+};
+
+Rays random_rays(int n, std::mt19937& rng) {
+    std::uniform_real_distribution<float> u(-1.2f, 1.2f), t(0.05f, 2.0f);
+    std::normal_distribution<float> g;
+    Rays r;
+    for (int i = 0; i < n; ++i) {
+        float x = g(rng), y = g(rng), z = g(rng), l = std::sqrt(x * x + y * y + z * z);
+        r.ox.push_back(u(rng));
+        r.oy.push_back(u(rng));
+        r.oz.push_back(u(rng));
+        r.dx.push_back(x / l);
+        r.dy.push_back(y / l);
+        r.dz.push_back(z / l);
+        r.tmax.push_back(t(rng));
+    }
+    return r;
+}
+
+class BvhDevice : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dev_ = test::device();
+        ctx_ = cl::Context(dev_.device);
+        q_ = cl::CommandQueue(ctx_, dev_.device);
+        program_ = build_program(ctx_, dev_.device, {"extend.cl", "connect.cl"}, "");
+    }
+    template <typename T>
+    cl::Buffer upload(const std::vector<T>& v) {
+        return cl::Buffer(ctx_, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, v.size() * sizeof(T),
+                          const_cast<T*>(v.data()));
+    }
+    template <typename T>
+    std::vector<T> download(const cl::Buffer& b, size_t n) {
+        std::vector<T> v(n);
+        q_.enqueueReadBuffer(b, CL_TRUE, 0, n * sizeof(T), v.data());
+        return v;
+    }
+    void run(const char* name, PathStateBuffers& ps, const Bvh& bvh, uint32_t n) {
+        cl::Kernel k(program_, name);
+        ps.set_args(k);
+        std::vector<uint32_t> ids(n);
+        for (uint32_t i = 0; i < n; ++i) ids[i] = i;
+        cl::Buffer queue = upload(ids), nodes = upload(bvh.nodes), tris = upload(bvh.tris);
+        cl_uint a = PathStateBuffers::field_count();
+        k.setArg(a++, queue);
+        k.setArg(a++, n);
+        k.setArg(a++, nodes);
+        k.setArg(a++, tris);
+        size_t global = (n + 63) / 64 * 64;
+        q_.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(64));
+        q_.finish();
+    }
+    DeviceInfo dev_;
+    cl::Context ctx_;
+    cl::CommandQueue q_;
+    cl::Program program_;
+};
+
+TEST_F(BvhDevice, ClosestAndAnyHitMatchBruteForce) {
+    const int n_tris = test::small() ? 1000 : 12000;
+    const uint32_t n_rays = test::small() ? 256 : 100000;
+    std::mt19937 rng(12345);
+    // Fewer, larger triangles when small, so hits and misses stay balanced.
+    std::vector<Triangle> mesh = random_mesh(n_tris, rng, test::small() ? 0.3f : 0.08f);
+    Bvh bvh = build_bvh(mesh);
+    ASSERT_LE(bvh.depth, TIDE_BVH_STACK);
+    Rays r = random_rays(n_rays, rng);
+
+    PathStateBuffers ps;
+    ps.allocate(ctx_, n_rays);
+    q_.enqueueWriteBuffer(ps.org_x, CL_TRUE, 0, n_rays * 4, r.ox.data());
+    q_.enqueueWriteBuffer(ps.org_y, CL_TRUE, 0, n_rays * 4, r.oy.data());
+    q_.enqueueWriteBuffer(ps.org_z, CL_TRUE, 0, n_rays * 4, r.oz.data());
+    q_.enqueueWriteBuffer(ps.dir_x, CL_TRUE, 0, n_rays * 4, r.dx.data());
+    q_.enqueueWriteBuffer(ps.dir_y, CL_TRUE, 0, n_rays * 4, r.dy.data());
+    q_.enqueueWriteBuffer(ps.dir_z, CL_TRUE, 0, n_rays * 4, r.dz.data());
+    run("extend", ps, bvh, n_rays);
+    std::vector<float> t = download<float>(ps.hit_t, n_rays);
+    std::vector<uint32_t> prim = download<uint32_t>(ps.hit_prim, n_rays);
+
+    // Shadow rays: direction scaled by tmax, since connect traces (0, 1]; unoccluded rays add
+    // sh_r = 1 to rad_r = 0.
+    std::vector<float> sx(n_rays), sy(n_rays), sz(n_rays), one(n_rays, 1.0f), zero(n_rays, 0.0f);
+    for (uint32_t i = 0; i < n_rays; ++i) {
+        sx[i] = r.dx[i] * r.tmax[i];
+        sy[i] = r.dy[i] * r.tmax[i];
+        sz[i] = r.dz[i] * r.tmax[i];
+    }
+    q_.enqueueWriteBuffer(ps.sh_org_x, CL_TRUE, 0, n_rays * 4, r.ox.data());
+    q_.enqueueWriteBuffer(ps.sh_org_y, CL_TRUE, 0, n_rays * 4, r.oy.data());
+    q_.enqueueWriteBuffer(ps.sh_org_z, CL_TRUE, 0, n_rays * 4, r.oz.data());
+    q_.enqueueWriteBuffer(ps.sh_dir_x, CL_TRUE, 0, n_rays * 4, sx.data());
+    q_.enqueueWriteBuffer(ps.sh_dir_y, CL_TRUE, 0, n_rays * 4, sy.data());
+    q_.enqueueWriteBuffer(ps.sh_dir_z, CL_TRUE, 0, n_rays * 4, sz.data());
+    for (cl::Buffer* b : {&ps.sh_r, &ps.sh_g, &ps.sh_b})
+        q_.enqueueWriteBuffer(*b, CL_TRUE, 0, n_rays * 4, one.data());
+    for (cl::Buffer* b : {&ps.rad_r, &ps.rad_g, &ps.rad_b})
+        q_.enqueueWriteBuffer(*b, CL_TRUE, 0, n_rays * 4, zero.data());
+    run("connect", ps, bvh, n_rays);
+    std::vector<float> unoccluded = download<float>(ps.rad_r, n_rays);
+
+    // Brute force on all cores: 100k rays x 12k triangles x 2 is a few billion tests.
+    std::vector<Hit> closest(n_rays);
+    std::vector<char> blocked(n_rays);
+    std::vector<std::thread> pool;
+    unsigned n_threads = std::max(1u, std::thread::hardware_concurrency());
+    for (unsigned w = 0; w < n_threads; ++w)
+        pool.emplace_back([&, w] {
+            for (uint32_t i = w; i < n_rays; i += n_threads) {
+                Vec3 o = vec3(r.ox[i], r.oy[i], r.oz[i]), d = vec3(r.dx[i], r.dy[i], r.dz[i]);
+                closest[i] = brute_force(bvh.tris, o, d, TIDE_INF, false);
+                blocked[i] =
+                    brute_force(bvh.tris, o, vec3(sx[i], sy[i], sz[i]), 1.0f, true).prim !=
+                    TIDE_NO_HIT;
+            }
+        });
+    for (std::thread& t : pool) t.join();
+
+    int hits = 0, occluded = 0, wrong_closest = 0, wrong_any = 0;
+    for (uint32_t i = 0; i < n_rays; ++i) {
+        const Hit& ref = closest[i];
+        hits += ref.prim != TIDE_NO_HIT;
+        bool same = prim[i] == ref.prim ||
+                    (prim[i] != TIDE_NO_HIT && ref.prim != TIDE_NO_HIT &&
+                     std::fabs(t[i] - ref.t) <= t_tol(ref.t));  // a tie: another primitive at t
+        if (!same && ++wrong_closest <= 5)
+            ADD_FAILURE() << "ray " << i << ": device prim " << prim[i] << " t " << t[i]
+                          << ", brute force prim " << ref.prim << " t " << ref.t;
+        if (prim[i] == ref.prim && ref.prim != TIDE_NO_HIT)
+            EXPECT_NEAR(t[i], ref.t, t_tol(ref.t)) << "ray " << i;
+        bool ref_occ = blocked[i];
+        occluded += ref_occ;
+        if ((unoccluded[i] == 0.0f) != ref_occ && ++wrong_any <= 5)
+            ADD_FAILURE() << "shadow ray " << i << ": device occluded " << (unoccluded[i] == 0.0f)
+                          << ", brute force " << ref_occ;
+    }
+    EXPECT_EQ(wrong_closest, 0);
+    EXPECT_EQ(wrong_any, 0);
+    // The test is only meaningful if both outcomes occur often.
+    EXPECT_GT(hits, static_cast<int>(n_rays / 4));
+    EXPECT_LT(hits, static_cast<int>(n_rays));
+    EXPECT_GT(occluded, static_cast<int>(n_rays / 10));
+    EXPECT_LT(occluded, static_cast<int>(n_rays * 9 / 10));
+}
+
+TEST(BvhBuild, EveryTriangleOnceInLeafOrder) {
+    std::mt19937 rng(7);
+    std::vector<Triangle> mesh = random_mesh(5000, rng);
+    Bvh bvh = build_bvh(mesh);
+    std::vector<int> seen(mesh.size(), 0);
+    for (uint32_t i : bvh.order) seen[i]++;
+    for (int s : seen) ASSERT_EQ(s, 1);
+    // Each leaf range lies inside the node's box for that child.
+    size_t leaf_tris = 0;
+    for (const BvhNode& n : bvh.nodes)
+        for (int side = 0; side < 2; ++side) {
+            uint32_t count = side ? n.r_count : n.l_count, index = side ? n.r_index : n.l_index;
+            if (count == 0) {
+                EXPECT_LT(index, bvh.nodes.size());
+                continue;
+            }
+            leaf_tris += count;
+            const float* lo = side ? &n.r_min_x : &n.l_min_x;
+            const float* hi = side ? &n.r_max_x : &n.l_max_x;
+            for (uint32_t t = index; t < index + count; ++t) {
+                const float* v = &bvh.tris[t].v0x;
+                for (int k = 0; k < 9; ++k) {
+                    EXPECT_GE(v[k], lo[k % 3]);
+                    EXPECT_LE(v[k], hi[k % 3]);
+                }
+            }
+        }
+    EXPECT_EQ(leaf_tris, mesh.size());
+}
+}  // namespace
+}  // namespace tide

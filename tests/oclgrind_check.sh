@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Memory safety under Oclgrind (an OpenCL device simulator with data-race, uninitialized-value
+# and API checks): a tiny render and the BVH test's kernels. Oclgrind is also a second OpenCL
+# implementation, so code that works only on PoCL fails here. Any report fails the test.
+# Usage: oclgrind_check.sh oclgrind tide tide_tests workdir
+set -u
+oclgrind=$1 tide=$2 tests=$3 work=$4/oclgrind
+mkdir -p "$work"
+rm -f "$work"/*.log
+checks=(--data-races --uninitialized --check-api)
+fail=0
+
+run() {  # name, then the command
+    local name=$1
+    shift
+    local log="$work/$name.log"
+    "$oclgrind" "${checks[@]}" --log "$log" "$@" >"$work/$name.out" 2>&1
+    local rc=$?
+    if [[ $rc -ne 0 ]]; then
+        echo "FAIL $name: exit code $rc under oclgrind"
+        tail -20 "$work/$name.out"
+        fail=1
+    elif [[ -s $log ]]; then
+        echo "FAIL $name: oclgrind reported:"
+        head -50 "$log"
+        fail=1
+    else
+        echo "ok   $name"
+    fi
+}
+
+run render "$tide" render cornell --width 16 --height 16 --spp 1 --quiet --out "$work/tiny.exr"
+TIDE_TEST_SMALL=1 run bvh "$tests" --gtest_filter='BvhDevice.*'
+exit $fail
