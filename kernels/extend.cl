@@ -1,5 +1,7 @@
 // extend: closest hit for every ray in the current extension queue.
-// Inputs: queue[0, n) of slots; their org/dir. Outputs: hit_t/hit_prim/hit_b1/hit_b2 per slot.
+// Inputs: queue[0, n) of slots; their org/dir. Outputs per slot: hit_t, hit_prim, and for hits
+// the point and the unit geometric normal. Traversal never vectorizes across work-items, so
+// the triangle's geometry is read here, keeping the shade kernels free of vertex loads.
 #include "shared/bvh.h"
 #include "shared/path_state.h"
 
@@ -14,6 +16,17 @@ __kernel void extend(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
     Hit h = bvh_trace(nodes, tris, org, dir, TIDE_INF, 0);
     ps_hit_t[slot] = h.t;
     ps_hit_prim[slot] = h.prim;
-    ps_hit_b1[slot] = h.b1;
-    ps_hit_b2[slot] = h.b2;
+    // Misses get defined values too: shade computes on every lane and masks the results.
+    Vec3 p = org, ng = vec3(0.0f, 0.0f, 1.0f);
+    if (h.prim != TIDE_NO_HIT) {
+        Triangle tri = load_triangle(tris, h.prim);
+        p = tri_point(tri, h.b1, h.b2);
+        ng = v_normalize(tri_normal(tri));
+    }
+    ps_hit_px[slot] = p.x;
+    ps_hit_py[slot] = p.y;
+    ps_hit_pz[slot] = p.z;
+    ps_hit_nx[slot] = ng.x;
+    ps_hit_ny[slot] = ng.y;
+    ps_hit_nz[slot] = ng.z;
 }

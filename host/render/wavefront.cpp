@@ -20,6 +20,17 @@ std::vector<std::string> stage_files() {
 }
 }  // namespace
 
+StageStats::Row StageStats::total() const {
+    Row t;
+    for (const Row& r : bounce)
+        for (int i = 0; i < kStageCount; ++i) {
+            t.seconds[i] += r.seconds[i];
+            t.items[i] += r.items[i];
+            t.launches[i] += r.launches[i];
+        }
+    return t;
+}
+
 size_t Wavefront::bytes_per_path() {
     // Path state plus the slot index in both extension queues and the shadow queue.
     return PathStateBuffers::bytes_per_path() + 3 * sizeof(uint32_t);
@@ -28,6 +39,7 @@ size_t Wavefront::bytes_per_path() {
 Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
                      const IntegratorSettings& settings, size_t paths, bool profile)
     : device_(device), camera_(camera), settings_(settings), lights_(scene.lights),
+      material_count_(scene.material_count),
       profile_(profile) {
     uint64_t budget = device.global_mem / 2;  // leave room for the scene and the film
     size_t fit = static_cast<size_t>(std::min<uint64_t>(budget / bytes_per_path(),
@@ -72,8 +84,9 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
 
 // One wave: the bounce loop. Every stage reads and writes the path state of queued slots.
 void Wavefront::run_wave(uint64_t begin, uint32_t n) {
+    bounce_ = 0;
     generate(begin, n);  // camera rays; the current queue holds all n slots
-    for (uint32_t count = n; count > 0;) {
+    for (uint32_t count = n; count > 0; ++bounce_) {
         extend(count);                // closest hits
         shade(count);                 // emission, shadow ray, continuation or termination
         Counters c = compact(count);  // flags -> next extension queue, shadow queue
@@ -81,6 +94,7 @@ void Wavefront::run_wave(uint64_t begin, uint32_t n) {
         swap_queues();
         count = c.next_count;
     }
+    bounce_ = 0;
     accumulate(begin, n);  // finished radiance into the film
 }
 
@@ -110,10 +124,10 @@ void Wavefront::shade(uint32_t n) {
     cl_uint a = PathStateBuffers::field_count();
     k.setArg(a++, queues_[current_]);
     k.setArg(a++, n);
-    k.setArg(a++, scene_.tris);
     k.setArg(a++, scene_.tri_material);
     k.setArg(a++, scene_.materials);
-    k.setArg(a++, scene_.light_prim);
+    k.setArg(a++, material_count_);
+    k.setArg(a++, scene_.light_table);
     k.setArg(a++, scene_.light_cdf);
     k.setArg(a++, lights_);
     k.setArg(a++, settings_.max_depth);
@@ -167,13 +181,15 @@ void Wavefront::launch(Stage s, uint32_t n) {
     queue_.enqueueNDRangeKernel(kernel(s), cl::NullRange, cl::NDRange(global),
                                 cl::NDRange(kLocalSize), nullptr, profile_ ? &ev : nullptr);
     int i = static_cast<int>(s);
-    stats_.items[i] += n;
-    stats_.launches[i] += 1;
+    if (stats_.bounce.size() <= bounce_) stats_.bounce.resize(bounce_ + 1);
+    StageStats::Row& row = stats_.bounce[bounce_];
+    row.items[i] += n;
+    row.launches[i] += 1;
     if (profile_) {
         ev.wait();
         cl_ulong t0 = ev.getProfilingInfo<CL_PROFILING_COMMAND_START>();
         cl_ulong t1 = ev.getProfilingInfo<CL_PROFILING_COMMAND_END>();
-        stats_.seconds[i] += static_cast<double>(t1 - t0) * 1e-9;
+        row.seconds[i] += static_cast<double>(t1 - t0) * 1e-9;
     }
 }
 

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "cl/device.h"
 #include "cl/stage.h"
@@ -20,11 +21,16 @@ struct IntegratorSettings {
     uint32_t seed = 0;
 };
 
-// Per-stage totals from OpenCL profiling events (only when profiling is on).
+// Per-stage totals, by bounce. Seconds come from OpenCL profiling events (only when
+// profiling is on); items are the queue lengths launched (rays, paths).
 struct StageStats {
-    std::array<double, kStageCount> seconds{};
-    std::array<uint64_t, kStageCount> items{};  // work-items (rays, paths) processed
-    std::array<uint64_t, kStageCount> launches{};
+    struct Row {
+        std::array<double, kStageCount> seconds{};
+        std::array<uint64_t, kStageCount> items{};
+        std::array<uint64_t, kStageCount> launches{};
+    };
+    std::vector<Row> bounce;  // bounce[0]: camera rays (generate, accumulate count here too)
+    Row total() const;
 };
 
 class Wavefront {
@@ -62,6 +68,7 @@ private:
     Camera camera_;
     IntegratorSettings settings_;
     LightInfo lights_;
+    cl_uint material_count_ = 0;
     size_t paths_ = 0;
     bool profile_ = false;
     double compile_seconds_ = 0.0;
@@ -70,6 +77,7 @@ private:
     PathStateBuffers state_;
     cl::Buffer queues_[2], shadow_queue_, counters_, film_;
     int current_ = 0, next_ = 1;
+    uint32_t bounce_ = 0;  // bounce of the wave in flight, for the stats
     StageStats stats_;
 };
 }  // namespace tide

@@ -1,5 +1,6 @@
 #include "scene/device_scene.h"
 
+#include <array>
 #include <chrono>
 
 #include "error.h"
@@ -16,16 +17,14 @@ DeviceScene prepare_scene(const Scene& scene) {
     if (scene.material_of.size() != scene.triangles.size())
         throw Error("scene '" + scene.name + "': material list does not match the triangles");
     DeviceScene d;
-    for (const SceneMaterial& m : scene.materials) {
-        Material g{};
-        g.type = m.type;
-        g.albedo_r = m.albedo.r;
-        g.albedo_g = m.albedo.g;
-        g.albedo_b = m.albedo.b;
-        g.emit_r = m.emission.r;
-        g.emit_g = m.emission.g;
-        g.emit_b = m.emission.b;
-        d.materials.push_back(g);
+    d.material_count = static_cast<uint32_t>(scene.materials.size());
+    d.materials.assign(TIDE_MAT_FIELDS * d.material_count, 0.0f);
+    for (uint32_t i = 0; i < d.material_count; ++i) {
+        const SceneMaterial& m = scene.materials[i];
+        for (uint32_t c = 0; c < 3; ++c) {
+            TIDE_SOA(d.materials, d.material_count, TIDE_MAT_ALBEDO + c, i) = m.albedo[c];
+            TIDE_SOA(d.materials, d.material_count, TIDE_MAT_EMIT + c, i) = m.emission[c];
+        }
     }
     auto t0 = std::chrono::steady_clock::now();
     d.bvh = build_bvh(scene.triangles);
@@ -33,6 +32,7 @@ DeviceScene prepare_scene(const Scene& scene) {
 
     double area = 0.0;
     std::vector<double> cum;
+    std::vector<std::array<float, TIDE_LIGHT_FIELDS>> rows;
     for (uint32_t i = 0; i < d.bvh.order.size(); ++i) {
         uint32_t mi = scene.material_of[d.bvh.order[i]];
         if (mi >= scene.materials.size())
@@ -42,17 +42,31 @@ DeviceScene prepare_scene(const Scene& scene) {
         const SceneMaterial& m = scene.materials[mi];
         if (glm::max(m.emission.r, glm::max(m.emission.g, m.emission.b)) <= 0.0f) continue;
         const Triangle& t = d.bvh.tris[i];
-        double a = 0.5 * glm::length(glm::dvec3(glm::cross(
-                             glm::vec3(t.v1x - t.v0x, t.v1y - t.v0y, t.v1z - t.v0z),
-                             glm::vec3(t.v2x - t.v0x, t.v2y - t.v0y, t.v2z - t.v0z))));
+        glm::vec3 v0(t.v0x, t.v0y, t.v0z), e1 = glm::vec3(t.v1x, t.v1y, t.v1z) - v0,
+            e2 = glm::vec3(t.v2x, t.v2y, t.v2z) - v0, n = glm::cross(e1, e2);
+        double a = 0.5 * glm::length(glm::dvec3(n));
         if (a <= 0.0) continue;  // degenerate emitters are never hit nor sampled
         area += a;
         cum.push_back(area);
-        d.light_prim.push_back(i);
+        n = glm::normalize(n);
+        std::array<float, TIDE_LIGHT_FIELDS> row{};
+        for (int c = 0; c < 3; ++c) {
+            row[TIDE_LIGHT_V0 + c] = v0[c];
+            row[TIDE_LIGHT_E1 + c] = e1[c];
+            row[TIDE_LIGHT_E2 + c] = e2[c];
+            row[TIDE_LIGHT_N + c] = n[c];
+            row[TIDE_LIGHT_EMIT + c] = m.emission[c];
+        }
+        rows.push_back(row);
     }
     for (double c : cum) d.light_cdf.push_back(static_cast<float>(c / area));
+    uint32_t count = static_cast<uint32_t>(rows.size());
+    d.light_table.assign(TIDE_LIGHT_FIELDS * count, 0.0f);
+    for (uint32_t i = 0; i < count; ++i)
+        for (uint32_t f = 0; f < TIDE_LIGHT_FIELDS; ++f)
+            TIDE_SOA(d.light_table, count, f, i) = rows[i][f];
     if (!d.light_cdf.empty()) d.light_cdf.back() = 1.0f;
-    d.lights.count = static_cast<uint32_t>(d.light_prim.size());
+    d.lights.count = count;
     d.lights.inv_area = area > 0.0 ? static_cast<float>(1.0 / area) : 0.0f;
     return d;
 }
@@ -73,7 +87,7 @@ SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s) {
     b.tris = make_buffer(context, s.bvh.tris);
     b.tri_material = make_buffer(context, s.tri_material);
     b.materials = make_buffer(context, s.materials);
-    b.light_prim = make_buffer(context, s.light_prim);
+    b.light_table = make_buffer(context, s.light_table);
     b.light_cdf = make_buffer(context, s.light_cdf);
     return b;
 }

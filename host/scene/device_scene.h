@@ -12,7 +12,6 @@
 namespace tide {
 static_assert(sizeof(Triangle) == 36, "Triangle layout differs between C++ and OpenCL");
 static_assert(sizeof(BvhNode) == 64, "BvhNode layout differs between C++ and OpenCL");
-static_assert(sizeof(Material) == 32, "Material layout differs between C++ and OpenCL");
 static_assert(sizeof(Camera) == 64, "Camera layout differs between C++ and OpenCL");
 static_assert(sizeof(LightInfo) == 16, "LightInfo layout differs between C++ and OpenCL");
 static_assert(sizeof(FilmPixel) == 64, "FilmPixel layout differs between C++ and OpenCL");
@@ -21,8 +20,9 @@ static_assert(sizeof(Counters) == 16, "Counters layout differs between C++ and O
 struct DeviceScene {
     Bvh bvh;
     std::vector<uint32_t> tri_material;  // leaf order
-    std::vector<Material> materials;
-    std::vector<uint32_t> light_prim;    // emissive triangles, leaf order
+    std::vector<float> materials;        // TIDE_MAT_FIELDS x material count, field-major
+    uint32_t material_count = 0;
+    std::vector<float> light_table;      // TIDE_LIGHT_FIELDS x light count, field-major
     std::vector<float> light_cdf;        // by area, last entry 1
     LightInfo lights{};
     double build_seconds = 0.0;          // BVH build time
@@ -34,7 +34,7 @@ struct DeviceScene {
 DeviceScene prepare_scene(const Scene& scene);
 
 struct SceneBuffers {
-    cl::Buffer nodes, tris, tri_material, materials, light_prim, light_cdf;
+    cl::Buffer nodes, tris, tri_material, materials, light_table, light_cdf;
 };
 SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s);
 }  // namespace tide

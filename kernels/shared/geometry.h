@@ -11,6 +11,22 @@ typedef struct {
     float v2x, v2y, v2z;
 } Triangle;
 
+// Field by field: a whole-struct copy from global memory becomes an aggregate load that stops
+// PoCL's work-item loop vectorizer ("instruction return type cannot be vectorized").
+TIDE_FN Triangle load_triangle(TIDE_GLOBAL const Triangle* tris, uint i) {
+    Triangle t;
+    t.v0x = tris[i].v0x;
+    t.v0y = tris[i].v0y;
+    t.v0z = tris[i].v0z;
+    t.v1x = tris[i].v1x;
+    t.v1y = tris[i].v1y;
+    t.v1z = tris[i].v1z;
+    t.v2x = tris[i].v2x;
+    t.v2y = tris[i].v2y;
+    t.v2z = tris[i].v2z;
+    return t;
+}
+
 TIDE_FN Vec3 tri_v0(Triangle t) { return vec3(t.v0x, t.v0y, t.v0z); }
 TIDE_FN Vec3 tri_v1(Triangle t) { return vec3(t.v1x, t.v1y, t.v1z); }
 TIDE_FN Vec3 tri_v2(Triangle t) { return vec3(t.v2x, t.v2y, t.v2z); }
@@ -91,7 +107,9 @@ TIDE_FN float offset_component(float p, float n) {
     const float origin = 1.0f / 32.0f, float_scale = 1.0f / 65536.0f, int_scale = 256.0f;
     int of_i = (int)(int_scale * n);
     float p_i = float_of_int_bits(int_bits_of_float(p) + (p < 0.0f ? -of_i : of_i));
-    return fabs(p) < origin ? p + float_scale * n : p_i;
+    // Two compares rather than fabs(p) < origin: PoCL implements fabs as a bit mask, which its
+    // SLP pass packs into <2 x i32> across components, stopping the work-item vectorizer.
+    return (p < origin && p > -origin) ? p + float_scale * n : p_i;
 }
 TIDE_FN Vec3 offset_ray_origin(Vec3 p, Vec3 n) {
     return vec3(offset_component(p.x, n.x), offset_component(p.y, n.y), offset_component(p.z, n.z));

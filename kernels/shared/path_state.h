@@ -29,8 +29,12 @@
     X(float, pdf_prev, "solid-angle pdf of the direction sampled at the last vertex")      \
     X(float, hit_t, "extend: distance to the closest hit")                                 \
     X(uint, hit_prim, "extend: triangle hit (leaf order), TIDE_NO_HIT on a miss")           \
-    X(float, hit_b1, "extend: barycentric of v1")                                          \
-    X(float, hit_b2, "extend: barycentric of v2")                                          \
+    X(float, hit_px, "extend: hit point, from the barycentrics")                           \
+    X(float, hit_py, "")                                                                   \
+    X(float, hit_pz, "")                                                                   \
+    X(float, hit_nx, "extend: unit geometric normal (winding order) of the triangle hit")  \
+    X(float, hit_ny, "")                                                                   \
+    X(float, hit_nz, "")                                                                   \
     X(float, sh_org_x, "shadow ray origin (offset off the surface)")                       \
     X(float, sh_org_y, "")                                                                 \
     X(float, sh_org_z, "")                                                                 \

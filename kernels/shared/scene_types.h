@@ -2,18 +2,33 @@
 // static_asserts each size (host/scene/device_scene.h) so OpenCL and C++ agree on the layout.
 #ifndef TIDE_SHARED_SCENE_TYPES_H
 #define TIDE_SHARED_SCENE_TYPES_H
-#include "compat.h"
+#include "vec.h"
 
 // BRDF types. Each type present in a scene gets its own shade kernel.
 #define TIDE_BRDF_LAMBERT 0u
 
-// 32 bytes. Emission is one-sided: a triangle emits along its winding normal only.
-typedef struct {
-    float albedo_r, albedo_g, albedo_b;
-    uint type;  // TIDE_BRDF_*
-    float emit_r, emit_g, emit_b;
-    uint pad;
-} Material;
+// Materials and lights are tables stored field-major ("SoA"): field f of item i is
+// table[f * count + i]. The fields of one item are then never adjacent in memory, so clang's
+// SLP vectorizer cannot pack them into <2 x float> operations, which would stop PoCL's
+// vectorization across work-items ("instruction return type cannot be vectorized").
+#define TIDE_SOA(table, count, field, i) ((table)[(field) * (count) + (i)])
+TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, uint i) {
+    return vec3(TIDE_SOA(table, count, field, i), TIDE_SOA(table, count, field + 1u, i),
+                TIDE_SOA(table, count, field + 2u, i));
+}
+
+// Material table fields (float). Emission is one-sided: along the winding normal only.
+#define TIDE_MAT_ALBEDO 0u  // r, g, b
+#define TIDE_MAT_EMIT 3u    // r, g, b: emitted radiance
+#define TIDE_MAT_FIELDS 6u
+
+// Light table fields (float), one row per emissive triangle.
+#define TIDE_LIGHT_V0 0u    // x, y, z: first vertex
+#define TIDE_LIGHT_E1 3u    // v1 - v0
+#define TIDE_LIGHT_E2 6u    // v2 - v0
+#define TIDE_LIGHT_N 9u     // unit normal, the side it emits to
+#define TIDE_LIGHT_EMIT 12u // emitted radiance r, g, b
+#define TIDE_LIGHT_FIELDS 15u
 
 // Pinhole camera, 64 bytes. The ray through film point (s, t) in [0,1]^2 (s right, t down) has
 // direction forward + (2s - 1) right + (1 - 2t) up; right and up are scaled by the half extents
@@ -29,9 +44,9 @@ typedef struct {
     uint pad0, pad1;
 } Camera;
 
-// Lights: the emissive triangles, picked by the cumulative distribution light_cdf[] (ascending,
-// last entry 1) over light_prim[] (triangle indices in leaf order). Uniform by area for now, so
-// the density of a light point is 1 / total area.
+// Lights: the emissive triangles (rows of the light table), picked by the cumulative
+// distribution light_cdf[] (ascending, last entry 1). Uniform by area for now, so the density
+// of a light point is 1 / total area.
 typedef struct {
     uint count;       // number of emissive triangles
     float inv_area;   // 1 / total emissive area
