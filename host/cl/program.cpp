@@ -76,7 +76,7 @@ std::string assemble_source(const std::vector<std::string>& files) {
 cl::Program build_program(const cl::Context& context, const cl::Device& device,
                           const std::vector<std::string>& files, const std::string& options) {
     cl::Program program(context, assemble_source(files));
-    std::string opts = "-cl-std=CL1.2 " + options + (std::getenv("TIDE_EXTRA_CL_OPTS") ? std::string(" ") + std::getenv("TIDE_EXTRA_CL_OPTS") : std::string());
+    std::string opts = "-cl-std=CL1.2 " + options;
     try {
         program.build(std::vector<cl::Device>{device}, opts.c_str());
     } catch (const cl::Error& e) {
