@@ -1,0 +1,103 @@
+// Unit tests of kernels/shared/ compiled as C++: the same functions the kernels call.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "kernels/shared/geometry.h"
+#include "kernels/shared/rng.h"
+#include "kernels/shared/sampling.h"
+
+namespace tide {
+namespace {
+TEST(Frame, OrthonormalForAnyNormalIncludingPoles) {
+    std::mt19937 rng(1);
+    std::normal_distribution<float> g;
+    std::vector<Vec3> normals = {vec3(0, 0, 1), vec3(0, 0, -1), vec3(1, 0, -0.0f), vec3(1, 0, 0),
+                                 vec3(0, 1, -0.0f)};
+    for (int i = 0; i < 1000; ++i) normals.push_back(v_normalize(vec3(g(rng), g(rng), g(rng))));
+    for (Vec3 n : normals) {
+        n = v_scale(n, 1.0f / std::sqrt(v_length2(n)));
+        Frame f = frame_from_normal(n);
+        EXPECT_NEAR(v_length2(f.t), 1.0f, 1e-5f);
+        EXPECT_NEAR(v_length2(f.b), 1.0f, 1e-5f);
+        EXPECT_NEAR(v_dot(f.t, f.b), 0.0f, 1e-5f);
+        EXPECT_NEAR(v_dot(f.t, n), 0.0f, 1e-5f);
+        EXPECT_NEAR(v_dot(f.b, n), 0.0f, 1e-5f);
+    }
+}
+
+// Rays aimed exactly at the shared edge (and vertex) of a fan of triangles hit at least one.
+TEST(Watertight, SharedEdgesAreNeverMissed) {
+    std::vector<Triangle> fan;
+    const int k = 7;
+    for (int i = 0; i < k; ++i) {
+        float a0 = 2.0f * TIDE_PI * i / k, a1 = 2.0f * TIDE_PI * (i + 1) / k;
+        fan.push_back({0, 0, 0, std::cos(a0), std::sin(a0), 0, std::cos(a1), std::sin(a1), 0});
+    }
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    for (int i = 0; i < 20000; ++i) {
+        const Triangle& t = fan[i % k];
+        float s = u(rng);  // a point on the edge v0-v1 (shared with the previous triangle)
+        Vec3 target = v_add(tri_v0(t), v_scale(v_sub(tri_v1(t), tri_v0(t)), s));
+        Vec3 org = vec3(u(rng) - 0.5f, u(rng) - 0.5f, 1.0f + u(rng));
+        Vec3 dir = v_sub(target, org);
+        WatertightRay r = watertight_setup(org, dir);
+        int hits = 0;
+        for (const Triangle& f : fan) hits += watertight_intersect(r, f, 2.0f).t > 0.0f;
+        ASSERT_GE(hits, 1) << "ray " << i;
+    }
+}
+
+TEST(Watertight, DegenerateTrianglesAreNeverHit) {
+    Triangle line = {0, 0, 0, 1, 0, 0, 2, 0, 0};
+    WatertightRay r = watertight_setup(vec3(1, 0, 1), vec3(0, 0, -1));
+    EXPECT_LT(watertight_intersect(r, line, 10.0f).t, 0.0f);
+}
+
+// The offset origin lies strictly on the side the normal points to, at any magnitude.
+TEST(OffsetRayOrigin, LeavesTheSurfaceAtAnyScale) {
+    for (float scale : {1e-3f, 1.0f, 1e3f, 1e6f}) {
+        Triangle t = {scale, 0, 0, 0, scale, 0, 0, 0, scale};
+        Vec3 n = v_normalize(tri_normal(t));
+        Vec3 p = tri_point(t, 0.3f, 0.3f);
+        Vec3 o = offset_ray_origin(p, n);
+        WatertightRay r = watertight_setup(o, v_neg(n));
+        EXPECT_GT(watertight_intersect(r, t, TIDE_INF).t, 0.0f) << "scale " << scale;
+        WatertightRay back = watertight_setup(o, n);
+        EXPECT_LT(watertight_intersect(back, t, TIDE_INF).t, 0.0f) << "scale " << scale;
+    }
+}
+
+TEST(Rng, DistinctKeysGiveDistinctValuesInUnitInterval) {
+    std::set<uint32_t> seen;
+    for (uint32_t px = 0; px < 64; ++px)
+        for (uint32_t s = 0; s < 64; ++s) {
+            Rand4 r = rand4(0, px, s, 0, TIDE_RNG_BSDF);
+            for (float v : {r.a, r.b, r.c, r.d}) {
+                ASSERT_GE(v, 0.0f);
+                ASSERT_LT(v, 1.0f);
+            }
+            seen.insert(pcg4d(Uint4{px, s, 0, TIDE_RNG_BSDF}).x);
+        }
+    EXPECT_GT(seen.size(), 4090u);  // 4096 keys; a few 32-bit collisions in one lane are fine
+}
+
+TEST(Sampling, CosineHemisphereIsUnitAndUpper) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    double mean_z = 0.0;
+    const int n = 100000;
+    for (int i = 0; i < n; ++i) {
+        Vec3 w = sample_cosine_hemisphere(u(rng), u(rng));
+        ASSERT_NEAR(v_length2(w), 1.0f, 1e-4f);
+        ASSERT_GE(w.z, 0.0f);
+        mean_z += w.z / n;
+    }
+    // E[cos] under the cosine density is 2/3; its standard deviation is sqrt(1/2 - 4/9) / sqrt(n).
+    EXPECT_NEAR(mean_z, 2.0 / 3.0, 4.0 * std::sqrt(0.5 - 4.0 / 9.0) / std::sqrt(n));
+}
+}  // namespace
+}  // namespace tide
