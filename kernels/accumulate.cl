@@ -6,9 +6,15 @@
 #include "shared/scene_types.h"
 
 // Fixed-point value of one sample (already finite, >= 0 and clamped).
-long fixed_sum(float v) { return convert_long_rte(v * TIDE_FILM_SUM_SCALE); }
-long fixed_sq(float v) { return convert_long_rte(v * v * TIDE_FILM_SQ_SCALE); }
-float film_value(float v) { return clamp(v, 0.0f, TIDE_FILM_MAX_VALUE); }
+long fixed_sum(float v) {
+    return convert_long_rte(v * TIDE_FILM_SUM_SCALE);
+}
+long fixed_sq(float v) {
+    return convert_long_rte(v * v * TIDE_FILM_SQ_SCALE);
+}
+float film_value(float v) {
+    return clamp(v, 0.0f, TIDE_FILM_MAX_VALUE);
+}
 
 __kernel void accumulate(TIDE_PS_PARAMS uint n, ulong wave_begin, uint npix,
                          __global FilmPixel* restrict film, __global Counters* restrict counters) {

@@ -72,7 +72,8 @@ __kernel void shade_lambert(TIDE_PS_PARAMS __global const uint* restrict queue, 
     float pdf_l = light_pdf_solid_angle(lights, dist2, cos_l);
     int shadow = bounce && lights.count > 0u && cos_s > 0.0f && cos_l > 0.0f && dist2 > 0.0f;
     if (shadow) {
-        float k = power_heuristic(pdf_l, pdf_cosine_hemisphere(cos_s)) * cos_s * TIDE_INV_PI / pdf_l;
+        float k =
+            power_heuristic(pdf_l, pdf_cosine_hemisphere(cos_s)) * cos_s * TIDE_INV_PI / pdf_l;
         Vec3 target = offset_ray_origin(y, nl);
         ps_sh_org_x[slot] = org.x;
         ps_sh_org_y[slot] = org.y;
@@ -80,7 +81,8 @@ __kernel void shade_lambert(TIDE_PS_PARAMS __global const uint* restrict queue, 
         ps_sh_dir_x[slot] = target.x - org.x;
         ps_sh_dir_y[slot] = target.y - org.y;
         ps_sh_dir_z[slot] = target.z - org.z;
-        Vec3 c = v_scale(v_mul(v_mul(tp, albedo), soa_vec3(light_table, lc, TIDE_LIGHT_EMIT, li)), k);
+        Vec3 c =
+            v_scale(v_mul(v_mul(tp, albedo), soa_vec3(light_table, lc, TIDE_LIGHT_EMIT, li)), k);
         ps_sh_r[slot] = c.x;
         ps_sh_g[slot] = c.y;
         ps_sh_b[slot] = c.z;

@@ -43,7 +43,9 @@ Hit brute_force(const std::vector<Triangle>& tris, Vec3 org, Vec3 dir, float tma
 // 1e-4 relative, with an absolute floor for hits next to the origin: there t comes from the
 // difference of coordinates of size 1, and the device may contract a * b + c into an FMA
 // where the host does not, so differences of a few ulps of 1 (1e-7) are expected.
-float t_tol(float t) { return 1e-4f * t + 1e-6f; }
+float t_tol(float t) {
+    return 1e-4f * t + 1e-6f;
+}
 
 struct Rays {
     std::vector<float> ox, oy, oz, dx, dy, dz, tmax;
@@ -67,7 +69,7 @@ Rays random_rays(int n, std::mt19937& rng) {
 }
 
 class BvhDevice : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dev_ = test::device();
         ctx_ = cl::Context(dev_.device);
@@ -159,9 +161,8 @@ TEST_F(BvhDevice, ClosestAndAnyHitMatchBruteForce) {
             for (uint32_t i = w; i < n_rays; i += n_threads) {
                 Vec3 o = vec3(r.ox[i], r.oy[i], r.oz[i]), d = vec3(r.dx[i], r.dy[i], r.dz[i]);
                 closest[i] = brute_force(bvh.tris, o, d, TIDE_INF, false);
-                blocked[i] =
-                    brute_force(bvh.tris, o, vec3(sx[i], sy[i], sz[i]), 1.0f, true).prim !=
-                    TIDE_NO_HIT;
+                blocked[i] = brute_force(bvh.tris, o, vec3(sx[i], sy[i], sz[i]), 1.0f, true).prim !=
+                             TIDE_NO_HIT;
             }
         });
     for (std::thread& t : pool) t.join();

@@ -50,8 +50,8 @@ TEST_P(Furnace, EveryPixelIsLeOverOneMinusAlbedo) {
         sum += m;
         var += se * se;
         if (std::fabs(m - expected) > z * se && ++bad <= 5)
-            ADD_FAILURE() << "pixel " << i << ": " << m << " +- " << se << ", expected "
-                          << expected << " (z " << z << ")";
+            ADD_FAILURE() << "pixel " << i << ": " << m << " +- " << se << ", expected " << expected
+                          << " (z " << z << ")";
     }
     EXPECT_EQ(bad, 0);
     double mean = sum / n, se_mean = std::sqrt(var) / n;

@@ -39,7 +39,8 @@ std::string format_count(double v) {
 
 int run_devices() {
     std::vector<DeviceInfo> all = list_devices();
-    if (all.empty()) throw Error("no OpenCL device found (is an ICD such as pocl-opencl-icd installed?)");
+    if (all.empty())
+        throw Error("no OpenCL device found (is an ICD such as pocl-opencl-icd installed?)");
     std::string platform;
     for (const DeviceInfo& d : all) {
         if (d.platform_name != platform) {
@@ -56,7 +57,8 @@ int run_devices() {
 
 int run_render(const RenderArgs& a) {
     if (a.spp == 0) throw Error("--spp must be at least 1");
-    if (a.max_depth == 0 || a.max_depth < -1) throw Error("--max-depth must be -1 (unlimited) or >= 1");
+    if (a.max_depth == 0 || a.max_depth < -1)
+        throw Error("--max-depth must be -1 (unlimited) or >= 1");
     Scene scene = load_scene(a.scene);
     DeviceInfo device = select_device(a.device);
     RenderOptions o;
@@ -69,8 +71,8 @@ int run_render(const RenderArgs& a) {
     o.time_limit = a.time_limit;
     bool tty = !a.quiet && isatty(fileno(stderr));
     if (!a.quiet)
-        std::printf("tide %s: %s on %s (%s)\n", TIDE_VERSION, a.scene.c_str(),
-                    device.name.c_str(), device.platform_name.c_str());
+        std::printf("tide %s: %s on %s (%s)\n", TIDE_VERSION, a.scene.c_str(), device.name.c_str(),
+                    device.platform_name.c_str());
     std::fflush(stdout);
     ProgressFn progress;
     if (tty)
@@ -94,10 +96,11 @@ int run_render(const RenderArgs& a) {
         std::printf("rendered %dx%d, %.2f spp in %.2f s (setup %.2f s): %s samples/s\n", w, h,
                     static_cast<double>(r.samples) / npix, r.seconds, r.setup_seconds,
                     format_count(r.samples / r.seconds).c_str());
-        std::printf("estimated error: mean radiance %.5g +- %.2g (1 s.e.), rms per-pixel "
-                    "standard error %.3g (%.2f%% of the mean)\n",
-                    e.mean, e.mean_std_error, e.rms_std_error,
-                    e.mean > 0.0 ? 100.0 * e.rms_std_error / e.mean : 0.0);
+        std::printf(
+            "estimated error: mean radiance %.5g +- %.2g (1 s.e.), rms per-pixel "
+            "standard error %.3g (%.2f%% of the mean)\n",
+            e.mean, e.mean_std_error, e.rms_std_error,
+            e.mean > 0.0 ? 100.0 * e.rms_std_error / e.mean : 0.0);
         if (r.nan_dropped)
             std::printf("warning: %u samples were NaN or Inf and were counted as black\n",
                         r.nan_dropped);
@@ -131,12 +134,14 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     render->add_option("--height", ra.height, "image height (default: the scene's)")
         ->check(CLI::PositiveNumber);
-    render->add_option("--max-depth", ra.max_depth,
-                       "longest path in vertices after the camera, as Mitsuba's max_depth "
-                       "(1: emitters only, 2: direct light, -1: unlimited)")
+    render
+        ->add_option("--max-depth", ra.max_depth,
+                     "longest path in vertices after the camera, as Mitsuba's max_depth "
+                     "(1: emitters only, 2: direct light, -1: unlimited)")
         ->capture_default_str();
     render->add_option("--seed", ra.seed, "random seed")->capture_default_str();
-    render->add_option("--out", ra.outputs, "output image, format from the extension "
+    render->add_option("--out", ra.outputs,
+                       "output image, format from the extension "
                        "(.exr keeps float radiance and metadata); repeatable");
     render->add_option("--device", ra.device, "device index or name substring (see tide devices)");
     render->add_option("--time-limit", ra.time_limit, "stop after this many seconds")

@@ -31,7 +31,7 @@ struct BuildNode {
 };
 
 class Builder {
-public:
+  public:
     Builder(const std::vector<Triangle>& tris, const BvhOptions& o) : opt_(o) {
         for (const Triangle& t : tris) {
             Box b;
@@ -72,7 +72,7 @@ public:
     const std::vector<uint32_t>& index() const { return index_; }
     int max_depth() const { return max_depth_; }
 
-private:
+  private:
     // Returns the first index of the right half, or `first` to make a leaf.
     uint32_t split(uint32_t first, uint32_t count, const Box& box, const Box& cbox, int depth) {
         if (count <= 1) return first;
@@ -100,7 +100,8 @@ private:
             std::fill(bin_count.begin(), bin_count.end(), 0u);
             float scale = nb / ext[a];
             for (auto it = begin; it != end; ++it) {
-                int b = std::min(nb - 1, static_cast<int>((centroids_[*it][a] - cbox.lo[a]) * scale));
+                int b =
+                    std::min(nb - 1, static_cast<int>((centroids_[*it][a] - cbox.lo[a]) * scale));
                 bin_box[b].grow(boxes_[*it]);
                 bin_count[b]++;
             }
@@ -126,12 +127,14 @@ private:
         }
         float leaf_cost = static_cast<float>(count);
         float split_cost = opt_.trav_cost + best_cost / std::max(box.area(), 1e-30f);
-        if (best_axis < 0 || (split_cost >= leaf_cost && count <= static_cast<uint32_t>(opt_.max_leaf)))
+        if (best_axis < 0 ||
+            (split_cost >= leaf_cost && count <= static_cast<uint32_t>(opt_.max_leaf)))
             return count <= static_cast<uint32_t>(opt_.max_leaf) ? first
                                                                  : median(first, count, axis);
         float scale = nb / ext[best_axis];
         auto pivot = std::partition(begin, end, [&](uint32_t t) {
-            int b = std::min(nb - 1, static_cast<int>((centroids_[t][best_axis] - cbox.lo[best_axis]) * scale));
+            int b = std::min(
+                nb - 1, static_cast<int>((centroids_[t][best_axis] - cbox.lo[best_axis]) * scale));
             return b < best_bin;
         });
         return first + static_cast<uint32_t>(pivot - begin);

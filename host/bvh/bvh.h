@@ -8,17 +8,17 @@
 
 namespace tide {
 struct BvhOptions {
-    int bins = 16;          // SAH bins per axis
-    int max_leaf = 8;       // a node with more triangles is always split
-    float trav_cost = 1.0f; // cost of one node visit relative to one triangle test
+    int bins = 16;                       // SAH bins per axis
+    int max_leaf = 8;                    // a node with more triangles is always split
+    float trav_cost = 1.0f;              // cost of one node visit relative to one triangle test
     int max_depth = TIDE_BVH_STACK - 4;  // traversal stack bound; deeper nodes split at the median
 };
 
 struct Bvh {
-    std::vector<BvhNode> nodes;    // nodes[0] is the root
-    std::vector<Triangle> tris;    // triangles in leaf order
-    std::vector<uint32_t> order;   // order[leaf index] = index of the input triangle
-    int depth = 0;                 // deepest leaf
+    std::vector<BvhNode> nodes;   // nodes[0] is the root
+    std::vector<Triangle> tris;   // triangles in leaf order
+    std::vector<uint32_t> order;  // order[leaf index] = index of the input triangle
+    int depth = 0;                // deepest leaf
 };
 
 Bvh build_bvh(const std::vector<Triangle>& tris, const BvhOptions& options = {});

@@ -5,7 +5,9 @@
 
 namespace tide {
 namespace {
-long sat_add(long a, long b) { return sat_add_long(a, b); }
+long sat_add(long a, long b) {
+    return sat_add_long(a, b);
+}
 }  // namespace
 
 uint64_t Film::samples() const {

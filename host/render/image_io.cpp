@@ -21,9 +21,8 @@ void write_image(const std::string& path, const Film& film, const Metadata& meta
     namespace fs = std::filesystem;
     fs::path target(path);
     // Same extension for the temporary file, so OpenImageIO picks the same format.
-    fs::path tmp = target.parent_path() /
-                   ("." + target.stem().string() + ".tmp" + std::to_string(getpid()) +
-                    target.extension().string());
+    fs::path tmp = target.parent_path() / ("." + target.stem().string() + ".tmp" +
+                                           std::to_string(getpid()) + target.extension().string());
     auto out = OIIO::ImageOutput::create(tmp.string());
     if (!out) throw Error(path + ": no image format for this extension (" + OIIO::geterror() + ")");
     std::string ext = target.extension().string();

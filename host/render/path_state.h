@@ -28,7 +28,8 @@ struct PathStateBuffers {
     }
 
     void allocate(const cl::Context& ctx, size_t paths) {
-#define TIDE_PS_ALLOC(type, name, doc) name = cl::Buffer(ctx, CL_MEM_READ_WRITE, paths * sizeof(type));
+#define TIDE_PS_ALLOC(type, name, doc) \
+    name = cl::Buffer(ctx, CL_MEM_READ_WRITE, paths * sizeof(type));
         TIDE_PATH_STATE(TIDE_PS_ALLOC)
 #undef TIDE_PS_ALLOC
     }

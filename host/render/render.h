@@ -16,15 +16,15 @@ struct RenderOptions {
     uint32_t spp = 16;          // samples per pixel
     uint32_t first_sample = 0;  // renders sample indices [first_sample, first_sample + spp)
     IntegratorSettings integrator;
-    size_t paths = 0;           // paths in flight; 0: sized from device memory
-    double time_limit = 0.0;    // seconds; 0: none. Stops after the wave that passes it.
-    bool profile = false;       // per-stage times from OpenCL profiling events
+    size_t paths = 0;         // paths in flight; 0: sized from device memory
+    double time_limit = 0.0;  // seconds; 0: none. Stops after the wave that passes it.
+    bool profile = false;     // per-stage times from OpenCL profiling events
 };
 
 struct RenderResult {
     Film film;
-    double seconds = 0.0;          // waves only (no compile, no upload)
-    double setup_seconds = 0.0;    // BVH build, program build, upload
+    double seconds = 0.0;        // waves only (no compile, no upload)
+    double setup_seconds = 0.0;  // BVH build, program build, upload
     uint64_t samples = 0;
     uint32_t nan_dropped = 0;
     size_t paths = 0;  // pool used: --paths or the memory-sized default, at most the samples

@@ -8,10 +8,12 @@
 
 namespace tide {
 namespace {
-constexpr size_t kLocalSize = 64;             // every stage; compact requires exactly this
+constexpr size_t kLocalSize = 64;              // every stage; compact requires exactly this
 constexpr size_t kDefaultMaxPaths = 1u << 20;  // >= 1M rays per launch saturates PoCL
 
-std::string mib(uint64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
+std::string mib(uint64_t bytes) {
+    return std::to_string(bytes >> 20) + " MiB";
+}
 
 std::vector<std::string> stage_files() {
     std::vector<std::string> files;
@@ -38,12 +40,15 @@ size_t Wavefront::bytes_per_path() {
 
 Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
                      const IntegratorSettings& settings, size_t paths, bool profile)
-    : device_(device), camera_(camera), settings_(settings), lights_(scene.lights),
+    : device_(device),
+      camera_(camera),
+      settings_(settings),
+      lights_(scene.lights),
       material_count_(scene.material_count),
       profile_(profile) {
     uint64_t budget = device.global_mem / 2;  // leave room for the scene and the film
-    size_t fit = static_cast<size_t>(std::min<uint64_t>(budget / bytes_per_path(),
-                                                        device.max_alloc / sizeof(float)));
+    size_t fit = static_cast<size_t>(
+        std::min<uint64_t>(budget / bytes_per_path(), device.max_alloc / sizeof(float)));
     paths_ = paths ? paths : std::min(fit, kDefaultMaxPaths);
     if (paths_ > fit || paths_ > UINT32_MAX)
         throw Error("--paths " + std::to_string(paths_) + " needs " +
@@ -55,8 +60,8 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     queue_ = cl::CommandQueue(context_, device.device,
                               profile ? CL_QUEUE_PROFILING_ENABLE : cl_command_queue_properties(0));
     auto t0 = std::chrono::steady_clock::now();
-    cl::Program program = build_program(context_, device.device, stage_files(),
-                                        scene.build_options());
+    cl::Program program =
+        build_program(context_, device.device, stage_files(), scene.build_options());
     compile_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (Stage s : kAllStages) kernel(s) = cl::Kernel(program, stage_name(s));
 

@@ -34,7 +34,7 @@ struct StageStats {
 };
 
 class Wavefront {
-public:
+  public:
     // `paths` is the pool size (paths in flight); 0 sizes it from device memory.
     Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
               const IntegratorSettings& settings, size_t paths, bool profile = false);
@@ -51,7 +51,7 @@ public:
     const StageStats& stats() const { return stats_; }
     void wait() { queue_.finish(); }
 
-private:
+  private:
     void generate(uint64_t begin, uint32_t n);
     void extend(uint32_t n);
     void shade(uint32_t n);

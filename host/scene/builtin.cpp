@@ -61,13 +61,14 @@ Scene make_cornell_box() {
                 {vec3(82, 0, 225), vec3(82, 165, 225), vec3(130, 165, 65), vec3(130, 0, 65)},
                 {vec3(240, 0, 272), vec3(240, 165, 272), vec3(82, 165, 225), vec3(82, 0, 225)}}},
               white);
-    add_block(s,
-              {{{vec3(423, 330, 247), vec3(265, 330, 296), vec3(314, 330, 456), vec3(472, 330, 406)},
-                {vec3(423, 0, 247), vec3(423, 330, 247), vec3(472, 330, 406), vec3(472, 0, 406)},
-                {vec3(472, 0, 406), vec3(472, 330, 406), vec3(314, 330, 456), vec3(314, 0, 456)},
-                {vec3(314, 0, 456), vec3(314, 330, 456), vec3(265, 330, 296), vec3(265, 0, 296)},
-                {vec3(265, 0, 296), vec3(265, 330, 296), vec3(423, 330, 247), vec3(423, 0, 247)}}},
-              white);
+    add_block(
+        s,
+        {{{vec3(423, 330, 247), vec3(265, 330, 296), vec3(314, 330, 456), vec3(472, 330, 406)},
+          {vec3(423, 0, 247), vec3(423, 330, 247), vec3(472, 330, 406), vec3(472, 0, 406)},
+          {vec3(472, 0, 406), vec3(472, 330, 406), vec3(314, 330, 456), vec3(314, 0, 456)},
+          {vec3(314, 0, 456), vec3(314, 330, 456), vec3(265, 330, 296), vec3(265, 0, 296)},
+          {vec3(265, 0, 296), vec3(265, 330, 296), vec3(423, 330, 247), vec3(423, 0, 247)}}},
+        white);
     // Focal length 0.035 and a 0.025 x 0.025 film: vfov = 2 atan(0.0125 / 0.035).
     s.camera.position = vec3(278, 273, -800);
     s.camera.target = vec3(278, 273, -799);
@@ -82,12 +83,13 @@ Scene make_furnace(float albedo, float le) {
     uint32_t m = s.add_material({"furnace", TIDE_BRDF_LAMBERT, vec3(albedo), vec3(le)});
     // Icosphere: an icosahedron subdivided twice (320 triangles), wound to face inwards.
     const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
-    std::vector<vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                           {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    std::vector<vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                           {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                           {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
     std::vector<std::array<int, 3>> f = {
-        {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+        {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
         {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-        {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+        {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
     for (vec3& p : v) p = glm::normalize(p);
     for (int level = 0; level < 2; ++level) {
         std::map<std::pair<int, int>, int> mid;
@@ -122,7 +124,9 @@ Scene make_furnace(float albedo, float le) {
     return s;
 }
 
-std::vector<std::string> builtin_scene_names() { return {"cornell", "furnace"}; }
+std::vector<std::string> builtin_scene_names() {
+    return {"cornell", "furnace"};
+}
 
 bool make_builtin(const std::string& name, Scene& out) {
     if (name == "cornell") {

@@ -43,7 +43,8 @@ DeviceScene prepare_scene(const Scene& scene) {
         if (glm::max(m.emission.r, glm::max(m.emission.g, m.emission.b)) <= 0.0f) continue;
         const Triangle& t = d.bvh.tris[i];
         glm::vec3 v0(t.v0x, t.v0y, t.v0z), e1 = glm::vec3(t.v1x, t.v1y, t.v1z) - v0,
-            e2 = glm::vec3(t.v2x, t.v2y, t.v2z) - v0, n = glm::cross(e1, e2);
+                                           e2 = glm::vec3(t.v2x, t.v2y, t.v2z) - v0,
+                                           n = glm::cross(e1, e2);
         double a = 0.5 * glm::length(glm::dvec3(n));
         if (a <= 0.0) continue;  // degenerate emitters are never hit nor sampled
         area += a;

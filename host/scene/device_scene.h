@@ -22,10 +22,10 @@ struct DeviceScene {
     std::vector<uint32_t> tri_material;  // leaf order
     std::vector<float> materials;        // TIDE_MAT_FIELDS x material count, field-major
     uint32_t material_count = 0;
-    std::vector<float> light_table;      // TIDE_LIGHT_FIELDS x light count, field-major
-    std::vector<float> light_cdf;        // by area, last entry 1
+    std::vector<float> light_table;  // TIDE_LIGHT_FIELDS x light count, field-major
+    std::vector<float> light_cdf;    // by area, last entry 1
     LightInfo lights{};
-    double build_seconds = 0.0;          // BVH build time
+    double build_seconds = 0.0;  // BVH build time
 
     std::string build_options() const;  // -D options for this scene's features
 };

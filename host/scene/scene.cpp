@@ -15,14 +15,13 @@ uint32_t Scene::add_material(const SceneMaterial& m) {
     return static_cast<uint32_t>(materials.size() - 1);
 }
 
-void Scene::add_triangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
-                         uint32_t mat) {
+void Scene::add_triangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, uint32_t mat) {
     triangles.push_back(Triangle{a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z});
     material_of.push_back(mat);
 }
 
-void Scene::add_quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
-                     const glm::vec3& d, uint32_t mat) {
+void Scene::add_quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d,
+                     uint32_t mat) {
     add_triangle(a, b, c, mat);
     add_triangle(a, c, d, mat);
 }

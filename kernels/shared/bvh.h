@@ -27,7 +27,9 @@ typedef struct {
     Vec3 org, inv;
 } SlabRay;
 
-TIDE_FN float safe_inverse(float d) { return 1.0f / (fabs(d) > 1e-30f ? d : copysign(1e-30f, d)); }
+TIDE_FN float safe_inverse(float d) {
+    return 1.0f / (fabs(d) > 1e-30f ? d : copysign(1e-30f, d));
+}
 TIDE_FN SlabRay slab_setup(Vec3 org, Vec3 dir) {
     SlabRay s;
     s.org = org;

@@ -24,7 +24,9 @@
 #define float_of_bits as_float
 #define int_bits_of_float as_int
 #define float_of_int_bits as_float
-TIDE_FN long sat_add_long(long a, long b) { return add_sat(a, b); }
+TIDE_FN long sat_add_long(long a, long b) {
+    return add_sat(a, b);
+}
 #else
 #include <cmath>
 #include <cstdint>
@@ -41,13 +43,27 @@ using std::floor;
 using std::fmax;
 using std::fmin;
 using std::sqrt;
-TIDE_FN float fast_sqrt(float x) { return std::sqrt(x); }
-TIDE_FN float fast_rsqrt(float x) { return 1.0f / std::sqrt(x); }
-TIDE_FN float fast_sin(float x) { return std::sin(x); }
-TIDE_FN float fast_cos(float x) { return std::cos(x); }
-TIDE_FN float fast_exp(float x) { return std::exp(x); }
-TIDE_FN float fast_log(float x) { return std::log(x); }
-TIDE_FN float fast_recip(float x) { return 1.0f / x; }
+TIDE_FN float fast_sqrt(float x) {
+    return std::sqrt(x);
+}
+TIDE_FN float fast_rsqrt(float x) {
+    return 1.0f / std::sqrt(x);
+}
+TIDE_FN float fast_sin(float x) {
+    return std::sin(x);
+}
+TIDE_FN float fast_cos(float x) {
+    return std::cos(x);
+}
+TIDE_FN float fast_exp(float x) {
+    return std::exp(x);
+}
+TIDE_FN float fast_log(float x) {
+    return std::log(x);
+}
+TIDE_FN float fast_recip(float x) {
+    return 1.0f / x;
+}
 TIDE_FN uint bits_of_float(float f) {
     uint u;
     std::memcpy(&u, &f, sizeof u);
@@ -58,8 +74,12 @@ TIDE_FN float float_of_bits(uint u) {
     std::memcpy(&f, &u, sizeof f);
     return f;
 }
-TIDE_FN int int_bits_of_float(float f) { return (int)bits_of_float(f); }
-TIDE_FN float float_of_int_bits(int i) { return float_of_bits((uint)i); }
+TIDE_FN int int_bits_of_float(float f) {
+    return (int)bits_of_float(f);
+}
+TIDE_FN float float_of_int_bits(int i) {
+    return float_of_bits((uint)i);
+}
 TIDE_FN int64_t sat_add_long(int64_t a, int64_t b) {
     int64_t r;
     if (__builtin_add_overflow(a, b, &r))
@@ -73,6 +93,8 @@ TIDE_FN int64_t sat_add_long(int64_t a, int64_t b) {
 #define TIDE_INF (1.0f / 0.0f)
 
 // NaN/Inf test on the bits: -cl-fast-relaxed-math (and -ffast-math) may assume isnan() is false.
-TIDE_FN int is_finite_bits(float x) { return (bits_of_float(x) & 0x7f800000u) != 0x7f800000u; }
+TIDE_FN int is_finite_bits(float x) {
+    return (bits_of_float(x) & 0x7f800000u) != 0x7f800000u;
+}
 
 #endif

@@ -27,9 +27,15 @@ TIDE_FN Triangle load_triangle(TIDE_GLOBAL const Triangle* tris, uint i) {
     return t;
 }
 
-TIDE_FN Vec3 tri_v0(Triangle t) { return vec3(t.v0x, t.v0y, t.v0z); }
-TIDE_FN Vec3 tri_v1(Triangle t) { return vec3(t.v1x, t.v1y, t.v1z); }
-TIDE_FN Vec3 tri_v2(Triangle t) { return vec3(t.v2x, t.v2y, t.v2z); }
+TIDE_FN Vec3 tri_v0(Triangle t) {
+    return vec3(t.v0x, t.v0y, t.v0z);
+}
+TIDE_FN Vec3 tri_v1(Triangle t) {
+    return vec3(t.v1x, t.v1y, t.v1z);
+}
+TIDE_FN Vec3 tri_v2(Triangle t) {
+    return vec3(t.v2x, t.v2y, t.v2z);
+}
 // Unnormalized geometric normal; its direction follows the winding (v0, v1, v2).
 TIDE_FN Vec3 tri_normal(Triangle t) {
     return v_cross(v_sub(tri_v1(t), tri_v0(t)), v_sub(tri_v2(t), tri_v0(t)));
@@ -79,7 +85,8 @@ TIDE_FN TriHit watertight_intersect(WatertightRay r, Triangle tri, float tmax) {
     h.t = -1.0f;
     h.b1 = 0.0f;
     h.b2 = 0.0f;
-    Vec3 a = v_sub(tri_v0(tri), r.org), b = v_sub(tri_v1(tri), r.org), c = v_sub(tri_v2(tri), r.org);
+    Vec3 a = v_sub(tri_v0(tri), r.org), b = v_sub(tri_v1(tri), r.org),
+         c = v_sub(tri_v2(tri), r.org);
     float az = v_get(a, r.kz), bz = v_get(b, r.kz), cz = v_get(c, r.kz);
     float ax = v_get(a, r.kx) - r.sx * az, ay = v_get(a, r.ky) - r.sy * az;
     float bx = v_get(b, r.kx) - r.sx * bz, by = v_get(b, r.ky) - r.sy * bz;

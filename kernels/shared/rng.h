@@ -40,7 +40,9 @@ TIDE_FN Uint4 pcg4d(Uint4 v) {
 typedef struct {
     float a, b, c, d;
 } Rand4;
-TIDE_FN float u01_of_bits(uint h) { return (float)(h >> 8) * (1.0f / 16777216.0f); }
+TIDE_FN float u01_of_bits(uint h) {
+    return (float)(h >> 8) * (1.0f / 16777216.0f);
+}
 TIDE_FN Rand4 rand4(uint seed, uint pixel, uint sample, uint bounce, uint group) {
     Uint4 k;
     k.x = pixel;

@@ -11,7 +11,9 @@ TIDE_FN Vec3 sample_cosine_hemisphere(float u1, float u2) {
     float z = fast_sqrt(fmax(0.0f, 1.0f - u1));
     return vec3(r * fast_cos(phi), r * fast_sin(phi), z);
 }
-TIDE_FN float pdf_cosine_hemisphere(float cos_theta) { return fmax(cos_theta, 0.0f) * TIDE_INV_PI; }
+TIDE_FN float pdf_cosine_hemisphere(float cos_theta) {
+    return fmax(cos_theta, 0.0f) * TIDE_INV_PI;
+}
 
 // Uniform point on a triangle: barycentrics (b1, b2) of v1 and v2 (square-root warp).
 typedef struct {

@@ -23,11 +23,11 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_MAT_FIELDS 6u
 
 // Light table fields (float), one row per emissive triangle.
-#define TIDE_LIGHT_V0 0u    // x, y, z: first vertex
-#define TIDE_LIGHT_E1 3u    // v1 - v0
-#define TIDE_LIGHT_E2 6u    // v2 - v0
-#define TIDE_LIGHT_N 9u     // unit normal, the side it emits to
-#define TIDE_LIGHT_EMIT 12u // emitted radiance r, g, b
+#define TIDE_LIGHT_V0 0u     // x, y, z: first vertex
+#define TIDE_LIGHT_E1 3u     // v1 - v0
+#define TIDE_LIGHT_E2 6u     // v2 - v0
+#define TIDE_LIGHT_N 9u      // unit normal, the side it emits to
+#define TIDE_LIGHT_EMIT 12u  // emitted radiance r, g, b
 #define TIDE_LIGHT_FIELDS 15u
 
 // Pinhole camera, 64 bytes. The ray through film point (s, t) in [0,1]^2 (s right, t down) has
@@ -48,16 +48,16 @@ typedef struct {
 // distribution light_cdf[] (ascending, last entry 1). Uniform by area for now, so the density
 // of a light point is 1 / total area.
 typedef struct {
-    uint count;       // number of emissive triangles
-    float inv_area;   // 1 / total emissive area
+    uint count;      // number of emissive triangles
+    float inv_area;  // 1 / total emissive area
     uint pad0, pad1;
 } LightInfo;
 
 // One film pixel, 64 bytes: exact 64-bit fixed-point sums, so adding samples in any order or
 // split over any number of runs gives the same bits (DESIGN.md, Determinism).
-#define TIDE_FILM_SUM_SCALE 16777216.0f   // 2^24: value units per radiance unit
-#define TIDE_FILM_SQ_SCALE 1048576.0f     // 2^20: value units per squared radiance unit
-#define TIDE_FILM_MAX_VALUE 262144.0f     // 2^18: per-sample clamp keeping squares in range
+#define TIDE_FILM_SUM_SCALE 16777216.0f  // 2^24: value units per radiance unit
+#define TIDE_FILM_SQ_SCALE 1048576.0f    // 2^20: value units per squared radiance unit
+#define TIDE_FILM_MAX_VALUE 262144.0f    // 2^18: per-sample clamp keeping squares in range
 typedef struct {
     long sum_r, sum_g, sum_b;  // sum of radiance x TIDE_FILM_SUM_SCALE
     long sq_r, sq_g, sq_b;     // sum of radiance^2 x TIDE_FILM_SQ_SCALE

@@ -16,20 +16,40 @@ TIDE_FN Vec3 vec3(float x, float y, float z) {
     r.z = z;
     return r;
 }
-TIDE_FN Vec3 v_add(Vec3 a, Vec3 b) { return vec3(a.x + b.x, a.y + b.y, a.z + b.z); }
-TIDE_FN Vec3 v_sub(Vec3 a, Vec3 b) { return vec3(a.x - b.x, a.y - b.y, a.z - b.z); }
-TIDE_FN Vec3 v_mul(Vec3 a, Vec3 b) { return vec3(a.x * b.x, a.y * b.y, a.z * b.z); }
-TIDE_FN Vec3 v_scale(Vec3 a, float s) { return vec3(a.x * s, a.y * s, a.z * s); }
-TIDE_FN Vec3 v_neg(Vec3 a) { return vec3(-a.x, -a.y, -a.z); }
-TIDE_FN float v_dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+TIDE_FN Vec3 v_add(Vec3 a, Vec3 b) {
+    return vec3(a.x + b.x, a.y + b.y, a.z + b.z);
+}
+TIDE_FN Vec3 v_sub(Vec3 a, Vec3 b) {
+    return vec3(a.x - b.x, a.y - b.y, a.z - b.z);
+}
+TIDE_FN Vec3 v_mul(Vec3 a, Vec3 b) {
+    return vec3(a.x * b.x, a.y * b.y, a.z * b.z);
+}
+TIDE_FN Vec3 v_scale(Vec3 a, float s) {
+    return vec3(a.x * s, a.y * s, a.z * s);
+}
+TIDE_FN Vec3 v_neg(Vec3 a) {
+    return vec3(-a.x, -a.y, -a.z);
+}
+TIDE_FN float v_dot(Vec3 a, Vec3 b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 TIDE_FN Vec3 v_cross(Vec3 a, Vec3 b) {
     return vec3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
 }
-TIDE_FN float v_length2(Vec3 a) { return v_dot(a, a); }
-TIDE_FN Vec3 v_normalize(Vec3 a) { return v_scale(a, fast_rsqrt(v_dot(a, a))); }
-TIDE_FN float v_max_component(Vec3 a) { return fmax(a.x, fmax(a.y, a.z)); }
+TIDE_FN float v_length2(Vec3 a) {
+    return v_dot(a, a);
+}
+TIDE_FN Vec3 v_normalize(Vec3 a) {
+    return v_scale(a, fast_rsqrt(v_dot(a, a)));
+}
+TIDE_FN float v_max_component(Vec3 a) {
+    return fmax(a.x, fmax(a.y, a.z));
+}
 // Component by runtime index 0..2 (selects, no private-array indexing).
-TIDE_FN float v_get(Vec3 a, int k) { return k == 0 ? a.x : (k == 1 ? a.y : a.z); }
+TIDE_FN float v_get(Vec3 a, int k) {
+    return k == 0 ? a.x : (k == 1 ? a.y : a.z);
+}
 
 // Orthonormal basis around a unit normal: Duff et al. 2017, "Building an Orthonormal Basis,
 // Revisited". copysign, not sign(): OpenCL's sign(0) is 0, which would break n.z == 0.
