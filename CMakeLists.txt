@@ -19,7 +19,7 @@ find_package(Threads REQUIRED)
 # Kernels are embedded at build time (cmake/embed_kernels.cmake); TIDE_KERNEL_DIR loads them
 # from disk instead while developing.
 file(GLOB_RECURSE TIDE_KERNEL_FILES CONFIGURE_DEPENDS
-     ${CMAKE_SOURCE_DIR}/kernels/*.cl ${CMAKE_SOURCE_DIR}/kernels/*.h)
+     ${CMAKE_SOURCE_DIR}/kernels/*.cl ${CMAKE_SOURCE_DIR}/kernels/*.h ${CMAKE_SOURCE_DIR}/kernels/*.inc)
 set(TIDE_EMBEDDED ${CMAKE_BINARY_DIR}/generated/embedded_kernels.cpp)
 add_custom_command(
   OUTPUT ${TIDE_EMBEDDED}
@@ -34,6 +34,7 @@ add_library(tide_core STATIC
   host/bvh/bvh.cpp
   host/scene/scene.cpp
   host/scene/builtin.cpp
+  host/scene/materials.cpp
   host/scene/device_scene.cpp
   host/render/wavefront.cpp
   host/render/film.cpp

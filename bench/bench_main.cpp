@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
                     rate(Stage::Extend), rate(Stage::Connect));
         std::printf("\nms per bounce (profiling events), rays in the extension queue:\n");
         std::printf("%6s %10s", "bounce", "paths");
-        for (Stage s : kAllStages) std::printf(" %13s", stage_name(s));
+        for (int i = 0; i < kStageCount; ++i) std::printf(" %13s", stage_name(stage_at(i)));
         std::printf("\n");
         for (size_t b = 0; b < prof.stats.bounce.size(); ++b) {
             const StageStats::Row& r = prof.stats.bounce[b];

@@ -31,8 +31,11 @@ std::string normalize(const std::string& path) {
     return out;
 }
 
+// Headers are expanded once (a later #include of one is dropped); ".inc" files are templates,
+// expanded at every #include.
 void expand(const std::string& path, std::set<std::string>& seen, std::string& out) {
-    if (!seen.insert(path).second) return;
+    bool is_template = path.size() > 4 && path.compare(path.size() - 4, 4, ".inc") == 0;
+    if (!seen.insert(path).second && !is_template) return;
     std::stringstream in(kernel_file(path));
     out += "#line 1 \"kernels/" + path + "\"\n";
     int line_no = 0;

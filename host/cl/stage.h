@@ -1,20 +1,43 @@
-// The pipeline stages: one kernel and one .cl file each. Used for kernel names, profiling
-// timers and log lines.
+// The pipeline stages: one kernel and one .cl file each (kernels/<stage_name>.cl). Used for
+// kernel names, profiling timers and log lines. The shade stage has one kernel per BRDF type,
+// in the order of the TIDE_BRDF_* constants.
 #pragma once
 #include <array>
+#include <cstdint>
 
 namespace tide {
-enum class Stage { Generate, Extend, ShadeLambert, Compact, Connect, Accumulate };
-constexpr int kStageCount = 6;
+enum class Stage {
+    Generate,
+    Extend,
+    ShadeLambert,
+    ShadeMirror,
+    ShadeDielectric,
+    ShadePhong,
+    ShadeBlinnPhong,
+    ShadeRoughConductor,
+    ShadePlastic,
+    ShadeRoughPlastic,
+    Compact,
+    Connect,
+    Accumulate
+};
+constexpr int kStageCount = 13;
+constexpr int kShadeStages = 8;
 
-constexpr std::array<Stage, kStageCount> kAllStages = {Stage::Generate,     Stage::Extend,
-                                                       Stage::ShadeLambert, Stage::Compact,
-                                                       Stage::Connect,      Stage::Accumulate};
+constexpr Stage stage_at(int i) { return static_cast<Stage>(i); }
+// The shade stage of BRDF type t (TIDE_BRDF_*).
+constexpr Stage shade_stage(uint32_t brdf_type) {
+    return static_cast<Stage>(static_cast<int>(Stage::ShadeLambert) + static_cast<int>(brdf_type));
+}
+constexpr bool is_shade_stage(Stage s) {
+    return s >= Stage::ShadeLambert && s <= Stage::ShadeRoughPlastic;
+}
 
-// Kernel name; the kernel lives in kernels/<name>.cl.
 constexpr const char* stage_name(Stage s) {
-    constexpr const char* names[] = {"generate", "extend",  "shade_lambert",
-                                     "compact",  "connect", "accumulate"};
+    constexpr const char* names[] = {
+        "generate",   "extend",          "shade_lambert",         "shade_mirror",
+        "shade_dielectric", "shade_phong", "shade_blinn_phong", "shade_rough_conductor",
+        "shade_plastic", "shade_rough_plastic", "compact", "connect", "accumulate"};
     return names[static_cast<int>(s)];
 }
 }  // namespace tide

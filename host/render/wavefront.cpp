@@ -15,10 +15,14 @@ std::string mib(uint64_t bytes) {
     return std::to_string(bytes >> 20) + " MiB";
 }
 
-std::vector<std::string> stage_files() {
-    std::vector<std::string> files;
-    for (Stage s : kAllStages) files.push_back(std::string(stage_name(s)) + ".cl");
-    return files;
+// The stages this scene needs: every non-shade stage, and the shade kernels of the BRDF types
+// present (DESIGN.md: model only what a scene needs).
+std::vector<Stage> scene_stages(const DeviceScene& scene) {
+    std::vector<Stage> stages;
+    for (int i = 0; i < kStageCount; ++i)
+        if (!is_shade_stage(stage_at(i))) stages.push_back(stage_at(i));
+    for (uint32_t t : scene.brdf_types) stages.push_back(shade_stage(t));
+    return stages;
 }
 }  // namespace
 
@@ -60,10 +64,12 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     queue_ = cl::CommandQueue(context_, device.device,
                               profile ? CL_QUEUE_PROFILING_ENABLE : cl_command_queue_properties(0));
     auto t0 = std::chrono::steady_clock::now();
-    cl::Program program =
-        build_program(context_, device.device, stage_files(), scene.build_options());
+    std::vector<std::string> files;
+    for (Stage s : scene_stages(scene)) files.push_back(std::string(stage_name(s)) + ".cl");
+    cl::Program program = build_program(context_, device.device, files, scene.build_options());
     compile_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    for (Stage s : kAllStages) kernel(s) = cl::Kernel(program, stage_name(s));
+    for (Stage s : scene_stages(scene)) kernel(s) = cl::Kernel(program, stage_name(s));
+    brdf_types_ = scene.brdf_types;
 
     size_t npix = static_cast<size_t>(camera.width) * camera.height;
     try {
@@ -84,7 +90,8 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
                     std::to_string(bytes_per_path()) + " bytes + film " +
                     mib(npix * sizeof(FilmPixel)) + " on a device with " + mib(device.global_mem));
     }
-    for (cl::Kernel& k : kernels_) state_.set_args(k);
+    for (cl::Kernel& k : kernels_)
+        if (k()) state_.set_args(k);
 }
 
 // One wave: the bounce loop. Every stage reads and writes the path state of queued slots.
@@ -124,12 +131,18 @@ void Wavefront::extend(uint32_t n) {
     launch(Stage::Extend, n);
 }
 
+// One kernel per BRDF type in the scene, each shading the queued paths of its type.
 void Wavefront::shade(uint32_t n) {
-    cl::Kernel& k = kernel(Stage::ShadeLambert);
+    for (uint32_t t : brdf_types_) shade_type(shade_stage(t), n);
+}
+
+void Wavefront::shade_type(Stage s, uint32_t n) {
+    cl::Kernel& k = kernel(s);
     cl_uint a = PathStateBuffers::field_count();
     k.setArg(a++, queues_[current_]);
     k.setArg(a++, n);
     k.setArg(a++, scene_.tri_material);
+    k.setArg(a++, scene_.material_type);
     k.setArg(a++, scene_.materials);
     k.setArg(a++, material_count_);
     k.setArg(a++, scene_.light_table);
@@ -138,7 +151,7 @@ void Wavefront::shade(uint32_t n) {
     k.setArg(a++, settings_.max_depth);
     k.setArg(a++, settings_.rr_depth);
     k.setArg(a++, settings_.seed);
-    launch(Stage::ShadeLambert, n);
+    launch(s, n);
 }
 
 Counters Wavefront::compact(uint32_t n) {

@@ -55,6 +55,7 @@ class Wavefront {
     void generate(uint64_t begin, uint32_t n);
     void extend(uint32_t n);
     void shade(uint32_t n);
+    void shade_type(Stage s, uint32_t n);
     Counters compact(uint32_t n);
     void connect(uint32_t n);
     void accumulate(uint64_t begin, uint32_t n);
@@ -69,6 +70,7 @@ class Wavefront {
     IntegratorSettings settings_;
     LightInfo lights_;
     cl_uint material_count_ = 0;
+    std::vector<uint32_t> brdf_types_;
     size_t paths_ = 0;
     bool profile_ = false;
     double compile_seconds_ = 0.0;

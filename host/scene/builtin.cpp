@@ -1,5 +1,7 @@
 #include "scene/builtin.h"
 
+#include "scene/materials.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -31,11 +33,11 @@ void add_block(Scene& s, const std::array<std::array<vec3, 4>, 5>& faces, uint32
 Scene make_cornell_box() {
     Scene s;
     s.name = "cornell";
-    uint32_t white = s.add_material({"white", TIDE_BRDF_LAMBERT, {0.725f, 0.71f, 0.68f}, {}});
-    uint32_t red = s.add_material({"red", TIDE_BRDF_LAMBERT, {0.63f, 0.065f, 0.05f}, {}});
-    uint32_t green = s.add_material({"green", TIDE_BRDF_LAMBERT, {0.14f, 0.45f, 0.091f}, {}});
+    uint32_t white = s.add_material(lambert("white", {0.725f, 0.71f, 0.68f}));
+    uint32_t red = s.add_material(lambert("red", {0.63f, 0.065f, 0.05f}));
+    uint32_t green = s.add_material(lambert("green", {0.14f, 0.45f, 0.091f}));
     uint32_t light =
-        s.add_material({"light", TIDE_BRDF_LAMBERT, {0.78f, 0.78f, 0.78f}, {17.0f, 12.0f, 4.0f}});
+        s.add_material(lambert("light", {0.78f, 0.78f, 0.78f}, {17.0f, 12.0f, 4.0f}));
     const vec3 room(278.0f, 274.4f, 279.6f);
     auto wall = [&](std::array<vec3, 4> q, uint32_t m) { add_oriented_quad(s, q, room, true, m); };
     wall({vec3(552.8f, 0, 0), vec3(0, 0, 0), vec3(0, 0, 559.2f), vec3(549.6f, 0, 559.2f)}, white);
@@ -80,7 +82,7 @@ Scene make_cornell_box() {
 Scene make_furnace(float albedo, float le) {
     Scene s;
     s.name = "furnace";
-    uint32_t m = s.add_material({"furnace", TIDE_BRDF_LAMBERT, vec3(albedo), vec3(le)});
+    uint32_t m = s.add_material(lambert("furnace", vec3(albedo), vec3(le)));
     // Icosphere: an icosahedron subdivided twice (320 triangles), wound to face inwards.
     const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
     std::vector<vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},

@@ -1,5 +1,6 @@
 #include "scene/device_scene.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 
@@ -9,7 +10,8 @@ namespace tide {
 std::string DeviceScene::build_options() const {
     uint32_t pow2 = 1;
     while (pow2 < lights.count) pow2 <<= 1;
-    return "-DTIDE_LIGHT_POW2=" + std::to_string(pow2) + "u";
+    return "-DTIDE_LIGHT_POW2=" + std::to_string(pow2) + "u -DTIDE_MISS_TYPE=" +
+           std::to_string(brdf_types.front()) + "u";
 }
 
 DeviceScene prepare_scene(const Scene& scene) {
@@ -21,10 +23,21 @@ DeviceScene prepare_scene(const Scene& scene) {
     d.materials.assign(TIDE_MAT_FIELDS * d.material_count, 0.0f);
     for (uint32_t i = 0; i < d.material_count; ++i) {
         const SceneMaterial& m = scene.materials[i];
+        if (m.type >= TIDE_BRDF_TYPES)
+            throw Error("material '" + m.name + "': unknown BRDF type " + std::to_string(m.type));
+        auto set = [&](uint32_t field, float v) { TIDE_SOA(d.materials, d.material_count, field, i) = v; };
         for (uint32_t c = 0; c < 3; ++c) {
-            TIDE_SOA(d.materials, d.material_count, TIDE_MAT_ALBEDO + c, i) = m.albedo[c];
-            TIDE_SOA(d.materials, d.material_count, TIDE_MAT_EMIT + c, i) = m.emission[c];
+            set(TIDE_MAT_ALBEDO + c, m.albedo[c]);
+            set(TIDE_MAT_EMIT + c, m.emission[c]);
+            set(TIDE_MAT_SPEC + c, m.specular[c]);
+            set(TIDE_MAT_ETA + c, m.eta[c]);
+            set(TIDE_MAT_K + c, m.k[c]);
         }
+        set(TIDE_MAT_EXPONENT, m.exponent);
+        set(TIDE_MAT_ALPHA, m.alpha_x);
+        set(TIDE_MAT_ALPHA + 1, m.alpha_y);
+        set(TIDE_MAT_IOR, m.ior);
+        d.material_type.push_back(m.type | (m.flags << 8));
     }
     auto t0 = std::chrono::steady_clock::now();
     d.bvh = build_bvh(scene.triangles);
@@ -39,6 +52,7 @@ DeviceScene prepare_scene(const Scene& scene) {
             throw Error("scene '" + scene.name + "': triangle with material index " +
                         std::to_string(mi) + " of " + std::to_string(scene.materials.size()));
         d.tri_material.push_back(mi);
+        d.brdf_types.push_back(scene.materials[mi].type);
         const SceneMaterial& m = scene.materials[mi];
         if (glm::max(m.emission.r, glm::max(m.emission.g, m.emission.b)) <= 0.0f) continue;
         const Triangle& t = d.bvh.tris[i];
@@ -60,6 +74,8 @@ DeviceScene prepare_scene(const Scene& scene) {
         }
         rows.push_back(row);
     }
+    std::sort(d.brdf_types.begin(), d.brdf_types.end());
+    d.brdf_types.erase(std::unique(d.brdf_types.begin(), d.brdf_types.end()), d.brdf_types.end());
     for (double c : cum) d.light_cdf.push_back(static_cast<float>(c / area));
     uint32_t count = static_cast<uint32_t>(rows.size());
     d.light_table.assign(TIDE_LIGHT_FIELDS * count, 0.0f);
@@ -88,6 +104,7 @@ SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s) {
     b.tris = make_buffer(context, s.bvh.tris);
     b.tri_material = make_buffer(context, s.tri_material);
     b.materials = make_buffer(context, s.materials);
+    b.material_type = make_buffer(context, s.material_type);
     b.light_table = make_buffer(context, s.light_table);
     b.light_cdf = make_buffer(context, s.light_cdf);
     return b;

@@ -21,7 +21,9 @@ struct DeviceScene {
     Bvh bvh;
     std::vector<uint32_t> tri_material;  // leaf order
     std::vector<float> materials;        // TIDE_MAT_FIELDS x material count, field-major
+    std::vector<uint32_t> material_type; // type | flags << 8, per material
     uint32_t material_count = 0;
+    std::vector<uint32_t> brdf_types;    // the BRDF types present, ascending
     std::vector<float> light_table;  // TIDE_LIGHT_FIELDS x light count, field-major
     std::vector<float> light_cdf;    // by area, last entry 1
     LightInfo lights{};
@@ -34,7 +36,7 @@ struct DeviceScene {
 DeviceScene prepare_scene(const Scene& scene);
 
 struct SceneBuffers {
-    cl::Buffer nodes, tris, tri_material, materials, light_table, light_cdf;
+    cl::Buffer nodes, tris, tri_material, material_type, materials, light_table, light_cdf;
 };
 SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s);
 }  // namespace tide

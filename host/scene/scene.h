@@ -7,14 +7,23 @@
 #include <vector>
 
 #include "kernels/shared/geometry.h"
+#include "kernels/shared/brdf_common.h"
 #include "kernels/shared/scene_types.h"
 
 namespace tide {
+// A material: one BRDF model (TIDE_BRDF_*) with its parameters (see BrdfParams in
+// kernels/shared/brdf_common.h), and optional emission.
 struct SceneMaterial {
     std::string name;
     uint32_t type = TIDE_BRDF_LAMBERT;
-    glm::vec3 albedo{0.0f};
+    uint32_t flags = 0;        // TIDE_BRDF_F_*
+    glm::vec3 albedo{0.0f};    // kd
     glm::vec3 emission{0.0f};  // radiance, emitted along the winding normal only
+    glm::vec3 specular{0.0f};  // ks / F0 / tint
+    glm::vec3 eta{1.0f}, k{0.0f};
+    float exponent = 1.0f;
+    float alpha_x = 0.1f, alpha_y = 0.1f;
+    float ior = 1.5f;
 };
 
 struct CameraDesc {

@@ -15,6 +15,22 @@ TIDE_FN float pdf_cosine_hemisphere(float cos_theta) {
     return fmax(cos_theta, 0.0f) * TIDE_INV_PI;
 }
 
+// Uniform hemisphere; pdf = 1 / (2 pi).
+TIDE_FN Vec3 sample_uniform_hemisphere(float u1, float u2) {
+    float z = u1;
+    float r = fast_sqrt(fmax(0.0f, 1.0f - z * z));
+    float phi = 2.0f * TIDE_PI * u2;
+    return vec3(r * fast_cos(phi), r * fast_sin(phi), z);
+}
+
+// Direction in the frame around unit axis `a`: cos_t from a, azimuth phi (sin^2 given for
+// accuracy near the axis).
+TIDE_FN Vec3 direction_around(Vec3 a, float sin2_t, float cos_t, float phi) {
+    float st = fast_sqrt(fmax(0.0f, sin2_t));
+    Vec3 l = vec3(st * fast_cos(phi), st * fast_sin(phi), cos_t);
+    return frame_to_world(frame_from_normal(a), l);
+}
+
 // Uniform point on a triangle: barycentrics (b1, b2) of v1 and v2 (square-root warp).
 typedef struct {
     float b1, b2;

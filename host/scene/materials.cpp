@@ -1,0 +1,96 @@
+#include "scene/materials.h"
+
+#include "error.h"
+
+namespace tide {
+SceneMaterial lambert(const std::string& name, glm::vec3 albedo, glm::vec3 emission) {
+    SceneMaterial m;
+    m.name = name;
+    m.type = TIDE_BRDF_LAMBERT;
+    m.albedo = albedo;
+    m.emission = emission;
+    return m;
+}
+
+SceneMaterial mirror(const std::string& name, glm::vec3 tint) {
+    SceneMaterial m;
+    m.name = name;
+    m.type = TIDE_BRDF_MIRROR;
+    m.specular = tint;
+    return m;
+}
+
+SceneMaterial dielectric(const std::string& name, float ior) {
+    SceneMaterial m;
+    m.name = name;
+    m.type = TIDE_BRDF_DIELECTRIC;
+    m.specular = glm::vec3(1.0f);
+    m.ior = ior;
+    return m;
+}
+
+SceneMaterial phong(const std::string& name, glm::vec3 kd, glm::vec3 ks, float exponent) {
+    SceneMaterial m;
+    m.name = name;
+    m.type = TIDE_BRDF_PHONG;
+    m.albedo = kd;
+    m.specular = ks;
+    m.exponent = exponent;
+    return m;
+}
+
+Metal metal(const std::string& name) {
+    // F0: the lecture's Schlick reflectances. eta, k: RGB (about 650, 550, 450 nm) complex
+    // indices of refraction, the values Mitsuba's named conductors reduce to (Fe from
+    // refractiveindex.info tables at the same wavelengths).
+    if (name == "iron") return {{0.56f, 0.57f, 0.58f}, {2.87f, 2.92f, 2.54f}, {3.09f, 2.93f, 2.74f}};
+    if (name == "copper") return {{0.95f, 0.64f, 0.54f}, {0.200f, 0.924f, 1.102f}, {3.912f, 2.452f, 2.142f}};
+    if (name == "gold") return {{1.00f, 0.71f, 0.29f}, {0.143f, 0.374f, 1.442f}, {3.983f, 2.385f, 1.603f}};
+    if (name == "aluminium") return {{0.91f, 0.92f, 0.92f}, {1.657f, 0.880f, 0.521f}, {9.224f, 6.270f, 4.837f}};
+    if (name == "silver") return {{0.95f, 0.93f, 0.88f}, {0.155f, 0.117f, 0.138f}, {4.828f, 3.122f, 2.147f}};
+    throw Error("unknown metal '" + name + "' (iron, copper, gold, aluminium, silver)");
+}
+
+SceneMaterial blinn_phong(const std::string& name, const Metal& metal, float exponent,
+                          bool exact_fresnel) {
+    SceneMaterial m;
+    m.name = name;
+    m.type = TIDE_BRDF_BLINN_PHONG;
+    m.flags = exact_fresnel ? TIDE_BRDF_F_CONDUCTOR : 0u;
+    m.specular = metal.f0;
+    m.eta = metal.eta;
+    m.k = metal.k;
+    m.exponent = exponent;
+    return m;
+}
+
+SceneMaterial rough_conductor(const std::string& name, const Metal& metal, float ax, float ay,
+                              bool beckmann) {
+    SceneMaterial m;
+    m.name = name;
+    m.type = TIDE_BRDF_ROUGH_CONDUCTOR;
+    m.flags = TIDE_BRDF_F_CONDUCTOR | (beckmann ? TIDE_BRDF_F_BECKMANN : 0u);
+    m.specular = metal.f0;
+    m.eta = metal.eta;
+    m.k = metal.k;
+    m.alpha_x = ax;
+    m.alpha_y = ay;
+    return m;
+}
+
+SceneMaterial plastic(const std::string& name, glm::vec3 kd, float ior) {
+    SceneMaterial m;
+    m.name = name;
+    m.type = TIDE_BRDF_PLASTIC;
+    m.albedo = kd;
+    m.ior = ior;
+    return m;
+}
+
+SceneMaterial rough_plastic(const std::string& name, glm::vec3 kd, float ior, float alpha) {
+    SceneMaterial m = plastic(name, kd, ior);
+    m.type = TIDE_BRDF_ROUGH_PLASTIC;
+    m.alpha_x = m.alpha_y = alpha;
+    return m;
+}
+}  // namespace tide

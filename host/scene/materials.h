@@ -1,0 +1,30 @@
+// Material constructors and named presets, for built-in scenes and scene loaders.
+#pragma once
+#include <string>
+
+#include "scene/scene.h"
+
+namespace tide {
+SceneMaterial lambert(const std::string& name, glm::vec3 albedo, glm::vec3 emission = glm::vec3(0.0f));
+SceneMaterial mirror(const std::string& name, glm::vec3 tint = glm::vec3(1.0f));
+SceneMaterial dielectric(const std::string& name, float ior);
+// Modified Phong; kd + ks <= 1 per channel for energy conservation.
+SceneMaterial phong(const std::string& name, glm::vec3 kd, glm::vec3 ks, float exponent);
+
+// A metal's Fresnel data: the lecture's Schlick F0 and an RGB complex index (eta, k).
+struct Metal {
+    glm::vec3 f0, eta, k;
+};
+// "iron", "copper", "gold", "aluminium", "silver"; throws tide::Error for other names.
+Metal metal(const std::string& name);
+
+// Blinn-Phong microfacet with Cook-Torrance G; Schlick F with the metal's F0, or the exact
+// conductor Fresnel when `exact_fresnel`.
+SceneMaterial blinn_phong(const std::string& name, const Metal& m, float exponent,
+                          bool exact_fresnel = false);
+// GGX (or Beckmann) conductor with exact Fresnel, roughness (ax, ay).
+SceneMaterial rough_conductor(const std::string& name, const Metal& m, float ax, float ay,
+                              bool beckmann = false);
+SceneMaterial plastic(const std::string& name, glm::vec3 kd, float ior);
+SceneMaterial rough_plastic(const std::string& name, glm::vec3 kd, float ior, float alpha);
+}  // namespace tide

@@ -1,0 +1,124 @@
+// Building blocks shared by the BRDF models: Fresnel terms, stable transcendental helpers and
+// the BRDF parameter and sample records. Local shading frame: z is the normal; wo points to
+// the viewer, wi to the light, both unit vectors.
+#ifndef TIDE_SHARED_BRDF_COMMON_H
+#define TIDE_SHARED_BRDF_COMMON_H
+#include "vec.h"
+
+// Models (BRDF types). Each type present in a scene gets its own shade kernel.
+#define TIDE_BRDF_LAMBERT 0u
+#define TIDE_BRDF_MIRROR 1u
+#define TIDE_BRDF_DIELECTRIC 2u     // smooth glass: exact Fresnel, total internal reflection
+#define TIDE_BRDF_PHONG 3u          // modified Phong (Lafortune and Willems 1994)
+#define TIDE_BRDF_BLINN_PHONG 4u    // microfacet: Blinn-Phong D, Cook-Torrance G, Fresnel F
+#define TIDE_BRDF_ROUGH_CONDUCTOR 5u // microfacet: GGX or Beckmann D, Smith G
+#define TIDE_BRDF_PLASTIC 6u        // diffuse base under a smooth dielectric coat
+#define TIDE_BRDF_ROUGH_PLASTIC 7u  // diffuse base under a GGX dielectric coat
+#define TIDE_BRDF_TYPES 8u
+
+// Flags (the bits above the type in a material's type word).
+#define TIDE_BRDF_F_UNIFORM 1u    // Lambert: uniform instead of cosine-weighted sampling
+#define TIDE_BRDF_F_BECKMANN 2u   // rough conductor: Beckmann instead of GGX
+#define TIDE_BRDF_F_CONDUCTOR 4u  // microfacet metals: exact conductor Fresnel (eta, k), not Schlick
+
+// Lobes of a sample.
+#define TIDE_LOBE_REFLECT 1u
+#define TIDE_LOBE_TRANSMIT 2u
+#define TIDE_LOBE_DELTA 4u  // a Dirac lobe: never evaluated by next-event estimation
+
+// Exponents above this make the modified-Phong lobe a mirror (delta).
+#define TIDE_PHONG_DELTA_EXPONENT 1e7f
+
+typedef struct {
+    uint type, flags;
+    Vec3 kd;        // diffuse albedo (Lambert, Phong, plastic base)
+    Vec3 ks;        // specular: mirror tint, Phong ks, Schlick F0
+    Vec3 eta, k;    // conductor complex index of refraction per channel
+    float exponent; // Phong and Blinn-Phong exponent
+    float ax, ay;   // microfacet roughness along the tangent and the bitangent
+    float ior;      // dielectric and plastic coat: inside over outside
+} BrdfParams;
+
+typedef struct {
+    Vec3 wi;
+    Vec3 weight;  // f cos / pdf (for a delta lobe: the lobe's throughput); zero on failure
+    float pdf;    // solid-angle density; for delta lobes the lobe's selection probability
+    uint lobe;    // TIDE_LOBE_* bits, 0 on failure
+    float eta;    // relative index crossed (transmission), else 1
+} BrdfSample;
+
+TIDE_FN BrdfSample brdf_sample_none(void) {
+    BrdfSample s;
+    s.wi = vec3(0.0f, 0.0f, 1.0f);
+    s.weight = vec3(0.0f, 0.0f, 0.0f);
+    s.pdf = 0.0f;
+    s.lobe = 0u;
+    s.eta = 1.0f;
+    return s;
+}
+
+TIDE_FN Vec3 reflect_z(Vec3 w) { return vec3(-w.x, -w.y, w.z); }
+TIDE_FN float luminance(Vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+TIDE_FN float clamp01(float x) { return fmin(fmax(x, 0.0f), 1.0f); }
+TIDE_FN float safe_sqrt(float x) { return fast_sqrt(fmax(x, 0.0f)); }
+
+// log(1 - x) for x in [0, 1), accurate for tiny x (huge Phong exponents): a series below 1e-2
+// (error < x^5 / 5), the plain form above. No full-precision library calls, so stage kernels
+// keep vectorizing.
+TIDE_FN float log_one_minus(float x) {
+    float series = -x * (1.0f + x * (0.5f + x * (1.0f / 3.0f + x * 0.25f)));
+    return x < 1e-2f ? series : fast_log(1.0f - x);
+}
+// 1 - exp(y) for y <= 0, accurate for tiny |y|.
+TIDE_FN float one_minus_exp(float y) {
+    float series = -y * (1.0f + y * (0.5f + y * (1.0f / 6.0f + y * (1.0f / 24.0f))));
+    return y > -1e-2f ? series : 1.0f - fast_exp(y);
+}
+// c^a for c = cos(theta) given sin^2(theta): exp(a/2 log(1 - sin^2)), stable for huge a.
+TIDE_FN float pow_cos(float sin2, float a) { return fast_exp(0.5f * a * log_one_minus(sin2)); }
+
+// Exact Fresnel reflectance of a dielectric for unpolarised light. eta = inside / outside;
+// cos_i < 0 means the ray arrives from inside. Total internal reflection gives 1.
+TIDE_FN float fresnel_dielectric(float cos_i, float eta) {
+    float e = cos_i < 0.0f ? 1.0f / eta : eta;
+    float c = fabs(cos_i);
+    float sin2_t = (1.0f - c * c) / (e * e);
+    float cos_t = safe_sqrt(1.0f - sin2_t);
+    float rs = (c - e * cos_t) / (c + e * cos_t);
+    float rp = (e * c - cos_t) / (e * c + cos_t);
+    return sin2_t >= 1.0f ? 1.0f : 0.5f * (rs * rs + rp * rp);
+}
+
+// Exact Fresnel reflectance of a conductor with complex index eta + i k, one channel.
+TIDE_FN float fresnel_conductor1(float cos_i, float eta, float k) {
+    float c = clamp01(cos_i), c2 = c * c, s2 = 1.0f - c2;
+    float eta2 = eta * eta, k2 = k * k;
+    float t0 = eta2 - k2 - s2;
+    float a2b2 = safe_sqrt(t0 * t0 + 4.0f * eta2 * k2);
+    float t1 = a2b2 + c2;
+    float a = safe_sqrt(0.5f * (a2b2 + t0));
+    float t2 = 2.0f * c * a;
+    float rs = (t1 - t2) / (t1 + t2);
+    float t3 = c2 * a2b2 + s2 * s2;
+    float t4 = t2 * s2;
+    float rp = rs * (t3 - t4) / (t3 + t4);
+    return clamp01(0.5f * (rp + rs));
+}
+TIDE_FN Vec3 fresnel_conductor(float cos_i, Vec3 eta, Vec3 k) {
+    return vec3(fresnel_conductor1(cos_i, eta.x, k.x), fresnel_conductor1(cos_i, eta.y, k.y),
+                fresnel_conductor1(cos_i, eta.z, k.z));
+}
+
+// Schlick's approximation with an RGB reflectance at normal incidence.
+TIDE_FN Vec3 fresnel_schlick(Vec3 f0, float cos_i) {
+    float m = 1.0f - clamp01(cos_i);
+    float m5 = m * m * m * m * m;
+    return v_add(f0, v_scale(v_sub(vec3(1.0f, 1.0f, 1.0f), f0), m5));
+}
+
+// The metal Fresnel term of a material: exact with (eta, k) or Schlick with ks as F0.
+TIDE_FN Vec3 fresnel_metal(BrdfParams m, float cos_i) {
+    return (m.flags & TIDE_BRDF_F_CONDUCTOR) ? fresnel_conductor(cos_i, m.eta, m.k)
+                                             : fresnel_schlick(m.ks, cos_i);
+}
+#endif

@@ -1,0 +1,80 @@
+// Layered plastic: a diffuse base kd under a dielectric coat of index ior.
+//   smooth coat: a delta reflection with the exact Fresnel F(cos_o), plus
+//   rough coat:  a GGX microfacet reflection with the dielectric Fresnel (ax, ay roughness);
+//   base, both:  kd / pi (1 - F(cos_i)) (1 - F(cos_o)), light entering and leaving the coat.
+// The base term is reciprocal and, with the coat's reflection, never exceeds 1 (interreflection
+// inside the coat is not modelled, which darkens the base slightly). One layer is sampled,
+// the coat with probability F(cos_o) / (F(cos_o) + (1 - F(cos_o)) lum(kd)); pdfs are mixed.
+#ifndef TIDE_SHARED_BRDF_PLASTIC_H
+#define TIDE_SHARED_BRDF_PLASTIC_H
+#include "brdf_common.h"
+#include "brdf_microfacet.h"
+#include "sampling.h"
+
+TIDE_FN float plastic_coat_prob(BrdfParams m, float cos_o) {
+    float f = fresnel_dielectric(cos_o, m.ior);
+    float b = (1.0f - f) * luminance(m.kd);
+    return f + b > 0.0f ? f / (f + b) : 1.0f;
+}
+
+TIDE_FN Vec3 plastic_base_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
+    float t = (1.0f - fresnel_dielectric(wi.z, m.ior)) * (1.0f - fresnel_dielectric(wo.z, m.ior));
+    return v_scale(m.kd, t * TIDE_INV_PI * wi.z);
+}
+
+TIDE_FN Vec3 rough_coat_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
+    Microfacet d = microfacet_of(m);
+    d.beckmann = 0;
+    Vec3 h = v_normalize(v_add(wo, wi));
+    float f = fresnel_dielectric(v_dot(wo, h), m.ior);
+    float k = f * mf_d(d, h) * mf_g2(d, wo, wi) / (4.0f * wo.z);
+    return vec3(k, k, k);
+}
+TIDE_FN float rough_coat_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
+    Microfacet d = microfacet_of(m);
+    d.beckmann = 0;
+    Vec3 h = v_normalize(v_add(wo, wi));
+    float vh = v_dot(wo, h);
+    return vh > 0.0f ? mf_pdf_h(d, wo, h) / (4.0f * vh) : 0.0f;
+}
+
+TIDE_FN Vec3 plastic_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
+    if (wo.z <= 0.0f || wi.z <= 0.0f) return vec3(0.0f, 0.0f, 0.0f);
+    Vec3 base = plastic_base_eval(m, wo, wi);
+    return m.type == TIDE_BRDF_ROUGH_PLASTIC ? v_add(base, rough_coat_eval(m, wo, wi)) : base;
+}
+
+TIDE_FN float plastic_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
+    if (wo.z <= 0.0f || wi.z <= 0.0f) return 0.0f;
+    float pc = plastic_coat_prob(m, wo.z);
+    float coat = m.type == TIDE_BRDF_ROUGH_PLASTIC ? pc * rough_coat_pdf(m, wo, wi) : 0.0f;
+    return coat + (1.0f - pc) * wi.z * TIDE_INV_PI;
+}
+
+TIDE_FN BrdfSample plastic_sample(BrdfParams m, Vec3 wo, float u1, float u2, float u3) {
+    BrdfSample s = brdf_sample_none();
+    if (wo.z <= 0.0f) return s;
+    float pc = plastic_coat_prob(m, wo.z);
+    int rough = m.type == TIDE_BRDF_ROUGH_PLASTIC;
+    if (u3 < pc && !rough) {
+        float f = fresnel_dielectric(wo.z, m.ior);
+        s.wi = reflect_z(wo);
+        s.weight = vec3(f / pc, f / pc, f / pc);
+        s.pdf = pc;
+        s.lobe = TIDE_LOBE_REFLECT | TIDE_LOBE_DELTA;
+        return s;
+    }
+    if (u3 < pc) {
+        Microfacet d = microfacet_of(m);
+        d.beckmann = 0;
+        s.wi = reflect_about(wo, mf_sample_h(d, wo, u1, u2));
+    } else {
+        s.wi = sample_cosine_hemisphere(u1, u2);
+    }
+    s.pdf = plastic_pdf(m, wo, s.wi);
+    if (s.wi.z <= 0.0f || s.pdf <= 0.0f) return brdf_sample_none();
+    s.weight = v_scale(plastic_eval(m, wo, s.wi), 1.0f / s.pdf);
+    s.lobe = TIDE_LOBE_REFLECT;
+    return s;
+}
+#endif

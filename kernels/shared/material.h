@@ -1,0 +1,21 @@
+// A material's BRDF parameters gathered from the field-major material table.
+#ifndef TIDE_SHARED_MATERIAL_H
+#define TIDE_SHARED_MATERIAL_H
+#include "brdf_common.h"
+#include "scene_types.h"
+
+TIDE_FN BrdfParams material_params(TIDE_GLOBAL const float* table, uint count, uint word, uint i) {
+    BrdfParams m;
+    m.type = TIDE_MAT_TYPE_OF(word);
+    m.flags = TIDE_MAT_FLAGS_OF(word);
+    m.kd = soa_vec3(table, count, TIDE_MAT_ALBEDO, i);
+    m.ks = soa_vec3(table, count, TIDE_MAT_SPEC, i);
+    m.eta = soa_vec3(table, count, TIDE_MAT_ETA, i);
+    m.k = soa_vec3(table, count, TIDE_MAT_K, i);
+    m.exponent = TIDE_SOA(table, count, TIDE_MAT_EXPONENT, i);
+    m.ax = TIDE_SOA(table, count, TIDE_MAT_ALPHA, i);
+    m.ay = TIDE_SOA(table, count, TIDE_MAT_ALPHA + 1u, i);
+    m.ior = TIDE_SOA(table, count, TIDE_MAT_IOR, i);
+    return m;
+}
+#endif
