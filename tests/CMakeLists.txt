@@ -1,7 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(tide_tests test_util.cpp shared_test.cpp program_test.cpp bvh_test.cpp render_test.cpp)
+add_executable(tide_tests test_util.cpp shared_test.cpp program_test.cpp bvh_test.cpp
+                          brdf_test.cpp render_test.cpp)
+target_compile_definitions(tide_tests PRIVATE TIDE_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels")
 target_link_libraries(tide_tests PRIVATE tide_core GTest::gtest_main)
 
 # PoCL's kernel cache inside the build tree, so test runs never share state with a user's cache.

@@ -33,11 +33,20 @@ std::string normalize(const std::string& path) {
 
 // Headers are expanded once (a later #include of one is dropped); ".inc" files are templates,
 // expanded at every #include.
+void expand_text(const std::string& path, const std::string& text, const std::string& shown,
+                 std::set<std::string>& seen, std::string& out);
+
 void expand(const std::string& path, std::set<std::string>& seen, std::string& out) {
     bool is_template = path.size() > 4 && path.compare(path.size() - 4, 4, ".inc") == 0;
     if (!seen.insert(path).second && !is_template) return;
-    std::stringstream in(kernel_file(path));
-    out += "#line 1 \"kernels/" + path + "\"\n";
+    expand_text(path, kernel_file(path), "kernels/" + path, seen, out);
+}
+
+// `path`: where includes resolve from (relative to kernels/); `shown`: the name in #line.
+void expand_text(const std::string& path, const std::string& text, const std::string& shown,
+                 std::set<std::string>& seen, std::string& out) {
+    std::stringstream in(text);
+    out += "#line 1 \"" + shown + "\"\n";
     int line_no = 0;
     for (std::string line; std::getline(in, line);) {
         ++line_no;
@@ -46,7 +55,7 @@ void expand(const std::string& path, std::set<std::string>& seen, std::string& o
             size_t q0 = line.find('"', p), q1 = line.find('"', q0 + 1);
             if (q0 != std::string::npos && q1 != std::string::npos) {
                 expand(normalize(dirname_of(path) + line.substr(q0 + 1, q1 - q0 - 1)), seen, out);
-                out += "#line " + std::to_string(line_no + 1) + " \"kernels/" + path + "\"\n";
+                out += "#line " + std::to_string(line_no + 1) + " \"" + shown + "\"\n";
                 continue;
             }
         }
@@ -76,9 +85,21 @@ std::string assemble_source(const std::vector<std::string>& files) {
     return out;
 }
 
+std::string assemble_source_text(const std::string& name, const std::string& text) {
+    std::set<std::string> seen;
+    std::string out;
+    expand_text("", text, name, seen, out);
+    return out;
+}
+
 cl::Program build_program(const cl::Context& context, const cl::Device& device,
                           const std::vector<std::string>& files, const std::string& options) {
-    cl::Program program(context, assemble_source(files));
+    return build_program_source(context, device, assemble_source(files), options);
+}
+
+cl::Program build_program_source(const cl::Context& context, const cl::Device& device,
+                                 const std::string& source, const std::string& options) {
+    cl::Program program(context, source);
     std::string opts = "-cl-std=CL1.2 " + options;
     try {
         program.build(std::vector<cl::Device>{device}, opts.c_str());

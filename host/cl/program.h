@@ -14,8 +14,14 @@ std::string kernel_file(const std::string& path);
 // (each header once), and #line directives naming the original file and line.
 std::string assemble_source(const std::vector<std::string>& files);
 
+// Like assemble_source, for a file outside kernels/ given by its name and text (test kernels);
+// its #include "..." lines resolve against kernels/.
+std::string assemble_source_text(const std::string& name, const std::string& text);
+
 // Builds with "-cl-std=CL1.2" plus `options` (all -D options come through here). On failure
 // throws tide::Error whose message holds the build log.
 cl::Program build_program(const cl::Context& context, const cl::Device& device,
                           const std::vector<std::string>& files, const std::string& options);
+cl::Program build_program_source(const cl::Context& context, const cl::Device& device,
+                                 const std::string& source, const std::string& options);
 }  // namespace tide

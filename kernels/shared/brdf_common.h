@@ -66,6 +66,7 @@ TIDE_FN float safe_sqrt(float x) { return fast_sqrt(fmax(x, 0.0f)); }
 // (error < x^5 / 5), the plain form above. No full-precision library calls, so stage kernels
 // keep vectorizing.
 TIDE_FN float log_one_minus(float x) {
+    x = clamp01(x);  // rounding may push sin^2 past 1: log(0) = -inf, not NaN
     float series = -x * (1.0f + x * (0.5f + x * (1.0f / 3.0f + x * 0.25f)));
     return x < 1e-2f ? series : fast_log(1.0f - x);
 }

@@ -44,7 +44,7 @@ TIDE_FN BrdfSample blinn_phong_sample(BrdfParams m, Vec3 wo, float u1, float u2)
                               2.0f * TIDE_PI * u2);
     s.wi = reflect_about(wo, h);
     s.pdf = blinn_phong_pdf(m, wo, s.wi);
-    if (s.wi.z <= 0.0f || s.pdf <= 0.0f) return brdf_sample_none();
+    if (!(s.wi.z > 0.0f && s.pdf > 0.0f)) return brdf_sample_none();  // also NaN
     s.weight = v_scale(blinn_phong_eval(m, wo, s.wi), 1.0f / s.pdf);
     s.lobe = TIDE_LOBE_REFLECT;
     return s;
@@ -131,7 +131,7 @@ TIDE_FN BrdfSample rough_conductor_sample(BrdfParams m, Vec3 wo, float u1, float
     if (wo.z <= 0.0f) return s;
     s.wi = reflect_about(wo, mf_sample_h(microfacet_of(m), wo, u1, u2));
     s.pdf = rough_conductor_pdf(m, wo, s.wi);
-    if (s.wi.z <= 0.0f || s.pdf <= 0.0f) return brdf_sample_none();
+    if (!(s.wi.z > 0.0f && s.pdf > 0.0f)) return brdf_sample_none();  // also NaN
     s.weight = v_scale(rough_conductor_eval(m, wo, s.wi), 1.0f / s.pdf);
     s.lobe = TIDE_LOBE_REFLECT;
     return s;

@@ -72,7 +72,7 @@ TIDE_FN BrdfSample plastic_sample(BrdfParams m, Vec3 wo, float u1, float u2, flo
         s.wi = sample_cosine_hemisphere(u1, u2);
     }
     s.pdf = plastic_pdf(m, wo, s.wi);
-    if (s.wi.z <= 0.0f || s.pdf <= 0.0f) return brdf_sample_none();
+    if (!(s.wi.z > 0.0f && s.pdf > 0.0f)) return brdf_sample_none();  // also NaN
     s.weight = v_scale(plastic_eval(m, wo, s.wi), 1.0f / s.pdf);
     s.lobe = TIDE_LOBE_REFLECT;
     return s;

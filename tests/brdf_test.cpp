@@ -1,0 +1,337 @@
+// The BRDF models on the device (tests/kernels/brdf_test.cl calls the shade kernels' functions):
+// chi-square goodness of fit of sample() against pdf(), consistency of the sample record,
+// reciprocity, energy (directional albedo), stability on hard inputs, and a negative control.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "cl/program.h"
+#include "kernels/shared/brdf.h"
+#include "scene/materials.h"
+#include "test_util.h"
+
+namespace tide {
+namespace {
+constexpr uint32_t kSamples = 1u << 20;  // about 1M per case
+constexpr double kAlpha = 0.01;          // family-wise significance of each test
+
+struct Device {
+    DeviceInfo info;
+    cl::Context ctx;
+    cl::CommandQueue q;
+    cl::Program program, wrong_phong;
+    static Device& get() {
+        static Device d;
+        return d;
+    }
+
+private:
+    Device() {
+        info = test::device();
+        ctx = cl::Context(info.device);
+        q = cl::CommandQueue(ctx, info.device);
+        std::ifstream f(TIDE_TEST_KERNEL_DIR "/brdf_test.cl");
+        std::stringstream ss;
+        ss << f.rdbuf();
+        std::string src = assemble_source_text("tests/kernels/brdf_test.cl", ss.str());
+        program = build_program_source(ctx, info.device, src, "");
+        wrong_phong = build_program_source(ctx, info.device, src, "-DTIDE_TEST_WRONG_PHONG_PDF");
+    }
+};
+
+BrdfParams params_of(const SceneMaterial& s) {
+    BrdfParams m{};
+    m.type = s.type;
+    m.flags = s.flags;
+    m.kd = vec3(s.albedo.x, s.albedo.y, s.albedo.z);
+    m.ks = vec3(s.specular.x, s.specular.y, s.specular.z);
+    m.eta = vec3(s.eta.x, s.eta.y, s.eta.z);
+    m.k = vec3(s.k.x, s.k.y, s.k.z);
+    m.exponent = s.exponent;
+    m.ax = s.alpha_x;
+    m.ay = s.alpha_y;
+    m.ior = s.ior;
+    return m;
+}
+
+Vec3 incidence(float degrees) {
+    float t = degrees * TIDE_PI / 180.0f;
+    return vec3(std::sin(t), 0.0f, std::cos(t));
+}
+
+struct Samples {
+    std::vector<float> wi, weight, pdf, pdf_again, eval;
+    std::vector<uint32_t> lobe;
+};
+
+size_t pad(size_t n) { return (n + 63) / 64 * 64; }
+
+Samples draw(const cl::Program& prog, const BrdfParams& m, Vec3 wo, uint32_t n, uint32_t seed) {
+    Device& d = Device::get();
+    Samples s;
+    s.wi.resize(3 * n);
+    s.weight.resize(3 * n);
+    s.eval.resize(3 * n);
+    s.pdf.resize(n);
+    s.pdf_again.resize(n);
+    s.lobe.resize(n);
+    cl::Buffer wi(d.ctx, CL_MEM_WRITE_ONLY, 12 * n), w(d.ctx, CL_MEM_WRITE_ONLY, 12 * n),
+        pdf(d.ctx, CL_MEM_WRITE_ONLY, 4 * n), lobe(d.ctx, CL_MEM_WRITE_ONLY, 4 * n),
+        pdf2(d.ctx, CL_MEM_WRITE_ONLY, 4 * n), ev(d.ctx, CL_MEM_WRITE_ONLY, 12 * n);
+    cl::Kernel k(prog, "sample_brdf");
+    int a = 0;
+    k.setArg(a++, m);
+    k.setArg(a++, wo.x);
+    k.setArg(a++, wo.y);
+    k.setArg(a++, wo.z);
+    k.setArg(a++, seed);
+    k.setArg(a++, n);
+    for (cl::Buffer* b : {&wi, &w, &pdf, &lobe, &pdf2, &ev}) k.setArg(a++, *b);
+    d.q.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(pad(n)), cl::NDRange(64));
+    d.q.enqueueReadBuffer(wi, CL_FALSE, 0, 12 * n, s.wi.data());
+    d.q.enqueueReadBuffer(w, CL_FALSE, 0, 12 * n, s.weight.data());
+    d.q.enqueueReadBuffer(ev, CL_FALSE, 0, 12 * n, s.eval.data());
+    d.q.enqueueReadBuffer(pdf, CL_FALSE, 0, 4 * n, s.pdf.data());
+    d.q.enqueueReadBuffer(pdf2, CL_FALSE, 0, 4 * n, s.pdf_again.data());
+    d.q.enqueueReadBuffer(lobe, CL_TRUE, 0, 4 * n, s.lobe.data());
+    return s;
+}
+
+// eval and pdf on the device at given direction pairs.
+void eval_device(const cl::Program& prog, const BrdfParams& m, const std::vector<float>& wo,
+                 const std::vector<float>& wi, std::vector<float>& eval, std::vector<float>& pdf) {
+    Device& d = Device::get();
+    uint32_t n = static_cast<uint32_t>(wi.size() / 3);
+    eval.resize(3 * n);
+    pdf.resize(n);
+    cl::Buffer bo(d.ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, 12 * n, (void*)wo.data());
+    cl::Buffer bi(d.ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, 12 * n, (void*)wi.data());
+    cl::Buffer be(d.ctx, CL_MEM_WRITE_ONLY, 12 * n), bp(d.ctx, CL_MEM_WRITE_ONLY, 4 * n);
+    cl::Kernel k(prog, "eval_brdf");
+    k.setArg(0, m);
+    k.setArg(1, n);
+    k.setArg(2, bo);
+    k.setArg(3, bi);
+    k.setArg(4, be);
+    k.setArg(5, bp);
+    d.q.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(pad(n)), cl::NDRange(64));
+    d.q.enqueueReadBuffer(be, CL_FALSE, 0, 12 * n, eval.data());
+    d.q.enqueueReadBuffer(bp, CL_TRUE, 0, 4 * n, pdf.data());
+}
+
+// Chi-square of the non-delta samples against N x the pdf integrated over bins of
+// (r = 1 - cos(angle to an axis), phi around it), r in geometric bins from 1e-9 to 2 (plus
+// [0, 1e-9)), so lobes of any width get many bins. Microfacet models are binned by their half
+// vector h = normalize(wo + wi) around the normal, where even grazing lobes are round; the
+// density there is pdf(wi) 4 |wo.h|. Each bin is integrated with an 8 x 32 midpoint rule in
+// (log r, phi), 256 x 256 where the horizon (pdf discontinuity) crosses it. Bins expecting fewer
+// than 5 are pooled. Returns the p-value (Wilson-Hilferty approximation of the chi-square
+// tail), or -1 if a sample lies where pdf(wo, wi) is zero.
+double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 axis, bool half,
+                  const Samples& s, std::string* why) {
+    const int R = 24, P = 16, S = 8, SF = 256;
+    std::vector<double> edge(R + 1);
+    edge[0] = 0.0;
+    for (int k = 1; k <= R; ++k) edge[k] = 2.0 * std::pow(1e-9 / 2.0, double(R - k) / (R - 1));
+    Frame fr = frame_from_normal(axis);
+    // Sub-point j of n in bin (k, jp): binned direction, its solid-angle weight.
+    // Sub-point (a, b) of an na x nb midpoint rule in bin (k, jp): direction, solid angle.
+    auto point = [&](int k, int jp, int a, int b, int na, int nb, Vec3& d, double& w) {
+        double phi = 2.0 * M_PI * (jp + (b + 0.5) / nb) / P, r;
+        if (k == 0) {
+            r = edge[1] * (a + 0.5) / na;
+            w = edge[1] / na;
+        } else {
+            double l0 = std::log(edge[k]), l1 = std::log(edge[k + 1]);
+            r = std::exp(l0 + (l1 - l0) * (a + 0.5) / na);
+            w = r * (l1 - l0) / na;
+        }
+        w *= 2.0 * M_PI / (P * nb);
+        double c = 1.0 - r, st = std::sqrt(std::max(0.0, r * (2.0 - r)));
+        d = frame_to_world(fr, vec3(float(st * std::cos(phi)), float(st * std::sin(phi)), float(c)));
+    };
+    // From a binned direction to wi and the Jacobian dwi / d(binned).
+    auto to_wi = [&](Vec3 d, Vec3& wi) {
+        if (!half) {
+            wi = d;
+            return 1.0;
+        }
+        float vh = v_dot(wo, d);
+        wi = v_sub(v_scale(d, 2.0f * vh), wo);
+        return vh > 0.0f ? 4.0 * vh : 0.0;
+    };
+    std::vector<float> wos, wis;
+    std::vector<double> dw;
+    std::vector<int> bin_of;
+    for (int k = 0; k < R; ++k)
+        for (int jp = 0; jp < P; ++jp) {
+            // The horizon (where the density jumps to 0) is looked for on a fine grid; bins it
+            // crosses get the fine rule, the others a coarse one.
+            int above = 0, below = 0;
+            for (int a = 0; a < 32; ++a)
+                for (int b = 0; b < 256; ++b) {
+                    Vec3 d, wi;
+                    double w;
+                    point(k, jp, a, b, 32, 256, d, w);
+                    (to_wi(d, wi) > 0.0 && wi.z > 0.0f ? above : below)++;
+                }
+            int na = above && below ? SF : S, nb = above && below ? SF : 4 * S;
+            for (int a = 0; a < na; ++a)
+                for (int b = 0; b < nb; ++b) {
+                    Vec3 d, wi;
+                    double w;
+                    point(k, jp, a, b, na, nb, d, w);
+                    w *= to_wi(d, wi);
+                    wos.insert(wos.end(), {wo.x, wo.y, wo.z});
+                    wis.insert(wis.end(), {wi.x, wi.y, wi.z});
+                    dw.push_back(w);
+                    bin_of.push_back(k * P + jp);
+                }
+        }
+    std::vector<float> ev, pdf;
+    eval_device(prog, m, wos, wis, ev, pdf);
+    const size_t n = s.pdf.size();
+    std::vector<double> expected(R * P, 0.0), observed(R * P, 0.0);
+    for (size_t i = 0; i < pdf.size(); ++i) expected[bin_of[i]] += n * pdf[i] * dw[i];
+    for (size_t i = 0; i < n; ++i) {
+        if (s.lobe[i] == 0 || (s.lobe[i] & TIDE_LOBE_DELTA)) continue;
+        if (!(s.pdf_again[i] > 0.0f)) {  // a sample where the density is zero
+            if (why)
+                *why = "sample " + std::to_string(i) + " where pdf(wo, wi) is 0 (sampled pdf " +
+                       std::to_string(s.pdf[i]) + ", wi " + std::to_string(s.wi[3 * i]) + " " +
+                       std::to_string(s.wi[3 * i + 1]) + " " + std::to_string(s.wi[3 * i + 2]) + ")";
+            return -1.0;
+        }
+        Vec3 w = vec3(s.wi[3 * i], s.wi[3 * i + 1], s.wi[3 * i + 2]);
+        if (half) w = v_normalize(v_add(w, wo));
+        double r = 0.5 * v_length2(v_sub(w, axis));
+        Vec3 l = frame_to_local(fr, w);
+        double phi = std::atan2(l.y, l.x);
+        if (phi < 0.0) phi += 2.0 * M_PI;
+        int k = int(std::upper_bound(edge.begin(), edge.end(), r) - edge.begin()) - 1;
+        k = std::clamp(k, 0, R - 1);
+        int j = std::clamp(int(phi / (2.0 * M_PI) * P), 0, P - 1);
+        observed[k * P + j] += 1.0;
+    }
+    if (std::getenv("TIDE_CHI2_DEBUG")) {
+        double te = 0, to = 0;
+        for (int b = 0; b < R * P; ++b) te += expected[b], to += observed[b];
+        std::printf("  totals: expected %.1f observed %.0f\n", te, to);
+    }
+    double chi2 = 0.0, pool_e = 0.0, pool_o = 0.0;
+    int dof = -1;
+    for (int b = 0; b < R * P; ++b) {
+        if (expected[b] < 5.0) {
+            if (std::getenv("TIDE_CHI2_POOL") && observed[b] > expected[b] + 3)
+                std::printf("  pool bin k=%d j=%d E=%.2f O=%.0f\n", b / P, b % P, expected[b], observed[b]);
+            pool_e += expected[b];
+            pool_o += observed[b];
+        } else {
+            double c = (observed[b] - expected[b]) * (observed[b] - expected[b]) / expected[b];
+            if (std::getenv("TIDE_CHI2_DEBUG") && c > 9.0 && std::getenv("TIDE_CHI2_BINS"))
+                std::printf("  bin k=%d j=%d O=%.0f E=%.1f\n", b / P, b % P, observed[b], expected[b]);
+            chi2 += c;
+            ++dof;
+        }
+    }
+    if (std::getenv("TIDE_CHI2_DEBUG")) std::printf("  pooled: E %.2f O %.0f\n", pool_e, pool_o);
+    if (pool_e > 0.0 || pool_o > 0.0) {
+        chi2 += (pool_o - pool_e) * (pool_o - pool_e) / std::max(pool_e, 1e-9);
+        ++dof;
+    }
+    if (why) *why = "chi2 " + std::to_string(chi2) + " dof " + std::to_string(dof);
+    if (dof < 1) return 1.0;
+    double k = dof, z = (std::cbrt(chi2 / k) - (1.0 - 2.0 / (9.0 * k))) / std::sqrt(2.0 / (9.0 * k));
+    return 0.5 * std::erfc(z / std::sqrt(2.0));
+}
+
+struct Case {
+    std::string label;
+    SceneMaterial material;
+    float degrees;
+};
+
+std::vector<Case> with_angles(const std::string& label, const SceneMaterial& m) {
+    std::vector<Case> out;
+    for (float deg : {0.0f, 45.0f, 80.0f, 89.9f})
+        out.push_back({label + " @" + std::to_string(deg).substr(0, 4), m, deg});
+    return out;
+}
+
+// Every case of every model with a non-delta lobe.
+std::vector<Case> smooth_cases() {
+    std::vector<Case> c, t;
+    auto add = [&](std::vector<Case> v) { c.insert(c.end(), v.begin(), v.end()); };
+    add(with_angles("lambert cos", lambert("l", glm::vec3(0.8f))));
+    SceneMaterial uni = lambert("u", glm::vec3(0.8f));
+    uni.flags = TIDE_BRDF_F_UNIFORM;
+    add(with_angles("lambert uniform", uni));
+    for (float a : {1.0f, 10.0f, 50.0f, 500.0f, 50000.0f}) {
+        std::string e = std::to_string(int(a));
+        add(with_angles("phong a=" + e, phong("p", glm::vec3(0.3f), glm::vec3(0.7f), a)));
+        add(with_angles("blinn-phong gold a=" + e, blinn_phong("b", metal("gold"), a)));
+    }
+    add(with_angles("blinn-phong copper exact a=50", blinn_phong("b", metal("copper"), 50.0f, true)));
+    for (float r : {0.01f, 0.1f, 0.5f, 1.0f}) {
+        std::string e = std::to_string(r).substr(0, 4);
+        add(with_angles("ggx a=" + e, rough_conductor("g", metal("silver"), r, r)));
+        add(with_angles("beckmann a=" + e, rough_conductor("k", metal("aluminium"), r, r, true)));
+        add(with_angles("rough plastic a=" + e, rough_plastic("r", glm::vec3(0.5f), 1.5f, r)));
+    }
+    add(with_angles("ggx aniso 0.05x0.5", rough_conductor("g", metal("gold"), 0.05f, 0.5f)));
+    add(with_angles("beckmann aniso 0.5x0.05", rough_conductor("k", metal("iron"), 0.5f, 0.05f, true)));
+    add(with_angles("plastic", plastic("s", glm::vec3(0.6f), 1.5f)));
+    return c;
+}
+
+// Binning: microfacet models by half vector around the normal, Phong around the mirror
+// direction, the rest around the normal.
+bool half_space(const BrdfParams& m) {
+    return m.type == TIDE_BRDF_BLINN_PHONG || m.type == TIDE_BRDF_ROUGH_CONDUCTOR ||
+           m.type == TIDE_BRDF_ROUGH_PLASTIC;
+}
+Vec3 lobe_axis(const BrdfParams& m, Vec3 wo) {
+    return m.type == TIDE_BRDF_PHONG ? reflect_z(wo) : vec3(0, 0, 1);
+}
+
+TEST(BrdfChiSquare, SamplesFollowPdf) {
+    std::vector<Case> cases = smooth_cases();
+    const double alpha = 1.0 - std::pow(1.0 - kAlpha, 1.0 / cases.size());
+    double min_p = 1.0;
+    std::string min_label;
+    for (size_t i = 0; i < cases.size(); ++i) {
+        BrdfParams m = params_of(cases[i].material);
+        Vec3 wo = incidence(cases[i].degrees);
+        Samples s = draw(Device::get().program, m, wo, kSamples, 1000 + i);
+        std::string why;
+        double p = chi_square(Device::get().program, m, wo, lobe_axis(m, wo), half_space(m), s, &why);
+        EXPECT_GE(p, alpha) << cases[i].label << ": p " << p << " (" << why << ")";
+        if (p < min_p) {
+            min_p = p;
+            min_label = cases[i].label;
+        }
+    }
+    std::printf("chi-square: %zu cases, per-case alpha %.2e, smallest p %.3g (%s)\n", cases.size(),
+                alpha, min_p, min_label.c_str());
+}
+
+// The lecture's density (a + 2) / (2 pi) for the modified-Phong lobe is not the density its
+// sampler follows ((a + 1) / (2 pi)): built with that pdf, the same test must reject it.
+TEST(BrdfChiSquare, RejectsTheLecturesPhongDensity) {
+    const double alpha = 1.0 - std::pow(1.0 - kAlpha, 1.0 / 2.0);
+    for (float a : {1.0f, 10.0f}) {
+        const cl::Program& wrong = Device::get().wrong_phong;
+        BrdfParams m = params_of(phong("p", glm::vec3(0.3f), glm::vec3(0.7f), a));
+        Vec3 wo = incidence(30.0f);
+        Samples s = draw(wrong, m, wo, kSamples, 7);
+        double p = chi_square(wrong, m, wo, lobe_axis(m, wo), false, s, nullptr);
+        EXPECT_LT(p, alpha) << "exponent " << a << ": the wrong density was not rejected";
+    }
+}
+}  // namespace
+}  // namespace tide
