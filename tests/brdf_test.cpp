@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <random>
 #include <sstream>
 
 #include "cl/program.h"
@@ -331,6 +332,128 @@ TEST(BrdfChiSquare, RejectsTheLecturesPhongDensity) {
         Samples s = draw(wrong, m, wo, kSamples, 7);
         double p = chi_square(wrong, m, wo, lobe_axis(m, wo), false, s, nullptr);
         EXPECT_LT(p, alpha) << "exponent " << a << ": the wrong density was not rejected";
+    }
+}
+// All cases, delta models included, for the consistency and energy tests.
+std::vector<Case> all_cases() {
+    std::vector<Case> c = smooth_cases();
+    std::vector<Case> more = with_angles("mirror", mirror("m"));
+    c.insert(c.end(), more.begin(), more.end());
+    for (float ior : {1.5f, 1.0f / 1.5f}) {  // from outside, and from inside (total reflection)
+        more = with_angles("dielectric ior " + std::to_string(ior).substr(0, 4), dielectric("d", ior));
+        c.insert(c.end(), more.begin(), more.end());
+    }
+    more = with_angles("phong delta a=1e8", phong("p", glm::vec3(0.3f), glm::vec3(0.7f), 1e8f));
+    c.insert(c.end(), more.begin(), more.end());
+    return c;
+}
+
+// The sample record agrees with eval and pdf: weight = eval / pdf and pdf = pdf(wo, wi), 1e-3
+// relative, over 1e5 samples per case (non-delta lobes).
+TEST(BrdfConsistency, SampleWeightIsEvalOverPdf) {
+    for (const Case& c : smooth_cases()) {
+        BrdfParams m = params_of(c.material);
+        Samples s = draw(Device::get().program, m, incidence(c.degrees), 100000, 77);
+        int bad = 0;
+        for (size_t i = 0; i < s.pdf.size(); ++i) {
+            if (s.lobe[i] == 0 || (s.lobe[i] & TIDE_LOBE_DELTA)) continue;
+            bool ok = std::fabs(s.pdf[i] - s.pdf_again[i]) <= 1e-3f * s.pdf_again[i];
+            for (int k = 0; k < 3; ++k) {
+                float expect = s.eval[3 * i + k] / s.pdf[i];
+                ok = ok && std::fabs(s.weight[3 * i + k] - expect) <= 1e-3f * std::fabs(expect) + 1e-30f;
+            }
+            if (!ok && ++bad <= 3)
+                ADD_FAILURE() << c.label << " sample " << i << ": pdf " << s.pdf[i] << " vs "
+                              << s.pdf_again[i] << ", weight " << s.weight[3 * i] << " vs "
+                              << s.eval[3 * i] / s.pdf[i];
+        }
+        EXPECT_EQ(bad, 0) << c.label;
+    }
+}
+
+// Helmholtz reciprocity: f(wo, wi) = f(wi, wo) (f = eval / cos_i), 1e-4 relative, on random
+// pairs of directions above the horizon.
+TEST(BrdfReciprocity, EvalIsSymmetric) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    const int n = 20000;
+    std::vector<float> a, b;
+    for (int i = 0; i < n; ++i) {
+        for (std::vector<float>* v : {&a, &b}) {
+            float z = 0.02f + 0.98f * u(rng), r = std::sqrt(1.0f - z * z), phi = 2.0f * TIDE_PI * u(rng);
+            v->insert(v->end(), {r * std::cos(phi), r * std::sin(phi), z});
+        }
+    }
+    for (const Case& c : smooth_cases()) {
+        if (c.degrees != 0.0f) continue;  // directions are random: one case per material
+        BrdfParams m = params_of(c.material);
+        std::vector<float> fab, fba, pab, pba;
+        eval_device(Device::get().program, m, a, b, fab, pab);
+        eval_device(Device::get().program, m, b, a, fba, pba);
+        int bad = 0;
+        float peak = 0.0f;
+        for (float v : fab) peak = std::max(peak, v);
+        for (int i = 0; i < n; ++i)
+            for (int k = 0; k < 3; ++k) {
+                float f1 = fab[3 * i + k] / b[3 * i + 2], f2 = fba[3 * i + k] / a[3 * i + 2];
+                if (std::fabs(f1 - f2) > 1e-4f * std::max(f1, f2) + 1e-7f * peak && ++bad <= 3)
+                    ADD_FAILURE() << c.label << ": f(wo, wi) " << f1 << " f(wi, wo) " << f2;
+            }
+        EXPECT_EQ(bad, 0) << c.label;
+    }
+}
+
+// Energy: the directional albedo E[weight] (1M samples) is at most 1 + 3 standard errors for
+// every model, parameter and angle; lossless models (mirror, dielectric R + T, with the
+// refraction's 1 / eta^2 taken out) reach 1 within 3 standard errors; modified Phong with
+// kd + ks = 1 reaches kd + ks at normal incidence.
+TEST(BrdfEnergy, AlbedoNeverExceedsOne) {
+    double lo = 1e9, hi = 0.0;
+    for (const Case& c : all_cases()) {
+        BrdfParams m = params_of(c.material);
+        Samples s = draw(Device::get().program, m, incidence(c.degrees), kSamples, 99);
+        for (int k = 0; k < 3; ++k) {
+            double sum = 0.0, sq = 0.0;
+            for (size_t i = 0; i < s.pdf.size(); ++i) {
+                double w = s.weight[3 * i + k];
+                sum += w;
+                sq += w * w;
+            }
+            double n = s.pdf.size(), mean = sum / n;
+            double se = std::sqrt(std::max(0.0, sq / n - mean * mean) / (n - 1.0));
+            EXPECT_LE(mean, 1.0 + 3.0 * se + 1e-6) << c.label << " channel " << k;
+            bool lossless = m.type == TIDE_BRDF_MIRROR || m.type == TIDE_BRDF_DIELECTRIC;
+            bool phong_normal = m.type == TIDE_BRDF_PHONG && c.degrees == 0.0f;
+            if (lossless || phong_normal)
+                EXPECT_NEAR(mean, 1.0, 3.0 * se + 1e-5) << c.label << " channel " << k;
+            lo = std::min(lo, mean);
+            hi = std::max(hi, mean);
+        }
+    }
+    std::printf("directional albedo over all cases and channels: %.4f .. %.4f\n", lo, hi);
+}
+
+// Stability: 1e6 random (wo, wi, parameters) per model, a third of them within 1e-3 of the
+// horizon, exponents up to 1e6 and roughness down to 1e-4: no NaN, Inf or negative value.
+TEST(BrdfStability, NoNanInfOrNegativeOnHardInputs) {
+    Device& d = Device::get();
+    const uint32_t n = 1000000;
+    cl::Buffer out(d.ctx, CL_MEM_WRITE_ONLY, 4 * n);
+    std::vector<uint32_t> flags(n);
+    for (uint32_t type = 0; type < TIDE_BRDF_TYPES; ++type) {
+        cl::Kernel k(d.program, "stress_brdf");
+        k.setArg(0, type);
+        k.setArg(1, 31u + type);
+        k.setArg(2, n);
+        k.setArg(3, out);
+        d.q.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(pad(n)), cl::NDRange(64));
+        d.q.enqueueReadBuffer(out, CL_TRUE, 0, 4 * n, flags.data());
+        int bad[3] = {0, 0, 0};
+        for (uint32_t f : flags)
+            for (int b = 0; b < 3; ++b) bad[b] += (f >> b) & 1u;
+        EXPECT_EQ(bad[0], 0) << "type " << type << ": eval";
+        EXPECT_EQ(bad[1], 0) << "type " << type << ": pdf";
+        EXPECT_EQ(bad[2], 0) << "type " << type << ": sample";
     }
 }
 }  // namespace

@@ -8,6 +8,9 @@ oclgrind=$1 tide=$2 tests=$3 work=$4/oclgrind
 mkdir -p "$work"
 rm -f "$work"/*.log
 checks=(--data-races --uninitialized --check-api)
+# Oclgrind 21.10 (LLVM 13) cannot run the llvm.experimental.noalias.scope.decl intrinsic that
+# optimized inlining of by-value struct parameters produces: it checks unoptimized code.
+export OCLGRIND_BUILD_OPTIONS=-cl-opt-disable
 fail=0
 
 run() {  # name, then the command

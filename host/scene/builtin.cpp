@@ -79,21 +79,18 @@ Scene make_cornell_box() {
     return s;
 }
 
-Scene make_furnace(float albedo, float le) {
-    Scene s;
-    s.name = "furnace";
-    uint32_t m = s.add_material(lambert("furnace", vec3(albedo), vec3(le)));
-    // Icosphere: an icosahedron subdivided twice (320 triangles), wound to face inwards.
+namespace {
+void add_icosphere(Scene& s, vec3 center, float radius, int subdivisions, bool inward,
+                   uint32_t mat) {
     const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
-    std::vector<vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
-                           {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
-                           {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    std::vector<vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                           {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
     std::vector<std::array<int, 3>> f = {
-        {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+        {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
         {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-        {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+        {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
     for (vec3& p : v) p = glm::normalize(p);
-    for (int level = 0; level < 2; ++level) {
+    for (int level = 0; level < subdivisions; ++level) {
         std::map<std::pair<int, int>, int> mid;
         auto midpoint = [&](int a, int b) {
             auto key = std::minmax(a, b);
@@ -116,13 +113,60 @@ Scene make_furnace(float albedo, float le) {
     }
     for (const auto& tri : f) {
         vec3 a = v[tri[0]], b = v[tri[1]], c = v[tri[2]];
-        if (glm::dot(glm::cross(b - a, c - a), a + b + c) > 0.0f) std::swap(b, c);  // inwards
-        s.add_triangle(a, b, c, m);
+        bool out = glm::dot(glm::cross(b - a, c - a), a + b + c) > 0.0f;
+        if (out == inward) std::swap(b, c);
+        s.add_triangle(center + radius * a, center + radius * b, center + radius * c, mat);
     }
+}
+}  // namespace
+
+Scene make_furnace(float albedo, float le) {
+    Scene s;
+    s.name = "furnace";
+    uint32_t m = s.add_material(lambert("furnace", vec3(albedo), vec3(le)));
+    add_icosphere(s, vec3(0.0f), 1.0f, 2, true, m);  // 320 triangles, facing inwards
     s.camera.position = vec3(0.0f);
     s.camera.target = vec3(0, 0, 1);
     s.camera.vfov_deg = 60.0f;
     s.width = s.height = 64;
+    return s;
+}
+
+Scene make_gallery() {
+    Scene s;
+    s.name = "gallery";
+    uint32_t floor = s.add_material(lambert("floor", vec3(0.45f)));
+    uint32_t wall = s.add_material(lambert("wall", vec3(0.6f)));
+    uint32_t light = s.add_material(lambert("light", vec3(0.0f), vec3(5.0f)));
+    s.add_quad(vec3(-12, 0, -8), vec3(-12, 0, 8), vec3(12, 0, 8), vec3(12, 0, -8), floor);
+    s.add_quad(vec3(-12, 0, 4), vec3(-12, 10, 4), vec3(12, 10, 4), vec3(12, 0, 4), wall);
+    // One area light above the spheres, facing down.
+    s.add_quad(vec3(-4, 7, -3), vec3(4, 7, -3), vec3(4, 7, 2), vec3(-4, 7, 2), light);
+    // Back row: the lecture's Blinn-Phong series on gold, exponents 1 .. 50000.
+    const float exps[] = {1, 10, 50, 500, 50000};
+    for (int i = 0; i < 5; ++i) {
+        uint32_t m = s.add_material(
+            blinn_phong("blinn-phong " + std::to_string(int(exps[i])), metal("gold"), exps[i]));
+        add_icosphere(s, vec3(4.4f - 2.2f * i, 1.0f, 1.5f), 1.0f, 4, false, m);  // left to right
+    }
+    // Front row: one sphere per model.
+    std::vector<SceneMaterial> front = {
+        lambert("lambert", vec3(0.7f, 0.2f, 0.2f)),
+        mirror("mirror"),
+        dielectric("glass", 1.5f),
+        phong("modified phong", vec3(0.2f, 0.3f, 0.6f), vec3(0.4f), 100.0f),
+        rough_conductor("ggx copper", metal("copper"), 0.15f, 0.15f),
+        rough_conductor("beckmann aniso aluminium", metal("aluminium"), 0.05f, 0.4f, true),
+        plastic("plastic", vec3(0.1f, 0.5f, 0.2f), 1.5f),
+        rough_plastic("rough plastic", vec3(0.6f, 0.5f, 0.1f), 1.5f, 0.2f)};
+    for (size_t i = 0; i < front.size(); ++i)
+        add_icosphere(s, vec3(5.25f - 1.5f * i, 0.65f, -1.2f), 0.65f, 4, false,
+                      s.add_material(front[i]));
+    s.camera.position = vec3(0, 4.2f, -11.5f);
+    s.camera.target = vec3(0, 0.9f, 0);
+    s.camera.vfov_deg = 32.0f;
+    s.width = 768;
+    s.height = 384;
     return s;
 }
 
@@ -133,6 +177,10 @@ std::vector<std::string> builtin_scene_names() {
 bool make_builtin(const std::string& name, Scene& out) {
     if (name == "cornell") {
         out = make_cornell_box();
+        return true;
+    }
+    if (name == "gallery") {
+        out = make_gallery();
         return true;
     }
     if (name == "furnace") {

@@ -14,6 +14,10 @@ Scene make_cornell_box();
 // Lambertian albedo `albedo`. Every pixel converges to le / (1 - albedo).
 Scene make_furnace(float albedo, float le);
 
+// Material gallery: one sphere per BRDF model, and the lecture's Blinn-Phong series (exponents
+// 1, 10, 50, 500, 50000 on gold) under one area light.
+Scene make_gallery();
+
 std::vector<std::string> builtin_scene_names();
 // Fills `out` with the built-in scene `name`; false when there is none of that name.
 bool make_builtin(const std::string& name, Scene& out);

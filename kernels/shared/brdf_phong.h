@@ -24,17 +24,22 @@ TIDE_FN float phong_spec_prob(BrdfParams m) {
 }
 TIDE_FN int phong_is_delta(BrdfParams m) { return m.exponent >= TIDE_PHONG_DELTA_EXPONENT; }
 
-// cos^a(alpha) for wi within 90 degrees of r, else 0; sin^2 from a cross product, exact near r.
-TIDE_FN float phong_lobe(float a, Vec3 r, Vec3 wi) {
-    Vec3 x = v_cross(wi, r);
-    return v_dot(wi, r) > 0.0f ? pow_cos(v_length2(x), a) : 0.0f;
+// cos^a(alpha), alpha the angle between wi and reflect(wo), or 0 beyond 90 degrees; sin^2
+// from a cross product, exact near the mirror direction. Symmetric in (wo, wi), also in
+// rounding: the pair is put in a canonical order first, so eval is exactly reciprocal.
+TIDE_FN float phong_lobe(float a, Vec3 wo, Vec3 wi) {
+    int swap = wi.z > wo.z || (wi.z == wo.z && wi.x > wo.x);
+    Vec3 p = swap ? vec3(wi.x, wi.y, wi.z) : vec3(wo.x, wo.y, wo.z);
+    Vec3 q = swap ? vec3(wo.x, wo.y, wo.z) : vec3(wi.x, wi.y, wi.z);
+    Vec3 r = reflect_z(p);
+    return v_dot(q, r) > 0.0f ? pow_cos(v_length2(v_cross(q, r)), a) : 0.0f;
 }
 
 TIDE_FN Vec3 phong_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
     if (wo.z <= 0.0f || wi.z <= 0.0f) return vec3(0.0f, 0.0f, 0.0f);
     float a = m.exponent;
     float spec = phong_is_delta(m) ? 0.0f
-                                   : (a + 2.0f) * (0.5f * TIDE_INV_PI) * phong_lobe(a, reflect_z(wo), wi);
+                                   : (a + 2.0f) * (0.5f * TIDE_INV_PI) * phong_lobe(a, wo, wi);
     return v_scale(v_add(v_scale(m.kd, TIDE_INV_PI), v_scale(m.ks, spec)), wi.z);
 }
 
@@ -43,7 +48,7 @@ TIDE_FN float phong_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
     float a = m.exponent, ps = phong_spec_prob(m);
     float spec = phong_is_delta(m)
                      ? 0.0f
-                     : TIDE_PHONG_PDF_NORM(a) * (0.5f * TIDE_INV_PI) * phong_lobe(a, reflect_z(wo), wi);
+                     : TIDE_PHONG_PDF_NORM(a) * (0.5f * TIDE_INV_PI) * phong_lobe(a, wo, wi);
     return ps * spec + (1.0f - ps) * wi.z * TIDE_INV_PI;
 }
 
