@@ -1,4 +1,5 @@
-// shade_rough_plastic: the shade stage for TIDE_BRDF_ROUGH_PLASTIC materials (see shade_surface.inc).
+// shade_rough_plastic: the shade stage for TIDE_BRDF_ROUGH_PLASTIC materials (see
+// shade_surface.inc).
 #include "shared/shade_common.h"
 #define TIDE_SHADE_KERNEL shade_rough_plastic
 #define TIDE_SHADE_TYPE TIDE_BRDF_ROUGH_PLASTIC

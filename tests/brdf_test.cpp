@@ -31,7 +31,7 @@ struct Device {
         return d;
     }
 
-private:
+  private:
     Device() {
         info = test::device();
         ctx = cl::Context(info.device);
@@ -44,6 +44,9 @@ private:
         wrong_phong = build_program_source(ctx, info.device, src, "-DTIDE_TEST_WRONG_PHONG_PDF");
     }
 };
+
+// BrdfParams is a kernel argument here: its layout must match OpenCL's (Vec3 is 5 floats).
+static_assert(sizeof(BrdfParams) == 2 * 4 + 4 * 20 + 4 * 4, "BrdfParams layout");
 
 BrdfParams params_of(const SceneMaterial& s) {
     BrdfParams m{};
@@ -70,7 +73,9 @@ struct Samples {
     std::vector<uint32_t> lobe;
 };
 
-size_t pad(size_t n) { return (n + 63) / 64 * 64; }
+size_t pad(size_t n) {
+    return (n + 63) / 64 * 64;
+}
 
 Samples draw(const cl::Program& prog, const BrdfParams& m, Vec3 wo, uint32_t n, uint32_t seed) {
     Device& d = Device::get();
@@ -154,7 +159,8 @@ double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 ax
         }
         w *= 2.0 * M_PI / (P * nb);
         double c = 1.0 - r, st = std::sqrt(std::max(0.0, r * (2.0 - r)));
-        d = frame_to_world(fr, vec3(float(st * std::cos(phi)), float(st * std::sin(phi)), float(c)));
+        d = frame_to_world(fr,
+                           vec3(float(st * std::cos(phi)), float(st * std::sin(phi)), float(c)));
     };
     // From a binned direction to wi and the Jacobian dwi / d(binned).
     auto to_wi = [&](Vec3 d, Vec3& wi) {
@@ -205,7 +211,8 @@ double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 ax
             if (why)
                 *why = "sample " + std::to_string(i) + " where pdf(wo, wi) is 0 (sampled pdf " +
                        std::to_string(s.pdf[i]) + ", wi " + std::to_string(s.wi[3 * i]) + " " +
-                       std::to_string(s.wi[3 * i + 1]) + " " + std::to_string(s.wi[3 * i + 2]) + ")";
+                       std::to_string(s.wi[3 * i + 1]) + " " + std::to_string(s.wi[3 * i + 2]) +
+                       ")";
             return -1.0;
         }
         Vec3 w = vec3(s.wi[3 * i], s.wi[3 * i + 1], s.wi[3 * i + 2]);
@@ -229,13 +236,15 @@ double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 ax
     for (int b = 0; b < R * P; ++b) {
         if (expected[b] < 5.0) {
             if (std::getenv("TIDE_CHI2_POOL") && observed[b] > expected[b] + 3)
-                std::printf("  pool bin k=%d j=%d E=%.2f O=%.0f\n", b / P, b % P, expected[b], observed[b]);
+                std::printf("  pool bin k=%d j=%d E=%.2f O=%.0f\n", b / P, b % P, expected[b],
+                            observed[b]);
             pool_e += expected[b];
             pool_o += observed[b];
         } else {
             double c = (observed[b] - expected[b]) * (observed[b] - expected[b]) / expected[b];
             if (std::getenv("TIDE_CHI2_DEBUG") && c > 9.0 && std::getenv("TIDE_CHI2_BINS"))
-                std::printf("  bin k=%d j=%d O=%.0f E=%.1f\n", b / P, b % P, observed[b], expected[b]);
+                std::printf("  bin k=%d j=%d O=%.0f E=%.1f\n", b / P, b % P, observed[b],
+                            expected[b]);
             chi2 += c;
             ++dof;
         }
@@ -247,7 +256,8 @@ double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 ax
     }
     if (why) *why = "chi2 " + std::to_string(chi2) + " dof " + std::to_string(dof);
     if (dof < 1) return 1.0;
-    double k = dof, z = (std::cbrt(chi2 / k) - (1.0 - 2.0 / (9.0 * k))) / std::sqrt(2.0 / (9.0 * k));
+    double k = dof,
+           z = (std::cbrt(chi2 / k) - (1.0 - 2.0 / (9.0 * k))) / std::sqrt(2.0 / (9.0 * k));
     return 0.5 * std::erfc(z / std::sqrt(2.0));
 }
 
@@ -277,7 +287,8 @@ std::vector<Case> smooth_cases() {
         add(with_angles("phong a=" + e, phong("p", glm::vec3(0.3f), glm::vec3(0.7f), a)));
         add(with_angles("blinn-phong gold a=" + e, blinn_phong("b", metal("gold"), a)));
     }
-    add(with_angles("blinn-phong copper exact a=50", blinn_phong("b", metal("copper"), 50.0f, true)));
+    add(with_angles("blinn-phong copper exact a=50",
+                    blinn_phong("b", metal("copper"), 50.0f, true)));
     for (float r : {0.01f, 0.1f, 0.5f, 1.0f}) {
         std::string e = std::to_string(r).substr(0, 4);
         add(with_angles("ggx a=" + e, rough_conductor("g", metal("silver"), r, r)));
@@ -285,7 +296,8 @@ std::vector<Case> smooth_cases() {
         add(with_angles("rough plastic a=" + e, rough_plastic("r", glm::vec3(0.5f), 1.5f, r)));
     }
     add(with_angles("ggx aniso 0.05x0.5", rough_conductor("g", metal("gold"), 0.05f, 0.5f)));
-    add(with_angles("beckmann aniso 0.5x0.05", rough_conductor("k", metal("iron"), 0.5f, 0.05f, true)));
+    add(with_angles("beckmann aniso 0.5x0.05",
+                    rough_conductor("k", metal("iron"), 0.5f, 0.05f, true)));
     add(with_angles("plastic", plastic("s", glm::vec3(0.6f), 1.5f)));
     return c;
 }
@@ -310,7 +322,8 @@ TEST(BrdfChiSquare, SamplesFollowPdf) {
         Vec3 wo = incidence(cases[i].degrees);
         Samples s = draw(Device::get().program, m, wo, kSamples, 1000 + i);
         std::string why;
-        double p = chi_square(Device::get().program, m, wo, lobe_axis(m, wo), half_space(m), s, &why);
+        double p =
+            chi_square(Device::get().program, m, wo, lobe_axis(m, wo), half_space(m), s, &why);
         EXPECT_GE(p, alpha) << cases[i].label << ": p " << p << " (" << why << ")";
         if (p < min_p) {
             min_p = p;
@@ -340,7 +353,8 @@ std::vector<Case> all_cases() {
     std::vector<Case> more = with_angles("mirror", mirror("m"));
     c.insert(c.end(), more.begin(), more.end());
     for (float ior : {1.5f, 1.0f / 1.5f}) {  // from outside, and from inside (total reflection)
-        more = with_angles("dielectric ior " + std::to_string(ior).substr(0, 4), dielectric("d", ior));
+        more =
+            with_angles("dielectric ior " + std::to_string(ior).substr(0, 4), dielectric("d", ior));
         c.insert(c.end(), more.begin(), more.end());
     }
     more = with_angles("phong delta a=1e8", phong("p", glm::vec3(0.3f), glm::vec3(0.7f), 1e8f));
@@ -360,7 +374,8 @@ TEST(BrdfConsistency, SampleWeightIsEvalOverPdf) {
             bool ok = std::fabs(s.pdf[i] - s.pdf_again[i]) <= 1e-3f * s.pdf_again[i];
             for (int k = 0; k < 3; ++k) {
                 float expect = s.eval[3 * i + k] / s.pdf[i];
-                ok = ok && std::fabs(s.weight[3 * i + k] - expect) <= 1e-3f * std::fabs(expect) + 1e-30f;
+                ok = ok &&
+                     std::fabs(s.weight[3 * i + k] - expect) <= 1e-3f * std::fabs(expect) + 1e-30f;
             }
             if (!ok && ++bad <= 3)
                 ADD_FAILURE() << c.label << " sample " << i << ": pdf " << s.pdf[i] << " vs "
@@ -380,7 +395,8 @@ TEST(BrdfReciprocity, EvalIsSymmetric) {
     std::vector<float> a, b;
     for (int i = 0; i < n; ++i) {
         for (std::vector<float>* v : {&a, &b}) {
-            float z = 0.02f + 0.98f * u(rng), r = std::sqrt(1.0f - z * z), phi = 2.0f * TIDE_PI * u(rng);
+            float z = 0.02f + 0.98f * u(rng), r = std::sqrt(1.0f - z * z),
+                  phi = 2.0f * TIDE_PI * u(rng);
             v->insert(v->end(), {r * std::cos(phi), r * std::sin(phi), z});
         }
     }

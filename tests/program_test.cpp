@@ -42,7 +42,8 @@ TEST(Program, BuildErrorNamesFileAndLine) {
     DeviceInfo dev = test::device();
     cl::Context ctx(dev.device);
     try {
-        build_program(ctx, dev.device, {"shade_lambert.cl"}, "-DTIDE_LIGHT_POW2=1u -DTIDE_MISS_TYPE=0u");
+        build_program(ctx, dev.device, {"shade_lambert.cl"},
+                      "-DTIDE_LIGHT_POW2=1u -DTIDE_MISS_TYPE=0u");
         ADD_FAILURE() << "the broken program built";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("kernels/shared/sampling.h:3:"), std::string::npos)

@@ -24,7 +24,9 @@ enum class Stage {
 constexpr int kStageCount = 13;
 constexpr int kShadeStages = 8;
 
-constexpr Stage stage_at(int i) { return static_cast<Stage>(i); }
+constexpr Stage stage_at(int i) {
+    return static_cast<Stage>(i);
+}
 // The shade stage of BRDF type t (TIDE_BRDF_*).
 constexpr Stage shade_stage(uint32_t brdf_type) {
     return static_cast<Stage>(static_cast<int>(Stage::ShadeLambert) + static_cast<int>(brdf_type));
@@ -34,10 +36,13 @@ constexpr bool is_shade_stage(Stage s) {
 }
 
 constexpr const char* stage_name(Stage s) {
-    constexpr const char* names[] = {
-        "generate",   "extend",          "shade_lambert",         "shade_mirror",
-        "shade_dielectric", "shade_phong", "shade_blinn_phong", "shade_rough_conductor",
-        "shade_plastic", "shade_rough_plastic", "compact", "connect", "accumulate"};
+    constexpr const char* names[] = {"generate",          "extend",
+                                     "shade_lambert",     "shade_mirror",
+                                     "shade_dielectric",  "shade_phong",
+                                     "shade_blinn_phong", "shade_rough_conductor",
+                                     "shade_plastic",     "shade_rough_plastic",
+                                     "compact",           "connect",
+                                     "accumulate"};
     return names[static_cast<int>(s)];
 }
 }  // namespace tide

@@ -36,8 +36,7 @@ Scene make_cornell_box() {
     uint32_t white = s.add_material(lambert("white", {0.725f, 0.71f, 0.68f}));
     uint32_t red = s.add_material(lambert("red", {0.63f, 0.065f, 0.05f}));
     uint32_t green = s.add_material(lambert("green", {0.14f, 0.45f, 0.091f}));
-    uint32_t light =
-        s.add_material(lambert("light", {0.78f, 0.78f, 0.78f}, {17.0f, 12.0f, 4.0f}));
+    uint32_t light = s.add_material(lambert("light", {0.78f, 0.78f, 0.78f}, {17.0f, 12.0f, 4.0f}));
     const vec3 room(278.0f, 274.4f, 279.6f);
     auto wall = [&](std::array<vec3, 4> q, uint32_t m) { add_oriented_quad(s, q, room, true, m); };
     wall({vec3(552.8f, 0, 0), vec3(0, 0, 0), vec3(0, 0, 559.2f), vec3(549.6f, 0, 559.2f)}, white);
@@ -83,12 +82,13 @@ namespace {
 void add_icosphere(Scene& s, vec3 center, float radius, int subdivisions, bool inward,
                    uint32_t mat) {
     const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
-    std::vector<vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                           {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    std::vector<vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                           {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                           {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
     std::vector<std::array<int, 3>> f = {
-        {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+        {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
         {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-        {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+        {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
     for (vec3& p : v) p = glm::normalize(p);
     for (int level = 0; level < subdivisions; ++level) {
         std::map<std::pair<int, int>, int> mid;

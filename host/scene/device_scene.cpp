@@ -10,8 +10,8 @@ namespace tide {
 std::string DeviceScene::build_options() const {
     uint32_t pow2 = 1;
     while (pow2 < lights.count) pow2 <<= 1;
-    return "-DTIDE_LIGHT_POW2=" + std::to_string(pow2) + "u -DTIDE_MISS_TYPE=" +
-           std::to_string(brdf_types.front()) + "u";
+    return "-DTIDE_LIGHT_POW2=" + std::to_string(pow2) +
+           "u -DTIDE_MISS_TYPE=" + std::to_string(brdf_types.front()) + "u";
 }
 
 DeviceScene prepare_scene(const Scene& scene) {
@@ -25,7 +25,9 @@ DeviceScene prepare_scene(const Scene& scene) {
         const SceneMaterial& m = scene.materials[i];
         if (m.type >= TIDE_BRDF_TYPES)
             throw Error("material '" + m.name + "': unknown BRDF type " + std::to_string(m.type));
-        auto set = [&](uint32_t field, float v) { TIDE_SOA(d.materials, d.material_count, field, i) = v; };
+        auto set = [&](uint32_t field, float v) {
+            TIDE_SOA(d.materials, d.material_count, field, i) = v;
+        };
         for (uint32_t c = 0; c < 3; ++c) {
             set(TIDE_MAT_ALBEDO + c, m.albedo[c]);
             set(TIDE_MAT_EMIT + c, m.emission[c]);

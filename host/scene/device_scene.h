@@ -19,13 +19,13 @@ static_assert(sizeof(Counters) == 16, "Counters layout differs between C++ and O
 
 struct DeviceScene {
     Bvh bvh;
-    std::vector<uint32_t> tri_material;  // leaf order
-    std::vector<float> materials;        // TIDE_MAT_FIELDS x material count, field-major
-    std::vector<uint32_t> material_type; // type | flags << 8, per material
+    std::vector<uint32_t> tri_material;   // leaf order
+    std::vector<float> materials;         // TIDE_MAT_FIELDS x material count, field-major
+    std::vector<uint32_t> material_type;  // type | flags << 8, per material
     uint32_t material_count = 0;
-    std::vector<uint32_t> brdf_types;    // the BRDF types present, ascending
-    std::vector<float> light_table;  // TIDE_LIGHT_FIELDS x light count, field-major
-    std::vector<float> light_cdf;    // by area, last entry 1
+    std::vector<uint32_t> brdf_types;  // the BRDF types present, ascending
+    std::vector<float> light_table;    // TIDE_LIGHT_FIELDS x light count, field-major
+    std::vector<float> light_cdf;      // by area, last entry 1
     LightInfo lights{};
     double build_seconds = 0.0;  // BVH build time
 

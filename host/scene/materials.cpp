@@ -43,11 +43,16 @@ Metal metal(const std::string& name) {
     // F0: the lecture's Schlick reflectances. eta, k: RGB (about 650, 550, 450 nm) complex
     // indices of refraction, the values Mitsuba's named conductors reduce to (Fe from
     // refractiveindex.info tables at the same wavelengths).
-    if (name == "iron") return {{0.56f, 0.57f, 0.58f}, {2.87f, 2.92f, 2.54f}, {3.09f, 2.93f, 2.74f}};
-    if (name == "copper") return {{0.95f, 0.64f, 0.54f}, {0.200f, 0.924f, 1.102f}, {3.912f, 2.452f, 2.142f}};
-    if (name == "gold") return {{1.00f, 0.71f, 0.29f}, {0.143f, 0.374f, 1.442f}, {3.983f, 2.385f, 1.603f}};
-    if (name == "aluminium") return {{0.91f, 0.92f, 0.92f}, {1.657f, 0.880f, 0.521f}, {9.224f, 6.270f, 4.837f}};
-    if (name == "silver") return {{0.95f, 0.93f, 0.88f}, {0.155f, 0.117f, 0.138f}, {4.828f, 3.122f, 2.147f}};
+    if (name == "iron")
+        return {{0.56f, 0.57f, 0.58f}, {2.87f, 2.92f, 2.54f}, {3.09f, 2.93f, 2.74f}};
+    if (name == "copper")
+        return {{0.95f, 0.64f, 0.54f}, {0.200f, 0.924f, 1.102f}, {3.912f, 2.452f, 2.142f}};
+    if (name == "gold")
+        return {{1.00f, 0.71f, 0.29f}, {0.143f, 0.374f, 1.442f}, {3.983f, 2.385f, 1.603f}};
+    if (name == "aluminium")
+        return {{0.91f, 0.92f, 0.92f}, {1.657f, 0.880f, 0.521f}, {9.224f, 6.270f, 4.837f}};
+    if (name == "silver")
+        return {{0.95f, 0.93f, 0.88f}, {0.155f, 0.117f, 0.138f}, {4.828f, 3.122f, 2.147f}};
     throw Error("unknown metal '" + name + "' (iron, copper, gold, aluminium, silver)");
 }
 

@@ -5,7 +5,8 @@
 #include "scene/scene.h"
 
 namespace tide {
-SceneMaterial lambert(const std::string& name, glm::vec3 albedo, glm::vec3 emission = glm::vec3(0.0f));
+SceneMaterial lambert(const std::string& name, glm::vec3 albedo,
+                      glm::vec3 emission = glm::vec3(0.0f));
 SceneMaterial mirror(const std::string& name, glm::vec3 tint = glm::vec3(1.0f));
 SceneMaterial dielectric(const std::string& name, float ior);
 // Modified Phong; kd + ks <= 1 per channel for energy conservation.

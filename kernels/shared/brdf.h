@@ -16,39 +16,59 @@
 
 TIDE_FN Vec3 brdf_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
     switch (m.type) {
-        case TIDE_BRDF_LAMBERT: return lambert_eval(m, wo, wi);
-        case TIDE_BRDF_PHONG: return phong_eval(m, wo, wi);
-        case TIDE_BRDF_BLINN_PHONG: return blinn_phong_eval(m, wo, wi);
-        case TIDE_BRDF_ROUGH_CONDUCTOR: return rough_conductor_eval(m, wo, wi);
+        case TIDE_BRDF_LAMBERT:
+            return lambert_eval(m, wo, wi);
+        case TIDE_BRDF_PHONG:
+            return phong_eval(m, wo, wi);
+        case TIDE_BRDF_BLINN_PHONG:
+            return blinn_phong_eval(m, wo, wi);
+        case TIDE_BRDF_ROUGH_CONDUCTOR:
+            return rough_conductor_eval(m, wo, wi);
         case TIDE_BRDF_PLASTIC:
-        case TIDE_BRDF_ROUGH_PLASTIC: return plastic_eval(m, wo, wi);
-        default: return vec3(0.0f, 0.0f, 0.0f);  // mirror, dielectric: delta lobes only
+        case TIDE_BRDF_ROUGH_PLASTIC:
+            return plastic_eval(m, wo, wi);
+        default:
+            return vec3(0.0f, 0.0f, 0.0f);  // mirror, dielectric: delta lobes only
     }
 }
 
 TIDE_FN float brdf_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
     switch (m.type) {
-        case TIDE_BRDF_LAMBERT: return lambert_pdf(m, wo, wi);
-        case TIDE_BRDF_PHONG: return phong_pdf(m, wo, wi);
-        case TIDE_BRDF_BLINN_PHONG: return blinn_phong_pdf(m, wo, wi);
-        case TIDE_BRDF_ROUGH_CONDUCTOR: return rough_conductor_pdf(m, wo, wi);
+        case TIDE_BRDF_LAMBERT:
+            return lambert_pdf(m, wo, wi);
+        case TIDE_BRDF_PHONG:
+            return phong_pdf(m, wo, wi);
+        case TIDE_BRDF_BLINN_PHONG:
+            return blinn_phong_pdf(m, wo, wi);
+        case TIDE_BRDF_ROUGH_CONDUCTOR:
+            return rough_conductor_pdf(m, wo, wi);
         case TIDE_BRDF_PLASTIC:
-        case TIDE_BRDF_ROUGH_PLASTIC: return plastic_pdf(m, wo, wi);
-        default: return 0.0f;
+        case TIDE_BRDF_ROUGH_PLASTIC:
+            return plastic_pdf(m, wo, wi);
+        default:
+            return 0.0f;
     }
 }
 
 TIDE_FN BrdfSample brdf_sample(BrdfParams m, Vec3 wo, float u1, float u2, float u3) {
     switch (m.type) {
-        case TIDE_BRDF_LAMBERT: return lambert_sample(m, wo, u1, u2);
-        case TIDE_BRDF_MIRROR: return mirror_sample(m, wo);
-        case TIDE_BRDF_DIELECTRIC: return dielectric_sample(m, wo, u3);
-        case TIDE_BRDF_PHONG: return phong_sample(m, wo, u1, u2, u3);
-        case TIDE_BRDF_BLINN_PHONG: return blinn_phong_sample(m, wo, u1, u2);
-        case TIDE_BRDF_ROUGH_CONDUCTOR: return rough_conductor_sample(m, wo, u1, u2);
+        case TIDE_BRDF_LAMBERT:
+            return lambert_sample(m, wo, u1, u2);
+        case TIDE_BRDF_MIRROR:
+            return mirror_sample(m, wo);
+        case TIDE_BRDF_DIELECTRIC:
+            return dielectric_sample(m, wo, u3);
+        case TIDE_BRDF_PHONG:
+            return phong_sample(m, wo, u1, u2, u3);
+        case TIDE_BRDF_BLINN_PHONG:
+            return blinn_phong_sample(m, wo, u1, u2);
+        case TIDE_BRDF_ROUGH_CONDUCTOR:
+            return rough_conductor_sample(m, wo, u1, u2);
         case TIDE_BRDF_PLASTIC:
-        case TIDE_BRDF_ROUGH_PLASTIC: return plastic_sample(m, wo, u1, u2, u3);
-        default: return brdf_sample_none();
+        case TIDE_BRDF_ROUGH_PLASTIC:
+            return plastic_sample(m, wo, u1, u2, u3);
+        default:
+            return brdf_sample_none();
     }
 }
 
@@ -57,5 +77,7 @@ TIDE_FN int brdf_has_smooth_lobe(uint type) {
     return type != TIDE_BRDF_MIRROR && type != TIDE_BRDF_DIELECTRIC;
 }
 // Whether light passes through (the shading normal must not be flipped to face wo).
-TIDE_FN int brdf_is_transmissive(uint type) { return type == TIDE_BRDF_DIELECTRIC; }
+TIDE_FN int brdf_is_transmissive(uint type) {
+    return type == TIDE_BRDF_DIELECTRIC;
+}
 #endif

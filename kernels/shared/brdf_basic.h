@@ -17,7 +17,7 @@ TIDE_FN float lambert_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
 TIDE_FN BrdfSample lambert_sample(BrdfParams m, Vec3 wo, float u1, float u2) {
     BrdfSample s = brdf_sample_none();
     int uniform = (m.flags & TIDE_BRDF_F_UNIFORM) != 0u;
-    s.wi = uniform ? sample_uniform_hemisphere(u1, u2) : sample_cosine_hemisphere(u1, u2);
+    s.wi = v_select(uniform, sample_uniform_hemisphere(u1, u2), sample_cosine_hemisphere(u1, u2));
     s.pdf = lambert_pdf(m, wo, s.wi);
     if (s.pdf > 0.0f) {
         s.weight = v_scale(lambert_eval(m, wo, s.wi), 1.0f / s.pdf);

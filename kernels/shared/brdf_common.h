@@ -8,18 +8,19 @@
 // Models (BRDF types). Each type present in a scene gets its own shade kernel.
 #define TIDE_BRDF_LAMBERT 0u
 #define TIDE_BRDF_MIRROR 1u
-#define TIDE_BRDF_DIELECTRIC 2u     // smooth glass: exact Fresnel, total internal reflection
-#define TIDE_BRDF_PHONG 3u          // modified Phong (Lafortune and Willems 1994)
-#define TIDE_BRDF_BLINN_PHONG 4u    // microfacet: Blinn-Phong D, Cook-Torrance G, Fresnel F
-#define TIDE_BRDF_ROUGH_CONDUCTOR 5u // microfacet: GGX or Beckmann D, Smith G
-#define TIDE_BRDF_PLASTIC 6u        // diffuse base under a smooth dielectric coat
-#define TIDE_BRDF_ROUGH_PLASTIC 7u  // diffuse base under a GGX dielectric coat
+#define TIDE_BRDF_DIELECTRIC 2u       // smooth glass: exact Fresnel, total internal reflection
+#define TIDE_BRDF_PHONG 3u            // modified Phong (Lafortune and Willems 1994)
+#define TIDE_BRDF_BLINN_PHONG 4u      // microfacet: Blinn-Phong D, Cook-Torrance G, Fresnel F
+#define TIDE_BRDF_ROUGH_CONDUCTOR 5u  // microfacet: GGX or Beckmann D, Smith G
+#define TIDE_BRDF_PLASTIC 6u          // diffuse base under a smooth dielectric coat
+#define TIDE_BRDF_ROUGH_PLASTIC 7u    // diffuse base under a GGX dielectric coat
 #define TIDE_BRDF_TYPES 8u
 
 // Flags (the bits above the type in a material's type word).
-#define TIDE_BRDF_F_UNIFORM 1u    // Lambert: uniform instead of cosine-weighted sampling
-#define TIDE_BRDF_F_BECKMANN 2u   // rough conductor: Beckmann instead of GGX
-#define TIDE_BRDF_F_CONDUCTOR 4u  // microfacet metals: exact conductor Fresnel (eta, k), not Schlick
+#define TIDE_BRDF_F_UNIFORM 1u   // Lambert: uniform instead of cosine-weighted sampling
+#define TIDE_BRDF_F_BECKMANN 2u  // rough conductor: Beckmann instead of GGX
+#define TIDE_BRDF_F_CONDUCTOR \
+    4u  // microfacet metals: exact conductor Fresnel (eta, k), not Schlick
 
 // Lobes of a sample.
 #define TIDE_LOBE_REFLECT 1u
@@ -31,12 +32,12 @@
 
 typedef struct {
     uint type, flags;
-    Vec3 kd;        // diffuse albedo (Lambert, Phong, plastic base)
-    Vec3 ks;        // specular: mirror tint, Phong ks, Schlick F0
-    Vec3 eta, k;    // conductor complex index of refraction per channel
-    float exponent; // Phong and Blinn-Phong exponent
-    float ax, ay;   // microfacet roughness along the tangent and the bitangent
-    float ior;      // dielectric and plastic coat: inside over outside
+    Vec3 kd;         // diffuse albedo (Lambert, Phong, plastic base)
+    Vec3 ks;         // specular: mirror tint, Phong ks, Schlick F0
+    Vec3 eta, k;     // conductor complex index of refraction per channel
+    float exponent;  // Phong and Blinn-Phong exponent
+    float ax, ay;    // microfacet roughness along the tangent and the bitangent
+    float ior;       // dielectric and plastic coat: inside over outside
 } BrdfParams;
 
 typedef struct {
@@ -57,10 +58,18 @@ TIDE_FN BrdfSample brdf_sample_none(void) {
     return s;
 }
 
-TIDE_FN Vec3 reflect_z(Vec3 w) { return vec3(-w.x, -w.y, w.z); }
-TIDE_FN float luminance(Vec3 c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
-TIDE_FN float clamp01(float x) { return fmin(fmax(x, 0.0f), 1.0f); }
-TIDE_FN float safe_sqrt(float x) { return fast_sqrt(fmax(x, 0.0f)); }
+TIDE_FN Vec3 reflect_z(Vec3 w) {
+    return vec3(-w.x, -w.y, w.z);
+}
+TIDE_FN float luminance(Vec3 c) {
+    return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
+}
+TIDE_FN float clamp01(float x) {
+    return fmin(fmax(x, 0.0f), 1.0f);
+}
+TIDE_FN float safe_sqrt(float x) {
+    return fast_sqrt(fmax(x, 0.0f));
+}
 
 // log(1 - x) for x in [0, 1), accurate for tiny x (huge Phong exponents): a series below 1e-2
 // (error < x^5 / 5), the plain form above. No full-precision library calls, so stage kernels
@@ -76,7 +85,9 @@ TIDE_FN float one_minus_exp(float y) {
     return y > -1e-2f ? series : 1.0f - fast_exp(y);
 }
 // c^a for c = cos(theta) given sin^2(theta): exp(a/2 log(1 - sin^2)), stable for huge a.
-TIDE_FN float pow_cos(float sin2, float a) { return fast_exp(0.5f * a * log_one_minus(sin2)); }
+TIDE_FN float pow_cos(float sin2, float a) {
+    return fast_exp(0.5f * a * log_one_minus(sin2));
+}
 
 // Exact Fresnel reflectance of a dielectric for unpolarised light. eta = inside / outside;
 // cos_i < 0 means the ray arrives from inside. Total internal reflection gives 1.
@@ -119,7 +130,7 @@ TIDE_FN Vec3 fresnel_schlick(Vec3 f0, float cos_i) {
 
 // The metal Fresnel term of a material: exact with (eta, k) or Schlick with ks as F0.
 TIDE_FN Vec3 fresnel_metal(BrdfParams m, float cos_i) {
-    return (m.flags & TIDE_BRDF_F_CONDUCTOR) ? fresnel_conductor(cos_i, m.eta, m.k)
-                                             : fresnel_schlick(m.ks, cos_i);
+    return v_select((m.flags & TIDE_BRDF_F_CONDUCTOR) != 0u, fresnel_conductor(cos_i, m.eta, m.k),
+                    fresnel_schlick(m.ks, cos_i));
 }
 #endif

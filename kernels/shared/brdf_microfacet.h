@@ -12,11 +12,14 @@
 #include "sampling.h"
 
 // Reflect wo about the half vector h.
-TIDE_FN Vec3 reflect_about(Vec3 wo, Vec3 h) { return v_sub(v_scale(h, 2.0f * v_dot(wo, h)), wo); }
+TIDE_FN Vec3 reflect_about(Vec3 wo, Vec3 h) {
+    return v_sub(v_scale(h, 2.0f * v_dot(wo, h)), wo);
+}
 
 // ---- Blinn-Phong distribution with Cook-Torrance masking -------------------------------------
 TIDE_FN float blinn_d(Vec3 h, float a) {
-    return h.z > 0.0f ? (a + 2.0f) * (0.5f * TIDE_INV_PI) * pow_cos(h.x * h.x + h.y * h.y, a) : 0.0f;
+    return h.z > 0.0f ? (a + 2.0f) * (0.5f * TIDE_INV_PI) * pow_cos(h.x * h.x + h.y * h.y, a)
+                      : 0.0f;
 }
 
 TIDE_FN Vec3 blinn_phong_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
@@ -80,7 +83,9 @@ TIDE_FN float mf_lambda(Microfacet d, Vec3 w) {
     float a = fast_rsqrt(fmax(t2, 1e-20f));
     return a >= 1.6f ? 0.0f : (1.0f - 1.259f * a + 0.396f * a * a) / (3.535f * a + 2.181f * a * a);
 }
-TIDE_FN float mf_g1(Microfacet d, Vec3 w) { return 1.0f / (1.0f + mf_lambda(d, w)); }
+TIDE_FN float mf_g1(Microfacet d, Vec3 w) {
+    return 1.0f / (1.0f + mf_lambda(d, w));
+}
 TIDE_FN float mf_g2(Microfacet d, Vec3 wo, Vec3 wi) {
     return 1.0f / (1.0f + mf_lambda(d, wo) + mf_lambda(d, wi));
 }
@@ -100,7 +105,8 @@ TIDE_FN Vec3 mf_sample_h(Microfacet d, Vec3 wo, float u1, float u2) {
     // Heitz 2018: stretch to the hemisphere configuration, sample the projected disk, unstretch.
     Vec3 vh = v_normalize(vec3(d.ax * wo.x, d.ay * wo.y, wo.z));
     float lensq = vh.x * vh.x + vh.y * vh.y;
-    Vec3 t1 = lensq > 0.0f ? v_scale(vec3(-vh.y, vh.x, 0.0f), fast_rsqrt(lensq)) : vec3(1, 0, 0);
+    Vec3 t1 = v_select(lensq > 0.0f, v_scale(vec3(-vh.y, vh.x, 0.0f), fast_rsqrt(lensq)),
+                       vec3(1.0f, 0.0f, 0.0f));
     Vec3 t2 = v_cross(vh, t1);
     float r = fast_sqrt(u1);
     float p1 = r * fast_cos(phi), p2 = r * fast_sin(phi);

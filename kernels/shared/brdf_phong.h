@@ -22,15 +22,16 @@ TIDE_FN float phong_spec_prob(BrdfParams m) {
     float ls = luminance(m.ks), ld = luminance(m.kd);
     return ls + ld > 0.0f ? ls / (ls + ld) : 0.0f;
 }
-TIDE_FN int phong_is_delta(BrdfParams m) { return m.exponent >= TIDE_PHONG_DELTA_EXPONENT; }
+TIDE_FN int phong_is_delta(BrdfParams m) {
+    return m.exponent >= TIDE_PHONG_DELTA_EXPONENT;
+}
 
 // cos^a(alpha), alpha the angle between wi and reflect(wo), or 0 beyond 90 degrees; sin^2
 // from a cross product, exact near the mirror direction. Symmetric in (wo, wi), also in
 // rounding: the pair is put in a canonical order first, so eval is exactly reciprocal.
 TIDE_FN float phong_lobe(float a, Vec3 wo, Vec3 wi) {
     int swap = wi.z > wo.z || (wi.z == wo.z && wi.x > wo.x);
-    Vec3 p = swap ? vec3(wi.x, wi.y, wi.z) : vec3(wo.x, wo.y, wo.z);
-    Vec3 q = swap ? vec3(wo.x, wo.y, wo.z) : vec3(wi.x, wi.y, wi.z);
+    Vec3 p = v_select(swap, wi, wo), q = v_select(swap, wo, wi);
     Vec3 r = reflect_z(p);
     return v_dot(q, r) > 0.0f ? pow_cos(v_length2(v_cross(q, r)), a) : 0.0f;
 }
@@ -38,8 +39,8 @@ TIDE_FN float phong_lobe(float a, Vec3 wo, Vec3 wi) {
 TIDE_FN Vec3 phong_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
     if (wo.z <= 0.0f || wi.z <= 0.0f) return vec3(0.0f, 0.0f, 0.0f);
     float a = m.exponent;
-    float spec = phong_is_delta(m) ? 0.0f
-                                   : (a + 2.0f) * (0.5f * TIDE_INV_PI) * phong_lobe(a, wo, wi);
+    float spec =
+        phong_is_delta(m) ? 0.0f : (a + 2.0f) * (0.5f * TIDE_INV_PI) * phong_lobe(a, wo, wi);
     return v_scale(v_add(v_scale(m.kd, TIDE_INV_PI), v_scale(m.ks, spec)), wi.z);
 }
 

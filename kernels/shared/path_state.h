@@ -45,8 +45,8 @@
     X(float, sh_g, "")                                                                    \
     X(float, sh_b, "")
 
-#define TIDE_PATH_ALIVE 1u   // set by shade: continue with the ray in org/dir
-#define TIDE_PATH_SHADOW 2u  // set by shade: trace the shadow ray in sh_*
+#define TIDE_PATH_ALIVE 1u     // set by shade: continue with the ray in org/dir
+#define TIDE_PATH_SHADOW 2u    // set by shade: trace the shadow ray in sh_*
 #define TIDE_PATH_SPECULAR 4u  // set by shade: the continuation came from a delta lobe (no MIS)
 
 #ifdef __OPENCL_C_VERSION__

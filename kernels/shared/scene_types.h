@@ -4,7 +4,6 @@
 #define TIDE_SHARED_SCENE_TYPES_H
 #include "vec.h"
 
-
 // Materials and lights are tables stored field-major ("SoA"): field f of item i is
 // table[f * count + i]. The fields of one item are then never adjacent in memory, so clang's
 // SLP vectorizer cannot pack them into <2 x float> operations, which would stop PoCL's
@@ -18,16 +17,16 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 // Material table fields (float); see BrdfParams (brdf_common.h) for their meaning per model.
 // A material's model and flags are in a separate uint array: type | flags << 8.
 // Emission is one-sided: along the winding normal only.
-#define TIDE_MAT_ALBEDO 0u    // kd: r, g, b
-#define TIDE_MAT_EMIT 3u      // r, g, b: emitted radiance
-#define TIDE_MAT_SPEC 6u      // ks: r, g, b
-#define TIDE_MAT_ETA 9u       // conductor eta: r, g, b
-#define TIDE_MAT_K 12u        // conductor k: r, g, b
-#define TIDE_MAT_EXPONENT 15u // Phong / Blinn-Phong exponent
-#define TIDE_MAT_ALPHA 16u    // roughness ax, ay
-#define TIDE_MAT_IOR 18u      // dielectric / coat index, inside over outside
+#define TIDE_MAT_ALBEDO 0u     // kd: r, g, b
+#define TIDE_MAT_EMIT 3u       // r, g, b: emitted radiance
+#define TIDE_MAT_SPEC 6u       // ks: r, g, b
+#define TIDE_MAT_ETA 9u        // conductor eta: r, g, b
+#define TIDE_MAT_K 12u         // conductor k: r, g, b
+#define TIDE_MAT_EXPONENT 15u  // Phong / Blinn-Phong exponent
+#define TIDE_MAT_ALPHA 16u     // roughness ax, ay
+#define TIDE_MAT_IOR 18u       // dielectric / coat index, inside over outside
 #define TIDE_MAT_FIELDS 19u
-#define TIDE_MAT_TYPE_OF(word) ((word) & 0xffu)
+#define TIDE_MAT_TYPE_OF(word) ((word)&0xffu)
 #define TIDE_MAT_FLAGS_OF(word) ((word) >> 8)
 
 // Light table fields (float), one row per emissive triangle.

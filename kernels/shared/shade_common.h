@@ -10,8 +10,6 @@
 #include "sampling.h"
 
 // Shading normal: the geometric normal turned towards the incoming ray (two-sided surfaces).
-// A scale, not `c ? n : -n`: a select of whole Vec3s becomes a <2 x float> select (the x86-64
-// ABI packs small structs), and vector-typed IR stops PoCL's work-item vectorizer.
 TIDE_FN Vec3 facing_normal(Vec3 n, Vec3 dir) {
     return v_scale(n, v_dot(n, dir) < 0.0f ? 1.0f : -1.0f);
 }

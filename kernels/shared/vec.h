@@ -1,12 +1,19 @@
 // Vec3: three scalars, not float3. float3 arithmetic becomes vector-typed IR that PoCL's
-// work-item loop vectorizer rejects ("instruction return type cannot be vectorized"); a struct of
-// scalars is split into registers and the loop over work-items vectorizes (POCL_NOTES.md).
+// work-item loop vectorizer rejects ("instruction return type cannot be vectorized"); a struct
+// of scalars is split into registers and the loop over work-items vectorizes (POCL_NOTES.md).
+// Vec3 also carries two unused floats: the x86-64 ABI (PoCL's target) passes and returns
+// structs of at most 16 bytes in SSE registers, which clang writes as <2 x float> values, and
+// where control flow merges such values the vector phis and selects survive inlining and stop
+// the vectorizer just the same. Larger structs go through memory, which SROA splits into
+// scalars completely; the padding is never read. Both languages pad, so structs holding Vec3s
+// have one layout.
 #ifndef TIDE_SHARED_VEC_H
 #define TIDE_SHARED_VEC_H
 #include "compat.h"
 
 typedef struct {
     float x, y, z;
+    float unused_[2];  // see above: > 16 bytes, so never coerced to <2 x float>
 } Vec3;
 
 TIDE_FN Vec3 vec3(float x, float y, float z) {
@@ -45,6 +52,12 @@ TIDE_FN Vec3 v_normalize(Vec3 a) {
 }
 TIDE_FN float v_max_component(Vec3 a) {
     return fmax(a.x, fmax(a.y, a.z));
+}
+// Per-component select. Never `c ? a : b` on whole Vec3s in kernel code: the x86-64 ABI packs
+// small structs, so that becomes a <2 x float> select, and vector-typed IR stops PoCL's
+// work-item vectorizer ("instruction return type cannot be vectorized").
+TIDE_FN Vec3 v_select(int c, Vec3 a, Vec3 b) {
+    return vec3(c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z);
 }
 // Component by runtime index 0..2 (selects, no private-array indexing).
 TIDE_FN float v_get(Vec3 a, int k) {

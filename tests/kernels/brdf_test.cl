@@ -48,8 +48,12 @@ TIDE_FN Vec3 random_direction(float u1, float u2) {
     float z = 1.0f - 2.0f * u1, r = sqrt(fmax(0.0f, 1.0f - z * z)), phi = 2.0f * TIDE_PI * u2;
     return vec3(r * cos(phi), r * sin(phi), z);
 }
-TIDE_FN int bad(float x) { return !is_finite_bits(x) || x < 0.0f; }
-TIDE_FN int bad3(Vec3 v) { return bad(v.x) || bad(v.y) || bad(v.z); }
+TIDE_FN int bad(float x) {
+    return !is_finite_bits(x) || x < 0.0f;
+}
+TIDE_FN int bad3(Vec3 v) {
+    return bad(v.x) || bad(v.y) || bad(v.z);
+}
 
 // Random (wo, wi, parameters) of one model, many near-grazing; out[i] != 0 flags a NaN, Inf
 // or negative value from eval, pdf or sample.
@@ -66,8 +70,8 @@ __kernel void stress_brdf(uint type, uint seed, uint n, __global uint* restrict 
     m.ks = vec3(1.0f - a.a, 1.0f - a.b, 1.0f - a.c);
     m.eta = vec3(0.1f + 3.0f * b.a, 0.1f + 3.0f * b.b, 0.1f + 3.0f * b.c);
     m.k = vec3(10.0f * c.a, 10.0f * c.b, 5.0f * c.c);
-    m.exponent = exp(a.d * log(1e6f));           // 1 .. 1e6
-    m.ax = exp(log(1e-4f) * (1.0f - b.a));       // 1e-4 .. 1
+    m.exponent = exp(a.d * log(1e6f));      // 1 .. 1e6
+    m.ax = exp(log(1e-4f) * (1.0f - b.a));  // 1e-4 .. 1
     m.ay = exp(log(1e-4f) * (1.0f - b.b));
     m.ior = 1.0f + 2.0f * c.a;
     Vec3 wo = random_direction(b.c, c.b), wi = random_direction(c.c, a.d);
