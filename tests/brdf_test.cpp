@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -265,7 +266,18 @@ struct Case {
     std::string label;
     SceneMaterial material;
     float degrees;
+    std::string model() const {
+        return label.substr(
+            0, label.find_first_of("@=") - (label.find('=') < label.find('@') ? 2 : 1));
+    }
 };
+
+// Per-model summary lines printed by the tests (the figures of the closing notes).
+void print_table(const char* title, const std::map<std::string, std::pair<double, double>>& t) {
+    std::printf("%s\n", title);
+    for (const auto& [model, v] : t)
+        std::printf("  %-28s %.4g  %.4g\n", model.c_str(), v.first, v.second);
+}
 
 std::vector<Case> with_angles(const std::string& label, const SceneMaterial& m) {
     std::vector<Case> out;
@@ -317,6 +329,7 @@ TEST(BrdfChiSquare, SamplesFollowPdf) {
     const double alpha = 1.0 - std::pow(1.0 - kAlpha, 1.0 / cases.size());
     double min_p = 1.0;
     std::string min_label;
+    std::map<std::string, std::pair<double, double>> per_model;  // smallest p, cases
     for (size_t i = 0; i < cases.size(); ++i) {
         BrdfParams m = params_of(cases[i].material);
         Vec3 wo = incidence(cases[i].degrees);
@@ -329,7 +342,11 @@ TEST(BrdfChiSquare, SamplesFollowPdf) {
             min_p = p;
             min_label = cases[i].label;
         }
+        auto it = per_model.emplace(cases[i].model(), std::make_pair(1.0, 0.0)).first;
+        it->second.first = std::min(it->second.first, p);
+        it->second.second += 1.0;
     }
+    print_table("smallest chi-square p-value, cases, per model:", per_model);
     std::printf("chi-square: %zu cases, per-case alpha %.2e, smallest p %.3g (%s)\n", cases.size(),
                 alpha, min_p, min_label.c_str());
 }
@@ -425,6 +442,7 @@ TEST(BrdfReciprocity, EvalIsSymmetric) {
 // kd + ks = 1 reaches kd + ks at normal incidence.
 TEST(BrdfEnergy, AlbedoNeverExceedsOne) {
     double lo = 1e9, hi = 0.0;
+    std::map<std::string, std::pair<double, double>> range;  // per model: min, max albedo
     for (const Case& c : all_cases()) {
         BrdfParams m = params_of(c.material);
         Samples s = draw(Device::get().program, m, incidence(c.degrees), kSamples, 99);
@@ -444,9 +462,13 @@ TEST(BrdfEnergy, AlbedoNeverExceedsOne) {
                 EXPECT_NEAR(mean, 1.0, 3.0 * se + 1e-5) << c.label << " channel " << k;
             lo = std::min(lo, mean);
             hi = std::max(hi, mean);
+            auto it = range.emplace(c.model(), std::make_pair(1e9, 0.0)).first;
+            it->second.first = std::min(it->second.first, mean);
+            it->second.second = std::max(it->second.second, mean);
         }
     }
     std::printf("directional albedo over all cases and channels: %.4f .. %.4f\n", lo, hi);
+    print_table("directional albedo range per model (all angles, parameters, channels):", range);
 }
 
 // Stability: 1e6 random (wo, wi, parameters) per model, a third of them within 1e-3 of the
