@@ -54,19 +54,22 @@ int main(int argc, char** argv) {
         std::printf("extend: %.2f Mrays/s, connect: %.2f Mrays/s (kernel time only)\n",
                     rate(Stage::Extend), rate(Stage::Connect));
         std::printf("\nms per bounce (profiling events), rays in the extension queue:\n");
+        std::vector<int> used;  // stages launched in this scene (one shade kernel per BRDF type)
+        for (int i = 0; i < kStageCount; ++i)
+            if (t.launches[i] > 0) used.push_back(i);
         std::printf("%6s %10s", "bounce", "paths");
-        for (int i = 0; i < kStageCount; ++i) std::printf(" %13s", stage_name(stage_at(i)));
+        for (int i : used) std::printf(" %13s", stage_name(stage_at(i)));
         std::printf("\n");
         for (size_t b = 0; b < prof.stats.bounce.size(); ++b) {
             const StageStats::Row& r = prof.stats.bounce[b];
             std::printf("%6zu %10llu", b,
                         static_cast<unsigned long long>(r.items[static_cast<int>(Stage::Extend)]));
-            for (int i = 0; i < kStageCount; ++i) std::printf(" %13.2f", r.seconds[i] * 1e3);
+            for (int i : used) std::printf(" %13.2f", r.seconds[i] * 1e3);
             std::printf("\n");
         }
         std::printf("%6s %10llu", "total",
                     static_cast<unsigned long long>(t.items[static_cast<int>(Stage::Extend)]));
-        for (int i = 0; i < kStageCount; ++i) std::printf(" %13.2f", t.seconds[i] * 1e3);
+        for (int i : used) std::printf(" %13.2f", t.seconds[i] * 1e3);
         std::printf("\n");
     } catch (const Error& e) {
         std::fprintf(stderr, "tide_bench: error: %s\n", e.what());
