@@ -3,9 +3,9 @@
 //    G, Fresnel per RGB channel (Schlick with F0 = ks, or exact for a conductor); half vectors
 //    sampled with density D cos(theta_h).
 //  - Rough conductor: GGX (Trowbridge-Reitz) or Beckmann D, anisotropic (ax, ay), Smith G
-//    (height-correlated); GGX samples visible normals (Heitz 2018, "Sampling the GGX
-//    Distribution of Visible Normals"), Beckmann samples D cos(theta_h) through its Gaussian
-//    slope distribution.
+//    (height-correlated), both sampling visible normals: GGX by Heitz 2018 ("Sampling the GGX
+//    Distribution of Visible Normals"), Beckmann by Heitz and d'Eon 2014 with Jakob's
+//    inversion of the visible-slope CDF (the method of pbrt-v3 and Mitsuba).
 #ifndef TIDE_SHARED_BRDF_MICROFACET_H
 #define TIDE_SHARED_BRDF_MICROFACET_H
 #include "brdf_common.h"
@@ -76,12 +76,15 @@ TIDE_FN float mf_d(Microfacet d, Vec3 h) {
     return 1.0f / (TIDE_PI * d.ax * d.ay * q * q);
 }
 
-// Smith Lambda(w): GGX exact; Beckmann by Walter et al.'s rational fit.
+// Smith Lambda(w), exact for both (the visible-normal pdfs below need the exact G1):
+// GGX (sqrt(1 + alpha^2 tan^2) - 1) / 2; Beckmann (erf(a) - 1) / 2 + exp(-a^2) / (2 a sqrt(pi)),
+// a = 1 / (alpha tan(theta)).
 TIDE_FN float mf_lambda(Microfacet d, Vec3 w) {
     float t2 = (d.ax * d.ax * w.x * w.x + d.ay * d.ay * w.y * w.y) / fmax(w.z * w.z, 1e-20f);
     if (!d.beckmann) return 0.5f * (fast_sqrt(1.0f + t2) - 1.0f);
     float a = fast_rsqrt(fmax(t2, 1e-20f));
-    return a >= 1.6f ? 0.0f : (1.0f - 1.259f * a + 0.396f * a * a) / (3.535f * a + 2.181f * a * a);
+    if (a > 8.0f) return 0.0f;  // erfc(8) ~ 1e-29
+    return 0.5f * (erf(a) - 1.0f) + fast_exp(-a * a) / (2.0f * a * 1.77245385f);
 }
 TIDE_FN float mf_g1(Microfacet d, Vec3 w) {
     return 1.0f / (1.0f + mf_lambda(d, w));
@@ -90,18 +93,85 @@ TIDE_FN float mf_g2(Microfacet d, Vec3 wo, Vec3 wi) {
     return 1.0f / (1.0f + mf_lambda(d, wo) + mf_lambda(d, wi));
 }
 
-// Density of sampled half vectors: visible normals for GGX, D cos(theta_h) for Beckmann.
+// Density of sampled half vectors: the visible normals, G1(wo) max(0, wo.h) D(h) / cos_o.
 TIDE_FN float mf_pdf_h(Microfacet d, Vec3 wo, Vec3 h) {
-    if (d.beckmann) return mf_d(d, h) * h.z;
     return mf_g1(d, wo) * fmax(v_dot(wo, h), 0.0f) * mf_d(d, h) / wo.z;
 }
 
-TIDE_FN Vec3 mf_sample_h(Microfacet d, Vec3 wo, float u1, float u2) {
-    float phi = 2.0f * TIDE_PI * u2;
-    if (d.beckmann) {  // slopes are Gaussian with variance alpha^2 / 2 per axis
-        float r = fast_sqrt(-fast_log(1.0f - u1));
-        return v_normalize(vec3(-d.ax * r * fast_cos(phi), -d.ay * r * fast_sin(phi), 1.0f));
+// Inverse error function (Giles 2010, single-precision polynomial).
+TIDE_FN float erf_inv(float x) {
+    float w = -log(fmax((1.0f - x) * (1.0f + x), 1e-30f)), p;
+    if (w < 5.0f) {
+        w = w - 2.5f;
+        p = 2.81022636e-08f;
+        p = 3.43273939e-07f + p * w;
+        p = -3.5233877e-06f + p * w;
+        p = -4.39150654e-06f + p * w;
+        p = 0.00021858087f + p * w;
+        p = -0.00125372503f + p * w;
+        p = -0.00417768164f + p * w;
+        p = 0.246640727f + p * w;
+        p = 1.50140941f + p * w;
+    } else {
+        w = sqrt(w) - 3.0f;
+        p = -0.000200214257f;
+        p = 0.000100950558f + p * w;
+        p = 0.00134934322f + p * w;
+        p = -0.00367342844f + p * w;
+        p = 0.00573950773f + p * w;
+        p = -0.0076224613f + p * w;
+        p = 0.00943887047f + p * w;
+        p = 1.00167406f + p * w;
+        p = 2.83297682f + p * w;
     }
+    return p * x;
+}
+
+// Visible slopes of the unit-roughness Beckmann distribution for a direction at cos_t to the
+// normal, in the plane of incidence (x) and across it (y): Jakob's inversion of the CDF.
+TIDE_FN Vec3 beckmann_visible_slopes(float cos_t, float u1, float u2) {
+    if (cos_t > 0.9999f) {  // normal incidence: the slope distribution itself
+        float r = sqrt(-log(fmax(1.0f - u1, 1e-30f))), phi = 2.0f * TIDE_PI * u2;
+        return vec3(r * cos(phi), r * sin(phi), 0.0f);
+    }
+    float sin_t = sqrt(fmax(0.0f, 1.0f - cos_t * cos_t));
+    float tan_t = sin_t / cos_t, cot_t = 1.0f / tan_t;
+    float a = -1.0f, c = erf(cot_t);
+    float sx = fmax(u1, 1e-6f);
+    float theta = acos(cos_t);
+    float fit = 1.0f + theta * (-0.876f + theta * (0.4265f - 0.0594f * theta));
+    float b = c - (1.0f + c) * pow(1.0f - sx, fit);
+    const float inv_sqrt_pi = 0.56418958f;
+    float norm = 1.0f / (1.0f + c + inv_sqrt_pi * tan_t * exp(-cot_t * cot_t));
+    for (int it = 0; it < 10; ++it) {
+        if (!(b >= a && b <= c)) b = 0.5f * (a + c);
+        float ie = erf_inv(b);
+        float value = norm * (1.0f + b + inv_sqrt_pi * tan_t * exp(-ie * ie)) - sx;
+        float deriv = norm * (1.0f - ie * tan_t);
+        if (fabs(value) < 1e-5f) break;
+        if (value > 0.0f)
+            c = b;
+        else
+            a = b;
+        b -= value / deriv;
+    }
+    return vec3(erf_inv(b), erf_inv(2.0f * fmax(u2, 1e-6f) - 1.0f), 0.0f);
+}
+
+// Beckmann visible normal: stretch wo to unit roughness, sample the visible slopes, rotate
+// them to wo's azimuth, unstretch.
+TIDE_FN Vec3 beckmann_sample_visible(Microfacet d, Vec3 wo, float u1, float u2) {
+    Vec3 w = v_normalize(vec3(d.ax * wo.x, d.ay * wo.y, wo.z));
+    Vec3 s = beckmann_visible_slopes(w.z, u1, u2);
+    float r = sqrt(w.x * w.x + w.y * w.y);
+    float cp = r > 0.0f ? w.x / r : 1.0f, sp = r > 0.0f ? w.y / r : 0.0f;
+    float x = (cp * s.x - sp * s.y) * d.ax, y = (sp * s.x + cp * s.y) * d.ay;
+    return v_normalize(vec3(-x, -y, 1.0f));
+}
+
+TIDE_FN Vec3 mf_sample_h(Microfacet d, Vec3 wo, float u1, float u2) {
+    if (d.beckmann) return beckmann_sample_visible(d, wo, u1, u2);
+    float phi = 2.0f * TIDE_PI * u2;
     // Heitz 2018: stretch to the hemisphere configuration, sample the projected disk, unstretch.
     Vec3 vh = v_normalize(vec3(d.ax * wo.x, d.ay * wo.y, wo.z));
     float lensq = vh.x * vh.x + vh.y * vh.y;
