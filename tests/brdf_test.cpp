@@ -139,18 +139,26 @@ void eval_device(const cl::Program& prog, const BrdfParams& m, const std::vector
 // (log r, phi), 256 x 256 where the horizon (pdf discontinuity) crosses it. Bins expecting fewer
 // than 5 are pooled. Returns the p-value (Wilson-Hilferty approximation of the chi-square
 // tail), or -1 if a sample lies where pdf(wo, wi) is zero.
+//
+// With `equal_area`, the bins are Mitsuba 3's instead: equal solid angle in (cos theta, phi)
+// around the normal of wi-space, 20 x 40 over the sphere, each integrated 16 x 64; usable for
+// the wider lobes only (a sharp lobe inside one coarse bin cannot be integrated this way).
 double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 axis, bool half,
-                  const Samples& s, std::string* why) {
-    const int R = 24, P = 16, S = 8, SF = 256;
+                  const Samples& s, std::string* why, bool equal_area = false) {
+    const int R = equal_area ? 20 : 24, P = equal_area ? 40 : 16, S = equal_area ? 16 : 8, SF = 256;
     std::vector<double> edge(R + 1);
     edge[0] = 0.0;
-    for (int k = 1; k <= R; ++k) edge[k] = 2.0 * std::pow(1e-9 / 2.0, double(R - k) / (R - 1));
+    for (int k = 1; k <= R; ++k)
+        edge[k] = equal_area ? 2.0 * k / R : 2.0 * std::pow(1e-9 / 2.0, double(R - k) / (R - 1));
     Frame fr = frame_from_normal(axis);
     // Sub-point j of n in bin (k, jp): binned direction, its solid-angle weight.
     // Sub-point (a, b) of an na x nb midpoint rule in bin (k, jp): direction, solid angle.
     auto point = [&](int k, int jp, int a, int b, int na, int nb, Vec3& d, double& w) {
         double phi = 2.0 * M_PI * (jp + (b + 0.5) / nb) / P, r;
-        if (k == 0) {
+        if (equal_area) {
+            r = edge[k] + (edge[k + 1] - edge[k]) * (a + 0.5) / na;
+            w = (edge[k + 1] - edge[k]) / na;
+        } else if (k == 0) {
             r = edge[1] * (a + 0.5) / na;
             w = edge[1] / na;
         } else {
@@ -218,7 +226,9 @@ double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 ax
         }
         Vec3 w = vec3(s.wi[3 * i], s.wi[3 * i + 1], s.wi[3 * i + 2]);
         if (half) w = v_normalize(v_add(w, wo));
-        double r = 0.5 * v_length2(v_sub(w, axis));
+        // 1 - cos: from the difference near the axis (exact there), from cos itself in the
+        // equal-area bins, whose edge at the horizon must see cos > 0 as above it.
+        double r = equal_area ? 1.0 - double(v_dot(w, axis)) : 0.5 * v_length2(v_sub(w, axis));
         Vec3 l = frame_to_local(fr, w);
         double phi = std::atan2(l.y, l.x);
         if (phi < 0.0) phi += 2.0 * M_PI;
@@ -349,6 +359,33 @@ TEST(BrdfChiSquare, SamplesFollowPdf) {
     print_table("smallest chi-square p-value, cases, per model:", per_model);
     std::printf("chi-square: %zu cases, per-case alpha %.2e, smallest p %.3g (%s)\n", cases.size(),
                 alpha, min_p, min_label.c_str());
+}
+
+// The same goodness-of-fit test with Mitsuba 3's binning (equal solid angle in (cos theta,
+// phi)), for the cases whose lobes are wide enough to integrate over such bins.
+TEST(BrdfChiSquare, EqualSolidAngleBinsForWideLobes) {
+    std::vector<Case> cases;
+    for (const Case& c : smooth_cases()) {
+        const SceneMaterial& m = c.material;
+        bool sharp = ((m.type == TIDE_BRDF_PHONG || m.type == TIDE_BRDF_BLINN_PHONG) &&
+                      m.exponent > 10.0f) ||
+                     ((m.type == TIDE_BRDF_ROUGH_CONDUCTOR || m.type == TIDE_BRDF_ROUGH_PLASTIC) &&
+                      std::min(m.alpha_x, m.alpha_y) < 0.1f);
+        if (!sharp) cases.push_back(c);
+    }
+    const double alpha = 1.0 - std::pow(1.0 - kAlpha, 1.0 / cases.size());
+    double min_p = 1.0;
+    for (size_t i = 0; i < cases.size(); ++i) {
+        BrdfParams m = params_of(cases[i].material);
+        Vec3 wo = incidence(cases[i].degrees);
+        Samples s = draw(Device::get().program, m, wo, kSamples, 5000 + i);
+        std::string why;
+        double p = chi_square(Device::get().program, m, wo, vec3(0, 0, 1), false, s, &why, true);
+        EXPECT_GE(p, alpha) << cases[i].label << ": p " << p << " (" << why << ")";
+        min_p = std::min(min_p, p);
+    }
+    std::printf("equal-solid-angle chi-square: %zu cases, per-case alpha %.2e, smallest p %.3g\n",
+                cases.size(), alpha, min_p);
 }
 
 // The lecture's density (a + 2) / (2 pi) for the modified-Phong lobe is not the density its
