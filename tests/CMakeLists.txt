@@ -2,13 +2,22 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(tide_tests test_util.cpp shared_test.cpp program_test.cpp bvh_test.cpp
-                          brdf_test.cpp render_test.cpp)
+                          brdf_test.cpp render_test.cpp obj_test.cpp)
 target_compile_definitions(tide_tests PRIVATE TIDE_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels")
 target_link_libraries(tide_tests PRIVATE tide_core GTest::gtest_main)
 
 # PoCL's kernel cache inside the build tree, so test runs never share state with a user's cache.
 set(TIDE_TEST_ENV "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache")
 gtest_discover_tests(tide_tests PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+
+# tide info and tide render on the OBJ demo scene in scenes/.
+add_test(NAME cli_info_obj COMMAND tide info ${CMAKE_SOURCE_DIR}/scenes/obj-demo.obj)
+set_tests_properties(cli_info_obj PROPERTIES PASS_REGULAR_EXPRESSION
+                     "14 triangles, 3 materials, 2 emissive.*shade_lambert shade_phong")
+add_test(NAME cli_render_obj
+         COMMAND tide render ${CMAKE_SOURCE_DIR}/scenes/obj-demo.obj --spp 2 --width 32 --height 24
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/obj-demo.exr)
+set_tests_properties(cli_info_obj cli_render_obj PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
 
 add_test(NAME cli_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:tide>)

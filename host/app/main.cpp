@@ -8,6 +8,7 @@
 #include "error.h"
 #include "render/image_io.h"
 #include "render/render.h"
+#include "scene/device_scene.h"
 #include "scene/scene.h"
 
 namespace {
@@ -52,6 +53,29 @@ int run_devices() {
                     static_cast<unsigned long long>(d.global_mem >> 20), d.c_version.c_str(),
                     d.driver.c_str());
     }
+    return 0;
+}
+
+// What a scene holds and what the kernels will be built with.
+int run_info(const std::string& spec) {
+    Scene scene = load_scene(spec);
+    DeviceScene d = prepare_scene(scene);
+    std::printf("scene %s: %zu triangles, %zu materials, %u emissive triangles (lights)\n",
+                spec.c_str(), scene.triangles.size(), scene.materials.size(), d.lights.count);
+    // BRDF type names from the shade stage names ("shade_<type>").
+    auto type_name = [](uint32_t t) { return stage_name(shade_stage(t)) + 6; };
+    std::vector<int> count(TIDE_BRDF_TYPES, 0);
+    for (const SceneMaterial& m : scene.materials) count[m.type]++;
+    std::printf("materials by type:");
+    for (uint32_t t = 0; t < TIDE_BRDF_TYPES; ++t)
+        if (count[t]) std::printf(" %s %d", type_name(t), count[t]);
+    std::printf("\nshade kernels:");
+    for (uint32_t t : d.brdf_types) std::printf(" %s", stage_name(shade_stage(t)));
+    std::printf("\nbuild options: %s\n", d.build_options().c_str());
+    std::printf("BVH: %zu nodes, depth %d, built in %.3f s\n", d.bvh.nodes.size(), d.bvh.depth,
+                d.build_seconds);
+    std::printf("camera: %dx%d default, vertical fov %.2f degrees\n", scene.width, scene.height,
+                scene.camera.vfov_deg);
     return 0;
 }
 
@@ -150,6 +174,11 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     render->add_flag("--quiet,-q", ra.quiet, "print nothing but errors");
     CLI::App* devices = app.add_subcommand("devices", "list OpenCL platforms and devices");
+    std::string info_scene = "cornell";
+    CLI::App* info = app.add_subcommand("info",
+                                        "what a scene holds: triangles, materials, lights, "
+                                        "kernel features, BVH");
+    info->add_option("scene", info_scene, "scene file or built-in name")->capture_default_str();
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -157,6 +186,7 @@ int main(int argc, char** argv) {
     }
     try {
         if (*devices) return run_devices();
+        if (*info) return run_info(info_scene);
         return run_render(ra);
     } catch (const tide::Error& e) {
         std::string msg = e.what();

@@ -1,5 +1,6 @@
 #include "scene/scene.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -8,6 +9,7 @@
 
 #include "error.h"
 #include "scene/builtin.h"
+#include "scene/obj_loader.h"
 
 namespace tide {
 uint32_t Scene::add_material(const SceneMaterial& m) {
@@ -67,7 +69,10 @@ Scene load_scene(const std::string& spec) {
     if (!f || f.peek() == std::ifstream::traits_type::eof())
         throw Error(spec + ": cannot read scene file" +
                     (errno ? std::string(": ") + std::strerror(errno) : std::string(" (empty)")));
-    throw Error(spec + ": unsupported scene file format (this build reads only the built-in " +
-                "scenes: " + names + ")");
+    std::string ext = std::filesystem::path(spec).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".obj") return load_obj(spec);
+    throw Error(spec + ": unsupported scene file format '" + ext + "' (this build reads .obj " +
+                "files and the built-in scenes: " + names + ")");
 }
 }  // namespace tide
