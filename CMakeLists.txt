@@ -16,6 +16,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(pugixml REQUIRED)
 
 # Kernels are embedded at build time (cmake/embed_kernels.cmake); TIDE_KERNEL_DIR loads them
 # from disk instead while developing.
@@ -37,6 +38,7 @@ add_library(tide_core STATIC
   host/scene/builtin.cpp
   host/scene/materials.cpp
   host/scene/obj_loader.cpp
+  host/scene/mitsuba_loader.cpp
   host/scene/device_scene.cpp
   host/render/wavefront.cpp
   host/render/film.cpp
@@ -48,7 +50,7 @@ target_compile_definitions(tide_core PUBLIC
   CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS
   TIDE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tide_core PUBLIC OpenCL::OpenCL glm::glm PkgConfig::OIIO
-                      Threads::Threads tinyobjloader::tinyobjloader)
+                      Threads::Threads tinyobjloader::tinyobjloader pugixml::pugixml)
 target_compile_options(tide_core PRIVATE -Wall -Wextra)
 
 add_executable(tide host/app/main.cpp)

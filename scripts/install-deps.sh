@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   ocl-icd-opencl-dev opencl-c-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   libglm-dev libopenimageio-dev openimageio-tools
-  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libtinyobjloader-dev
+  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libtinyobjloader-dev libpugixml-dev
   oclgrind
 )
 

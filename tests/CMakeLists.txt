@@ -2,8 +2,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(tide_tests test_util.cpp shared_test.cpp program_test.cpp bvh_test.cpp
-                          brdf_test.cpp render_test.cpp obj_test.cpp)
-target_compile_definitions(tide_tests PRIVATE TIDE_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels")
+                          brdf_test.cpp render_test.cpp obj_test.cpp mitsuba_test.cpp)
+target_compile_definitions(tide_tests PRIVATE TIDE_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels"
+                                             TIDE_SCENE_DIR="${CMAKE_SOURCE_DIR}/scenes")
 target_link_libraries(tide_tests PRIVATE tide_core GTest::gtest_main)
 
 # PoCL's kernel cache inside the build tree, so test runs never share state with a user's cache.
@@ -17,7 +18,13 @@ set_tests_properties(cli_info_obj PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli_render_obj
          COMMAND tide render ${CMAKE_SOURCE_DIR}/scenes/obj-demo.obj --spp 2 --width 32 --height 24
                  --out ${CMAKE_CURRENT_BINARY_DIR}/obj-demo.exr)
-set_tests_properties(cli_info_obj cli_render_obj PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
+# A Mitsuba scene through the CLI, its sample count from -D (the sampler's $spp).
+add_test(NAME cli_render_xml
+         COMMAND tide render ${CMAKE_SOURCE_DIR}/scenes/cornell-box.xml -D spp=3 --width 16
+                 --height 16 --out ${CMAKE_CURRENT_BINARY_DIR}/cornell-xml.exr)
+set_tests_properties(cli_render_xml PROPERTIES PASS_REGULAR_EXPRESSION "16x16, 3.00 spp")
+set_tests_properties(cli_info_obj cli_render_obj cli_render_xml PROPERTIES ENVIRONMENT
+                     "${TIDE_TEST_ENV}")
 
 add_test(NAME cli_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:tide>)

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <unistd.h>
 
 #include "cl/device.h"
@@ -25,7 +26,19 @@ struct RenderArgs {
     double time_limit = 0.0;
     size_t paths = 0;
     bool quiet = false;
+    std::vector<std::string> defines;  // -D name=value for Mitsuba $name parameters
+    bool spp_given = false, depth_given = false, seed_given = false;
 };
+
+std::map<std::string, std::string> parse_defines(const std::vector<std::string>& list) {
+    std::map<std::string, std::string> out;
+    for (const std::string& d : list) {
+        size_t eq = d.find('=');
+        if (eq == std::string::npos || eq == 0) throw Error("-D " + d + ": expected name=value");
+        out[d.substr(0, eq)] = d.substr(eq + 1);
+    }
+    return out;
+}
 
 std::string format_count(double v) {
     char buf[32];
@@ -57,8 +70,8 @@ int run_devices() {
 }
 
 // What a scene holds and what the kernels will be built with.
-int run_info(const std::string& spec) {
-    Scene scene = load_scene(spec);
+int run_info(const std::string& spec, const std::vector<std::string>& defines) {
+    Scene scene = load_scene(spec, parse_defines(defines));
     DeviceScene d = prepare_scene(scene);
     std::printf("scene %s: %zu triangles, %zu materials, %u emissive triangles (lights)\n",
                 spec.c_str(), scene.triangles.size(), scene.materials.size(), d.lights.count);
@@ -83,14 +96,18 @@ int run_render(const RenderArgs& a) {
     if (a.spp == 0) throw Error("--spp must be at least 1");
     if (a.max_depth == 0 || a.max_depth < -1)
         throw Error("--max-depth must be -1 (unlimited) or >= 1");
-    Scene scene = load_scene(a.scene);
+    Scene scene = load_scene(a.scene, parse_defines(a.defines));
     DeviceInfo device = select_device(a.device);
     RenderOptions o;
     o.width = a.width;
     o.height = a.height;
-    o.spp = a.spp;
+    // The scene file's settings (Mitsuba's sampler and integrator) unless given here.
+    o.spp = !a.spp_given && scene.spp ? scene.spp : a.spp;
     o.integrator.max_depth = a.max_depth < 0 ? UINT32_MAX : static_cast<uint32_t>(a.max_depth);
-    o.integrator.seed = a.seed;
+    if (!a.depth_given && scene.max_depth) o.integrator.max_depth = scene.max_depth;
+    if (scene.rr_depth) o.integrator.rr_depth = scene.rr_depth;
+    o.integrator.seed =
+        !a.seed_given && scene.seed >= 0 ? static_cast<uint32_t>(scene.seed) : a.seed;
     o.paths = a.paths;
     o.time_limit = a.time_limit;
     bool tty = !a.quiet && isatty(fileno(stderr));
@@ -173,12 +190,15 @@ int main(int argc, char** argv) {
     render->add_option("--paths", ra.paths, "paths in flight (default: sized from device memory)")
         ->check(CLI::PositiveNumber);
     render->add_flag("--quiet,-q", ra.quiet, "print nothing but errors");
+    render->add_option("-D", ra.defines, "name=value for a Mitsuba scene's $name (repeatable)");
     CLI::App* devices = app.add_subcommand("devices", "list OpenCL platforms and devices");
     std::string info_scene = "cornell";
     CLI::App* info = app.add_subcommand("info",
                                         "what a scene holds: triangles, materials, lights, "
                                         "kernel features, BVH");
     info->add_option("scene", info_scene, "scene file or built-in name")->capture_default_str();
+    std::vector<std::string> info_defines;
+    info->add_option("-D", info_defines, "name=value for a Mitsuba scene's $name (repeatable)");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -186,7 +206,10 @@ int main(int argc, char** argv) {
     }
     try {
         if (*devices) return run_devices();
-        if (*info) return run_info(info_scene);
+        if (*info) return run_info(info_scene, info_defines);
+        ra.spp_given = render->count("--spp") > 0;
+        ra.depth_given = render->count("--max-depth") > 0;
+        ra.seed_given = render->count("--seed") > 0;
         return run_render(ra);
     } catch (const tide::Error& e) {
         std::string msg = e.what();

@@ -104,6 +104,11 @@ SceneMaterial convert(const tinyobj::material_t& m, const std::string& obj_path)
 }
 }  // namespace
 
+std::vector<Triangle> load_obj_triangles(const std::string& path) {
+    Scene s = load_obj(path);
+    return s.triangles;
+}
+
 Scene load_obj(const std::string& path) {
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;

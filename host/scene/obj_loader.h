@@ -15,4 +15,8 @@
 namespace tide {
 // Throws tide::Error naming the file (and the line, where it can be found) on bad input.
 Scene load_obj(const std::string& path);
+
+// The triangles of an OBJ file only (materials ignored), for scene formats that assign their
+// own (Mitsuba's obj shape).
+std::vector<Triangle> load_obj_triangles(const std::string& path);
 }  // namespace tide

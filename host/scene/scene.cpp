@@ -9,6 +9,7 @@
 
 #include "error.h"
 #include "scene/builtin.h"
+#include "scene/mitsuba_loader.h"
 #include "scene/obj_loader.h"
 
 namespace tide {
@@ -54,7 +55,7 @@ Camera make_camera(const CameraDesc& desc, int width, int height) {
     return c;
 }
 
-Scene load_scene(const std::string& spec) {
+Scene load_scene(const std::string& spec, const std::map<std::string, std::string>& defines) {
     Scene s;
     if (make_builtin(spec, s)) return s;
     std::string names;
@@ -72,7 +73,8 @@ Scene load_scene(const std::string& spec) {
     std::string ext = std::filesystem::path(spec).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (ext == ".obj") return load_obj(spec);
-    throw Error(spec + ": unsupported scene file format '" + ext + "' (this build reads .obj " +
-                "files and the built-in scenes: " + names + ")");
+    if (ext == ".xml") return load_mitsuba(spec, defines);
+    throw Error(spec + ": unsupported scene file format '" + ext + "' (this build reads .obj and " +
+                "Mitsuba .xml files and the built-in scenes: " + names + ")");
 }
 }  // namespace tide

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,9 @@ struct Scene {
     std::vector<SceneMaterial> materials;
     CameraDesc camera;
     int width = 512, height = 512;  // default resolution
+    // Render settings a scene file may carry (0 or -1: not given); command-line options win.
+    uint32_t spp = 0, max_depth = 0, rr_depth = 0;
+    int64_t seed = -1;
 
     uint32_t add_material(const SceneMaterial& m);
     void add_triangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, uint32_t mat);
@@ -49,6 +53,7 @@ struct Scene {
 // Pinhole camera for a width x height film, in the device layout.
 Camera make_camera(const CameraDesc& desc, int width, int height);
 
-// SCENE argument: a built-in name (see builtin_scene_names()) or a file. Throws tide::Error.
-Scene load_scene(const std::string& spec);
+// SCENE argument: a built-in name (see builtin_scene_names()) or a file (.obj, or Mitsuba .xml
+// with `defines` for its $name parameters). Throws tide::Error.
+Scene load_scene(const std::string& spec, const std::map<std::string, std::string>& defines = {});
 }  // namespace tide

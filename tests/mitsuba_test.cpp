@@ -1,0 +1,191 @@
+// Mitsuba 3 XML scenes: parsed values (not only that loading succeeds) and errors that name
+// the file, the line and the element.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <cstring>
+
+#include "error.h"
+#include "render/render.h"
+#include "scene/scene.h"
+#include "test_util.h"
+
+namespace tide {
+namespace {
+namespace fs = std::filesystem;
+
+std::string write_xml(const std::string& name, const std::string& text) {
+    fs::path p = fs::temp_directory_path() / ("tide_xml_" + std::to_string(::getpid()) + name);
+    std::ofstream(p) << text;
+    return p.string();
+}
+
+std::string error_of(const std::string& xml, const std::map<std::string, std::string>& d = {}) {
+    std::string path = write_xml("err.xml", xml);
+    try {
+        load_scene(path, d);
+    } catch (const Error& e) {
+        fs::remove(path);
+        return e.what();
+    }
+    fs::remove(path);
+    return "";
+}
+
+const char* kScene = R"(<scene version="3.0.0">
+    <default name="spp" value="32"/>
+    <default name="rough" value="0.3"/>
+    <integrator type="path">
+        <integer name="max_depth" value="7"/>
+        <integer name="rr_depth" value="3"/>
+    </integrator>
+    <sensor type="perspective">
+        <float name="fov" value="45"/>
+        <string name="fov_axis" value="y"/>
+        <transform name="to_world">
+            <lookat origin="0, 1, -5" target="0, 1, 0" up="0, 1, 0"/>
+        </transform>
+        <sampler type="independent">
+            <integer name="sample_count" value="$spp"/>
+            <integer name="seed" value="9"/>
+        </sampler>
+        <film type="hdrfilm">
+            <integer name="width" value="320"/>
+            <integer name="height" value="240"/>
+        </film>
+    </sensor>
+    <bsdf type="twosided" id="white">
+        <bsdf type="diffuse"><rgb name="reflectance" value="0.7, 0.6, 0.5"/></bsdf>
+    </bsdf>
+    <shape type="rectangle">
+        <transform name="to_world">
+            <scale value="2"/>
+            <translate x="1" y="0" z="3"/>
+        </transform>
+        <ref id="white"/>
+    </shape>
+    <shape type="rectangle">
+        <boolean name="flip_normals" value="true"/>
+        <bsdf type="diffuse"/>
+        <emitter type="area"><rgb name="radiance" value="5, 6, 7"/></emitter>
+    </shape>
+    <shape type="cube">
+        <bsdf type="roughconductor">
+            <string name="distribution" value="ggx"/>
+            <float name="alpha_u" value="$rough"/>
+            <float name="alpha_v" value="0.05"/>
+            <string name="material" value="Au"/>
+        </bsdf>
+    </shape>
+    <shape type="cube"><bsdf type="dielectric"><float name="int_ior" value="1.33"/><float name="ext_ior" value="1"/></bsdf></shape>
+    <shape type="cube"><bsdf type="roughplastic"><rgb name="diffuse_reflectance" value="0.2"/><float name="alpha" value="0.2"/></bsdf></shape>
+    <shape type="cube"><bsdf type="phong"><rgb name="diffuse_reflectance" value="0.3"/><rgb name="specular_reflectance" value="0.6"/><float name="exponent" value="80"/></bsdf></shape>
+    <shape type="cube"><bsdf type="blinnphong"><string name="material" value="Cu"/><float name="exponent" value="500"/></bsdf></shape>
+    <shape type="cube"><bsdf type="conductor"><spectrum name="specular_reflectance" value="0.9"/></bsdf></shape>
+</scene>
+)";
+
+TEST(MitsubaLoader, ParsesValues) {
+    std::string path = write_xml("ok.xml", kScene);
+    Scene s = load_scene(path, {{"rough", "0.4"}});  // -D wins over <default>
+    fs::remove(path);
+    EXPECT_EQ(s.max_depth, 7u);
+    EXPECT_EQ(s.rr_depth, 3u);
+    EXPECT_EQ(s.spp, 32u);
+    EXPECT_EQ(s.seed, 9);
+    EXPECT_EQ(s.width, 320);
+    EXPECT_EQ(s.height, 240);
+    EXPECT_FLOAT_EQ(s.camera.vfov_deg, 45.0f);
+    EXPECT_NEAR(s.camera.position.z, -5.0f, 1e-6f);
+    EXPECT_NEAR(s.camera.target.z, -4.0f, 1e-6f);  // one unit along the view direction
+    ASSERT_EQ(s.triangles.size(), 2u + 2u + 6u * 12u);
+    // First rectangle: scaled by 2, then translated: x in [-1, 3], z = 3.
+    const Triangle& t = s.triangles[0];
+    EXPECT_FLOAT_EQ(t.v0x, -1.0f);
+    EXPECT_FLOAT_EQ(t.v0z, 3.0f);
+    EXPECT_FLOAT_EQ(s.triangles[0].v1x, 3.0f);
+    ASSERT_EQ(s.materials.size(), 8u);
+    EXPECT_EQ(s.materials[0].type, TIDE_BRDF_LAMBERT);
+    EXPECT_FLOAT_EQ(s.materials[0].albedo.g, 0.6f);
+    EXPECT_FLOAT_EQ(s.materials[1].emission.b, 7.0f);
+    // The flipped rectangle faces -z: normal of (v1 - v0) x (v2 - v0).
+    const Triangle& e = s.triangles[2];
+    float nz = (e.v1x - e.v0x) * (e.v2y - e.v0y) - (e.v1y - e.v0y) * (e.v2x - e.v0x);
+    EXPECT_LT(nz, 0.0f);
+    EXPECT_EQ(s.materials[2].type, TIDE_BRDF_ROUGH_CONDUCTOR);
+    EXPECT_FLOAT_EQ(s.materials[2].alpha_x, 0.4f);
+    EXPECT_FLOAT_EQ(s.materials[2].alpha_y, 0.05f);
+    EXPECT_EQ(s.materials[2].flags & TIDE_BRDF_F_BECKMANN, 0u);
+    EXPECT_NEAR(s.materials[2].eta.b, 1.442f, 1e-6f);  // gold
+    EXPECT_EQ(s.materials[3].type, TIDE_BRDF_DIELECTRIC);
+    EXPECT_FLOAT_EQ(s.materials[3].ior, 1.33f);
+    EXPECT_EQ(s.materials[4].type, TIDE_BRDF_ROUGH_PLASTIC);
+    EXPECT_FLOAT_EQ(s.materials[4].alpha_x, 0.2f);
+    EXPECT_EQ(s.materials[5].type, TIDE_BRDF_PHONG);
+    EXPECT_FLOAT_EQ(s.materials[5].exponent, 80.0f);
+    EXPECT_FLOAT_EQ(s.materials[5].specular.r, 0.6f);
+    EXPECT_EQ(s.materials[6].type, TIDE_BRDF_BLINN_PHONG);
+    EXPECT_NEAR(s.materials[6].specular.g, 0.64f, 1e-6f);  // copper F0
+    EXPECT_EQ(s.materials[7].type, TIDE_BRDF_MIRROR);
+    EXPECT_FLOAT_EQ(s.materials[7].specular.r, 0.9f);
+}
+
+TEST(MitsubaLoader, ErrorsNameFileLineAndElement) {
+    std::string e = error_of("<scene version=\"3.0.0\">\n  <shape type=\"teapot\"/>\n</scene>\n");
+    EXPECT_NE(e.find("err.xml:2: <shape type=\"teapot\">: unsupported shape"), std::string::npos)
+        << e;
+    e = error_of(
+        "<scene version=\"3.0.0\">\n<shape type=\"cube\">\n<ref id=\"nope\"/></shape></scene>");
+    EXPECT_NE(e.find(":3: <ref>: no bsdf with id 'nope'"), std::string::npos) << e;
+    e = error_of(
+        "<scene version=\"3.0.0\"><sensor type=\"perspective\">\n<float name=\"fov\" "
+        "value=\"abc\"/></sensor></scene>");
+    EXPECT_NE(e.find(":2: <float>: 'abc' is not a finite number"), std::string::npos) << e;
+    e = error_of(
+        "<scene version=\"3.0.0\"><sensor type=\"perspective\">\n<float name=\"fov\" "
+        "value=\"$f\"/></sensor></scene>");
+    EXPECT_NE(e.find("$f has no <default> and no -D value"), std::string::npos) << e;
+    e = error_of("<scene version=\"3.0.0\">\n<shape type=\"cube\">\n<bsdf type=\"diffuse\">");
+    EXPECT_NE(e.find("XML error"), std::string::npos) << e;  // truncated
+    e = error_of(
+        "<scene version=\"3.0.0\">\n<shape type=\"obj\"><string name=\"filename\" "
+        "value=\"missing.obj\"/></shape></scene>");
+    EXPECT_NE(e.find(":2: <shape type=\"obj\">: mesh file"), std::string::npos) << e;
+    e = error_of(
+        "<scene version=\"3.0.0\">\n<shape type=\"cube\"><bsdf type=\"phong\"><rgb "
+        "name=\"diffuse_reflectance\" value=\"0.6\"/><rgb name=\"specular_reflectance\" "
+        "value=\"0.6\"/></bsdf></shape></scene>");
+    EXPECT_NE(e.find("above 1 creates energy"), std::string::npos) << e;
+    e = error_of("<scene version=\"3.0.0\">\n<emitter type=\"point\"/></scene>");
+    EXPECT_NE(e.find(":2: <emitter type=\"point\">: unsupported element"), std::string::npos) << e;
+}
+}  // namespace
+}  // namespace tide
+
+namespace tide {
+namespace {
+// scenes/cornell-box.xml and the built-in Cornell box give the same image, bitwise.
+TEST(MitsubaLoader, XmlCornellBoxRendersBitwiseLikeTheBuiltIn) {
+    Scene xml = load_scene(TIDE_SCENE_DIR "/cornell-box.xml");
+    Scene builtin = load_scene("cornell");
+    ASSERT_EQ(xml.triangles.size(), builtin.triangles.size());
+    EXPECT_EQ(std::memcmp(xml.triangles.data(), builtin.triangles.data(),
+                          xml.triangles.size() * sizeof(Triangle)),
+              0);
+    EXPECT_EQ(xml.camera.vfov_deg, builtin.camera.vfov_deg);
+    RenderOptions o;
+    o.width = o.height = 32;
+    o.spp = 2;
+    o.integrator.seed = 4;
+    DeviceInfo dev = test::device();
+    RenderResult a = render(xml, dev, o), b = render(builtin, dev, o);
+    ASSERT_EQ(a.film.pixels.size(), b.film.pixels.size());
+    EXPECT_EQ(std::memcmp(a.film.pixels.data(), b.film.pixels.data(),
+                          a.film.pixels.size() * sizeof(FilmPixel)),
+              0);
+    EXPECT_GT(a.film.summary().mean, 0.01);
+}
+}  // namespace
+}  // namespace tide
