@@ -1,6 +1,9 @@
 // The BRDF models on the device (tests/kernels/brdf_test.cl calls the shade kernels' functions):
 // chi-square goodness of fit of sample() against pdf(), consistency of the sample record,
 // reciprocity, energy (directional albedo), stability on hard inputs, and a negative control.
+// To see why a chi-square case fails: TIDE_CHI2_DEBUG=1 prints expected and observed totals and
+// the pooled counts, TIDE_CHI2_BINS=1 (with it) the bins contributing more than 9, and
+// TIDE_CHI2_POOL=1 the pooled bins holding more samples than expected.
 #include <gtest/gtest.h>
 
 #include <algorithm>
