@@ -189,3 +189,28 @@ TEST(MitsubaLoader, XmlCornellBoxRendersBitwiseLikeTheBuiltIn) {
 }
 }  // namespace
 }  // namespace tide
+
+namespace tide {
+namespace {
+// A Mitsuba 0.6 scene with camelCase names loads as its Mitsuba 3 upgrade would.
+TEST(MitsubaLoader, UpgradesOldCamelCaseScenes) {
+    std::string path = write_xml("old.xml", R"(<scene version="0.6.0">
+    <integrator type="path"><integer name="maxDepth" value="5"/></integrator>
+    <sensor type="perspective">
+        <transform name="toWorld"><lookat origin="0 0 -3" target="0 0 0" up="0 1 0"/></transform>
+        <sampler type="independent"><integer name="sampleCount" value="12"/></sampler>
+    </sensor>
+    <shape type="disk">
+        <bsdf type="dielectric"><float name="intIOR" value="1.4"/><float name="extIOR" value="1.0"/></bsdf>
+    </shape>
+</scene>)");
+    Scene s = load_scene(path);
+    fs::remove(path);
+    EXPECT_EQ(s.max_depth, 5u);
+    EXPECT_EQ(s.spp, 12u);
+    EXPECT_NEAR(s.camera.position.z, -3.0f, 1e-6f);
+    ASSERT_EQ(s.triangles.size(), 64u);
+    EXPECT_FLOAT_EQ(s.materials[0].ior, 1.4f);
+}
+}  // namespace
+}  // namespace tide

@@ -31,6 +31,7 @@ class Parser {
         pugi::xml_node root = doc_.child("scene");
         if (!root) throw Error(path_ + ": no <scene> element");
         if (!root.attribute("version")) throw fail(root, "the version attribute is missing");
+        if (std::atoi(root.attribute("version").value()) < 2) upgrade(root);
         for (pugi::xml_node n : root.children("default"))
             if (!defines_.count(n.attribute("name").value()))
                 params_[n.attribute("name").value()] = n.attribute("value").value();
@@ -56,6 +57,27 @@ class Parser {
     }
 
   private:
+    // Scenes older than Mitsuba 2 name parameters in camelCase (maxDepth, toWorld, intIOR):
+    // renamed to snake_case as Mitsuba 3's upgrade does (a lower-case letter or digit followed
+    // by an upper-case one gets an underscore, then everything is lower-cased).
+    static void upgrade(pugi::xml_node n) {
+        for (pugi::xml_node c : n.children()) {
+            if (c.type() != pugi::node_element) continue;
+            if (pugi::xml_attribute a = c.attribute("name")) {
+                std::string v = a.value(), out;
+                for (size_t i = 0; i < v.size(); ++i) {
+                    bool boundary = i > 0 && std::isupper(static_cast<unsigned char>(v[i])) &&
+                                    (std::islower(static_cast<unsigned char>(v[i - 1])) ||
+                                     std::isdigit(static_cast<unsigned char>(v[i - 1])));
+                    if (boundary) out += '_';
+                    out += static_cast<char>(std::tolower(static_cast<unsigned char>(v[i])));
+                }
+                a.set_value(out.c_str());
+            }
+            upgrade(c);
+        }
+    }
+
     std::string where(ptrdiff_t offset) const {
         int line = 1;
         for (ptrdiff_t i = 0; i < offset && i < static_cast<ptrdiff_t>(text_.size()); ++i)
@@ -344,6 +366,13 @@ class Parser {
             tris = load_obj_triangles(p.string());
         } else if (type == "rectangle") {
             quad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
+        } else if (type == "disk") {  // unit disk in z = 0 facing +z, as a 64-triangle fan
+            const int k = 64;
+            for (int i = 0; i < k; ++i) {
+                float a0 = 2.0f * 3.14159265f * i / k, a1 = 2.0f * 3.14159265f * (i + 1) / k;
+                tris.push_back(
+                    {0, 0, 0, std::cos(a0), std::sin(a0), 0, std::cos(a1), std::sin(a1), 0});
+            }
         } else if (type == "cube") {
             for (int axis = 0; axis < 3; ++axis)
                 for (float s : {-1.0f, 1.0f}) {

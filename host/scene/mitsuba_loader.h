@@ -5,7 +5,8 @@
 //   <integrator type="path"> max_depth, rr_depth; <sensor type="perspective"> fov, fov_axis
 //   (x or y), to_world; nested <film type="hdrfilm"> width, height and <sampler>
 //   sample_count, seed;
-//   <shape> obj (filename), rectangle, cube with to_world, flip_normals, a nested or referenced
+//   <scene version> below 2 upgraded (camelCase names to snake_case, as Mitsuba 3 does);
+//   <shape> obj (filename), rectangle, disk (a 64-triangle fan), cube with to_world, flip_normals, a nested or referenced
 //   bsdf and a nested <emitter type="area"> radiance;
 //   <bsdf> diffuse (reflectance), conductor (a mirror tinted by specular_reflectance or by the
 //   named material's normal-incidence reflectance),
