@@ -4,7 +4,22 @@
 #include "shared/path_state.h"
 #include "shared/rng.h"
 #include "shared/scene_types.h"
+#include "shared/special.h"
 #include "shared/vec.h"
+
+// Offset of a camera sample from its pixel centre, drawn from the pixel filter itself (filter
+// importance sampling): every sample still belongs to exactly one pixel, so accumulation stays
+// a per-pixel average. Box (Mitsuba's default, radius 1/2 pixel) or, with TIDE_FILTER_GAUSSIAN,
+// a Gaussian of cam.filter_stddev truncated at 4 sigma (Mitsuba's gaussian rfilter), sampled by
+// its inverse CDF per axis.
+TIDE_FN float2 filter_offset(Camera cam, float u1, float u2) {
+#ifdef TIDE_FILTER_GAUSSIAN
+    float sq = cam.filter_stddev * 1.41421356f, e = erf(4.0f / 1.41421356f);
+    return (float2)(sq * erf_inv((2.0f * u1 - 1.0f) * e), sq * erf_inv((2.0f * u2 - 1.0f) * e));
+#else
+    return (float2)(u1 - 0.5f, u2 - 0.5f);
+#endif
+}
 
 // Remainders are computed from the quotients: LLVM turns a div/rem pair into a `freeze`
 // instruction that Oclgrind 21.10's uninitialized-value checker cannot handle.
@@ -18,8 +33,9 @@ __kernel void generate(TIDE_PS_PARAMS __global uint* restrict queue, uint n, ulo
     uint pixel = (uint)(j - (ulong)sample * npix);
     Rand4 r = rand4(seed, pixel, sample, 0u, TIDE_RNG_CAMERA);
     uint py = pixel / cam.width, px = pixel - py * cam.width;
-    float s = ((float)px + r.a) / (float)cam.width;
-    float t = ((float)py + r.b) / (float)cam.height;
+    float2 off = filter_offset(cam, r.a, r.b);
+    float s = ((float)px + 0.5f + off.x) / (float)cam.width;
+    float t = ((float)py + 0.5f + off.y) / (float)cam.height;
     Vec3 d = vec3(cam.fwd_x, cam.fwd_y, cam.fwd_z);
     d = v_add(d, v_scale(vec3(cam.right_x, cam.right_y, cam.right_z), 2.0f * s - 1.0f));
     d = v_add(d, v_scale(vec3(cam.up_x, cam.up_y, cam.up_z), 1.0f - 2.0f * t));

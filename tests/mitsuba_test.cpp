@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <cmath>
 #include <cstring>
 
 #include "error.h"
@@ -211,6 +212,46 @@ TEST(MitsubaLoader, UpgradesOldCamelCaseScenes) {
     EXPECT_NEAR(s.camera.position.z, -3.0f, 1e-6f);
     ASSERT_EQ(s.triangles.size(), 64u);
     EXPECT_FLOAT_EQ(s.materials[0].ior, 1.4f);
+}
+}  // namespace
+}  // namespace tide
+
+namespace tide {
+namespace {
+// <rfilter type="gaussian"> is parsed, and renders deterministically (filter importance
+// sampling: each sample still belongs to one pixel), differing from the box filter's image.
+TEST(MitsubaLoader, GaussianPixelFilter) {
+    std::string path = write_xml("filter.xml", R"(<scene version="3.0.0">
+    <sensor type="perspective"><film type="hdrfilm"><rfilter type="gaussian">
+        <float name="stddev" value="0.75"/></rfilter></film></sensor>
+    <shape type="rectangle"/>
+</scene>)");
+    Scene parsed = load_scene(path);
+    fs::remove(path);
+    EXPECT_FLOAT_EQ(parsed.camera.filter_stddev, 0.75f);
+
+    Scene box = load_scene("cornell"), gauss = box;
+    gauss.camera.filter_stddev = 0.5f;
+    RenderOptions o;
+    o.width = o.height = 24;
+    o.spp = 2;
+    DeviceInfo dev = test::device();
+    RenderResult g1 = render(gauss, dev, o), g2 = render(gauss, dev, o), b = render(box, dev, o);
+    EXPECT_EQ(g1.nan_dropped, 0u);
+    EXPECT_EQ(std::memcmp(g1.film.pixels.data(), g2.film.pixels.data(),
+                          g1.film.pixels.size() * sizeof(FilmPixel)),
+              0);
+    EXPECT_NE(std::memcmp(g1.film.pixels.data(), b.film.pixels.data(),
+                          g1.film.pixels.size() * sizeof(FilmPixel)),
+              0);
+    // Same mean radiance within 4 combined standard errors (the filter only moves samples
+    // within about two pixels; its bias at the image border is far below this noise).
+    RenderOptions more = o;
+    more.width = more.height = 32;
+    more.spp = 8;
+    Film::Summary sg = render(gauss, dev, more).film.summary();
+    Film::Summary sb = render(box, dev, more).film.summary();
+    EXPECT_NEAR(sg.mean, sb.mean, 4.0 * std::hypot(sg.mean_std_error, sb.mean_std_error));
 }
 }  // namespace
 }  // namespace tide

@@ -11,7 +11,9 @@ namespace tide {
 std::string kernel_file(const std::string& path);
 
 // The given stage files, each with its #include "..." lines replaced by the included text
-// (each header once), and #line directives naming the original file and line.
+// (each header once), and #line directives naming the original file and line. The expansion
+// does not evaluate #if: keep #include lines out of conditionals, or a header first included
+// inside a false branch vanishes for every later file.
 std::string assemble_source(const std::vector<std::string>& files);
 
 // Like assemble_source, for a file outside kernels/ given by its name and text (test kernels);

@@ -11,7 +11,8 @@ std::string DeviceScene::build_options() const {
     uint32_t pow2 = 1;
     while (pow2 < lights.count) pow2 <<= 1;
     return "-DTIDE_LIGHT_POW2=" + std::to_string(pow2) +
-           "u -DTIDE_MISS_TYPE=" + std::to_string(brdf_types.front()) + "u";
+           "u -DTIDE_MISS_TYPE=" + std::to_string(brdf_types.front()) + "u" +
+           (gaussian_filter ? " -DTIDE_FILTER_GAUSSIAN" : "");
 }
 
 DeviceScene prepare_scene(const Scene& scene) {
@@ -19,6 +20,7 @@ DeviceScene prepare_scene(const Scene& scene) {
     if (scene.material_of.size() != scene.triangles.size())
         throw Error("scene '" + scene.name + "': material list does not match the triangles");
     DeviceScene d;
+    d.gaussian_filter = scene.camera.filter_stddev > 0.0f;
     d.material_count = static_cast<uint32_t>(scene.materials.size());
     d.materials.assign(TIDE_MAT_FIELDS * d.material_count, 0.0f);
     for (uint32_t i = 0; i < d.material_count; ++i) {

@@ -28,6 +28,7 @@ struct DeviceScene {
     std::vector<float> light_cdf;      // by area, last entry 1
     LightInfo lights{};
     double build_seconds = 0.0;  // BVH build time
+    bool gaussian_filter = false;
 
     std::string build_options() const;  // -D options for this scene's features
 };

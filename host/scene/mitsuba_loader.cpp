@@ -259,6 +259,16 @@ class Parser {
                 if (attr(c, "type") != "hdrfilm") throw fail(c, "unsupported film (hdrfilm only)");
                 scene_.width = get_int(c, "width", 768);
                 scene_.height = get_int(c, "height", 576);
+                for (pugi::xml_node f : c.children("rfilter")) {
+                    std::string ft = attr(f, "type");
+                    if (ft == "gaussian") {
+                        float sd = get_float(f, "stddev", 0.5f);
+                        if (!(sd > 0.0f && sd <= 16.0f)) throw fail(f, "stddev must be in (0, 16]");
+                        scene_.camera.filter_stddev = sd;
+                    } else if (ft != "box") {
+                        throw fail(f, "unsupported rfilter (box, gaussian)");
+                    }
+                }
                 if (scene_.width <= 0 || scene_.height <= 0 || scene_.width > 65536 ||
                     scene_.height > 65536)
                     throw fail(c, "width and height must be 1 .. 65536");

@@ -50,6 +50,7 @@ Camera make_camera(const CameraDesc& desc, int width, int height) {
     c.up_x = up.x;
     c.up_y = up.y;
     c.up_z = up.z;
+    c.filter_stddev = desc.filter_stddev;
     c.width = static_cast<uint32_t>(width);
     c.height = static_cast<uint32_t>(height);
     return c;

@@ -29,7 +29,8 @@ struct SceneMaterial {
 
 struct CameraDesc {
     glm::vec3 position{0.0f}, target{0.0f, 0.0f, 1.0f}, up{0.0f, 1.0f, 0.0f};
-    float vfov_deg = 40.0f;  // vertical field of view
+    float vfov_deg = 40.0f;      // vertical field of view
+    float filter_stddev = 0.0f;  // 0: box pixel filter; > 0: Gaussian sigma in pixels
 };
 
 struct Scene {

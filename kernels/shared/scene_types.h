@@ -48,7 +48,8 @@ typedef struct {
     float right_x, right_y, right_z;
     float up_x;
     float up_y, up_z;
-    uint pad0, pad1;
+    float filter_stddev;  // Gaussian pixel filter (built with TIDE_FILTER_GAUSSIAN): sigma, pixels
+    uint pad0;
 } Camera;
 
 // Lights: the emissive triangles (rows of the light table), picked by the cumulative
