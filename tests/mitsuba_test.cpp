@@ -159,6 +159,10 @@ TEST(MitsubaLoader, ErrorsNameFileLineAndElement) {
         "name=\"diffuse_reflectance\" value=\"0.6\"/><rgb name=\"specular_reflectance\" "
         "value=\"0.6\"/></bsdf></shape></scene>");
     EXPECT_NE(e.find("above 1 creates energy"), std::string::npos) << e;
+    e = error_of(
+        "<scene version=\"3.0.0\">\n<shape type=\"cube\"><transform name=\"to_world\">\n"
+        "<translate x=\"\"/></transform></shape></scene>");
+    EXPECT_NE(e.find(":3: <translate>: x: one number expected"), std::string::npos) << e;
     e = error_of("<scene version=\"3.0.0\">\n<emitter type=\"point\"/></scene>");
     EXPECT_NE(e.find(":2: <emitter type=\"point\">: unsupported element"), std::string::npos) << e;
 }

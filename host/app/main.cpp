@@ -93,7 +93,6 @@ int run_info(const std::string& spec, const std::vector<std::string>& defines) {
 }
 
 int run_render(const RenderArgs& a) {
-    if (a.spp == 0) throw Error("--spp must be at least 1");
     if (a.max_depth == 0 || a.max_depth < -1)
         throw Error("--max-depth must be -1 (unlimited) or >= 1");
     Scene scene = load_scene(a.scene, parse_defines(a.defines));
@@ -218,5 +217,8 @@ int main(int argc, char** argv) {
     } catch (const cl::Error& e) {
         std::fprintf(stderr, "tide: OpenCL error: %s (%d)\n", e.what(), e.err());
         return 1;
+    } catch (const std::exception& e) {  // a bug, still reported rather than a crash
+        std::fprintf(stderr, "tide: internal error: %s\n", e.what());
+        return 2;
     }
 }

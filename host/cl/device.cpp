@@ -35,7 +35,6 @@ std::vector<DeviceInfo> list_devices() {
             info.device = d;
             info.platform_name = trim(p.getInfo<CL_PLATFORM_NAME>());
             info.name = trim(d.getInfo<CL_DEVICE_NAME>());
-            info.version = trim(d.getInfo<CL_DEVICE_VERSION>());
             info.c_version = trim(d.getInfo<CL_DEVICE_OPENCL_C_VERSION>());
             info.driver = trim(d.getInfo<CL_DRIVER_VERSION>());
             info.compute_units = d.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();

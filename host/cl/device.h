@@ -10,7 +10,7 @@ struct DeviceInfo {
     int index = 0;  // position in list_devices(), what --device N means
     cl::Platform platform;
     cl::Device device;
-    std::string platform_name, name, version, c_version, driver;
+    std::string platform_name, name, c_version, driver;
     unsigned compute_units = 0;
     uint64_t global_mem = 0, max_alloc = 0;
     bool is_gpu = false;

@@ -22,7 +22,6 @@ enum class Stage {
     Accumulate
 };
 constexpr int kStageCount = 13;
-constexpr int kShadeStages = 8;
 
 constexpr Stage stage_at(int i) {
     return static_cast<Stage>(i);

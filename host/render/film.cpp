@@ -4,12 +4,6 @@
 #include <stdexcept>
 
 namespace tide {
-namespace {
-long sat_add(long a, long b) {
-    return sat_add_long(a, b);
-}
-}  // namespace
-
 uint64_t Film::samples() const {
     uint64_t n = 0;
     for (const FilmPixel& p : pixels) n += static_cast<uint64_t>(p.count);
@@ -75,12 +69,12 @@ void Film::merge(const Film& o) {
     for (size_t i = 0; i < pixels.size(); ++i) {
         FilmPixel& a = pixels[i];
         const FilmPixel& b = o.pixels[i];
-        a.sum_r = sat_add(a.sum_r, b.sum_r);
-        a.sum_g = sat_add(a.sum_g, b.sum_g);
-        a.sum_b = sat_add(a.sum_b, b.sum_b);
-        a.sq_r = sat_add(a.sq_r, b.sq_r);
-        a.sq_g = sat_add(a.sq_g, b.sq_g);
-        a.sq_b = sat_add(a.sq_b, b.sq_b);
+        a.sum_r = sat_add_long(a.sum_r, b.sum_r);
+        a.sum_g = sat_add_long(a.sum_g, b.sum_g);
+        a.sum_b = sat_add_long(a.sum_b, b.sum_b);
+        a.sq_r = sat_add_long(a.sq_r, b.sq_r);
+        a.sq_g = sat_add_long(a.sq_g, b.sq_g);
+        a.sq_b = sat_add_long(a.sq_b, b.sq_b);
         a.count += b.count;
     }
 }

@@ -53,19 +53,4 @@ void write_image(const std::string& path, const Film& film, const Metadata& meta
     }
 }
 
-std::vector<float> read_image_rgb(const std::string& path, int& width, int& height) {
-    auto in = OIIO::ImageInput::open(path);
-    if (!in) throw Error(path + ": cannot read image: " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    width = spec.width;
-    height = spec.height;
-    std::vector<float> all(static_cast<size_t>(width) * height * spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data()))
-        throw Error(path + ": cannot read image: " + in->geterror());
-    std::vector<float> rgb(static_cast<size_t>(width) * height * 3);
-    for (size_t i = 0; i < static_cast<size_t>(width) * height; ++i)
-        for (int c = 0; c < 3; ++c)
-            rgb[3 * i + c] = all[i * spec.nchannels + std::min(c, spec.nchannels - 1)];
-    return rgb;
-}
 }  // namespace tide

@@ -13,8 +13,4 @@ using Metadata = std::vector<std::pair<std::string, std::string>>;
 
 // Throws tide::Error on an unknown extension or a failed write.
 void write_image(const std::string& path, const Film& film, const Metadata& metadata);
-
-// Reads an image's first three channels as stored, in floats (used by tests): width, height, 3
-// floats per pixel.
-std::vector<float> read_image_rgb(const std::string& path, int& width, int& height);
 }  // namespace tide

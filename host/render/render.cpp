@@ -21,8 +21,7 @@ RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOp
     Camera cam = make_camera(scene.camera, width, height);
     uint64_t npix = static_cast<uint64_t>(width) * height;
     uint64_t total = npix * o.spp;
-    size_t paths = o.paths ? o.paths : 0;
-    Wavefront wf(device, ds, cam, o.integrator, paths, o.profile);
+    Wavefront wf(device, ds, cam, o.integrator, o.paths, o.profile);
     size_t pool = std::min<uint64_t>(wf.paths(), total);
     RenderResult r;
     r.paths = pool;

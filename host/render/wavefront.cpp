@@ -63,12 +63,11 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     context_ = cl::Context(device.device);
     queue_ = cl::CommandQueue(context_, device.device,
                               profile ? CL_QUEUE_PROFILING_ENABLE : cl_command_queue_properties(0));
-    auto t0 = std::chrono::steady_clock::now();
+    const std::vector<Stage> stages = scene_stages(scene);
     std::vector<std::string> files;
-    for (Stage s : scene_stages(scene)) files.push_back(std::string(stage_name(s)) + ".cl");
+    for (Stage s : stages) files.push_back(std::string(stage_name(s)) + ".cl");
     cl::Program program = build_program(context_, device.device, files, scene.build_options());
-    compile_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    for (Stage s : scene_stages(scene)) kernel(s) = cl::Kernel(program, stage_name(s));
+    for (Stage s : stages) kernel(s) = cl::Kernel(program, stage_name(s));
     brdf_types_ = scene.brdf_types;
 
     size_t npix = static_cast<size_t>(camera.width) * camera.height;

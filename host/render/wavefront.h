@@ -41,7 +41,6 @@ class Wavefront {
 
     size_t paths() const { return paths_; }
     static size_t bytes_per_path();
-    double compile_seconds() const { return compile_seconds_; }
 
     // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film.
     void run_wave(uint64_t begin, uint32_t n);
@@ -49,7 +48,6 @@ class Wavefront {
     Film read_film();
     uint32_t nan_dropped();  // samples zeroed for NaN/Inf so far
     const StageStats& stats() const { return stats_; }
-    void wait() { queue_.finish(); }
 
   private:
     void generate(uint64_t begin, uint32_t n);
@@ -73,7 +71,6 @@ class Wavefront {
     std::vector<uint32_t> brdf_types_;
     size_t paths_ = 0;
     bool profile_ = false;
-    double compile_seconds_ = 0.0;
     std::array<cl::Kernel, kStageCount> kernels_;
     SceneBuffers scene_;
     PathStateBuffers state_;

@@ -124,6 +124,11 @@ class Parser {
         }
         return out;
     }
+    float one_number(pugi::xml_node n, const std::string& text, const char* what) const {
+        std::vector<float> v = numbers(n, text);
+        if (v.size() != 1) throw fail(n, std::string(what) + ": one number expected");
+        return v[0];
+    }
     // Child property <type name="..." value="..."/> of n, or nullptr.
     pugi::xml_node prop(pugi::xml_node n, const char* name) const {
         for (pugi::xml_node c : n.children())
@@ -136,9 +141,7 @@ class Parser {
         if (!p) return def;
         std::string t = p.name();
         if (t != "float" && t != "integer") throw fail(p, std::string(name) + " must be a float");
-        std::vector<float> v = numbers(p, attr(p, "value"));
-        if (v.size() != 1) throw fail(p, std::string(name) + ": one number expected");
-        return v[0];
+        return one_number(p, attr(p, "value"), name);
     }
     int get_int(pugi::xml_node n, const char* name, int def) const {
         pugi::xml_node p = prop(n, name);
@@ -191,7 +194,7 @@ class Parser {
         glm::vec3 out(def);
         const char* names[] = {"x", "y", "z"};
         for (int k = 0; k < 3; ++k)
-            if (n.attribute(names[k])) out[k] = numbers(n, attr(n, names[k])).at(0);
+            if (n.attribute(names[k])) out[k] = one_number(n, attr(n, names[k]), names[k]);
         return out;
     }
     glm::mat4 transform(pugi::xml_node n) const {
@@ -209,7 +212,7 @@ class Parser {
                 a = glm::scale(glm::mat4(1.0f), xyz(op, 1.0f));
             } else if (o == "rotate") {
                 glm::vec3 axis = xyz(op, 0.0f);
-                float angle = numbers(op, attr(op, "angle")).at(0);
+                float angle = one_number(op, attr(op, "angle"), "angle");
                 if (glm::length(axis) == 0.0f) throw fail(op, "rotation axis is zero");
                 a = glm::rotate(glm::mat4(1.0f), glm::radians(angle), glm::normalize(axis));
             } else if (o == "matrix") {

@@ -29,6 +29,11 @@ std::string where(const std::string& path, int line) {
     return line > 0 ? path + ":" + std::to_string(line) : path;
 }
 
+glm::vec3 tri_vertex(const Triangle& t, int k) {
+    const float* v = &t.v0x + 3 * k;
+    return glm::vec3(v[0], v[1], v[2]);
+}
+
 bool finite3(const float* v) {
     return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
@@ -104,17 +109,14 @@ SceneMaterial convert(const tinyobj::material_t& m, const std::string& obj_path)
 }
 }  // namespace
 
-std::vector<Triangle> load_obj_triangles(const std::string& path) {
-    Scene s = load_obj(path);
-    return s.triangles;
-}
-
-Scene load_obj(const std::string& path) {
+namespace {
+// Parses an OBJ file with tinyobjloader, triangulated, and checks what would silently change
+// the image: rejected face indices and non-finite vertices.
+void read_obj(const std::string& path, tinyobj::ObjReader& reader) {
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;
     config.mtl_search_path = std::filesystem::path(path).parent_path().string();
-    tinyobj::ObjReader reader;
     if (!reader.ParseFromFile(path, config)) {
         std::string err = reader.Error();
         while (!err.empty() && err.back() == '\n') err.pop_back();
@@ -132,36 +134,58 @@ Scene load_obj(const std::string& path) {
         if (!finite3(&attrib.vertices[3 * i]))
             throw Error(where(path, line_of_nth(path, "v ", i)) + ": vertex " +
                         std::to_string(i + 1) + " is not finite");
-    Scene s;
-    s.name = std::filesystem::path(path).filename().string();
-    for (const tinyobj::material_t& m : reader.GetMaterials()) s.add_material(convert(m, path));
-    uint32_t fallback = UINT32_MAX;
-    glm::vec3 lo(std::numeric_limits<float>::infinity()),
-        hi(-std::numeric_limits<float>::infinity());
+}
+
+// Calls f(triangle, material id or -1) for every triangle, in file order.
+template <typename F>
+void for_each_triangle(const tinyobj::ObjReader& reader, F f) {
+    const tinyobj::attrib_t& attrib = reader.GetAttrib();
     for (const tinyobj::shape_t& shape : reader.GetShapes()) {
         const auto& idx = shape.mesh.indices;
-        for (size_t f = 0; f + 2 < idx.size(); f += 3) {
-            glm::vec3 v[3];
-            for (int k = 0; k < 3; ++k) {
-                int vi = idx[f + k].vertex_index;
-                v[k] = glm::vec3(attrib.vertices[3 * vi], attrib.vertices[3 * vi + 1],
-                                 attrib.vertices[3 * vi + 2]);
-                lo = glm::min(lo, v[k]);
-                hi = glm::max(hi, v[k]);
-            }
-            int mi = shape.mesh.material_ids.empty() ? -1 : shape.mesh.material_ids[f / 3];
-            uint32_t mat;
-            if (mi < 0 || static_cast<size_t>(mi) >= reader.GetMaterials().size()) {
-                if (fallback == UINT32_MAX)
-                    fallback = s.add_material(lambert("default", glm::vec3(0.5f)));
-                mat = fallback;
-            } else {
-                mat = static_cast<uint32_t>(mi);
-            }
-            s.add_triangle(v[0], v[1], v[2], mat);
+        for (size_t k = 0; k + 2 < idx.size(); k += 3) {
+            const float* v[3];
+            for (int j = 0; j < 3; ++j) v[j] = &attrib.vertices[3 * idx[k + j].vertex_index];
+            Triangle t = {v[0][0], v[0][1], v[0][2], v[1][0], v[1][1],
+                          v[1][2], v[2][0], v[2][1], v[2][2]};
+            f(t, shape.mesh.material_ids.empty() ? -1 : shape.mesh.material_ids[k / 3]);
         }
     }
+}
+}  // namespace
+
+std::vector<Triangle> load_obj_triangles(const std::string& path) {
+    tinyobj::ObjReader reader;
+    read_obj(path, reader);
+    std::vector<Triangle> tris;
+    for_each_triangle(reader, [&](const Triangle& t, int) { tris.push_back(t); });
+    if (tris.empty()) throw Error(path + ": no faces");
+    return tris;
+}
+
+Scene load_obj(const std::string& path) {
+    tinyobj::ObjReader reader;
+    read_obj(path, reader);
+    Scene s;
+    s.name = std::filesystem::path(path).filename().string();
+    const std::vector<tinyobj::material_t>& mats = reader.GetMaterials();
+    for (const tinyobj::material_t& m : mats) s.add_material(convert(m, path));
+    uint32_t fallback = UINT32_MAX;
+    for_each_triangle(reader, [&](const Triangle& t, int mi) {
+        if (mi < 0 || static_cast<size_t>(mi) >= mats.size()) {
+            if (fallback == UINT32_MAX)
+                fallback = s.add_material(lambert("default", glm::vec3(0.5f)));
+            mi = static_cast<int>(fallback);
+        }
+        s.triangles.push_back(t);
+        s.material_of.push_back(static_cast<uint32_t>(mi));
+    });
     if (s.triangles.empty()) throw Error(path + ": no faces");
+    glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-lo);
+    for (const Triangle& t : s.triangles)
+        for (glm::vec3 v : {tri_vertex(t, 0), tri_vertex(t, 1), tri_vertex(t, 2)}) {
+            lo = glm::min(lo, v);
+            hi = glm::max(hi, v);
+        }
     glm::vec3 c = 0.5f * (lo + hi);
     float r = 0.5f * glm::length(hi - lo);
     s.camera.vfov_deg = 40.0f;

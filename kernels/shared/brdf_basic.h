@@ -15,15 +15,10 @@ TIDE_FN float lambert_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
     return (m.flags & TIDE_BRDF_F_UNIFORM) ? 0.5f * TIDE_INV_PI : wi.z * TIDE_INV_PI;
 }
 TIDE_FN BrdfSample lambert_sample(BrdfParams m, Vec3 wo, float u1, float u2) {
-    BrdfSample s = brdf_sample_none();
     int uniform = (m.flags & TIDE_BRDF_F_UNIFORM) != 0u;
-    s.wi = v_select(uniform, sample_uniform_hemisphere(u1, u2), sample_cosine_hemisphere(u1, u2));
-    s.pdf = lambert_pdf(m, wo, s.wi);
-    if (s.pdf > 0.0f) {
-        s.weight = v_scale(lambert_eval(m, wo, s.wi), 1.0f / s.pdf);
-        s.lobe = TIDE_LOBE_REFLECT;
-    }
-    return s;
+    Vec3 wi =
+        v_select(uniform, sample_uniform_hemisphere(u1, u2), sample_cosine_hemisphere(u1, u2));
+    return reflection_sample(wi, lambert_eval(m, wo, wi), lambert_pdf(m, wo, wi));
 }
 
 // Mirror: a delta lobe reflecting wo about the normal, tinted by ks.

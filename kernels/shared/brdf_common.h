@@ -58,6 +58,18 @@ TIDE_FN BrdfSample brdf_sample_none(void) {
     return s;
 }
 
+// The record of a sampled non-delta reflection: weight = f cos / pdf. A direction below the
+// surface or without density (also a NaN pdf) is a failed sample.
+TIDE_FN BrdfSample reflection_sample(Vec3 wi, Vec3 f_cos, float pdf) {
+    BrdfSample s = brdf_sample_none();
+    if (!(wi.z > 0.0f && pdf > 0.0f)) return s;
+    s.wi = wi;
+    s.weight = v_scale(f_cos, 1.0f / pdf);
+    s.pdf = pdf;
+    s.lobe = TIDE_LOBE_REFLECT;
+    return s;
+}
+
 TIDE_FN Vec3 reflect_z(Vec3 w) {
     return vec3(-w.x, -w.y, w.z);
 }

@@ -47,11 +47,7 @@ TIDE_FN BrdfSample blinn_phong_sample(BrdfParams m, Vec3 wo, float u1, float u2)
     Vec3 h = direction_around(vec3(0.0f, 0.0f, 1.0f), one_minus_exp(2.0f * y), fast_exp(y),
                               2.0f * TIDE_PI * u2);
     s.wi = reflect_about(wo, h);
-    s.pdf = blinn_phong_pdf(m, wo, s.wi);
-    if (!(s.wi.z > 0.0f && s.pdf > 0.0f)) return brdf_sample_none();  // also NaN
-    s.weight = v_scale(blinn_phong_eval(m, wo, s.wi), 1.0f / s.pdf);
-    s.lobe = TIDE_LOBE_REFLECT;
-    return s;
+    return reflection_sample(s.wi, blinn_phong_eval(m, wo, s.wi), blinn_phong_pdf(m, wo, s.wi));
 }
 
 // ---- GGX and Beckmann with Smith masking -----------------------------------------------------
@@ -97,6 +93,13 @@ TIDE_FN float mf_g2(Microfacet d, Vec3 wo, Vec3 wi) {
 // Density of sampled half vectors: the visible normals, G1(wo) max(0, wo.h) D(h) / cos_o.
 TIDE_FN float mf_pdf_h(Microfacet d, Vec3 wo, Vec3 h) {
     return mf_g1(d, wo) * fmax(v_dot(wo, h), 0.0f) * mf_d(d, h) / wo.z;
+}
+
+// Solid-angle density of wi = reflect(wo, h) for visible-normal sampled h: pdf_h / (4 wo.h).
+TIDE_FN float mf_reflection_pdf(Microfacet d, Vec3 wo, Vec3 wi) {
+    Vec3 h = v_normalize(v_add(wo, wi));
+    float vh = v_dot(wo, h);
+    return vh > 0.0f ? mf_pdf_h(d, wo, h) / (4.0f * vh) : 0.0f;
 }
 
 // Visible slopes of the unit-roughness Beckmann distribution for a direction at cos_t to the
@@ -169,19 +172,13 @@ TIDE_FN Vec3 rough_conductor_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
 }
 TIDE_FN float rough_conductor_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
     if (wo.z <= 0.0f || wi.z <= 0.0f) return 0.0f;
-    Microfacet d = microfacet_of(m);
-    Vec3 h = v_normalize(v_add(wo, wi));
-    float vh = v_dot(wo, h);
-    return vh > 0.0f ? mf_pdf_h(d, wo, h) / (4.0f * vh) : 0.0f;
+    return mf_reflection_pdf(microfacet_of(m), wo, wi);
 }
 TIDE_FN BrdfSample rough_conductor_sample(BrdfParams m, Vec3 wo, float u1, float u2) {
     BrdfSample s = brdf_sample_none();
     if (wo.z <= 0.0f) return s;
     s.wi = reflect_about(wo, mf_sample_h(microfacet_of(m), wo, u1, u2));
-    s.pdf = rough_conductor_pdf(m, wo, s.wi);
-    if (!(s.wi.z > 0.0f && s.pdf > 0.0f)) return brdf_sample_none();  // also NaN
-    s.weight = v_scale(rough_conductor_eval(m, wo, s.wi), 1.0f / s.pdf);
-    s.lobe = TIDE_LOBE_REFLECT;
-    return s;
+    return reflection_sample(s.wi, rough_conductor_eval(m, wo, s.wi),
+                             rough_conductor_pdf(m, wo, s.wi));
 }
 #endif

@@ -72,10 +72,6 @@ TIDE_FN BrdfSample phong_sample(BrdfParams m, Vec3 wo, float u1, float u2, float
     } else {
         s.wi = sample_cosine_hemisphere(u1, u2);
     }
-    s.pdf = phong_pdf(m, wo, s.wi);
-    if (!(s.wi.z > 0.0f && s.pdf > 0.0f)) return brdf_sample_none();  // also NaN
-    s.weight = v_scale(phong_eval(m, wo, s.wi), 1.0f / s.pdf);
-    s.lobe = TIDE_LOBE_REFLECT;
-    return s;
+    return reflection_sample(s.wi, phong_eval(m, wo, s.wi), phong_pdf(m, wo, s.wi));
 }
 #endif

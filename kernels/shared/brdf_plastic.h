@@ -22,20 +22,19 @@ TIDE_FN Vec3 plastic_base_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
     return v_scale(m.kd, t * TIDE_INV_PI * wi.z);
 }
 
-TIDE_FN Vec3 rough_coat_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
+// The rough coat is GGX, whatever the flags say.
+TIDE_FN Microfacet coat_microfacet(BrdfParams m) {
     Microfacet d = microfacet_of(m);
     d.beckmann = 0;
+    return d;
+}
+
+TIDE_FN Vec3 rough_coat_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
+    Microfacet d = coat_microfacet(m);
     Vec3 h = v_normalize(v_add(wo, wi));
     float f = fresnel_dielectric(v_dot(wo, h), m.ior);
     float k = f * mf_d(d, h) * mf_g2(d, wo, wi) / (4.0f * wo.z);
     return vec3(k, k, k);
-}
-TIDE_FN float rough_coat_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
-    Microfacet d = microfacet_of(m);
-    d.beckmann = 0;
-    Vec3 h = v_normalize(v_add(wo, wi));
-    float vh = v_dot(wo, h);
-    return vh > 0.0f ? mf_pdf_h(d, wo, h) / (4.0f * vh) : 0.0f;
 }
 
 TIDE_FN Vec3 plastic_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
@@ -47,7 +46,9 @@ TIDE_FN Vec3 plastic_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
 TIDE_FN float plastic_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
     if (wo.z <= 0.0f || wi.z <= 0.0f) return 0.0f;
     float pc = plastic_coat_prob(m, wo.z);
-    float coat = m.type == TIDE_BRDF_ROUGH_PLASTIC ? pc * rough_coat_pdf(m, wo, wi) : 0.0f;
+    float coat = m.type == TIDE_BRDF_ROUGH_PLASTIC
+                     ? pc * mf_reflection_pdf(coat_microfacet(m), wo, wi)
+                     : 0.0f;
     return coat + (1.0f - pc) * wi.z * TIDE_INV_PI;
 }
 
@@ -65,16 +66,10 @@ TIDE_FN BrdfSample plastic_sample(BrdfParams m, Vec3 wo, float u1, float u2, flo
         return s;
     }
     if (u3 < pc) {
-        Microfacet d = microfacet_of(m);
-        d.beckmann = 0;
-        s.wi = reflect_about(wo, mf_sample_h(d, wo, u1, u2));
+        s.wi = reflect_about(wo, mf_sample_h(coat_microfacet(m), wo, u1, u2));
     } else {
         s.wi = sample_cosine_hemisphere(u1, u2);
     }
-    s.pdf = plastic_pdf(m, wo, s.wi);
-    if (!(s.wi.z > 0.0f && s.pdf > 0.0f)) return brdf_sample_none();  // also NaN
-    s.weight = v_scale(plastic_eval(m, wo, s.wi), 1.0f / s.pdf);
-    s.lobe = TIDE_LOBE_REFLECT;
-    return s;
+    return reflection_sample(s.wi, plastic_eval(m, wo, s.wi), plastic_pdf(m, wo, s.wi));
 }
 #endif

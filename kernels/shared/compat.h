@@ -12,14 +12,12 @@
 #ifdef __OPENCL_C_VERSION__
 #define TIDE_FN static inline
 #define TIDE_GLOBAL __global
-#define TIDE_CONSTANT __constant
 #define fast_sqrt native_sqrt
 #define fast_rsqrt native_rsqrt
 #define fast_sin native_sin
 #define fast_cos native_cos
 #define fast_exp native_exp
 #define fast_log native_log
-#define fast_recip native_recip
 #define bits_of_float as_uint
 #define float_of_bits as_float
 #define int_bits_of_float as_int
@@ -36,7 +34,6 @@ typedef uint32_t uint;
 typedef uint64_t ulong;
 #define TIDE_FN static inline
 #define TIDE_GLOBAL
-#define TIDE_CONSTANT
 using std::copysign;
 using std::fabs;
 using std::floor;
@@ -60,9 +57,6 @@ TIDE_FN float fast_exp(float x) {
 }
 TIDE_FN float fast_log(float x) {
     return std::log(x);
-}
-TIDE_FN float fast_recip(float x) {
-    return 1.0f / x;
 }
 TIDE_FN uint bits_of_float(float f) {
     uint u;
