@@ -178,6 +178,7 @@ Scene load_obj(const std::string& path) {
         }
         s.triangles.push_back(t);
         s.material_of.push_back(static_cast<uint32_t>(mi));
+        s.shading.emplace_back();
     });
     if (s.triangles.empty()) throw Error(path + ": no faces");
     glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-lo);

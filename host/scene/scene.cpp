@@ -18,9 +18,11 @@ uint32_t Scene::add_material(const SceneMaterial& m) {
     return static_cast<uint32_t>(materials.size() - 1);
 }
 
-void Scene::add_triangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, uint32_t mat) {
+void Scene::add_triangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, uint32_t mat,
+                         const TriangleShading& sh) {
     triangles.push_back(Triangle{a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z});
     material_of.push_back(mat);
+    shading.push_back(sh);
 }
 
 void Scene::add_quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d,

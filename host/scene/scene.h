@@ -25,6 +25,63 @@ struct SceneMaterial {
     float exponent = 1.0f;
     float alpha_x = 0.1f, alpha_y = 0.1f;
     float ior = 1.5f;
+    // Textures (indices into Scene::textures, -1: none) that replace albedo or specular,
+    // looked up at the hit point's texture coordinates.
+    int32_t albedo_tex = -1, specular_tex = -1;
+};
+
+// Shading attributes of one triangle, parallel to Scene::triangles: vertex normals (all zero:
+// shade with the geometric normal) and texture coordinates (by default the barycentric
+// coordinates, as Mitsuba does for meshes without UVs).
+struct TriangleShading {
+    glm::vec3 n[3] = {glm::vec3(0.0f), glm::vec3(0.0f), glm::vec3(0.0f)};
+    glm::vec2 uv[3] = {glm::vec2(0.0f, 0.0f), glm::vec2(1.0f, 0.0f), glm::vec2(0.0f, 1.0f)};
+};
+
+// Triangles read from a mesh file (OBJ, PLY) with their shading attributes, in parallel arrays.
+struct MeshData {
+    std::vector<Triangle> triangles;
+    std::vector<TriangleShading> shading;
+};
+
+// An analytic sphere, intersected exactly. Its emission (the material's) faces outwards, or
+// inwards with flip_normals. Texture coordinates as Mitsuba's: u = phi / 2 pi, v = theta / pi
+// in the sphere's frame (z up).
+struct SceneSphere {
+    glm::vec3 center{0.0f};
+    float radius = 1.0f;
+    uint32_t material = 0;
+    bool flip_normals = false;
+};
+
+// A point light radiating `intensity` (W/sr per channel) uniformly in all directions.
+struct PointLight {
+    glm::vec3 position{0.0f}, intensity{1.0f};
+};
+
+// A texture: an RGB bitmap (linear values, row 0 at the top, v = 0 at the top as in Mitsuba)
+// or a checkerboard of two colours with 2x2 squares over the unit uv square. to_uv maps the
+// surface's uv before lookup (Mitsuba's to_uv; a 2D affine map as a 3x3 matrix).
+struct SceneTexture {
+    enum Kind { Bitmap, Checkerboard } kind = Bitmap;
+    std::string name;  // file name or id, for messages and `tide info`
+    int width = 0, height = 0;
+    std::vector<float> rgb;  // bitmap: width x height x 3, linear
+    bool nearest = false;    // bitmap filter: nearest, else bilinear
+    bool clamp = false;      // wrap mode: clamp, else repeat
+    glm::vec3 color0{0.4f}, color1{0.2f};  // checkerboard
+    glm::mat3 to_uv{1.0f};
+};
+
+// Light arriving from infinitely far: a constant radiance, or a latitude-longitude (equirect)
+// map in Mitsuba's convention, radiance = scale x texel (linear RGB), with world-to-map
+// rotation `to_world` (Mitsuba's envmap to_world; only its rotation is used).
+struct SceneEnvironment {
+    bool present = false;
+    glm::vec3 radiance{0.0f};  // constant emitter (used when texture < 0)
+    int32_t texture = -1;      // envmap: index into Scene::textures
+    float scale = 1.0f;
+    glm::mat4 to_world{1.0f};
 };
 
 struct CameraDesc {
@@ -38,6 +95,11 @@ struct Scene {
     std::vector<Triangle> triangles;
     std::vector<uint32_t> material_of;  // per triangle, index into materials
     std::vector<SceneMaterial> materials;
+    std::vector<TriangleShading> shading;  // parallel to triangles
+    std::vector<SceneSphere> spheres;
+    std::vector<PointLight> point_lights;
+    std::vector<SceneTexture> textures;
+    SceneEnvironment environment;
     CameraDesc camera;
     int width = 512, height = 512;  // default resolution
     // Render settings a scene file may carry (0 or -1: not given); command-line options win.
@@ -45,7 +107,8 @@ struct Scene {
     int64_t seed = -1;
 
     uint32_t add_material(const SceneMaterial& m);
-    void add_triangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, uint32_t mat);
+    void add_triangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, uint32_t mat,
+                      const TriangleShading& shading = {});
     // Quad a-b-c-d (in order around its edge) as two triangles with the winding of a-b-c.
     void add_quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d,
                   uint32_t mat);
