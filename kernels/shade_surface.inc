@@ -13,84 +13,96 @@
 // over work-items (more early returns become a switch the vectorizer rejects).
 
 __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
-                                __global const uint* restrict tri_material,
+                                __global const uint* restrict prim_light,
                                 __global const uint* restrict mat_type,
                                 __global const float* restrict materials, uint mat_count,
                                 __global const float* restrict light_table,
                                 __global const float* restrict light_cdf, LightInfo lights,
-                                uint max_depth, uint rr_depth, uint seed) {
+                                TIDE_TEX_PARAMS, uint max_depth, uint rr_depth, uint seed) {
     uint i = get_global_id(0);
     if (i >= n) return;
     uint slot = queue[i];
     uint prim = ps_hit_prim[slot];
-    int hit = prim != TIDE_NO_HIT;  // escaped rays end: no environment light yet
-    uint mi = tri_material[hit ? prim : 0u];
+    int hit = prim != TIDE_NO_HIT;
+    uint mi = ps_hit_mat[slot];
     uint word = mat_type[mi];
     // Escaped paths belong to the kernel of the scene's lowest type (TIDE_MISS_TYPE, set by
-    // the host), which ends them.
+    // the host), which adds the environment and ends them.
     if (hit ? TIDE_MAT_TYPE_OF(word) != TIDE_SHADE_TYPE : TIDE_SHADE_TYPE != TIDE_MISS_TYPE) return;
     BrdfParams m = material_params(materials, mat_count, word, mi);
     m.type = TIDE_SHADE_TYPE;
+#ifdef TIDE_TEXTURES
+    apply_textures(&m, materials, mat_count, mi, TIDE_TEX_ARGS, ps_hit_u[slot], ps_hit_v[slot]);
+#endif
     uint depth = ps_depth[slot], pixel = ps_pixel[slot], sample = ps_sample[slot];
     uint prev_flags = ps_flags[slot];
-    Vec3 le = soa_vec3(materials, mat_count, TIDE_MAT_EMIT, mi);
     Vec3 dir = vec3(ps_dir_x[slot], ps_dir_y[slot], ps_dir_z[slot]);
     Vec3 ng = vec3(ps_hit_nx[slot], ps_hit_ny[slot], ps_hit_nz[slot]);
     Vec3 p = vec3(ps_hit_px[slot], ps_hit_py[slot], ps_hit_pz[slot]);
     Vec3 tp = vec3(ps_tp_r[slot], ps_tp_g[slot], ps_tp_b[slot]);
 
-    // Emission, one-sided along the winding normal. BRDF-sampled hits are weighted against
-    // the chance that next-event estimation picked the same point (not after delta lobes).
+    // Emission, one-sided along the winding normal, and the environment for escaped rays.
+    // BRDF-sampled hits are weighted against the chance that next-event estimation picked the
+    // same point or direction (not after delta lobes).
+    Vec3 le = soa_vec3(materials, mat_count, TIDE_MAT_EMIT, mi);
     float cos_emit = -v_dot(ng, dir);
     float t = ps_hit_t[slot];
+    int emits = hit && cos_emit > 0.0f && v_max_component(le) > 0.0f;
+    float pdf_light = 0.0f;
+    uint li_hit = emits ? prim_light[prim] : TIDE_NO_LIGHT;
+    if (li_hit != TIDE_NO_LIGHT) {
+        Vec3 x = vec3(ps_org_x[slot], ps_org_y[slot], ps_org_z[slot]);
+        pdf_light = light_pdf_hit(light_table, lights.count, li_hit, x, t * t, cos_emit);
+    }
+#ifdef TIDE_ENVIRONMENT
+    if (!hit) {
+        le = env_radiance(light_table, lights, TIDE_TEX_ARGS, dir);
+        pdf_light = env_pdf(light_table, lights);
+        emits = 1;
+    }
+#endif
     int no_mis = depth == 0u || (prev_flags & TIDE_PATH_SPECULAR) != 0u;
-    float w_emit = no_mis ? 1.0f
-                          : power_heuristic(ps_pdf_prev[slot],
-                                            light_pdf_solid_angle(lights, t * t, cos_emit));
-    if (hit && cos_emit > 0.0f && v_max_component(le) > 0.0f) {
+    float w_emit = no_mis ? 1.0f : power_heuristic(ps_pdf_prev[slot], pdf_light);
+    if (emits) {
         ps_rad_r[slot] += tp.x * le.x * w_emit;
         ps_rad_g[slot] += tp.y * le.y * w_emit;
         ps_rad_b[slot] += tp.z * le.z * w_emit;
     }
     int bounce = hit && depth + 2u <= max_depth;  // a longer path may still reach the film
 
-    // Shading frame: opaque models are two-sided (normal turned towards the viewer);
-    // transmissive ones keep the winding normal, so wo.z < 0 means inside.
-    Vec3 ns = brdf_is_transmissive(TIDE_SHADE_TYPE) ? ng : facing_normal(ng, dir);
+    // Frame: opaque models are two-sided (normal turned towards the viewer); transmissive
+    // ones keep the winding normal, so wo.z < 0 means inside. nf is the geometric normal of
+    // that side, which places ray origins; the BRDF frame uses the shading normal
+    // (shade_common.h has the rule).
+    Vec3 nf = brdf_is_transmissive(TIDE_SHADE_TYPE) ? ng : facing_normal(ng, dir);
+    Vec3 ns = nf;
+#ifdef TIDE_SHADING_NORMALS
+    ns = shading_normal(vec3(ps_hit_snx[slot], ps_hit_sny[slot], ps_hit_snz[slot]), nf, v_neg(dir));
+#endif
     Frame frame = frame_from_normal(ns);
     Vec3 wo = frame_to_local(frame, v_neg(dir));
-    Vec3 org = offset_ray_origin(p, ns);
+    Vec3 org = offset_ray_origin(p, nf);
 
-    // Next-event estimation: a uniform point on a light picked by area.
+    // Next-event estimation: a light picked from light_cdf, a point or direction on it.
     int shadow = 0;
     if (brdf_has_smooth_lobe(TIDE_SHADE_TYPE)) {
         Rand4 rl = rand4(seed, pixel, sample, depth, TIDE_RNG_LIGHT);
-        uint li = light_pick(light_cdf, lights.count, rl.a), lc = lights.count;
-        Bary b = sample_triangle_uniform(rl.b, rl.c);
-        Vec3 y = v_add(soa_vec3(light_table, lc, TIDE_LIGHT_V0, li),
-                       v_add(v_scale(soa_vec3(light_table, lc, TIDE_LIGHT_E1, li), b.b1),
-                             v_scale(soa_vec3(light_table, lc, TIDE_LIGHT_E2, li), b.b2)));
-        Vec3 nl = soa_vec3(light_table, lc, TIDE_LIGHT_N, li);
-        Vec3 d = v_sub(y, p);
-        float dist2 = v_length2(d);
-        Vec3 wi_l = v_scale(d, fast_rsqrt(dist2));
-        float cos_l = -v_dot(nl, wi_l);
-        float pdf_l = light_pdf_solid_angle(lights, dist2, cos_l);
-        Vec3 wl = frame_to_local(frame, wi_l);
+        uint li = light_pick(light_cdf, lights.count, rl.a);
+        LightSample ls = light_sample(light_table, lights, TIDE_TEX_ARGS, li, org, rl.b, rl.c);
+        Vec3 wl = frame_to_local(frame, ls.wi);
         Vec3 f = brdf_eval(m, wo, wl);  // includes the cosine at the shading point
         float pdf_b = brdf_pdf(m, wo, wl);
-        shadow = bounce && lights.count > 0u && wl.z > 0.0f && cos_l > 0.0f && dist2 > 0.0f &&
-                 v_max_component(f) > 0.0f;
+        shadow = bounce && lights.count > 0u && ls.valid && wl.z > 0.0f &&
+                 v_max_component(f) > 0.0f && same_side(ls.wi, nf, wl.z);
         if (shadow) {
-            float k = power_heuristic(pdf_l, pdf_b) / pdf_l;
-            Vec3 c = v_scale(v_mul(v_mul(tp, f), soa_vec3(light_table, lc, TIDE_LIGHT_EMIT, li)), k);
-            Vec3 target = offset_ray_origin(y, nl);
+            float k = (ls.delta ? 1.0f : power_heuristic(ls.pdf, pdf_b)) / ls.pdf;
+            Vec3 c = v_scale(v_mul(v_mul(tp, f), ls.le), k);
             ps_sh_org_x[slot] = org.x;
             ps_sh_org_y[slot] = org.y;
             ps_sh_org_z[slot] = org.z;
-            ps_sh_dir_x[slot] = target.x - org.x;
-            ps_sh_dir_y[slot] = target.y - org.y;
-            ps_sh_dir_z[slot] = target.z - org.z;
+            ps_sh_dir_x[slot] = ls.target.x - org.x;
+            ps_sh_dir_y[slot] = ls.target.y - org.y;
+            ps_sh_dir_z[slot] = ls.target.z - org.z;
             ps_sh_r[slot] = c.x;
             ps_sh_g[slot] = c.y;
             ps_sh_b[slot] = c.z;
@@ -103,12 +115,12 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     Rand4 rb = rand4(seed, pixel, sample, depth, TIDE_RNG_BSDF);
     BrdfSample s = brdf_sample(m, wo, rb.a, rb.b, rb.c);
     Vec3 wi = frame_to_world(frame, s.wi);
-    float q = depth + 1u >= rr_depth ? fmin(1.0f, v_max_component(s.weight) * s.eta * s.eta)
-                                     : 1.0f;
+    float q = depth + 1u >= rr_depth ? fmin(1.0f, v_max_component(s.weight) * s.eta * s.eta) : 1.0f;
     Vec3 tp_next = v_scale(v_mul(tp, s.weight), 1.0f / q);
-    int alive = bounce && s.lobe != 0u && rb.d < q && v_max_component(tp_next) > 0.0f;
+    int alive = bounce && s.lobe != 0u && rb.d < q && v_max_component(tp_next) > 0.0f &&
+                same_side(wi, nf, s.wi.z);
     if (alive) {
-        Vec3 o = s.wi.z < 0.0f ? offset_ray_origin(p, v_neg(ns)) : org;  // leave on wi's side
+        Vec3 o = v_dot(wi, nf) < 0.0f ? offset_ray_origin(p, v_neg(nf)) : org;  // wi's side
         ps_org_x[slot] = o.x;
         ps_org_y[slot] = o.y;
         ps_org_z[slot] = o.z;
@@ -122,6 +134,5 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
         ps_depth[slot] = depth + 1u;
     }
     uint specular = (s.lobe & TIDE_LOBE_DELTA) != 0u ? TIDE_PATH_SPECULAR : 0u;
-    ps_flags[slot] =
-        (alive ? TIDE_PATH_ALIVE | specular : 0u) | (shadow ? TIDE_PATH_SHADOW : 0u);
+    ps_flags[slot] = (alive ? TIDE_PATH_ALIVE | specular : 0u) | (shadow ? TIDE_PATH_SHADOW : 0u);
 }

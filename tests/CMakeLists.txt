@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(tide_tests test_util.cpp shared_test.cpp program_test.cpp bvh_test.cpp
-                          brdf_test.cpp render_test.cpp obj_test.cpp mitsuba_test.cpp)
+                          brdf_test.cpp render_test.cpp light_test.cpp obj_test.cpp mitsuba_test.cpp)
 target_compile_definitions(tide_tests PRIVATE TIDE_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels"
                                              TIDE_SCENE_DIR="${CMAKE_SOURCE_DIR}/scenes")
 target_link_libraries(tide_tests PRIVATE tide_core GTest::gtest_main)
@@ -14,7 +14,7 @@ gtest_discover_tests(tide_tests PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}" DISCOV
 # tide info and tide render on the OBJ demo scene in scenes/.
 add_test(NAME cli_info_obj COMMAND tide info ${CMAKE_SOURCE_DIR}/scenes/obj-demo.obj)
 set_tests_properties(cli_info_obj PROPERTIES PASS_REGULAR_EXPRESSION
-                     "14 triangles, 3 materials, 2 emissive.*shade_lambert shade_phong")
+                     "14 triangles, 0 spheres, 3 materials.*2 emissive triangles.*shade_lambert shade_phong")
 add_test(NAME cli_render_obj
          COMMAND tide render ${CMAKE_SOURCE_DIR}/scenes/obj-demo.obj --spp 2 --width 32 --height 24
                  --out ${CMAKE_CURRENT_BINARY_DIR}/obj-demo.exr)

@@ -98,6 +98,13 @@ class BvhDevice : public ::testing::Test {
         k.setArg(a++, n);
         k.setArg(a++, nodes);
         k.setArg(a++, tris);
+        cl::Buffer info = upload(std::vector<uint32_t>(bvh.tris.size(), 0u));  // all triangles
+        k.setArg(a++, info);
+        cl::Buffer unused = upload(std::vector<float>(1, 0.0f));  // normals, uvs: not built
+        if (std::string(name) == "extend") {
+            k.setArg(a++, unused);
+            k.setArg(a++, unused);
+        }
         size_t global = (n + 63) / 64 * 64;
         q_.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(64));
         q_.finish();

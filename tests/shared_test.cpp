@@ -8,6 +8,7 @@
 #include "kernels/shared/geometry.h"
 #include "kernels/shared/rng.h"
 #include "kernels/shared/sampling.h"
+#include "kernels/shared/sphere.h"
 
 namespace tide {
 namespace {
@@ -98,6 +99,66 @@ TEST(Sampling, CosineHemisphereIsUnitAndUpper) {
     }
     // E[cos] under the cosine density is 2/3; its standard deviation is sqrt(1/2 - 4/9) / sqrt(n).
     EXPECT_NEAR(mean_z, 2.0 / 3.0, 4.0 * std::sqrt(0.5 - 4.0 / 9.0) / std::sqrt(n));
+}
+// Ray-sphere distances against double precision, for small spheres far away and large ones
+// near; rays leaving the surface (origin offset outwards) never hit it again.
+TEST(Sphere, IntersectionIsAccurateAndNeverSelfHits) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    const float cases[][2] = {{1e-3f, 1e3f}, {1.0f, 3.0f}, {1e4f, 3e4f}};
+    for (const auto& c : cases) {
+        const float r = c[0], dist = c[1];
+        int checked = 0;
+        for (int i = 0; i < 2000; ++i) {
+            Vec3 centre = vec3(u(rng) * dist, u(rng) * dist, u(rng) * dist);
+            if (v_length2(centre) < 4.0f * r * r) continue;  // the origin must be outside
+            Vec3 target = v_add(centre, v_scale(vec3(u(rng), u(rng), u(rng)), 0.7f * r));
+            Vec3 o = vec3(0.0f, 0.0f, 0.0f);
+            Vec3 d = v_normalize(v_sub(target, o));
+            float t = sphere_intersect(centre, r, o, d, TIDE_INF);
+            // Double-precision reference (d is unit only to float precision).
+            double fx = -centre.x, fy = -centre.y, fz = -centre.z;
+            double a = double(d.x) * d.x + double(d.y) * d.y + double(d.z) * d.z;
+            double b = fx * d.x + fy * d.y + fz * d.z;
+            double cc = fx * fx + fy * fy + fz * fz - double(r) * r;
+            double disc = b * b - a * cc;
+            if (disc <= 0.36 * a * r * r) continue;  // within 0.8 r of the centre: a clear hit
+            double t_ref = (-b - std::sqrt(disc)) / a;
+            ASSERT_GT(t, 0.0f);
+            // A few ulps of t: the float coordinates allow no better for tiny spheres far away.
+            EXPECT_NEAR(t, t_ref, 1e-5 * r + 1e-6 * t_ref) << "r " << r << " dist " << dist;
+            Vec3 p = sphere_point(centre, r, v_add(o, v_scale(d, t)));
+            Vec3 n = v_normalize(v_sub(p, centre));
+            Vec3 out = offset_ray_origin(p, n);
+            Vec3 w = direction_around(n, 0.75f, 0.5f, 6.283f * (u(rng) * 0.5f + 0.5f));
+            EXPECT_LT(sphere_intersect(centre, r, out, w, TIDE_INF), 0.0f);
+            // Into the sphere, the far side is hit; only where the offset (a few hundred ulps
+            // of the coordinates) is smaller than the sphere.
+            Vec3 in = offset_ray_origin(p, v_neg(n));
+            if (r >= 1.0f) EXPECT_GT(sphere_intersect(centre, r, in, v_neg(n), TIDE_INF), 1.9f * r);
+            ++checked;
+        }
+        EXPECT_GT(checked, 500);
+    }
+}
+
+// Cone sampling: every point sampled from outside is visible from the viewpoint, and the
+// cosine to the axis is uniform on [cos theta_max, 1] (mean (1 + cos theta_max) / 2).
+TEST(Sphere, ConeSamplingCoversTheVisibleCapUniformly) {
+    const Vec3 c = vec3(0.0f, 0.0f, 0.0f), x = vec3(0.0f, 0.0f, 4.0f);
+    const float r = 1.0f, cos_max = std::sqrt(1.0f - 1.0f / 16.0f);
+    const int n = 200000;
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+        float u1 = (i + 0.5f) / n, u2 = std::fmod(i * 0.618034f, 1.0f);
+        Vec3 nrm = sphere_sample_normal(c, r, x, u1, u2);
+        Vec3 y = v_add(c, v_scale(nrm, r));
+        Vec3 w = v_normalize(v_sub(y, x));
+        ASSERT_LE(v_dot(w, nrm), 1e-5f) << "sampled a point on the far side";
+        sum += -w.z;  // cosine to the axis from x towards c
+    }
+    EXPECT_NEAR(sum / n, 0.5 * (1.0 + cos_max), 1e-4);
+    EXPECT_NEAR(1.0 / sphere_pdf(c, r, x, 0.0f, 0.0f), 2.0 * M_PI * (1.0 - cos_max), 1e-5);
 }
 }  // namespace
 }  // namespace tide

@@ -73,8 +73,14 @@ int run_devices() {
 int run_info(const std::string& spec, const std::vector<std::string>& defines) {
     Scene scene = load_scene(spec, parse_defines(defines));
     DeviceScene d = prepare_scene(scene);
-    std::printf("scene %s: %zu triangles, %zu materials, %u emissive triangles (lights)\n",
-                spec.c_str(), scene.triangles.size(), scene.materials.size(), d.lights.count);
+    std::printf("scene %s: %zu triangles, %zu spheres, %zu materials, %zu textures\n", spec.c_str(),
+                scene.triangles.size(), scene.spheres.size(), scene.materials.size(),
+                scene.textures.size());
+    std::printf(
+        "lights: %u (%u emissive triangles, %u emissive spheres, %u point, %u environment)\n",
+        d.lights.count, d.lights_of_kind[TIDE_LIGHT_TRIANGLE], d.lights_of_kind[TIDE_LIGHT_SPHERE],
+        d.lights_of_kind[TIDE_LIGHT_POINT], d.lights_of_kind[TIDE_LIGHT_ENV]);
+    std::printf("features: %s\n", d.feature_list().c_str());
     // BRDF type names from the shade stage names ("shade_<type>").
     auto type_name = [](uint32_t t) { return stage_name(shade_stage(t)) + 6; };
     std::vector<int> count(TIDE_BRDF_TYPES, 0);

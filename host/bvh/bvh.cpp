@@ -32,12 +32,20 @@ struct BuildNode {
 
 class Builder {
   public:
-    Builder(const std::vector<Triangle>& tris, const BvhOptions& o) : opt_(o) {
-        for (const Triangle& t : tris) {
+    Builder(const std::vector<Triangle>& tris, const std::vector<PrimBounds>* bounds,
+            const BvhOptions& o)
+        : opt_(o) {
+        for (size_t i = 0; i < tris.size(); ++i) {
+            const Triangle& t = tris[i];
             Box b;
-            b.grow(glm::vec3(t.v0x, t.v0y, t.v0z));
-            b.grow(glm::vec3(t.v1x, t.v1y, t.v1z));
-            b.grow(glm::vec3(t.v2x, t.v2y, t.v2z));
+            if (bounds && (*bounds)[i].lo.x <= (*bounds)[i].hi.x) {
+                b.grow((*bounds)[i].lo);
+                b.grow((*bounds)[i].hi);
+            } else {
+                b.grow(glm::vec3(t.v0x, t.v0y, t.v0z));
+                b.grow(glm::vec3(t.v1x, t.v1y, t.v1z));
+                b.grow(glm::vec3(t.v2x, t.v2y, t.v2z));
+            }
             boxes_.push_back(b);
             centroids_.push_back(0.5f * (b.lo + b.hi));
         }
@@ -174,10 +182,13 @@ void set_child(BvhNode& n, int side, const Box& b, uint32_t index, uint32_t coun
 }
 }  // namespace
 
-Bvh build_bvh(const std::vector<Triangle>& tris, const BvhOptions& options) {
+Bvh build_bvh(const std::vector<Triangle>& tris, const BvhOptions& options,
+              const std::vector<PrimBounds>* bounds) {
     Bvh out;
     if (tris.empty()) throw std::invalid_argument("build_bvh: no triangles");
-    Builder b(tris, options);
+    if (bounds && bounds->size() != tris.size())
+        throw std::invalid_argument("build_bvh: one bounds entry per primitive expected");
+    Builder b(tris, bounds, options);
     b.build(0, static_cast<uint32_t>(tris.size()), 0);
     out.depth = b.max_depth();
     out.order = b.index();

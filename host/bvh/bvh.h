@@ -2,6 +2,7 @@
 // Hierarchies"), flattened to the device layout of kernels/shared/bvh.h.
 #pragma once
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <vector>
 
 #include "kernels/shared/bvh.h"
@@ -21,5 +22,14 @@ struct Bvh {
     int depth = 0;                // deepest leaf
 };
 
-Bvh build_bvh(const std::vector<Triangle>& tris, const BvhOptions& options = {});
+// Box of a primitive that is not a triangle (an analytic sphere stored in a Triangle record);
+// an empty box (lo > hi) means "the triangle's own bounds".
+struct PrimBounds {
+    glm::vec3 lo{1.0f}, hi{0.0f};
+};
+
+// Builds over `tris` (primitive records in input order); `bounds`, when given, holds one
+// PrimBounds per record.
+Bvh build_bvh(const std::vector<Triangle>& tris, const BvhOptions& options = {},
+              const std::vector<PrimBounds>* bounds = nullptr);
 }  // namespace tide

@@ -49,6 +49,7 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
       settings_(settings),
       lights_(scene.lights),
       material_count_(scene.material_count),
+      texture_count_(scene.texture_count),
       profile_(profile) {
     uint64_t budget = device.global_mem / 2;  // leave room for the scene and the film
     size_t fit = static_cast<size_t>(
@@ -127,6 +128,9 @@ void Wavefront::extend(uint32_t n) {
     k.setArg(a++, n);
     k.setArg(a++, scene_.nodes);
     k.setArg(a++, scene_.tris);
+    k.setArg(a++, scene_.prim_info);
+    k.setArg(a++, scene_.tri_normals);
+    k.setArg(a++, scene_.tri_uvs);
     launch(Stage::Extend, n);
 }
 
@@ -140,13 +144,17 @@ void Wavefront::shade_type(Stage s, uint32_t n) {
     cl_uint a = PathStateBuffers::field_count();
     k.setArg(a++, queues_[current_]);
     k.setArg(a++, n);
-    k.setArg(a++, scene_.tri_material);
+    k.setArg(a++, scene_.prim_light);
     k.setArg(a++, scene_.material_type);
     k.setArg(a++, scene_.materials);
     k.setArg(a++, material_count_);
     k.setArg(a++, scene_.light_table);
     k.setArg(a++, scene_.light_cdf);
     k.setArg(a++, lights_);
+    k.setArg(a++, scene_.tex_info);
+    k.setArg(a++, scene_.tex_params);
+    k.setArg(a++, scene_.texels);
+    k.setArg(a++, texture_count_);
     k.setArg(a++, settings_.max_depth);
     k.setArg(a++, settings_.rr_depth);
     k.setArg(a++, settings_.seed);
@@ -177,6 +185,7 @@ void Wavefront::connect(uint32_t n) {
     k.setArg(a++, n);
     k.setArg(a++, scene_.nodes);
     k.setArg(a++, scene_.tris);
+    k.setArg(a++, scene_.prim_info);
     launch(Stage::Connect, n);
 }
 

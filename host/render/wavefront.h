@@ -68,6 +68,7 @@ class Wavefront {
     IntegratorSettings settings_;
     LightInfo lights_;
     cl_uint material_count_ = 0;
+    cl_uint texture_count_ = 0;
     std::vector<uint32_t> brdf_types_;
     size_t paths_ = 0;
     bool profile_ = false;

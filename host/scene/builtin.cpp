@@ -78,53 +78,11 @@ Scene make_cornell_box() {
     return s;
 }
 
-namespace {
-void add_icosphere(Scene& s, vec3 center, float radius, int subdivisions, bool inward,
-                   uint32_t mat) {
-    const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
-    std::vector<vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
-                           {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
-                           {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-    std::vector<std::array<int, 3>> f = {
-        {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-        {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-        {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
-    for (vec3& p : v) p = glm::normalize(p);
-    for (int level = 0; level < subdivisions; ++level) {
-        std::map<std::pair<int, int>, int> mid;
-        auto midpoint = [&](int a, int b) {
-            auto key = std::minmax(a, b);
-            auto it = mid.find(key);
-            if (it != mid.end()) return it->second;
-            v.push_back(glm::normalize(v[a] + v[b]));
-            return mid[key] = static_cast<int>(v.size() - 1);
-        };
-        std::vector<std::array<int, 3>> g;
-        for (const auto& tri : f) {
-            int a = midpoint(tri[0], tri[1]);
-            int b = midpoint(tri[1], tri[2]);
-            int c = midpoint(tri[2], tri[0]);
-            g.push_back({tri[0], a, c});
-            g.push_back({tri[1], b, a});
-            g.push_back({tri[2], c, b});
-            g.push_back({a, b, c});
-        }
-        f = g;
-    }
-    for (const auto& tri : f) {
-        vec3 a = v[tri[0]], b = v[tri[1]], c = v[tri[2]];
-        bool out = glm::dot(glm::cross(b - a, c - a), a + b + c) > 0.0f;
-        if (out == inward) std::swap(b, c);
-        s.add_triangle(center + radius * a, center + radius * b, center + radius * c, mat);
-    }
-}
-}  // namespace
-
 Scene make_furnace(float albedo, float le) {
     Scene s;
     s.name = "furnace";
     uint32_t m = s.add_material(lambert("furnace", vec3(albedo), vec3(le)));
-    add_icosphere(s, vec3(0.0f), 1.0f, 2, true, m);  // 320 triangles, facing inwards
+    s.spheres.push_back({vec3(0.0f), 1.0f, m, true});  // analytic, facing inwards
     s.camera.position = vec3(0.0f);
     s.camera.target = vec3(0, 0, 1);
     s.camera.vfov_deg = 60.0f;
@@ -147,7 +105,7 @@ Scene make_gallery() {
     for (int i = 0; i < 5; ++i) {
         uint32_t m = s.add_material(
             blinn_phong("blinn-phong " + std::to_string(int(exps[i])), metal("gold"), exps[i]));
-        add_icosphere(s, vec3(4.4f - 2.2f * i, 1.0f, 1.5f), 1.0f, 4, false, m);  // left to right
+        s.spheres.push_back({vec3(4.4f - 2.2f * i, 1.0f, 1.5f), 1.0f, m});  // left to right
     }
     // Front row: one sphere per model.
     std::vector<SceneMaterial> front = {
@@ -160,8 +118,8 @@ Scene make_gallery() {
         plastic("plastic", vec3(0.1f, 0.5f, 0.2f), 1.5f),
         rough_plastic("rough plastic", vec3(0.6f, 0.5f, 0.1f), 1.5f, 0.2f)};
     for (size_t i = 0; i < front.size(); ++i)
-        add_icosphere(s, vec3(5.25f - 1.5f * i, 0.65f, -1.2f), 0.65f, 4, false,
-                      s.add_material(front[i]));
+        s.spheres.push_back(
+            {vec3(5.25f - 1.5f * i, 0.65f, -1.2f), 0.65f, s.add_material(front[i])});
     s.camera.position = vec3(0, 4.2f, -11.5f);
     s.camera.target = vec3(0, 0.9f, 0);
     s.camera.vfov_deg = 32.0f;
@@ -171,7 +129,7 @@ Scene make_gallery() {
 }
 
 std::vector<std::string> builtin_scene_names() {
-    return {"cornell", "furnace"};
+    return {"cornell", "furnace", "gallery"};
 }
 
 bool make_builtin(const std::string& name, Scene& out) {

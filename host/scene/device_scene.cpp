@@ -3,30 +3,98 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 
 #include "error.h"
 
 namespace tide {
-std::string DeviceScene::build_options() const {
-    uint32_t pow2 = 1;
-    while (pow2 < lights.count) pow2 <<= 1;
-    return "-DTIDE_LIGHT_POW2=" + std::to_string(pow2) +
-           "u -DTIDE_MISS_TYPE=" + std::to_string(brdf_types.front()) + "u" +
-           (gaussian_filter ? " -DTIDE_FILTER_GAUSSIAN" : "");
+namespace {
+using Row = std::array<float, TIDE_LIGHT_FIELDS>;
+
+float mean(const glm::vec3& c) {
+    return (c.r + c.g + c.b) / 3.0f;
+}
+bool positive(const glm::vec3& c) {
+    return glm::max(c.r, glm::max(c.g, c.b)) > 0.0f;
+}
+void put(Row& row, uint32_t field, const glm::vec3& v) {
+    for (int c = 0; c < 3; ++c) row[field + c] = v[c];
 }
 
-DeviceScene prepare_scene(const Scene& scene) {
-    if (scene.triangles.empty()) throw Error("scene '" + scene.name + "' has no triangles");
-    if (scene.material_of.size() != scene.triangles.size())
-        throw Error("scene '" + scene.name + "': material list does not match the triangles");
-    DeviceScene d;
-    d.gaussian_filter = scene.camera.filter_stddev > 0.0f;
+// Sphere record in a Triangle (scene_types.h): centre, radius, normal sign.
+Triangle sphere_record(const SceneSphere& s) {
+    Triangle t{};
+    t.v0x = s.center.x;
+    t.v0y = s.center.y;
+    t.v0z = s.center.z;
+    t.v1x = s.radius;
+    t.v1y = s.flip_normals ? -1.0f : 1.0f;
+    return t;
+}
+
+// Light rows and their power, the weight of light picking: by emitted power for now (area x
+// pi x mean radiance; 4 pi x mean intensity; the environment's power onto the scene's
+// bounding sphere), never zero for a light that emits.
+struct LightRows {
+    std::vector<Row> rows;
+    std::vector<double> power;
+    uint32_t of_kind[4] = {0, 0, 0, 0};
+    uint32_t add(uint32_t kind, Row row, double p) {
+        row[TIDE_LIGHT_KIND] = static_cast<float>(kind);
+        rows.push_back(row);
+        power.push_back(std::max(p, 1e-30));
+        of_kind[kind]++;
+        return static_cast<uint32_t>(rows.size() - 1);
+    }
+};
+
+void check_texture(const Scene& scene, int32_t t, const std::string& what) {
+    if (t < -1 || t >= static_cast<int32_t>(scene.textures.size()))
+        throw Error("scene '" + scene.name + "': " + what + " uses texture " + std::to_string(t) +
+                    " of " + std::to_string(scene.textures.size()));
+}
+
+void pack_textures(const Scene& scene, DeviceScene& d) {
+    uint32_t n = static_cast<uint32_t>(scene.textures.size());
+    d.texture_count = n;
+    d.tex_info.assign(TIDE_TEXI_FIELDS * n, 0u);
+    d.tex_params.assign(TIDE_TEXF_FIELDS * n, 0.0f);
+    for (uint32_t i = 0; i < n; ++i) {
+        const SceneTexture& t = scene.textures[i];
+        bool env = static_cast<int32_t>(i) == scene.environment.texture;
+        uint32_t flags = (t.nearest ? TIDE_TEX_F_NEAREST : 0u) |
+                         (t.clamp ? TIDE_TEX_F_CLAMP_U | TIDE_TEX_F_CLAMP_V : 0u) |
+                         (env ? TIDE_TEX_F_CLAMP_V : 0u);
+        uint32_t kind = t.kind == SceneTexture::Bitmap ? TIDE_TEX_BITMAP : TIDE_TEX_CHECKERBOARD;
+        if (kind == TIDE_TEX_BITMAP &&
+            (t.width <= 0 || t.height <= 0 || t.rgb.size() != size_t(t.width) * t.height * 3))
+            throw Error("texture '" + t.name + "': pixel data does not match its size");
+        TIDE_SOA(d.tex_info, n, TIDE_TEXI_KIND, i) = kind;
+        TIDE_SOA(d.tex_info, n, TIDE_TEXI_OFFSET, i) = static_cast<uint32_t>(d.texels.size());
+        TIDE_SOA(d.tex_info, n, TIDE_TEXI_WIDTH, i) = static_cast<uint32_t>(t.width);
+        TIDE_SOA(d.tex_info, n, TIDE_TEXI_HEIGHT, i) = static_cast<uint32_t>(t.height);
+        TIDE_SOA(d.tex_info, n, TIDE_TEXI_FLAGS, i) = flags;
+        if (kind == TIDE_TEX_BITMAP) d.texels.insert(d.texels.end(), t.rgb.begin(), t.rgb.end());
+        if (d.texels.size() > UINT32_MAX) throw Error("textures: more than 2^32 texel values");
+        const glm::mat3& m = t.to_uv;
+        const float uv[6] = {m[0][0], m[1][0], m[2][0], m[0][1], m[1][1], m[2][1]};
+        for (uint32_t c = 0; c < 3; ++c) {
+            TIDE_SOA(d.tex_params, n, TIDE_TEXF_COLOR0 + c, i) = t.color0[c];
+            TIDE_SOA(d.tex_params, n, TIDE_TEXF_COLOR1 + c, i) = t.color1[c];
+        }
+        for (uint32_t c = 0; c < 6; ++c) TIDE_SOA(d.tex_params, n, TIDE_TEXF_UV + c, i) = uv[c];
+    }
+}
+
+void pack_materials(const Scene& scene, DeviceScene& d) {
     d.material_count = static_cast<uint32_t>(scene.materials.size());
     d.materials.assign(TIDE_MAT_FIELDS * d.material_count, 0.0f);
     for (uint32_t i = 0; i < d.material_count; ++i) {
         const SceneMaterial& m = scene.materials[i];
         if (m.type >= TIDE_BRDF_TYPES)
             throw Error("material '" + m.name + "': unknown BRDF type " + std::to_string(m.type));
+        check_texture(scene, m.albedo_tex, "material '" + m.name + "'");
+        check_texture(scene, m.specular_tex, "material '" + m.name + "'");
         auto set = [&](uint32_t field, float v) {
             TIDE_SOA(d.materials, d.material_count, field, i) = v;
         };
@@ -41,54 +109,203 @@ DeviceScene prepare_scene(const Scene& scene) {
         set(TIDE_MAT_ALPHA, m.alpha_x);
         set(TIDE_MAT_ALPHA + 1, m.alpha_y);
         set(TIDE_MAT_IOR, m.ior);
+        set(TIDE_MAT_ALBEDO_TEX, static_cast<float>(m.albedo_tex));
+        set(TIDE_MAT_SPEC_TEX, static_cast<float>(m.specular_tex));
         d.material_type.push_back(m.type | (m.flags << 8));
+        if (m.albedo_tex >= 0 || m.specular_tex >= 0) d.features.textures = true;
     }
+}
+
+// The environment's row and its map frame; its power is that of radiance L arriving at a
+// sphere of radius R from all directions, pi^2 R^2 L.
+void add_environment(const Scene& scene, DeviceScene& d, LightRows& lights, float radius) {
+    const SceneEnvironment& env = scene.environment;
+    d.lights.env_light = TIDE_NO_LIGHT;
+    d.lights.env_tex = -1;
+    if (!env.present) return;
+    check_texture(scene, env.texture, "the environment");
+    glm::vec3 level = env.radiance;
+    Row row{};
+    if (env.texture >= 0) {
+        const SceneTexture& t = scene.textures[env.texture];
+        if (t.kind != SceneTexture::Bitmap) throw Error("the environment map must be a bitmap");
+        glm::dvec3 sum(0.0);
+        for (size_t k = 0; k + 2 < t.rgb.size(); k += 3)
+            sum += glm::dvec3(t.rgb[k], t.rgb[k + 1], t.rgb[k + 2]);
+        level = glm::vec3(sum / double(std::max<size_t>(1, t.rgb.size() / 3))) * env.scale;
+        put(row, TIDE_LIGHT_EMIT, glm::vec3(env.scale));
+        d.lights.env_tex = env.texture;
+        d.features.env_map = true;
+        d.features.textures = true;
+        glm::mat3 to_map = glm::inverse(glm::mat3(env.to_world));
+        float* m = &d.lights.env_m00;
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) m[3 * r + c] = to_map[c][r];
+    } else {
+        put(row, TIDE_LIGHT_EMIT, env.radiance);
+    }
+    if (!positive(level) && env.texture < 0) return;  // a black environment is no light
+    d.features.environment = true;
+    double p = 3.14159265358979 * 3.14159265358979 * radius * radius * mean(level);
+    d.lights.env_light = lights.add(TIDE_LIGHT_ENV, row, p);
+}
+}  // namespace
+
+std::string DeviceScene::build_options() const {
+    uint32_t pow2 = 1;
+    while (pow2 < lights.count) pow2 <<= 1;
+    std::string o = "-DTIDE_LIGHT_POW2=" + std::to_string(pow2) +
+                    "u -DTIDE_MISS_TYPE=" + std::to_string(brdf_types.front()) +
+                    "u -DTIDE_LIGHT_KINDS=" + std::to_string(features.light_kinds) + "u";
+    if (features.spheres) o += " -DTIDE_SPHERES";
+    if (features.shading_normals) o += " -DTIDE_SHADING_NORMALS";
+    if (features.textures) o += " -DTIDE_TEXTURES";
+    if (features.environment) o += " -DTIDE_ENVIRONMENT";
+    if (features.env_map) o += " -DTIDE_ENV_MAP";
+    if (features.gaussian_filter) o += " -DTIDE_FILTER_GAUSSIAN";
+    return o;
+}
+
+std::string DeviceScene::feature_list() const {
+    std::string s;
+    auto add = [&](bool on, const char* name) {
+        if (on) s += (s.empty() ? "" : ", ") + std::string(name);
+    };
+    add(features.spheres, "analytic spheres");
+    add(features.shading_normals, "shading normals");
+    add(features.textures, "textures");
+    add(features.environment, features.env_map ? "environment map" : "constant environment");
+    add(features.gaussian_filter, "Gaussian pixel filter");
+    return s.empty() ? "none beyond triangles" : s;
+}
+
+DeviceScene prepare_scene(const Scene& scene) {
+    if (scene.triangles.empty() && scene.spheres.empty())
+        throw Error("scene '" + scene.name + "' has no shapes");
+    if (scene.material_of.size() != scene.triangles.size() ||
+        (!scene.shading.empty() && scene.shading.size() != scene.triangles.size()))
+        throw Error("scene '" + scene.name + "': per-triangle lists do not match the triangles");
+    DeviceScene d;
+    d.features.gaussian_filter = scene.camera.filter_stddev > 0.0f;
+    d.features.spheres = !scene.spheres.empty();
+    pack_materials(scene, d);
+    if (scene.environment.present && scene.environment.texture >= 0) d.features.textures = true;
+
+    // Primitive records: the triangles, then the spheres with their boxes.
+    const size_t ntri = scene.triangles.size();
+    std::vector<Triangle> prims = scene.triangles;
+    std::vector<PrimBounds> bounds(ntri);
+    std::vector<uint32_t> material_of = scene.material_of;
+    for (const SceneSphere& s : scene.spheres) {
+        if (!(s.radius > 0.0f) || !std::isfinite(s.radius))
+            throw Error("scene '" + scene.name + "': sphere with radius " +
+                        std::to_string(s.radius));
+        prims.push_back(sphere_record(s));
+        bounds.push_back({s.center - glm::vec3(s.radius), s.center + glm::vec3(s.radius)});
+        material_of.push_back(s.material);
+    }
+    for (const TriangleShading& sh : scene.shading)
+        for (const glm::vec3& n : sh.n)
+            if (n != glm::vec3(0.0f)) d.features.shading_normals = true;
     auto t0 = std::chrono::steady_clock::now();
-    d.bvh = build_bvh(scene.triangles);
+    d.bvh = build_bvh(prims, BvhOptions{}, d.features.spheres ? &bounds : nullptr);
     d.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    double area = 0.0;
-    std::vector<double> cum;
-    std::vector<std::array<float, TIDE_LIGHT_FIELDS>> rows;
-    for (uint32_t i = 0; i < d.bvh.order.size(); ++i) {
-        uint32_t mi = scene.material_of[d.bvh.order[i]];
-        if (mi >= scene.materials.size())
-            throw Error("scene '" + scene.name + "': triangle with material index " +
-                        std::to_string(mi) + " of " + std::to_string(scene.materials.size()));
-        d.tri_material.push_back(mi);
-        d.brdf_types.push_back(scene.materials[mi].type);
-        const SceneMaterial& m = scene.materials[mi];
-        if (glm::max(m.emission.r, glm::max(m.emission.g, m.emission.b)) <= 0.0f) continue;
-        const Triangle& t = d.bvh.tris[i];
-        glm::vec3 v0(t.v0x, t.v0y, t.v0z), e1 = glm::vec3(t.v1x, t.v1y, t.v1z) - v0,
-                                           e2 = glm::vec3(t.v2x, t.v2y, t.v2z) - v0,
-                                           n = glm::cross(e1, e2);
-        double a = 0.5 * glm::length(glm::dvec3(n));
-        if (a <= 0.0) continue;  // degenerate emitters are never hit nor sampled
-        area += a;
-        cum.push_back(area);
-        n = glm::normalize(n);
-        std::array<float, TIDE_LIGHT_FIELDS> row{};
-        for (int c = 0; c < 3; ++c) {
-            row[TIDE_LIGHT_V0 + c] = v0[c];
-            row[TIDE_LIGHT_E1 + c] = e1[c];
-            row[TIDE_LIGHT_E2 + c] = e2[c];
-            row[TIDE_LIGHT_N + c] = n[c];
-            row[TIDE_LIGHT_EMIT + c] = m.emission[c];
-        }
-        rows.push_back(row);
+    glm::vec3 lo(INFINITY), hi(-INFINITY);
+    for (const BvhNode& n : d.bvh.nodes) {
+        lo = glm::min(lo, glm::min(glm::vec3(n.l_min_x, n.l_min_y, n.l_min_z),
+                                   glm::vec3(n.r_min_x, n.r_min_y, n.r_min_z)));
+        hi = glm::max(hi, glm::max(glm::vec3(n.l_max_x, n.l_max_y, n.l_max_z),
+                                   glm::vec3(n.r_max_x, n.r_max_y, n.r_max_z)));
     }
+    float diameter = std::max(glm::length(hi - lo), 1e-6f);
+    d.lights.scene_diameter = 2.0f * diameter;  // from any point inside, past the bounds
+
+    LightRows lights;
+    for (uint32_t i = 0; i < d.bvh.order.size(); ++i) {
+        uint32_t src = d.bvh.order[i];
+        uint32_t mi = material_of[src];
+        if (mi >= scene.materials.size())
+            throw Error("scene '" + scene.name + "': primitive with material index " +
+                        std::to_string(mi) + " of " + std::to_string(scene.materials.size()));
+        bool sphere = src >= ntri;
+        d.prim_info.push_back(mi | (sphere ? TIDE_PRIM_SPHERE : 0u));
+        d.brdf_types.push_back(scene.materials[mi].type);
+        if (d.features.shading_normals) {
+            const TriangleShading sh = sphere ? TriangleShading{} : scene.shading[src];
+            for (const glm::vec3& n : sh.n)
+                for (int c = 0; c < 3; ++c) d.tri_normals.push_back(n[c]);
+        }
+        if (d.features.textures) {
+            const TriangleShading sh =
+                sphere || scene.shading.empty() ? TriangleShading{} : scene.shading[src];
+            for (const glm::vec2& uv : sh.uv) {
+                d.tri_uvs.push_back(uv.x);
+                d.tri_uvs.push_back(uv.y);
+            }
+        }
+        uint32_t light = TIDE_NO_LIGHT;
+        const glm::vec3& le = scene.materials[mi].emission;
+        if (positive(le)) {
+            Row row{};
+            put(row, TIDE_LIGHT_EMIT, le);
+            if (sphere) {
+                const SceneSphere& s = scene.spheres[src - ntri];
+                double area = 4.0 * 3.14159265358979 * double(s.radius) * s.radius;
+                put(row, TIDE_LIGHT_P, s.center);
+                row[TIDE_LIGHT_E1] = s.radius;
+                row[TIDE_LIGHT_E1 + 1] = s.flip_normals ? -1.0f : 1.0f;
+                row[TIDE_LIGHT_INV_AREA] = static_cast<float>(1.0 / area);
+                light = lights.add(TIDE_LIGHT_SPHERE, row, area * 3.14159265 * mean(le));
+            } else {
+                const Triangle& t = d.bvh.tris[i];
+                glm::vec3 v0(t.v0x, t.v0y, t.v0z), e1 = glm::vec3(t.v1x, t.v1y, t.v1z) - v0,
+                                                   e2 = glm::vec3(t.v2x, t.v2y, t.v2z) - v0,
+                                                   n = glm::cross(e1, e2);
+                double area = 0.5 * glm::length(glm::dvec3(n));
+                if (area > 0.0) {  // degenerate emitters are never hit nor sampled
+                    put(row, TIDE_LIGHT_P, v0);
+                    put(row, TIDE_LIGHT_E1, e1);
+                    put(row, TIDE_LIGHT_E2, e2);
+                    put(row, TIDE_LIGHT_N, glm::normalize(n));
+                    row[TIDE_LIGHT_INV_AREA] = static_cast<float>(1.0 / area);
+                    light = lights.add(TIDE_LIGHT_TRIANGLE, row, area * 3.14159265 * mean(le));
+                }
+            }
+        }
+        d.prim_light.push_back(light);
+    }
+    for (const PointLight& pl : scene.point_lights) {
+        if (!positive(pl.intensity)) continue;
+        Row row{};
+        put(row, TIDE_LIGHT_P, pl.position);
+        put(row, TIDE_LIGHT_EMIT, pl.intensity);
+        lights.add(TIDE_LIGHT_POINT, row, 4.0 * 3.14159265 * mean(pl.intensity));
+    }
+    add_environment(scene, d, lights, 0.5f * diameter);
+    pack_textures(scene, d);
     std::sort(d.brdf_types.begin(), d.brdf_types.end());
     d.brdf_types.erase(std::unique(d.brdf_types.begin(), d.brdf_types.end()), d.brdf_types.end());
-    for (double c : cum) d.light_cdf.push_back(static_cast<float>(c / area));
-    uint32_t count = static_cast<uint32_t>(rows.size());
+
+    // Picking probabilities and their cumulative distribution.
+    uint32_t count = static_cast<uint32_t>(lights.rows.size());
+    double total = 0.0;
+    for (double p : lights.power) total += p;
+    double cum = 0.0;
     d.light_table.assign(TIDE_LIGHT_FIELDS * count, 0.0f);
-    for (uint32_t i = 0; i < count; ++i)
+    for (uint32_t i = 0; i < count; ++i) {
+        lights.rows[i][TIDE_LIGHT_PICK] = static_cast<float>(lights.power[i] / total);
+        cum += lights.power[i];
+        d.light_cdf.push_back(static_cast<float>(cum / total));
         for (uint32_t f = 0; f < TIDE_LIGHT_FIELDS; ++f)
-            TIDE_SOA(d.light_table, count, f, i) = rows[i][f];
+            TIDE_SOA(d.light_table, count, f, i) = lights.rows[i][f];
+    }
     if (!d.light_cdf.empty()) d.light_cdf.back() = 1.0f;
     d.lights.count = count;
-    d.lights.inv_area = area > 0.0 ? static_cast<float>(1.0 / area) : 0.0f;
+    for (int k = 0; k < 4; ++k) {
+        d.lights_of_kind[k] = lights.of_kind[k];
+        if (lights.of_kind[k]) d.features.light_kinds |= 1u << k;
+    }
     return d;
 }
 
@@ -106,11 +323,17 @@ SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s) {
     SceneBuffers b;
     b.nodes = make_buffer(context, s.bvh.nodes);
     b.tris = make_buffer(context, s.bvh.tris);
-    b.tri_material = make_buffer(context, s.tri_material);
+    b.prim_info = make_buffer(context, s.prim_info);
+    b.prim_light = make_buffer(context, s.prim_light);
+    b.tri_normals = make_buffer(context, s.tri_normals);
+    b.tri_uvs = make_buffer(context, s.tri_uvs);
     b.materials = make_buffer(context, s.materials);
     b.material_type = make_buffer(context, s.material_type);
     b.light_table = make_buffer(context, s.light_table);
     b.light_cdf = make_buffer(context, s.light_cdf);
+    b.tex_info = make_buffer(context, s.tex_info);
+    b.tex_params = make_buffer(context, s.tex_params);
+    b.texels = make_buffer(context, s.texels);
     return b;
 }
 }  // namespace tide

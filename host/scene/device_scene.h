@@ -1,5 +1,6 @@
-// The scene in device layout: BVH nodes and triangles in leaf order, a material index per
-// triangle, the material table, the light table, and the -D options the kernels need for it.
+// The scene in device layout: BVH nodes and primitive records (triangles and analytic spheres)
+// in leaf order with their material, light row, vertex normals and uvs, the material,
+// texture and light tables, and the -D options the kernels need for the scene's features.
 #pragma once
 #include <CL/opencl.hpp>
 #include <string>
@@ -13,31 +14,52 @@ namespace tide {
 static_assert(sizeof(Triangle) == 36, "Triangle layout differs between C++ and OpenCL");
 static_assert(sizeof(BvhNode) == 64, "BvhNode layout differs between C++ and OpenCL");
 static_assert(sizeof(Camera) == 64, "Camera layout differs between C++ and OpenCL");
-static_assert(sizeof(LightInfo) == 16, "LightInfo layout differs between C++ and OpenCL");
+static_assert(sizeof(LightInfo) == 64, "LightInfo layout differs between C++ and OpenCL");
 static_assert(sizeof(FilmPixel) == 64, "FilmPixel layout differs between C++ and OpenCL");
 static_assert(sizeof(Counters) == 16, "Counters layout differs between C++ and OpenCL");
 
+// What the kernels are built for (DESIGN.md: model only what a scene needs).
+struct SceneFeatures {
+    bool spheres = false;          // TIDE_SPHERES: analytic spheres among the primitives
+    bool shading_normals = false;  // TIDE_SHADING_NORMALS: some triangle has vertex normals
+    bool textures = false;         // TIDE_TEXTURES: some material or the environment has one
+    bool environment = false;      // TIDE_ENVIRONMENT: escaped rays see light
+    bool env_map = false;          // TIDE_ENV_MAP: the environment is a map
+    bool gaussian_filter = false;  // TIDE_FILTER_GAUSSIAN
+    uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
+};
+
 struct DeviceScene {
-    Bvh bvh;
-    std::vector<uint32_t> tri_material;   // leaf order
+    Bvh bvh;                              // bvh.tris: primitive records in leaf order
+    std::vector<uint32_t> prim_info;      // leaf order: material | TIDE_PRIM_SPHERE
+    std::vector<uint32_t> prim_light;     // leaf order: light row, TIDE_NO_LIGHT
+    std::vector<float> tri_normals;       // leaf order, 9 floats (only with shading normals)
+    std::vector<float> tri_uvs;           // leaf order, 6 floats (only with textures)
     std::vector<float> materials;         // TIDE_MAT_FIELDS x material count, field-major
     std::vector<uint32_t> material_type;  // type | flags << 8, per material
     uint32_t material_count = 0;
     std::vector<uint32_t> brdf_types;  // the BRDF types present, ascending
-    std::vector<float> light_table;    // TIDE_LIGHT_FIELDS x light count, field-major
-    std::vector<float> light_cdf;      // by area, last entry 1
+    std::vector<uint32_t> tex_info;    // TIDE_TEXI_FIELDS x texture count, field-major
+    std::vector<float> tex_params;     // TIDE_TEXF_FIELDS x texture count, field-major
+    std::vector<float> texels;         // every bitmap, RGB
+    uint32_t texture_count = 0;
+    std::vector<float> light_table;  // TIDE_LIGHT_FIELDS x light count, field-major
+    std::vector<float> light_cdf;    // light picking, last entry 1
     LightInfo lights{};
+    uint32_t lights_of_kind[4] = {0, 0, 0, 0};
+    SceneFeatures features;
     double build_seconds = 0.0;  // BVH build time
-    bool gaussian_filter = false;
 
     std::string build_options() const;  // -D options for this scene's features
+    std::string feature_list() const;   // the features in words, for `tide info`
 };
 
-// Throws tide::Error for scenes the device cannot render (no triangles, bad material index).
+// Throws tide::Error for scenes the device cannot render (no primitives, bad indices).
 DeviceScene prepare_scene(const Scene& scene);
 
 struct SceneBuffers {
-    cl::Buffer nodes, tris, tri_material, material_type, materials, light_table, light_cdf;
+    cl::Buffer nodes, tris, prim_info, prim_light, tri_normals, tri_uvs, material_type, materials,
+        light_table, light_cdf, tex_info, tex_params, texels;
 };
 SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s);
 }  // namespace tide

@@ -4,6 +4,8 @@
 #ifndef TIDE_SHARED_BVH_H
 #define TIDE_SHARED_BVH_H
 #include "geometry.h"
+#include "scene_types.h"
+#include "sphere.h"
 
 // 64 bytes. A child with count == 0 is an inner node: `index` is its node index. A child with
 // count > 0 is a leaf: triangles [index, index + count) in leaf order. A tree that is one leaf
@@ -56,8 +58,13 @@ typedef struct {
 #define TIDE_NO_HIT 0xffffffffu
 
 // Closest hit with t in (0, tmax). any_hit != 0 stops at the first hit found (shadow rays).
-TIDE_FN Hit bvh_trace(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triangle* tris, Vec3 org,
-                      Vec3 dir, float tmax, int any_hit) {
+// prim_info (scene_types.h) is read only in builds with TIDE_SPHERES, to tell spheres apart.
+TIDE_FN Hit bvh_trace(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triangle* tris,
+                      TIDE_GLOBAL const uint* prim_info, Vec3 org, Vec3 dir, float tmax,
+                      int any_hit) {
+#ifndef TIDE_SPHERES
+    (void)prim_info;
+#endif
     Hit best;
     best.t = tmax;
     best.b1 = 0.0f;
@@ -87,7 +94,15 @@ TIDE_FN Hit bvh_trace(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triang
                 continue;
             }
             for (uint i = index; i < index + count; ++i) {
-                TriHit h = watertight_intersect(wr, tris[i], best.t);
+                TriHit h;
+#ifdef TIDE_SPHERES
+                if ((prim_info[i] & TIDE_PRIM_SPHERE) != 0u) {
+                    h.t = sphere_intersect(sphere_center(tris[i]), tris[i].v1x, org, dir, best.t);
+                    h.b1 = 0.0f;
+                    h.b2 = 0.0f;
+                } else
+#endif
+                    h = watertight_intersect(wr, tris[i], best.t);
                 if (h.t > 0.0f) {
                     best.t = h.t;
                     best.b1 = h.b1;

@@ -9,40 +9,46 @@
 #define TIDE_SHARED_PATH_STATE_H
 #include "compat.h"
 
-#define TIDE_PATH_STATE(X)                                                                \
-    X(uint, pixel, "film pixel index (y * width + x)")                                    \
-    X(uint, sample, "sample index within the pixel")                                      \
-    X(uint, depth, "bounces so far: 0 for the camera ray")                                \
-    X(uint, flags, "TIDE_PATH_* bits")                                                    \
-    X(float, org_x, "origin of the ray to extend")                                        \
-    X(float, org_y, "")                                                                   \
-    X(float, org_z, "")                                                                   \
-    X(float, dir_x, "unit direction of the ray to extend")                                \
-    X(float, dir_y, "")                                                                   \
-    X(float, dir_z, "")                                                                   \
-    X(float, tp_r, "throughput: product of BRDF x cos / pdf (and 1 / RR survival)")       \
-    X(float, tp_g, "")                                                                    \
-    X(float, tp_b, "")                                                                    \
-    X(float, rad_r, "radiance gathered so far")                                           \
-    X(float, rad_g, "")                                                                   \
-    X(float, rad_b, "")                                                                   \
-    X(float, pdf_prev, "solid-angle pdf of the direction sampled at the last vertex")     \
-    X(float, hit_t, "extend: distance to the closest hit")                                \
-    X(uint, hit_prim, "extend: triangle hit (leaf order), TIDE_NO_HIT on a miss")         \
-    X(float, hit_px, "extend: hit point, from the barycentrics")                          \
-    X(float, hit_py, "")                                                                  \
-    X(float, hit_pz, "")                                                                  \
-    X(float, hit_nx, "extend: unit geometric normal (winding order) of the triangle hit") \
-    X(float, hit_ny, "")                                                                  \
-    X(float, hit_nz, "")                                                                  \
-    X(float, sh_org_x, "shadow ray origin (offset off the surface)")                      \
-    X(float, sh_org_y, "")                                                                \
-    X(float, sh_org_z, "")                                                                \
-    X(float, sh_dir_x, "shadow ray: light point minus origin, unnormalized; tmax is 1")   \
-    X(float, sh_dir_y, "")                                                                \
-    X(float, sh_dir_z, "")                                                                \
-    X(float, sh_r, "shadow ray: radiance it adds when unoccluded (MIS-weighted)")         \
-    X(float, sh_g, "")                                                                    \
+#define TIDE_PATH_STATE(X)                                                                 \
+    X(uint, pixel, "film pixel index (y * width + x)")                                     \
+    X(uint, sample, "sample index within the pixel")                                       \
+    X(uint, depth, "bounces so far: 0 for the camera ray")                                 \
+    X(uint, flags, "TIDE_PATH_* bits")                                                     \
+    X(float, org_x, "origin of the ray to extend")                                         \
+    X(float, org_y, "")                                                                    \
+    X(float, org_z, "")                                                                    \
+    X(float, dir_x, "unit direction of the ray to extend")                                 \
+    X(float, dir_y, "")                                                                    \
+    X(float, dir_z, "")                                                                    \
+    X(float, tp_r, "throughput: product of BRDF x cos / pdf (and 1 / RR survival)")        \
+    X(float, tp_g, "")                                                                     \
+    X(float, tp_b, "")                                                                     \
+    X(float, rad_r, "radiance gathered so far")                                            \
+    X(float, rad_g, "")                                                                    \
+    X(float, rad_b, "")                                                                    \
+    X(float, pdf_prev, "solid-angle pdf of the direction sampled at the last vertex")      \
+    X(float, hit_t, "extend: distance to the closest hit")                                 \
+    X(uint, hit_prim, "extend: primitive hit (leaf order), TIDE_NO_HIT on a miss")         \
+    X(uint, hit_mat, "extend: material of the primitive hit")                              \
+    X(float, hit_px, "extend: hit point, from the barycentrics")                           \
+    X(float, hit_py, "")                                                                   \
+    X(float, hit_pz, "")                                                                   \
+    X(float, hit_nx, "extend: unit geometric normal (winding order) of the primitive hit") \
+    X(float, hit_ny, "")                                                                   \
+    X(float, hit_nz, "")                                                                   \
+    X(float, hit_snx, "extend: unit shading normal (interpolated vertex normals)")         \
+    X(float, hit_sny, "")                                                                  \
+    X(float, hit_snz, "")                                                                  \
+    X(float, hit_u, "extend: texture coordinates of the hit point")                        \
+    X(float, hit_v, "")                                                                    \
+    X(float, sh_org_x, "shadow ray origin (offset off the surface)")                       \
+    X(float, sh_org_y, "")                                                                 \
+    X(float, sh_org_z, "")                                                                 \
+    X(float, sh_dir_x, "shadow ray: light point minus origin, unnormalized; tmax is 1")    \
+    X(float, sh_dir_y, "")                                                                 \
+    X(float, sh_dir_z, "")                                                                 \
+    X(float, sh_r, "shadow ray: radiance it adds when unoccluded (MIS-weighted)")          \
+    X(float, sh_g, "")                                                                     \
     X(float, sh_b, "")
 
 #define TIDE_PATH_ALIVE 1u     // set by shade: continue with the ray in org/dir

@@ -17,25 +17,59 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 // Material table fields (float); see BrdfParams (brdf_common.h) for their meaning per model.
 // A material's model and flags are in a separate uint array: type | flags << 8.
 // Emission is one-sided: along the winding normal only.
-#define TIDE_MAT_ALBEDO 0u     // kd: r, g, b
-#define TIDE_MAT_EMIT 3u       // r, g, b: emitted radiance
-#define TIDE_MAT_SPEC 6u       // ks: r, g, b
-#define TIDE_MAT_ETA 9u        // conductor eta: r, g, b
-#define TIDE_MAT_K 12u         // conductor k: r, g, b
-#define TIDE_MAT_EXPONENT 15u  // Phong / Blinn-Phong exponent
-#define TIDE_MAT_ALPHA 16u     // roughness ax, ay
-#define TIDE_MAT_IOR 18u       // dielectric / coat index, inside over outside
-#define TIDE_MAT_FIELDS 19u
+#define TIDE_MAT_ALBEDO 0u       // kd: r, g, b
+#define TIDE_MAT_EMIT 3u         // r, g, b: emitted radiance
+#define TIDE_MAT_SPEC 6u         // ks: r, g, b
+#define TIDE_MAT_ETA 9u          // conductor eta: r, g, b
+#define TIDE_MAT_K 12u           // conductor k: r, g, b
+#define TIDE_MAT_EXPONENT 15u    // Phong / Blinn-Phong exponent
+#define TIDE_MAT_ALPHA 16u       // roughness ax, ay
+#define TIDE_MAT_IOR 18u         // dielectric / coat index, inside over outside
+#define TIDE_MAT_ALBEDO_TEX 19u  // texture replacing kd (an index as a float), -1: none
+#define TIDE_MAT_SPEC_TEX 20u    // texture replacing ks, -1: none
+#define TIDE_MAT_FIELDS 21u
 #define TIDE_MAT_TYPE_OF(word) ((word)&0xffu)
 #define TIDE_MAT_FLAGS_OF(word) ((word) >> 8)
 
-// Light table fields (float), one row per emissive triangle.
-#define TIDE_LIGHT_V0 0u     // x, y, z: first vertex
-#define TIDE_LIGHT_E1 3u     // v1 - v0
-#define TIDE_LIGHT_E2 6u     // v2 - v0
-#define TIDE_LIGHT_N 9u      // unit normal, the side it emits to
-#define TIDE_LIGHT_EMIT 12u  // emitted radiance r, g, b
-#define TIDE_LIGHT_FIELDS 15u
+// Primitives: BVH leaves hold Triangle records; with TIDE_SPHERES some records are analytic
+// spheres (centre in v0, radius in v1x, normal sign in v1y: -1 for flip_normals). prim_info[i]
+// of leaf-order primitive i is its material index, with TIDE_PRIM_SPHERE set for a sphere.
+#define TIDE_PRIM_SPHERE 0x80000000u
+#define TIDE_PRIM_MATERIAL(info) ((info)&0x7fffffffu)
+#define TIDE_NO_LIGHT 0xffffffffu  // prim_light[i] of a primitive that does not emit
+
+// Light table fields (float), one row per light; what a row holds depends on its kind.
+#define TIDE_LIGHT_TRIANGLE 0u  // an emissive triangle, sampled uniformly by area
+#define TIDE_LIGHT_SPHERE 1u    // an emissive sphere, sampled by solid angle from outside
+#define TIDE_LIGHT_POINT 2u     // a point light (a delta light: next-event estimation only)
+#define TIDE_LIGHT_ENV 3u       // the environment (constant or map), sampled uniformly
+#define TIDE_LIGHT_KINDS_ALL 15u
+#define TIDE_LIGHT_P 0u          // triangle v0, sphere centre, point light position
+#define TIDE_LIGHT_E1 3u         // triangle v1 - v0; sphere: radius at E1, normal sign at E1 + 1
+#define TIDE_LIGHT_E2 6u         // triangle v2 - v0
+#define TIDE_LIGHT_N 9u          // triangle unit normal, the side it emits to
+#define TIDE_LIGHT_EMIT 12u      // radiance r, g, b (point: intensity; map: scale)
+#define TIDE_LIGHT_KIND 15u      // TIDE_LIGHT_* kind, as a float
+#define TIDE_LIGHT_PICK 16u      // probability that light picking chooses this light
+#define TIDE_LIGHT_INV_AREA 17u  // 1 / area (triangles, spheres)
+#define TIDE_LIGHT_FIELDS 18u
+
+// Textures: int fields in one field-major uint table, float fields in another.
+#define TIDE_TEX_BITMAP 0u
+#define TIDE_TEX_CHECKERBOARD 1u
+#define TIDE_TEXI_KIND 0u
+#define TIDE_TEXI_OFFSET 1u  // first float of the bitmap in the texel array (RGB, row-major)
+#define TIDE_TEXI_WIDTH 2u
+#define TIDE_TEXI_HEIGHT 3u
+#define TIDE_TEXI_FLAGS 4u  // TIDE_TEX_F_*
+#define TIDE_TEXI_FIELDS 5u
+#define TIDE_TEX_F_NEAREST 1u
+#define TIDE_TEX_F_CLAMP_U 2u  // clamp in u, else repeat (an environment map repeats in u only)
+#define TIDE_TEX_F_CLAMP_V 4u
+#define TIDE_TEXF_COLOR0 0u  // checkerboard colours
+#define TIDE_TEXF_COLOR1 3u
+#define TIDE_TEXF_UV 6u  // to_uv: u' = m0 u + m1 v + m2, v' = m3 u + m4 v + m5
+#define TIDE_TEXF_FIELDS 12u
 
 // Pinhole camera, 64 bytes. The ray through film point (s, t) in [0,1]^2 (s right, t down) has
 // direction forward + (2s - 1) right + (1 - 2t) up; right and up are scaled by the half extents
@@ -52,13 +86,18 @@ typedef struct {
     uint pad0;
 } Camera;
 
-// Lights: the emissive triangles (rows of the light table), picked by the cumulative
-// distribution light_cdf[] (ascending, last entry 1). Uniform by area for now, so the density
-// of a light point is 1 / total area.
+// Lights: rows of the light table, picked by the cumulative distribution light_cdf[]
+// (ascending, last entry 1). The environment, when there is one, is row env_light, and its
+// map (env_tex >= 0) is looked up in direction world_to_map x d. 64 bytes.
 typedef struct {
-    uint count;      // number of emissive triangles
-    float inv_area;  // 1 / total emissive area
-    uint pad0, pad1;
+    uint count;            // rows of the light table
+    uint env_light;        // row of the environment, TIDE_NO_LIGHT without one
+    int env_tex;           // texture of the environment map, -1: constant
+    float scene_diameter;  // shadow rays towards the environment are this long
+    float env_m00, env_m01, env_m02;
+    float env_m10, env_m11, env_m12;
+    float env_m20, env_m21, env_m22;
+    float pad0, pad1, pad2;
 } LightInfo;
 
 // One film pixel, 64 bytes: exact 64-bit fixed-point sums, so adding samples in any order or

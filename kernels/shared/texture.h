@@ -1,0 +1,78 @@
+// Textures (built with TIDE_TEXTURES): RGB bitmaps, bilinear or nearest, repeat or clamp, and
+// checkerboards, as Mitsuba 3 evaluates them. Texel (x, y) of a bitmap has its centre at
+// uv ((x + 0.5) / width, (y + 0.5) / height); v = 0 is the top row.
+#ifndef TIDE_SHARED_TEXTURE_H
+#define TIDE_SHARED_TEXTURE_H
+#include "scene_types.h"
+
+// The texture tables travel as separate parameters (not a struct of pointers, which
+// Oclgrind's uninitialized-value tracking loses): tex_info is TIDE_TEXI_FIELDS x tex_count,
+// tex_params TIDE_TEXF_FIELDS x tex_count, both field-major; texels holds every bitmap, RGB.
+#define TIDE_TEX_PARAMS                                                    \
+    TIDE_GLOBAL const uint *tex_info, TIDE_GLOBAL const float *tex_params, \
+        TIDE_GLOBAL const float *texels, uint tex_count
+#define TIDE_TEX_ARGS tex_info, tex_params, texels, tex_count
+
+TIDE_FN int tex_wrap(int i, int n, int clamp) {
+    int r = i % n;
+    int rep = r < 0 ? r + n : r;
+    int clamped = i < 0 ? 0 : (i >= n ? n - 1 : i);
+    return clamp ? clamped : rep;
+}
+
+TIDE_FN Vec3 tex_texel(TIDE_GLOBAL const float* texels, uint offset, int w, int x, int y) {
+    uint k = offset + 3u * (uint)(y * w + x);
+    return vec3(texels[k], texels[k + 1u], texels[k + 2u]);
+}
+
+TIDE_FN Vec3 tex_eval(TIDE_TEX_PARAMS, uint id, float u0, float v0) {
+    uint n = tex_count;
+    float m0 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV, id);
+    float m1 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 1u, id);
+    float m2 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 2u, id);
+    float m3 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 3u, id);
+    float m4 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 4u, id);
+    float m5 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 5u, id);
+    float u = m0 * u0 + m1 * v0 + m2, v = m3 * u0 + m4 * v0 + m5;
+    uint kind = TIDE_SOA(tex_info, n, TIDE_TEXI_KIND, id);
+    // Checkerboard: colour0 where both fractional coordinates are above 1/2 or both are not.
+    float fu = u - floor(u), fv = v - floor(v);
+    int even = (fu > 0.5f) == (fv > 0.5f);
+    Vec3 checker = v_select(even, soa_vec3(tex_params, n, TIDE_TEXF_COLOR0, id),
+                            soa_vec3(tex_params, n, TIDE_TEXF_COLOR1, id));
+    if (kind == TIDE_TEX_CHECKERBOARD) return checker;
+    uint offset = TIDE_SOA(tex_info, n, TIDE_TEXI_OFFSET, id);
+    int w = (int)TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id);
+    int h = (int)TIDE_SOA(tex_info, n, TIDE_TEXI_HEIGHT, id);
+    uint flags = TIDE_SOA(tex_info, n, TIDE_TEXI_FLAGS, id);
+    // Wrap before scaling, so huge coordinates do not lose the fraction in the int conversion.
+    int cu = (flags & TIDE_TEX_F_CLAMP_U) != 0u, cv = (flags & TIDE_TEX_F_CLAMP_V) != 0u;
+    float su = cu ? fmin(fmax(u, 0.0f), 1.0f) : fu;
+    float sv = cv ? fmin(fmax(v, 0.0f), 1.0f) : fv;
+    float x = su * (float)w - 0.5f, y = sv * (float)h - 0.5f;
+    if ((flags & TIDE_TEX_F_NEAREST) != 0u) {
+        int xi = tex_wrap((int)floor(x + 0.5f), w, cu), yi = tex_wrap((int)floor(y + 0.5f), h, cv);
+        return tex_texel(texels, offset, w, xi, yi);
+    }
+    float fx = floor(x), fy = floor(y);
+    float ax = x - fx, ay = y - fy;
+    int x0 = tex_wrap((int)fx, w, cu), x1 = tex_wrap((int)fx + 1, w, cu);
+    int y0 = tex_wrap((int)fy, h, cv), y1 = tex_wrap((int)fy + 1, h, cv);
+    Vec3 top = v_add(v_scale(tex_texel(texels, offset, w, x0, y0), 1.0f - ax),
+                     v_scale(tex_texel(texels, offset, w, x1, y0), ax));
+    Vec3 bottom = v_add(v_scale(tex_texel(texels, offset, w, x0, y1), 1.0f - ax),
+                        v_scale(tex_texel(texels, offset, w, x1, y1), ax));
+    return v_add(v_scale(top, 1.0f - ay), v_scale(bottom, ay));
+}
+
+// Environment map lookup for world direction d (Mitsuba's envmap: u from atan2(x, -z), v from
+// acos(y), in the map's frame).
+TIDE_FN Vec3 env_map_eval(TIDE_TEX_PARAMS, LightInfo li, Vec3 d) {
+    float x = li.env_m00 * d.x + li.env_m01 * d.y + li.env_m02 * d.z;
+    float y = li.env_m10 * d.x + li.env_m11 * d.y + li.env_m12 * d.z;
+    float z = li.env_m20 * d.x + li.env_m21 * d.y + li.env_m22 * d.z;
+    float u = atan2(x, -z) * (0.5f * TIDE_INV_PI);
+    float v = acos(fmin(1.0f, fmax(-1.0f, y))) * TIDE_INV_PI;
+    return tex_eval(TIDE_TEX_ARGS, (uint)li.env_tex, u - floor(u), v);
+}
+#endif
