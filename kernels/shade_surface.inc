@@ -120,7 +120,8 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     int alive = bounce && s.lobe != 0u && rb.d < q && v_max_component(tp_next) > 0.0f &&
                 same_side(wi, nf, s.wi.z);
     if (alive) {
-        Vec3 o = v_dot(wi, nf) < 0.0f ? offset_ray_origin(p, v_neg(nf)) : org;  // wi's side
+        // Leave on wi's side; a component-wise select (a whole-struct one stops the vectorizer).
+        Vec3 o = v_select(v_dot(wi, nf) < 0.0f, offset_ray_origin(p, v_neg(nf)), org);
         ps_org_x[slot] = o.x;
         ps_org_y[slot] = o.y;
         ps_org_z[slot] = o.z;

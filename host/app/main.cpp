@@ -80,6 +80,13 @@ int run_info(const std::string& spec, const std::vector<std::string>& defines) {
         "lights: %u (%u emissive triangles, %u emissive spheres, %u point, %u environment)\n",
         d.lights.count, d.lights_of_kind[TIDE_LIGHT_TRIANGLE], d.lights_of_kind[TIDE_LIGHT_SPHERE],
         d.lights_of_kind[TIDE_LIGHT_POINT], d.lights_of_kind[TIDE_LIGHT_ENV]);
+    for (size_t i = 0; i < scene.textures.size(); ++i) {
+        const SceneTexture& t = scene.textures[i];
+        if (t.kind == SceneTexture::Bitmap)
+            std::printf("texture %zu: bitmap %s, %dx%d\n", i, t.name.c_str(), t.width, t.height);
+        else
+            std::printf("texture %zu: checkerboard %s\n", i, t.name.c_str());
+    }
     std::printf("features: %s\n", d.feature_list().c_str());
     // BRDF type names from the shade stage names ("shade_<type>").
     auto type_name = [](uint32_t t) { return stage_name(shade_stage(t)) + 6; };
