@@ -1,6 +1,6 @@
 // connect: any-hit test of every shadow ray in the shadow queue; an unoccluded ray adds its
 // precomputed contribution sh_rgb to the path's radiance.
-// Inputs: shadow queue[0, n) of slots; their sh_org/sh_dir (tmax 1). Outputs: rad_rgb.
+// Inputs: shadow queue[0, n) of slots; their sh_org/sh_dir (tmax 1). Outputs: rad_rgb, clamped.
 #include "shared/bvh.h"
 #include "shared/path_state.h"
 
@@ -18,4 +18,5 @@ __kernel void connect(TIDE_PS_PARAMS __global const uint* restrict queue, uint n
     ps_rad_r[slot] += ps_sh_r[slot];
     ps_rad_g[slot] += ps_sh_g[slot];
     ps_rad_b[slot] += ps_sh_b[slot];
+    ps_clamped[slot] += ps_sh_clamped[slot];
 }

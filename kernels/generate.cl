@@ -57,5 +57,10 @@ __kernel void generate(TIDE_PS_PARAMS __global uint* restrict queue, uint n, ulo
     ps_rad_g[slot] = 0.0f;
     ps_rad_b[slot] = 0.0f;
     ps_pdf_prev[slot] = 0.0f;
+    ps_prev_nx[slot] = 0.0f;
+    ps_prev_ny[slot] = 0.0f;
+    ps_prev_nz[slot] = 1.0f;
+    ps_pick_sum[slot] = 0.0f;
+    ps_clamped[slot] = 0.0f;
     queue[slot] = slot;
 }

@@ -42,31 +42,42 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     Vec3 tp = vec3(ps_tp_r[slot], ps_tp_g[slot], ps_tp_b[slot]);
 
     // Emission, one-sided along the winding normal, and the environment for escaped rays.
-    // BRDF-sampled hits are weighted against the chance that next-event estimation picked the
-    // same point or direction (not after delta lobes).
+    // BRDF-sampled hits are weighted against the chance that next-event estimation at the
+    // previous vertex (ray origin x) picked the same light and point or direction.
     Vec3 le = soa_vec3(materials, mat_count, TIDE_MAT_EMIT, mi);
     float cos_emit = -v_dot(ng, dir);
     float t = ps_hit_t[slot];
     int emits = hit && cos_emit > 0.0f && v_max_component(le) > 0.0f;
     float pdf_light = 0.0f;
     uint li_hit = emits ? prim_light[prim] : TIDE_NO_LIGHT;
-    if (li_hit != TIDE_NO_LIGHT) {
-        Vec3 x = vec3(ps_org_x[slot], ps_org_y[slot], ps_org_z[slot]);
+    Vec3 x = vec3(ps_org_x[slot], ps_org_y[slot], ps_org_z[slot]);
+    if (li_hit != TIDE_NO_LIGHT)
         pdf_light = light_pdf_hit(light_table, lights.count, li_hit, x, t * t, cos_emit);
-    }
 #ifdef TIDE_ENVIRONMENT
     if (!hit) {
         le = env_radiance(light_table, lights, TIDE_TEX_ARGS, dir);
-        pdf_light = env_pdf(light_table, lights);
+        li_hit = lights.env_light;
+        pdf_light = 0.25f * TIDE_INV_PI;
         emits = 1;
     }
 #endif
     int no_mis = depth == 0u || (prev_flags & TIDE_PATH_SPECULAR) != 0u;
-    float w_emit = no_mis ? 1.0f : power_heuristic(ps_pdf_prev[slot], pdf_light);
+    if (!no_mis && li_hit != TIDE_NO_LIGHT)
+        pdf_light *= pick_probability(light_table, light_cdf, lights.count, li_hit, x,
+                                      vec3(ps_prev_nx[slot], ps_prev_ny[slot], ps_prev_nz[slot]),
+                                      ps_pick_sum[slot]);
+    float w_emit = bsdf_mis_weight(no_mis, ps_pdf_prev[slot], pdf_light);
     if (emits) {
-        ps_rad_r[slot] += tp.x * le.x * w_emit;
-        ps_rad_g[slot] += tp.y * le.y * w_emit;
-        ps_rad_b[slot] += tp.z * le.z * w_emit;
+        Vec3 c = v_scale(v_mul(tp, le), w_emit);
+        float removed = 0.0f;
+        Vec3 clamped = clamp_contribution(c, &removed);
+        int camera = depth == 0u;  // emitters the camera sees directly are never fireflies
+        c = v_select(camera, c, clamped);
+        removed = camera ? 0.0f : removed;
+        ps_rad_r[slot] += c.x;
+        ps_rad_g[slot] += c.y;
+        ps_rad_b[slot] += c.z;
+        ps_clamped[slot] += removed;
     }
     int bounce = hit && depth + 2u <= max_depth;  // a longer path may still reach the film
 
@@ -83,20 +94,31 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     Vec3 wo = frame_to_local(frame, v_neg(dir));
     Vec3 org = offset_ray_origin(p, nf);
 
-    // Next-event estimation: a light picked from light_cdf, a point or direction on it.
+    // Next-event estimation: a light picked by potential contribution (or by the static
+    // distribution light_cdf), a point or direction on it.
     int shadow = 0;
-    if (brdf_has_smooth_lobe(TIDE_SHADE_TYPE)) {
+    float pick_sum = 0.0f;
+    int nee = TIDE_ESTIMATOR != TIDE_ESTIMATOR_BSDF;
+    if (brdf_has_smooth_lobe(TIDE_SHADE_TYPE) && nee) {
         Rand4 rl = rand4(seed, pixel, sample, depth, TIDE_RNG_LIGHT);
+#ifdef TIDE_PICK_CONTRIBUTION
+        pick_sum = light_weight_sum(light_table, lights.count, org, ns);
+        uint li = light_pick_weighted(light_table, lights.count, org, ns, pick_sum, rl.a);
+#else
         uint li = light_pick(light_cdf, lights.count, rl.a);
+#endif
+        float pick = pick_probability(light_table, light_cdf, lights.count, li, org, ns, pick_sum);
         LightSample ls = light_sample(light_table, lights, TIDE_TEX_ARGS, li, org, rl.b, rl.c);
         Vec3 wl = frame_to_local(frame, ls.wi);
         Vec3 f = brdf_eval(m, wo, wl);  // includes the cosine at the shading point
         float pdf_b = brdf_pdf(m, wo, wl);
-        shadow = bounce && lights.count > 0u && ls.valid && wl.z > 0.0f &&
+        shadow = bounce && lights.count > 0u && ls.valid && pick > 0.0f && wl.z > 0.0f &&
                  v_max_component(f) > 0.0f && same_side(ls.wi, nf, wl.z);
         if (shadow) {
-            float k = (ls.delta ? 1.0f : power_heuristic(ls.pdf, pdf_b)) / ls.pdf;
-            Vec3 c = v_scale(v_mul(v_mul(tp, f), ls.le), k);
+            float pdf_l = pick * ls.pdf;
+            float k = nee_mis_weight(ls.delta, pdf_l, pdf_b) / pdf_l;
+            float removed = 0.0f;
+            Vec3 c = clamp_contribution(v_scale(v_mul(v_mul(tp, f), ls.le), k), &removed);
             ps_sh_org_x[slot] = org.x;
             ps_sh_org_y[slot] = org.y;
             ps_sh_org_z[slot] = org.z;
@@ -106,6 +128,7 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
             ps_sh_r[slot] = c.x;
             ps_sh_g[slot] = c.y;
             ps_sh_b[slot] = c.z;
+            ps_sh_clamped[slot] = removed;
         }
     }
 
@@ -132,6 +155,10 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
         ps_tp_g[slot] = tp_next.y;
         ps_tp_b[slot] = tp_next.z;
         ps_pdf_prev[slot] = s.pdf;
+        ps_prev_nx[slot] = ns.x;  // for the pick probability of a light this ray hits
+        ps_prev_ny[slot] = ns.y;
+        ps_prev_nz[slot] = ns.z;
+        ps_pick_sum[slot] = pick_sum;
         ps_depth[slot] = depth + 1u;
     }
     uint specular = (s.lobe & TIDE_LOBE_DELTA) != 0u ? TIDE_PATH_SPECULAR : 0u;

@@ -1,5 +1,6 @@
 // tide: the command line. `tide render [SCENE] [options]`, `tide devices`.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -27,6 +28,10 @@ struct RenderArgs {
     size_t paths = 0;
     bool quiet = false;
     std::vector<std::string> defines;  // -D name=value for Mitsuba $name parameters
+    Estimator estimator = Estimator::Mis;
+    LightPick light_pick = LightPick::Contribution;
+    std::string hemisphere = "cosine";
+    std::string clamp = "inf";
     bool spp_given = false, depth_given = false, seed_given = false;
 };
 
@@ -122,6 +127,16 @@ int run_render(const RenderArgs& a) {
         !a.seed_given && scene.seed >= 0 ? static_cast<uint32_t>(scene.seed) : a.seed;
     o.paths = a.paths;
     o.time_limit = a.time_limit;
+    o.integrator.estimator = a.estimator;
+    o.integrator.light_pick = a.light_pick;
+    o.integrator.uniform_hemisphere = a.hemisphere == "uniform";
+    {
+        char* end = nullptr;
+        float c = std::strtof(a.clamp.c_str(), &end);
+        if (end == a.clamp.c_str() || *end || std::isnan(c) || !(c > 0.0f))
+            throw Error("--clamp " + a.clamp + ": a positive number or inf expected");
+        o.integrator.clamp = c;
+    }
     bool tty = !a.quiet && isatty(fileno(stderr));
     if (!a.quiet)
         std::printf("tide %s: %s on %s (%s)\n", TIDE_VERSION, a.scene.c_str(), device.name.c_str(),
@@ -154,19 +169,29 @@ int run_render(const RenderArgs& a) {
             "standard error %.3g (%.2f%% of the mean)\n",
             e.mean, e.mean_std_error, e.rms_std_error,
             e.mean > 0.0 ? 100.0 * e.rms_std_error / e.mean : 0.0);
+        Film::ClampReport cr = r.film.clamp_report();
+        if (std::isfinite(o.integrator.clamp))
+            std::printf("firefly clamp %g removed %.4g (%.3g%% of the energy)\n",
+                        o.integrator.clamp, cr.removed, 100.0 * cr.fraction());
         if (r.nan_dropped)
             std::printf("warning: %u samples were NaN or Inf and were counted as black\n",
                         r.nan_dropped);
     }
-    Metadata md = {{"tide:scene", a.scene},
-                   {"tide:spp", std::to_string(static_cast<double>(r.samples) / npix)},
-                   {"tide:seed", std::to_string(a.seed)},
-                   {"tide:max_depth", std::to_string(a.max_depth)},
-                   {"tide:render_time", std::to_string(r.seconds)},
-                   {"tide:device", device.name + " (" + device.platform_name + ")"},
-                   {"tide:version", TIDE_VERSION},
-                   {"tide:nan_dropped", std::to_string(r.nan_dropped)},
-                   {"Software", std::string("tide ") + TIDE_VERSION}};
+    Metadata md = {
+        {"tide:scene", a.scene},
+        {"tide:spp", std::to_string(static_cast<double>(r.samples) / npix)},
+        {"tide:seed", std::to_string(a.seed)},
+        {"tide:max_depth", std::to_string(a.max_depth)},
+        {"tide:render_time", std::to_string(r.seconds)},
+        {"tide:device", device.name + " (" + device.platform_name + ")"},
+        {"tide:version", TIDE_VERSION},
+        {"tide:nan_dropped", std::to_string(r.nan_dropped)},
+        {"tide:clamp", a.clamp},
+        {"tide:clamp_removed_fraction", std::to_string(r.film.clamp_report().fraction())},
+        {"tide:estimator", a.estimator == Estimator::Mis   ? "mis"
+                           : a.estimator == Estimator::Nee ? "nee"
+                                                           : "bsdf"},
+        {"Software", std::string("tide ") + TIDE_VERSION}};
     for (const std::string& path : a.outputs) {
         write_image(path, r.film, md);
         if (!a.quiet) std::printf("wrote %s\n", path.c_str());
@@ -202,6 +227,29 @@ int main(int argc, char** argv) {
     render->add_option("--paths", ra.paths, "paths in flight (default: sized from device memory)")
         ->check(CLI::PositiveNumber);
     render->add_flag("--quiet,-q", ra.quiet, "print nothing but errors");
+    render
+        ->add_option("--estimator", ra.estimator,
+                     "mis: next-event estimation and BRDF sampling by MIS; nee or bsdf alone")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, Estimator>{
+            {"mis", Estimator::Mis}, {"nee", Estimator::Nee}, {"bsdf", Estimator::Bsdf}}))
+        ->default_str("mis");
+    render
+        ->add_option("--light-pick", ra.light_pick,
+                     "next-event light choice: by potential contribution at the shading point "
+                     "(up to 64 lights, else by power), by power, or uniform")
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, LightPick>{{"contribution", LightPick::Contribution},
+                                             {"power", LightPick::Power},
+                                             {"uniform", LightPick::Uniform}}))
+        ->default_str("contribution");
+    render->add_option("--hemisphere", ra.hemisphere, "Lambert sampling: cosine or uniform")
+        ->check(CLI::IsMember({"cosine", "uniform"}))
+        ->capture_default_str();
+    render
+        ->add_option("--clamp", ra.clamp,
+                     "firefly clamp: the longest contribution (RGB length) a light path adds; "
+                     "inf: none")
+        ->capture_default_str();
     render->add_option("-D", ra.defines, "name=value for a Mitsuba scene's $name (repeatable)");
     CLI::App* devices = app.add_subcommand("devices", "list OpenCL platforms and devices");
     std::string info_scene = "cornell";

@@ -75,7 +75,17 @@ void Film::merge(const Film& o) {
         a.sq_r = sat_add_long(a.sq_r, b.sq_r);
         a.sq_g = sat_add_long(a.sq_g, b.sq_g);
         a.sq_b = sat_add_long(a.sq_b, b.sq_b);
+        a.clamped = sat_add_long(a.clamped, b.clamped);
         a.count += b.count;
     }
+}
+
+Film::ClampReport Film::clamp_report() const {
+    ClampReport r;
+    for (const FilmPixel& p : pixels) {
+        r.removed += static_cast<double>(p.clamped) / TIDE_FILM_SUM_SCALE;
+        r.kept += static_cast<double>(p.sum_r + p.sum_g + p.sum_b) / (3.0 * TIDE_FILM_SUM_SCALE);
+    }
+    return r;
 }
 }  // namespace tide

@@ -28,6 +28,13 @@ struct Film {
     };
     Summary summary() const;
 
+    // Energy (channel mean, summed over samples) the firefly clamp removed and the energy kept.
+    struct ClampReport {
+        double removed = 0.0, kept = 0.0;
+        double fraction() const { return removed > 0.0 ? removed / (removed + kept) : 0.0; }
+    };
+    ClampReport clamp_report() const;
+
     // Adds another film of the same size: exact, so merging partial renders gives the bits of
     // one render of all their samples.
     void merge(const Film& other);

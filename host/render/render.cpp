@@ -17,7 +17,15 @@ RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOp
                     " out of range (1 to 2^28 pixels)");
     if (o.spp == 0) throw Error("--spp must be at least 1");
     auto t0 = clock::now();
-    DeviceScene ds = prepare_scene(scene);
+    const Scene* sc = &scene;
+    Scene uniform;  // --hemisphere uniform: every Lambert material samples uniformly
+    if (o.integrator.uniform_hemisphere) {
+        uniform = scene;
+        for (SceneMaterial& m : uniform.materials)
+            if (m.type == TIDE_BRDF_LAMBERT) m.flags |= TIDE_BRDF_F_UNIFORM;
+        sc = &uniform;
+    }
+    DeviceScene ds = prepare_scene(*sc, o.integrator.light_pick == LightPick::Uniform);
     Camera cam = make_camera(scene.camera, width, height);
     uint64_t npix = static_cast<uint64_t>(width) * height;
     uint64_t total = npix * o.spp;

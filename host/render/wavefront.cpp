@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 
 #include "cl/program.h"
 #include "error.h"
@@ -25,6 +26,21 @@ std::vector<Stage> scene_stages(const DeviceScene& scene) {
     return stages;
 }
 }  // namespace
+
+std::string IntegratorSettings::build_options(uint32_t light_count) const {
+    std::string o = " -DTIDE_ESTIMATOR=" + std::to_string(static_cast<int>(estimator));
+    if (light_pick == LightPick::Contribution && light_count <= kMaxContributionLights) {
+        o += " -DTIDE_PICK_CONTRIBUTION";
+        // A compile-time trip count lets small loops unroll (and the shade loop vectorize).
+        o += " -DTIDE_LIGHT_COUNT=" + std::to_string(light_count) + "u";
+    }
+    if (std::isfinite(clamp)) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " -DTIDE_CLAMP=%.9ef", clamp);
+        o += buf;
+    }
+    return o;
+}
 
 StageStats::Row StageStats::total() const {
     Row t;
@@ -67,7 +83,9 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     const std::vector<Stage> stages = scene_stages(scene);
     std::vector<std::string> files;
     for (Stage s : stages) files.push_back(std::string(stage_name(s)) + ".cl");
-    cl::Program program = build_program(context_, device.device, files, scene.build_options());
+    cl::Program program =
+        build_program(context_, device.device, files,
+                      scene.build_options() + settings.build_options(scene.lights.count));
     for (Stage s : stages) kernel(s) = cl::Kernel(program, stage_name(s));
     brdf_types_ = scene.brdf_types;
 

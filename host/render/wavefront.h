@@ -4,6 +4,7 @@
 #pragma once
 #include <CL/opencl.hpp>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,11 +16,25 @@
 #include "scene/device_scene.h"
 
 namespace tide {
+enum class Estimator { Mis, Nee, Bsdf };
+enum class LightPick { Contribution, Power, Uniform };
+
 struct IntegratorSettings {
     uint32_t max_depth = 16;  // Mitsuba's max_depth: 1 = emitters only, 2 = direct light
     uint32_t rr_depth = 5;    // bounce from which Russian roulette applies
     uint32_t seed = 0;
+    Estimator estimator = Estimator::Mis;
+    LightPick light_pick = LightPick::Contribution;
+    float clamp = INFINITY;           // longest contribution; inf: no clamp (the kernels omit it)
+    bool uniform_hemisphere = false;  // Lambert: uniform instead of cosine sampling
+
+    // -D options of the kernels for these settings, given the scene's light count.
+    std::string build_options(uint32_t light_count) const;
 };
+
+// Picking by contribution costs one loop over the lights per shading point; above this many
+// lights the static distribution by power is used instead (a light BVH is not built yet).
+constexpr uint32_t kMaxContributionLights = 64;
 
 // Per-stage totals, by bounce. Seconds come from OpenCL profiling events (only when
 // profiling is on); items are the queue lengths launched (rays, paths).

@@ -179,7 +179,7 @@ std::string DeviceScene::feature_list() const {
     return s.empty() ? "none beyond triangles" : s;
 }
 
-DeviceScene prepare_scene(const Scene& scene) {
+DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     if (scene.triangles.empty() && scene.spheres.empty())
         throw Error("scene '" + scene.name + "' has no shapes");
     if (scene.material_of.size() != scene.triangles.size() ||
@@ -289,6 +289,7 @@ DeviceScene prepare_scene(const Scene& scene) {
 
     // Picking probabilities and their cumulative distribution.
     uint32_t count = static_cast<uint32_t>(lights.rows.size());
+    if (uniform_pick) lights.power.assign(count, 1.0);
     double total = 0.0;
     for (double p : lights.power) total += p;
     double cum = 0.0;

@@ -55,7 +55,8 @@ struct DeviceScene {
 };
 
 // Throws tide::Error for scenes the device cannot render (no primitives, bad indices).
-DeviceScene prepare_scene(const Scene& scene);
+// The static light-pick distribution is by power, or uniform with `uniform_pick`.
+DeviceScene prepare_scene(const Scene& scene, bool uniform_pick = false);
 
 struct SceneBuffers {
     cl::Buffer nodes, tris, prim_info, prim_light, tri_normals, tri_uvs, material_type, materials,

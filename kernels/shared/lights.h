@@ -55,7 +55,7 @@ typedef struct {
     Vec3 wi;      // unit direction from the shading point to the light
     Vec3 target;  // end of the shadow ray
     Vec3 le;      // radiance arriving along wi (point lights: intensity / distance^2)
-    float pdf;    // solid-angle density of wi, pick probability included; delta: the pick
+    float pdf;    // solid-angle density of wi given the light (pick not included); delta: 1
     int delta;    // a point light: not reachable by BRDF sampling, so no MIS
     int valid;    // the light can illuminate the shading point along wi
 } LightSample;
@@ -66,7 +66,6 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
                                  uint li, Vec3 p, float u1, float u2) {
     uint lc = info.count;
     uint kind = light_kind(table, lc, li);
-    float pick = TIDE_SOA(table, lc, TIDE_LIGHT_PICK, li);
     Vec3 lp = soa_vec3(table, lc, TIDE_LIGHT_P, li);
     LightSample s;
     s.le = soa_vec3(table, lc, TIDE_LIGHT_EMIT, li);
@@ -103,12 +102,12 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
     float cos_l = -v_dot(ny, wi);
     s.wi = wi;
     s.target = offset_ray_origin(y, ny);
-    s.pdf = pick * (cone ? cone_pdf : (cos_l > 0.0f ? pdf_area * dist2 / cos_l : 0.0f));
+    s.pdf = cone ? cone_pdf : (cos_l > 0.0f ? pdf_area * dist2 / cos_l : 0.0f);
     s.valid = area_light && cos_l > 0.0f && dist2 > 0.0f;
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_POINT)) {
         s.target = lp;
         s.le = v_scale(s.le, 1.0f / dist2);
-        s.pdf = pick;
+        s.pdf = 1.0f;
         s.delta = 1;
         s.valid = dist2 > 0.0f;
     }
@@ -116,18 +115,17 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
         s.wi = sample_uniform_sphere(u1, u2);
         s.target = v_add(p, v_scale(s.wi, info.scene_diameter));
         s.le = env_radiance(table, info, TIDE_TEX_ARGS, s.wi);
-        s.pdf = pick * (0.25f * TIDE_INV_PI);
+        s.pdf = 0.25f * TIDE_INV_PI;
         s.valid = 1;
     }
     return s;
 }
 
-// Solid-angle density with which next-event estimation from x reaches the point of light li at
-// distance^2 dist2 and cosine cos_light (area lights; pick probability included).
+// Solid-angle density with which next-event estimation from x, having picked light li,
+// reaches its point at distance^2 dist2 and cosine cos_light (area lights).
 TIDE_FN float light_pdf_hit(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3 x, float dist2,
                             float cos_light) {
     uint kind = light_kind(table, lc, li);
-    float pick = TIDE_SOA(table, lc, TIDE_LIGHT_PICK, li);
     float inv_area = TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
     float pdf = cos_light > 0.0f ? inv_area * dist2 / cos_light : 0.0f;
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPHERE)) {
@@ -135,11 +133,72 @@ TIDE_FN float light_pdf_hit(TIDE_GLOBAL const float* table, uint lc, uint li, Ve
         float r = TIDE_SOA(table, lc, TIDE_LIGHT_E1, li);
         pdf = sphere_pdf(c, r, x, dist2, cos_light);
     }
-    return pick * pdf;
+    return pdf;
 }
 
-// Density with which next-event estimation picks direction d of the environment.
-TIDE_FN float env_pdf(TIDE_GLOBAL const float* table, LightInfo info) {
-    return TIDE_SOA(table, info.count, TIDE_LIGHT_PICK, info.env_light) * (0.25f * TIDE_INV_PI);
+// Light picking by potential contribution (TIDE_PICK_CONTRIBUTION), as in the lecture: each
+// light's weight is a bound-like estimate of the irradiance it can bring to point x with
+// normal n (mean emission x projected size x a cosine bound / distance^2). It is zero only
+// where the light cannot contribute at all: x behind a one-sided emitter, or the light's
+// bounding sphere wholly below the surface. Distances are clamped to the bounding radius.
+TIDE_FN float light_weight(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3 x, Vec3 n) {
+    uint kind = light_kind(table, lc, li);
+    Vec3 lp = soa_vec3(table, lc, TIDE_LIGHT_P, li);
+    Vec3 le = soa_vec3(table, lc, TIDE_LIGHT_EMIT, li);
+    float level = (le.x + le.y + le.z) * (1.0f / 3.0f);
+    // Bounding sphere (centre c, radius r), projected area and the one-sided test.
+    Vec3 c = lp;
+    float r = 0.0f, size = 1.0f;
+    int front = 1;
+    if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_TRIANGLE)) {
+        Vec3 e1 = soa_vec3(table, lc, TIDE_LIGHT_E1, li),
+             e2 = soa_vec3(table, lc, TIDE_LIGHT_E2, li);
+        c = v_add(lp, v_scale(v_add(e1, e2), 1.0f / 3.0f));
+        r = sqrt(fmax(v_length2(v_sub(lp, c)), fmax(v_length2(v_sub(v_add(lp, e1), c)),
+                                                    v_length2(v_sub(v_add(lp, e2), c)))));
+        size = 1.0f / TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
+        front = v_dot(soa_vec3(table, lc, TIDE_LIGHT_N, li), v_sub(x, lp)) > 0.0f;
+    }
+    if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPHERE)) {
+        r = TIDE_SOA(table, lc, TIDE_LIGHT_E1, li);
+        size = TIDE_PI * r * r;
+        float sign = TIDE_SOA(table, lc, TIDE_LIGHT_E1 + 1u, li);
+        front = (v_length2(v_sub(x, c)) > r * r) == (sign > 0.0f);
+    }
+    Vec3 d = v_sub(c, x);
+    float d2 = fmax(v_length2(d), r * r + 1e-30f);
+    // cos of max(0, angle to the centre - angular radius): a bound over the light's directions.
+    float cos_c = v_dot(n, d) * fast_rsqrt(d2);
+    float sin_c = sqrt(fmax(0.0f, 1.0f - cos_c * cos_c));
+    float sin_r = fmin(1.0f, r * fast_rsqrt(d2)), cos_r = sqrt(fmax(0.0f, 1.0f - sin_r * sin_r));
+    float cos_bound = cos_c >= cos_r ? 1.0f : cos_c * cos_r + sin_c * sin_r;
+    float w = front ? level * size * fmax(cos_bound, 0.0f) / d2 : 0.0f;
+    if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_ENV)) w = TIDE_PI * level;
+    return w;
+}
+
+#ifndef TIDE_LIGHT_COUNT
+#define TIDE_LIGHT_COUNT lc
+#endif
+// Sum of the weights of all lights at (x, n).
+TIDE_FN float light_weight_sum(TIDE_GLOBAL const float* table, uint lc, Vec3 x, Vec3 n) {
+    float sum = 0.0f;
+    for (uint k = 0; k < TIDE_LIGHT_COUNT; ++k) sum += light_weight(table, lc, k, x, n);
+    return sum;
+}
+// The light whose prefix sum of weights first exceeds u x sum (the last one with a weight).
+TIDE_FN uint light_pick_weighted(TIDE_GLOBAL const float* table, uint lc, Vec3 x, Vec3 n, float sum,
+                                 float u) {
+    float target = u * sum, acc = 0.0f;
+    uint pick = 0u;
+    int found = 0;
+    for (uint k = 0; k < TIDE_LIGHT_COUNT; ++k) {
+        float w = light_weight(table, lc, k, x, n);
+        acc += w;
+        int take = !found && w > 0.0f;
+        pick = take ? k : pick;
+        found = found || (w > 0.0f && acc > target);
+    }
+    return pick;
 }
 #endif

@@ -27,6 +27,11 @@
     X(float, rad_g, "")                                                                    \
     X(float, rad_b, "")                                                                    \
     X(float, pdf_prev, "solid-angle pdf of the direction sampled at the last vertex")      \
+    X(float, prev_nx, "shading normal at the last vertex (light-pick probability)")        \
+    X(float, prev_ny, "")                                                                  \
+    X(float, prev_nz, "")                                                                  \
+    X(float, pick_sum, "sum of the light-pick weights at the last vertex")                 \
+    X(float, clamped, "energy removed by the firefly clamp so far (channel mean)")         \
     X(float, hit_t, "extend: distance to the closest hit")                                 \
     X(uint, hit_prim, "extend: primitive hit (leaf order), TIDE_NO_HIT on a miss")         \
     X(uint, hit_mat, "extend: material of the primitive hit")                              \
@@ -49,7 +54,8 @@
     X(float, sh_dir_z, "")                                                                 \
     X(float, sh_r, "shadow ray: radiance it adds when unoccluded (MIS-weighted)")          \
     X(float, sh_g, "")                                                                     \
-    X(float, sh_b, "")
+    X(float, sh_b, "")                                                                     \
+    X(float, sh_clamped, "shadow ray: energy the clamp removed from its contribution")
 
 #define TIDE_PATH_ALIVE 1u     // set by shade: continue with the ray in org/dir
 #define TIDE_PATH_SHADOW 2u    // set by shade: trace the shadow ray in sh_*

@@ -109,7 +109,7 @@ typedef struct {
     long sum_r, sum_g, sum_b;  // sum of radiance x TIDE_FILM_SUM_SCALE
     long sq_r, sq_g, sq_b;     // sum of radiance^2 x TIDE_FILM_SQ_SCALE
     long count;                // samples added
-    long pad;
+    long clamped;              // energy removed by the firefly clamp (channel mean) x SUM_SCALE
 } FilmPixel;
 
 // Queue counters, read by the host once per bounce. The first two are reset every bounce.

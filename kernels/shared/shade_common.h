@@ -34,6 +34,67 @@ TIDE_FN int same_side(Vec3 w, Vec3 nf, float local_z) {
 #endif
 }
 
+// Estimators (TIDE_ESTIMATOR, --estimator): MIS of next-event estimation and BRDF sampling
+// (power heuristic), next-event estimation only (emission found by BRDF sampling counts only
+// at the camera and after delta lobes), or BRDF sampling only (no shadow rays; point lights
+// then contribute nothing).
+#define TIDE_ESTIMATOR_MIS 0
+#define TIDE_ESTIMATOR_NEE 1
+#define TIDE_ESTIMATOR_BSDF 2
+#ifndef TIDE_ESTIMATOR
+#define TIDE_ESTIMATOR TIDE_ESTIMATOR_MIS
+#endif
+// Weight of emission reached by BRDF sampling with density pdf_b, which next-event estimation
+// reaches with density pdf_l; no_mis: at the camera or after a delta lobe.
+TIDE_FN float bsdf_mis_weight(int no_mis, float pdf_b, float pdf_l) {
+#if TIDE_ESTIMATOR == TIDE_ESTIMATOR_NEE
+    return no_mis ? 1.0f : 0.0f;
+#elif TIDE_ESTIMATOR == TIDE_ESTIMATOR_BSDF
+    return 1.0f;
+#else
+    return no_mis ? 1.0f : power_heuristic(pdf_b, pdf_l);
+#endif
+}
+// Weight of a next-event sample with density pdf_l that BRDF sampling reaches with pdf_b.
+TIDE_FN float nee_mis_weight(int delta, float pdf_l, float pdf_b) {
+#if TIDE_ESTIMATOR == TIDE_ESTIMATOR_MIS
+    return delta ? 1.0f : power_heuristic(pdf_l, pdf_b);
+#else
+    return 1.0f;
+#endif
+}
+
+// Probability that light picking at (x, n) chooses light li: its weight over the sum of
+// weights there (TIDE_PICK_CONTRIBUTION), else the static probability in the light table.
+TIDE_FN float pick_probability(TIDE_GLOBAL const float* table, TIDE_GLOBAL const float* cdf,
+                               uint lc, uint li, Vec3 x, Vec3 n, float sum) {
+    (void)cdf;
+#ifdef TIDE_PICK_CONTRIBUTION
+    return sum > 0.0f ? light_weight(table, lc, li, x, n) / sum : 0.0f;
+#else
+    (void)x;
+    (void)n;
+    (void)sum;
+    return TIDE_SOA(table, lc, TIDE_LIGHT_PICK, li);
+#endif
+}
+
+// Firefly clamp (--clamp M, built with TIDE_CLAMP=M): a contribution (throughput x emitted
+// radiance x MIS weight, one per light found) longer than M as an RGB vector is scaled to
+// length M; *removed gets the channel mean of what was cut, for the energy report. Emitters
+// seen directly by the camera are not clamped.
+TIDE_FN Vec3 clamp_contribution(Vec3 c, float* removed) {
+#ifdef TIDE_CLAMP
+    float len2 = v_length2(c);
+    float scale = len2 > TIDE_CLAMP * TIDE_CLAMP ? TIDE_CLAMP * fast_rsqrt(len2) : 1.0f;
+    *removed = (1.0f - scale) * (c.x + c.y + c.z) * (1.0f / 3.0f);
+    return v_scale(c, scale);
+#else
+    *removed = 0.0f;
+    return c;
+#endif
+}
+
 // Textured kd and ks (TIDE_TEXTURES): the material's texture indices, -1 for none.
 TIDE_FN void apply_textures(BrdfParams* m, TIDE_GLOBAL const float* materials, uint mat_count,
                             uint mi, TIDE_TEX_PARAMS, float u, float v) {
