@@ -269,10 +269,7 @@ double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 ax
         ++dof;
     }
     if (why) *why = "chi2 " + std::to_string(chi2) + " dof " + std::to_string(dof);
-    if (dof < 1) return 1.0;
-    double k = dof,
-           z = (std::cbrt(chi2 / k) - (1.0 - 2.0 / (9.0 * k))) / std::sqrt(2.0 / (9.0 * k));
-    return 0.5 * std::erfc(z / std::sqrt(2.0));
+    return test::chi_square_p(chi2, dof);
 }
 
 struct Case {

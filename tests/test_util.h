@@ -20,4 +20,6 @@ inline bool small() {
 double normal_two_sided_quantile(double p);
 // Per-test z for `tests` independent tests at family-wise significance alpha (Sidak).
 double sidak_z(double alpha, double tests);
+// Upper-tail p-value of a chi-square statistic with `dof` degrees of freedom (Wilson-Hilferty).
+double chi_square_p(double chi2, int dof);
 }  // namespace tide::test

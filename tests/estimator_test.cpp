@@ -1,0 +1,191 @@
+// Light transport estimators that must agree: MIS, next-event estimation only and BRDF
+// sampling only, cosine and uniform hemisphere sampling, the three light-pick strategies, and
+// Russian roulette on and off. Renders are compared block by block (8 x 8 pixels): a Z-test of
+// the difference against the combined standard error at family-wise significance 0.01 (Sidak
+// over the blocks); at least 99% of blocks must pass. Also: the light-pick probability a
+// sample is weighted with is the probability of picking that light, and picking frequencies
+// match it (chi-square), and --clamp inf is bitwise the unclamped render.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "kernels/shared/lights.h"
+#include "render/render.h"
+#include "scene/builtin.h"
+#include "scene/device_scene.h"
+#include "scene/materials.h"
+#include "test_util.h"
+
+namespace tide {
+namespace {
+struct Blocks {
+    std::vector<double> mean, se;  // per block, channel mean
+};
+
+Blocks render_blocks(const Scene& s, const IntegratorSettings& in, int size, uint32_t spp) {
+    RenderOptions o;
+    o.width = o.height = size;
+    o.spp = spp;
+    o.integrator = in;
+    RenderResult r = render(s, test::device(), o);
+    EXPECT_EQ(r.nan_dropped, 0u);
+    const int b = 8, nb = size / b;
+    Blocks out;
+    for (int by = 0; by < nb; ++by)
+        for (int bx = 0; bx < nb; ++bx) {
+            double sum = 0.0, var = 0.0;
+            for (int y = by * b; y < (by + 1) * b; ++y)
+                for (int x = bx * b; x < (bx + 1) * b; ++x) {
+                    size_t i = static_cast<size_t>(y) * size + x;
+                    glm::dvec3 m = r.film.mean(i), se = r.film.std_error(i);
+                    sum += (m.r + m.g + m.b) / 3.0;
+                    double s_l = (se.r + se.g + se.b) / 3.0;  // conservative (channels correlate)
+                    var += s_l * s_l;
+                }
+            out.mean.push_back(sum / (b * b));
+            out.se.push_back(std::sqrt(var) / (b * b));
+        }
+    return out;
+}
+
+void expect_agree(const Blocks& a, const Blocks& b, const char* what) {
+    ASSERT_EQ(a.mean.size(), b.mean.size());
+    const double z = test::sidak_z(0.01, static_cast<double>(a.mean.size()));
+    size_t pass = 0;
+    for (size_t i = 0; i < a.mean.size(); ++i) {
+        double se = std::sqrt(a.se[i] * a.se[i] + b.se[i] * b.se[i]);
+        bool ok = std::fabs(a.mean[i] - b.mean[i]) <= z * se + 1e-9;
+        pass += ok;
+        if (!ok)
+            std::printf("%s: block %zu %.5g vs %.5g (se %.2g, z %.2f)\n", what, i, a.mean[i],
+                        b.mean[i], se, std::fabs(a.mean[i] - b.mean[i]) / se);
+    }
+    EXPECT_GE(pass, static_cast<size_t>(std::ceil(0.99 * a.mean.size())))
+        << what << ": " << pass << " of " << a.mean.size() << " blocks agree";
+}
+
+IntegratorSettings settings(uint32_t seed) {
+    IntegratorSettings s;
+    s.seed = seed;
+    s.max_depth = 8;
+    return s;
+}
+
+TEST(Estimators, MisNeeAndBsdfAgreeOnTheCornellBox) {
+    Scene s = make_cornell_box();
+    IntegratorSettings mis = settings(1), nee = settings(2), bsdf = settings(3);
+    nee.estimator = Estimator::Nee;
+    bsdf.estimator = Estimator::Bsdf;
+    Blocks a = render_blocks(s, mis, 48, 64), b = render_blocks(s, nee, 48, 64),
+           c = render_blocks(s, bsdf, 48, 256);
+    expect_agree(a, b, "mis vs nee");
+    expect_agree(a, c, "mis vs bsdf");
+}
+
+// A scene with every light kind and shape: sphere lights, an emissive quad, a point light and
+// a constant environment, over spheres and a floor of several models.
+Scene mixed_lights_scene() {
+    Scene s = make_gallery();
+    s.spheres.push_back({glm::vec3(-3, 3, -2), 0.3f,
+                         s.add_material(lambert("s1", glm::vec3(0), glm::vec3(20, 10, 5)))});
+    s.spheres.push_back(
+        {glm::vec3(3, 2, -3), 0.05f, s.add_material(lambert("s2", glm::vec3(0), glm::vec3(400)))});
+    s.point_lights.push_back({glm::vec3(0, 3, -4), glm::vec3(6, 8, 10)});
+    s.environment.present = true;
+    s.environment.radiance = glm::vec3(0.1f, 0.15f, 0.2f);
+    return s;
+}
+
+TEST(Estimators, MisAndNeeAgreeWithEveryLightKind) {
+    Scene s = mixed_lights_scene();
+    IntegratorSettings mis = settings(4), nee = settings(5);
+    nee.estimator = Estimator::Nee;
+    expect_agree(render_blocks(s, mis, 48, 64), render_blocks(s, nee, 48, 64), "mis vs nee");
+}
+
+TEST(Estimators, LightPickStrategiesAgree) {
+    Scene s = mixed_lights_scene();
+    IntegratorSettings c = settings(6), p = settings(7), u = settings(8);
+    p.light_pick = LightPick::Power;
+    u.light_pick = LightPick::Uniform;
+    Blocks a = render_blocks(s, c, 48, 64);
+    expect_agree(a, render_blocks(s, p, 48, 64), "contribution vs power");
+    expect_agree(a, render_blocks(s, u, 48, 64), "contribution vs uniform");
+}
+
+TEST(Estimators, CosineAndUniformHemisphereAgree) {
+    Scene s = make_cornell_box();
+    IntegratorSettings cos = settings(9), uni = settings(10);
+    uni.uniform_hemisphere = true;
+    expect_agree(render_blocks(s, cos, 48, 64), render_blocks(s, uni, 48, 64), "cosine vs uniform");
+}
+
+TEST(Estimators, RussianRouletteOnAndOffAgree) {
+    Scene s = make_cornell_box();
+    IntegratorSettings on = settings(11), off = settings(12);
+    on.rr_depth = 1;
+    off.rr_depth = UINT32_MAX;
+    expect_agree(render_blocks(s, on, 48, 64), render_blocks(s, off, 48, 64), "rr on vs off");
+}
+
+TEST(Clamp, InfIsBitwiseTheUnclampedRender) {
+    Scene s = make_cornell_box();
+    RenderOptions o;
+    o.width = o.height = 24;
+    o.spp = 4;
+    RenderResult a = render(s, test::device(), o);
+    o.integrator.clamp = INFINITY;
+    RenderResult b = render(s, test::device(), o);
+    ASSERT_EQ(a.film.pixels.size(), b.film.pixels.size());
+    EXPECT_EQ(std::memcmp(a.film.pixels.data(), b.film.pixels.data(),
+                          a.film.pixels.size() * sizeof(FilmPixel)),
+              0);
+    o.integrator.clamp = 0.5f;  // a real clamp removes energy and reports it
+    RenderResult c = render(s, test::device(), o);
+    EXPECT_GT(c.film.clamp_report().removed, 0.0);
+    EXPECT_LT(c.film.summary().mean, a.film.summary().mean);
+    EXPECT_EQ(a.film.clamp_report().removed, 0.0);
+}
+
+// Light picking by contribution, on the host (the same header the kernels use): at random
+// shading points, the probability pick_probability() weights a sample with matches the
+// frequency with which light_pick_weighted() picks that light.
+TEST(LightPick, ContributionFrequenciesMatchTheirProbability) {
+    DeviceScene d = prepare_scene(mixed_lights_scene());
+    const uint32_t lc = d.lights.count;
+    ASSERT_GE(lc, 5u);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    int tested = 0;
+    for (int point = 0; point < 20; ++point) {
+        Vec3 x = vec3(8 * u(rng) - 4, 3 * u(rng), 6 * u(rng) - 4);
+        Vec3 n = v_normalize(vec3(u(rng) - 0.5f, u(rng), u(rng) - 0.5f));
+        float sum = light_weight_sum(d.light_table.data(), lc, x, n);
+        if (!(sum > 0.0f)) continue;
+        const int draws = 20000;
+        std::vector<double> observed(lc, 0.0);
+        for (int k = 0; k < draws; ++k)
+            observed[light_pick_weighted(d.light_table.data(), lc, x, n, sum, u(rng))] += 1;
+        double chi2 = 0.0, total_p = 0.0;
+        int dof = -1;
+        for (uint32_t l = 0; l < lc; ++l) {
+            double p = light_weight(d.light_table.data(), lc, l, x, n) / sum;
+            total_p += p;
+            if (p == 0.0) {
+                EXPECT_EQ(observed[l], 0.0) << "a light of probability 0 was picked";
+                continue;
+            }
+            double e = p * draws;
+            chi2 += (observed[l] - e) * (observed[l] - e) / e;
+            ++dof;
+        }
+        EXPECT_NEAR(total_p, 1.0, 1e-5);
+        EXPECT_GT(test::chi_square_p(chi2, dof), 0.01 / 20) << "point " << point;  // Bonferroni
+        ++tested;
+    }
+    EXPECT_GE(tested, 15);
+}
+}  // namespace
+}  // namespace tide
