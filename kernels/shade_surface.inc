@@ -57,7 +57,7 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     if (!hit) {
         le = env_radiance(light_table, lights, TIDE_TEX_ARGS, dir);
         li_hit = lights.env_light;
-        pdf_light = 0.25f * TIDE_INV_PI;
+        pdf_light = env_pdf(TIDE_TEX_ARGS, lights, dir);
         emits = 1;
     }
 #endif

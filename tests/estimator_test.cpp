@@ -105,6 +105,82 @@ TEST(Estimators, MisAndNeeAgreeWithEveryLightKind) {
     expect_agree(render_blocks(s, mis, 48, 64), render_blocks(s, nee, 48, 64), "mis vs nee");
 }
 
+// A sky map with a small bright sun (as scenes/env-lit.xml) over a floor and spheres.
+Scene env_map_scene() {
+    Scene s;
+    SceneTexture sky;
+    sky.width = 32;
+    sky.height = 16;
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 32; ++x) {
+            float v = (x == 10 && y == 4) ? 200.0f : 0.2f + 0.05f * y;
+            sky.rgb.insert(sky.rgb.end(), {v, 0.9f * v, 0.8f * v});
+        }
+    s.textures.push_back(sky);
+    s.environment.present = true;
+    s.environment.texture = 0;
+    uint32_t floor = s.add_material(lambert("floor", glm::vec3(0.5f)));
+    s.add_quad(glm::vec3(-5, 0, -5), glm::vec3(-5, 0, 5), glm::vec3(5, 0, 5), glm::vec3(5, 0, -5),
+               floor);
+    s.spheres.push_back({glm::vec3(-0.6f, 0.5f, 0), 0.5f,
+                         s.add_material(phong("phong", glm::vec3(0.3f), glm::vec3(0.5f), 40.0f))});
+    s.spheres.push_back({glm::vec3(0.6f, 0.5f, 0), 0.5f,
+                         s.add_material(lambert("red", glm::vec3(0.7f, 0.2f, 0.2f)))});
+    s.camera.position = glm::vec3(0, 1.5f, 4);
+    s.camera.target = glm::vec3(0, 0.4f, 0);
+    return s;
+}
+
+TEST(Estimators, MisNeeAndBsdfAgreeUnderAnEnvironmentMap) {
+    Scene s = env_map_scene();
+    IntegratorSettings mis = settings(13), nee = settings(14), bsdf = settings(15);
+    nee.estimator = Estimator::Nee;
+    bsdf.estimator = Estimator::Bsdf;
+    Blocks a = render_blocks(s, mis, 48, 64);
+    expect_agree(a, render_blocks(s, nee, 48, 64), "mis vs nee");
+    expect_agree(a, render_blocks(s, bsdf, 48, 256), "mis vs bsdf");
+}
+
+// The map's sampling routine returns the density its pdf routine evaluates, and it picks
+// texels with the frequencies of its distribution (chi-square).
+TEST(EnvironmentMap, SampleDensityMatchesPdfAndTexelFrequencies) {
+    Scene s = env_map_scene();
+    s.environment.to_world = glm::mat4(glm::vec4(0, 0, 1, 0), glm::vec4(0, 1, 0, 0),
+                                       glm::vec4(-1, 0, 0, 0), glm::vec4(0, 0, 0, 1));
+    DeviceScene d = prepare_scene(s);
+    const uint* ti = d.tex_info.data();
+    const float* tp = d.tex_params.data();
+    const float* tx = d.texels.data();
+    const float* ed = d.env_dist.data();
+    const uint32_t n = d.texture_count, w = 32, h = 16;
+    std::vector<double> count(w * h, 0.0);
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    const int draws = 400000;
+    int mismatches = 0;
+    for (int k = 0; k < draws; ++k) {
+        float pdf = 0.0f;
+        Vec3 dir = env_map_sample(ti, tp, tx, n, ed, d.lights, u(rng), u(rng), &pdf);
+        ASSERT_NEAR(v_length2(dir), 1.0f, 1e-4f);
+        float back = env_map_pdf(ti, tp, tx, n, ed, d.lights, dir);
+        // The round trip through the direction may cross into the next texel at a boundary.
+        mismatches += std::fabs(back - pdf) > 2e-3f * pdf + 1e-6f;
+        uint32_t col = std::min<uint32_t>(w - 1, env_u(d.lights, dir) * w);
+        uint32_t row = std::min<uint32_t>(h - 1, env_v(d.lights, dir) * h);
+        count[row * w + col] += 1;
+    }
+    EXPECT_LT(mismatches, draws / 1000);
+    double chi2 = 0.0;
+    int dof = -1;
+    for (uint32_t i = 0; i < w * h; ++i) {
+        double e = draws * ed[h + w * h + i];
+        if (e < 5) continue;  // tiny floor texels: too few draws for the test
+        chi2 += (count[i] - e) * (count[i] - e) / e;
+        ++dof;
+    }
+    EXPECT_GT(test::chi_square_p(chi2, dof), 0.01);
+}
+
 TEST(Estimators, LightPickStrategiesAgree) {
     Scene s = mixed_lights_scene();
     IntegratorSettings c = settings(6), p = settings(7), u = settings(8);

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <functional>
+#include <glm/gtc/matrix_transform.hpp>
 #include <optional>
 
 #include "render/render.h"
@@ -56,8 +57,10 @@ using Exact = std::function<std::optional<dvec3>(const Ray&)>;
 // Renders and compares every pixel whose five probes all have a known exact value; the
 // expectation is their mean, the tolerance `rel` of it plus their spread.
 void expect_exact(const Scene& s, int w, int h, uint32_t spp, uint32_t max_depth,
-                  const Exact& exact, double rel = 1e-3, size_t min_pixels = 50) {
+                  const Exact& exact, double rel = 1e-3, size_t min_pixels = 50,
+                  Estimator estimator = Estimator::Mis) {
     RenderOptions o;
+    o.integrator.estimator = estimator;
     o.width = w;
     o.height = h;
     o.spp = spp;
@@ -120,6 +123,26 @@ TEST(Environment, LambertSphereReflectsAlbedoTimesRadiance) {
     Scene s = env_scene(env);
     s.spheres.push_back({vec3(0), 1.0f, s.add_material(lambert("grey", vec3(0.6f)))});
     expect_exact(s, 32, 32, 64, 16, sphere_in_env(env, 0.6 * dvec3(env)));
+}
+
+// An environment map of one value everywhere is a constant environment: the importance
+// sampling of the map must integrate to one, whichever estimator finds the light.
+TEST(Environment, UniformMapLightsLikeAConstant) {
+    const float level = 0.7f;
+    for (Estimator e : {Estimator::Mis, Estimator::Nee, Estimator::Bsdf}) {
+        SCOPED_TRACE(static_cast<int>(e));
+        Scene s = env_scene(vec3(0.0f));
+        SceneTexture map;
+        map.width = 8;
+        map.height = 4;
+        map.rgb.assign(8 * 4 * 3, level);
+        s.textures.push_back(map);
+        s.environment.texture = 0;
+        s.environment.to_world = glm::rotate(glm::mat4(1.0f), 0.7f, glm::vec3(1, 2, 3));
+        s.spheres.push_back({vec3(0), 1.0f, s.add_material(lambert("grey", vec3(0.6f)))});
+        expect_exact(s, 24, 24, 64, 16, sphere_in_env(vec3(level), dvec3(0.6 * level)), 1e-3, 50,
+                     e);
+    }
 }
 
 // Lossless objects in a uniform environment are invisible.

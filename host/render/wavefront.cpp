@@ -173,6 +173,7 @@ void Wavefront::shade_type(Stage s, uint32_t n) {
     k.setArg(a++, scene_.tex_params);
     k.setArg(a++, scene_.texels);
     k.setArg(a++, texture_count_);
+    k.setArg(a++, scene_.env_dist);
     k.setArg(a++, settings_.max_depth);
     k.setArg(a++, settings_.rr_depth);
     k.setArg(a++, settings_.seed);

@@ -116,6 +116,53 @@ void pack_materials(const Scene& scene, DeviceScene& d) {
     }
 }
 
+// Sampling distribution of an environment map (layout in kernels/shared/lights.h): texel
+// weights luminance x sin(theta), each the largest of its 3 x 3 neighbourhood (bilinear
+// filtering spreads light one texel) plus a floor of 1e-4 of the mean, so no direction that
+// can carry light has density zero.
+std::vector<float> env_distribution(const SceneTexture& t) {
+    const int w = t.width, h = t.height;
+    auto lum = [&](int x, int y) {
+        x = (x % w + w) % w;
+        y = std::clamp(y, 0, h - 1);
+        const float* p = &t.rgb[3 * (size_t(y) * w + x)];
+        return std::max(0.0f, 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]);
+    };
+    std::vector<double> weight(size_t(w) * h);
+    double total = 0.0;
+    for (int y = 0; y < h; ++y) {
+        double st = std::sin(3.14159265358979 * (y + 0.5) / h);
+        for (int x = 0; x < w; ++x) {
+            float m = 0.0f;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) m = std::max(m, lum(x + dx, y + dy));
+            weight[size_t(y) * w + x] = m * st;
+            total += m * st;
+        }
+    }
+    double floor = total > 0.0 ? 1e-4 * total / weight.size() : 1.0;
+    total = 0.0;
+    for (double& v : weight) total += (v += floor);
+    std::vector<float> out(size_t(h) + 2 * size_t(w) * h);
+    double cum_rows = 0.0;
+    for (int y = 0; y < h; ++y) {
+        double row = 0.0;
+        for (int x = 0; x < w; ++x) row += weight[size_t(y) * w + x];
+        double cum = 0.0;
+        for (int x = 0; x < w; ++x) {
+            cum += weight[size_t(y) * w + x];
+            out[h + size_t(y) * w + x] = static_cast<float>(cum / row);
+            out[h + size_t(w) * h + size_t(y) * w + x] =
+                static_cast<float>(weight[size_t(y) * w + x] / total);
+        }
+        out[h + size_t(y) * w + w - 1] = 1.0f;
+        cum_rows += row;
+        out[y] = static_cast<float>(cum_rows / total);
+    }
+    out[h - 1] = 1.0f;
+    return out;
+}
+
 // The environment's row and its map frame; its power is that of radiance L arriving at a
 // sphere of radius R from all directions, pi^2 R^2 L.
 void add_environment(const Scene& scene, DeviceScene& d, LightRows& lights, float radius) {
@@ -137,10 +184,15 @@ void add_environment(const Scene& scene, DeviceScene& d, LightRows& lights, floa
         d.lights.env_tex = env.texture;
         d.features.env_map = true;
         d.features.textures = true;
-        glm::mat3 to_map = glm::inverse(glm::mat3(env.to_world));
+        // The rotation part of to_world (Gram-Schmidt), inverted by transposing.
+        glm::mat3 rot(env.to_world);
+        rot[0] = glm::normalize(rot[0]);
+        rot[1] = glm::normalize(rot[1] - glm::dot(rot[1], rot[0]) * rot[0]);
+        rot[2] = glm::cross(rot[0], rot[1]);
         float* m = &d.lights.env_m00;
         for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) m[3 * r + c] = to_map[c][r];
+            for (int c = 0; c < 3; ++c) m[3 * r + c] = rot[r][c];  // row r of the transpose
+        d.env_dist = env_distribution(t);
     } else {
         put(row, TIDE_LIGHT_EMIT, env.radiance);
     }
@@ -335,6 +387,7 @@ SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s) {
     b.tex_info = make_buffer(context, s.tex_info);
     b.tex_params = make_buffer(context, s.tex_params);
     b.texels = make_buffer(context, s.texels);
+    b.env_dist = make_buffer(context, s.env_dist);
     return b;
 }
 }  // namespace tide

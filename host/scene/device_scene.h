@@ -42,6 +42,7 @@ struct DeviceScene {
     std::vector<uint32_t> tex_info;    // TIDE_TEXI_FIELDS x texture count, field-major
     std::vector<float> tex_params;     // TIDE_TEXF_FIELDS x texture count, field-major
     std::vector<float> texels;         // every bitmap, RGB
+    std::vector<float> env_dist;       // environment map sampling (kernels/shared/lights.h)
     uint32_t texture_count = 0;
     std::vector<float> light_table;  // TIDE_LIGHT_FIELDS x light count, field-major
     std::vector<float> light_cdf;    // light picking, last entry 1
@@ -60,7 +61,7 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick = false);
 
 struct SceneBuffers {
     cl::Buffer nodes, tris, prim_info, prim_light, tri_normals, tri_uvs, material_type, materials,
-        light_table, light_cdf, tex_info, tex_params, texels;
+        light_table, light_cdf, tex_info, tex_params, texels, env_dist;
 };
 SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s);
 }  // namespace tide

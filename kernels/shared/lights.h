@@ -51,6 +51,53 @@ TIDE_FN Vec3 env_radiance(TIDE_GLOBAL const float* table, LightInfo info, TIDE_T
     return le;
 }
 
+// Importance sampling of the environment map (TIDE_ENV_MAP) by a piecewise-constant density
+// over its texels, proportional to luminance x sin(theta) (built on the host, made positive
+// wherever bilinear filtering can give light). env_dist holds the marginal cdf over the h rows,
+// then h conditional cdfs over the w columns, then the h x w texel probabilities.
+TIDE_FN uint cdf_search(TIDE_GLOBAL const float* cdf, uint n, float u) {
+    uint lo = 0u, hi = n;
+    while (lo < hi) {
+        uint mid = (lo + hi) >> 1;
+        if (cdf[mid] <= u)
+            lo = mid + 1u;
+        else
+            hi = mid;
+    }
+    return lo < n ? lo : n - 1u;
+}
+// u rescaled to [0, 1) within the cdf step k it fell in.
+TIDE_FN float cdf_remap(TIDE_GLOBAL const float* cdf, uint k, float u) {
+    float c0 = k > 0u ? cdf[k - 1u] : 0.0f, c1 = cdf[k];
+    return c1 > c0 ? fmin(fmax((u - c0) / (c1 - c0), 0.0f), 0.99999994f) : 0.5f;
+}
+TIDE_FN float env_map_pdf(TIDE_TEX_PARAMS, LightInfo li, Vec3 d) {
+    uint n = tex_count, id = (uint)li.env_tex;
+    uint w = TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
+         h = TIDE_SOA(tex_info, n, TIDE_TEXI_HEIGHT, id);
+    float u = env_u(li, d), v = env_v(li, d);
+    uint col = (uint)(u * (float)w), row = (uint)(v * (float)h);
+    col = col < w ? col : w - 1u;
+    row = row < h ? row : h - 1u;
+    float pmf = env_dist[h + w * h + row * w + col];
+    float st = sin(v * TIDE_PI);
+    return st > 0.0f ? pmf * (float)(w * h) / (2.0f * TIDE_PI * TIDE_PI * st) : 0.0f;
+}
+TIDE_FN Vec3 env_map_sample(TIDE_TEX_PARAMS, LightInfo li, float u1, float u2, float* pdf) {
+    uint n = tex_count, id = (uint)li.env_tex;
+    uint w = TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
+         h = TIDE_SOA(tex_info, n, TIDE_TEXI_HEIGHT, id);
+    uint row = cdf_search(env_dist, h, u1);
+    TIDE_GLOBAL const float* cond = env_dist + h + row * w;
+    uint col = cdf_search(cond, w, u2);
+    float v = ((float)row + cdf_remap(env_dist, row, u1)) / (float)h;
+    float u = ((float)col + cdf_remap(cond, col, u2)) / (float)w;
+    float pmf = env_dist[h + w * h + row * w + col];
+    float st = sin(v * TIDE_PI);
+    *pdf = st > 0.0f ? pmf * (float)(w * h) / (2.0f * TIDE_PI * TIDE_PI * st) : 0.0f;
+    return env_direction(li, u, v);
+}
+
 typedef struct {
     Vec3 wi;      // unit direction from the shading point to the light
     Vec3 target;  // end of the shadow ray
@@ -113,12 +160,25 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
     }
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_ENV)) {
         s.wi = sample_uniform_sphere(u1, u2);
+        s.pdf = 0.25f * TIDE_INV_PI;
+#ifdef TIDE_ENV_MAP
+        s.wi = env_map_sample(TIDE_TEX_ARGS, info, u1, u2, &s.pdf);
+#endif
         s.target = v_add(p, v_scale(s.wi, info.scene_diameter));
         s.le = env_radiance(table, info, TIDE_TEX_ARGS, s.wi);
-        s.pdf = 0.25f * TIDE_INV_PI;
-        s.valid = 1;
+        s.valid = s.pdf > 0.0f;
     }
     return s;
+}
+
+// Solid-angle density with which next-event estimation samples environment direction d.
+TIDE_FN float env_pdf(TIDE_TEX_PARAMS, LightInfo info, Vec3 d) {
+#ifdef TIDE_ENV_MAP
+    return env_map_pdf(TIDE_TEX_ARGS, info, d);
+#else
+    (void)d;
+    return 0.25f * TIDE_INV_PI;
+#endif
 }
 
 // Solid-angle density with which next-event estimation from x, having picked light li,

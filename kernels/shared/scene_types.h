@@ -42,7 +42,7 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_LIGHT_TRIANGLE 0u  // an emissive triangle, sampled uniformly by area
 #define TIDE_LIGHT_SPHERE 1u    // an emissive sphere, sampled by solid angle from outside
 #define TIDE_LIGHT_POINT 2u     // a point light (a delta light: next-event estimation only)
-#define TIDE_LIGHT_ENV 3u       // the environment (constant or map), sampled uniformly
+#define TIDE_LIGHT_ENV 3u       // the environment: constant (uniform directions) or map (by texel)
 #define TIDE_LIGHT_KINDS_ALL 15u
 #define TIDE_LIGHT_P 0u          // triangle v0, sphere centre, point light position
 #define TIDE_LIGHT_E1 3u         // triangle v1 - v0; sphere: radius at E1, normal sign at E1 + 1

@@ -7,11 +7,12 @@
 
 // The texture tables travel as separate parameters (not a struct of pointers, which
 // Oclgrind's uninitialized-value tracking loses): tex_info is TIDE_TEXI_FIELDS x tex_count,
-// tex_params TIDE_TEXF_FIELDS x tex_count, both field-major; texels holds every bitmap, RGB.
+// tex_params TIDE_TEXF_FIELDS x tex_count, both field-major; texels holds every bitmap, RGB;
+// env_dist is the environment map's sampling distribution (lights.h).
 #define TIDE_TEX_PARAMS                                                    \
     TIDE_GLOBAL const uint *tex_info, TIDE_GLOBAL const float *tex_params, \
-        TIDE_GLOBAL const float *texels, uint tex_count
-#define TIDE_TEX_ARGS tex_info, tex_params, texels, tex_count
+        TIDE_GLOBAL const float *texels, uint tex_count, TIDE_GLOBAL const float *env_dist
+#define TIDE_TEX_ARGS tex_info, tex_params, texels, tex_count, env_dist
 
 TIDE_FN int tex_wrap(int i, int n, int clamp) {
     int r = i % n;
@@ -65,14 +66,28 @@ TIDE_FN Vec3 tex_eval(TIDE_TEX_PARAMS, uint id, float u0, float v0) {
     return v_add(v_scale(top, 1.0f - ay), v_scale(bottom, ay));
 }
 
-// Environment map lookup for world direction d (Mitsuba's envmap: u from atan2(x, -z), v from
-// acos(y), in the map's frame).
-TIDE_FN Vec3 env_map_eval(TIDE_TEX_PARAMS, LightInfo li, Vec3 d) {
+// Environment map coordinates of world direction d (Mitsuba's envmap: u from atan2(x, -z), v
+// from acos(y), in the map's frame; world_to_map is a rotation).
+TIDE_FN float env_u(LightInfo li, Vec3 d) {
     float x = li.env_m00 * d.x + li.env_m01 * d.y + li.env_m02 * d.z;
-    float y = li.env_m10 * d.x + li.env_m11 * d.y + li.env_m12 * d.z;
     float z = li.env_m20 * d.x + li.env_m21 * d.y + li.env_m22 * d.z;
     float u = atan2(x, -z) * (0.5f * TIDE_INV_PI);
-    float v = acos(fmin(1.0f, fmax(-1.0f, y))) * TIDE_INV_PI;
-    return tex_eval(TIDE_TEX_ARGS, (uint)li.env_tex, u - floor(u), v);
+    return u - floor(u);
+}
+TIDE_FN float env_v(LightInfo li, Vec3 d) {
+    float y = li.env_m10 * d.x + li.env_m11 * d.y + li.env_m12 * d.z;
+    return acos(fmin(1.0f, fmax(-1.0f, y))) * TIDE_INV_PI;
+}
+// World direction of map coordinates (u, v): the inverse of env_u, env_v.
+TIDE_FN Vec3 env_direction(LightInfo li, float u, float v) {
+    float theta = v * TIDE_PI, phi = u * 2.0f * TIDE_PI;
+    float st = sin(theta);
+    Vec3 m = vec3(st * sin(phi), cos(theta), -st * cos(phi));
+    return vec3(li.env_m00 * m.x + li.env_m10 * m.y + li.env_m20 * m.z,
+                li.env_m01 * m.x + li.env_m11 * m.y + li.env_m21 * m.z,
+                li.env_m02 * m.x + li.env_m12 * m.y + li.env_m22 * m.z);
+}
+TIDE_FN Vec3 env_map_eval(TIDE_TEX_PARAMS, LightInfo li, Vec3 d) {
+    return tex_eval(TIDE_TEX_ARGS, (uint)li.env_tex, env_u(li, d), env_v(li, d));
 }
 #endif
