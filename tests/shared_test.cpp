@@ -7,6 +7,7 @@
 
 #include "kernels/shared/geometry.h"
 #include "kernels/shared/rng.h"
+#include "kernels/shared/lights.h"
 #include "kernels/shared/sampling.h"
 #include "kernels/shared/sphere.h"
 
@@ -159,6 +160,34 @@ TEST(Sphere, ConeSamplingCoversTheVisibleCapUniformly) {
     }
     EXPECT_NEAR(sum / n, 0.5 * (1.0 + cos_max), 1e-4);
     EXPECT_NEAR(1.0 / sphere_pdf(c, r, x, 0.0f, 0.0f), 2.0 * M_PI * (1.0 - cos_max), 1e-5);
+}
+// Arvo's spherical triangle sampling: every direction meets the triangle, and the fraction
+// landing in one part of it is that part's share of the solid angle.
+TEST(SphericalTriangle, DirectionsAreUniformOverTheSolidAngle) {
+    const Vec3 x = vec3(0.1f, -0.2f, 0.0f);
+    const Vec3 v0 = vec3(-1.0f, -0.5f, 2.0f), v1 = vec3(1.5f, -0.2f, 1.0f),
+               v2 = vec3(0.0f, 1.2f, 3.0f);
+    const Vec3 mid = v_scale(v_add(v1, v2), 0.5f);  // splits the triangle into (v0 v1 m), (v0 m v2)
+    float omega = triangle_solid_angle(x, v0, v_sub(v1, v0), v_sub(v2, v0));
+    float omega1 = triangle_solid_angle(x, v0, v_sub(v1, v0), v_sub(mid, v0));
+    Vec3 a = v_normalize(v_sub(v0, x)), b = v_normalize(v_sub(v1, x)),
+         c = v_normalize(v_sub(v2, x));
+    Triangle tri = {v0.x, v0.y, v0.z, v1.x, v1.y, v1.z, v2.x, v2.y, v2.z};
+    Triangle half = {v0.x, v0.y, v0.z, v1.x, v1.y, v1.z, mid.x, mid.y, mid.z};
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    const int n = 100000;
+    int in_half = 0, misses = 0;
+    for (int i = 0; i < n; ++i) {
+        Vec3 w = sample_spherical_triangle(a, b, c, u(rng), u(rng));
+        ASSERT_NEAR(v_length2(w), 1.0f, 1e-4f);
+        WatertightRay r = watertight_setup(x, w);
+        misses += watertight_intersect(r, tri, TIDE_INF).t <= 0.0f;  // only grazing the edges
+        in_half += watertight_intersect(r, half, TIDE_INF).t > 0.0f;
+    }
+    EXPECT_LT(misses, n / 1000);  // float rounding at the edges; the light point is on the plane
+    double p = omega1 / omega, se = std::sqrt(p * (1 - p) / n);
+    EXPECT_NEAR(double(in_half) / n, p, 4.0 * se);
 }
 }  // namespace
 }  // namespace tide

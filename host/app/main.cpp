@@ -31,6 +31,7 @@ struct RenderArgs {
     Estimator estimator = Estimator::Mis;
     LightPick light_pick = LightPick::Contribution;
     std::string hemisphere = "cosine";
+    std::string triangle_sampling = "spherical";
     std::string clamp = "inf";
     bool spp_given = false, depth_given = false, seed_given = false;
 };
@@ -130,6 +131,7 @@ int run_render(const RenderArgs& a) {
     o.integrator.estimator = a.estimator;
     o.integrator.light_pick = a.light_pick;
     o.integrator.uniform_hemisphere = a.hemisphere == "uniform";
+    o.integrator.spherical_triangles = a.triangle_sampling == "spherical";
     {
         char* end = nullptr;
         float c = std::strtof(a.clamp.c_str(), &end);
@@ -242,6 +244,12 @@ int main(int argc, char** argv) {
                                              {"power", LightPick::Power},
                                              {"uniform", LightPick::Uniform}}))
         ->default_str("contribution");
+    render
+        ->add_option("--triangle-sampling", ra.triangle_sampling,
+                     "triangle lights: spherical (uniform in solid angle, Arvo 1995, where the "
+                     "solid angle is between 3e-4 and 6.22 sr, else by area) or area")
+        ->check(CLI::IsMember({"spherical", "area"}))
+        ->capture_default_str();
     render->add_option("--hemisphere", ra.hemisphere, "Lambert sampling: cosine or uniform")
         ->check(CLI::IsMember({"cosine", "uniform"}))
         ->capture_default_str();

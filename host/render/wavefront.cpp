@@ -34,6 +34,7 @@ std::string IntegratorSettings::build_options(uint32_t light_count) const {
         // A compile-time trip count lets small loops unroll (and the shade loop vectorize).
         o += " -DTIDE_LIGHT_COUNT=" + std::to_string(light_count) + "u";
     }
+    if (spherical_triangles) o += " -DTIDE_SPHERICAL_TRIANGLES";
     if (std::isfinite(clamp)) {
         char buf[64];
         std::snprintf(buf, sizeof buf, " -DTIDE_CLAMP=%.9ef", clamp);

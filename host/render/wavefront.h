@@ -27,6 +27,7 @@ struct IntegratorSettings {
     LightPick light_pick = LightPick::Contribution;
     float clamp = INFINITY;           // longest contribution; inf: no clamp (the kernels omit it)
     bool uniform_hemisphere = false;  // Lambert: uniform instead of cosine sampling
+    bool spherical_triangles = true;  // triangle lights by solid angle (Arvo) where it pays
 
     // -D options of the kernels for these settings, given the scene's light count.
     std::string build_options(uint32_t light_count) const;

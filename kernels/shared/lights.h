@@ -98,6 +98,51 @@ TIDE_FN Vec3 env_map_sample(TIDE_TEX_PARAMS, LightInfo li, float u1, float u2, f
     return env_direction(li, u, v);
 }
 
+// Solid angle of triangle (v0, v0 + e1, v0 + e2) seen from x (Van Oosterom and Strackee 1983).
+TIDE_FN float triangle_solid_angle(Vec3 x, Vec3 v0, Vec3 e1, Vec3 e2) {
+    Vec3 a = v_normalize(v_sub(v0, x)), b = v_normalize(v_sub(v_add(v0, e1), x)),
+         c = v_normalize(v_sub(v_add(v0, e2), x));
+    float num = fabs(v_dot(a, v_cross(b, c)));
+    float den = 1.0f + v_dot(a, b) + v_dot(b, c) + v_dot(c, a);
+    return 2.0f * atan2(num, den);
+}
+// Spherical sampling of triangles (TIDE_SPHERICAL_TRIANGLES) is used where the solid angle is
+// in this range (as pbrt-v4): below it, area sampling is as good and float precision fails
+// Arvo's construction; above it, the triangle is nearly a hemisphere.
+#define TIDE_SPHERICAL_MIN 3e-4f
+#define TIDE_SPHERICAL_MAX 6.22f
+TIDE_FN int use_spherical(float omega) {
+#ifdef TIDE_SPHERICAL_TRIANGLES
+    return omega > TIDE_SPHERICAL_MIN && omega < TIDE_SPHERICAL_MAX;
+#else
+    (void)omega;
+    return 0;
+#endif
+}
+// Direction uniform in the solid angle of the spherical triangle with unit corners a, b, c
+// (Arvo 1995, "Stratified Sampling of Spherical Triangles"): u1 picks the sub-triangle of area
+// u1 x Omega, whose new corner c' lies on arc ac; u2 picks the point on arc b c' with the
+// right density.
+TIDE_FN Vec3 sample_spherical_triangle(Vec3 a, Vec3 b, Vec3 c, float u1, float u2) {
+    Vec3 n_ab = v_normalize(v_cross(a, b)), n_ac = v_normalize(v_cross(a, c)), n_ba = v_neg(n_ab),
+         n_bc = v_normalize(v_cross(b, c)), n_ca = v_neg(n_ac), n_cb = v_neg(n_bc);
+    float alpha = acos(fmin(1.0f, fmax(-1.0f, v_dot(n_ab, n_ac))));
+    float beta = acos(fmin(1.0f, fmax(-1.0f, v_dot(n_bc, n_ba))));
+    float gamma = acos(fmin(1.0f, fmax(-1.0f, v_dot(n_ca, n_cb))));
+    float area = alpha + beta + gamma - TIDE_PI;
+    float sub = u1 * area;
+    float s = sin(sub - alpha), t = cos(sub - alpha);
+    float cos_alpha = cos(alpha), sin_alpha = sin(alpha);
+    float uu = t - cos_alpha, vv = s + sin_alpha * v_dot(a, b);
+    float q = ((vv * t - uu * s) * cos_alpha - vv) / ((vv * s + uu * t) * sin_alpha);
+    q = fmin(1.0f, fmax(-1.0f, q));
+    Vec3 c_perp = v_normalize(v_sub(c, v_scale(a, v_dot(c, a))));
+    Vec3 c2 = v_add(v_scale(a, q), v_scale(c_perp, sqrt(fmax(0.0f, 1.0f - q * q))));
+    float z = 1.0f - u2 * (1.0f - v_dot(c2, b));
+    Vec3 perp = v_normalize(v_sub(c2, v_scale(b, v_dot(c2, b))));
+    return v_add(v_scale(b, z), v_scale(perp, sqrt(fmax(0.0f, 1.0f - z * z))));
+}
+
 typedef struct {
     Vec3 wi;      // unit direction from the shading point to the light
     Vec3 target;  // end of the shadow ray
@@ -118,19 +163,32 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
     s.le = soa_vec3(table, lc, TIDE_LIGHT_EMIT, li);
     s.delta = 0;
     // Area lights: a point y with emitting normal ny and density pdf_area per unit area.
+    // Or a direction uniform in a solid angle (cone = 1) of density cone_pdf.
     Vec3 y = lp, ny = vec3(0.0f, 0.0f, 1.0f);
-    float pdf_area = 0.0f;
-    int area_light = 0;
+    float pdf_area = 0.0f, cone_pdf = 0.0f;
+    int area_light = 0, cone = 0;
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_TRIANGLE)) {
+        Vec3 e1 = soa_vec3(table, lc, TIDE_LIGHT_E1, li),
+             e2 = soa_vec3(table, lc, TIDE_LIGHT_E2, li);
         Bary b = sample_triangle_uniform(u1, u2);
-        y = v_add(lp, v_add(v_scale(soa_vec3(table, lc, TIDE_LIGHT_E1, li), b.b1),
-                            v_scale(soa_vec3(table, lc, TIDE_LIGHT_E2, li), b.b2)));
+        y = v_add(lp, v_add(v_scale(e1, b.b1), v_scale(e2, b.b2)));
         ny = soa_vec3(table, lc, TIDE_LIGHT_N, li);
         pdf_area = TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
         area_light = 1;
+#ifdef TIDE_SPHERICAL_TRIANGLES
+        float omega = triangle_solid_angle(p, lp, e1, e2);
+        if (use_spherical(
+                omega)) {  // the point where a direction uniform in the solid angle meets it
+            Vec3 w = sample_spherical_triangle(v_normalize(v_sub(lp, p)),
+                                               v_normalize(v_sub(v_add(lp, e1), p)),
+                                               v_normalize(v_sub(v_add(lp, e2), p)), u1, u2);
+            float tt = v_dot(ny, v_sub(lp, p)) / v_dot(ny, w);
+            y = v_add(p, v_scale(w, tt));
+            cone_pdf = 1.0f / omega;
+            cone = 1;
+        }
+#endif
     }
-    float cone_pdf = 0.0f;
-    int cone = 0;
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPHERE)) {
         float r = TIDE_SOA(table, lc, TIDE_LIGHT_E1, li);
         float sign = TIDE_SOA(table, lc, TIDE_LIGHT_E1 + 1u, li);
@@ -188,6 +246,14 @@ TIDE_FN float light_pdf_hit(TIDE_GLOBAL const float* table, uint lc, uint li, Ve
     uint kind = light_kind(table, lc, li);
     float inv_area = TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
     float pdf = cos_light > 0.0f ? inv_area * dist2 / cos_light : 0.0f;
+#ifdef TIDE_SPHERICAL_TRIANGLES
+    if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_TRIANGLE)) {
+        float omega = triangle_solid_angle(x, soa_vec3(table, lc, TIDE_LIGHT_P, li),
+                                           soa_vec3(table, lc, TIDE_LIGHT_E1, li),
+                                           soa_vec3(table, lc, TIDE_LIGHT_E2, li));
+        pdf = use_spherical(omega) && cos_light > 0.0f ? 1.0f / omega : pdf;
+    }
+#endif
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPHERE)) {
         Vec3 c = soa_vec3(table, lc, TIDE_LIGHT_P, li);
         float r = TIDE_SOA(table, lc, TIDE_LIGHT_E1, li);
