@@ -13,7 +13,9 @@ __kernel void extend(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
     uint slot = queue[i];
     Vec3 org = vec3(ps_org_x[slot], ps_org_y[slot], ps_org_z[slot]);
     Vec3 dir = vec3(ps_dir_x[slot], ps_dir_y[slot], ps_dir_z[slot]);
-    Hit h = bvh_trace(nodes, tris, org, dir, TIDE_INF, 0);
+    // Camera rays end at the far clip plane (ps_tmax, written by generate); later rays do not.
+    float tmax = ps_depth[slot] == 0u ? ps_tmax[slot] : TIDE_INF;
+    Hit h = bvh_trace(nodes, tris, org, dir, tmax, 0);
     ps_hit_t[slot] = h.t;
     ps_hit_prim[slot] = h.prim;
     // Misses get defined values too: shade computes on every lane and masks the results.

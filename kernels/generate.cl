@@ -1,5 +1,6 @@
 // generate: camera rays for one wave of samples.
-// Inputs: the wave's first linear sample index; sample j covers pixel j % npix, sample j / npix.
+// Inputs: the wave's first linear sample index; sample j covers pixel j % npix of the crop
+// window (npix pixels), sample j / npix.
 // Outputs: the path state of slots [0, n) and the extension queue holding slots 0..n-1.
 #include "shared/path_state.h"
 #include "shared/rng.h"
@@ -31,25 +32,35 @@ __kernel void generate(TIDE_PS_PARAMS __global uint* restrict queue, uint n, ulo
     ulong j = wave_begin + slot;
     uint sample = (uint)(j / npix);
     uint pixel = (uint)(j - (ulong)sample * npix);
-    Rand4 r = rand4(seed, pixel, sample, 0u, TIDE_RNG_CAMERA);
+    // Pixel of the crop window -> pixel of the full film, which keys the random numbers, so a
+    // crop renders bitwise the same samples as the full film does in that window.
     uint py = pixel / cam.width, px = pixel - py * cam.width;
+    uint fx = cam.crop_x + px, fy = cam.crop_y + py;
+    uint film_pixel = fy * cam.film_width + fx;
+    Rand4 r = rand4(seed, film_pixel, sample, 0u, TIDE_RNG_CAMERA);
     float2 off = filter_offset(cam, r.a, r.b);
-    float s = ((float)px + 0.5f + off.x) / (float)cam.width;
-    float t = ((float)py + 0.5f + off.y) / (float)cam.height;
-    Vec3 d = vec3(cam.fwd_x, cam.fwd_y, cam.fwd_z);
-    d = v_add(d, v_scale(vec3(cam.right_x, cam.right_y, cam.right_z), 2.0f * s - 1.0f));
+    float s = ((float)fx + 0.5f + off.x) / (float)cam.film_width;
+    float t = ((float)fy + 0.5f + off.y) / (float)cam.film_height;
+    Vec3 fwd = vec3(cam.fwd_x, cam.fwd_y, cam.fwd_z);
+    Vec3 d = v_add(fwd, v_scale(vec3(cam.right_x, cam.right_y, cam.right_z), 2.0f * s - 1.0f));
     d = v_add(d, v_scale(vec3(cam.up_x, cam.up_y, cam.up_z), 1.0f - 2.0f * t));
     d = v_normalize(d);
-    ps_pixel[slot] = pixel;
+    // The clip planes are at fixed depth along the forward axis, so along the ray they are at
+    // depth / cos(angle to the axis). The ray starts on the near plane (with near 0 the origin
+    // is the camera's bit for bit) and extend stops it at the far plane.
+    float inv_cos = 1.0f / v_dot(d, fwd);
+    Vec3 org = v_add(vec3(cam.pos_x, cam.pos_y, cam.pos_z), v_scale(d, cam.near_clip * inv_cos));
+    ps_pixel[slot] = film_pixel;
     ps_sample[slot] = sample;
     ps_depth[slot] = 0u;
     ps_flags[slot] = TIDE_PATH_ALIVE;
-    ps_org_x[slot] = cam.pos_x;
-    ps_org_y[slot] = cam.pos_y;
-    ps_org_z[slot] = cam.pos_z;
+    ps_org_x[slot] = org.x;
+    ps_org_y[slot] = org.y;
+    ps_org_z[slot] = org.z;
     ps_dir_x[slot] = d.x;
     ps_dir_y[slot] = d.y;
     ps_dir_z[slot] = d.z;
+    ps_tmax[slot] = (cam.far_clip - cam.near_clip) * inv_cos;
     ps_tp_r[slot] = 1.0f;
     ps_tp_g[slot] = 1.0f;
     ps_tp_b[slot] = 1.0f;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "error.h"
 #include "render/render.h"
 #include "scene/builtin.h"
 #include "test_util.h"
@@ -141,6 +142,107 @@ TEST(Cornell, MaxDepthOneSeesOnlyTheLight) {
     }
     EXPECT_GT(lit, 0);
     EXPECT_LT(lit, static_cast<int>(r.film.size() / 10));
+}
+}  // namespace
+}  // namespace tide
+
+namespace tide {
+namespace {
+// A camera at the origin looking down +z (90 degrees vertical, square film), an emitting wall
+// facing it at depth 5 and, optionally, a black occluder covering the view at depth 0.9. With
+// max_depth 1 a pixel sees the wall's radiance exactly (2) or nothing.
+Scene clip_scene(bool occluder, float near_clip, float far_clip) {
+    Scene s;
+    s.name = "clip";
+    uint32_t black = s.add_material(SceneMaterial{});
+    SceneMaterial glow;
+    glow.emission = glm::vec3(2.0f);
+    uint32_t wall = s.add_material(glow);
+    auto facing_camera = [&](float z, uint32_t m) {  // winding normal towards -z
+        s.add_quad({-20, -20, z}, {-20, 20, z}, {20, 20, z}, {20, -20, z}, m);
+    };
+    facing_camera(5.0f, wall);
+    if (occluder) facing_camera(0.9f, black);
+    s.camera.vfov_deg = 90.0f;
+    s.camera.near_clip = near_clip;
+    s.camera.far_clip = far_clip;
+    return s;
+}
+
+// Fraction of pixels that see the wall (radiance 2, exactly), failing on any other value.
+double fraction_lit(const Scene& s) {
+    RenderOptions o;
+    o.width = o.height = 12;
+    o.spp = 2;
+    o.integrator.max_depth = 1;
+    RenderResult r = render(s, test::device(), o);
+    int lit = 0;
+    for (size_t i = 0; i < r.film.size(); ++i) {
+        double v = r.film.mean(i).r;
+        EXPECT_TRUE(v == 0.0 || v == 2.0) << "pixel " << i << ": " << v;
+        lit += v == 2.0;
+    }
+    return static_cast<double>(lit) / r.film.size();
+}
+
+// Clip distances are depths along the view axis (Mitsuba), not distances along each ray: in the
+// corners (cos 0.58) the occluder at depth 0.9 is 1.56 away, beyond a near clip of 1 taken
+// along the ray, and the wall at depth 5 is 8.7 away, beyond a far clip of 5.5 so taken.
+TEST(Camera, NearClipCutsAwayAnOccluder) {
+    EXPECT_EQ(fraction_lit(clip_scene(true, 0.0f, INFINITY)), 0.0);
+    EXPECT_EQ(fraction_lit(clip_scene(true, 0.5f, INFINITY)), 0.0);
+    EXPECT_EQ(fraction_lit(clip_scene(true, 1.0f, INFINITY)), 1.0);
+}
+
+TEST(Camera, FarClipRemovesAWall) {
+    EXPECT_EQ(fraction_lit(clip_scene(false, 0.01f, 5.5f)), 1.0);
+    EXPECT_EQ(fraction_lit(clip_scene(false, 0.01f, 4.5f)), 0.0);
+    EXPECT_EQ(fraction_lit(clip_scene(false, 0.0f, INFINITY)), 1.0);
+}
+
+// A crop window renders the same samples as the full film in that window: bitwise equal pixels,
+// with the box and the Gaussian pixel filter.
+TEST(Camera, CropIsBitwiseAWindowOfTheFullRender) {
+    for (float sigma : {0.0f, 0.5f}) {
+        Scene full = make_cornell_box(), crop = full;
+        full.camera.filter_stddev = crop.camera.filter_stddev = sigma;
+        crop.camera.crop_x = 5;
+        crop.camera.crop_y = 3;
+        crop.camera.crop_width = 10;
+        crop.camera.crop_height = 7;
+        RenderOptions o;
+        o.width = 24;
+        o.height = 18;
+        o.spp = 3;
+        o.integrator.seed = 8;
+        DeviceInfo dev = test::device();
+        Film f = render(full, dev, o).film;
+        RenderResult c = render(crop, dev, o);
+        ASSERT_EQ(c.film.width, 10);
+        ASSERT_EQ(c.film.height, 7);
+        EXPECT_EQ(c.samples, 10u * 7u * 3u);
+        for (int y = 0; y < 7; ++y)
+            EXPECT_EQ(std::memcmp(&c.film.pixels[y * 10], &f.pixels[(y + 3) * 24 + 5],
+                                  10 * sizeof(FilmPixel)),
+                      0)
+                << "row " << y << ", sigma " << sigma;
+    }
+}
+
+TEST(Camera, CropWindowMustFitTheFilm) {
+    Scene s = make_cornell_box();
+    s.camera.crop_x = 20;
+    s.camera.crop_width = s.camera.crop_height = 8;
+    RenderOptions o;
+    o.width = o.height = 24;  // 20 + 8 > 24
+    try {
+        render(s, test::device(), o);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("crop window 8x8 at (20, 0) does not fit the 24x24"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 }  // namespace
 }  // namespace tide

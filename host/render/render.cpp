@@ -19,7 +19,7 @@ RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOp
     auto t0 = clock::now();
     DeviceScene ds = prepare_scene(scene);
     Camera cam = make_camera(scene.camera, width, height);
-    uint64_t npix = static_cast<uint64_t>(width) * height;
+    uint64_t npix = static_cast<uint64_t>(cam.width) * cam.height;  // the crop window
     uint64_t total = npix * o.spp;
     Wavefront wf(device, ds, cam, o.integrator, o.paths, o.profile);
     size_t pool = std::min<uint64_t>(wf.paths(), total);

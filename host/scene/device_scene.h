@@ -12,7 +12,7 @@
 namespace tide {
 static_assert(sizeof(Triangle) == 36, "Triangle layout differs between C++ and OpenCL");
 static_assert(sizeof(BvhNode) == 64, "BvhNode layout differs between C++ and OpenCL");
-static_assert(sizeof(Camera) == 64, "Camera layout differs between C++ and OpenCL");
+static_assert(sizeof(Camera) == 96, "Camera layout differs between C++ and OpenCL");
 static_assert(sizeof(LightInfo) == 16, "LightInfo layout differs between C++ and OpenCL");
 static_assert(sizeof(FilmPixel) == 64, "FilmPixel layout differs between C++ and OpenCL");
 static_assert(sizeof(Counters) == 16, "Counters layout differs between C++ and OpenCL");

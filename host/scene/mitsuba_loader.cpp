@@ -291,6 +291,11 @@ class Parser {
             axis == "y"
                 ? fov
                 : glm::degrees(2.0f * std::atan(std::tan(glm::radians(fov) * 0.5f) / aspect));
+        float near = get_float(n, "near_clip", 1e-2f), far = get_float(n, "far_clip", 1e4f);
+        if (!(near > 0.0f && far > near))
+            throw fail(n, "near_clip must be positive and smaller than far_clip");
+        scene_.camera.near_clip = near;
+        scene_.camera.far_clip = far;
         glm::mat4 m = transform(n);
         glm::vec3 pos(m * glm::vec4(0, 0, 0, 1)), dir(m * glm::vec4(0, 0, 1, 0)),
             up(m * glm::vec4(0, 1, 0, 0));

@@ -53,8 +53,28 @@ Camera make_camera(const CameraDesc& desc, int width, int height) {
     c.up_y = up.y;
     c.up_z = up.z;
     c.filter_stddev = desc.filter_stddev;
-    c.width = static_cast<uint32_t>(width);
-    c.height = static_cast<uint32_t>(height);
+    c.film_width = static_cast<uint32_t>(width);
+    c.film_height = static_cast<uint32_t>(height);
+    c.width = c.film_width;
+    c.height = c.film_height;
+    if (desc.crop_width > 0) {
+        bool fits = desc.crop_x >= 0 && desc.crop_y >= 0 && desc.crop_height > 0 &&
+                    desc.crop_width <= width - desc.crop_x &&
+                    desc.crop_height <= height - desc.crop_y;
+        if (!fits)
+            throw Error("the crop window " + std::to_string(desc.crop_width) + "x" +
+                        std::to_string(desc.crop_height) + " at (" + std::to_string(desc.crop_x) +
+                        ", " + std::to_string(desc.crop_y) + ") does not fit the " +
+                        std::to_string(width) + "x" + std::to_string(height) + " film");
+        c.crop_x = static_cast<uint32_t>(desc.crop_x);
+        c.crop_y = static_cast<uint32_t>(desc.crop_y);
+        c.width = static_cast<uint32_t>(desc.crop_width);
+        c.height = static_cast<uint32_t>(desc.crop_height);
+    }
+    if (!(desc.near_clip >= 0.0f && desc.far_clip > desc.near_clip))
+        throw Error("clip distances must satisfy 0 <= near_clip < far_clip");
+    c.near_clip = desc.near_clip;
+    c.far_clip = desc.far_clip;
     return c;
 }
 

@@ -1,6 +1,7 @@
 // Scene description on the host: triangles with a material each, and a camera. Built-in scenes
 // come from builtin.cpp; load_scene() resolves a command-line SCENE argument.
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <map>
@@ -66,9 +67,9 @@ struct SceneTexture {
     enum Kind { Bitmap, Checkerboard } kind = Bitmap;
     std::string name;  // file name or id, for messages and `tide info`
     int width = 0, height = 0;
-    std::vector<float> rgb;  // bitmap: width x height x 3, linear
-    bool nearest = false;    // bitmap filter: nearest, else bilinear
-    bool clamp = false;      // wrap mode: clamp, else repeat
+    std::vector<float> rgb;                // bitmap: width x height x 3, linear
+    bool nearest = false;                  // bitmap filter: nearest, else bilinear
+    bool clamp = false;                    // wrap mode: clamp, else repeat
     glm::vec3 color0{0.4f}, color1{0.2f};  // checkerboard
     glm::mat3 to_uv{1.0f};
 };
@@ -88,6 +89,12 @@ struct CameraDesc {
     glm::vec3 position{0.0f}, target{0.0f, 0.0f, 1.0f}, up{0.0f, 1.0f, 0.0f};
     float vfov_deg = 40.0f;      // vertical field of view
     float filter_stddev = 0.0f;  // 0: box pixel filter; > 0: Gaussian sigma in pixels
+    // Clip distances along the view direction (Mitsuba's near_clip, far_clip; its defaults are
+    // 1e-2 and 1e4). 0 and infinity: nothing is clipped, the default for built-in and OBJ scenes.
+    float near_clip = 0.0f, far_clip = INFINITY;
+    // The output image is this window of the film (Mitsuba's crop_offset_x/y, crop_width/height);
+    // crop_width 0: the whole film.
+    int crop_x = 0, crop_y = 0, crop_width = 0, crop_height = 0;
 };
 
 struct Scene {
@@ -114,7 +121,9 @@ struct Scene {
                   uint32_t mat);
 };
 
-// Pinhole camera for a width x height film, in the device layout.
+// Pinhole camera for a width x height film, in the device layout; its image is desc's crop window.
+// Throws tide::Error when the crop window does not fit the film (a --width or --height that
+// differs from the scene's film).
 Camera make_camera(const CameraDesc& desc, int width, int height);
 
 // SCENE argument: a built-in name (see builtin_scene_names()) or a file (.obj, or Mitsuba .xml

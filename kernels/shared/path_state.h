@@ -10,7 +10,7 @@
 #include "compat.h"
 
 #define TIDE_PATH_STATE(X)                                                                \
-    X(uint, pixel, "film pixel index (y * width + x)")                                    \
+    X(uint, pixel, "full-film pixel (y * film_width + x), the key of its randoms")        \
     X(uint, sample, "sample index within the pixel")                                      \
     X(uint, depth, "bounces so far: 0 for the camera ray")                                \
     X(uint, flags, "TIDE_PATH_* bits")                                                    \
@@ -27,6 +27,7 @@
     X(float, rad_g, "")                                                                   \
     X(float, rad_b, "")                                                                   \
     X(float, pdf_prev, "solid-angle pdf of the direction sampled at the last vertex")     \
+    X(float, tmax, "generate: camera ray length to the far clip (extend, depth 0)")       \
     X(float, hit_t, "extend: distance to the closest hit")                                \
     X(uint, hit_prim, "extend: triangle hit (leaf order), TIDE_NO_HIT on a miss")         \
     X(float, hit_px, "extend: hit point, from the barycentrics")                          \

@@ -37,19 +37,26 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_LIGHT_EMIT 12u  // emitted radiance r, g, b
 #define TIDE_LIGHT_FIELDS 15u
 
-// Pinhole camera, 64 bytes. The ray through film point (s, t) in [0,1]^2 (s right, t down) has
+// Pinhole camera, 96 bytes. The ray through film point (s, t) in [0,1]^2 (s right, t down) has
 // direction forward + (2s - 1) right + (1 - 2t) up; right and up are scaled by the half extents
-// of the image plane at distance 1.
+// of the image plane at distance 1. The image is the crop window (width x height pixels at
+// crop_x, crop_y) of a film_width x film_height film: rays and random numbers are those of the
+// full film, so a crop is bitwise a window of the full render (Mitsuba's crop_* of hdrfilm).
+// near_clip and far_clip are distances along the forward axis (Mitsuba's near_clip, far_clip).
 typedef struct {
     float pos_x, pos_y, pos_z;
-    uint width;
+    uint width;  // output image: the crop window
     float fwd_x, fwd_y, fwd_z;
     uint height;
     float right_x, right_y, right_z;
     float up_x;
     float up_y, up_z;
     float filter_stddev;  // Gaussian pixel filter (built with TIDE_FILTER_GAUSSIAN): sigma, pixels
-    uint pad0;
+    uint film_width;
+    uint film_height;
+    uint crop_x, crop_y;
+    float near_clip, far_clip;  // 0 and TIDE_INF: no clipping
+    uint pad0, pad1, pad2;
 } Camera;
 
 // Lights: the emissive triangles (rows of the light table), picked by the cumulative
