@@ -39,6 +39,9 @@ add_library(tide_core STATIC
   host/scene/materials.cpp
   host/scene/obj_loader.cpp
   host/scene/mitsuba_loader.cpp
+  host/scene/spectrum.cpp
+  host/scene/cie_data.cpp
+  host/scene/texture_io.cpp
   host/scene/device_scene.cpp
   host/render/wavefront.cpp
   host/render/film.cpp
