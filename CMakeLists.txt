@@ -39,6 +39,11 @@ add_library(tide_core STATIC
   host/scene/materials.cpp
   host/scene/obj_loader.cpp
   host/scene/mitsuba_loader.cpp
+  host/scene/mitsuba_xml.cpp
+  host/scene/mitsuba_ignored.cpp
+  host/scene/mitsuba_sensor.cpp
+  host/scene/mitsuba_emitters.cpp
+  host/scene/mitsuba_textures.cpp
   host/scene/spectrum.cpp
   host/scene/cie_data.cpp
   host/scene/texture_io.cpp

@@ -5,12 +5,18 @@
 #include <filesystem>
 #include <fstream>
 
+#include <OpenImageIO/imageio.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "error.h"
 #include "render/render.h"
+#include "scene/cie_data.h"
 #include "scene/scene.h"
+#include "scene/spectrum.h"
 #include "test_util.h"
 
 namespace tide {
@@ -163,8 +169,8 @@ TEST(MitsubaLoader, ErrorsNameFileLineAndElement) {
         "<scene version=\"3.0.0\">\n<shape type=\"cube\"><transform name=\"to_world\">\n"
         "<translate x=\"\"/></transform></shape></scene>");
     EXPECT_NE(e.find(":3: <translate>: x: one number expected"), std::string::npos) << e;
-    e = error_of("<scene version=\"3.0.0\">\n<emitter type=\"point\"/></scene>");
-    EXPECT_NE(e.find(":2: <emitter type=\"point\">: unsupported element"), std::string::npos) << e;
+    e = error_of("<scene version=\"3.0.0\">\n<emitter type=\"spot\"/></scene>");
+    EXPECT_NE(e.find(":2: <emitter type=\"spot\">: unsupported emitter"), std::string::npos) << e;
 }
 }  // namespace
 }  // namespace tide
@@ -256,6 +262,787 @@ TEST(MitsubaLoader, GaussianPixelFilter) {
     Film::Summary sg = render(gauss, dev, more).film.summary();
     Film::Summary sb = render(box, dev, more).film.summary();
     EXPECT_NEAR(sg.mean, sb.mean, 4.0 * std::hypot(sg.mean_std_error, sb.mean_std_error));
+}
+}  // namespace
+}  // namespace tide
+
+// ---------------------------------------------------------------------------------------------
+// Includes, values, spectra, sensor clipping and crop, spheres, emitters, textures, validation.
+namespace tide {
+namespace {
+// A directory of its own for scenes that name other files.
+// Removed at exit; one per process, since CTest runs each test in its own.
+fs::path temp_dir() {
+    static struct Dir {
+        fs::path path = fs::temp_directory_path() / ("tide_xml_dir_" + std::to_string(::getpid()));
+        ~Dir() {
+            std::error_code ec;
+            fs::remove_all(path, ec);
+        }
+    } dir;
+    fs::create_directories(dir.path);
+    return dir.path;
+}
+std::string write_file(const std::string& name, const std::string& text) {
+    fs::path p = temp_dir() / name;
+    fs::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+    return p.string();
+}
+// The scene `body` (the children of <scene>), written as `name` and loaded.
+Scene load_body(const std::string& body, const std::string& name = "scene.xml") {
+    return load_scene(write_file(name, "<scene version=\"3.0.0\">\n" + body + "</scene>\n"));
+}
+// The error loading `body` gives (the scene's file is temp_dir()/err.xml; line 1 is <scene>).
+std::string body_error(const std::string& body) {
+    try {
+        load_body(body, "err.xml");
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+// What loading `body` prints on stderr.
+std::string body_warnings(const std::string& body) {
+    testing::internal::CaptureStderr();
+    load_body(body, "warn.xml");
+    return testing::internal::GetCapturedStderr();
+}
+const std::string kShape = "<shape type=\"rectangle\"/>\n";
+#define EXPECT_HAS(text, part) EXPECT_NE((text).find(part), std::string::npos) << (text)
+
+TEST(MitsubaInclude, InsertsTheIncludedScenesChildren) {
+    // main.xml includes parts/a.xml (relative to main.xml), which includes b.xml relative to
+    // itself (parts/b.xml): a bsdf with an id and a shape, used back in main.xml.
+    write_file("parts/b.xml",
+               "<scene version=\"3.0.0\">\n<bsdf type=\"diffuse\" id=\"grey\">"
+               "<rgb name=\"reflectance\" value=\"0.25\"/></bsdf>\n</scene>\n");
+    write_file("parts/a.xml",
+               "<scene version=\"3.0.0\">\n<include filename=\"b.xml\"/>\n"
+               "<shape type=\"cube\"><ref id=\"grey\"/></shape>\n</scene>\n");
+    Scene s = load_body(
+        "<include filename=\"parts/a.xml\"/>\n<shape type=\"rectangle\"><ref id=\"grey\"/>"
+        "</shape>\n",
+        "main.xml");
+    ASSERT_EQ(s.triangles.size(), 12u + 2u);  // the cube first: document order
+    ASSERT_EQ(s.materials.size(), 2u);
+    EXPECT_FLOAT_EQ(s.materials[0].albedo.g, 0.25f);
+    EXPECT_FLOAT_EQ(s.materials[1].albedo.g, 0.25f);
+    // A name not found next to the including file is looked up next to the scene file, where
+    // Mitsuba's resolver looks: parts/c.xml names "parts/one_cube.xml" as Mitsuba scenes do.
+    write_file("parts/one_cube.xml", "<scene version=\"3.0.0\"><shape type=\"cube\"/></scene>");
+    write_file("parts/c.xml",
+               "<scene version=\"3.0.0\"><include filename=\"parts/one_cube.xml\"/></scene>");
+    EXPECT_EQ(load_body("<include filename=\"parts/c.xml\"/>\n").triangles.size(), 12u);
+    // An included file that is a single element rather than a <scene>.
+    write_file("one_shape.xml", "<shape type=\"cube\"/>\n");
+    EXPECT_EQ(load_body("<include filename=\"one_shape.xml\"/>\n").triangles.size(), 12u);
+}
+
+TEST(MitsubaInclude, ErrorsNameTheIncludedFileAndDetectCycles) {
+    std::string inc = write_file(
+        "bad_inc.xml", "<scene version=\"3.0.0\">\n\n<shape type=\"teapot\"/>\n</scene>\n");
+    std::string e = body_error("<include filename=\"bad_inc.xml\"/>\n");
+    EXPECT_HAS(e, inc + ":3: <shape type=\"teapot\">: unsupported shape");
+    write_file("broken_inc.xml", "<scene version=\"3.0.0\">\n<shape type=\"cube\">\n");
+    e = body_error("<include filename=\"broken_inc.xml\"/>\n");
+    EXPECT_HAS(e, "broken_inc.xml:");
+    EXPECT_HAS(e, "XML error");
+    e = body_error(kShape + "<include filename=\"nope.xml\"/>\n");
+    EXPECT_HAS(e, "err.xml:3: <include>: included file nope.xml not found");
+    e = body_error("<include/>\n");
+    EXPECT_HAS(e, "err.xml:2: <include>: the filename attribute is missing");
+    write_file("cycle_a.xml",
+               "<scene version=\"3.0.0\">\n<include filename=\"cycle_b.xml\"/>\n</scene>");
+    std::string b =
+        write_file("cycle_b.xml",
+                   "<scene version=\"3.0.0\">\n\n<include filename=\"cycle_a.xml\"/>\n</scene>");
+    e = body_error(kShape + "<include filename=\"cycle_a.xml\"/>\n");
+    EXPECT_HAS(e, b + ":3: <include>: include cycle: ");
+    EXPECT_HAS(e, "cycle_a.xml -> ");
+    e = body_error(kShape + "<include filename=\"err.xml\"/>\n");  // itself
+    EXPECT_HAS(e, "err.xml:3: <include>: include cycle");
+}
+
+TEST(MitsubaValues, PointAndVector) {
+    Scene s = load_body(
+        "<shape type=\"sphere\"><point name=\"center\" x=\"1\" z=\"3\"/></shape>\n"
+        "<shape type=\"sphere\"><point name=\"center\" value=\"-1, 2.5, 4\"/></shape>\n"
+        "<emitter type=\"point\"><vector name=\"position\" y=\"7\"/></emitter>\n");
+    ASSERT_EQ(s.spheres.size(), 2u);
+    EXPECT_EQ(s.spheres[0].center, glm::vec3(1, 0, 3));  // missing coordinates are 0
+    EXPECT_EQ(s.spheres[1].center, glm::vec3(-1, 2.5f, 4));
+    ASSERT_EQ(s.point_lights.size(), 1u);
+    EXPECT_EQ(s.point_lights[0].position, glm::vec3(0, 7, 0));
+    std::string e = body_error(kShape +
+                               "<emitter type=\"point\"><point name=\"position\" value=\"1, 2\"/>"
+                               "</emitter>\n");
+    EXPECT_HAS(e, "err.xml:3: <point>: value: 3 numbers expected");
+    e = body_error(
+        "<shape type=\"sphere\">\n<point name=\"center\" value=\"1,2,3\" x=\"1\"/>"
+        "</shape>\n");
+    EXPECT_HAS(e, "err.xml:3: <point>: give either value or x, y, z");
+    e = body_error("<shape type=\"sphere\">\n<float name=\"center\" value=\"1\"/></shape>\n");
+    EXPECT_HAS(e, "err.xml:3: <float>: center must be a point or vector");
+}
+
+// Reference values for spectra: the same integral by fine trapezoids (0.05 nm) over the CIE
+// tables, interpolated linearly, with Mitsuba's constants. Mitsuba's 1000-point sum agrees to
+// about 0.1 %.
+glm::dvec3 reference_rgb(const std::vector<std::pair<double, double>>& pairs, bool reflectance) {
+    glm::dvec3 xyz(0.0);
+    for (double l = 360.0; l < 830.0; l += 0.05) {
+        double lm = l + 0.025, v = 0.0;
+        for (size_t i = 0; i + 1 < pairs.size(); ++i)
+            if (lm >= pairs[i].first && lm <= pairs[i + 1].first) {
+                double w = (lm - pairs[i].first) / (pairs[i + 1].first - pairs[i].first);
+                v = (1 - w) * pairs[i].second + w * pairs[i + 1].second;
+            }
+        double t = (lm - 360.0) / 5.0;
+        int i = std::min(static_cast<int>(t), 93);
+        double w = t - i;
+        auto at = [&](double CieRow::*f) {
+            return (1 - w) * kCieTable[i].*f + w * kCieTable[i + 1].*f;
+        };
+        double k = v * 0.05 / 106.7502593994140625 *
+                   (reflectance ? at(&CieRow::d65) / 98.99741751876255 : 1.0);
+        xyz += k * glm::dvec3(at(&CieRow::x), at(&CieRow::y), at(&CieRow::z));
+    }
+    return xyz_to_linear_srgb(xyz);
+}
+
+TEST(MitsubaSpectrum, WavelengthValuePairsConvertAsMitsubaRgb) {
+    Scene s = load_body(
+        "<shape type=\"cube\"><bsdf type=\"diffuse\"><spectrum name=\"reflectance\" "
+        "value=\"360:1, 830:1\"/></bsdf></shape>\n"
+        "<shape type=\"cube\"><bsdf type=\"diffuse\"><spectrum name=\"reflectance\" "
+        "value=\"400:0.1, 500:0.5, 600:0.8\"/></bsdf></shape>\n"
+        "<shape type=\"cube\"><emitter type=\"area\"><spectrum name=\"radiance\" "
+        "value=\"360:1 830:1\"/></emitter></shape>\n"
+        "<shape type=\"cube\"><emitter type=\"area\"><spectrum name=\"radiance\" "
+        "value=\"2\"/></emitter></shape>\n"
+        "<shape type=\"cube\"><bsdf type=\"diffuse\"><spectrum name=\"reflectance\" "
+        "value=\"0.3\"/></bsdf></shape>\n"
+        "<shape type=\"cube\"><bsdf type=\"diffuse\"><spectrum name=\"reflectance\" "
+        "value=\"360:0.1, 500:0.5, 830:0.9\"/></bsdf></shape>\n");
+    ASSERT_EQ(s.materials.size(), 6u);
+    // A flat reflectance 1 is white (D65-weighted), within Mitsuba's quadrature error.
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(s.materials[0].albedo[c], 1.0f, 2e-3f) << c;
+    // Zero outside 400 .. 600 nm, as in Mitsuba (its 1000-point sum sees the cut at 600 nm to
+    // within a step), so this one is mostly green.
+    glm::dvec3 ref = reference_rgb({{400, 0.1}, {500, 0.5}, {600, 0.8}}, true);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(s.materials[1].albedo[c], ref[c], 5e-3) << c;
+    EXPECT_GT(s.materials[1].albedo.g, s.materials[1].albedo.r);
+    ref = reference_rgb({{360, 0.1}, {500, 0.5}, {830, 0.9}}, true);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(s.materials[5].albedo[c], ref[c], 2e-3) << c;
+    EXPECT_GT(s.materials[5].albedo.r, s.materials[5].albedo.g);  // rising towards red
+    EXPECT_GT(s.materials[5].albedo.g, s.materials[5].albedo.b);
+    // A flat emission spectrum is Mitsuba's equal-energy light: xyz_to_srgb(1, 1, 1), pinkish.
+    glm::dvec3 e = reference_rgb({{360, 1}, {830, 1}}, false);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(s.materials[2].emission[c], e[c], 2e-3) << c;
+    EXPECT_NEAR(s.materials[2].emission.r, 1.2048f, 3e-3f);
+    EXPECT_NEAR(s.materials[2].emission.b, 0.9089f, 3e-3f);
+    EXPECT_FLOAT_EQ(s.materials[3].emission.r, 2.0f * 1.204794f);  // a constant, the same way
+    EXPECT_FLOAT_EQ(s.materials[3].emission.g, 2.0f * 0.948291f);
+    EXPECT_FLOAT_EQ(s.materials[3].emission.b, 2.0f * 0.908916f);
+    EXPECT_EQ(s.materials[4].albedo, glm::vec3(0.3f));  // a constant reflectance is grey
+}
+
+TEST(MitsubaSpectrum, BadSpectraAreErrors) {
+    auto refl = [](const std::string& v) {
+        return body_error(
+            "<shape type=\"cube\"><bsdf type=\"diffuse\">\n<spectrum "
+            "name=\"reflectance\" value=\"" +
+            v + "\"/></bsdf></shape>\n");
+    };
+    EXPECT_HAS(refl("500:0.5, 400:0.5"), "err.xml:3: <spectrum>: wavelengths must ascend");
+    EXPECT_HAS(refl("400:0.5, 400:0.6"), "wavelengths must ascend");
+    EXPECT_HAS(refl("400:nan, 500:0.5"), "'nan' is not a finite number");
+    EXPECT_HAS(refl("400:inf, 500:0.5"), "'inf' is not a finite number");
+    EXPECT_HAS(refl("400:-0.1, 500:0.5"), "is not a finite number >= 0");
+    EXPECT_HAS(refl("400:1.5, 500:0.5"), "reflectance 1.5 at 400 nm is above 1");
+    EXPECT_HAS(refl("500:0.5"), "at least two wavelength:value pairs");
+    EXPECT_HAS(refl("900:0.5, 1000:0.5"), "misses the 360 to 830 nm");
+    EXPECT_HAS(refl("400-0.5, 500:0.5"), "'400-0.5' is not a wavelength:value pair");
+    EXPECT_HAS(refl("-5:0.5, 500:0.5"), "wavelength -5 is not a positive number");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"diffuse\">\n<spectrum "
+                          "name=\"reflectance\" filename=\"a.spd\"/></bsdf></shape>\n"),
+               "err.xml:3: <spectrum>: spectrum files are not supported");
+    // A saturated green reflectance lies outside sRGB: clamped to [0, 1] with a warning.
+    testing::internal::CaptureStderr();
+    Scene s = load_body(
+        "<shape type=\"cube\"><bsdf type=\"diffuse\">\n<spectrum "
+        "name=\"reflectance\" value=\"500:0, 520:1, 540:0\"/></bsdf></shape>\n",
+        "warn.xml");
+    std::string w = testing::internal::GetCapturedStderr();
+    EXPECT_HAS(w, "warn.xml:3: <spectrum>: the spectrum's colour is outside the sRGB gamut");
+    EXPECT_EQ(s.materials[0].albedo.r, 0.0f);
+    EXPECT_GT(s.materials[0].albedo.g, 0.0f);
+}
+}  // namespace
+}  // namespace tide
+
+namespace tide {
+namespace {
+const char* kSensorHead = "<sensor type=\"perspective\">\n";
+
+TEST(MitsubaSensor, ClipDistancesAndCropWindow) {
+    Scene s = load_body(std::string(kSensorHead) +
+                        "<float name=\"near_clip\" value=\"0.5\"/><float name=\"far_clip\" "
+                        "value=\"250\"/>\n<film type=\"hdrfilm\"><integer name=\"width\" "
+                        "value=\"40\"/><integer name=\"height\" value=\"30\"/>\n"
+                        "<integer name=\"crop_offset_x\" value=\"3\"/><integer "
+                        "name=\"crop_offset_y\" value=\"4\"/><integer name=\"crop_width\" "
+                        "value=\"10\"/><integer name=\"crop_height\" value=\"20\"/></film>\n"
+                        "</sensor>\n" +
+                        kShape);
+    EXPECT_EQ(s.camera.near_clip, 0.5f);
+    EXPECT_EQ(s.camera.far_clip, 250.0f);
+    EXPECT_EQ(s.width, 40);
+    EXPECT_EQ(s.height, 30);
+    EXPECT_EQ(s.camera.crop_x, 3);
+    EXPECT_EQ(s.camera.crop_y, 4);
+    EXPECT_EQ(s.camera.crop_width, 10);
+    EXPECT_EQ(s.camera.crop_height, 20);
+    Scene d = load_body(std::string(kSensorHead) + "</sensor>\n" + kShape);
+    EXPECT_EQ(d.camera.near_clip, 1e-2f);  // Mitsuba's defaults
+    EXPECT_EQ(d.camera.far_clip, 1e4f);
+    EXPECT_EQ(d.camera.crop_width, 0);  // no crop
+    EXPECT_EQ(d.width, 768);            // Mitsuba's film when none is given
+    EXPECT_EQ(d.height, 576);
+
+    auto sensor_error = [](const std::string& inner) {
+        return body_error(std::string(kSensorHead) + inner + "</sensor>\n" + kShape);
+    };
+    EXPECT_HAS(sensor_error("<float name=\"near_clip\" value=\"0\"/>\n"),
+               "err.xml:2: <sensor type=\"perspective\">: near_clip must be positive and smaller "
+               "than far_clip");
+    EXPECT_HAS(sensor_error("<float name=\"near_clip\" value=\"5\"/><float name=\"far_clip\" "
+                            "value=\"5\"/>"),
+               "near_clip must be positive and smaller than far_clip");
+    EXPECT_HAS(sensor_error("<float name=\"far_clip\" value=\"inf\"/>"),
+               "err.xml:3: <float>: 'inf' is not a finite number");
+    std::string film =
+        "<film type=\"hdrfilm\"><integer name=\"width\" value=\"40\"/><integer "
+        "name=\"height\" value=\"30\"/>\n";
+    EXPECT_HAS(sensor_error(film + "<integer name=\"crop_offset_x\" value=\"35\"/><integer "
+                                   "name=\"crop_width\" value=\"6\"/></film>"),
+               "err.xml:3: <film type=\"hdrfilm\">: the crop window 6 x 30 at (35, 0) does not "
+               "lie inside the 40 x 30 film");
+    EXPECT_HAS(sensor_error(film + "<integer name=\"crop_offset_y\" value=\"1\"/></film>"),
+               "the crop window 40 x 30 at (0, 1) does not lie inside");  // Mitsuba's defaults
+    EXPECT_HAS(sensor_error(film + "<integer name=\"crop_height\" value=\"0\"/></film>"),
+               "does not lie inside");
+    EXPECT_HAS(sensor_error(film + "<integer name=\"crop_offset_x\" value=\"-1\"/><integer "
+                                   "name=\"crop_width\" value=\"2\"/></film>"),
+               "at (-1, 0) does not lie inside");
+}
+
+// The crop window of a scene file renders bitwise the matching window of the full film.
+TEST(MitsubaSensor, CropRendersAWindowOfTheFullFilm) {
+    auto scene = [](const std::string& crop) {
+        return load_body(
+            std::string(kSensorHead) +
+                "<transform name=\"to_world\"><lookat origin=\"0, 0, -4\" target=\"0, 0, 0\" "
+                "up=\"0, 1, 0\"/></transform>\n<film type=\"hdrfilm\"><integer name=\"width\" "
+                "value=\"20\"/><integer name=\"height\" value=\"16\"/>" +
+                crop +
+                "</film>\n</sensor>\n"
+                "<shape type=\"cube\"><transform name=\"to_world\"><rotate y=\"1\" "
+                "angle=\"30\"/></transform></shape>\n"
+                "<shape type=\"rectangle\"><transform name=\"to_world\"><scale value=\"3\"/>"
+                "<translate z=\"2\"/></transform><boolean name=\"flip_normals\" value=\"true\"/>"
+                "<emitter type=\"area\"><rgb name=\"radiance\" value=\"3\"/></emitter></shape>\n",
+            crop.empty() ? "full.xml" : "crop.xml");
+    };
+    Scene full = scene(""), crop = scene(
+                                "<integer name=\"crop_offset_x\" value=\"6\"/><integer "
+                                "name=\"crop_offset_y\" value=\"5\"/><integer name=\"crop_width\" "
+                                "value=\"9\"/><integer name=\"crop_height\" value=\"4\"/>");
+    RenderOptions o;
+    o.spp = 4;
+    o.integrator.seed = 2;
+    DeviceInfo dev = test::device();
+    Film f = render(full, dev, o).film, c = render(crop, dev, o).film;
+    ASSERT_EQ(f.width, 20);
+    ASSERT_EQ(c.width, 9);
+    ASSERT_EQ(c.height, 4);
+    for (int y = 0; y < 4; ++y)
+        EXPECT_EQ(std::memcmp(&c.pixels[y * 9], &f.pixels[(y + 5) * 20 + 6], 9 * sizeof(FilmPixel)),
+                  0)
+            << "row " << y;
+    EXPECT_GT(f.summary().mean, 0.01);
+}
+
+TEST(MitsubaShapes, Spheres) {
+    Scene s = load_body(
+        "<bsdf type=\"diffuse\" id=\"red\"><rgb name=\"reflectance\" value=\"0.8, 0.1, "
+        "0.1\"/></bsdf>\n"
+        "<shape type=\"sphere\"><point name=\"center\" x=\"1\" y=\"2\" z=\"3\"/><float "
+        "name=\"radius\" value=\"0.5\"/><ref id=\"red\"/></shape>\n"
+        "<shape type=\"sphere\"><transform name=\"to_world\"><scale value=\"2\"/><rotate "
+        "x=\"1\" angle=\"40\"/><translate x=\"-3\"/></transform><float name=\"radius\" "
+        "value=\"1.5\"/><point name=\"center\" value=\"0, 1, 0\"/>"
+        "<boolean name=\"flip_normals\" value=\"true\"/>"
+        "<emitter type=\"area\"><rgb name=\"radiance\" value=\"4, 5, 6\"/></emitter></shape>\n"
+        "<shape type=\"sphere\"><bsdf type=\"conductor\"/></shape>\n");
+    ASSERT_EQ(s.spheres.size(), 3u);
+    EXPECT_TRUE(s.triangles.empty());  // a sphere-only scene is a scene
+    EXPECT_EQ(s.spheres[0].center, glm::vec3(1, 2, 3));
+    EXPECT_EQ(s.spheres[0].radius, 0.5f);
+    EXPECT_FALSE(s.spheres[0].flip_normals);
+    EXPECT_EQ(s.materials[s.spheres[0].material].albedo, glm::vec3(0.8f, 0.1f, 0.1f));
+    // center (0, 1, 0) scaled by 2, turned 40 degrees about x, moved by -3 in x.
+    const SceneSphere& b = s.spheres[1];
+    float a = glm::radians(40.0f);
+    EXPECT_NEAR(b.center.x, -3.0f, 1e-5f);
+    EXPECT_NEAR(b.center.y, 2.0f * std::cos(a), 1e-5f);
+    EXPECT_NEAR(b.center.z, 2.0f * std::sin(a), 1e-5f);
+    EXPECT_NEAR(b.radius, 3.0f, 1e-5f);
+    EXPECT_TRUE(b.flip_normals);
+    EXPECT_EQ(s.materials[b.material].emission, glm::vec3(4, 5, 6));
+    EXPECT_EQ(s.materials[b.material].type, TIDE_BRDF_LAMBERT);  // the default bsdf
+    EXPECT_EQ(s.spheres[2].center, glm::vec3(0.0f));             // the defaults
+    EXPECT_EQ(s.spheres[2].radius, 1.0f);
+    EXPECT_EQ(s.materials[s.spheres[2].material].type, TIDE_BRDF_MIRROR);
+
+    auto sphere_error = [](const std::string& inner) {
+        return body_error("<shape type=\"sphere\">\n" + inner + "</shape>\n");
+    };
+    EXPECT_HAS(sphere_error("<transform name=\"to_world\">\n<scale x=\"1\" y=\"2\"/></transform>"),
+               "err.xml:3: <transform>: a sphere's to_world may translate, rotate and scale "
+               "uniformly; non-uniform scale and shear are not allowed");
+    EXPECT_HAS(sphere_error("<transform name=\"to_world\"><matrix value=\"1 0.5 0 0 0 1 0 0 0 0 1 "
+                            "0 0 0 0 1\"/></transform>"),
+               "non-uniform scale and shear are not allowed");
+    EXPECT_HAS(sphere_error("<transform name=\"to_world\"><scale x=\"-1\"/></transform>"),
+               "err.xml:3: <transform>: a sphere's to_world must not mirror");
+    EXPECT_HAS(sphere_error("<float name=\"radius\" value=\"0\"/>"),
+               "err.xml:3: <float>: radius must be positive");
+    EXPECT_HAS(sphere_error("<float name=\"radius\" value=\"-2\"/>"), "radius must be positive");
+    EXPECT_HAS(sphere_error("<transform name=\"to_world\"><scale value=\"0\"/></transform>"),
+               "err.xml:3: <scale>: a scale of 0 collapses the shape");
+    EXPECT_HAS(sphere_error("<bsdf type=\"diffuse\"/><bsdf type=\"diffuse\"/>"),
+               "err.xml:3: <bsdf type=\"diffuse\">: a second bsdf for one shape");
+    EXPECT_HAS(sphere_error("<float name=\"radius\" value=\"1\"/><float name=\"radius\" "
+                            "value=\"2\"/>"),
+               "err.xml:3: <shape type=\"sphere\">: property 'radius' is given twice");
+}
+}  // namespace
+}  // namespace tide
+
+namespace tide {
+namespace {
+// Writes an image file through OpenImageIO: width x height x channels values of `type`.
+template <typename T>
+std::string write_image_file(const std::string& name, int w, int h, int channels,
+                             OIIO::TypeDesc type, const std::vector<T>& data) {
+    std::string path = (temp_dir() / name).string();
+    auto out = OIIO::ImageOutput::create(path);
+    EXPECT_TRUE(out) << OIIO::geterror();
+    OIIO::ImageSpec spec(w, h, channels, type);
+    EXPECT_TRUE(out->open(path, spec) && out->write_image(type, data.data()) && out->close())
+        << out->geterror();
+    return path;
+}
+float srgb_to_linear(float v) {  // IEC 61966-2-1
+    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+
+TEST(MitsubaEmitters, PointConstantAndEnvmap) {
+    // A 4 x 2 float map: texel i has value i / 10 in red, 0.5 in green, 1 in blue.
+    std::vector<float> map;
+    for (int i = 0; i < 8; ++i) map.insert(map.end(), {i / 10.0f, 0.5f, 1.0f});
+    write_image_file("sky.exr", 4, 2, 3, OIIO::TypeDesc::FLOAT, map);
+    Scene s = load_body(kShape +
+                        "<emitter type=\"point\"><point name=\"position\" value=\"1, 2, 3\"/>"
+                        "<rgb name=\"intensity\" value=\"10, 20, 30\"/></emitter>\n"
+                        "<emitter type=\"point\"><transform name=\"to_world\"><translate x=\"4\" "
+                        "y=\"5\" z=\"6\"/></transform></emitter>\n"
+                        "<emitter type=\"envmap\"><string name=\"filename\" value=\"sky.exr\"/>"
+                        "<float name=\"scale\" value=\"2.5\"/><transform name=\"to_world\">"
+                        "<rotate y=\"1\" angle=\"90\"/><scale value=\"3\"/><translate x=\"7\"/>"
+                        "</transform></emitter>\n");
+    ASSERT_EQ(s.point_lights.size(), 2u);
+    EXPECT_EQ(s.point_lights[0].position, glm::vec3(1, 2, 3));
+    EXPECT_EQ(s.point_lights[0].intensity, glm::vec3(10, 20, 30));
+    EXPECT_EQ(s.point_lights[1].position, glm::vec3(4, 5, 6));
+    EXPECT_EQ(s.point_lights[1].intensity, glm::vec3(1.0f));  // Mitsuba's default
+    ASSERT_TRUE(s.environment.present);
+    ASSERT_EQ(s.environment.texture, 0);
+    ASSERT_EQ(s.textures.size(), 1u);
+    const SceneTexture& t = s.textures[0];
+    EXPECT_EQ(t.kind, SceneTexture::Bitmap);
+    EXPECT_EQ(t.width, 4);
+    EXPECT_EQ(t.height, 2);
+    ASSERT_EQ(t.rgb.size(), 24u);
+    EXPECT_FLOAT_EQ(t.rgb[3 * 5], 0.5f);  // float images are linear: read as written
+    EXPECT_FLOAT_EQ(t.rgb[3 * 5 + 2], 1.0f);
+    EXPECT_FLOAT_EQ(s.environment.scale, 2.5f);
+    // Only the rotation of to_world is kept: 90 degrees about y takes x to -z.
+    glm::vec4 x = s.environment.to_world * glm::vec4(1, 0, 0, 0);
+    EXPECT_NEAR(x.z, -1.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(glm::vec3(x)), 1.0f, 1e-6f);
+    EXPECT_EQ(glm::vec3(s.environment.to_world[3]), glm::vec3(0.0f));
+
+    Scene c = load_body(kShape +
+                        "<emitter type=\"constant\"><rgb name=\"radiance\" value=\"0.5, "
+                        "1, 2\"/></emitter>\n");
+    EXPECT_TRUE(c.environment.present);
+    EXPECT_EQ(c.environment.texture, -1);
+    EXPECT_EQ(c.environment.radiance, glm::vec3(0.5f, 1, 2));
+    EXPECT_EQ(load_body(kShape + "<emitter type=\"constant\"/>").environment.radiance,
+              glm::vec3(1.0f));
+}
+
+TEST(MitsubaEmitters, BadEmittersAreErrors) {
+    write_image_file("sky.exr", 1, 1, 3, OIIO::TypeDesc::FLOAT, std::vector<float>(3, 1.0f));
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"constant\"/>\n<emitter type=\"envmap\">"
+                                   "<string name=\"filename\" value=\"sky.exr\"/></emitter>"),
+               "err.xml:4: <emitter type=\"envmap\">: a second environment emitter");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"point\">\n<rgb name=\"intensity\" value=\"1, "
+                                   "-1, 1\"/></emitter>"),
+               "err.xml:4: <rgb>: intensity: negative radiance");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"constant\">\n<rgb name=\"radiance\" "
+                                   "value=\"nan\"/></emitter>"),
+               "err.xml:4: <rgb>: 'nan' is not a finite number");
+    EXPECT_HAS(body_error(kShape + "<shape type=\"cube\"><emitter type=\"area\">\n<spectrum "
+                                   "name=\"radiance\" value=\"-2\"/></emitter></shape>"),
+               "err.xml:4: <spectrum>: radiance: negative radiance");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"envmap\">\n<string name=\"filename\" "
+                                   "value=\"missing.exr\"/></emitter>"),
+               "err.xml:4: <string>: image file missing.exr not found");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"envmap\"/>"),
+               "err.xml:3: <emitter type=\"envmap\">: filename is missing");
+    write_file("not_an_image.exr", "hello");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"envmap\">\n<string name=\"filename\" "
+                                   "value=\"not_an_image.exr\"/></emitter>"),
+               "err.xml:4: <string>: ");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"envmap\">\n<string name=\"filename\" "
+                                   "value=\"not_an_image.exr\"/></emitter>"),
+               "cannot read image");
+    std::vector<float> bad = {0.5f, -1.0f, 0.5f};
+    write_image_file("negative.exr", 1, 1, 3, OIIO::TypeDesc::FLOAT, bad);
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"envmap\"><string name=\"filename\" "
+                                   "value=\"negative.exr\"/></emitter>"),
+               "negative radiance in the map");
+    std::vector<float> nan = {0.5f, NAN, 0.5f};
+    write_image_file("nan.exr", 1, 1, 3, OIIO::TypeDesc::FLOAT, nan);
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"envmap\"><string name=\"filename\" "
+                                   "value=\"nan.exr\"/></emitter>"),
+               "nan.exr: texel (0, 0) is NaN");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"envmap\"><string name=\"filename\" "
+                                   "value=\"sky.exr\"/>\n<transform name=\"to_world\"><scale "
+                                   "x=\"2\"/></transform></emitter>"),
+               "err.xml:4: <transform>: an envmap's to_world must be a rotation");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"envmap\"><string name=\"filename\" "
+                                   "value=\"sky.exr\"/>\n<float name=\"scale\" value=\"-1\"/>"
+                                   "</emitter>"),
+               "err.xml:4: <float>: scale must be >= 0");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"point\"><point name=\"position\" value=\"0, "
+                                   "0, 0\"/><transform name=\"to_world\"/></emitter>"),
+               "err.xml:3: <emitter type=\"point\">: give position or to_world, not both");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"area\"/>"),
+               "err.xml:3: <emitter type=\"area\">: an area emitter belongs in a <shape>");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"point\">\n<float name=\"power\" value=\"1\"/>"
+                                   "</emitter>"),
+               "err.xml:4: <emitter type=\"point\">: unsupported property 'power' (<float>)");
+}
+}  // namespace
+}  // namespace tide
+
+namespace tide {
+namespace {
+TEST(MitsubaTextures, BitmapsDecodeAsMitsuba) {
+    // 8-bit RGB (sRGB-encoded unless raw), 16-bit grey, float RGB (linear).
+    std::vector<uint8_t> rgb8 = {0, 128, 255, 64, 32, 16};
+    write_image_file("tex8.png", 2, 1, 3, OIIO::TypeDesc::UINT8, rgb8);
+    std::vector<uint16_t> grey16 = {0, 32768, 65535, 1000};
+    write_image_file("tex16.png", 2, 2, 1, OIIO::TypeDesc::UINT16, grey16);
+    std::vector<float> rgbf = {0.25f, 0.5f, 0.75f};
+    write_image_file("texf.exr", 1, 1, 3, OIIO::TypeDesc::FLOAT, rgbf);
+    auto diffuse = [](const std::string& texture_inner) {
+        return "<shape type=\"cube\"><bsdf type=\"diffuse\"><texture name=\"reflectance\" "
+               "type=\"bitmap\">" +
+               texture_inner + "</texture></bsdf></shape>\n";
+    };
+    Scene s =
+        load_body(diffuse("<string name=\"filename\" value=\"tex8.png\"/>") +
+                  diffuse("<string name=\"filename\" value=\"tex8.png\"/><boolean name=\"raw\" "
+                          "value=\"true\"/><string name=\"filter_type\" value=\"nearest\"/><string "
+                          "name=\"wrap_mode\" value=\"clamp\"/>") +
+                  diffuse("<string name=\"filename\" value=\"tex16.png\"/>") +
+                  diffuse("<string name=\"filename\" value=\"texf.exr\"/>"));
+    ASSERT_EQ(s.textures.size(), 4u);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(s.materials[i].albedo_tex, i);
+    const SceneTexture &a = s.textures[0], &raw = s.textures[1], &g = s.textures[2],
+                       &f = s.textures[3];
+    EXPECT_EQ(a.kind, SceneTexture::Bitmap);
+    EXPECT_EQ(a.name, "tex8.png");
+    EXPECT_EQ(a.width, 2);
+    EXPECT_EQ(a.height, 1);
+    for (int k = 0; k < 6; ++k) {
+        EXPECT_NEAR(a.rgb[k], srgb_to_linear(rgb8[k] / 255.0f), 1e-6f) << k;
+        EXPECT_NEAR(raw.rgb[k], rgb8[k] / 255.0f, 1e-6f) << k;
+    }
+    EXPECT_FALSE(a.nearest);
+    EXPECT_FALSE(a.clamp);
+    EXPECT_TRUE(raw.nearest);
+    EXPECT_TRUE(raw.clamp);
+    EXPECT_EQ(g.width, 2);
+    EXPECT_EQ(g.height, 2);
+    for (int k = 0; k < 4; ++k)  // grey: the same in r, g, b; row 0 first
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(g.rgb[3 * k + c], srgb_to_linear(grey16[k] / 65535.0f), 1e-6f);
+    EXPECT_EQ(f.rgb, rgbf);
+    // The material's albedo is the texture's maximum per channel (for the energy checks).
+    EXPECT_NEAR(s.materials[0].albedo.r, srgb_to_linear(64 / 255.0f), 1e-6f);
+    EXPECT_NEAR(s.materials[0].albedo.b, 1.0f, 1e-6f);
+}
+
+TEST(MitsubaTextures, CheckerboardsReferencesSlotsAndToUv) {
+    std::vector<uint8_t> px = {10, 20, 30};
+    write_image_file("small.png", 1, 1, 3, OIIO::TypeDesc::UINT8, px);
+    Scene s = load_body(
+        "<texture type=\"checkerboard\" id=\"check\"><rgb name=\"color0\" value=\"0.9, 0.8, "
+        "0.7\"/><rgb name=\"color1\" value=\"0.1\"/><transform name=\"to_uv\"><scale x=\"4\" "
+        "y=\"2\"/><translate x=\"0.5\" y=\"0.25\"/></transform></texture>\n"
+        "<texture type=\"checkerboard\" id=\"unused\"/>\n"
+        "<shape type=\"cube\"><bsdf type=\"plastic\"><ref name=\"diffuse_reflectance\" "
+        "id=\"check\"/></bsdf></shape>\n"
+        "<shape type=\"cube\"><bsdf type=\"roughplastic\"><ref name=\"diffuse_reflectance\" "
+        "id=\"check\"/></bsdf></shape>\n"
+        "<shape type=\"cube\"><bsdf type=\"phong\"><texture type=\"checkerboard\" "
+        "name=\"diffuse_reflectance\"><rgb name=\"color0\" value=\"0.5\"/><rgb name=\"color1\" "
+        "value=\"0.3\"/></texture><texture type=\"bitmap\" name=\"specular_reflectance\">"
+        "<string name=\"filename\" value=\"small.png\"/><transform name=\"to_uv\"><rotate "
+        "z=\"1\" angle=\"90\"/></transform></texture></bsdf></shape>\n"
+        "<shape type=\"cube\"><bsdf type=\"conductor\"><texture type=\"checkerboard\" "
+        "name=\"specular_reflectance\"><transform name=\"to_uv\"><matrix value=\"1 2 3 4 5 6 "
+        "0 0 1\"/></transform></texture></bsdf></shape>\n"
+        "<shape type=\"cube\"><bsdf type=\"diffuse\"><ref name=\"reflectance\" id=\"check\"/>"
+        "</bsdf></shape>\n");
+    // check (used twice: one entry), phong's two textures, the conductor's; 'unused' is not.
+    ASSERT_EQ(s.textures.size(), 4u);
+    const SceneTexture& c = s.textures[0];
+    EXPECT_EQ(c.kind, SceneTexture::Checkerboard);
+    EXPECT_EQ(c.name, "check");
+    EXPECT_EQ(c.color0, glm::vec3(0.9f, 0.8f, 0.7f));
+    EXPECT_EQ(c.color1, glm::vec3(0.1f));
+    // Scale, then translate: u' = 4 u + 0.5, v' = 2 v + 0.25.
+    glm::vec3 uv = c.to_uv * glm::vec3(1.0f, 1.0f, 1.0f);
+    EXPECT_FLOAT_EQ(uv.x, 4.5f);
+    EXPECT_FLOAT_EQ(uv.y, 2.25f);
+    EXPECT_EQ(s.materials[0].type, TIDE_BRDF_PLASTIC);
+    EXPECT_EQ(s.materials[0].albedo_tex, 0);
+    EXPECT_EQ(s.materials[1].type, TIDE_BRDF_ROUGH_PLASTIC);
+    EXPECT_EQ(s.materials[1].albedo_tex, 0);
+    EXPECT_EQ(s.materials[2].type, TIDE_BRDF_PHONG);
+    EXPECT_EQ(s.materials[2].albedo_tex, 1);
+    EXPECT_EQ(s.materials[2].specular_tex, 2);
+    EXPECT_EQ(s.textures[1].color0, glm::vec3(0.5f));
+    EXPECT_EQ(s.textures[1].color1, glm::vec3(0.3f));
+    glm::vec3 r = s.textures[2].to_uv * glm::vec3(1.0f, 0.0f, 1.0f);  // 90 degrees: u -> v
+    EXPECT_NEAR(r.x, 0.0f, 1e-6f);
+    EXPECT_NEAR(r.y, 1.0f, 1e-6f);
+    EXPECT_EQ(s.materials[3].type, TIDE_BRDF_MIRROR);
+    EXPECT_EQ(s.materials[3].specular_tex, 3);
+    EXPECT_EQ(s.materials[3].albedo_tex, -1);
+    glm::vec3 m = s.textures[3].to_uv * glm::vec3(1.0f, 1.0f, 1.0f);  // row-major 3x3
+    EXPECT_FLOAT_EQ(m.x, 6.0f);
+    EXPECT_FLOAT_EQ(m.y, 15.0f);
+    EXPECT_EQ(s.textures[3].color0, glm::vec3(0.4f));  // Mitsuba's defaults
+    EXPECT_EQ(s.textures[3].color1, glm::vec3(0.2f));
+    EXPECT_EQ(s.materials[4].albedo_tex, 0);
+}
+
+TEST(MitsubaTextures, BadTexturesAreErrors) {
+    write_image_file("tex8.png", 1, 1, 3, OIIO::TypeDesc::UINT8, std::vector<uint8_t>(3, 9));
+    std::vector<float> bright = {1.5f, 0.5f, 0.5f};
+    write_image_file("bright.exr", 1, 1, 3, OIIO::TypeDesc::FLOAT, bright);
+    auto in_diffuse = [](const std::string& inner) {
+        return body_error(
+            "<shape type=\"cube\"><bsdf type=\"diffuse\">\n<texture "
+            "name=\"reflectance\" type=\"bitmap\">\n" +
+            inner + "</texture></bsdf></shape>\n");
+    };
+    EXPECT_HAS(in_diffuse("<string name=\"filename\" value=\"none.png\"/>"),
+               "err.xml:4: <string>: image file none.png not found");
+    EXPECT_HAS(in_diffuse(""), "err.xml:3: <texture type=\"bitmap\">: filename is missing");
+    EXPECT_HAS(in_diffuse("<string name=\"filename\" value=\"bright.exr\"/>"),
+               "a reflectance must lie in [0, 1]");
+    EXPECT_HAS(in_diffuse("<string name=\"filename\" value=\"tex8.png\"/><string "
+                          "name=\"wrap_mode\" value=\"mirror\"/>"),
+               "err.xml:4: <string>: wrap_mode mirror is not supported yet");
+    EXPECT_HAS(in_diffuse("<string name=\"filename\" value=\"tex8.png\"/><string "
+                          "name=\"filter_type\" value=\"cubic\"/>"),
+               "filter_type must be bilinear or nearest");
+    EXPECT_HAS(in_diffuse("<string name=\"filename\" value=\"tex8.png\"/><transform "
+                          "name=\"to_uv\"><rotate x=\"1\" angle=\"3\"/></transform>"),
+               "err.xml:4: <rotate>: texture coordinates rotate about z only");
+    EXPECT_HAS(in_diffuse("<string name=\"filename\" value=\"tex8.png\"/><float name=\"gamma\" "
+                          "value=\"2\"/>"),
+               "err.xml:4: <texture type=\"bitmap\">: unsupported property 'gamma' (<float>)");
+    // Textures in slots Tide does not texture: the error names the slot.
+    EXPECT_HAS(
+        body_error("<shape type=\"cube\"><bsdf type=\"roughconductor\">\n<texture "
+                   "name=\"alpha\" type=\"checkerboard\"/></bsdf></shape>"),
+        "err.xml:3: <texture type=\"checkerboard\">: a texture for 'alpha' is not supported");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"diffuse\">\n<texture name=\"bump\" "
+                          "type=\"checkerboard\"/></bsdf></shape>"),
+               "err.xml:3: <bsdf type=\"diffuse\">: unsupported property 'bump' (<texture>)");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><emitter type=\"area\">\n<texture "
+                          "name=\"radiance\" type=\"checkerboard\"/></emitter></shape>"),
+               "a texture for 'radiance' is not supported");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"diffuse\">\n<ref "
+                          "name=\"reflectance\" id=\"nothing\"/></bsdf></shape>"),
+               "err.xml:3: <ref>: no texture with id 'nothing'");
+    EXPECT_HAS(body_error("<texture type=\"checkerboard\" id=\"t\"/>\n<shape type=\"cube\"><ref "
+                          "id=\"t\"/></shape>"),
+               "'t' is a texture, not a bsdf");
+    EXPECT_HAS(body_error("<texture type=\"checkerboard\"/>"),
+               "err.xml:2: <texture type=\"checkerboard\">: a texture outside a bsdf needs an id");
+    EXPECT_HAS(body_error("<texture type=\"checkerboard\" id=\"a\"/>\n<bsdf type=\"diffuse\" "
+                          "id=\"a\"/>"),
+               "err.xml:3: <bsdf type=\"diffuse\">: id 'a' is defined twice");
+    EXPECT_HAS(body_error("<texture type=\"checkerboard\" id=\"a\">\n<rgb name=\"color0\" "
+                          "value=\"1.2\"/></texture>"),
+               "err.xml:3: <rgb>: color0 must lie in [0, 1]");
+    EXPECT_HAS(body_error("<texture type=\"noise\" id=\"a\"/>"), "unsupported texture");
+    EXPECT_HAS(
+        body_error("<shape type=\"cube\"><bsdf type=\"phong\">\n<texture type=\"checkerboard\" "
+                   "name=\"diffuse_reflectance\"><rgb name=\"color0\" value=\"0.9\"/></texture>"
+                   "<rgb name=\"specular_reflectance\" value=\"0.2\"/></bsdf></shape>"),
+        "diffuse_reflectance + specular_reflectance above 1 creates energy");
+    EXPECT_HAS(body_error("<shape type=\"sphere\"><transform name=\"to_world\"><rotate x=\"1\" "
+                          "angle=\"30\"/></transform><bsdf type=\"diffuse\"><texture "
+                          "name=\"reflectance\" type=\"checkerboard\"/></bsdf></shape>"),
+               "a rotated sphere with a texture");
+}
+}  // namespace
+}  // namespace tide
+
+namespace tide {
+namespace {
+// Every property an element does not read is an error naming file, line, element and
+// property, except those that cannot change the image: a warning, with file and line.
+TEST(MitsubaValidation, UnreadPropertiesAreErrorsOrWarnings) {
+    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"diffuse\">\n<float name=\"roughness\" "
+                          "value=\"0.3\"/></bsdf></shape>"),
+               "err.xml:3: <bsdf type=\"diffuse\">: unsupported property 'roughness' (<float>)");
+    EXPECT_HAS(body_error("<integrator type=\"path\">\n<boolean name=\"hide_emitters\" "
+                          "value=\"true\"/></integrator>" +
+                          kShape),
+               "err.xml:3: <integrator type=\"path\">: unsupported property 'hide_emitters'");
+    EXPECT_HAS(body_error(std::string(kSensorHead) +
+                          "<film type=\"hdrfilm\">\n<float "
+                          "name=\"exposure\" value=\"1\"/></film>"
+                          "</sensor>" +
+                          kShape),
+               "err.xml:4: <film type=\"hdrfilm\">: unsupported property 'exposure' (<float>)");
+    EXPECT_HAS(body_error(std::string(kSensorHead) +
+                          "<float name=\"principal_point_offset_x\" "
+                          "value=\"0.1\"/></sensor>" +
+                          kShape),
+               "err.xml:3: <sensor type=\"perspective\">: unsupported property "
+               "'principal_point_offset_x'");
+    EXPECT_HAS(body_error("<shape type=\"cube\">\n<medium type=\"homogeneous\"/></shape>"),
+               "err.xml:3: <shape type=\"cube\">: unsupported <medium> here");
+    EXPECT_HAS(body_error("<shape type=\"rectangle\">\n<float name=\"radius\" value=\"1\"/>"
+                          "</shape>"),
+               "err.xml:3: <shape type=\"rectangle\">: unsupported property 'radius'");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"twosided\"><bsdf type=\"diffuse\"/>\n"
+                          "<bsdf type=\"conductor\"/></bsdf></shape>"),
+               "err.xml:3: <bsdf type=\"twosided\">: unsupported <bsdf> here");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><emitter type=\"area\">\n<rgb name=\"radiance\" "
+                          "value=\"1\"/><rgb name=\"radiance\" value=\"2\"/></emitter></shape>"),
+               "err.xml:3: <emitter type=\"area\">: property 'radiance' is given twice");
+
+    std::string w = body_warnings(
+        std::string("<sensor type=\"perspective\" id=\"cam\">\n") +
+        "<float name=\"focus_distance\" value=\"3\"/>\n"
+        "<film type=\"hdrfilm\"><string name=\"pixel_format\" value=\"rgba\"/>\n"
+        "<string name=\"component_format\" value=\"float16\"/><boolean name=\"banner\" "
+        "value=\"false\"/>\n<boolean name=\"sample_border\" value=\"true\"/></film>\n"
+        "<sampler type=\"stratified\"><boolean name=\"jitter\" value=\"true\"/></sampler>\n"
+        "</sensor>\n<shape type=\"cube\" id=\"box\"><bsdf type=\"roughplastic\">"
+        "<boolean name=\"sample_visible\" value=\"true\"/></bsdf></shape>\n");
+    EXPECT_HAS(w,
+               "warn.xml:3: <sensor type=\"perspective\">: property 'focus_distance' (<float>) "
+               "ignored: ");
+    EXPECT_HAS(w,
+               "warn.xml:4: <film type=\"hdrfilm\">: property 'pixel_format' (<string>) "
+               "ignored: ");
+    EXPECT_HAS(w, "warn.xml:5: <film type=\"hdrfilm\">: property 'component_format'");
+    EXPECT_HAS(w, "warn.xml:5: <film type=\"hdrfilm\">: property 'banner'");
+    EXPECT_HAS(w, "warn.xml:6: <film type=\"hdrfilm\">: property 'sample_border'");
+    EXPECT_HAS(w, "warn.xml:7: <sampler type=\"stratified\">: Tide draws independent samples");
+    EXPECT_HAS(w, "warn.xml:7: <sampler type=\"stratified\">: property 'jitter'");
+    EXPECT_HAS(w, "warn.xml:2: <sensor type=\"perspective\">: id ignored: ");
+    EXPECT_HAS(w, "warn.xml:9: <bsdf type=\"roughplastic\">: property 'sample_visible'");
+    EXPECT_EQ(w.find("box"), std::string::npos) << w;  // ids on shapes are names, accepted
+    EXPECT_EQ(body_warnings(kShape), "");
+}
+
+TEST(MitsubaValidation, BadValuesNameFileAndLine) {
+    auto film = [](const std::string& inner) {
+        return body_error(std::string(kSensorHead) + "<film type=\"hdrfilm\">\n" + inner +
+                          "</film></sensor>" + kShape);
+    };
+    EXPECT_HAS(film("<integer name=\"width\" value=\"0\"/>"),
+               "err.xml:3: <film type=\"hdrfilm\">: width and height must be 1 .. 65536");
+    EXPECT_HAS(film("<integer name=\"height\" value=\"-4\"/>"), "width and height must be");
+    EXPECT_HAS(film("<integer name=\"width\" value=\"65536\"/><integer name=\"height\" "
+                    "value=\"8192\"/>"),
+               "65536 x 8192 pixels: more than 2^28");
+    EXPECT_HAS(film("<integer name=\"width\" value=\"99999999999\"/>"),
+               "err.xml:4: <integer>: '99999999999' is out of the integer range");
+    EXPECT_HAS(film("<integer name=\"width\" value=\"12.5\"/>"), "'12.5' is not an integer");
+    auto sampler = [](const std::string& inner) {
+        return body_error(std::string(kSensorHead) + "<sampler type=\"independent\">\n" + inner +
+                          "</sampler></sensor>" + kShape);
+    };
+    EXPECT_HAS(sampler("<integer name=\"sample_count\" value=\"16777217\"/>"),
+               "err.xml:3: <sampler type=\"independent\">: sample_count must be 1 .. 2^24");
+    EXPECT_HAS(sampler("<integer name=\"sample_count\" value=\"0\"/>"), "sample_count must be");
+    EXPECT_HAS(sampler("<integer name=\"seed\" value=\"-3\"/>"),
+               "err.xml:4: <integer>: seed must be >= 0");
+    EXPECT_HAS(body_error(std::string(kSensorHead) + "<sampler type=\"sobol\"/></sensor>" + kShape),
+               "err.xml:3: <sampler type=\"sobol\">: unsupported sampler");
+    EXPECT_HAS(
+        body_error(std::string(kSensorHead) + "</sensor>\n" + kSensorHead + "</sensor>" + kShape),
+        "err.xml:4: <sensor type=\"perspective\">: a second <sensor>");
+    EXPECT_HAS(body_error(std::string(kSensorHead) +
+                          "<film type=\"hdrfilm\"/>\n<film "
+                          "type=\"hdrfilm\"/></sensor>" +
+                          kShape),
+               "err.xml:4: <film type=\"hdrfilm\">: a second <film>");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"diffuse\">\n<rgb name=\"reflectance\" "
+                          "value=\"0.5, 1.2, 0.5\"/></bsdf></shape>"),
+               "err.xml:3: <rgb>: reflectance must lie in [0, 1]");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"plastic\">\n<rgb "
+                          "name=\"diffuse_reflectance\" value=\"-0.1\"/></bsdf></shape>"),
+               "diffuse_reflectance must lie in [0, 1]");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"conductor\">\n<rgb "
+                          "name=\"specular_reflectance\" value=\"1.5\"/></bsdf></shape>"),
+               "specular_reflectance must lie in [0, 1]");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"diffuse\">\n<rgb name=\"reflectance\" "
+                          "value=\"inf, 0, 0\"/></bsdf></shape>"),
+               "err.xml:3: <rgb>: 'inf' is not a finite number");
+    EXPECT_HAS(body_error("<shape type=\"cube\">\n<transform name=\"to_world\"><rotate x=\"1\" "
+                          "angle=\"nan\"/></transform></shape>"),
+               "'nan' is not a finite number");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><transform name=\"to_world\">\n<scale x=\"2\" "
+                          "y=\"0\"/></transform></shape>"),
+               "err.xml:3: <scale>: a scale of 0 collapses the shape");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"roughplastic\">\n<float "
+                          "name=\"alpha\" value=\"0\"/></bsdf></shape>"),
+               "err.xml:2: <bsdf type=\"roughplastic\">: alpha must be positive");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"phong\">\n<float name=\"exponent\" "
+                          "value=\"-1\"/></bsdf></shape>"),
+               "exponent must be positive");
+    EXPECT_HAS(body_error("<default name=\"x\"/>" + kShape),
+               "err.xml:2: <default>: a default needs name and value attributes");
 }
 }  // namespace
 }  // namespace tide

@@ -1,247 +1,95 @@
 #include "scene/mitsuba_loader.h"
 
-#include <pugixml.hpp>
-
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <glm/gtc/matrix_transform.hpp>
-#include <sstream>
+#include <set>
 
 #include "error.h"
 #include "scene/materials.h"
+#include "scene/mitsuba_objects.h"
+#include "scene/mitsuba_xml.h"
 #include "scene/obj_loader.h"
 
 namespace tide {
 namespace {
 namespace fs = std::filesystem;
 
-class Parser {
+// The scene-level structure (includes, ids and references), the BSDFs and the shapes; values,
+// documents and property bookkeeping come from XmlReader, the sensor, emitters and textures
+// from mitsuba_objects.h.
+class Parser : public XmlReader {
   public:
     Parser(const std::string& path, const std::map<std::string, std::string>& defines)
-        : path_(path), defines_(defines) {}
+        : XmlReader(path, defines) {}
 
     Scene parse() {
-        std::ifstream f(path_);
-        std::stringstream ss;
-        ss << f.rdbuf();
-        text_ = ss.str();
-        pugi::xml_parse_result ok = doc_.load_buffer(text_.data(), text_.size());
-        if (!ok) throw Error(where(ok.offset) + ": XML error: " + ok.description());
-        pugi::xml_node root = doc_.child("scene");
-        if (!root) throw Error(path_ + ": no <scene> element");
+        pugi::xml_node root = load(path_);
+        if (std::string(root.name()) != "scene") throw Error(path_ + ": no <scene> element");
         if (!root.attribute("version")) throw fail(root, "the version attribute is missing");
-        if (std::atoi(root.attribute("version").value()) < 2) upgrade(root);
-        for (pugi::xml_node n : root.children("default"))
-            if (!defines_.count(n.attribute("name").value()))
-                params_[n.attribute("name").value()] = n.attribute("value").value();
-        for (const auto& [k, v] : defines_) params_[k] = v;
-        for (pugi::xml_node n : root.children()) {
-            if (n.type() != pugi::node_element) continue;
-            std::string tag = n.name();
-            if (tag == "default") continue;
-            if (tag == "integrator")
-                integrator(n);
-            else if (tag == "sensor")
-                sensor(n);
-            else if (tag == "shape")
-                shape(n);
-            else if (tag == "bsdf")
-                bsdf(n);  // with an id, for later references
-            else
-                throw fail(n, "unsupported element <" + tag + ">");
-        }
-        if (scene_.triangles.empty()) throw Error(path_ + ": the scene has no shapes");
+        std::error_code ec;
+        including_.push_back(fs::weakly_canonical(path_, ec).string());
+        for (pugi::xml_node c : root.children()) scene_child(c);
+        if (scene_.triangles.empty() && scene_.spheres.empty())
+            throw Error(path_ + ": the scene has no shapes");
         scene_.name = fs::path(path_).filename().string();
         return scene_;
     }
 
   private:
-    // Scenes older than Mitsuba 2 name parameters in camelCase (maxDepth, toWorld, intIOR):
-    // renamed to snake_case as Mitsuba 3's upgrade does (a lower-case letter or digit followed
-    // by an upper-case one gets an underscore, then everything is lower-cased).
-    static void upgrade(pugi::xml_node n) {
-        for (pugi::xml_node c : n.children()) {
-            if (c.type() != pugi::node_element) continue;
-            if (pugi::xml_attribute a = c.attribute("name")) {
-                std::string v = a.value(), out;
-                for (size_t i = 0; i < v.size(); ++i) {
-                    bool boundary = i > 0 && std::isupper(static_cast<unsigned char>(v[i])) &&
-                                    (std::islower(static_cast<unsigned char>(v[i - 1])) ||
-                                     std::isdigit(static_cast<unsigned char>(v[i - 1])));
-                    if (boundary) out += '_';
-                    out += static_cast<char>(std::tolower(static_cast<unsigned char>(v[i])));
-                }
-                a.set_value(out.c_str());
-            }
-            upgrade(c);
+    void scene_child(pugi::xml_node n) {
+        if (n.type() != pugi::node_element) return;
+        std::string tag = n.name();
+        if (tag == "default") return;  // collected by load()
+        if (tag == "include") {
+            include(n);
+        } else if (tag == "integrator") {
+            integrator(n);
+        } else if (tag == "sensor") {
+            if (sensors_++) throw fail(n, "a second <sensor> (Tide renders one)");
+            read_sensor(*this, n, scene_);
+        } else if (tag == "shape") {
+            shape(n);
+            check_read(n);
+        } else if (tag == "bsdf") {
+            bsdf(n);  // with an id, for later references
+        } else if (tag == "texture") {
+            if (!n.attribute("id")) throw fail(n, "a texture outside a bsdf needs an id");
+            define_texture(n);
+        } else if (tag == "emitter") {
+            if (attr(n, "type") == "area") throw fail(n, "an area emitter belongs in a <shape>");
+            read_emitter(*this, n, scene_);
+        } else {
+            throw fail(n, "unsupported element <" + tag + ">");
         }
     }
 
-    std::string where(ptrdiff_t offset) const {
-        int line = 1;
-        for (ptrdiff_t i = 0; i < offset && i < static_cast<ptrdiff_t>(text_.size()); ++i)
-            line += text_[i] == '\n';
-        return path_ + ":" + std::to_string(line);
-    }
-    Error fail(pugi::xml_node n, const std::string& what) const {
-        std::string type = n.attribute("type").value();
-        return Error(where(n.offset_debug()) + ": <" + n.name() +
-                     (type.empty() ? "" : " type=\"" + type + "\"") + ">: " + what);
-    }
-    // An attribute's value with $name substituted.
-    std::string attr(pugi::xml_node n, const char* name) const {
-        std::string v = n.attribute(name).value(), out;
-        for (size_t i = 0; i < v.size(); ++i) {
-            if (v[i] != '$') {
-                out += v[i];
-                continue;
+    // <include filename>: the included file's <scene> children (or its root element) take the
+    // include's place. The file is found relative to the including file, else to the scene
+    // file (Mitsuba's resolver); a file that includes itself, directly or not, is an error.
+    void include(pugi::xml_node n) {
+        std::string name = attr(n, "filename");
+        if (name.empty()) throw fail(n, "the filename attribute is missing");
+        for (pugi::xml_attribute a : n.attributes())
+            if (std::string(a.name()) != "filename")
+                throw fail(n, std::string("unsupported attribute ") + a.name());
+        std::string file = resolve(n, name);
+        if (file.empty()) throw fail(n, "included file " + name + " not found");
+        std::error_code ec;
+        std::string canon = fs::weakly_canonical(file, ec).string();
+        for (const std::string& f : including_)
+            if (f == canon) {
+                std::string chain;
+                for (const std::string& g : including_) chain += g + " -> ";
+                throw fail(n, "include cycle: " + chain + canon);
             }
-            size_t j = i + 1;
-            while (j < v.size() && (std::isalnum(static_cast<unsigned char>(v[j])) || v[j] == '_'))
-                ++j;
-            std::string key = v.substr(i + 1, j - i - 1);
-            auto it = params_.find(key);
-            if (it == params_.end()) throw fail(n, "$" + key + " has no <default> and no -D value");
-            out += it->second;
-            i = j - 1;
+        pugi::xml_node root = load(file, n);
+        including_.push_back(canon);
+        if (std::string(root.name()) == "scene") {
+            for (pugi::xml_node c : root.children()) scene_child(c);
+        } else {
+            scene_child(root);
         }
-        return out;
-    }
-    std::vector<float> numbers(pugi::xml_node n, const std::string& text) const {
-        std::vector<float> out;
-        std::string t = text;
-        for (char& c : t)
-            if (c == ',') c = ' ';
-        std::istringstream in(t);
-        std::string tok;
-        while (in >> tok) {
-            char* end = nullptr;
-            float v = std::strtof(tok.c_str(), &end);
-            if (end == tok.c_str() || *end != '\0' || !std::isfinite(v))
-                throw fail(n, "'" + tok + "' is not a finite number");
-            out.push_back(v);
-        }
-        return out;
-    }
-    float one_number(pugi::xml_node n, const std::string& text, const char* what) const {
-        std::vector<float> v = numbers(n, text);
-        if (v.size() != 1) throw fail(n, std::string(what) + ": one number expected");
-        return v[0];
-    }
-    // Child property <type name="..." value="..."/> of n, or nullptr.
-    pugi::xml_node prop(pugi::xml_node n, const char* name) const {
-        for (pugi::xml_node c : n.children())
-            if (c.type() == pugi::node_element && std::string(c.attribute("name").value()) == name)
-                return c;
-        return pugi::xml_node();
-    }
-    float get_float(pugi::xml_node n, const char* name, float def) const {
-        pugi::xml_node p = prop(n, name);
-        if (!p) return def;
-        std::string t = p.name();
-        if (t != "float" && t != "integer") throw fail(p, std::string(name) + " must be a float");
-        return one_number(p, attr(p, "value"), name);
-    }
-    int get_int(pugi::xml_node n, const char* name, int def) const {
-        pugi::xml_node p = prop(n, name);
-        if (!p) return def;
-        if (std::string(p.name()) != "integer")
-            throw fail(p, std::string(name) + " must be an integer");
-        std::string v = attr(p, "value");
-        char* end = nullptr;
-        long x = std::strtol(v.c_str(), &end, 10);
-        if (end == v.c_str() || *end) throw fail(p, "'" + v + "' is not an integer");
-        return static_cast<int>(x);
-    }
-    std::string get_string(pugi::xml_node n, const char* name, const std::string& def) const {
-        pugi::xml_node p = prop(n, name);
-        if (!p) return def;
-        if (std::string(p.name()) != "string")
-            throw fail(p, std::string(name) + " must be a string");
-        return attr(p, "value");
-    }
-    bool get_bool(pugi::xml_node n, const char* name, bool def) const {
-        pugi::xml_node p = prop(n, name);
-        if (!p) return def;
-        std::string v = attr(p, "value");
-        if (std::string(p.name()) != "boolean" || (v != "true" && v != "false"))
-            throw fail(p, std::string(name) + " must be a boolean true or false");
-        return v == "true";
-    }
-    glm::vec3 get_rgb(pugi::xml_node n, const char* name, glm::vec3 def) const {
-        pugi::xml_node p = prop(n, name);
-        if (!p) return def;
-        std::string t = p.name();
-        if (t != "rgb" && t != "spectrum" && t != "float")
-            throw fail(p, std::string(name) + " must be rgb, spectrum or float");
-        std::string value = attr(p, "value");
-        if (t == "spectrum" && value.find(':') != std::string::npos)
-            throw fail(p,
-                       "wavelength:value spectra are not supported yet (give a constant or rgb)");
-        std::vector<float> v = numbers(p, value);
-        if (v.size() == 1) return glm::vec3(v[0]);
-        if (v.size() == 3 && t == "rgb") return glm::vec3(v[0], v[1], v[2]);
-        throw fail(p, std::string(name) + ": 1 or 3 numbers expected");
-    }
-    glm::vec3 xyz(pugi::xml_node n, float def) const {
-        if (n.attribute("value")) {
-            std::vector<float> v = numbers(n, attr(n, "value"));
-            if (v.size() == 1) return glm::vec3(v[0]);
-            if (v.size() == 3) return glm::vec3(v[0], v[1], v[2]);
-            throw fail(n, "1 or 3 numbers expected");
-        }
-        glm::vec3 out(def);
-        const char* names[] = {"x", "y", "z"};
-        for (int k = 0; k < 3; ++k)
-            if (n.attribute(names[k])) out[k] = one_number(n, attr(n, names[k]), names[k]);
-        return out;
-    }
-    glm::mat4 transform(pugi::xml_node n) const {
-        pugi::xml_node t = prop(n, "to_world");
-        glm::mat4 m(1.0f);
-        if (!t) return m;
-        if (std::string(t.name()) != "transform") throw fail(t, "to_world must be a <transform>");
-        for (pugi::xml_node op : t.children()) {
-            if (op.type() != pugi::node_element) continue;
-            std::string o = op.name();
-            glm::mat4 a(1.0f);
-            if (o == "translate") {
-                a = glm::translate(glm::mat4(1.0f), xyz(op, 0.0f));
-            } else if (o == "scale") {
-                a = glm::scale(glm::mat4(1.0f), xyz(op, 1.0f));
-            } else if (o == "rotate") {
-                glm::vec3 axis = xyz(op, 0.0f);
-                float angle = one_number(op, attr(op, "angle"), "angle");
-                if (glm::length(axis) == 0.0f) throw fail(op, "rotation axis is zero");
-                a = glm::rotate(glm::mat4(1.0f), glm::radians(angle), glm::normalize(axis));
-            } else if (o == "matrix") {
-                std::vector<float> v = numbers(op, attr(op, "value"));
-                if (v.size() != 16) throw fail(op, "16 numbers expected");
-                for (int r = 0; r < 4; ++r)
-                    for (int c = 0; c < 4; ++c) a[c][r] = v[4 * r + c];  // row-major in the file
-            } else if (o == "lookat") {
-                glm::vec3 origin = vec_attr(op, "origin"), target = vec_attr(op, "target");
-                glm::vec3 up = op.attribute("up") ? vec_attr(op, "up") : glm::vec3(0, 1, 0);
-                glm::vec3 dir = glm::normalize(target - origin);
-                glm::vec3 left = glm::cross(up, dir);
-                if (glm::length(left) == 0.0f)
-                    throw fail(op, "up is parallel to the view direction");
-                left = glm::normalize(left);
-                glm::vec3 new_up = glm::cross(dir, left);
-                a = glm::mat4(glm::vec4(left, 0), glm::vec4(new_up, 0), glm::vec4(dir, 0),
-                              glm::vec4(origin, 1));
-            } else {
-                throw fail(op, "unsupported transform <" + o + ">");
-            }
-            m = a * m;  // document order: later operations apply after earlier ones
-        }
-        return m;
-    }
-    glm::vec3 vec_attr(pugi::xml_node n, const char* name) const {
-        std::vector<float> v = numbers(n, attr(n, name));
-        if (v.size() != 3) throw fail(n, std::string(name) + ": 3 numbers expected");
-        return glm::vec3(v[0], v[1], v[2]);
+        including_.pop_back();
     }
 
     void integrator(pugi::xml_node n) {
@@ -251,75 +99,79 @@ class Parser {
         if (md < -1 || rr < 0) throw fail(n, "max_depth must be >= -1 and rr_depth >= 0");
         scene_.max_depth = md == -1 ? UINT32_MAX : static_cast<uint32_t>(md);
         scene_.rr_depth = static_cast<uint32_t>(rr);
+        check_read(n);
     }
 
-    void sensor(pugi::xml_node n) {
-        if (attr(n, "type") != "perspective")
-            throw fail(n, "unsupported sensor (perspective only)");
-        for (pugi::xml_node c : n.children()) {
-            std::string tag = c.name();
-            if (tag == "film") {
-                if (attr(c, "type") != "hdrfilm") throw fail(c, "unsupported film (hdrfilm only)");
-                scene_.width = get_int(c, "width", 768);
-                scene_.height = get_int(c, "height", 576);
-                for (pugi::xml_node f : c.children("rfilter")) {
-                    std::string ft = attr(f, "type");
-                    if (ft == "gaussian") {
-                        float sd = get_float(f, "stddev", 0.5f);
-                        if (!(sd > 0.0f && sd <= 16.0f)) throw fail(f, "stddev must be in (0, 16]");
-                        scene_.camera.filter_stddev = sd;
-                    } else if (ft != "box") {
-                        throw fail(f, "unsupported rfilter (box, gaussian)");
-                    }
-                }
-                if (scene_.width <= 0 || scene_.height <= 0 || scene_.width > 65536 ||
-                    scene_.height > 65536)
-                    throw fail(c, "width and height must be 1 .. 65536");
-            } else if (tag == "sampler") {
-                int spp = get_int(c, "sample_count", 4);
-                if (spp <= 0) throw fail(c, "sample_count must be positive");
-                scene_.spp = static_cast<uint32_t>(spp);
-                if (prop(c, "seed")) scene_.seed = get_int(c, "seed", 0);
-            }
+    // Ids name bsdfs and textures in one namespace, as in Mitsuba.
+    void define_id(pugi::xml_node n) {
+        std::string id = attr(n, "id");
+        if (!ids_.insert(id).second) throw fail(n, "id '" + id + "' is defined twice");
+    }
+
+    // A texture read and kept by id; it enters Scene::textures when first used.
+    void define_texture(pugi::xml_node n) {
+        define_id(n);
+        textures_[attr(n, "id")] = {read_texture(*this, n), -1};
+    }
+
+    int32_t use_texture(const std::string& id) {
+        Texture& t = textures_.at(id);
+        if (t.index < 0) {
+            t.index = static_cast<int32_t>(scene_.textures.size());
+            scene_.textures.push_back(t.tex);
         }
-        float fov = get_float(n, "fov", 39.3077f);
-        std::string axis = get_string(n, "fov_axis", "x");
-        if (!(fov > 0.0f && fov < 180.0f)) throw fail(n, "fov must be in (0, 180) degrees");
-        if (axis != "x" && axis != "y") throw fail(prop(n, "fov_axis"), "fov_axis must be x or y");
-        float aspect = float(scene_.width) / float(scene_.height);
-        scene_.camera.vfov_deg =
-            axis == "y"
-                ? fov
-                : glm::degrees(2.0f * std::atan(std::tan(glm::radians(fov) * 0.5f) / aspect));
-        float near = get_float(n, "near_clip", 1e-2f), far = get_float(n, "far_clip", 1e4f);
-        if (!(near > 0.0f && far > near))
-            throw fail(n, "near_clip must be positive and smaller than far_clip");
-        scene_.camera.near_clip = near;
-        scene_.camera.far_clip = far;
-        glm::mat4 m = transform(n);
-        glm::vec3 pos(m * glm::vec4(0, 0, 0, 1)), dir(m * glm::vec4(0, 0, 1, 0)),
-            up(m * glm::vec4(0, 1, 0, 0));
-        scene_.camera.position = pos;
-        scene_.camera.target = pos + glm::normalize(dir);
-        scene_.camera.up = glm::normalize(up);
+        return t.index;
+    }
+
+    // A BSDF colour that may be textured: a nested <texture name=...>, a <ref name=... id=...>
+    // to a texture, or a colour. For a texture, `tex` is its index and the colour returned is
+    // the texture's maximum per channel (which the energy checks use).
+    glm::vec3 texturable(pugi::xml_node n, const char* name, glm::vec3 def, int32_t& tex) {
+        pugi::xml_node p = prop(n, name);
+        std::string tag = p ? p.name() : "";
+        if (tag != "texture" && tag != "ref") return get_rgb(n, name, def);
+        std::string id = attr(p, "id");
+        if (tag == "ref") {
+            if (!textures_.count(id)) throw fail(p, "no texture with id '" + id + "'");
+            tex = use_texture(id);
+            return texture_max(textures_[id].tex);
+        }
+        SceneTexture t = read_texture(*this, p);
+        if (p.attribute("id")) {  // nested, and named for later references too
+            define_id(p);
+            textures_[id] = {t, -1};
+            tex = use_texture(id);
+        } else {
+            tex = static_cast<int32_t>(scene_.textures.size());
+            scene_.textures.push_back(t);
+        }
+        return texture_max(t);
     }
 
     SceneMaterial bsdf(pugi::xml_node n) {
         std::string type = attr(n, "type");
         SceneMaterial m;
         std::string name = n.attribute("id") ? attr(n, "id") : type;
+        if (n.attribute("id")) define_id(n);
         if (type == "twosided") {
             pugi::xml_node inner = n.child("bsdf");
             if (!inner) throw fail(n, "twosided needs a nested <bsdf>");
+            mark_read(inner);
             m = bsdf(inner);
         } else if (type == "diffuse") {
-            m = lambert(name, get_rgb(n, "reflectance", glm::vec3(0.5f)));
+            int32_t tex = -1;
+            m = lambert(name, texturable(n, "reflectance", glm::vec3(0.5f), tex));
+            m.albedo_tex = tex;
         } else if (type == "conductor") {
+            int32_t tex = -1;
+            glm::vec3 ks = texturable(n, "specular_reflectance", glm::vec3(1.0f), tex);
             if (prop(n, "material")) {  // a mirror tinted by the metal's normal reflectance
-                m = mirror(name, metal_named(n).f0);
+                if (tex >= 0) throw fail(n, "a texture cannot scale a named material yet");
+                m = mirror(name, metal_named(n).f0 * ks);
             } else {
-                m = mirror(name, get_rgb(n, "specular_reflectance", glm::vec3(1.0f)));
+                m = mirror(name, ks);
             }
+            m.specular_tex = tex;
         } else if (type == "roughconductor") {
             std::string dist = get_string(n, "distribution", "beckmann");
             if (dist != "beckmann" && dist != "ggx")
@@ -333,24 +185,37 @@ class Parser {
             if (!(ii > 0.0f && ei > 0.0f)) throw fail(n, "indices of refraction must be positive");
             m = dielectric(name, ii / ei);
         } else if (type == "plastic" || type == "roughplastic") {
-            glm::vec3 kd = get_rgb(n, "diffuse_reflectance", glm::vec3(0.5f));
-            float ior = get_float(n, "int_ior", 1.49f) / get_float(n, "ext_ior", 1.000277f);
-            m = type == "plastic" ? plastic(name, kd, ior)
-                                  : rough_plastic(name, kd, ior, get_float(n, "alpha", 0.1f));
+            int32_t tex = -1;
+            glm::vec3 kd = texturable(n, "diffuse_reflectance", glm::vec3(0.5f), tex);
+            float ii = get_float(n, "int_ior", 1.49f), ei = get_float(n, "ext_ior", 1.000277f);
+            if (!(ii > 0.0f && ei > 0.0f)) throw fail(n, "indices of refraction must be positive");
+            float alpha = type == "plastic" ? 0.1f : get_float(n, "alpha", 0.1f);
+            if (!(alpha > 0.0f)) throw fail(n, "alpha must be positive");
+            m = type == "plastic" ? plastic(name, kd, ii / ei)
+                                  : rough_plastic(name, kd, ii / ei, alpha);
+            m.albedo_tex = tex;
         } else if (type == "phong") {
-            glm::vec3 kd = get_rgb(n, "diffuse_reflectance", glm::vec3(0.5f));
-            glm::vec3 ks = get_rgb(n, "specular_reflectance", glm::vec3(0.2f));
-            glm::vec3 sum = kd + ks;
+            int32_t kd_tex = -1, ks_tex = -1;
+            glm::vec3 kd = texturable(n, "diffuse_reflectance", glm::vec3(0.5f), kd_tex);
+            glm::vec3 ks = texturable(n, "specular_reflectance", glm::vec3(0.2f), ks_tex);
+            glm::vec3 sum = kd + ks;  // texture maxima: conservative
             if (glm::max(sum.r, glm::max(sum.g, sum.b)) > 1.0f + 1e-6f)
                 throw fail(n, "diffuse_reflectance + specular_reflectance above 1 creates energy");
-            m = phong(name, kd, ks, get_float(n, "exponent", 30.0f));
+            float e = get_float(n, "exponent", 30.0f);
+            if (!(e > 0.0f)) throw fail(n, "exponent must be positive");
+            m = phong(name, kd, ks, e);
+            m.albedo_tex = kd_tex;
+            m.specular_tex = ks_tex;
         } else if (type == "blinnphong") {
-            m = blinn_phong(name, metal_named(n), get_float(n, "exponent", 50.0f));
+            float e = get_float(n, "exponent", 50.0f);
+            if (!(e > 0.0f)) throw fail(n, "exponent must be positive");
+            m = blinn_phong(name, metal_named(n), e);
         } else {
             throw fail(n, "unsupported bsdf");
         }
         if (glm::max(m.albedo.r, glm::max(m.albedo.g, m.albedo.b)) > 1.0f)
             throw fail(n, "reflectance above 1 creates energy");
+        check_read(n);
         if (n.attribute("id")) bsdfs_[attr(n, "id")] = m;
         return m;
     }
@@ -369,8 +234,71 @@ class Parser {
         }
     }
 
+    // The material of a shape: its one nested or referenced bsdf (else Mitsuba's default, a
+    // diffuse 0.5) with the radiance of its nested area emitter, if any.
+    SceneMaterial shape_material(pugi::xml_node n) {
+        SceneMaterial mat = lambert("default", glm::vec3(0.5f));
+        bool have_bsdf = false, have_emitter = false;
+        for (pugi::xml_node c : n.children()) {
+            std::string tag = c.name();
+            if (tag == "bsdf" || tag == "ref") {
+                if (have_bsdf) throw fail(c, "a second bsdf for one shape");
+                have_bsdf = true;
+                mark_read(c);
+                if (tag == "bsdf") {
+                    mat = bsdf(c);
+                } else {
+                    auto it = bsdfs_.find(attr(c, "id"));
+                    if (textures_.count(attr(c, "id")))
+                        throw fail(c, "'" + attr(c, "id") + "' is a texture, not a bsdf");
+                    if (it == bsdfs_.end())
+                        throw fail(c, "no bsdf with id '" + attr(c, "id") + "'");
+                    mat = it->second;
+                }
+            } else if (tag == "emitter") {
+                if (have_emitter) throw fail(c, "a second emitter for one shape");
+                have_emitter = true;
+                mark_read(c);
+                if (attr(c, "type") != "area")
+                    throw fail(c, "unsupported emitter on a shape (area only)");
+                mat.emission = get_rgb(c, "radiance", glm::vec3(1.0f), ColorUse::Emission);
+                check_read(c);
+            }
+        }
+        return mat;
+    }
+
+    // <shape type="sphere">: center, radius, then to_world, which may translate, rotate and
+    // scale uniformly (as in Mitsuba). Tide's spheres have no frame of their own, so a rotation
+    // is only allowed while nothing shows it (no texture).
+    void sphere(pugi::xml_node n) {
+        glm::vec3 center = get_point(n, "center", glm::vec3(0.0f));
+        float radius = get_float(n, "radius", 1.0f);
+        if (!(radius > 0.0f)) throw fail(prop(n, "radius"), "radius must be positive");
+        glm::mat4 m = transform(n);
+        glm::mat3 linear(m);
+        float s = similarity_scale(linear);
+        if (s == 0.0f)
+            throw fail(prop(n, "to_world"),
+                       "a sphere's to_world may translate, rotate and scale uniformly; "
+                       "non-uniform scale and shear are not allowed");
+        if (s < 0.0f) throw fail(prop(n, "to_world"), "a sphere's to_world must not mirror");
+        bool flip = get_bool(n, "flip_normals", false);
+        SceneMaterial mat = shape_material(n);
+        if ((mat.albedo_tex >= 0 || mat.specular_tex >= 0) && !is_identity(linear / s))
+            throw fail(prop(n, "to_world"),
+                       "a rotated sphere with a texture (Tide's sphere texture frame is fixed)");
+        SceneSphere sp;
+        sp.center = glm::vec3(m * glm::vec4(center, 1.0f));
+        sp.radius = radius * s;
+        sp.flip_normals = flip;
+        sp.material = scene_.add_material(mat);
+        scene_.spheres.push_back(sp);
+    }
+
     void shape(pugi::xml_node n) {
         std::string type = attr(n, "type");
+        if (type == "sphere") return sphere(n);  // analytic, not triangles
         std::vector<Triangle> tris;
         auto quad = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
             tris.push_back({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z});
@@ -406,24 +334,7 @@ class Parser {
         }
         glm::mat4 m = transform(n);
         bool flip = get_bool(n, "flip_normals", false);
-        SceneMaterial mat = lambert("default", glm::vec3(0.5f));
-        for (pugi::xml_node c : n.children()) {
-            std::string tag = c.name();
-            if (tag == "bsdf") {
-                mat = bsdf(c);
-            } else if (tag == "ref") {
-                auto it = bsdfs_.find(attr(c, "id"));
-                if (it == bsdfs_.end()) throw fail(c, "no bsdf with id '" + attr(c, "id") + "'");
-                mat = it->second;
-            }
-        }
-        for (pugi::xml_node c : n.children("emitter")) {
-            if (attr(c, "type") != "area")
-                throw fail(c, "unsupported emitter on a shape (area only)");
-            mat.emission = get_rgb(c, "radiance", glm::vec3(1.0f));
-            if (glm::min(mat.emission.r, glm::min(mat.emission.g, mat.emission.b)) < 0.0f)
-                throw fail(c, "negative radiance");
-        }
+        SceneMaterial mat = shape_material(n);
         uint32_t mi = scene_.add_material(mat);
         bool mirror_m = glm::determinant(m) < 0.0f;  // a mirroring transform flips the winding
         for (Triangle t : tris) {
@@ -435,10 +346,15 @@ class Parser {
         }
     }
 
-    std::string path_, text_;
-    std::map<std::string, std::string> defines_, params_;
+    struct Texture {
+        SceneTexture tex;
+        int32_t index = -1;  // in Scene::textures, once used
+    };
     std::map<std::string, SceneMaterial> bsdfs_;
-    pugi::xml_document doc_;
+    std::map<std::string, Texture> textures_;
+    std::set<std::string> ids_;
+    std::vector<std::string> including_;  // canonical paths of the files being read
+    int sensors_ = 0;
     Scene scene_;
 };
 }  // namespace

@@ -1,22 +1,36 @@
-// Mitsuba 3 scene XML, the subset Tide renders so far (the rest is an error naming file, line
-// and element):
-//   <scene version>, <default name value>, $name substitution (-D name=value on the command
-//   line wins over <default>), id/ref for bsdfs;
-//   <integrator type="path"> max_depth, rr_depth; <sensor type="perspective"> fov, fov_axis
-//   (x or y), to_world; nested <film type="hdrfilm"> width, height, <rfilter> box or gaussian
-//   (stddev; sampled by filter importance, truncated at 4 sigma) and <sampler>
-//   sample_count, seed;
-//   <scene version> below 2 upgraded (camelCase names to snake_case, as Mitsuba 3 does);
-//   <shape> obj (filename), rectangle, disk (a 64-triangle fan), cube with to_world, flip_normals,
-//   a nested or referenced bsdf and a nested <emitter type="area"> radiance; <bsdf> diffuse
-//   (reflectance), conductor (a mirror tinted by specular_reflectance or by the named material's
-//   normal-incidence reflectance), roughconductor (distribution beckmann or ggx, alpha or
-//   alpha_u/alpha_v, material), dielectric (int_ior, ext_ior), plastic (diffuse_reflectance,
-//   int_ior), roughplastic
-//   (+ alpha), twosided (Tide's opaque models are two-sided already), and Tide's own phong
-//   (diffuse_reflectance, specular_reflectance, exponent) and blinnphong (material, exponent);
-//   values float, integer, boolean, string, point, vector, rgb, spectrum (a constant);
-//   <transform> translate, scale, rotate, matrix, lookat, composed in document order.
+// Mitsuba 3 scene XML, the subset Tide renders. Anything else is an error naming file, line and
+// element: unsupported elements, and every property an element does not read (a warning
+// instead, for the few whose omission cannot change the image: mitsuba_ignored.cpp).
+//   Structure: <scene version> (below 2: camelCase names upgraded to snake_case, as Mitsuba 3
+//   does), <default name value> and $name (-D name=value wins), <include filename> (relative
+//   to the including file, else to the scene file; its <scene>'s children are inserted; cycles
+//   are errors), ids and <ref> for bsdfs and textures.
+//   Values: float, integer, boolean, string, point and vector (x/y/z or value="x, y, z"), rgb,
+//   spectrum (a constant, or wavelength:value pairs integrated against the CIE 1931 curves as
+//   Mitsuba's RGB variants do: spectrum.h); NaN and infinity are errors everywhere.
+//   <transform>: translate, scale, rotate, matrix, lookat, composed in document order.
+//   <integrator type="path"> max_depth, rr_depth.
+//   <sensor type="perspective"> fov, fov_axis (x or y), to_world, near_clip, far_clip; nested
+//   <film type="hdrfilm"> width, height, crop_offset_x/y, crop_width/height (the image is the
+//   window, rays those of the full film), <rfilter> box or gaussian (stddev; sampled by filter
+//   importance, truncated at 4 sigma); <sampler> sample_count, seed (other sampler types warn:
+//   Tide draws independent samples).
+//   <shape> obj (filename), rectangle, disk (a 64-triangle fan), cube, sphere (center, radius;
+//   to_world may translate, rotate, scale uniformly) with to_world, flip_normals, one nested or
+//   referenced bsdf and a nested <emitter type="area"> radiance.
+//   <bsdf> diffuse (reflectance), conductor (a mirror tinted by specular_reflectance, times the
+//   named material's normal-incidence reflectance), roughconductor (distribution beckmann or
+//   ggx, alpha or alpha_u/alpha_v, material), dielectric (int_ior, ext_ior), plastic
+//   (diffuse_reflectance, int_ior, ext_ior), roughplastic (+ alpha), twosided (Tide's opaque
+//   models are two-sided already), and Tide's own phong (diffuse_reflectance,
+//   specular_reflectance, exponent) and blinnphong (material, exponent). Reflectances must lie
+//   in [0, 1] (phong's two together too).
+//   <texture> bitmap (filename, raw, filter_type bilinear or nearest, wrap_mode repeat or clamp,
+//   to_uv) and checkerboard (color0, color1, to_uv), nested in a bsdf or by id and <ref>, for
+//   diffuse reflectance, diffuse_reflectance (plastic, roughplastic, phong) and
+//   specular_reflectance (phong, conductor) only.
+//   Scene-level <emitter> point (position or to_world, intensity), constant (radiance), envmap
+//   (filename, scale, to_world: a rotation); one environment at most.
 #pragma once
 #include <map>
 #include <string>

@@ -1,0 +1,93 @@
+// Scene-level emitters: point lights and the environment (constant or envmap), and the matrix
+// helpers that check what a transform may do.
+#include <cmath>
+
+#include "scene/mitsuba_objects.h"
+#include "scene/texture_io.h"
+
+namespace tide {
+float similarity_scale(const glm::mat3& m) {
+    float s2 = (glm::dot(m[0], m[0]) + glm::dot(m[1], m[1]) + glm::dot(m[2], m[2])) / 3.0f;
+    if (!(s2 > 0.0f) || !std::isfinite(s2)) return 0.0f;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            if (std::fabs(glm::dot(m[i], m[j]) - (i == j ? s2 : 0.0f)) > 1e-5f * s2) return 0.0f;
+    float s = std::sqrt(s2);
+    return glm::determinant(m) < 0.0f ? -s : s;
+}
+
+bool is_identity(const glm::mat3& m) {
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r)
+            if (std::fabs(m[c][r] - (c == r ? 1.0f : 0.0f)) > 1e-5f) return false;
+    return true;
+}
+
+namespace {
+void set_environment(const XmlReader& x, pugi::xml_node n, Scene& s) {
+    if (s.environment.present)
+        throw x.fail(n, "a second environment emitter (constant or envmap): Tide renders one");
+    s.environment.present = true;
+}
+
+// envmap: a latitude-longitude image, linear (integer images are sRGB-decoded, as Mitsuba
+// does), times scale, turned by the rotation of to_world. Translation and a uniform scale of
+// to_world change nothing for light from infinitely far; anything else would distort it.
+void read_envmap(const XmlReader& x, pugi::xml_node n, Scene& s) {
+    std::string name = x.get_string(n, "filename", "");
+    if (name.empty()) throw x.fail(n, "filename is missing");
+    std::string file = x.resolve(n, name);
+    if (file.empty()) throw x.fail(x.prop(n, "filename"), "image file " + name + " not found");
+    LinearImage img;
+    try {
+        img = read_linear_image(file, false);
+    } catch (const Error& e) {
+        throw x.fail(x.prop(n, "filename"), e.what());
+    }
+    for (float v : img.rgb)
+        if (v < 0.0f) throw x.fail(x.prop(n, "filename"), file + ": negative radiance in the map");
+    float scale = x.get_float(n, "scale", 1.0f);
+    if (!(scale >= 0.0f)) throw x.fail(x.prop(n, "scale"), "scale must be >= 0");
+    glm::mat3 r(x.transform(n));
+    float k = similarity_scale(r);
+    if (k <= 0.0f)
+        throw x.fail(x.prop(n, "to_world"),
+                     "an envmap's to_world must be a rotation (no mirror, shear or "
+                     "non-uniform scale)");
+    set_environment(x, n, s);
+    SceneTexture t;
+    t.kind = SceneTexture::Bitmap;
+    t.name = name;
+    t.width = img.width;
+    t.height = img.height;
+    t.rgb = std::move(img.rgb);
+    s.environment.texture = static_cast<int32_t>(s.textures.size());
+    s.textures.push_back(std::move(t));
+    s.environment.scale = scale;
+    s.environment.to_world = glm::mat4(r / k);
+}
+}  // namespace
+
+void read_emitter(const XmlReader& x, pugi::xml_node n, Scene& s) {
+    std::string type = x.attr(n, "type");
+    if (type == "point") {
+        // Mitsuba: the position, or the translation of to_world; not both.
+        PointLight l;
+        if (x.prop(n, "position") && x.prop(n, "to_world"))
+            throw x.fail(n, "give position or to_world, not both");
+        l.position = x.prop(n, "position") ? x.get_point(n, "position", glm::vec3(0.0f))
+                                           : glm::vec3(x.transform(n)[3]);
+        l.intensity = x.get_rgb(n, "intensity", glm::vec3(1.0f), ColorUse::Emission);
+        s.point_lights.push_back(l);
+    } else if (type == "constant") {
+        glm::vec3 radiance = x.get_rgb(n, "radiance", glm::vec3(1.0f), ColorUse::Emission);
+        set_environment(x, n, s);
+        s.environment.radiance = radiance;
+    } else if (type == "envmap") {
+        read_envmap(x, n, s);
+    } else {
+        throw x.fail(n, "unsupported emitter (point, constant, envmap; area inside a shape)");
+    }
+    x.check_read(n);
+}
+}  // namespace tide

@@ -1,0 +1,28 @@
+// Mitsuba scene objects that stand on their own, read into Tide's scene description: the
+// sensor (with its film, filter and sampler), scene-level emitters and textures. Each reads
+// its element completely and reports what it does not support (XmlReader::check_read).
+#pragma once
+#include <pugixml.hpp>
+
+#include "scene/mitsuba_xml.h"
+#include "scene/scene.h"
+
+namespace tide {
+// <sensor type="perspective"> with <film type="hdrfilm">, <rfilter> and <sampler>: camera,
+// resolution, crop window, clip distances, sample count and seed.
+void read_sensor(const XmlReader& xml, pugi::xml_node n, Scene& scene);
+
+// A scene-level <emitter>: point (Scene::point_lights), constant or envmap (Scene::environment;
+// one at most; an envmap's image goes to Scene::textures).
+void read_emitter(const XmlReader& xml, pugi::xml_node n, Scene& scene);
+
+// <texture type="bitmap"> or <texture type="checkerboard">, as a reflectance.
+SceneTexture read_texture(const XmlReader& xml, pugi::xml_node n);
+// The largest value of each channel a texture takes.
+glm::vec3 texture_max(const SceneTexture& t);
+
+// For m = s R with R a rotation: s (> 0); for m = s R times a mirror: -s; for any other m
+// (non-uniform scale, shear, singular): 0. Relative tolerance 1e-5.
+float similarity_scale(const glm::mat3& m);
+bool is_identity(const glm::mat3& m);  // within 1e-5 per entry
+}  // namespace tide

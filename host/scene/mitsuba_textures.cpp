@@ -1,0 +1,71 @@
+// Textures: bitmap (an image file) and checkerboard. Tide uses them as reflectances only, so
+// their values must lie in [0, 1].
+#include <algorithm>
+
+#include "scene/mitsuba_objects.h"
+#include "scene/texture_io.h"
+
+namespace tide {
+namespace {
+void read_bitmap(const XmlReader& x, pugi::xml_node n, SceneTexture& t) {
+    std::string name = x.get_string(n, "filename", "");
+    if (name.empty()) throw x.fail(n, "filename is missing");
+    pugi::xml_node at = x.prop(n, "filename");
+    std::string file = x.resolve(n, name);
+    if (file.empty()) throw x.fail(at, "image file " + name + " not found");
+    bool raw = x.get_bool(n, "raw", false);
+    std::string filter = x.get_string(n, "filter_type", "bilinear");
+    if (filter != "bilinear" && filter != "nearest")
+        throw x.fail(x.prop(n, "filter_type"), "filter_type must be bilinear or nearest");
+    std::string wrap = x.get_string(n, "wrap_mode", "repeat");
+    if (wrap == "mirror")
+        throw x.fail(x.prop(n, "wrap_mode"), "wrap_mode mirror is not supported yet");
+    if (wrap != "repeat" && wrap != "clamp")
+        throw x.fail(x.prop(n, "wrap_mode"), "wrap_mode must be repeat or clamp");
+    LinearImage img;
+    try {
+        img = read_linear_image(file, raw);
+    } catch (const Error& e) {
+        throw x.fail(at, e.what());
+    }
+    auto [lo, hi] = std::minmax_element(img.rgb.begin(), img.rgb.end());
+    if (*lo < 0.0f || *hi > 1.0f)
+        throw x.fail(at, file + ": texel values from " + std::to_string(*lo) + " to " +
+                             std::to_string(*hi) +
+                             "; a reflectance must lie in [0, 1] (above 1 creates energy)");
+    t.kind = SceneTexture::Bitmap;
+    t.name = name;
+    t.width = img.width;
+    t.height = img.height;
+    t.rgb = std::move(img.rgb);
+    t.nearest = filter == "nearest";
+    t.clamp = wrap == "clamp";
+}
+}  // namespace
+
+SceneTexture read_texture(const XmlReader& x, pugi::xml_node n) {
+    std::string type = x.attr(n, "type");
+    SceneTexture t;
+    if (type == "bitmap") {
+        read_bitmap(x, n, t);
+    } else if (type == "checkerboard") {
+        t.kind = SceneTexture::Checkerboard;
+        t.name = n.attribute("id") ? x.attr(n, "id") : "checkerboard";
+        t.color0 = x.get_rgb(n, "color0", glm::vec3(0.4f));
+        t.color1 = x.get_rgb(n, "color1", glm::vec3(0.2f));
+    } else {
+        throw x.fail(n, "unsupported texture (bitmap, checkerboard)");
+    }
+    t.to_uv = x.uv_transform(n);
+    x.check_read(n);
+    return t;
+}
+
+glm::vec3 texture_max(const SceneTexture& t) {
+    if (t.kind == SceneTexture::Checkerboard) return glm::max(t.color0, t.color1);
+    glm::vec3 m(0.0f);
+    for (size_t i = 0; i + 2 < t.rgb.size(); i += 3)
+        m = glm::max(m, glm::vec3(t.rgb[i], t.rgb[i + 1], t.rgb[i + 2]));
+    return m;
+}
+}  // namespace tide

@@ -1,0 +1,435 @@
+#include "scene/mitsuba_xml.h"
+
+#include <cerrno>
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
+#include <sstream>
+
+#include "scene/mitsuba_ignored.h"
+#include "scene/spectrum.h"
+
+namespace tide {
+namespace {
+namespace fs = std::filesystem;
+
+int line_at(const std::string& text, ptrdiff_t offset) {
+    int line = 1;
+    for (ptrdiff_t i = 0; i < offset && i < static_cast<ptrdiff_t>(text.size()); ++i)
+        line += text[i] == '\n';
+    return line;
+}
+
+std::string describe(pugi::xml_node n) {
+    std::string type = n.attribute("type").value();
+    return "<" + std::string(n.name()) + (type.empty() ? "" : " type=\"" + type + "\"") + ">";
+}
+
+bool is(pugi::xml_node n, const char* tag) {
+    return std::string(n.name()) == tag;
+}
+}  // namespace
+
+XmlReader::XmlReader(const std::string& path, const std::map<std::string, std::string>& defines)
+    : path_(path), defines_(defines), params_(defines) {}
+
+pugi::xml_node XmlReader::load(const std::string& file, pugi::xml_node from) {
+    std::ifstream f(file, std::ios::binary);
+    if (!f) {
+        std::string why = "cannot read " + file;
+        throw from ? fail(from, why) : Error(why);
+    }
+    std::stringstream ss;
+    ss << f.rdbuf();
+    Source& s = sources_.emplace_back();
+    s.path = file;
+    s.text = ss.str();
+    pugi::xml_parse_result ok = s.doc.load_buffer(s.text.data(), s.text.size());
+    if (!ok)
+        throw Error(file + ":" + std::to_string(line_at(s.text, ok.offset)) +
+                    ": XML error: " + ok.description());
+    by_document_[s.doc.internal_object()] = &s;
+    pugi::xml_node root = s.doc.document_element();
+    if (!root) throw Error(file + ": no root element");
+    const Source* includer = from ? source_of(from) : nullptr;
+    if (is(root, "scene") && root.attribute("version"))
+        s.old = std::atoi(root.attribute("version").value()) < 2;
+    else
+        s.old = includer && includer->old;
+    if (s.old) upgrade(s.doc);
+    if (is(root, "scene"))
+        for (pugi::xml_node d : root.children("default")) {
+            if (!d.attribute("name") || !d.attribute("value"))
+                throw fail(d, "a default needs name and value attributes");
+            params_.emplace(d.attribute("name").value(), d.attribute("value").value());
+        }
+    return root;
+}
+
+// Scenes older than Mitsuba 2 name parameters in camelCase (maxDepth, toWorld, intIOR): renamed
+// to snake_case as Mitsuba 3's upgrade does (a lower-case letter or digit followed by an
+// upper-case one gets an underscore, then everything is lower-cased). <default> names are the
+// scene's own $parameters, kept as written.
+void XmlReader::upgrade(pugi::xml_node n) {
+    for (pugi::xml_node c : n.children()) {
+        if (c.type() != pugi::node_element) continue;
+        pugi::xml_attribute a = c.attribute("name");
+        if (a && !is(c, "default")) {
+            std::string v = a.value(), out;
+            for (size_t i = 0; i < v.size(); ++i) {
+                bool boundary = i > 0 && std::isupper(static_cast<unsigned char>(v[i])) &&
+                                (std::islower(static_cast<unsigned char>(v[i - 1])) ||
+                                 std::isdigit(static_cast<unsigned char>(v[i - 1])));
+                if (boundary) out += '_';
+                out += static_cast<char>(std::tolower(static_cast<unsigned char>(v[i])));
+            }
+            a.set_value(out.c_str());
+        }
+        upgrade(c);
+    }
+}
+
+const XmlReader::Source* XmlReader::source_of(pugi::xml_node n) const {
+    auto it = by_document_.find(n.root().internal_object());
+    return it == by_document_.end() ? nullptr : it->second;
+}
+
+std::string XmlReader::where(pugi::xml_node n) const {
+    const Source* s = source_of(n);
+    if (!s) return path_;
+    return s->path + ":" + std::to_string(line_at(s->text, n.offset_debug()));
+}
+
+Error XmlReader::fail(pugi::xml_node n, const std::string& what) const {
+    return fail_in(n, n, what);
+}
+
+Error XmlReader::fail_in(pugi::xml_node at, pugi::xml_node element, const std::string& what) const {
+    return Error(where(at) + ": " + describe(element) + ": " + what);
+}
+
+void XmlReader::warn(pugi::xml_node at, pugi::xml_node element, const std::string& what) const {
+    std::fprintf(stderr, "tide: warning: %s: %s: %s\n", where(at).c_str(),
+                 describe(element).c_str(), what.c_str());
+}
+
+std::string XmlReader::attr(pugi::xml_node n, const char* name) const {
+    std::string v = n.attribute(name).value(), out;
+    for (size_t i = 0; i < v.size(); ++i) {
+        if (v[i] != '$') {
+            out += v[i];
+            continue;
+        }
+        size_t j = i + 1;
+        while (j < v.size() && (std::isalnum(static_cast<unsigned char>(v[j])) || v[j] == '_')) ++j;
+        std::string key = v.substr(i + 1, j - i - 1);
+        auto it = params_.find(key);
+        if (it == params_.end()) throw fail(n, "$" + key + " has no <default> and no -D value");
+        out += it->second;
+        i = j - 1;
+    }
+    return out;
+}
+
+std::string XmlReader::resolve(pugi::xml_node n, const std::string& file) const {
+    const Source* s = source_of(n);
+    std::error_code ec;
+    for (const std::string& base : {s ? s->path : path_, path_}) {
+        fs::path p = fs::path(base).parent_path() / file;
+        if (fs::exists(p, ec)) return p.string();
+    }
+    return "";
+}
+
+pugi::xml_node XmlReader::prop(pugi::xml_node n, const char* name) const {
+    for (pugi::xml_node c : n.children())
+        if (c.type() == pugi::node_element && std::string(c.attribute("name").value()) == name) {
+            mark_read(c);
+            return c;
+        }
+    return pugi::xml_node();
+}
+
+void XmlReader::mark_read(pugi::xml_node child) const {
+    read_.insert(child.internal_object());
+}
+
+void XmlReader::check_read(pugi::xml_node n) const {
+    for (pugi::xml_node c : n.children()) {
+        if (c.type() != pugi::node_element || read_.count(c.internal_object())) continue;
+        std::string name = c.attribute("name").value();
+        if (name.empty()) throw fail_in(c, n, "unsupported <" + std::string(c.name()) + "> here");
+        for (pugi::xml_node d : n.children())
+            if (d != c && read_.count(d.internal_object()) && name == d.attribute("name").value())
+                throw fail_in(c, n, "property '" + name + "' is given twice");
+        std::string what = "property '" + name + "' (<" + c.name() + ">)";
+        if (const IgnoredProperty* p = ignored_property(n.name(), name.c_str())) {
+            warn(c, n, what + " ignored: " + p->reason);
+            continue;
+        }
+        throw fail_in(c, n, "unsupported " + what);
+    }
+    // Ids only name objects for <ref>; Mitsuba's exporters give one to every object, so they
+    // are accepted everywhere, with a warning where the ignore list has one.
+    if (n.attribute("id"))
+        if (const IgnoredProperty* p = ignored_property(n.name(), "id"))
+            warn(n, n, std::string("id ignored: ") + p->reason);
+}
+
+std::vector<float> XmlReader::numbers(pugi::xml_node n, const std::string& text) const {
+    std::vector<float> out;
+    std::string t = text;
+    for (char& c : t)
+        if (c == ',') c = ' ';
+    std::istringstream in(t);
+    std::string tok;
+    while (in >> tok) {
+        char* end = nullptr;
+        float v = std::strtof(tok.c_str(), &end);
+        if (end == tok.c_str() || *end != '\0' || !std::isfinite(v))
+            throw fail(n, "'" + tok + "' is not a finite number");
+        out.push_back(v);
+    }
+    return out;
+}
+
+float XmlReader::one_number(pugi::xml_node n, const std::string& text, const char* what) const {
+    std::vector<float> v = numbers(n, text);
+    if (v.size() != 1) throw fail(n, std::string(what) + ": one number expected");
+    return v[0];
+}
+
+// Tide reads textures in the colour slots of BSDFs only (see the loader); anywhere else one is
+// an error that names the slot.
+void XmlReader::no_texture(pugi::xml_node p, const char* name) const {
+    if (is(p, "texture") || is(p, "ref"))
+        throw fail(p, std::string("a texture for '") + name +
+                          "' is not supported (Tide's textures: reflectance, "
+                          "diffuse_reflectance, specular_reflectance)");
+}
+
+float XmlReader::get_float(pugi::xml_node n, const char* name, float def) const {
+    pugi::xml_node p = prop(n, name);
+    if (!p) return def;
+    no_texture(p, name);
+    if (!is(p, "float") && !is(p, "integer")) throw fail(p, std::string(name) + " must be a float");
+    return one_number(p, attr(p, "value"), name);
+}
+
+int XmlReader::get_int(pugi::xml_node n, const char* name, int def) const {
+    pugi::xml_node p = prop(n, name);
+    if (!p) return def;
+    if (!is(p, "integer")) throw fail(p, std::string(name) + " must be an integer");
+    std::string v = attr(p, "value");
+    char* end = nullptr;
+    errno = 0;
+    long long x = std::strtoll(v.c_str(), &end, 10);
+    if (end == v.c_str() || *end) throw fail(p, "'" + v + "' is not an integer");
+    if (errno == ERANGE || x < INT_MIN || x > INT_MAX)
+        throw fail(p, "'" + v + "' is out of the integer range");
+    return static_cast<int>(x);
+}
+
+std::string XmlReader::get_string(pugi::xml_node n, const char* name,
+                                  const std::string& def) const {
+    pugi::xml_node p = prop(n, name);
+    if (!p) return def;
+    if (!is(p, "string")) throw fail(p, std::string(name) + " must be a string");
+    return attr(p, "value");
+}
+
+bool XmlReader::get_bool(pugi::xml_node n, const char* name, bool def) const {
+    pugi::xml_node p = prop(n, name);
+    if (!p) return def;
+    std::string v = attr(p, "value");
+    if (!is(p, "boolean") || (v != "true" && v != "false"))
+        throw fail(p, std::string(name) + " must be a boolean true or false");
+    return v == "true";
+}
+
+glm::vec3 XmlReader::get_rgb(pugi::xml_node n, const char* name, glm::vec3 def,
+                             ColorUse use) const {
+    pugi::xml_node p = prop(n, name);
+    if (!p) return def;
+    no_texture(p, name);
+    if (!is(p, "rgb") && !is(p, "spectrum") && !is(p, "float"))
+        throw fail(p, std::string(name) + " must be rgb, spectrum or float");
+    if (is(p, "spectrum") && p.attribute("filename"))
+        throw fail(p, "spectrum files are not supported (give wavelength:value pairs)");
+    std::string value = attr(p, "value");
+    glm::vec3 c;
+    if (is(p, "spectrum")) {
+        c = spectrum(p, value, use);
+    } else {
+        std::vector<float> v = numbers(p, value);
+        if (v.size() == 1)
+            c = glm::vec3(v[0]);
+        else if (v.size() == 3 && is(p, "rgb"))
+            c = glm::vec3(v[0], v[1], v[2]);
+        else
+            throw fail(p, std::string(name) + ": " +
+                              (is(p, "rgb") ? "1 or 3 numbers" : "a number") + " expected");
+    }
+    float lo = glm::min(c.r, glm::min(c.g, c.b)), hi = glm::max(c.r, glm::max(c.g, c.b));
+    if (use == ColorUse::Reflectance && (lo < 0.0f || hi > 1.0f))
+        throw fail(p, std::string(name) + " must lie in [0, 1] (a reflectance above 1 " +
+                          "creates energy)");
+    if (use == ColorUse::Emission && lo < 0.0f)
+        throw fail(p, std::string(name) + ": negative radiance");
+    return c;
+}
+
+// A constant spectrum is that value in every channel for a reflectance; for an emitter, Mitsuba
+// 3's RGB variants take it as an equal-energy light, which is xyz_to_srgb(1, 1, 1) (slightly
+// pink) times the value. Pairs are integrated (spectrum.h); clamping them warns, as in Mitsuba.
+glm::vec3 XmlReader::spectrum(pugi::xml_node p, const std::string& value, ColorUse use) const {
+    bool emission = use == ColorUse::Emission;
+    if (value.find(':') == std::string::npos) {
+        float v = one_number(p, value, "spectrum");
+        return emission ? v * glm::vec3(xyz_to_linear_srgb(glm::dvec3(1.0))) : glm::vec3(v);
+    }
+    std::vector<double> nm, val;
+    std::string t = value;
+    for (char& c : t)
+        if (c == ',') c = ' ';
+    std::istringstream in(t);
+    std::string tok;
+    while (in >> tok) {
+        size_t colon = tok.find(':');
+        if (colon == std::string::npos || tok.find(':', colon + 1) != std::string::npos)
+            throw fail(p, "'" + tok + "' is not a wavelength:value pair");
+        nm.push_back(one_number(p, tok.substr(0, colon), "wavelength"));
+        val.push_back(one_number(p, tok.substr(colon + 1), "spectrum value"));
+    }
+    try {
+        SpectrumRgb s = spectrum_to_rgb(nm, val, !emission);
+        if (s.clamped)
+            warn(p, p, "the spectrum's colour is outside the sRGB gamut; clamped, as Mitsuba does");
+        return s.rgb;
+    } catch (const Error& e) {
+        throw fail(p, e.what());
+    }
+}
+
+glm::vec3 XmlReader::get_point(pugi::xml_node n, const char* name, glm::vec3 def) const {
+    pugi::xml_node p = prop(n, name);
+    if (!p) return def;
+    if (!is(p, "point") && !is(p, "vector"))
+        throw fail(p, std::string(name) + " must be a point or vector");
+    bool any_xyz = p.attribute("x") || p.attribute("y") || p.attribute("z");
+    if (p.attribute("value")) {
+        if (any_xyz) throw fail(p, "give either value or x, y, z");
+        return vec_attr(p, "value");
+    }
+    return xyz(p, 0.0f);
+}
+
+glm::vec3 XmlReader::xyz(pugi::xml_node n, float def) const {
+    if (n.attribute("value")) {
+        std::vector<float> v = numbers(n, attr(n, "value"));
+        if (v.size() == 1) return glm::vec3(v[0]);
+        if (v.size() == 3) return glm::vec3(v[0], v[1], v[2]);
+        throw fail(n, "1 or 3 numbers expected");
+    }
+    glm::vec3 out(def);
+    const char* names[] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k)
+        if (n.attribute(names[k])) out[k] = one_number(n, attr(n, names[k]), names[k]);
+    return out;
+}
+
+glm::vec3 XmlReader::vec_attr(pugi::xml_node n, const char* name) const {
+    std::vector<float> v = numbers(n, attr(n, name));
+    if (v.size() != 3) throw fail(n, std::string(name) + ": 3 numbers expected");
+    return glm::vec3(v[0], v[1], v[2]);
+}
+
+glm::mat4 XmlReader::transform(pugi::xml_node n, const char* name) const {
+    pugi::xml_node t = prop(n, name);
+    glm::mat4 m(1.0f);
+    if (!t) return m;
+    if (!is(t, "transform")) throw fail(t, std::string(name) + " must be a <transform>");
+    for (pugi::xml_node op : t.children()) {
+        if (op.type() != pugi::node_element) continue;
+        std::string o = op.name();
+        glm::mat4 a(1.0f);
+        if (o == "translate") {
+            a = glm::translate(glm::mat4(1.0f), xyz(op, 0.0f));
+        } else if (o == "scale") {
+            glm::vec3 s = xyz(op, 1.0f);
+            if (s.x == 0.0f || s.y == 0.0f || s.z == 0.0f)
+                throw fail(op, "a scale of 0 collapses the shape");
+            a = glm::scale(glm::mat4(1.0f), s);
+        } else if (o == "rotate") {
+            glm::vec3 axis = xyz(op, 0.0f);
+            float angle = one_number(op, attr(op, "angle"), "angle");
+            if (glm::length(axis) == 0.0f) throw fail(op, "rotation axis is zero");
+            a = glm::rotate(glm::mat4(1.0f), glm::radians(angle), glm::normalize(axis));
+        } else if (o == "matrix") {
+            std::vector<float> v = numbers(op, attr(op, "value"));
+            if (v.size() != 16) throw fail(op, "16 numbers expected");
+            for (int r = 0; r < 4; ++r)
+                for (int c = 0; c < 4; ++c) a[c][r] = v[4 * r + c];  // row-major in the file
+        } else if (o == "lookat") {
+            glm::vec3 origin = vec_attr(op, "origin"), target = vec_attr(op, "target");
+            glm::vec3 up = op.attribute("up") ? vec_attr(op, "up") : glm::vec3(0, 1, 0);
+            if (glm::length(target - origin) == 0.0f) throw fail(op, "origin equals target");
+            glm::vec3 dir = glm::normalize(target - origin);
+            glm::vec3 left = glm::cross(up, dir);
+            if (glm::length(left) == 0.0f) throw fail(op, "up is parallel to the view direction");
+            left = glm::normalize(left);
+            glm::vec3 new_up = glm::cross(dir, left);
+            a = glm::mat4(glm::vec4(left, 0), glm::vec4(new_up, 0), glm::vec4(dir, 0),
+                          glm::vec4(origin, 1));
+        } else {
+            throw fail(op, "unsupported transform <" + o + ">");
+        }
+        m = a * m;  // document order: later operations apply after earlier ones
+    }
+    return m;
+}
+
+glm::mat3 XmlReader::uv_transform(pugi::xml_node n, const char* name) const {
+    pugi::xml_node t = prop(n, name);
+    glm::mat3 m(1.0f);
+    if (!t) return m;
+    if (!is(t, "transform")) throw fail(t, std::string(name) + " must be a <transform>");
+    for (pugi::xml_node op : t.children()) {
+        if (op.type() != pugi::node_element) continue;
+        std::string o = op.name();
+        glm::mat3 a(1.0f);
+        if (o == "translate") {  // z has no meaning for (u, v): dropped, as in Mitsuba
+            glm::vec3 d = xyz(op, 0.0f);
+            a[2] = glm::vec3(d.x, d.y, 1.0f);
+        } else if (o == "scale") {
+            glm::vec3 s = xyz(op, 1.0f);
+            if (s.x == 0.0f || s.y == 0.0f) throw fail(op, "a scale of 0 collapses the texture");
+            a[0][0] = s.x;
+            a[1][1] = s.y;
+        } else if (o == "rotate") {
+            glm::vec3 axis = xyz(op, 0.0f);
+            if (axis.x != 0.0f || axis.y != 0.0f || axis.z == 0.0f)
+                throw fail(op, "texture coordinates rotate about z only");
+            float r = glm::radians(one_number(op, attr(op, "angle"), "angle"));
+            if (axis.z < 0.0f) r = -r;
+            a[0] = glm::vec3(std::cos(r), std::sin(r), 0.0f);
+            a[1] = glm::vec3(-std::sin(r), std::cos(r), 0.0f);
+        } else if (o == "matrix") {  // row-major; a 4x4 loses its z row and column
+            std::vector<float> v = numbers(op, attr(op, "value"));
+            if (v.size() != 9 && v.size() != 16) throw fail(op, "9 or 16 numbers expected");
+            const int keep[3] = {0, 1, 3};
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 3; ++c)
+                    a[c][r] = v.size() == 9 ? v[3 * r + c] : v[4 * keep[r] + keep[c]];
+        } else {
+            throw fail(op, "unsupported transform <" + o + "> of texture coordinates");
+        }
+        m = a * m;
+    }
+    return m;
+}
+}  // namespace tide
