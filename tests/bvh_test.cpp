@@ -126,6 +126,11 @@ TEST_F(BvhDevice, ClosestAndAnyHitMatchBruteForce) {
     q_.enqueueWriteBuffer(ps.dir_x, CL_TRUE, 0, n_rays * 4, r.dx.data());
     q_.enqueueWriteBuffer(ps.dir_y, CL_TRUE, 0, n_rays * 4, r.dy.data());
     q_.enqueueWriteBuffer(ps.dir_z, CL_TRUE, 0, n_rays * 4, r.dz.data());
+    // As camera rays (depth 0), which extend ends at their tmax: here unbounded.
+    std::vector<uint32_t> depth0(n_rays, 0u);
+    std::vector<float> unbounded(n_rays, TIDE_INF);
+    q_.enqueueWriteBuffer(ps.depth, CL_TRUE, 0, n_rays * 4, depth0.data());
+    q_.enqueueWriteBuffer(ps.tmax, CL_TRUE, 0, n_rays * 4, unbounded.data());
     run("extend", ps, bvh, n_rays);
     std::vector<float> t = download<float>(ps.hit_t, n_rays);
     std::vector<uint32_t> prim = download<uint32_t>(ps.hit_prim, n_rays);
