@@ -27,7 +27,7 @@ RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOp
     }
     DeviceScene ds = prepare_scene(*sc, o.integrator.light_pick == LightPick::Uniform);
     Camera cam = make_camera(scene.camera, width, height);
-    uint64_t npix = static_cast<uint64_t>(width) * height;
+    uint64_t npix = static_cast<uint64_t>(cam.width) * cam.height;  // the crop window
     uint64_t total = npix * o.spp;
     Wavefront wf(device, ds, cam, o.integrator, o.paths, o.profile);
     size_t pool = std::min<uint64_t>(wf.paths(), total);

@@ -10,7 +10,7 @@
 #include "compat.h"
 
 #define TIDE_PATH_STATE(X)                                                                 \
-    X(uint, pixel, "film pixel index (y * width + x)")                                     \
+    X(uint, pixel, "full-film pixel (y * film_width + x), the key of its randoms")         \
     X(uint, sample, "sample index within the pixel")                                       \
     X(uint, depth, "bounces so far: 0 for the camera ray")                                 \
     X(uint, flags, "TIDE_PATH_* bits")                                                     \
@@ -32,6 +32,7 @@
     X(float, prev_nz, "")                                                                  \
     X(float, pick_sum, "sum of the light-pick weights at the last vertex")                 \
     X(float, clamped, "energy removed by the firefly clamp so far (channel mean)")         \
+    X(float, tmax, "generate: camera ray length to the far clip (extend, depth 0)")        \
     X(float, hit_t, "extend: distance to the closest hit")                                 \
     X(uint, hit_prim, "extend: primitive hit (leaf order), TIDE_NO_HIT on a miss")         \
     X(uint, hit_mat, "extend: material of the primitive hit")                              \
