@@ -48,6 +48,7 @@ add_library(tide_core STATIC
   host/scene/cie_data.cpp
   host/scene/texture_io.cpp
   host/scene/device_scene.cpp
+  host/scene/light_bvh.cpp
   host/render/wavefront.cpp
   host/render/film.cpp
   host/render/image_io.cpp

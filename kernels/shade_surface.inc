@@ -16,9 +16,8 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
                                 __global const uint* restrict prim_light,
                                 __global const uint* restrict mat_type,
                                 __global const float* restrict materials, uint mat_count,
-                                __global const float* restrict light_table,
-                                __global const float* restrict light_cdf, LightInfo lights,
-                                TIDE_TEX_PARAMS, uint max_depth, uint rr_depth, uint seed) {
+                                TIDE_LIGHT_PARAMS, TIDE_TEX_PARAMS, uint max_depth, uint rr_depth,
+                                uint seed) {
     uint i = get_global_id(0);
     if (i >= n) return;
     uint slot = queue[i];
@@ -63,7 +62,7 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
 #endif
     int no_mis = depth == 0u || (prev_flags & TIDE_PATH_SPECULAR) != 0u;
     if (!no_mis && li_hit != TIDE_NO_LIGHT)
-        pdf_light *= pick_probability(light_table, light_cdf, lights.count, li_hit, x,
+        pdf_light *= pick_probability(TIDE_LIGHT_ARGS, li_hit, x,
                                       vec3(ps_prev_nx[slot], ps_prev_ny[slot], ps_prev_nz[slot]),
                                       ps_pick_sum[slot]);
     float w_emit = bsdf_mis_weight(no_mis, ps_pdf_prev[slot], pdf_light);
@@ -101,13 +100,10 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     int nee = TIDE_ESTIMATOR != TIDE_ESTIMATOR_BSDF;
     if (brdf_has_smooth_lobe(TIDE_SHADE_TYPE) && nee) {
         Rand4 rl = rand4(seed, pixel, sample, depth, TIDE_RNG_LIGHT);
-#ifdef TIDE_PICK_CONTRIBUTION
-        pick_sum = light_weight_sum(light_table, lights.count, org, ns);
-        uint li = light_pick_weighted(light_table, lights.count, org, ns, pick_sum, rl.a);
-#else
-        uint li = light_pick(light_cdf, lights.count, rl.a);
-#endif
-        float pick = pick_probability(light_table, light_cdf, lights.count, li, org, ns, pick_sum);
+        uint li = pick_light(TIDE_LIGHT_ARGS, org, ns, rl.a, &pick_sum);
+        int picked = li != TIDE_NO_LIGHT;  // none can contribute (light BVH)
+        li = picked ? li : 0u;
+        float pick = picked ? pick_probability(TIDE_LIGHT_ARGS, li, org, ns, pick_sum) : 0.0f;
         LightSample ls = light_sample(light_table, lights, TIDE_TEX_ARGS, li, org, rl.b, rl.c);
         Vec3 wl = frame_to_local(frame, ls.wi);
         Vec3 f = brdf_eval(m, wo, wl);  // includes the cosine at the shading point

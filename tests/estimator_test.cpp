@@ -11,6 +11,7 @@
 #include <cstring>
 #include <random>
 
+#include "kernels/shared/light_bvh.h"
 #include "kernels/shared/lights.h"
 #include "render/render.h"
 #include "scene/builtin.h"
@@ -223,6 +224,112 @@ TEST(Clamp, InfIsBitwiseTheUnclampedRender) {
     EXPECT_GT(c.film.clamp_report().removed, 0.0);
     EXPECT_LT(c.film.summary().mean, a.film.summary().mean);
     EXPECT_EQ(a.film.clamp_report().removed, 0.0);
+}
+
+// Many lights (so light picking by contribution descends the light BVH): a grid of 12 x 12
+// small emissive quads of varied colours and orientations over a floor, a sphere light and a
+// point light.
+Scene many_lights_scene() {
+    Scene s;
+    uint32_t floor = s.add_material(lambert("floor", glm::vec3(0.5f)));
+    s.add_quad(glm::vec3(-6, 0, -6), glm::vec3(-6, 0, 6), glm::vec3(6, 0, 6), glm::vec3(6, 0, -6),
+               floor);
+    for (int i = 0; i < 12; ++i)
+        for (int j = 0; j < 12; ++j) {
+            glm::vec3 c(-5.5f + i, 2.0f + 0.1f * ((i * 7 + j * 3) % 5), -5.5f + j);
+            glm::vec3 le(1.0f + (i % 3), 1.0f + (j % 4), 2.0f + ((i + j) % 2));
+            uint32_t m = s.add_material(lambert("l", glm::vec3(0), le * float(1 + (i * j) % 7)));
+            float tilt = 0.3f * ((i + 2 * j) % 3 - 1);
+            glm::vec3 u(0.15f, 0, 0), v(0, 0.15f * std::sin(tilt), 0.15f * std::cos(tilt));
+            s.add_quad(c - u - v, c + u - v, c + u + v, c - u + v, m);  // facing down (-y)
+        }
+    s.spheres.push_back(
+        {glm::vec3(2, 1, 1), 0.2f, s.add_material(lambert("sl", glm::vec3(0), glm::vec3(30)))});
+    s.point_lights.push_back({glm::vec3(-2, 1.5f, -1), glm::vec3(5)});
+    s.camera.position = glm::vec3(0, 1.2f, 7);
+    s.camera.target = glm::vec3(0, 0.5f, 0);
+    return s;
+}
+
+TEST(Estimators, LightBvhAndPowerPickingAgree) {
+    Scene s = many_lights_scene();
+    ASSERT_GT(prepare_scene(s).lights.count, kMaxContributionLights);
+    IntegratorSettings c = settings(16), p = settings(17);
+    p.light_pick = LightPick::Power;
+    expect_agree(render_blocks(s, c, 48, 64), render_blocks(s, p, 48, 64), "bvh vs power");
+}
+
+// The light BVH on the host (the kernels' header): picking frequencies match
+// lbvh_pick_probability (chi-square), the probabilities sum to one, and no light that can
+// light the shading point has probability zero.
+TEST(LightPick, BvhFrequenciesMatchTheirProbabilityAndRuleOutNoLight) {
+    DeviceScene d = prepare_scene(many_lights_scene());
+    const float* nodes = d.light_bvh.nodes.data();
+    const uint32_t nc = d.light_bvh.node_count, lc = d.lights.count;
+    ASSERT_GT(nc, 1u);
+    ASSERT_LE(d.light_bvh.depth, TIDE_LBVH_MAX_DEPTH);
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    double lost = 0.0;
+    for (int point = 0; point < 10; ++point) {
+        Vec3 x = vec3(10 * u(rng) - 5, 1.5f * u(rng), 10 * u(rng) - 5);
+        Vec3 n = v_normalize(vec3(u(rng) - 0.5f, u(rng), u(rng) - 0.5f));
+        std::vector<double> prob(lc, 0.0), observed(lc, 0.0);
+        double total = 0.0;
+        for (uint32_t l = 0; l < lc; ++l) {
+            prob[l] = lbvh_pick_probability(nodes, nc, d.light_bvh.trail[l], x, n);
+            total += prob[l];
+            if (light_kind(d.light_table.data(), lc, l) != TIDE_LIGHT_TRIANGLE) continue;
+            // A corner of the triangle above x's surface and x in front of it: it can light x.
+            Vec3 v0 = soa_vec3(d.light_table.data(), lc, TIDE_LIGHT_P, l);
+            Vec3 nl = soa_vec3(d.light_table.data(), lc, TIDE_LIGHT_N, l);
+            bool can = false;
+            for (uint32_t e : {0u, TIDE_LIGHT_E1, TIDE_LIGHT_E2}) {
+                Vec3 y = e ? v_add(v0, soa_vec3(d.light_table.data(), lc, e, l)) : v0;
+                can = can || (v_dot(n, v_sub(y, x)) > 1e-3f && v_dot(nl, v_sub(x, y)) > 1e-3f);
+            }
+            if (can) EXPECT_GT(prob[l], 0.0) << "light " << l << " was ruled out";
+        }
+        // The descent can end at a node whose children both have importance zero (the bounds
+        // are not monotone: a node whose bounding sphere holds x counts every direction), so
+        // the probabilities may sum to less than one; the rest is "no light", never a wrong one.
+        ASSERT_LE(total, 1.0 + 1e-4);
+        prob.push_back(std::max(0.0, 1.0 - total));
+        observed.push_back(0.0);
+        const int draws = 200000;
+        for (int k = 0; k < draws; ++k) {
+            float p = 0.0f;
+            uint32_t l = lbvh_pick(nodes, nc, x, n, u(rng), &p);
+            if (l == TIDE_NO_LIGHT) {
+                ASSERT_EQ(p, 0.0f);
+                observed[lc] += 1;
+                continue;
+            }
+            ASSERT_LT(l, lc);
+            ASSERT_NEAR(p, prob[l], 1e-4 * prob[l] + 1e-9);
+            observed[l] += 1;
+        }
+        lost += prob[lc];
+        double chi2 = 0.0, pool_e = 0.0, pool_o = 0.0;
+        int dof = -1;
+        for (uint32_t l = 0; l <= lc; ++l) {
+            double e = prob[l] * draws;
+            if (e < 5) {  // small expectations pooled into one bin
+                pool_e += e;
+                pool_o += observed[l];
+                continue;
+            }
+            chi2 += (observed[l] - e) * (observed[l] - e) / e;
+            ++dof;
+        }
+        if (pool_e >= 5) {
+            chi2 += (pool_o - pool_e) * (pool_o - pool_e) / pool_e;
+            ++dof;
+        }
+        EXPECT_GT(test::chi_square_p(chi2, dof), 0.01 / 10) << "point " << point;
+    }
+    std::printf("light BVH: %.1f%% of picks end without a light (mean over the points)\n",
+                10.0 * lost);
 }
 
 // Light picking by contribution, on the host (the same header the kernels use): at random

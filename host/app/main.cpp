@@ -238,7 +238,7 @@ int main(int argc, char** argv) {
     render
         ->add_option("--light-pick", ra.light_pick,
                      "next-event light choice: by potential contribution at the shading point "
-                     "(up to 64 lights, else by power), by power, or uniform")
+                     "(every light up to 64, else through a light BVH), by power, or uniform")
         ->transform(CLI::CheckedTransformer(
             std::map<std::string, LightPick>{{"contribution", LightPick::Contribution},
                                              {"power", LightPick::Power},

@@ -33,6 +33,8 @@ std::string IntegratorSettings::build_options(uint32_t light_count) const {
         o += " -DTIDE_PICK_CONTRIBUTION";
         // A compile-time trip count lets small loops unroll (and the shade loop vectorize).
         o += " -DTIDE_LIGHT_COUNT=" + std::to_string(light_count) + "u";
+    } else if (light_pick == LightPick::Contribution) {
+        o += " -DTIDE_PICK_BVH";  // many lights: the light BVH keeps it logarithmic
     }
     if (spherical_triangles) o += " -DTIDE_SPHERICAL_TRIANGLES";
     if (std::isfinite(clamp)) {
@@ -169,6 +171,8 @@ void Wavefront::shade_type(Stage s, uint32_t n) {
     k.setArg(a++, material_count_);
     k.setArg(a++, scene_.light_table);
     k.setArg(a++, scene_.light_cdf);
+    k.setArg(a++, scene_.light_nodes);
+    k.setArg(a++, scene_.light_trail);
     k.setArg(a++, lights_);
     k.setArg(a++, scene_.tex_info);
     k.setArg(a++, scene_.tex_params);

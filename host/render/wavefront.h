@@ -33,8 +33,8 @@ struct IntegratorSettings {
     std::string build_options(uint32_t light_count) const;
 };
 
-// Picking by contribution costs one loop over the lights per shading point; above this many
-// lights the static distribution by power is used instead (a light BVH is not built yet).
+// Picking by contribution loops over every light per shading point (as the lecture shows) up
+// to this many lights; above, it descends the light BVH (host/scene/light_bvh.h).
 constexpr uint32_t kMaxContributionLights = 64;
 
 // Per-stage totals, by bounce. Seconds come from OpenCL profiling events (only when

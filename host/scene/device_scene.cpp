@@ -39,12 +39,37 @@ struct LightRows {
     std::vector<Row> rows;
     std::vector<double> power;
     uint32_t of_kind[4] = {0, 0, 0, 0};
+    std::vector<LightBounds> bounds;  // of the finite lights, for the light BVH
     uint32_t add(uint32_t kind, Row row, double p) {
         row[TIDE_LIGHT_KIND] = static_cast<float>(kind);
         rows.push_back(row);
         power.push_back(std::max(p, 1e-30));
         of_kind[kind]++;
-        return static_cast<uint32_t>(rows.size() - 1);
+        uint32_t id = static_cast<uint32_t>(rows.size() - 1);
+        if (kind != TIDE_LIGHT_ENV) bounds.push_back(light_bounds(kind, row, power.back(), id));
+        return id;
+    }
+    static LightBounds light_bounds(uint32_t kind, const Row& r, double p, uint32_t id) {
+        LightBounds b;
+        glm::vec3 pos(r[TIDE_LIGHT_P], r[TIDE_LIGHT_P + 1], r[TIDE_LIGHT_P + 2]);
+        b.lo = b.hi = pos;
+        b.axis = glm::vec3(0, 0, 1);
+        b.cos_o = -1.0f;  // spheres and points radiate in every direction
+        b.power = static_cast<float>(p);
+        b.row = id;
+        if (kind == TIDE_LIGHT_TRIANGLE) {
+            for (uint32_t e : {TIDE_LIGHT_E1, TIDE_LIGHT_E2}) {
+                glm::vec3 v = pos + glm::vec3(r[e], r[e + 1], r[e + 2]);
+                b.lo = glm::min(b.lo, v);
+                b.hi = glm::max(b.hi, v);
+            }
+            b.axis = glm::vec3(r[TIDE_LIGHT_N], r[TIDE_LIGHT_N + 1], r[TIDE_LIGHT_N + 2]);
+            b.cos_o = 1.0f;
+        } else if (kind == TIDE_LIGHT_SPHERE) {
+            b.lo -= glm::vec3(r[TIDE_LIGHT_E1]);
+            b.hi += glm::vec3(r[TIDE_LIGHT_E1]);
+        }
+        return b;
     }
 };
 
@@ -355,6 +380,8 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     }
     if (!d.light_cdf.empty()) d.light_cdf.back() = 1.0f;
     d.lights.count = count;
+    d.light_bvh = build_light_bvh(lights.bounds, count);
+    d.lights.lbvh_count = d.light_bvh.node_count;
     for (int k = 0; k < 4; ++k) {
         d.lights_of_kind[k] = lights.of_kind[k];
         if (lights.of_kind[k]) d.features.light_kinds |= 1u << k;
@@ -384,6 +411,8 @@ SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s) {
     b.material_type = make_buffer(context, s.material_type);
     b.light_table = make_buffer(context, s.light_table);
     b.light_cdf = make_buffer(context, s.light_cdf);
+    b.light_nodes = make_buffer(context, s.light_bvh.nodes);
+    b.light_trail = make_buffer(context, s.light_bvh.trail);
     b.tex_info = make_buffer(context, s.tex_info);
     b.tex_params = make_buffer(context, s.tex_params);
     b.texels = make_buffer(context, s.texels);

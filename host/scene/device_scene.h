@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bvh/bvh.h"
+#include "scene/light_bvh.h"
 #include "kernels/shared/scene_types.h"
 #include "scene/scene.h"
 
@@ -46,6 +47,7 @@ struct DeviceScene {
     uint32_t texture_count = 0;
     std::vector<float> light_table;  // TIDE_LIGHT_FIELDS x light count, field-major
     std::vector<float> light_cdf;    // light picking, last entry 1
+    LightBvh light_bvh;              // over the finite lights, for picking among many
     LightInfo lights{};
     uint32_t lights_of_kind[4] = {0, 0, 0, 0};
     SceneFeatures features;
@@ -61,7 +63,7 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick = false);
 
 struct SceneBuffers {
     cl::Buffer nodes, tris, prim_info, prim_light, tri_normals, tri_uvs, material_type, materials,
-        light_table, light_cdf, tex_info, tex_params, texels, env_dist;
+        light_table, light_cdf, light_nodes, light_trail, tex_info, tex_params, texels, env_dist;
 };
 SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s);
 }  // namespace tide

@@ -104,7 +104,8 @@ typedef struct {
     float env_m00, env_m01, env_m02;
     float env_m10, env_m11, env_m12;
     float env_m20, env_m21, env_m22;
-    float pad0, pad1, pad2;
+    uint lbvh_count;  // nodes of the light BVH (kernels/shared/light_bvh.h)
+    float pad1, pad2;
 } LightInfo;
 
 // One film pixel, 64 bytes: exact 64-bit fixed-point sums, so adding samples in any order or

@@ -3,6 +3,7 @@
 #define TIDE_SHARED_SHADE_COMMON_H
 #include "brdf.h"
 #include "bvh.h"  // TIDE_NO_HIT
+#include "light_bvh.h"
 #include "lights.h"
 #include "material.h"
 #include "path_state.h"
@@ -64,18 +65,60 @@ TIDE_FN float nee_mis_weight(int delta, float pdf_l, float pdf_b) {
 #endif
 }
 
-// Probability that light picking at (x, n) chooses light li: its weight over the sum of
-// weights there (TIDE_PICK_CONTRIBUTION), else the static probability in the light table.
-TIDE_FN float pick_probability(TIDE_GLOBAL const float* table, TIDE_GLOBAL const float* cdf,
-                               uint lc, uint li, Vec3 x, Vec3 n, float sum) {
-    (void)cdf;
-#ifdef TIDE_PICK_CONTRIBUTION
-    return sum > 0.0f ? light_weight(table, lc, li, x, n) / sum : 0.0f;
+// The light tables as shade kernel parameters: rows, static cdf, light BVH and trails.
+#define TIDE_LIGHT_PARAMS                                                          \
+    TIDE_GLOBAL const float *light_table, TIDE_GLOBAL const float *light_cdf,      \
+        TIDE_GLOBAL const float *light_nodes, TIDE_GLOBAL const uint *light_trail, \
+        LightInfo lights
+#define TIDE_LIGHT_ARGS light_table, light_cdf, light_nodes, light_trail, lights
+
+// With the light BVH (TIDE_PICK_BVH), the environment is picked against the tree with
+// probability w_env / (w_env + importance of the root).
+TIDE_FN float env_pick_share(TIDE_LIGHT_PARAMS, Vec3 x, Vec3 n) {
+    if (lights.env_light == TIDE_NO_LIGHT) return 0.0f;
+    if (lights.lbvh_count == 0u) return 1.0f;
+    float w_env = light_weight(light_table, lights.count, lights.env_light, x, n);
+    float w_tree = lbvh_importance(light_nodes, lights.lbvh_count, 0u, x, n) * TIDE_INV_PI;
+    return w_env + w_tree > 0.0f ? w_env / (w_env + w_tree) : 0.0f;
+}
+
+// A light picked at (x, n) with u: by potential contribution over all lights
+// (TIDE_PICK_CONTRIBUTION, *sum gets the sum of weights), through the light BVH
+// (TIDE_PICK_BVH; TIDE_NO_LIGHT where no light can contribute), or from the static
+// distribution light_cdf.
+TIDE_FN uint pick_light(TIDE_LIGHT_PARAMS, Vec3 x, Vec3 n, float u, float* sum) {
+    (void)light_nodes;
+    (void)light_trail;
+    *sum = 0.0f;
+#if defined(TIDE_PICK_CONTRIBUTION)
+    *sum = light_weight_sum(light_table, lights.count, x, n);
+    return light_pick_weighted(light_table, lights.count, x, n, *sum, u);
+#elif defined(TIDE_PICK_BVH)
+    float p_env = env_pick_share(TIDE_LIGHT_ARGS, x, n), prob = 0.0f;
+    if (u < p_env) return lights.env_light;
+    return lbvh_pick(light_nodes, lights.lbvh_count, x, n, (u - p_env) / (1.0f - p_env), &prob);
 #else
+    return light_pick(light_cdf, lights.count, u);
+#endif
+}
+
+// Probability that pick_light at (x, n) chooses light li (sum: the weight sum it reported).
+TIDE_FN float pick_probability(TIDE_LIGHT_PARAMS, uint li, Vec3 x, Vec3 n, float sum) {
+    (void)light_cdf;
+    (void)light_nodes;
+    (void)light_trail;
     (void)x;
     (void)n;
     (void)sum;
-    return TIDE_SOA(table, lc, TIDE_LIGHT_PICK, li);
+#if defined(TIDE_PICK_CONTRIBUTION)
+    return sum > 0.0f ? light_weight(light_table, lights.count, li, x, n) / sum : 0.0f;
+#elif defined(TIDE_PICK_BVH)
+    float p_env = env_pick_share(TIDE_LIGHT_ARGS, x, n);
+    if (li == lights.env_light) return p_env;
+    return (1.0f - p_env) *
+           lbvh_pick_probability(light_nodes, lights.lbvh_count, light_trail[li], x, n);
+#else
+    return TIDE_SOA(light_table, lights.count, TIDE_LIGHT_PICK, li);
 #endif
 }
 
