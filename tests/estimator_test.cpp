@@ -7,6 +7,7 @@
 // match it (chi-square), and --clamp inf is bitwise the unclamped render.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -83,6 +84,23 @@ TEST(Estimators, MisNeeAndBsdfAgreeOnTheCornellBox) {
            c = render_blocks(s, bsdf, 48, 256);
     expect_agree(a, b, "mis vs nee");
     expect_agree(a, c, "mis vs bsdf");
+}
+
+TEST(Estimators, MisNeeAndBsdfAgreeOnTheVeachScene) {
+    Scene s = load_scene(std::string(TIDE_SCENE_DIR) + "/veach-mis.xml");
+    IntegratorSettings mis = settings(18), nee = settings(19), bsdf = settings(20);
+    nee.estimator = Estimator::Nee;
+    bsdf.estimator = Estimator::Bsdf;
+    Blocks a = render_blocks(s, mis, 48, 128);
+    expect_agree(a, render_blocks(s, nee, 48, 128), "mis vs nee");
+    // BRDF sampling alone finds the smaller lights (radius 0.3 to 0.033, radiance 15 to 2500)
+    // so rarely on the diffuse backdrop that its per-block means are far from normal at any
+    // test budget (a few samples carry most of the value): its standard errors would be
+    // wrong, not its mean. It is compared with the largest light only.
+    s.spheres.erase(std::remove_if(s.spheres.begin(), s.spheres.end(),
+                                   [](const SceneSphere& sp) { return sp.radius < 0.5f; }),
+                    s.spheres.end());
+    expect_agree(render_blocks(s, mis, 48, 128), render_blocks(s, bsdf, 48, 512), "mis vs bsdf");
 }
 
 // A scene with every light kind and shape: sphere lights, an emissive quad, a point light and

@@ -33,6 +33,7 @@ struct RenderArgs {
     std::string hemisphere = "cosine";
     std::string triangle_sampling = "spherical";
     std::string clamp = "inf";
+    int rr_depth = -1;  // -1: the scene's, else 5
     bool spp_given = false, depth_given = false, seed_given = false;
 };
 
@@ -124,6 +125,7 @@ int run_render(const RenderArgs& a) {
     o.integrator.max_depth = a.max_depth < 0 ? UINT32_MAX : static_cast<uint32_t>(a.max_depth);
     if (!a.depth_given && scene.max_depth) o.integrator.max_depth = scene.max_depth;
     if (scene.rr_depth) o.integrator.rr_depth = scene.rr_depth;
+    if (a.rr_depth >= 0) o.integrator.rr_depth = static_cast<uint32_t>(a.rr_depth);
     o.integrator.seed =
         !a.seed_given && scene.seed >= 0 ? static_cast<uint32_t>(scene.seed) : a.seed;
     o.paths = a.paths;
@@ -220,6 +222,10 @@ int main(int argc, char** argv) {
                      "(1: emitters only, 2: direct light, -1: unlimited)")
         ->capture_default_str();
     render->add_option("--seed", ra.seed, "random seed")->capture_default_str();
+    render
+        ->add_option("--rr-depth", ra.rr_depth,
+                     "depth from which Russian roulette applies (default: the scene's, else 5)")
+        ->check(CLI::NonNegativeNumber);
     render->add_option("--out", ra.outputs,
                        "output image, format from the extension "
                        "(.exr keeps float radiance and metadata); repeatable");

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Equal-time error of Tide's light-transport options: for each scene, a reference at high spp
+# (cached in $OUT by scene, size and spp), then each configuration rendered for the same wall
+# time; prints the RMS error against the reference (idiff, from openimageio-tools), its square
+# (the MSE) and the samples per pixel reached. The configurations differ in one option each
+# from the default (MIS, light picking by contribution, spherical triangle sampling, cosine
+# hemisphere). Usage: bench/equal_time.sh [tide] [seconds] [out dir]
+set -euo pipefail
+tide=${1:-build/tide}
+secs=${2:-8}
+out=${3:-/tmp/tide-equal-time}
+mkdir -p "$out"
+configs=("--estimator mis" "--estimator nee" "--estimator bsdf" "--light-pick power"
+         "--light-pick uniform" "--triangle-sampling area" "--hemisphere uniform")
+run() {  # scene label width height ref_spp
+    local scene=$1 label=$2 w=$3 h=$4 rspp=$5
+    local ref="$out/$label-$w-$h-$rspp.exr"
+    [[ -f $ref ]] || "$tide" render "$scene" --width "$w" --height "$h" --spp "$rspp" --seed 999 \
+        --quiet --out "$ref"
+    printf '%-10s %-26s %12s %12s %8s\n' scene config "RMS error" MSE spp
+    for c in "${configs[@]}"; do
+        # shellcheck disable=SC2086
+        spp=$("$tide" render "$scene" --width "$w" --height "$h" --spp 1000000 --time-limit "$secs" \
+            $c --out "$out/$label.exr" | sed -n 's/.*rendered [0-9x]*, \([0-9.]*\) spp.*/\1/p')
+        rms=$(idiff "$out/$label.exr" "$ref" 2>/dev/null | sed -n 's/ *RMS error = //p')
+        mse=$(awk -v r="$rms" 'BEGIN { printf "%.4g", r * r }')
+        printf '%-10s %-26s %12s %12s %8s\n' "$label" "$c" "$rms" "$mse" "$spp"
+    done
+}
+run cornell cornell 128 128 4096
+run "$(dirname "$0")/../scenes/veach-mis.xml" veach-mis 192 128 4096
