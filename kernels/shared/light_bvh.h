@@ -2,6 +2,7 @@
 // shading point in logarithmic time, and the probability of having picked a given one.
 #ifndef TIDE_SHARED_LIGHT_BVH_H
 #define TIDE_SHARED_LIGHT_BVH_H
+#include "sampling.h"
 #include "scene_types.h"
 
 // Node fields (float, field-major). An inner node's left child is the next node, its right
@@ -15,14 +16,6 @@
 #define TIDE_LBVH_LEAF 12u
 #define TIDE_LBVH_FIELDS 13u
 #define TIDE_LBVH_MAX_DEPTH 32
-
-// cos(max(0, a - b)) and sin(max(0, a - b)) from the sines and cosines of a and b.
-TIDE_FN float cos_sub_clamped(float sa, float ca, float sb, float cb) {
-    return ca > cb ? 1.0f : ca * cb + sa * sb;
-}
-TIDE_FN float sin_sub_clamped(float sa, float ca, float sb, float cb) {
-    return ca > cb ? 0.0f : sa * cb - ca * sb;
-}
 
 // Importance of node k at point x with normal n (pbrt-v4's LightBounds::Importance, one-sided
 // receivers): power x cos(theta') / d^2 x cos(theta_i'), where theta' is the angle from the

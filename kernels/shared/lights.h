@@ -297,7 +297,7 @@ TIDE_FN float light_weight(TIDE_GLOBAL const float* table, uint lc, uint li, Vec
     float cos_c = v_dot(n, d) * fast_rsqrt(d2);
     float sin_c = sqrt(fmax(0.0f, 1.0f - cos_c * cos_c));
     float sin_r = fmin(1.0f, r * fast_rsqrt(d2)), cos_r = sqrt(fmax(0.0f, 1.0f - sin_r * sin_r));
-    float cos_bound = cos_c >= cos_r ? 1.0f : cos_c * cos_r + sin_c * sin_r;
+    float cos_bound = cos_sub_clamped(sin_c, cos_c, sin_r, cos_r);
     float w = front ? level * size * fmax(cos_bound, 0.0f) / d2 : 0.0f;
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_ENV)) w = TIDE_PI * level;
     return w;

@@ -43,6 +43,15 @@ TIDE_FN Bary sample_triangle_uniform(float u1, float u2) {
     return b;
 }
 
+// cos(max(0, a - b)) and sin(max(0, a - b)) from the sines and cosines of angles a, b in
+// [0, pi]: the cosine bounds of light picking (lights.h, light_bvh.h).
+TIDE_FN float cos_sub_clamped(float sa, float ca, float sb, float cb) {
+    return ca > cb ? 1.0f : ca * cb + sa * sb;
+}
+TIDE_FN float sin_sub_clamped(float sa, float ca, float sb, float cb) {
+    return ca > cb ? 0.0f : sa * cb - ca * sb;
+}
+
 // Power heuristic with beta = 2 (Veach 1997); 0 when pdf_a is 0.
 TIDE_FN float power_heuristic(float pdf_a, float pdf_b) {
     float a2 = pdf_a * pdf_a, b2 = pdf_b * pdf_b;
