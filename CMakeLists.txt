@@ -17,6 +17,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(pugixml REQUIRED)
+find_package(assimp REQUIRED)
 
 # Kernels are embedded at build time (cmake/embed_kernels.cmake); TIDE_KERNEL_DIR loads them
 # from disk instead while developing.
@@ -38,6 +39,7 @@ add_library(tide_core STATIC
   host/scene/builtin.cpp
   host/scene/materials.cpp
   host/scene/obj_loader.cpp
+  host/scene/ply_loader.cpp
   host/scene/mitsuba_loader.cpp
   host/scene/device_scene.cpp
   host/render/wavefront.cpp
@@ -50,7 +52,8 @@ target_compile_definitions(tide_core PUBLIC
   CL_HPP_TARGET_OPENCL_VERSION=120 CL_HPP_MINIMUM_OPENCL_VERSION=120 CL_HPP_ENABLE_EXCEPTIONS
   TIDE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tide_core PUBLIC OpenCL::OpenCL glm::glm PkgConfig::OIIO
-                      Threads::Threads tinyobjloader::tinyobjloader pugixml::pugixml)
+                      Threads::Threads tinyobjloader::tinyobjloader pugixml::pugixml
+                      assimp::assimp)
 target_compile_options(tide_core PRIVATE -Wall -Wextra)
 
 add_executable(tide host/app/main.cpp)

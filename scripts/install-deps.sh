@@ -8,6 +8,7 @@ packages=(
   ocl-icd-opencl-dev opencl-c-headers opencl-clhpp-headers pocl-opencl-icd clinfo
   libglm-dev libopenimageio-dev openimageio-tools
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libtinyobjloader-dev libpugixml-dev
+  libassimp-dev
   oclgrind
 )
 

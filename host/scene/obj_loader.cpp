@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 
 #include "error.h"
 #include "scene/materials.h"
@@ -27,11 +26,6 @@ int line_of_nth(const std::string& path, const std::string& prefix, size_t n) {
 
 std::string where(const std::string& path, int line) {
     return line > 0 ? path + ":" + std::to_string(line) : path;
-}
-
-glm::vec3 tri_vertex(const Triangle& t, int k) {
-    const float* v = &t.v0x + 3 * k;
-    return glm::vec3(v[0], v[1], v[2]);
 }
 
 bool finite3(const float* v) {
@@ -181,18 +175,7 @@ Scene load_obj(const std::string& path) {
         s.shading.emplace_back();
     });
     if (s.triangles.empty()) throw Error(path + ": no faces");
-    glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-lo);
-    for (const Triangle& t : s.triangles)
-        for (glm::vec3 v : {tri_vertex(t, 0), tri_vertex(t, 1), tri_vertex(t, 2)}) {
-            lo = glm::min(lo, v);
-            hi = glm::max(hi, v);
-        }
-    glm::vec3 c = 0.5f * (lo + hi);
-    float r = 0.5f * glm::length(hi - lo);
-    s.camera.vfov_deg = 40.0f;
-    s.camera.target = c;
-    s.camera.position = c + glm::vec3(0.0f, 0.25f * r, 3.0f * r);
-    s.camera.up = glm::vec3(0, 1, 0);
+    s.camera = camera_for_mesh(s.triangles);
     return s;
 }
 }  // namespace tide

@@ -6,11 +6,15 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <glm/gtc/type_ptr.hpp>
+#include <limits>
 
 #include "error.h"
 #include "scene/builtin.h"
+#include "scene/materials.h"
 #include "scene/mitsuba_loader.h"
 #include "scene/obj_loader.h"
+#include "scene/ply_loader.h"
 
 namespace tide {
 uint32_t Scene::add_material(const SceneMaterial& m) {
@@ -30,6 +34,38 @@ void Scene::add_quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
     add_triangle(a, b, c, mat);
     add_triangle(a, c, d, mat);
 }
+
+CameraDesc camera_for_mesh(const std::vector<Triangle>& triangles) {
+    glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-lo);
+    for (const Triangle& t : triangles)
+        for (int k = 0; k < 3; ++k) {
+            glm::vec3 v = glm::make_vec3(&t.v0x + 3 * k);
+            lo = glm::min(lo, v);
+            hi = glm::max(hi, v);
+        }
+    glm::vec3 c = 0.5f * (lo + hi);
+    float r = 0.5f * glm::length(hi - lo);
+    CameraDesc cam;
+    cam.vfov_deg = 40.0f;
+    cam.target = c;
+    cam.position = c + glm::vec3(0.0f, 0.25f * r, 3.0f * r);
+    cam.up = glm::vec3(0, 1, 0);
+    return cam;
+}
+
+namespace {
+// A mesh file as a whole scene: grey Lambert 0.5, as OBJ faces without a material.
+Scene mesh_scene(const std::string& path, MeshData mesh) {
+    Scene s;
+    s.name = std::filesystem::path(path).filename().string();
+    uint32_t m = s.add_material(lambert("default", glm::vec3(0.5f)));
+    s.triangles = std::move(mesh.triangles);
+    s.shading = std::move(mesh.shading);
+    s.material_of.assign(s.triangles.size(), m);
+    s.camera = camera_for_mesh(s.triangles);
+    return s;
+}
+}  // namespace
 
 Camera make_camera(const CameraDesc& desc, int width, int height) {
     glm::vec3 fwd = glm::normalize(desc.target - desc.position);
@@ -76,8 +112,9 @@ Scene load_scene(const std::string& spec, const std::map<std::string, std::strin
     std::string ext = std::filesystem::path(spec).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (ext == ".obj") return load_obj(spec);
+    if (ext == ".ply") return mesh_scene(spec, load_ply(spec));
     if (ext == ".xml") return load_mitsuba(spec, defines);
-    throw Error(spec + ": unsupported scene file format '" + ext + "' (this build reads .obj and " +
-                "Mitsuba .xml files and the built-in scenes: " + names + ")");
+    throw Error(spec + ": unsupported scene file format '" + ext + "' (this build reads .obj, " +
+                ".ply and Mitsuba .xml files and the built-in scenes: " + names + ")");
 }
 }  // namespace tide

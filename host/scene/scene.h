@@ -114,10 +114,14 @@ struct Scene {
                   uint32_t mat);
 };
 
+// A camera for formats without one (OBJ, PLY): in front of the triangles' bounding box (+z
+// side, y up), looking at its centre.
+CameraDesc camera_for_mesh(const std::vector<Triangle>& triangles);
+
 // Pinhole camera for a width x height film, in the device layout.
 Camera make_camera(const CameraDesc& desc, int width, int height);
 
-// SCENE argument: a built-in name (see builtin_scene_names()) or a file (.obj, or Mitsuba .xml
-// with `defines` for its $name parameters). Throws tide::Error.
+// SCENE argument: a built-in name (see builtin_scene_names()) or a file (.obj, .ply: a grey
+// Lambert mesh, or Mitsuba .xml with `defines` for its $name parameters). Throws tide::Error.
 Scene load_scene(const std::string& spec, const std::map<std::string, std::string>& defines = {});
 }  // namespace tide

@@ -1,0 +1,435 @@
+#include "scene/ply_loader.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <vector>
+
+#include "error.h"
+#include "scene/mesh.h"
+
+namespace tide {
+namespace {
+struct Type {
+    int size = 0;
+    bool integer = false, is_signed = false;
+};
+
+struct Property {
+    std::string name;
+    Type type;  // the value's type; for a list, its items' type
+    bool list = false;
+    Type count;  // a list's length type
+};
+
+struct Element {
+    std::string name;
+    uint64_t count = 0;
+    int line = 0;
+    std::vector<Property> props;
+};
+
+enum class Format { Ascii, BinaryLittle, BinaryBig };
+
+struct Header {
+    Format format = Format::Ascii;
+    std::vector<Element> elements;
+    size_t data_start = 0;  // byte offset of the first byte after end_header's newline
+    int data_line = 0;      // line number of the first data line (ASCII)
+};
+
+// The PLY scalar types, under both their old and their sized names.
+bool type_named(const std::string& s, Type& t) {
+    static const struct {
+        const char* name;
+        Type type;
+    } types[] = {
+        {"char", {1, true, true}},    {"int8", {1, true, true}},     {"uchar", {1, true, false}},
+        {"uint8", {1, true, false}},  {"short", {2, true, true}},    {"int16", {2, true, true}},
+        {"ushort", {2, true, false}}, {"uint16", {2, true, false}},  {"int", {4, true, true}},
+        {"int32", {4, true, true}},   {"uint", {4, true, false}},    {"uint32", {4, true, false}},
+        {"float", {4, false, true}},  {"float32", {4, false, true}}, {"double", {8, false, true}},
+        {"float64", {8, false, true}}};
+    for (const auto& e : types)
+        if (s == e.name) {
+            t = e.type;
+            return true;
+        }
+    return false;
+}
+
+std::vector<std::string> split(const std::string& line) {
+    std::vector<std::string> out;
+    size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+        size_t j = i;
+        while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
+        if (j > i) out.push_back(line.substr(i, j - i));
+        i = j;
+    }
+    return out;
+}
+
+Error fail(const std::string& name, int line, const std::string& what) {
+    return Error(name + (line > 0 ? ":" + std::to_string(line) : "") + ": " + what);
+}
+
+// A header line as quoted in messages: cut short, since it may be a binary file's garbage.
+std::string shown(const std::string& line) {
+    return "'" + (line.size() > 60 ? line.substr(0, 60) + "..." : line) + "'";
+}
+
+// Saturating arithmetic for the declared sizes: a hostile count must not wrap around.
+uint64_t sat_mul(uint64_t a, uint64_t b) {
+    if (a != 0 && b > std::numeric_limits<uint64_t>::max() / a)
+        return std::numeric_limits<uint64_t>::max();
+    return a * b;
+}
+uint64_t sat_add(uint64_t a, uint64_t b) {
+    return b > std::numeric_limits<uint64_t>::max() - a ? std::numeric_limits<uint64_t>::max()
+                                                        : a + b;
+}
+
+// Text lines must be printable ASCII (tabs allowed), with CR only before LF: Assimp's line
+// reader runs past its buffer on a NUL, form feed or lone CR that no LF follows.
+bool printable(const std::string& line) {
+    for (char c : line)
+        if (c != '\t' && (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)) return false;
+    return true;
+}
+
+// The next line from `pos` (without its LF and a CR before it); false at the end of `b`.
+bool next_line(const std::string& b, size_t& pos, std::string& line, bool& had_cr) {
+    if (pos >= b.size()) return false;
+    size_t eol = b.find('\n', pos);
+    size_t end = eol == std::string::npos ? b.size() : eol;
+    line.assign(b, pos, end - pos);
+    had_cr = !line.empty() && line.back() == '\r';
+    if (had_cr) line.pop_back();
+    pos = eol == std::string::npos ? b.size() : eol + 1;
+    return true;
+}
+
+Header read_header(const std::string& b, const std::string& name) {
+    Header h;
+    size_t pos = 0;
+    int line_no = 0, cr_line = 0;
+    std::string line;
+    bool cr = false;
+    if (b.compare(0, 3, "ply") != 0 || !next_line(b, pos, line, cr) || line != "ply")
+        throw fail(name, 1, "not a PLY file (the first line must be 'ply')");
+    line_no = 1;
+    if (cr) cr_line = 1;
+    bool ended = false;
+    while (!ended && next_line(b, pos, line, cr)) {
+        ++line_no;
+        if (cr && !cr_line) cr_line = line_no;
+        if (!printable(line)) throw fail(name, line_no, "header line with a control character");
+        std::vector<std::string> t = split(line);
+        if (line_no == 2) {
+            static const char* want =
+                " (want 'format ascii|binary_little_endian|binary_big_endian 1.0')";
+            if (t.size() != 3 || t[0] != "format" || t[2] != "1.0")
+                throw fail(name, line_no, "bad format line " + shown(line) + want);
+            if (t[1] == "ascii")
+                h.format = Format::Ascii;
+            else if (t[1] == "binary_little_endian")
+                h.format = Format::BinaryLittle;
+            else if (t[1] == "binary_big_endian")
+                h.format = Format::BinaryBig;
+            else
+                throw fail(name, line_no, "bad format line " + shown(line) + want);
+            continue;
+        }
+        if (t.empty()) throw fail(name, line_no, "blank line in the header");
+        if (t[0] == "comment" || t[0] == "obj_info") continue;
+        if (t[0] == "end_header" && t.size() == 1) {
+            ended = true;
+        } else if (t[0] == "element" && t.size() == 3) {
+            Element e;
+            e.name = t[1];
+            e.line = line_no;
+            const std::string& c = t[2];
+            // Assimp keeps counts as 32-bit unsigned integers.
+            bool digits = !c.empty() && c.size() <= 10 &&
+                          c.find_first_not_of("0123456789") == std::string::npos;
+            if (!digits || std::strtoull(c.c_str(), nullptr, 10) > 0xffffffffull)
+                throw fail(name, line_no, "element count '" + c + "' is not a number below 2^32");
+            e.count = std::strtoull(c.c_str(), nullptr, 10);
+            h.elements.push_back(e);
+        } else if (t[0] == "property" && (t.size() == 3 || (t.size() == 5 && t[1] == "list"))) {
+            if (h.elements.empty()) throw fail(name, line_no, "property before any element");
+            Property p;
+            p.list = t.size() == 5;
+            p.name = t.back();
+            if (!type_named(t[t.size() - 2], p.type))
+                throw fail(name, line_no, "unknown property type '" + t[t.size() - 2] + "'");
+            if (p.list && (!type_named(t[2], p.count) || !p.count.integer))
+                throw fail(name, line_no,
+                           "a list's length type must be an integer type, not '" + t[2] + "'");
+            h.elements.back().props.push_back(p);
+        } else {
+            throw fail(name, line_no, "unknown header line " + shown(line));
+        }
+    }
+    if (line_no < 2) throw fail(name, 2, "the format line is missing");
+    if (!ended) throw fail(name, line_no, "the header has no end_header line (truncated file?)");
+    // Assimp starts binary data one byte after the CR of "end_header\r\n": the data would shift.
+    if (h.format != Format::Ascii && cr_line)
+        throw fail(name, cr_line,
+                   "the header of a binary PLY file must end its lines in LF, not CR LF");
+    h.data_start = pos;
+    h.data_line = line_no + 1;
+    return h;
+}
+
+const Element* find(const Header& h, const std::string& name) {
+    for (const Element& e : h.elements)
+        if (e.name == name) return &e;
+    return nullptr;
+}
+
+// Declared element counts against the file size, before anything is allocated: a binary element
+// needs at least count x (its scalars' bytes + its lists' length bytes), an ASCII one at least
+// one byte per value.
+void check_sizes(const std::string& b, const Header& h, const std::string& name) {
+    const uint64_t avail = b.size() - h.data_start;
+    const bool binary = h.format != Format::Ascii;
+    uint64_t need = 0;
+    for (const Element& e : h.elements) {
+        uint64_t per = 0;
+        for (const Property& p : e.props) per += binary ? (p.list ? p.count : p.type).size : 1;
+        if (per == 0 && e.count > 0)
+            throw fail(name, e.line, "element '" + e.name + "' has no properties");
+        need = sat_add(need, sat_mul(e.count, per));
+        if (need > avail)
+            throw fail(name, e.line,
+                       "element '" + e.name + "' declares " + std::to_string(e.count) +
+                           " entries, which need at least " + std::to_string(need) +
+                           (binary ? " bytes" : " values") + " of data (with those before it), " +
+                           "but only " + std::to_string(avail) +
+                           " bytes follow the header (truncated file or wrong count)");
+    }
+}
+
+int64_t read_int(const std::string& b, size_t pos, const Type& t, bool big_endian) {
+    uint64_t u = 0;
+    for (int k = 0; k < t.size; ++k) {
+        unsigned char c = static_cast<unsigned char>(b[pos + (big_endian ? k : t.size - 1 - k)]);
+        u = (u << 8) | c;
+    }
+    if (t.is_signed && t.size < 8 && (u >> (8 * t.size - 1)) & 1)
+        return static_cast<int64_t>(u) - (int64_t(1) << (8 * t.size));
+    return static_cast<int64_t>(u);
+}
+
+// Walks the binary data element by element so that every list fits in the file: Assimp sizes
+// a list by its length field before reading it.
+void check_binary(const std::string& b, const Header& h, const std::string& name) {
+    const bool big = h.format == Format::BinaryBig;
+    uint64_t pos = h.data_start;
+    const uint64_t size = b.size();
+    for (const Element& e : h.elements) {
+        bool lists = false;
+        uint64_t stride = 0;
+        for (const Property& p : e.props) {
+            lists = lists || p.list;
+            stride += p.type.size;
+        }
+        auto truncated = [&](uint64_t i) {
+            return fail(name, 0,
+                        "truncated binary data: element '" + e.name + "' " + std::to_string(i) +
+                            " of " + std::to_string(e.count) + " runs past the end of the file (" +
+                            std::to_string(size) + " bytes)");
+        };
+        if (!lists) {  // fixed stride (no overflow: check_sizes has bounded count x stride)
+            pos += e.count * stride;
+            if (pos > size) throw truncated(e.count - 1);
+            continue;
+        }
+        for (uint64_t i = 0; i < e.count; ++i)
+            for (const Property& p : e.props) {
+                if (!p.list) {
+                    pos += p.type.size;
+                    if (pos > size) throw truncated(i);
+                    continue;
+                }
+                if (pos + p.count.size > size) throw truncated(i);
+                int64_t n = read_int(b, pos, p.count, big);
+                pos += p.count.size;
+                if (n < 0)
+                    throw fail(name, 0,
+                               "element '" + e.name + "' " + std::to_string(i) + ": list '" +
+                                   p.name + "' has negative length " + std::to_string(n));
+                if (static_cast<uint64_t>(n) > (size - pos) / p.type.size) throw truncated(i);
+                pos += static_cast<uint64_t>(n) * p.type.size;
+            }
+    }
+}
+
+bool is_number(const std::string& s) {
+    errno = 0;
+    char* end = nullptr;
+    std::strtod(s.c_str(), &end);
+    return end != s.c_str() && *end == '\0';
+}
+
+// Walks the ASCII data as Assimp reads it, one line per element: every value a number, every
+// list no longer than what its line holds.
+void check_ascii(const std::string& b, const Header& h, const std::string& name) {
+    size_t pos = h.data_start;
+    int line_no = h.data_line - 1;
+    std::string line;
+    bool cr = false;
+    for (const Element& e : h.elements)
+        for (uint64_t i = 0; i < e.count; ++i) {
+            std::string which = "element '" + e.name + "' " + std::to_string(i);
+            if (!next_line(b, pos, line, cr))
+                throw fail(name, line_no,
+                           "the data ends early: " + which + " of " + std::to_string(e.count) +
+                               " is missing");
+            ++line_no;
+            if (!printable(line)) throw fail(name, line_no, "data line with a control character");
+            std::vector<std::string> t = split(line);
+            if (t.empty()) throw fail(name, line_no, "blank line in the data (" + which + ")");
+            size_t k = 0;
+            for (const Property& p : e.props) {
+                if (k >= t.size()) throw fail(name, line_no, which + " has too few values");
+                if (!p.list) {
+                    if (!is_number(t[k]))
+                        throw fail(name, line_no, "'" + t[k] + "' is not a number");
+                    ++k;
+                    continue;
+                }
+                const std::string& c = t[k++];
+                if (c.empty() || c.size() > 10 ||
+                    c.find_first_not_of("0123456789") != std::string::npos)
+                    throw fail(name, line_no,
+                               which + ": list length '" + c + "' is not a non-negative integer");
+                uint64_t n = std::strtoull(c.c_str(), nullptr, 10);
+                if (n > t.size() - k)
+                    throw fail(name, line_no,
+                               which + ": list of " + std::to_string(n) +
+                                   " values, but the line holds only " +
+                                   std::to_string(t.size() - k));
+                for (uint64_t j = 0; j < n; ++j)
+                    if (!is_number(t[k + j]))
+                        throw fail(name, line_no, "'" + t[k + j] + "' is not a number");
+                k += n;
+            }
+        }
+}
+
+void check_layout(const std::string& b, const Header& h, const std::string& name) {
+    const Element* v = find(h, "vertex");
+    if (!v) throw fail(name, 0, "no vertex element");
+    for (const char* axis : {"x", "y", "z"}) {
+        bool found = false;
+        for (const Property& p : v->props) found = found || (!p.list && p.name == axis);
+        if (!found)
+            throw fail(name, v->line, std::string("element vertex has no property ") + axis);
+    }
+    const Element* f = find(h, "face");
+    const Element* s = find(h, "tristrips");
+    if ((!f || f->count == 0) && (!s || s->count == 0))
+        throw fail(name, 0, "no faces (the header declares no face or tristrips element)");
+    check_sizes(b, h, name);
+    if (h.format == Format::Ascii)
+        check_ascii(b, h, name);
+    else
+        check_binary(b, h, name);
+}
+
+bool finite(const aiVector3D& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// Positions and normals must be finite and faces must name existing vertices, checked before
+// Assimp triangulates (it reads the vertices of every polygon it cuts).
+void check_mesh(const aiMesh& m, const std::string& name) {
+    for (unsigned i = 0; i < m.mNumVertices; ++i) {
+        if (!finite(m.mVertices[i]))
+            throw fail(name, 0, "vertex " + std::to_string(i) + " is not finite");
+        if (m.mNormals && !finite(m.mNormals[i]))
+            throw fail(name, 0, "vertex " + std::to_string(i) + " has a non-finite normal");
+        if (m.mTextureCoords[0] && !finite(m.mTextureCoords[0][i]))
+            throw fail(name, 0,
+                       "vertex " + std::to_string(i) + " has non-finite texture coordinates");
+    }
+    for (unsigned f = 0; f < m.mNumFaces; ++f)
+        for (unsigned k = 0; k < m.mFaces[f].mNumIndices; ++k)
+            if (m.mFaces[f].mIndices[k] >= m.mNumVertices)
+                throw fail(name, 0,
+                           "face " + std::to_string(f) + " refers to vertex " +
+                               std::to_string(m.mFaces[f].mIndices[k]) + ", but there are " +
+                               std::to_string(m.mNumVertices) + " vertices");
+}
+}  // namespace
+
+MeshData load_ply_memory(const std::string& bytes, const std::string& name) {
+    Header h = read_header(bytes, name);
+    check_layout(bytes, h, name);
+
+    Assimp::Importer importer;
+    // No post-processing at first: positions stay as in the file, in file order, for the checks.
+    const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, "ply");
+    if (!scene) throw fail(name, 0, std::string("cannot read PLY: ") + importer.GetErrorString());
+    for (unsigned i = 0; i < scene->mNumMeshes; ++i) check_mesh(*scene->mMeshes[i], name);
+    scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
+    if (!scene) throw fail(name, 0, std::string("cannot read PLY: ") + importer.GetErrorString());
+
+    MeshData out;
+    for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+        const aiMesh& m = *scene->mMeshes[i];
+        for (unsigned f = 0; f < m.mNumFaces; ++f) {
+            const aiFace& face = m.mFaces[f];
+            if (face.mNumIndices != 3) continue;  // points and lines
+            Triangle t;
+            TriangleShading sh;
+            float* v = &t.v0x;
+            for (int k = 0; k < 3; ++k) {
+                unsigned j = face.mIndices[k];
+                v[3 * k] = m.mVertices[j].x;
+                v[3 * k + 1] = m.mVertices[j].y;
+                v[3 * k + 2] = m.mVertices[j].z;
+                if (m.mNormals)
+                    sh.n[k] = glm::vec3(m.mNormals[j].x, m.mNormals[j].y, m.mNormals[j].z);
+                if (m.mTextureCoords[0])
+                    sh.uv[k] = glm::vec2(m.mTextureCoords[0][j].x, m.mTextureCoords[0][j].y);
+            }
+            clean_normals(sh);
+            out.triangles.push_back(t);
+            out.shading.push_back(sh);
+        }
+    }
+    if (out.triangles.empty()) throw fail(name, 0, "no faces (no face has three vertices)");
+    return out;
+}
+
+MeshData load_ply(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw fail(path, 0, "cannot read PLY: no such file");
+    // A device or a pipe could be endless.
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw fail(path, 0, "cannot read PLY: not a regular file");
+    std::ifstream f(path, std::ios::binary);
+    std::string bytes;
+    if (f) {
+        f.seekg(0, std::ios::end);
+        bytes.resize(static_cast<size_t>(f.tellg()));
+        f.seekg(0);
+        f.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    }
+    if (!f) throw fail(path, 0, std::string("cannot read PLY: ") + std::strerror(errno));
+    return load_ply_memory(bytes, path);
+}
+}  // namespace tide
