@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <glm/gtc/type_ptr.hpp>
 
 #include "error.h"
 #include "render/render.h"
@@ -256,6 +257,149 @@ TEST(MitsubaLoader, GaussianPixelFilter) {
     Film::Summary sg = render(gauss, dev, more).film.summary();
     Film::Summary sb = render(box, dev, more).film.summary();
     EXPECT_NEAR(sg.mean, sb.mean, 4.0 * std::hypot(sg.mean_std_error, sb.mean_std_error));
+}
+}  // namespace
+}  // namespace tide
+
+namespace tide {
+namespace {
+void expect_vec(glm::vec3 a, glm::vec3 b, const char* what) {
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(a[k], b[k], 1e-5f) << what << " component " << k;
+}
+void expect_uv(glm::vec2 a, glm::vec2 b, const char* what) {
+    EXPECT_NEAR(a.x, b.x, 1e-6f) << what;
+    EXPECT_NEAR(a.y, b.y, 1e-6f) << what;
+}
+glm::vec3 corner(const Triangle& t, int k) {
+    return glm::make_vec3(&t.v0x + 3 * k);
+}
+
+// obj and ply shapes: vertex normals through the inverse transpose of to_world (here a
+// non-uniform scale, then a rotation), permuted with the corners when the winding is swapped
+// (flip_normals, which also negates them, or a mirroring to_world); face_normals drops them;
+// flip_tex_coords (obj only, default true) maps v to 1 - v.
+TEST(MitsubaLoader, MeshShapesTransformNormalsAndKeepUVs) {
+    const std::string tag = std::to_string(::getpid());
+    fs::path dir = fs::temp_directory_path();
+    std::string obj = "tide_xml_" + tag + "tri.obj", ply = "tide_xml_" + tag + "tri.ply";
+    std::ofstream(dir / obj) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvn 1 0 1\nvn 0 1 1\n"
+                                "vt 0 0\nvt 1 0.25\nvt 0 1\nf 1/1/1 2/2/2 3/3/3\n";
+    std::ofstream(dir / ply) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                "property float y\nproperty float z\nproperty float nx\n"
+                                "property float ny\nproperty float nz\nproperty float u\n"
+                                "property float v\nelement face 1\n"
+                                "property list uchar int vertex_indices\nend_header\n"
+                                "0 0 0 0 0 1 0 0\n1 0 0 1 0 1 1 0.25\n0 1 0 0 1 1 0 1\n3 0 1 2\n";
+    const std::string turn = R"(<transform name="to_world"><scale x="2" y="1" z="1"/>
+        <rotate z="1" angle="90"/></transform>)";
+    auto shape = [&](const std::string& type, const std::string& file, const std::string& body) {
+        return "<shape type=\"" + type + "\"><string name=\"filename\" value=\"" + file + "\"/>" +
+               body + "</shape>\n";
+    };
+    std::string path =
+        write_xml("mesh.xml",
+                  "<scene version=\"3.0.0\">\n" + shape("obj", obj, turn) +
+                      shape("obj", obj, turn + "<boolean name=\"flip_normals\" value=\"true\"/>") +
+                      shape("obj", obj, turn + "<boolean name=\"face_normals\" value=\"true\"/>") +
+                      shape("obj", obj,
+                            "<boolean name=\"flip_tex_coords\" value=\"false\"/><transform "
+                            "name=\"to_world\"><scale x=\"-1\"/></transform>") +
+                      shape("ply", ply, turn) + "</scene>\n");
+    Scene s = load_scene(path);
+    fs::remove(path);
+    fs::remove(dir / obj);
+    fs::remove(dir / ply);
+    ASSERT_EQ(s.triangles.size(), 5u);
+    ASSERT_EQ(s.shading.size(), 5u);
+    const float r = 1.0f / std::sqrt(2.0f), a = 1.0f / std::sqrt(5.0f);
+    // Corner normals of the plain transform: (0,0,1); (1,0,1) -> S^-1 (0.5,0,1) -> R (0,0.5,1);
+    // (0,1,1) -> R (-1,0,1); normalized.
+    const glm::vec3 n0(0, 0, 1), n1(0, a, 2 * a), n2(-r, 0, r);
+    {
+        const TriangleShading& sh = s.shading[0];
+        expect_vec(corner(s.triangles[0], 1), {0, 2, 0}, "scaled, turned vertex 1");
+        expect_vec(corner(s.triangles[0], 2), {-1, 0, 0}, "turned vertex 2");
+        expect_vec(sh.n[0], n0, "n0");
+        expect_vec(sh.n[1], n1, "n1");
+        expect_vec(sh.n[2], n2, "n2");
+        expect_uv(sh.uv[0], {0, 1}, "uv0 flipped");
+        expect_uv(sh.uv[1], {1, 0.75f}, "uv1 flipped");
+        expect_uv(sh.uv[2], {0, 0}, "uv2 flipped");
+    }
+    {  // flip_normals: corners 1 and 2 swap with their attributes; normals negated
+        const TriangleShading& sh = s.shading[1];
+        expect_vec(corner(s.triangles[1], 1), {-1, 0, 0}, "flipped vertex 1");
+        expect_vec(sh.n[0], -n0, "flipped n0");
+        expect_vec(sh.n[1], -n2, "flipped n1");
+        expect_vec(sh.n[2], -n1, "flipped n2");
+        expect_uv(sh.uv[1], {0, 0}, "flipped uv1");
+        expect_uv(sh.uv[2], {1, 0.75f}, "flipped uv2");
+    }
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(s.shading[2].n[k], glm::vec3(0.0f)) << "face_normals";
+    {  // mirrored in x: the winding swaps, the normals mirror (not negate), v unflipped
+        const TriangleShading& sh = s.shading[3];
+        expect_vec(corner(s.triangles[3], 1), {0, 1, 0}, "mirrored vertex 1");
+        expect_vec(corner(s.triangles[3], 2), {-1, 0, 0}, "mirrored vertex 2");
+        expect_vec(sh.n[0], n0, "mirrored n0");
+        expect_vec(sh.n[1], {0, r, r}, "mirrored n1");
+        expect_vec(sh.n[2], {-r, 0, r}, "mirrored n2");
+        expect_uv(sh.uv[1], {0, 1}, "mirrored uv1");
+        expect_uv(sh.uv[2], {1, 0.25f}, "mirrored uv2");
+        const Triangle& t = s.triangles[3];
+        glm::vec3 g = glm::cross(corner(t, 1) - corner(t, 0), corner(t, 2) - corner(t, 0));
+        EXPECT_GT(glm::dot(g, sh.n[0]), 0.0f) << "winding and normals agree";
+    }
+    {  // ply: as the obj, v as in the file
+        const TriangleShading& sh = s.shading[4];
+        expect_vec(corner(s.triangles[4], 1), {0, 2, 0}, "ply vertex 1");
+        expect_vec(sh.n[1], n1, "ply n1");
+        expect_vec(sh.n[2], n2, "ply n2");
+        expect_uv(sh.uv[1], {1, 0.25f}, "ply uv1");
+    }
+}
+
+// The built-in shapes carry Mitsuba's uv: rectangle (x, y) / 2 + 1/2, disk (r, phi / 2 pi),
+// cube each face over [0, 1]^2.
+TEST(MitsubaLoader, BuiltInShapesHaveMitsubasUVs) {
+    std::string path = write_xml("uv.xml", R"(<scene version="3.0.0">
+    <shape type="rectangle"/><shape type="disk"/><shape type="cube"/>
+</scene>)");
+    Scene s = load_scene(path);
+    fs::remove(path);
+    ASSERT_EQ(s.triangles.size(), 2u + 64u + 12u);
+    for (int t = 0; t < 2; ++t)
+        for (int k = 0; k < 3; ++k) {
+            glm::vec3 p = corner(s.triangles[t], k);
+            expect_uv(s.shading[t].uv[k], 0.5f * glm::vec2(p) + 0.5f, "rectangle");
+        }
+    for (int i = 0; i < 64; ++i) {
+        const TriangleShading& sh = s.shading[2 + i];
+        EXPECT_EQ(sh.uv[0].x, 0.0f) << "disk centre";
+        for (int k = 1; k < 3; ++k) {
+            glm::vec3 p = corner(s.triangles[2 + i], k);
+            EXPECT_NEAR(sh.uv[k].x, glm::length(p), 1e-6f);
+            float phi = std::atan2(p.y, p.x) / (2.0f * 3.14159265f);
+            if (phi < 0.0f || (i == 63 && k == 2)) phi += 1.0f;  // the seam closes at v = 1
+            EXPECT_NEAR(sh.uv[k].y, phi, 1e-5f) << "disk triangle " << i << " corner " << k;
+        }
+    }
+    // Cube face +z, as Mitsuba's: corners (1,-1,1) (1,1,1) (-1,1,1) with uv (0,1) (1,1) (1,0).
+    const Triangle& z = s.triangles[66 + 6];
+    expect_vec(corner(z, 0), {1, -1, 1}, "cube +z corner 0");
+    expect_vec(corner(z, 2), {-1, 1, 1}, "cube +z corner 2");
+    expect_uv(s.shading[66 + 6].uv[0], {0, 1}, "cube +z uv0");
+    expect_uv(s.shading[66 + 6].uv[1], {1, 1}, "cube +z uv1");
+    expect_uv(s.shading[66 + 6].uv[2], {1, 0}, "cube +z uv2");
+    for (int i = 0; i < 12; ++i) {
+        const Triangle& t = s.triangles[66 + i];
+        glm::vec3 g = glm::cross(corner(t, 1) - corner(t, 0), corner(t, 2) - corner(t, 0));
+        glm::vec3 centre = (corner(t, 0) + corner(t, 1) + corner(t, 2)) / 3.0f;
+        EXPECT_GT(glm::dot(g, centre), 0.0f) << "cube triangle " << i << " faces outwards";
+        for (int k = 0; k < 3; ++k) {
+            glm::vec2 uv = s.shading[66 + i].uv[k];
+            EXPECT_TRUE((uv.x == 0 || uv.x == 1) && (uv.y == 0 || uv.y == 1)) << i;
+        }
+    }
 }
 }  // namespace
 }  // namespace tide

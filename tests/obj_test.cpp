@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "error.h"
+#include "scene/obj_loader.h"
 #include "scene/scene.h"
 
 namespace tide {
@@ -96,6 +97,60 @@ TEST(ObjLoader, BadInputNamesFileAndLine) {
 
     e = error_of(t.write("scene.xyz", "hello\n"));
     EXPECT_NE(e.find("unsupported scene file format '.xyz'"), std::string::npos) << e;
+}
+// vn and vt per corner into TriangleShading; faces lacking them get the geometric normal (zero)
+// and barycentric uv; v is flipped unless asked not to.
+TEST(ObjLoader, VertexNormalsAndTextureCoordinates) {
+    TempDir t;
+    std::string obj = t.write("n.obj", std::string(kQuad) +
+                                           "vn 0 0 2\nvn 0.6 0 0.8\nvn 0 -3 4\n"
+                                           "vt 0.1 0.2\nvt 0.9 0.25\nvt 0.5 1\n"
+                                           "f 1/1/1 2/2/2 3/3/3\n"  // all three
+                                           "f 1/1 3/2 4/3\n"        // uv only
+                                           "f 1//1 2//2 4\n"        // a corner without vn
+                                           "f 1 2 4\n");            // neither
+    for (bool flip : {false, true}) {
+        MeshData m = load_obj_mesh(obj, flip);
+        ASSERT_EQ(m.triangles.size(), 4u);
+        ASSERT_EQ(m.shading.size(), 4u);
+        const TriangleShading &all = m.shading[0], &uv = m.shading[1], &part = m.shading[2],
+                              &none = m.shading[3];
+        // Normalized: (0, 0, 2) -> (0, 0, 1), (0, -3, 4) -> (0, -0.6, 0.8).
+        EXPECT_EQ(all.n[0], glm::vec3(0, 0, 1));
+        EXPECT_NEAR(all.n[1].x, 0.6f, 1e-6f);
+        EXPECT_NEAR(all.n[2].y, -0.6f, 1e-6f);
+        EXPECT_NEAR(all.n[2].z, 0.8f, 1e-6f);
+        float v0 = flip ? 0.8f : 0.2f, v1 = flip ? 0.75f : 0.25f, v2 = flip ? 0.0f : 1.0f;
+        EXPECT_NEAR(all.uv[0].x, 0.1f, 1e-6f);
+        EXPECT_NEAR(all.uv[0].y, v0, 1e-6f);
+        EXPECT_NEAR(all.uv[1].x, 0.9f, 1e-6f);
+        EXPECT_NEAR(all.uv[1].y, v1, 1e-6f);
+        EXPECT_NEAR(all.uv[2].y, v2, 1e-6f);
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(uv.n[k], glm::vec3(0.0f));
+        EXPECT_NEAR(uv.uv[1].x, 0.9f, 1e-6f);  // corner 3/2 takes vt 2
+        EXPECT_NEAR(uv.uv[2].y, v2, 1e-6f);
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(part.n[k], glm::vec3(0.0f));
+        const TriangleShading defaults;
+        for (const TriangleShading* sh : {&part, &none})
+            for (int k = 0; k < 3; ++k) EXPECT_EQ(sh->uv[k], defaults.uv[k]);
+        EXPECT_FLOAT_EQ(m.triangles[1].v2y, 1.0f);  // positions as before
+    }
+    // As a whole scene, v is flipped as Mitsuba's obj default.
+    Scene s = load_scene(obj);
+    ASSERT_EQ(s.shading.size(), 4u);
+    EXPECT_NEAR(s.shading[0].uv[0].y, 0.8f, 1e-6f);
+    EXPECT_EQ(s.shading[0].n[0], glm::vec3(0, 0, 1));
+}
+
+TEST(ObjLoader, NonFiniteNormalOrTextureCoordinateNamesLine) {
+    TempDir t;
+    std::string e = error_of(
+        t.write("vn.obj", std::string(kQuad) + "vn 0 0 1\nvn 0 1e999 1\nf 1//1 2//2 3//2\n"));
+    EXPECT_NE(e.find("vn.obj:6: normal 2 is not finite"), std::string::npos) << e;
+    e = error_of(t.write("vt.obj", std::string(kQuad) + "vt -1e999 0\nf 1/1 2/1 3/1\n"));
+    EXPECT_NE(e.find("vt.obj:5: texture coordinate 1 is not finite"), std::string::npos) << e;
+    e = error_of(t.write("vnrange.obj", std::string(kQuad) + "vn 0 0 1\nf 1//1 2//1 3//4\n"));
+    EXPECT_NE(e.find("vnrange.obj: Vertex normal indices out of bounds"), std::string::npos) << e;
 }
 }  // namespace
 }  // namespace tide

@@ -5,12 +5,15 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <sstream>
 
 #include "error.h"
 #include "scene/materials.h"
+#include "scene/mesh.h"
 #include "scene/obj_loader.h"
+#include "scene/ply_loader.h"
 
 namespace tide {
 namespace {
@@ -366,36 +369,50 @@ class Parser {
 
     void shape(pugi::xml_node n) {
         std::string type = attr(n, "type");
-        std::vector<Triangle> tris;
-        auto quad = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
-            tris.push_back({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z});
-            tris.push_back({a.x, a.y, a.z, c.x, c.y, c.z, d.x, d.y, d.z});
+        MeshData mesh;
+        auto tri = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec2 ta, glm::vec2 tb,
+                       glm::vec2 tc) {
+            mesh.triangles.push_back({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z});
+            TriangleShading sh;
+            sh.uv[0] = ta, sh.uv[1] = tb, sh.uv[2] = tc;
+            mesh.shading.push_back(sh);
         };
-        if (type == "obj") {
+        if (type == "obj" || type == "ply") {
             std::string file = get_string(n, "filename", "");
             if (file.empty()) throw fail(n, "filename is missing");
             fs::path p = fs::path(path_).parent_path() / file;
             if (!fs::exists(p)) throw fail(n, "mesh file " + p.string() + " not found");
-            tris = load_obj_triangles(p.string());
-        } else if (type == "rectangle") {
-            quad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0});
+            mesh = type == "obj" ? load_obj_mesh(p.string(), get_bool(n, "flip_tex_coords", true))
+                                 : load_ply(p.string());
+        } else if (type == "rectangle") {  // uv = (x, y) / 2 + 1/2, as Mitsuba's
+            glm::vec3 a(-1, -1, 0), b(1, -1, 0), c(1, 1, 0), d(-1, 1, 0);
+            tri(a, b, c, {0, 0}, {1, 0}, {1, 1});
+            tri(a, c, d, {0, 0}, {1, 1}, {0, 1});
         } else if (type == "disk") {  // unit disk in z = 0 facing +z, as a 64-triangle fan
+            // Mitsuba's uv = (r, phi / 2 pi); the centre takes the middle phi of its triangle.
             const int k = 64;
             for (int i = 0; i < k; ++i) {
                 float a0 = 2.0f * 3.14159265f * i / k, a1 = 2.0f * 3.14159265f * (i + 1) / k;
-                tris.push_back(
-                    {0, 0, 0, std::cos(a0), std::sin(a0), 0, std::cos(a1), std::sin(a1), 0});
+                tri({0, 0, 0}, {std::cos(a0), std::sin(a0), 0}, {std::cos(a1), std::sin(a1), 0},
+                    {0, (i + 0.5f) / k}, {1, float(i) / k}, {1, float(i + 1) / k});
             }
         } else if (type == "cube") {
-            for (int axis = 0; axis < 3; ++axis)
-                for (float s : {-1.0f, 1.0f}) {
-                    glm::vec3 n0(0.0f), u(0.0f), v(0.0f);
-                    n0[axis] = s;
-                    u[(axis + 1) % 3] = 1.0f;
-                    v[(axis + 2) % 3] = 1.0f;
-                    if (s < 0) std::swap(u, v);  // outward winding
-                    quad(n0 - u - v, n0 + u - v, n0 + u + v, n0 - u + v);
-                }
+            // Mitsuba's cube: per face, corners c0..c3 with uv (0,1), (1,1), (1,0), (0,0) and
+            // triangles c0 c1 c2, c3 c0 c2 (outward winding).
+            static const float corners[6][4][3] = {
+                {{1, -1, -1}, {1, -1, 1}, {-1, -1, 1}, {-1, -1, -1}},   // -y
+                {{1, 1, -1}, {-1, 1, -1}, {-1, 1, 1}, {1, 1, 1}},       // +y
+                {{1, -1, -1}, {1, 1, -1}, {1, 1, 1}, {1, -1, 1}},       // +x
+                {{1, -1, 1}, {1, 1, 1}, {-1, 1, 1}, {-1, -1, 1}},       // +z
+                {{-1, -1, 1}, {-1, 1, 1}, {-1, 1, -1}, {-1, -1, -1}},   // -x
+                {{1, 1, -1}, {1, -1, -1}, {-1, -1, -1}, {-1, 1, -1}}};  // -z
+            const glm::vec2 uv[4] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+            for (const auto& f : corners) {
+                glm::vec3 c[4];
+                for (int i = 0; i < 4; ++i) c[i] = glm::vec3(f[i][0], f[i][1], f[i][2]);
+                tri(c[0], c[1], c[2], uv[0], uv[1], uv[2]);
+                tri(c[3], c[0], c[2], uv[3], uv[0], uv[2]);
+            }
         } else {
             throw fail(n, "unsupported shape");
         }
@@ -421,12 +438,25 @@ class Parser {
         }
         uint32_t mi = scene_.add_material(mat);
         bool mirror_m = glm::determinant(m) < 0.0f;  // a mirroring transform flips the winding
-        for (Triangle t : tris) {
+        // Vertex normals go through the inverse transpose (a singular to_world leaves none);
+        // face_normals drops them, as in Mitsuba.
+        bool normals = !get_bool(n, "face_normals", false) && glm::determinant(glm::mat3(m)) != 0;
+        glm::mat3 normal_m = normals ? glm::inverseTranspose(glm::mat3(m)) : glm::mat3(0.0f);
+        if (flip) normal_m = -normal_m;
+        for (size_t i = 0; i < mesh.triangles.size(); ++i) {
+            const Triangle& t = mesh.triangles[i];
+            TriangleShading sh = mesh.shading[i];
             glm::vec3 a = glm::vec3(m * glm::vec4(t.v0x, t.v0y, t.v0z, 1));
             glm::vec3 b = glm::vec3(m * glm::vec4(t.v1x, t.v1y, t.v1z, 1));
             glm::vec3 c = glm::vec3(m * glm::vec4(t.v2x, t.v2y, t.v2z, 1));
-            if (flip != mirror_m) std::swap(b, c);
-            scene_.add_triangle(a, b, c, mi);
+            for (glm::vec3& v : sh.n) v = normal_m * v;
+            clean_normals(sh);
+            if (flip != mirror_m) {  // the same corners, the other way round
+                std::swap(b, c);
+                std::swap(sh.n[1], sh.n[2]);
+                std::swap(sh.uv[1], sh.uv[2]);
+            }
+            scene_.add_triangle(a, b, c, mi, sh);
         }
     }
 

@@ -7,8 +7,10 @@
 //   (stddev; sampled by filter importance, truncated at 4 sigma) and <sampler>
 //   sample_count, seed;
 //   <scene version> below 2 upgraded (camelCase names to snake_case, as Mitsuba 3 does);
-//   <shape> obj (filename), rectangle, disk (a 64-triangle fan), cube with to_world, flip_normals,
-//   a nested or referenced bsdf and a nested <emitter type="area"> radiance; <bsdf> diffuse
+//   <shape> obj (filename, flip_tex_coords), ply (filename), rectangle, disk (a 64-triangle
+//   fan), cube (rectangle, disk and cube with Mitsuba's uv) with to_world (vertex normals
+//   through its inverse transpose), flip_normals, face_normals, a nested or referenced bsdf and
+//   a nested <emitter type="area"> radiance; <bsdf> diffuse
 //   (reflectance), conductor (a mirror tinted by specular_reflectance or by the named material's
 //   normal-incidence reflectance), roughconductor (distribution beckmann or ggx, alpha or
 //   alpha_u/alpha_v, material), dielectric (int_ior, ext_ior), plastic (diffuse_reflectance,

@@ -2,13 +2,17 @@
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <glm/gtc/type_ptr.hpp>
+#include <sstream>
 
 #include "error.h"
 #include "scene/materials.h"
+#include "scene/mesh.h"
 
 namespace tide {
 namespace {
@@ -104,9 +108,30 @@ SceneMaterial convert(const tinyobj::material_t& m, const std::string& obj_path)
 }  // namespace
 
 namespace {
+// A device or a pipe (an OBJ file, or an MTL file it names) could be read forever.
+void check_regular_files(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) throw Error(path + ": cannot read OBJ: not a regular file");
+    std::ifstream f(path);
+    for (std::string line; std::getline(f, line);) {
+        size_t i = line.find_first_not_of(" \t");
+        if (i == std::string::npos || line.compare(i, 6, "mtllib") != 0 || i + 6 >= line.size() ||
+            !std::isspace(static_cast<unsigned char>(line[i + 6])))
+            continue;
+        std::istringstream names(line.substr(i + 7));
+        for (std::string name; names >> name;) {
+            fs::path mtl = fs::path(path).parent_path() / name;
+            if (fs::exists(mtl, ec) && !fs::is_regular_file(mtl, ec))
+                throw Error(path + ": mtllib " + name + " is not a regular file");
+        }
+    }
+}
+
 // Parses an OBJ file with tinyobjloader, triangulated, and checks what would silently change
-// the image: rejected face indices and non-finite vertices.
+// the image: rejected face indices and non-finite vertices, normals and texture coordinates.
 void read_obj(const std::string& path, tinyobj::ObjReader& reader) {
+    check_regular_files(path);
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;
@@ -124,36 +149,77 @@ void read_obj(const std::string& path, tinyobj::ObjReader& reader) {
         std::fprintf(stderr, "tide: warning: %s: %s\n", path.c_str(), w.c_str());
     }
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
-    for (size_t i = 0; i < attrib.vertices.size() / 3; ++i)
-        if (!finite3(&attrib.vertices[3 * i]))
-            throw Error(where(path, line_of_nth(path, "v ", i)) + ": vertex " +
-                        std::to_string(i + 1) + " is not finite");
+    auto check = [&](const std::vector<tinyobj::real_t>& v, int dim, const char* prefix,
+                     const char* what) {
+        for (size_t i = 0; i < v.size() / dim; ++i)
+            for (int k = 0; k < dim; ++k)
+                if (!std::isfinite(v[dim * i + k]))
+                    throw Error(where(path, line_of_nth(path, prefix, i)) + ": " + what + " " +
+                                std::to_string(i + 1) + " is not finite");
+    };
+    check(attrib.vertices, 3, "v ", "vertex");
+    check(attrib.normals, 3, "vn ", "normal");
+    check(attrib.texcoords, 2, "vt ", "texture coordinate");
 }
 
-// Calls f(triangle, material id or -1) for every triangle, in file order.
+// Calls f(triangle, shading, material id or -1) for every triangle, in file order. A face's
+// normals are used only where all three corners have one (else zero: the geometric normal),
+// and so are its texture coordinates (else barycentric); `flip_v` maps v to 1 - v.
 template <typename F>
-void for_each_triangle(const tinyobj::ObjReader& reader, F f) {
+void for_each_triangle(const tinyobj::ObjReader& reader, const std::string& path, bool flip_v,
+                       F f) {
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
+    // tinyobjloader warns about indices out of range (an error in read_obj); checked again here
+    // because a wrong index would read outside its arrays.
+    auto in_range = [&](int i, size_t n, int dim) {
+        if (i < -1 || (i >= 0 && static_cast<size_t>(i) >= n / dim))
+            throw Error(path + ": a face refers to an index beyond the file's data");
+        return i >= 0;
+    };
     for (const tinyobj::shape_t& shape : reader.GetShapes()) {
         const auto& idx = shape.mesh.indices;
         for (size_t k = 0; k + 2 < idx.size(); k += 3) {
-            const float* v[3];
-            for (int j = 0; j < 3; ++j) v[j] = &attrib.vertices[3 * idx[k + j].vertex_index];
-            Triangle t = {v[0][0], v[0][1], v[0][2], v[1][0], v[1][1],
-                          v[1][2], v[2][0], v[2][1], v[2][2]};
-            f(t, shape.mesh.material_ids.empty() ? -1 : shape.mesh.material_ids[k / 3]);
+            Triangle t;
+            TriangleShading sh;
+            float* v = &t.v0x;
+            bool normals = true, uvs = true;
+            for (int j = 0; j < 3; ++j) {
+                const tinyobj::index_t& i = idx[k + j];
+                if (i.vertex_index < 0 || !in_range(i.vertex_index, attrib.vertices.size(), 3))
+                    throw Error(path + ": a face has a corner without a vertex");
+                for (int c = 0; c < 3; ++c) v[3 * j + c] = attrib.vertices[3 * i.vertex_index + c];
+                if (in_range(i.normal_index, attrib.normals.size(), 3))
+                    sh.n[j] = glm::make_vec3(&attrib.normals[3 * i.normal_index]);
+                else
+                    normals = false;
+                if (in_range(i.texcoord_index, attrib.texcoords.size(), 2)) {
+                    sh.uv[j] = glm::make_vec2(&attrib.texcoords[2 * i.texcoord_index]);
+                    if (flip_v) sh.uv[j].y = 1.0f - sh.uv[j].y;
+                } else {
+                    uvs = false;
+                }
+            }
+            const TriangleShading defaults;
+            if (!normals) std::copy(defaults.n, defaults.n + 3, sh.n);
+            if (!uvs) std::copy(defaults.uv, defaults.uv + 3, sh.uv);
+            clean_normals(sh);
+            f(t, sh, shape.mesh.material_ids.empty() ? -1 : shape.mesh.material_ids[k / 3]);
         }
     }
 }
 }  // namespace
 
-std::vector<Triangle> load_obj_triangles(const std::string& path) {
+MeshData load_obj_mesh(const std::string& path, bool flip_tex_coords) {
     tinyobj::ObjReader reader;
     read_obj(path, reader);
-    std::vector<Triangle> tris;
-    for_each_triangle(reader, [&](const Triangle& t, int) { tris.push_back(t); });
-    if (tris.empty()) throw Error(path + ": no faces");
-    return tris;
+    MeshData mesh;
+    for_each_triangle(reader, path, flip_tex_coords,
+                      [&](const Triangle& t, const TriangleShading& sh, int) {
+                          mesh.triangles.push_back(t);
+                          mesh.shading.push_back(sh);
+                      });
+    if (mesh.triangles.empty()) throw Error(path + ": no faces");
+    return mesh;
 }
 
 Scene load_obj(const std::string& path) {
@@ -164,16 +230,18 @@ Scene load_obj(const std::string& path) {
     const std::vector<tinyobj::material_t>& mats = reader.GetMaterials();
     for (const tinyobj::material_t& m : mats) s.add_material(convert(m, path));
     uint32_t fallback = UINT32_MAX;
-    for_each_triangle(reader, [&](const Triangle& t, int mi) {
-        if (mi < 0 || static_cast<size_t>(mi) >= mats.size()) {
-            if (fallback == UINT32_MAX)
-                fallback = s.add_material(lambert("default", glm::vec3(0.5f)));
-            mi = static_cast<int>(fallback);
-        }
-        s.triangles.push_back(t);
-        s.material_of.push_back(static_cast<uint32_t>(mi));
-        s.shading.emplace_back();
-    });
+    // v flipped, as Mitsuba's obj default: OBJ's v points up, the textures' v = 0 is the top row.
+    for_each_triangle(reader, path, true,
+                      [&](const Triangle& t, const TriangleShading& sh, int mi) {
+                          if (mi < 0 || static_cast<size_t>(mi) >= mats.size()) {
+                              if (fallback == UINT32_MAX)
+                                  fallback = s.add_material(lambert("default", glm::vec3(0.5f)));
+                              mi = static_cast<int>(fallback);
+                          }
+                          s.triangles.push_back(t);
+                          s.material_of.push_back(static_cast<uint32_t>(mi));
+                          s.shading.push_back(sh);
+                      });
     if (s.triangles.empty()) throw Error(path + ": no faces");
     s.camera = camera_for_mesh(s.triangles);
     return s;
