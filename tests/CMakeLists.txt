@@ -19,13 +19,22 @@ set_tests_properties(cli_info_obj PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli_render_obj
          COMMAND tide render ${CMAKE_SOURCE_DIR}/scenes/obj-demo.obj --spp 2 --width 32 --height 24
                  --out ${CMAKE_CURRENT_BINARY_DIR}/obj-demo.exr)
+# A PLY mesh (ASCII, with normals and uv): tide info on the file, tide render on the Mitsuba
+# scene that lights it (the file alone has no light).
+add_test(NAME cli_info_ply COMMAND tide info ${CMAKE_SOURCE_DIR}/scenes/ply-demo.ply)
+set_tests_properties(cli_info_ply PROPERTIES PASS_REGULAR_EXPRESSION
+                     "80 triangles, 1 materials.*shade_lambert")
+add_test(NAME cli_render_ply
+         COMMAND tide render ${CMAKE_SOURCE_DIR}/scenes/ply-demo.xml -D spp=1 --width 16 --height 16
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/ply-demo.exr)
+set_tests_properties(cli_render_ply PROPERTIES PASS_REGULAR_EXPRESSION "16x16, 1.00 spp")
 # A Mitsuba scene through the CLI, its sample count from -D (the sampler's $spp).
 add_test(NAME cli_render_xml
          COMMAND tide render ${CMAKE_SOURCE_DIR}/scenes/cornell-box.xml -D spp=3 --width 16
                  --height 16 --out ${CMAKE_CURRENT_BINARY_DIR}/cornell-xml.exr)
 set_tests_properties(cli_render_xml PROPERTIES PASS_REGULAR_EXPRESSION "16x16, 3.00 spp")
-set_tests_properties(cli_info_obj cli_render_obj cli_render_xml PROPERTIES ENVIRONMENT
-                     "${TIDE_TEST_ENV}")
+set_tests_properties(cli_info_obj cli_render_obj cli_info_ply cli_render_ply cli_render_xml
+                     PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
 
 add_test(NAME cli_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:tide>)

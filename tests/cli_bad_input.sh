@@ -36,6 +36,10 @@ else
     mkdir "$tmp/dir.obj"
     expect_error "unreadable file" render "$tmp/dir.obj" --spp 1
 fi
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n' >"$tmp/huge.ply"
+expect_error "PLY declaring 10^9 vertices" render "$tmp/huge.ply" --spp 1
+printf 'ply\nformat ascii 9.0\n' >"$tmp/bad.ply"
+expect_error "PLY with a bad format line" info "$tmp/bad.ply"
 expect_error "--spp 0" render cornell --spp 0 --width 8 --height 8
 expect_error "impossible --device index" render cornell --spp 1 --device 99
 expect_error "impossible --device name" render cornell --spp 1 --device no-such-device-xyz
