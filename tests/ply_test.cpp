@@ -138,6 +138,49 @@ TEST(PlyLoader, WithoutNormalsAndUVsShadesFlatWithBarycentricUVs) {
     EXPECT_EQ(sh.uv[2], glm::vec2(0, 1));
 }
 
+// Faces of no, one or two corners are dropped; a file of triangles and empty faces is not handed
+// to Assimp's triangulation, which aborts on it (found by fuzz_ply).
+TEST(PlyLoader, FacesWithoutThreeCornersAreDropped) {
+    TempDir t;
+    const std::string head =
+        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
+        "0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+    MeshData m = load_ply(t.write("empty.ply", head + "0\n3 0 1 2\n0\n2 0 1\n"));
+    ASSERT_EQ(m.triangles.size(), 1u);
+    EXPECT_FLOAT_EQ(m.triangles[0].v2y, 1.0f);
+    m = load_ply(t.write("mixed.ply", head + "0\n4 0 1 2 3\n1 2\n3 0 2 3\n"));
+    EXPECT_EQ(m.triangles.size(), 3u);
+}
+
+// Layouts that Assimp 5.2 misreads (a write past an array, a read past one, a leak) are errors
+// before Assimp sees them.
+TEST(PlyLoader, RejectsLayoutsAssimpMisreads) {
+    TempDir t;
+    const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+    const std::string faces = "element face 1\nproperty list uchar int vertex_indices\n";
+    std::string e = error_of(t.write("twice.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" +
+                                                      xyz + faces + "element vertex 6\n" + xyz +
+                                                      "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n" +
+                                                      std::string(6, '\n')));
+    EXPECT_NE(e.find("twice.ply:9: element 'vertex' declared again (first on line 3)"),
+              std::string::npos)
+        << e;
+    e = error_of(
+        t.write("texcoord.ply", "ply\nformat ascii 1.0\nelement vertex 3\n" + xyz + faces +
+                                    "property list uchar float texcoord\nend_header\n0 0 0\n1 0 0\n"
+                                    "0 1 0\n1 0 6 0 0 1 0 0 1\n"));
+    EXPECT_NE(e.find("texcoord.ply:14: face 0: texcoord list of 6 values for 1 corners"),
+              std::string::npos)
+        << e;
+    // Assimp 5.2 keeps one triangle of a strip: 0 1 2 3 4 would give three.
+    e = error_of(
+        t.write("strips.ply", "ply\nformat ascii 1.0\nelement vertex 5\n" + xyz +
+                                  "element tristrips 1\nproperty list int int vertex_indices\n"
+                                  "end_header\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n2 2 0\n5 0 1 2 3 4\n"));
+    EXPECT_NE(e.find("strips.ply:7: element tristrips is not supported"), std::string::npos) << e;
+}
+
 // `tide render file.ply`: a grey Lambert mesh with the automatic camera of OBJ files.
 TEST(PlyLoader, AsAScene) {
     TempDir t;
@@ -216,6 +259,15 @@ TEST(PlyLoader, ErrorsNameFileAndNumbers) {
     text.replace(text.find("\n1.000000 1.000000") + 1, 8, "nan");
     e = error_of(t.write("nan_ascii.ply", text));
     EXPECT_NE(e.find("nan_ascii.ply: vertex 2 is not finite"), std::string::npos) << e;
+
+    e = error_of(t.write("float.ply",
+                         "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                         "property float y\nproperty float z\nelement face 1\n"
+                         "property list uchar float vertex_indices\nend_header\n"
+                         "0 0 0\n1 0 0\n0 1 0\n3 0 1 nan\n"));
+    EXPECT_NE(e.find("float.ply:7: element face: list 'vertex_indices' must hold integers"),
+              std::string::npos)
+        << e;
 
     e = error_of(t.write("index.ply",
                          "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"

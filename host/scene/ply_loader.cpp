@@ -165,6 +165,13 @@ Header read_header(const std::string& b, const std::string& name) {
             if (!digits || std::strtoull(c.c_str(), nullptr, 10) > 0xffffffffull)
                 throw fail(name, line_no, "element count '" + c + "' is not a number below 2^32");
             e.count = std::strtoull(c.c_str(), nullptr, 10);
+            // Assimp 5.2 sizes its arrays by an element's first declaration and writes past
+            // them for a second, larger one.
+            for (const Element& d : h.elements)
+                if (d.name == e.name)
+                    throw fail(name, line_no,
+                               "element '" + e.name + "' declared again (first on line " +
+                                   std::to_string(d.line) + ")");
             h.elements.push_back(e);
         } else if (t[0] == "property" && (t.size() == 3 || (t.size() == 5 && t[1] == "list"))) {
             if (h.elements.empty()) throw fail(name, line_no, "property before any element");
@@ -232,6 +239,28 @@ int64_t read_int(const std::string& b, size_t pos, const Type& t, bool big_endia
     return static_cast<int64_t>(u);
 }
 
+// Assimp 5.2 reads a face's texcoord list in pairs, one per corner, without bounding it by the
+// face's corners (it reads past the index array): such a list must fit the face.
+struct FaceLists {
+    bool face = false;
+    uint64_t corners = 0, texcoords = 0;
+    void start(const Element& e) {
+        face = e.name == "face";
+        corners = texcoords = 0;
+    }
+    void list(const Property& p, uint64_t n) {
+        if (face && (p.name == "vertex_indices" || p.name == "vertex_index")) corners = n;
+        if (face && p.name == "texcoord") texcoords = n;
+    }
+    void check(const std::string& name, int line, uint64_t i) const {
+        if (texcoords > 2 * corners)
+            throw fail(name, line,
+                       "face " + std::to_string(i) + ": texcoord list of " +
+                           std::to_string(texcoords) + " values for " + std::to_string(corners) +
+                           " corners (two per corner at most)");
+    }
+};
+
 // Walks the binary data element by element so that every list fits in the file: Assimp sizes
 // a list by its length field before reading it.
 void check_binary(const std::string& b, const Header& h, const std::string& name) {
@@ -256,7 +285,9 @@ void check_binary(const std::string& b, const Header& h, const std::string& name
             if (pos > size) throw truncated(e.count - 1);
             continue;
         }
-        for (uint64_t i = 0; i < e.count; ++i)
+        FaceLists faces;
+        for (uint64_t i = 0; i < e.count; ++i) {
+            faces.start(e);
             for (const Property& p : e.props) {
                 if (!p.list) {
                     pos += p.type.size;
@@ -272,7 +303,10 @@ void check_binary(const std::string& b, const Header& h, const std::string& name
                                    p.name + "' has negative length " + std::to_string(n));
                 if (static_cast<uint64_t>(n) > (size - pos) / p.type.size) throw truncated(i);
                 pos += static_cast<uint64_t>(n) * p.type.size;
+                faces.list(p, static_cast<uint64_t>(n));
             }
+            faces.check(name, 0, i);
+        }
     }
 }
 
@@ -290,20 +324,23 @@ void check_ascii(const std::string& b, const Header& h, const std::string& name)
     int line_no = h.data_line - 1;
     std::string line;
     bool cr = false;
+    FaceLists faces;
     for (const Element& e : h.elements)
         for (uint64_t i = 0; i < e.count; ++i) {
-            std::string which = "element '" + e.name + "' " + std::to_string(i);
+            faces.start(e);
+            // Built only for messages: this loop runs once per vertex and face.
+            auto which = [&] { return "element '" + e.name + "' " + std::to_string(i); };
             if (!next_line(b, pos, line, cr))
                 throw fail(name, line_no,
-                           "the data ends early: " + which + " of " + std::to_string(e.count) +
+                           "the data ends early: " + which() + " of " + std::to_string(e.count) +
                                " is missing");
             ++line_no;
             if (!printable(line)) throw fail(name, line_no, "data line with a control character");
             std::vector<std::string> t = split(line);
-            if (t.empty()) throw fail(name, line_no, "blank line in the data (" + which + ")");
+            if (t.empty()) throw fail(name, line_no, "blank line in the data (" + which() + ")");
             size_t k = 0;
             for (const Property& p : e.props) {
-                if (k >= t.size()) throw fail(name, line_no, which + " has too few values");
+                if (k >= t.size()) throw fail(name, line_no, which() + " has too few values");
                 if (!p.list) {
                     if (!is_number(t[k]))
                         throw fail(name, line_no, "'" + t[k] + "' is not a number");
@@ -314,18 +351,20 @@ void check_ascii(const std::string& b, const Header& h, const std::string& name)
                 if (c.empty() || c.size() > 10 ||
                     c.find_first_not_of("0123456789") != std::string::npos)
                     throw fail(name, line_no,
-                               which + ": list length '" + c + "' is not a non-negative integer");
+                               which() + ": list length '" + c + "' is not a non-negative integer");
                 uint64_t n = std::strtoull(c.c_str(), nullptr, 10);
                 if (n > t.size() - k)
                     throw fail(name, line_no,
-                               which + ": list of " + std::to_string(n) +
+                               which() + ": list of " + std::to_string(n) +
                                    " values, but the line holds only " +
                                    std::to_string(t.size() - k));
                 for (uint64_t j = 0; j < n; ++j)
                     if (!is_number(t[k + j]))
                         throw fail(name, line_no, "'" + t[k + j] + "' is not a number");
                 k += n;
+                faces.list(p, n);
             }
+            faces.check(name, line_no, i);
         }
 }
 
@@ -338,10 +377,17 @@ void check_layout(const std::string& b, const Header& h, const std::string& name
         if (!found)
             throw fail(name, v->line, std::string("element vertex has no property ") + axis);
     }
+    // Assimp 5.2 keeps only one triangle of each strip list.
+    if (const Element* s = find(h, "tristrips"))
+        throw fail(name, s->line,
+                   "element tristrips is not supported (faces only): Assimp 5.2 drops triangles "
+                   "of strips");
     const Element* f = find(h, "face");
-    const Element* s = find(h, "tristrips");
-    if ((!f || f->count == 0) && (!s || s->count == 0))
-        throw fail(name, 0, "no faces (the header declares no face or tristrips element)");
+    if (!f || f->count == 0) throw fail(name, 0, "no faces (the header declares no face element)");
+    // Assimp converts indices to unsigned integers whatever their type (a NaN float included).
+    for (const Property& p : f->props)
+        if (p.list && (p.name == "vertex_indices" || p.name == "vertex_index") && !p.type.integer)
+            throw fail(name, f->line, "element face: list '" + p.name + "' must hold integers");
     check_sizes(b, h, name);
     if (h.format == Format::Ascii)
         check_ascii(b, h, name);
@@ -383,8 +429,16 @@ MeshData load_ply_memory(const std::string& bytes, const std::string& name) {
     // No post-processing at first: positions stay as in the file, in file order, for the checks.
     const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), 0, "ply");
     if (!scene) throw fail(name, 0, std::string("cannot read PLY: ") + importer.GetErrorString());
-    for (unsigned i = 0; i < scene->mNumMeshes; ++i) check_mesh(*scene->mMeshes[i], name);
-    scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
+    bool polygons = false;
+    for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+        const aiMesh& m = *scene->mMeshes[i];
+        check_mesh(m, name);
+        for (unsigned f = 0; f < m.mNumFaces; ++f) polygons |= m.mFaces[f].mNumIndices > 3;
+    }
+    // Only where there is something to cut: Assimp's triangulation asserts (and aborts the
+    // process) on a mesh it marked as polygons without a face above three corners, which a
+    // face with no corners makes (found by tests/fuzz/fuzz_ply).
+    if (polygons) scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
     if (!scene) throw fail(name, 0, std::string("cannot read PLY: ") + importer.GetErrorString());
 
     MeshData out;

@@ -1,7 +1,7 @@
 // Stanford PLY meshes (ascii, binary_little_endian, binary_big_endian 1.0) through Assimp:
 // positions, vertex normals (nx ny nz) where present, texture coordinates (u v, s t,
 // texture_u texture_v) where present, taken as they are (no v flip, as Mitsuba). Faces are
-// triangulated; faces of fewer than three vertices are dropped.
+// triangulated; faces of fewer than three vertices are dropped; tristrips are not read.
 //
 // The header is read and checked here before Assimp sees the file, and so is the layout of the
 // data it declares (element counts against the file size, list lengths, ASCII values), so that
