@@ -358,6 +358,19 @@ TEST(MitsubaLoader, MeshShapesTransformNormalsAndKeepUVs) {
     }
 }
 
+// Nesting deep enough to overflow the parser's recursion is an error, not a crash.
+TEST(MitsubaLoader, DeepNestingIsAnError) {
+    std::string deep;
+    for (int i = 0; i < 100000; ++i) deep += "<bsdf type=\"twosided\">";
+    deep += "<bsdf type=\"diffuse\"/>";
+    for (int i = 0; i < 100000; ++i) deep += "</bsdf>";
+    std::string e =
+        error_of("<scene version=\"3.0.0\">\n<shape type=\"cube\">\n" + deep + "</shape></scene>");
+    EXPECT_NE(e.find(":3: <bsdf type=\"twosided\">: elements nested more than 64 deep"),
+              std::string::npos)
+        << e.substr(0, 200);
+}
+
 // The built-in shapes carry Mitsuba's uv: rectangle (x, y) / 2 + 1/2, disk (r, phi / 2 pi),
 // cube each face over [0, 1]^2.
 TEST(MitsubaLoader, BuiltInShapesHaveMitsubasUVs) {

@@ -33,6 +33,7 @@ class Parser {
         if (!ok) throw Error(where(ok.offset) + ": XML error: " + ok.description());
         pugi::xml_node root = doc_.child("scene");
         if (!root) throw Error(path_ + ": no <scene> element");
+        check_depth();
         if (!root.attribute("version")) throw fail(root, "the version attribute is missing");
         if (std::atoi(root.attribute("version").value()) < 2) upgrade(root);
         for (pugi::xml_node n : root.children("default"))
@@ -60,6 +61,21 @@ class Parser {
     }
 
   private:
+    // The parser recurses into nested elements (upgrade, twosided bsdfs): a file nesting them
+    // thousands deep would overflow the stack. pugixml walks the tree without recursion.
+    void check_depth() {
+        struct Walker : pugi::xml_tree_walker {
+            pugi::xml_node deepest;
+            bool for_each(pugi::xml_node& n) override {
+                if (depth() < 64) return true;
+                deepest = n;
+                return false;
+            }
+        } w;
+        doc_.traverse(w);
+        if (w.deepest) throw fail(w.deepest, "elements nested more than 64 deep");
+    }
+
     // Scenes older than Mitsuba 2 name parameters in camelCase (maxDepth, toWorld, intIOR):
     // renamed to snake_case as Mitsuba 3's upgrade does (a lower-case letter or digit followed
     // by an upper-case one gets an underscore, then everything is lower-cased).
