@@ -113,7 +113,14 @@ TEST(PlyLoader, AsciiWithNormalsAndUVs) {
 
 TEST(PlyLoader, BinaryLittleEndian) {
     TempDir t;
-    expect_quad(load_ply(t.write("le.ply", binary_quad(false))));
+    std::string quad = binary_quad(false);
+    expect_quad(load_ply(t.write("le.ply", quad)));
+    // The same with CR LF header lines (the data starts after the LF).
+    size_t head = quad.find("end_header\n") + 11;
+    std::string crlf;
+    for (size_t i = 0; i < head; ++i)
+        crlf += quad[i] == '\n' ? std::string("\r\n") : std::string(1, quad[i]);
+    expect_quad(load_ply(t.write("le_crlf.ply", crlf + quad.substr(head))));
 }
 
 TEST(PlyLoader, BinaryBigEndian) {

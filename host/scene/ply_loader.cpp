@@ -100,7 +100,7 @@ uint64_t sat_add(uint64_t a, uint64_t b) {
 }
 
 // Text lines must be printable ASCII (tabs allowed), with CR only before LF: Assimp's line
-// reader runs past its buffer on a NUL, form feed or lone CR that no LF follows.
+// reader also ends lines at NUL, CR and form feed, and the checks here must see its lines.
 bool printable(const std::string& line) {
     for (char c : line)
         if (c != '\t' && (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)) return false;
@@ -108,13 +108,12 @@ bool printable(const std::string& line) {
 }
 
 // The next line from `pos` (without its LF and a CR before it); false at the end of `b`.
-bool next_line(const std::string& b, size_t& pos, std::string& line, bool& had_cr) {
+bool next_line(const std::string& b, size_t& pos, std::string& line) {
     if (pos >= b.size()) return false;
     size_t eol = b.find('\n', pos);
     size_t end = eol == std::string::npos ? b.size() : eol;
     line.assign(b, pos, end - pos);
-    had_cr = !line.empty() && line.back() == '\r';
-    if (had_cr) line.pop_back();
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     pos = eol == std::string::npos ? b.size() : eol + 1;
     return true;
 }
@@ -122,17 +121,14 @@ bool next_line(const std::string& b, size_t& pos, std::string& line, bool& had_c
 Header read_header(const std::string& b, const std::string& name) {
     Header h;
     size_t pos = 0;
-    int line_no = 0, cr_line = 0;
+    int line_no = 0;
     std::string line;
-    bool cr = false;
-    if (b.compare(0, 3, "ply") != 0 || !next_line(b, pos, line, cr) || line != "ply")
+    if (b.compare(0, 3, "ply") != 0 || !next_line(b, pos, line) || line != "ply")
         throw fail(name, 1, "not a PLY file (the first line must be 'ply')");
     line_no = 1;
-    if (cr) cr_line = 1;
     bool ended = false;
-    while (!ended && next_line(b, pos, line, cr)) {
+    while (!ended && next_line(b, pos, line)) {
         ++line_no;
-        if (cr && !cr_line) cr_line = line_no;
         if (!printable(line)) throw fail(name, line_no, "header line with a control character");
         std::vector<std::string> t = split(line);
         if (line_no == 2) {
@@ -190,10 +186,6 @@ Header read_header(const std::string& b, const std::string& name) {
     }
     if (line_no < 2) throw fail(name, 2, "the format line is missing");
     if (!ended) throw fail(name, line_no, "the header has no end_header line (truncated file?)");
-    // Assimp starts binary data one byte after the CR of "end_header\r\n": the data would shift.
-    if (h.format != Format::Ascii && cr_line)
-        throw fail(name, cr_line,
-                   "the header of a binary PLY file must end its lines in LF, not CR LF");
     h.data_start = pos;
     h.data_line = line_no + 1;
     return h;
@@ -323,14 +315,13 @@ void check_ascii(const std::string& b, const Header& h, const std::string& name)
     size_t pos = h.data_start;
     int line_no = h.data_line - 1;
     std::string line;
-    bool cr = false;
     FaceLists faces;
     for (const Element& e : h.elements)
         for (uint64_t i = 0; i < e.count; ++i) {
             faces.start(e);
             // Built only for messages: this loop runs once per vertex and face.
             auto which = [&] { return "element '" + e.name + "' " + std::to_string(i); };
-            if (!next_line(b, pos, line, cr))
+            if (!next_line(b, pos, line))
                 throw fail(name, line_no,
                            "the data ends early: " + which() + " of " + std::to_string(e.count) +
                                " is missing");
