@@ -40,6 +40,19 @@ add_test(NAME cli_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:tide>)
 set_tests_properties(cli_bad_input PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
 
+# libFuzzer targets for the XML, OBJ and PLY readers (tests/fuzz, built with clang++ by run.sh),
+# 20 s each from a seed corpus of scenes/: any crash, sanitizer report, leak or hang fails.
+find_program(TIDE_FUZZ_CXX NAMES clang++-14 clang++)
+if(TIDE_FUZZ_CXX)
+  add_test(NAME fuzz_readers
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz 20)
+  set_tests_properties(fuzz_readers PROPERTIES ENVIRONMENT "TIDE_FUZZ_CXX=${TIDE_FUZZ_CXX}"
+                       TIMEOUT 900)
+else()
+  message(WARNING "clang++ not found: the fuzz_readers test is not registered")
+endif()
+
 find_program(OCLGRIND oclgrind)
 if(OCLGRIND)
   add_test(NAME oclgrind_memory_safety

@@ -1,0 +1,39 @@
+# libFuzzer targets for the scene readers, built from the same sources as Tide with clang and
+# -fsanitize=fuzzer,address,undefined. A project of its own because the main build uses g++:
+# run.sh configures it with clang++ (the fuzz_readers CTest test does so).
+cmake_minimum_required(VERSION 3.22)
+project(tide_fuzz LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "the fuzz targets need clang++ (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
+endif()
+
+find_package(glm REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(assimp REQUIRED)
+
+set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+# UBSan findings abort like ASan's instead of printing and going on.
+set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+
+# The readers and what they call, instrumented for coverage but without libFuzzer's main.
+add_library(tide_readers STATIC
+  ${ROOT}/host/scene/scene.cpp
+  ${ROOT}/host/scene/builtin.cpp
+  ${ROOT}/host/scene/materials.cpp
+  ${ROOT}/host/scene/obj_loader.cpp
+  ${ROOT}/host/scene/ply_loader.cpp
+  ${ROOT}/host/scene/mitsuba_loader.cpp
+  tinyobj_impl.cpp)
+target_include_directories(tide_readers PUBLIC ${ROOT}/host ${ROOT})
+target_compile_options(tide_readers PUBLIC -g -O1 ${SANITIZE} -fsanitize=fuzzer-no-link)
+target_link_options(tide_readers PUBLIC ${SANITIZE})
+target_link_libraries(tide_readers PUBLIC glm::glm pugixml::pugixml assimp::assimp)
+
+foreach(reader xml obj ply)
+  add_executable(fuzz_${reader} fuzz_${reader}.cpp)
+  target_link_libraries(fuzz_${reader} PRIVATE tide_readers)
+  target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
+endforeach()
