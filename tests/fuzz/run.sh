@@ -32,6 +32,9 @@ cp "$src"/scenes/*.obj "$src"/scenes/*/*.obj "$work/obj/"
 } >"$work/obj/obj-demo-with-mtl.obj"
 cp "$src"/scenes/*.ply "$src"/tests/fuzz/seeds/*.ply "$work/ply/"
 
+# The targets' scratch files (fuzz_util.h) stay in the build tree, even after a crash.
+mkdir -p "$work/tmp"
+export TMPDIR=$work/tmp
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 fail=0
