@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(tide_tests test_util.cpp shared_test.cpp program_test.cpp bvh_test.cpp
-                          brdf_test.cpp render_test.cpp light_test.cpp estimator_test.cpp obj_test.cpp mitsuba_test.cpp)
+                          brdf_test.cpp render_test.cpp light_test.cpp estimator_test.cpp
+                          obj_test.cpp mitsuba_test.cpp ply_test.cpp)
 target_compile_definitions(tide_tests PRIVATE TIDE_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels"
                                              TIDE_SCENE_DIR="${CMAKE_SOURCE_DIR}/scenes")
 target_link_libraries(tide_tests PRIVATE tide_core GTest::gtest_main)
@@ -18,17 +19,39 @@ set_tests_properties(cli_info_obj PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli_render_obj
          COMMAND tide render ${CMAKE_SOURCE_DIR}/scenes/obj-demo.obj --spp 2 --width 32 --height 24
                  --out ${CMAKE_CURRENT_BINARY_DIR}/obj-demo.exr)
+# A PLY mesh (ASCII, with normals and uv): tide info on the file, tide render on the Mitsuba
+# scene that lights it (the file alone has no light).
+add_test(NAME cli_info_ply COMMAND tide info ${CMAKE_SOURCE_DIR}/scenes/ply-demo.ply)
+set_tests_properties(cli_info_ply PROPERTIES PASS_REGULAR_EXPRESSION
+                     "80 triangles, 1 materials.*shade_lambert")
+add_test(NAME cli_render_ply
+         COMMAND tide render ${CMAKE_SOURCE_DIR}/scenes/ply-demo.xml -D spp=1 --width 16 --height 16
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/ply-demo.exr)
+set_tests_properties(cli_render_ply PROPERTIES PASS_REGULAR_EXPRESSION "16x16, 1.00 spp")
 # A Mitsuba scene through the CLI, its sample count from -D (the sampler's $spp).
 add_test(NAME cli_render_xml
          COMMAND tide render ${CMAKE_SOURCE_DIR}/scenes/cornell-box.xml -D spp=3 --width 16
                  --height 16 --out ${CMAKE_CURRENT_BINARY_DIR}/cornell-xml.exr)
 set_tests_properties(cli_render_xml PROPERTIES PASS_REGULAR_EXPRESSION "16x16, 3.00 spp")
-set_tests_properties(cli_info_obj cli_render_obj cli_render_xml PROPERTIES ENVIRONMENT
-                     "${TIDE_TEST_ENV}")
+set_tests_properties(cli_info_obj cli_render_obj cli_info_ply cli_render_ply cli_render_xml
+                     PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
 
 add_test(NAME cli_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:tide>)
 set_tests_properties(cli_bad_input PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
+
+# libFuzzer targets for the XML, OBJ and PLY readers (tests/fuzz, built with clang++ by run.sh),
+# 20 s each from a seed corpus of scenes/: any crash, sanitizer report, leak or hang fails.
+find_program(TIDE_FUZZ_CXX NAMES clang++-14 clang++)
+if(TIDE_FUZZ_CXX)
+  add_test(NAME fuzz_readers
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz 20)
+  set_tests_properties(fuzz_readers PROPERTIES ENVIRONMENT "TIDE_FUZZ_CXX=${TIDE_FUZZ_CXX}"
+                       TIMEOUT 900)
+else()
+  message(WARNING "clang++ not found: the fuzz_readers test is not registered")
+endif()
 
 find_program(OCLGRIND oclgrind)
 if(OCLGRIND)

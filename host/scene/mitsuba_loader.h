@@ -15,9 +15,11 @@
 //   window, rays those of the full film), <rfilter> box or gaussian (stddev; sampled by filter
 //   importance, truncated at 4 sigma); <sampler> sample_count, seed (other sampler types warn:
 //   Tide draws independent samples).
-//   <shape> obj (filename), rectangle, disk (a 64-triangle fan), cube, sphere (center, radius;
-//   to_world may translate, rotate, scale uniformly) with to_world, flip_normals, one nested or
-//   referenced bsdf and a nested <emitter type="area"> radiance.
+//   <shape> obj (filename, flip_tex_coords), ply (filename), rectangle, disk (a 64-triangle
+//   fan), cube (rectangle, disk and cube with Mitsuba's uv), sphere (center, radius; to_world
+//   may translate, rotate, scale uniformly) with to_world (vertex normals through its inverse
+//   transpose), flip_normals, face_normals, one nested or referenced bsdf and a nested
+//   <emitter type="area"> radiance.
 //   <bsdf> diffuse (reflectance), conductor (a mirror tinted by specular_reflectance, times the
 //   named material's normal-incidence reflectance), roughconductor (distribution beckmann or
 //   ggx, alpha or alpha_u/alpha_v, material), dielectric (int_ior, ext_ior), plastic

@@ -55,6 +55,18 @@ pugi::xml_node XmlReader::load(const std::string& file, pugi::xml_node from) {
     by_document_[s.doc.internal_object()] = &s;
     pugi::xml_node root = s.doc.document_element();
     if (!root) throw Error(file + ": no root element");
+    // The reader recurses into nested elements (upgrade, twosided bsdfs): a file nesting them
+    // thousands deep would overflow the stack. pugixml walks the tree without recursion.
+    struct DepthCheck : pugi::xml_tree_walker {
+        pugi::xml_node deepest;
+        bool for_each(pugi::xml_node& n) override {
+            if (depth() < 64) return true;
+            deepest = n;
+            return false;
+        }
+    } walker;
+    s.doc.traverse(walker);
+    if (walker.deepest) throw fail(walker.deepest, "elements nested more than 64 deep");
     const Source* includer = from ? source_of(from) : nullptr;
     if (is(root, "scene") && root.attribute("version"))
         s.old = std::atoi(root.attribute("version").value()) < 2;
