@@ -22,7 +22,8 @@ run() {  # scene label width height ref_spp
         # shellcheck disable=SC2086
         spp=$("$tide" render "$scene" --width "$w" --height "$h" --spp 1000000 --time-limit "$secs" \
             $c --out "$out/$label.exr" | sed -n 's/.*rendered [0-9x]*, \([0-9.]*\) spp.*/\1/p')
-        rms=$(idiff "$out/$label.exr" "$ref" 2>/dev/null | sed -n 's/ *RMS error = //p')
+        # idiff exits non-zero when the images differ, which they do.
+        rms=$({ idiff "$out/$label.exr" "$ref" 2>/dev/null || true; } | sed -n 's/ *RMS error = //p')
         mse=$(awk -v r="$rms" 'BEGIN { printf "%.4g", r * r }')
         printf '%-10s %-26s %12s %12s %8s\n' "$label" "$c" "$rms" "$mse" "$spp"
     done
