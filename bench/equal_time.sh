@@ -2,7 +2,8 @@
 # Equal-time error of Tide's light-transport options: for each scene, a reference at high spp
 # (cached in $OUT by scene, size and spp), then each configuration rendered for the same wall
 # time; prints the RMS error against the reference (idiff, from openimageio-tools), its square
-# (the MSE) and the samples per pixel reached. The configurations differ in one option each
+# (the MSE) and the samples per pixel reached (waves of 65536 paths, so the time limit bites
+# finely). The configurations differ in one option each
 # from the default (MIS, light picking by contribution, spherical triangle sampling, cosine
 # hemisphere). Usage: bench/equal_time.sh [tide] [seconds] [out dir]
 set -euo pipefail
@@ -20,7 +21,7 @@ run() {  # scene label width height ref_spp
     printf '%-10s %-26s %12s %12s %8s\n' scene config "RMS error" MSE spp
     for c in "${configs[@]}"; do
         # shellcheck disable=SC2086
-        spp=$("$tide" render "$scene" --width "$w" --height "$h" --spp 1000000 --time-limit "$secs" \
+        spp=$("$tide" render "$scene" --width "$w" --height "$h" --spp 1000000 --time-limit "$secs" --paths 65536 \
             $c --out "$out/$label.exr" | sed -n 's/.*rendered [0-9x]*, \([0-9.]*\) spp.*/\1/p')
         # idiff exits non-zero when the images differ, which they do.
         rms=$({ idiff "$out/$label.exr" "$ref" 2>/dev/null || true; } | sed -n 's/ *RMS error = //p')

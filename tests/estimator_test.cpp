@@ -210,6 +210,14 @@ TEST(Estimators, LightPickStrategiesAgree) {
     expect_agree(a, render_blocks(s, u, 48, 64), "contribution vs uniform");
 }
 
+TEST(Estimators, SphericalAndAreaTriangleSamplingAgree) {
+    Scene s = make_cornell_box();
+    IntegratorSettings area = settings(21), sph = settings(22);
+    sph.spherical_triangles = true;
+    expect_agree(render_blocks(s, area, 48, 64), render_blocks(s, sph, 48, 64),
+                 "area vs spherical");
+}
+
 TEST(Estimators, CosineAndUniformHemisphereAgree) {
     Scene s = make_cornell_box();
     IntegratorSettings cos = settings(9), uni = settings(10);

@@ -31,7 +31,7 @@ struct RenderArgs {
     Estimator estimator = Estimator::Mis;
     LightPick light_pick = LightPick::Contribution;
     std::string hemisphere = "cosine";
-    std::string triangle_sampling = "spherical";
+    std::string triangle_sampling = "area";
     std::string clamp = "inf";
     int rr_depth = -1;  // -1: the scene's, else 5
     bool spp_given = false, depth_given = false, seed_given = false;
@@ -252,8 +252,8 @@ int main(int argc, char** argv) {
         ->default_str("contribution");
     render
         ->add_option("--triangle-sampling", ra.triangle_sampling,
-                     "triangle lights: spherical (uniform in solid angle, Arvo 1995, where the "
-                     "solid angle is between 3e-4 and 6.22 sr, else by area) or area")
+                     "triangle lights: area (uniform by area) or spherical (uniform in solid "
+                     "angle, Arvo 1995, where it is between 3e-4 and 6.22 sr, else by area)")
         ->check(CLI::IsMember({"spherical", "area"}))
         ->capture_default_str();
     render->add_option("--hemisphere", ra.hemisphere, "Lambert sampling: cosine or uniform")

@@ -25,12 +25,14 @@ struct IntegratorSettings {
     uint32_t seed = 0;
     Estimator estimator = Estimator::Mis;
     LightPick light_pick = LightPick::Contribution;
-    float clamp = INFINITY;           // longest contribution; inf: no clamp (the kernels omit it)
-    bool uniform_hemisphere = false;  // Lambert: uniform instead of cosine sampling
-    bool spherical_triangles = true;  // triangle lights by solid angle (Arvo) where it pays
+    float clamp = INFINITY;            // longest contribution; inf: no clamp (the kernels omit it)
+    bool uniform_hemisphere = false;   // Lambert: uniform instead of cosine sampling
+    bool spherical_triangles = false;  // triangle lights by solid angle (Arvo 1995)
 
-    // -D options of the kernels for these settings, given the scene's light count.
-    std::string build_options(uint32_t light_count) const;
+    // -D options of the kernels for these settings and this scene's lights.
+    std::string build_options(const DeviceScene& scene) const;
+    // The light picking these settings give for this scene (the rule in wavefront.cpp).
+    LightPick effective_light_pick(const DeviceScene& scene) const;
 };
 
 // Picking by contribution loops over every light per shading point (as the lecture shows) up

@@ -45,9 +45,10 @@ struct DeviceScene {
     std::vector<float> texels;         // every bitmap, RGB
     std::vector<float> env_dist;       // environment map sampling (kernels/shared/lights.h)
     uint32_t texture_count = 0;
-    std::vector<float> light_table;  // TIDE_LIGHT_FIELDS x light count, field-major
-    std::vector<float> light_cdf;    // light picking, last entry 1
-    LightBvh light_bvh;              // over the finite lights, for picking among many
+    std::vector<float> light_table;    // TIDE_LIGHT_FIELDS x light count, field-major
+    std::vector<float> light_cdf;      // light picking, last entry 1
+    LightBvh light_bvh;                // over the finite lights, for picking among many
+    bool single_planar_light = false;  // every light a triangle of one plane, normal, radiance
     LightInfo lights{};
     uint32_t lights_of_kind[4] = {0, 0, 0, 0};
     SceneFeatures features;
