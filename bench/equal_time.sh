@@ -5,7 +5,8 @@
 # (the MSE) and the samples per pixel reached (waves of 65536 paths, so the time limit bites
 # finely). The configurations differ in one option each
 # from the default (MIS, light picking by contribution, spherical triangle sampling, cosine
-# hemisphere). Usage: bench/equal_time.sh [tide] [seconds] [out dir]
+# hemisphere). Usage: bench/equal_time.sh [tide] [seconds] [out dir] [scene: all, cornell,
+# veach-mis or many-lights]
 set -euo pipefail
 tide=${1:-build/tide}
 secs=${2:-8}
@@ -29,5 +30,9 @@ run() {  # scene label width height ref_spp
         printf '%-10s %-26s %12s %12s %8s\n' "$label" "$c" "$rms" "$mse" "$spp"
     done
 }
-run cornell cornell 128 128 4096
-run "$(dirname "$0")/../scenes/veach-mis.xml" veach-mis 192 128 4096
+scenes=$(dirname "$0")/../scenes
+case "${4:-all}" in
+all | cornell) run cornell cornell 128 128 4096 ;;&
+all | veach-mis) run "$scenes/veach-mis.xml" veach-mis 192 128 4096 ;;&
+all | many-lights) run "$scenes/many-lights.xml" many-lights 192 128 2048 ;;
+esac

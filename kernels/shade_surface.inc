@@ -100,10 +100,11 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     int nee = TIDE_ESTIMATOR != TIDE_ESTIMATOR_BSDF;
     if (brdf_has_smooth_lobe(TIDE_SHADE_TYPE) && nee) {
         Rand4 rl = rand4(seed, pixel, sample, depth, TIDE_RNG_LIGHT);
-        uint li = pick_light(TIDE_LIGHT_ARGS, org, ns, rl.a, &pick_sum);
+        float pick = 0.0f;
+        uint li = pick_light(TIDE_LIGHT_ARGS, org, ns, rl.a, &pick_sum, &pick);
         int picked = li != TIDE_NO_LIGHT;  // none can contribute (light BVH)
         li = picked ? li : 0u;
-        float pick = picked ? pick_probability(TIDE_LIGHT_ARGS, li, org, ns, pick_sum) : 0.0f;
+        pick = picked ? pick : 0.0f;
         LightSample ls = light_sample(light_table, lights, TIDE_TEX_ARGS, li, org, rl.b, rl.c);
         Vec3 wl = frame_to_local(frame, ls.wi);
         Vec3 f = brdf_eval(m, wo, wl);  // includes the cosine at the shading point

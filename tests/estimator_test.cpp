@@ -375,8 +375,12 @@ TEST(LightPick, ContributionFrequenciesMatchTheirProbability) {
         if (!(sum > 0.0f)) continue;
         const int draws = 20000;
         std::vector<double> observed(lc, 0.0);
-        for (int k = 0; k < draws; ++k)
-            observed[light_pick_weighted(d.light_table.data(), lc, x, n, sum, u(rng))] += 1;
+        for (int k = 0; k < draws; ++k) {
+            float w = 0.0f;
+            uint32_t l = light_pick_weighted(d.light_table.data(), lc, x, n, sum, u(rng), &w);
+            ASSERT_EQ(w, light_weight(d.light_table.data(), lc, l, x, n));
+            observed[l] += 1;
+        }
         double chi2 = 0.0, total_p = 0.0;
         int dof = -1;
         for (uint32_t l = 0; l < lc; ++l) {

@@ -313,9 +313,10 @@ TIDE_FN float light_weight_sum(TIDE_GLOBAL const float* table, uint lc, Vec3 x, 
     return sum;
 }
 // The light whose prefix sum of weights first exceeds u x sum (the last one with a weight).
+// *weight gets the picked light's weight (its probability times sum).
 TIDE_FN uint light_pick_weighted(TIDE_GLOBAL const float* table, uint lc, Vec3 x, Vec3 n, float sum,
-                                 float u) {
-    float target = u * sum, acc = 0.0f;
+                                 float u, float* weight) {
+    float target = u * sum, acc = 0.0f, picked_w = 0.0f;
     uint pick = 0u;
     int found = 0;
     for (uint k = 0; k < TIDE_LIGHT_COUNT; ++k) {
@@ -323,8 +324,10 @@ TIDE_FN uint light_pick_weighted(TIDE_GLOBAL const float* table, uint lc, Vec3 x
         acc += w;
         int take = !found && w > 0.0f;
         pick = take ? k : pick;
+        picked_w = take ? w : picked_w;
         found = found || (w > 0.0f && acc > target);
     }
+    *weight = picked_w;
     return pick;
 }
 #endif

@@ -85,20 +85,30 @@ TIDE_FN float env_pick_share(TIDE_LIGHT_PARAMS, Vec3 x, Vec3 n) {
 // A light picked at (x, n) with u: by potential contribution over all lights
 // (TIDE_PICK_CONTRIBUTION, *sum gets the sum of weights), through the light BVH
 // (TIDE_PICK_BVH; TIDE_NO_LIGHT where no light can contribute), or from the static
-// distribution light_cdf.
-TIDE_FN uint pick_light(TIDE_LIGHT_PARAMS, Vec3 x, Vec3 n, float u, float* sum) {
+// distribution light_cdf. *prob gets the probability of the light picked, the value
+// pick_probability() gives for it (computed here, so no second pass over the lights).
+TIDE_FN uint pick_light(TIDE_LIGHT_PARAMS, Vec3 x, Vec3 n, float u, float* sum, float* prob) {
     (void)light_nodes;
     (void)light_trail;
     *sum = 0.0f;
 #if defined(TIDE_PICK_CONTRIBUTION)
     *sum = light_weight_sum(light_table, lights.count, x, n);
-    return light_pick_weighted(light_table, lights.count, x, n, *sum, u);
+    float w = 0.0f;
+    uint li = light_pick_weighted(light_table, lights.count, x, n, *sum, u, &w);
+    *prob = *sum > 0.0f ? w / *sum : 0.0f;
+    return li;
 #elif defined(TIDE_PICK_BVH)
-    float p_env = env_pick_share(TIDE_LIGHT_ARGS, x, n), prob = 0.0f;
+    float p_env = env_pick_share(TIDE_LIGHT_ARGS, x, n), p_tree = 0.0f;
+    *prob = p_env;
     if (u < p_env) return lights.env_light;
-    return lbvh_pick(light_nodes, lights.lbvh_count, x, n, (u - p_env) / (1.0f - p_env), &prob);
+    uint li =
+        lbvh_pick(light_nodes, lights.lbvh_count, x, n, (u - p_env) / (1.0f - p_env), &p_tree);
+    *prob = (1.0f - p_env) * p_tree;
+    return li;
 #else
-    return light_pick(light_cdf, lights.count, u);
+    uint li = light_pick(light_cdf, lights.count, u);
+    *prob = TIDE_SOA(light_table, lights.count, TIDE_LIGHT_PICK, li);
+    return li;
 #endif
 }
 
