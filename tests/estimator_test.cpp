@@ -120,6 +120,7 @@ Scene mixed_lights_scene() {
 TEST(Estimators, MisAndNeeAgreeWithEveryLightKind) {
     Scene s = mixed_lights_scene();
     IntegratorSettings mis = settings(4), nee = settings(5);
+    mis.light_pick = nee.light_pick = LightPick::Contribution;  // MIS with picks per point
     nee.estimator = Estimator::Nee;
     expect_agree(render_blocks(s, mis, 48, 64), render_blocks(s, nee, 48, 64), "mis vs nee");
 }
@@ -203,6 +204,7 @@ TEST(EnvironmentMap, SampleDensityMatchesPdfAndTexelFrequencies) {
 TEST(Estimators, LightPickStrategiesAgree) {
     Scene s = mixed_lights_scene();
     IntegratorSettings c = settings(6), p = settings(7), u = settings(8);
+    c.light_pick = LightPick::Contribution;
     p.light_pick = LightPick::Power;
     u.light_pick = LightPick::Uniform;
     Blocks a = render_blocks(s, c, 48, 64);
@@ -281,6 +283,7 @@ TEST(Estimators, LightBvhAndPowerPickingAgree) {
     Scene s = many_lights_scene();
     ASSERT_GT(prepare_scene(s).lights.count, kMaxContributionLights);
     IntegratorSettings c = settings(16), p = settings(17);
+    c.light_pick = LightPick::Contribution;  // more than 64 lights: through the light BVH
     p.light_pick = LightPick::Power;
     expect_agree(render_blocks(s, c, 48, 64), render_blocks(s, p, 48, 64), "bvh vs power");
 }

@@ -29,7 +29,7 @@ struct RenderArgs {
     bool quiet = false;
     std::vector<std::string> defines;  // -D name=value for Mitsuba $name parameters
     Estimator estimator = Estimator::Mis;
-    LightPick light_pick = LightPick::Contribution;
+    LightPick light_pick = LightPick::Power;
     std::string hemisphere = "cosine";
     std::string triangle_sampling = "area";
     std::string clamp = "inf";
@@ -249,7 +249,7 @@ int main(int argc, char** argv) {
             std::map<std::string, LightPick>{{"contribution", LightPick::Contribution},
                                              {"power", LightPick::Power},
                                              {"uniform", LightPick::Uniform}}))
-        ->default_str("contribution");
+        ->default_str("power");
     render
         ->add_option("--triangle-sampling", ra.triangle_sampling,
                      "triangle lights: area (uniform by area) or spherical (uniform in solid "

@@ -24,7 +24,12 @@ struct IntegratorSettings {
     uint32_t rr_depth = 5;    // bounce from which Russian roulette applies
     uint32_t seed = 0;
     Estimator estimator = Estimator::Mis;
-    LightPick light_pick = LightPick::Contribution;
+    // By power: at equal time it beat picking by contribution on every scene measured (the
+    // Cornell box, the Veach scene, 288 small lights; bench/equal_time.sh). Contribution
+    // picking lowers the variance per sample (by about 30% with 288 lights) but costs more
+    // time per shading point than that saves on PoCL, and stops the shade kernel's
+    // vectorization.
+    LightPick light_pick = LightPick::Power;
     float clamp = INFINITY;            // longest contribution; inf: no clamp (the kernels omit it)
     bool uniform_hemisphere = false;   // Lambert: uniform instead of cosine sampling
     bool spherical_triangles = false;  // triangle lights by solid angle (Arvo 1995)
