@@ -4,7 +4,7 @@
 # time; prints the RMS error against the reference (idiff, from openimageio-tools), its square
 # (the MSE) and the samples per pixel reached (waves of 65536 paths, so the time limit bites
 # finely). The configurations differ in one option each
-# from the default (MIS, light picking by contribution, spherical triangle sampling, cosine
+# from the default (MIS, light picking by power, triangle lights by area, cosine
 # hemisphere). Usage: bench/equal_time.sh [tide] [seconds] [out dir] [scene: all, cornell,
 # veach-mis or many-lights]
 set -euo pipefail
@@ -12,8 +12,8 @@ tide=${1:-build/tide}
 secs=${2:-8}
 out=${3:-/tmp/tide-equal-time}
 mkdir -p "$out"
-configs=("--estimator mis" "--estimator nee" "--estimator bsdf" "--light-pick power"
-         "--light-pick uniform" "--triangle-sampling area" "--hemisphere uniform")
+configs=("--estimator mis" "--estimator nee" "--estimator bsdf" "--light-pick contribution"
+         "--light-pick uniform" "--triangle-sampling spherical" "--hemisphere uniform")
 run() {  # scene label width height ref_spp
     local scene=$1 label=$2 w=$3 h=$4 rspp=$5
     local ref="$out/$label-$w-$h-$rspp.exr"
