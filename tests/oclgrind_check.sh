@@ -36,5 +36,12 @@ run render "$tide" render cornell --width 16 --height 16 --spp 1 --quiet --out "
 # Analytic spheres seen from inside and outside, every shade kernel.
 run furnace "$tide" render furnace --width 8 --height 8 --spp 1 --quiet --out "$work/furnace.exr"
 run gallery "$tide" render gallery --width 16 --height 8 --spp 1 --quiet --out "$work/gallery.exr"
+# Textures, a point light, an environment map with its sampling tables (oclgrind_check.sh is
+# in tests/, the scenes in ../scenes).
+scenes=$(dirname "$0")/../scenes
+run textured "$tide" render "$scenes/textured.xml" --width 8 --height 8 --spp 1 --quiet \
+    --out "$work/textured.exr"
+run env-lit "$tide" render "$scenes/env-lit.xml" --width 8 --height 8 --spp 1 --quiet \
+    --out "$work/env-lit.exr"
 TIDE_TEST_SMALL=1 run bvh "$tests" --gtest_filter='BvhDevice.*'
 exit $fail
