@@ -1,7 +1,8 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!-- Textured scene: a floor with a checkerboard texture (8 x 8 repeats through to_uv), a
      bitmap (textures/tiles.png, made by textures/make-textures.sh; its red square marks the
-     top-left corner, v = 0) on an upright rectangle, a modified-Phong sphere whose diffuse
+     top-left corner, v = 0; Mitsuba's rectangle has v = 0 along its bottom edge, so the image
+     stands upside down there, as it does in Mitsuba) on an upright rectangle, a modified-Phong sphere whose diffuse
      colour is the same bitmap, lit by one point light and a faint sky. Geometry: Mitsuba's
      built-in rectangle and sphere shapes, placed by hand. -->
 <scene version="3.0.0">
