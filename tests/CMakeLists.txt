@@ -23,7 +23,7 @@ add_test(NAME cli_render_obj
 # scene that lights it (the file alone has no light).
 add_test(NAME cli_info_ply COMMAND tide info ${CMAKE_SOURCE_DIR}/scenes/ply-demo.ply)
 set_tests_properties(cli_info_ply PROPERTIES PASS_REGULAR_EXPRESSION
-                     "80 triangles, 1 materials.*shade_lambert")
+                     "80 triangles, 0 spheres, 1 materials.*features: shading normals.*shade_lambert")
 add_test(NAME cli_render_ply
          COMMAND tide render ${CMAKE_SOURCE_DIR}/scenes/ply-demo.xml -D spp=1 --width 16 --height 16
                  --out ${CMAKE_CURRENT_BINARY_DIR}/ply-demo.exr)

@@ -13,6 +13,9 @@ endif()
 find_package(glm REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(assimp REQUIRED)
+# The Mitsuba reader loads bitmaps and environment maps through OpenImageIO (texture_io.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 # UBSan findings abort like ASan's instead of printing and going on.
@@ -26,11 +29,19 @@ add_library(tide_readers STATIC
   ${ROOT}/host/scene/obj_loader.cpp
   ${ROOT}/host/scene/ply_loader.cpp
   ${ROOT}/host/scene/mitsuba_loader.cpp
+  ${ROOT}/host/scene/mitsuba_xml.cpp
+  ${ROOT}/host/scene/mitsuba_ignored.cpp
+  ${ROOT}/host/scene/mitsuba_sensor.cpp
+  ${ROOT}/host/scene/mitsuba_emitters.cpp
+  ${ROOT}/host/scene/mitsuba_textures.cpp
+  ${ROOT}/host/scene/spectrum.cpp
+  ${ROOT}/host/scene/cie_data.cpp
+  ${ROOT}/host/scene/texture_io.cpp
   tinyobj_impl.cpp)
 target_include_directories(tide_readers PUBLIC ${ROOT}/host ${ROOT})
 target_compile_options(tide_readers PUBLIC -g -O1 ${SANITIZE} -fsanitize=fuzzer-no-link)
 target_link_options(tide_readers PUBLIC ${SANITIZE})
-target_link_libraries(tide_readers PUBLIC glm::glm pugixml::pugixml assimp::assimp)
+target_link_libraries(tide_readers PUBLIC glm::glm pugixml::pugixml assimp::assimp PkgConfig::OIIO)
 
 foreach(reader xml obj ply)
   add_executable(fuzz_${reader} fuzz_${reader}.cpp)
