@@ -49,6 +49,7 @@ add_library(tide_core STATIC
   host/scene/texture_io.cpp
   host/scene/device_scene.cpp
   host/render/wavefront.cpp
+  host/render/sort_keys.cpp
   host/render/film.cpp
   host/render/image_io.cpp
   host/render/render.cpp

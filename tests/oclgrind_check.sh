@@ -32,8 +32,8 @@ run() {  # name, then the command
     fi
 }
 
-run render "$tide" render cornell --width 16 --height 16 --spp 1 --quiet --out "$work/tiny.exr"
-# Analytic spheres seen from inside and outside, every shade kernel.
+run render "$tide" render cornell --width 16 --height 16 --spp 1 --quiet --sort material --out "$work/tiny.exr"
+# Analytic spheres seen from inside and outside, every shade kernel (and the sort by type).
 run furnace "$tide" render furnace --width 8 --height 8 --spp 1 --quiet --out "$work/furnace.exr"
 run gallery "$tide" render gallery --width 16 --height 8 --spp 1 --quiet --out "$work/gallery.exr"
 TIDE_TEST_SMALL=1 run bvh "$tests" --gtest_filter='BvhDevice.*'

@@ -100,6 +100,54 @@ TEST(Determinism, SplitSampleRangesMergeToTheSameBits) {
     EXPECT_TRUE(bitwise_equal(whole.film, first.film));
 }
 
+// The sort only reorders which work-item shades which slot: a path's state lives in its slot and
+// every random number is a function of (seed, pixel, sample, depth), so the image must not
+// change. The gallery has every BRDF type and misses; a pool of 1000 paths is not a multiple
+// of the sort's block (256) or of the work-group size.
+TEST(Determinism, SortModesGiveTheSameBits) {
+    DeviceInfo dev = test::device();
+    for (Scene s : {make_gallery(), make_cornell_box()}) {
+        RenderOptions o;
+        o.width = 32;
+        o.height = 16;
+        o.spp = 2;
+        o.paths = 1000;
+        o.integrator.seed = 4;
+        o.pipeline.sort = SortMode::None;
+        RenderResult none = render(s, dev, o);
+        for (SortMode m : {SortMode::Type, SortMode::Material}) {
+            o.pipeline.sort = m;
+            RenderResult r = render(s, dev, o);
+            EXPECT_EQ(r.sort, m);
+            EXPECT_TRUE(bitwise_equal(none.film, r.film))
+                << s.name << ", --sort " << sort_mode_name(m);
+        }
+    }
+}
+
+// Generic kernels (every feature on, the light count a run-time value) against the kernels
+// specialized for the scene: exact, because every feature the generic build adds is a no-op
+// for a scene without it (zero vertex normals give the geometric normal bit for bit, material
+// texture index -1 skips the lookup, the light-kind branches pick the code the single-kind
+// build runs) and the loops over lights add in the same order. One caveat, not met by these
+// renders: same_side() under TIDE_SHADING_NORMALS compares the sign of a sampled direction's
+// world-space cosine with its local one; a direction within rounding of the horizon can then
+// be dropped by the generic build only (probability about 1e-7 per sample).
+TEST(Determinism, GenericKernelsGiveTheSameBits) {
+    DeviceInfo dev = test::device();
+    for (Scene s : {make_gallery(), make_cornell_box()}) {
+        RenderOptions o;
+        o.width = 32;
+        o.height = 16;
+        o.spp = 2;
+        o.integrator.seed = 6;
+        RenderResult spec = render(s, dev, o);
+        o.pipeline.kernels = KernelMode::Generic;
+        RenderResult gen = render(s, dev, o);
+        EXPECT_TRUE(bitwise_equal(spec.film, gen.film)) << s.name;
+    }
+}
+
 // Low spp against 16x spp with another seed: the image means per channel agree within the
 // combined standard error, at family-wise significance 0.01 over the three channels.
 TEST(Cornell, LowSppAgreesWithSixteenTimesTheSamples) {

@@ -33,6 +33,7 @@ struct RenderArgs {
     std::string hemisphere = "cosine";
     std::string triangle_sampling = "spherical";
     std::string clamp = "inf";
+    PipelineSettings pipeline;
     bool spp_given = false, depth_given = false, seed_given = false;
 };
 
@@ -128,6 +129,7 @@ int run_render(const RenderArgs& a) {
         !a.seed_given && scene.seed >= 0 ? static_cast<uint32_t>(scene.seed) : a.seed;
     o.paths = a.paths;
     o.time_limit = a.time_limit;
+    o.pipeline = a.pipeline;
     o.integrator.estimator = a.estimator;
     o.integrator.light_pick = a.light_pick;
     o.integrator.uniform_hemisphere = a.hemisphere == "uniform";
@@ -160,9 +162,10 @@ int run_render(const RenderArgs& a) {
     int w = r.film.width, h = r.film.height;
     uint64_t npix = static_cast<uint64_t>(w) * h;
     if (!a.quiet) {
-        std::printf("paths in flight: %zu (%zu bytes per path, device memory %llu MiB)\n", r.paths,
-                    Wavefront::bytes_per_path(),
-                    static_cast<unsigned long long>(device.global_mem >> 20));
+        std::printf("paths in flight: %zu (%zu bytes per path, device memory %llu MiB), sort %s\n",
+                    r.paths, r.bytes_per_path,
+                    static_cast<unsigned long long>(device.global_mem >> 20),
+                    sort_mode_name(r.sort));
         std::printf("rendered %dx%d, %.2f spp in %.2f s (setup %.2f s): %s samples/s\n", w, h,
                     static_cast<double>(r.samples) / npix, r.seconds, r.setup_seconds,
                     format_count(r.samples / r.seconds).c_str());
@@ -258,6 +261,24 @@ int main(int argc, char** argv) {
                      "firefly clamp: the longest contribution (RGB length) a light path adds; "
                      "inf: none")
         ->capture_default_str();
+    render
+        ->add_option("--sort", ra.pipeline.sort,
+                     "shade order: type or material (counting sort after extend, each shade "
+                     "kernel over its range), none (each over the whole queue), auto (type when "
+                     "the scene has several BRDF types); never changes the image")
+        ->transform(CLI::CheckedTransformer(
+            std::map<std::string, SortMode>{{"auto", SortMode::Auto},
+                                            {"none", SortMode::None},
+                                            {"type", SortMode::Type},
+                                            {"material", SortMode::Material}}))
+        ->default_str("auto");
+    render
+        ->add_option("--kernels", ra.pipeline.kernels,
+                     "specialized: built for the scene's features; generic: every feature on "
+                     "(for comparison); never changes the image")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, KernelMode>{
+            {"specialized", KernelMode::Specialized}, {"generic", KernelMode::Generic}}))
+        ->default_str("specialized");
     render->add_option("-D", ra.defines, "name=value for a Mitsuba scene's $name (repeatable)");
     CLI::App* devices = app.add_subcommand("devices", "list OpenCL platforms and devices");
     std::string info_scene = "cornell";

@@ -1,6 +1,7 @@
 // The pipeline stages: one kernel and one .cl file each (kernels/<stage_name>.cl). Used for
 // kernel names, profiling timers and log lines. The shade stage has one kernel per BRDF type,
-// in the order of the TIDE_BRDF_* constants.
+// in the order of the TIDE_BRDF_* constants; the sort by shading key three (histogram, scan,
+// scatter), launched only with --sort type or material.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -9,6 +10,9 @@ namespace tide {
 enum class Stage {
     Generate,
     Extend,
+    SortCount,
+    SortScan,
+    SortScatter,
     ShadeLambert,
     ShadeMirror,
     ShadeDielectric,
@@ -21,7 +25,7 @@ enum class Stage {
     Connect,
     Accumulate
 };
-constexpr int kStageCount = 13;
+constexpr int kStageCount = 16;
 
 constexpr Stage stage_at(int i) {
     return static_cast<Stage>(i);
@@ -33,14 +37,26 @@ constexpr Stage shade_stage(uint32_t brdf_type) {
 constexpr bool is_shade_stage(Stage s) {
     return s >= Stage::ShadeLambert && s <= Stage::ShadeRoughPlastic;
 }
+constexpr bool is_sort_stage(Stage s) {
+    return s >= Stage::SortCount && s <= Stage::SortScatter;
+}
 
 constexpr const char* stage_name(Stage s) {
-    constexpr const char* names[] = {"generate",          "extend",
-                                     "shade_lambert",     "shade_mirror",
-                                     "shade_dielectric",  "shade_phong",
-                                     "shade_blinn_phong", "shade_rough_conductor",
-                                     "shade_plastic",     "shade_rough_plastic",
-                                     "compact",           "connect",
+    constexpr const char* names[] = {"generate",
+                                     "extend",
+                                     "sort_count",
+                                     "sort_scan",
+                                     "sort_scatter",
+                                     "shade_lambert",
+                                     "shade_mirror",
+                                     "shade_dielectric",
+                                     "shade_phong",
+                                     "shade_blinn_phong",
+                                     "shade_rough_conductor",
+                                     "shade_plastic",
+                                     "shade_rough_plastic",
+                                     "compact",
+                                     "connect",
                                      "accumulate"};
     return names[static_cast<int>(s)];
 }

@@ -29,10 +29,12 @@ RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOp
     Camera cam = make_camera(scene.camera, width, height);
     uint64_t npix = static_cast<uint64_t>(cam.width) * cam.height;  // the crop window
     uint64_t total = npix * o.spp;
-    Wavefront wf(device, ds, cam, o.integrator, o.paths, o.profile);
+    Wavefront wf(device, ds, cam, o.integrator, o.pipeline, o.paths, o.profile);
     size_t pool = std::min<uint64_t>(wf.paths(), total);
     RenderResult r;
     r.paths = pool;
+    r.sort = wf.sort_mode();
+    r.bytes_per_path = Wavefront::bytes_per_path(r.sort);
     r.device = device.name;
     auto t1 = clock::now();
     r.setup_seconds = std::chrono::duration<double>(t1 - t0).count();

@@ -16,9 +16,10 @@ struct RenderOptions {
     uint32_t spp = 16;          // samples per pixel
     uint32_t first_sample = 0;  // renders sample indices [first_sample, first_sample + spp)
     IntegratorSettings integrator;
-    size_t paths = 0;         // paths in flight; 0: sized from device memory
-    double time_limit = 0.0;  // seconds; 0: none. Stops after the wave that passes it.
-    bool profile = false;     // per-stage times from OpenCL profiling events
+    PipelineSettings pipeline;  // --sort, --kernels: never change the image
+    size_t paths = 0;           // paths in flight; 0: sized from device memory
+    double time_limit = 0.0;    // seconds; 0: none. Stops after the wave that passes it.
+    bool profile = false;       // per-stage times from OpenCL profiling events
 };
 
 struct RenderResult {
@@ -28,6 +29,8 @@ struct RenderResult {
     uint64_t samples = 0;
     uint32_t nan_dropped = 0;
     size_t paths = 0;  // pool used: --paths or the memory-sized default, at most the samples
+    size_t bytes_per_path = 0;
+    SortMode sort = SortMode::None;  // the sort used (--sort auto resolved)
     std::string device;
     StageStats stats;
 };

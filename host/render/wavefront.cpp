@@ -6,6 +6,7 @@
 
 #include "cl/program.h"
 #include "error.h"
+#include "kernels/shared/sort.h"
 
 namespace tide {
 namespace {
@@ -16,23 +17,43 @@ std::string mib(uint64_t bytes) {
     return std::to_string(bytes >> 20) + " MiB";
 }
 
-// The stages this scene needs: every non-shade stage, and the shade kernels of the BRDF types
-// present (DESIGN.md: model only what a scene needs).
-std::vector<Stage> scene_stages(const DeviceScene& scene) {
+// The stages to build: every stage but shade and sort, the sort's with a sort, and the shade
+// kernels of the BRDF types present (DESIGN.md: model only what a scene needs), or of every
+// type for generic kernels.
+std::vector<Stage> build_stages(const DeviceScene& scene, SortMode sort, KernelMode mode) {
     std::vector<Stage> stages;
-    for (int i = 0; i < kStageCount; ++i)
-        if (!is_shade_stage(stage_at(i))) stages.push_back(stage_at(i));
-    for (uint32_t t : scene.brdf_types) stages.push_back(shade_stage(t));
+    for (int i = 0; i < kStageCount; ++i) {
+        Stage s = stage_at(i);
+        if (!is_shade_stage(s) && (!is_sort_stage(s) || sort != SortMode::None))
+            stages.push_back(s);
+    }
+    for (uint32_t t = 0; t < TIDE_BRDF_TYPES; ++t)
+        if (mode == KernelMode::Generic ||
+            std::find(scene.brdf_types.begin(), scene.brdf_types.end(), t) !=
+                scene.brdf_types.end())
+            stages.push_back(shade_stage(t));
     return stages;
+}
+
+// Generic kernels read vertex normals and uvs of every primitive; scenes without them get
+// zeros (extend then keeps the geometric normal, and uv 0).
+cl::Buffer zeros_unless(const cl::Context& ctx, const cl::Buffer& b, bool present, size_t n) {
+    if (present) return b;
+    std::vector<float> z(std::max<size_t>(1, n), 0.0f);
+    return cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, z.size() * 4, z.data());
+}
+
+uint32_t sort_blocks(uint32_t n) {
+    return (n + TIDE_SORT_BLOCK - 1) / TIDE_SORT_BLOCK;
 }
 }  // namespace
 
-std::string IntegratorSettings::build_options(uint32_t light_count) const {
+std::string IntegratorSettings::build_options(uint32_t light_count, bool fixed_light_count) const {
     std::string o = " -DTIDE_ESTIMATOR=" + std::to_string(static_cast<int>(estimator));
     if (light_pick == LightPick::Contribution && light_count <= kMaxContributionLights) {
         o += " -DTIDE_PICK_CONTRIBUTION";
         // A compile-time trip count lets small loops unroll (and the shade loop vectorize).
-        o += " -DTIDE_LIGHT_COUNT=" + std::to_string(light_count) + "u";
+        if (fixed_light_count) o += " -DTIDE_LIGHT_COUNT=" + std::to_string(light_count) + "u";
     }
     if (spherical_triangles) o += " -DTIDE_SPHERICAL_TRIANGLES";
     if (std::isfinite(clamp)) {
@@ -54,13 +75,16 @@ StageStats::Row StageStats::total() const {
     return t;
 }
 
-size_t Wavefront::bytes_per_path() {
-    // Path state plus the slot index in both extension queues and the shadow queue.
-    return PathStateBuffers::bytes_per_path() + 3 * sizeof(uint32_t);
+size_t Wavefront::bytes_per_path(SortMode sort) {
+    // Path state plus the slot index in both extension queues and the shadow queue, and in the
+    // sorted queue with a sort (its histogram is per block of TIDE_SORT_BLOCK paths: ignored).
+    size_t queues = sort == SortMode::None ? 3 : 4;
+    return PathStateBuffers::bytes_per_path() + queues * sizeof(uint32_t);
 }
 
 Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
-                     const IntegratorSettings& settings, size_t paths, bool profile)
+                     const IntegratorSettings& settings, const PipelineSettings& pipeline,
+                     size_t paths, bool profile)
     : device_(device),
       camera_(camera),
       settings_(settings),
@@ -68,34 +92,48 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
       material_count_(scene.material_count),
       texture_count_(scene.texture_count),
       profile_(profile) {
+    sort_ = pipeline.sort == SortMode::Auto ? default_sort(scene) : pipeline.sort;
+    if (sort_ != SortMode::None)
+        keys_ = make_sort_keys(sort_, scene.material_type, scene.brdf_types.front());
+    const size_t bytes_per_path = Wavefront::bytes_per_path(sort_);
     uint64_t budget = device.global_mem / 2;  // leave room for the scene and the film
     size_t fit = static_cast<size_t>(
-        std::min<uint64_t>(budget / bytes_per_path(), device.max_alloc / sizeof(float)));
+        std::min<uint64_t>(budget / bytes_per_path, device.max_alloc / sizeof(float)));
     paths_ = paths ? paths : std::min(fit, kDefaultMaxPaths);
     if (paths_ > fit || paths_ > UINT32_MAX)
-        throw Error("--paths " + std::to_string(paths_) + " needs " +
-                    mib(paths_ * bytes_per_path()) + " of device memory (" +
-                    std::to_string(bytes_per_path()) + " bytes per path); the device has " +
-                    mib(device.global_mem) + ", largest buffer " + mib(device.max_alloc) +
-                    ": at most " + std::to_string(fit) + " paths");
+        throw Error("--paths " + std::to_string(paths_) + " needs " + mib(paths_ * bytes_per_path) +
+                    " of device memory (" + std::to_string(bytes_per_path) +
+                    " bytes per path); the device has " + mib(device.global_mem) +
+                    ", largest buffer " + mib(device.max_alloc) + ": at most " +
+                    std::to_string(fit) + " paths");
     context_ = cl::Context(device.device);
     queue_ = cl::CommandQueue(context_, device.device,
                               profile ? CL_QUEUE_PROFILING_ENABLE : cl_command_queue_properties(0));
-    const std::vector<Stage> stages = scene_stages(scene);
+    kernel_mode_ = pipeline.kernels;
+    const bool generic = kernel_mode_ == KernelMode::Generic;
+    const std::vector<Stage> stages = build_stages(scene, sort_, kernel_mode_);
     std::vector<std::string> files;
     for (Stage s : stages) files.push_back(std::string(stage_name(s)) + ".cl");
-    cl::Program program =
-        build_program(context_, device.device, files,
-                      scene.build_options() + settings.build_options(scene.lights.count));
+    cl::Program program = build_program(
+        context_, device.device, files,
+        scene.build_options(generic) + settings.build_options(scene.lights.count, !generic));
     for (Stage s : stages) kernel(s) = cl::Kernel(program, stage_name(s));
     brdf_types_ = scene.brdf_types;
 
     size_t npix = static_cast<size_t>(camera.width) * camera.height;
     try {
         scene_ = upload_scene(context_, scene);
+        if (generic) {
+            size_t prims = scene.prim_info.size();
+            scene_.tri_normals = zeros_unless(context_, scene_.tri_normals,
+                                              scene.features.shading_normals, 9 * prims);
+            scene_.tri_uvs =
+                zeros_unless(context_, scene_.tri_uvs, scene.features.textures, 6 * prims);
+        }
         state_.allocate(context_, paths_);
         for (cl::Buffer& q : queues_) q = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         shadow_queue_ = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
+        if (sort_ != SortMode::None) allocate_sort(scene);
         counters_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(Counters));
         film_ = cl::Buffer(context_, CL_MEM_READ_WRITE, npix * sizeof(FilmPixel));
         // Writes, not clEnqueueFillBuffer: Oclgrind 21.10 does not count fills as initialization.
@@ -106,7 +144,7 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     } catch (const cl::Error& e) {
         throw Error(std::string("device memory allocation failed (") + e.what() + " " +
                     std::to_string(e.err()) + "): " + std::to_string(paths_) + " paths x " +
-                    std::to_string(bytes_per_path()) + " bytes + film " +
+                    std::to_string(bytes_per_path) + " bytes + film " +
                     mib(npix * sizeof(FilmPixel)) + " on a device with " + mib(device.global_mem));
     }
     for (cl::Kernel& k : kernels_)
@@ -119,7 +157,7 @@ void Wavefront::run_wave(uint64_t begin, uint32_t n) {
     generate(begin, n);  // camera rays; the current queue holds all n slots
     for (uint32_t count = n; count > 0; ++bounce_) {
         extend(count);                // closest hits
-        shade(count);                 // emission, shadow ray, continuation or termination
+        shade(sort(count));           // emission, shadow ray, continuation or termination
         Counters c = compact(count);  // flags -> next extension queue, shadow queue
         connect(c.shadow_count);      // unoccluded shadow rays add their light
         swap_queues();
@@ -153,16 +191,80 @@ void Wavefront::extend(uint32_t n) {
     launch(Stage::Extend, n);
 }
 
-// One kernel per BRDF type in the scene, each shading the queued paths of its type.
-void Wavefront::shade(uint32_t n) {
-    for (uint32_t t : brdf_types_) shade_type(shade_stage(t), n);
+void Wavefront::allocate_sort(const DeviceScene& scene) {
+    size_t blocks = sort_blocks(static_cast<uint32_t>(paths_));
+    sorted_ = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
+    sort_hist_ = cl::Buffer(context_, CL_MEM_READ_WRITE, blocks * keys_.count * 4);
+    sort_totals_ = cl::Buffer(context_, CL_MEM_READ_WRITE, keys_.count * 4);
+    sort_offsets_ = cl::Buffer(context_, CL_MEM_READ_ONLY, keys_.count * 4);
+    std::vector<uint32_t> of_material = keys_.of_material;
+    of_material.resize(std::max<size_t>(1, scene.material_count));
+    mat_key_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, of_material.size() * 4,
+                          of_material.data());
+    totals_.resize(keys_.count);
+    offsets_.resize(keys_.count + 1);
 }
 
-void Wavefront::shade_type(Stage s, uint32_t n) {
+// The counting sort of the current queue by shading key (kernels/sort_*.cl) and each shade
+// kernel's range of the sorted queue; with --sort none, the whole current queue for every
+// kernel. The host reads the per-key counts once and writes back their exclusive scan, the
+// start of each key's range.
+Wavefront::ShadeRanges Wavefront::sort(uint32_t n) {
+    ShadeRanges r;
+    if (sort_ == SortMode::None) {
+        for (uint32_t t : brdf_types_) r[t] = {&queues_[current_], 0, n};
+        return r;
+    }
+    cl_uint blocks = sort_blocks(n), a = PathStateBuffers::field_count();
+    cl::Kernel& count = kernel(Stage::SortCount);
+    count.setArg(a, queues_[current_]);
+    count.setArg(a + 1, n);
+    count.setArg(a + 2, mat_key_);
+    count.setArg(a + 3, keys_.miss_key);
+    count.setArg(a + 4, keys_.count);
+    count.setArg(a + 5, blocks);
+    count.setArg(a + 6, sort_hist_);
+    launch(Stage::SortCount, blocks);
+    cl::Kernel& scan = kernel(Stage::SortScan);
+    scan.setArg(a, sort_hist_);
+    scan.setArg(a + 1, keys_.count);
+    scan.setArg(a + 2, blocks);
+    scan.setArg(a + 3, sort_totals_);
+    launch(Stage::SortScan, keys_.count);
+    queue_.enqueueReadBuffer(sort_totals_, CL_TRUE, 0, keys_.count * 4, totals_.data());
+    offsets_[0] = 0;
+    for (uint32_t k = 0; k < keys_.count; ++k) offsets_[k + 1] = offsets_[k] + totals_[k];
+    // offsets_ stays untouched until the next bounce's blocking read, so a non-blocking write.
+    queue_.enqueueWriteBuffer(sort_offsets_, CL_FALSE, 0, keys_.count * 4, offsets_.data());
+    cl::Kernel& scatter = kernel(Stage::SortScatter);
+    scatter.setArg(a, queues_[current_]);
+    scatter.setArg(a + 1, n);
+    scatter.setArg(a + 2, mat_key_);
+    scatter.setArg(a + 3, keys_.miss_key);
+    scatter.setArg(a + 4, blocks);
+    scatter.setArg(a + 5, sort_hist_);
+    scatter.setArg(a + 6, sort_offsets_);
+    scatter.setArg(a + 7, sorted_);
+    launch(Stage::SortScatter, blocks);
+    for (uint32_t t : brdf_types_) {
+        uint32_t b = offsets_[keys_.type_begin[t]], e = offsets_[keys_.type_begin[t + 1]];
+        r[t] = {&sorted_, b, e - b};
+    }
+    return r;
+}
+
+// One kernel per BRDF type in the scene, each shading its range of paths.
+void Wavefront::shade(const ShadeRanges& ranges) {
+    for (uint32_t t : brdf_types_)
+        if (ranges[t].count > 0) shade_type(shade_stage(t), ranges[t]);
+}
+
+void Wavefront::shade_type(Stage s, const ShadeRange& r) {
     cl::Kernel& k = kernel(s);
     cl_uint a = PathStateBuffers::field_count();
-    k.setArg(a++, queues_[current_]);
-    k.setArg(a++, n);
+    k.setArg(a++, *r.queue);
+    k.setArg(a++, r.begin);
+    k.setArg(a++, r.count);
     k.setArg(a++, scene_.prim_light);
     k.setArg(a++, scene_.material_type);
     k.setArg(a++, scene_.materials);
@@ -178,7 +280,7 @@ void Wavefront::shade_type(Stage s, uint32_t n) {
     k.setArg(a++, settings_.max_depth);
     k.setArg(a++, settings_.rr_depth);
     k.setArg(a++, settings_.seed);
-    launch(s, n);
+    launch(s, r.count);
 }
 
 Counters Wavefront::compact(uint32_t n) {

@@ -13,6 +13,7 @@
 #include "cl/stage.h"
 #include "render/film.h"
 #include "render/path_state.h"
+#include "render/sort_keys.h"
 #include "scene/device_scene.h"
 
 namespace tide {
@@ -29,8 +30,9 @@ struct IntegratorSettings {
     bool uniform_hemisphere = false;  // Lambert: uniform instead of cosine sampling
     bool spherical_triangles = true;  // triangle lights by solid angle (Arvo) where it pays
 
-    // -D options of the kernels for these settings, given the scene's light count.
-    std::string build_options(uint32_t light_count) const;
+    // -D options of the kernels for these settings, given the scene's light count; with
+    // `fixed_light_count` false (--kernels generic) the count is not a compile-time constant.
+    std::string build_options(uint32_t light_count, bool fixed_light_count = true) const;
 };
 
 // Picking by contribution costs one loop over the lights per shading point; above this many
@@ -53,10 +55,14 @@ class Wavefront {
   public:
     // `paths` is the pool size (paths in flight); 0 sizes it from device memory.
     Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
-              const IntegratorSettings& settings, size_t paths, bool profile = false);
+              const IntegratorSettings& settings, const PipelineSettings& pipeline, size_t paths,
+              bool profile = false);
 
     size_t paths() const { return paths_; }
-    static size_t bytes_per_path();
+    SortMode sort_mode() const { return sort_; }  // --sort resolved (never Auto)
+    KernelMode kernel_mode() const { return kernel_mode_; }
+    // Device memory per path in flight: the path state and the queues' slot indices.
+    static size_t bytes_per_path(SortMode sort);
 
     // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film.
     void run_wave(uint64_t begin, uint32_t n);
@@ -66,10 +72,19 @@ class Wavefront {
     const StageStats& stats() const { return stats_; }
 
   private:
+    // Where shade kernel t finds its paths: queue[begin, begin + count).
+    struct ShadeRange {
+        const cl::Buffer* queue = nullptr;
+        uint32_t begin = 0, count = 0;
+    };
+    using ShadeRanges = std::array<ShadeRange, TIDE_BRDF_TYPES>;
+
     void generate(uint64_t begin, uint32_t n);
     void extend(uint32_t n);
-    void shade(uint32_t n);
-    void shade_type(Stage s, uint32_t n);
+    void allocate_sort(const DeviceScene& scene);
+    ShadeRanges sort(uint32_t n);
+    void shade(const ShadeRanges& ranges);
+    void shade_type(Stage s, const ShadeRange& r);
     Counters compact(uint32_t n);
     void connect(uint32_t n);
     void accumulate(uint64_t begin, uint32_t n);
@@ -86,12 +101,17 @@ class Wavefront {
     cl_uint material_count_ = 0;
     cl_uint texture_count_ = 0;
     std::vector<uint32_t> brdf_types_;
+    SortMode sort_ = SortMode::None;
+    KernelMode kernel_mode_ = KernelMode::Specialized;
+    SortKeys keys_;
     size_t paths_ = 0;
     bool profile_ = false;
     std::array<cl::Kernel, kStageCount> kernels_;
     SceneBuffers scene_;
     PathStateBuffers state_;
     cl::Buffer queues_[2], shadow_queue_, counters_, film_;
+    cl::Buffer sorted_, sort_hist_, sort_totals_, sort_offsets_, mat_key_;  // --sort type, material
+    std::vector<uint32_t> totals_, offsets_;  // per key; offsets_ is written to sort_offsets_
     int current_ = 0, next_ = 1;
     uint32_t bounce_ = 0;  // bounce of the wave in flight, for the stats
     StageStats stats_;

@@ -203,19 +203,32 @@ void add_environment(const Scene& scene, DeviceScene& d, LightRows& lights, floa
 }
 }  // namespace
 
-std::string DeviceScene::build_options() const {
+std::string DeviceScene::build_options(bool generic) const {
+    const SceneFeatures f = generic ? generic_features() : features;
     uint32_t pow2 = 1;
     while (pow2 < lights.count) pow2 <<= 1;
+    if (generic) pow2 = 1u << 31;  // light_pick's search then covers any light count
     std::string o = "-DTIDE_LIGHT_POW2=" + std::to_string(pow2) +
                     "u -DTIDE_MISS_TYPE=" + std::to_string(brdf_types.front()) +
-                    "u -DTIDE_LIGHT_KINDS=" + std::to_string(features.light_kinds) + "u";
-    if (features.spheres) o += " -DTIDE_SPHERES";
-    if (features.shading_normals) o += " -DTIDE_SHADING_NORMALS";
-    if (features.textures) o += " -DTIDE_TEXTURES";
-    if (features.environment) o += " -DTIDE_ENVIRONMENT";
-    if (features.env_map) o += " -DTIDE_ENV_MAP";
-    if (features.gaussian_filter) o += " -DTIDE_FILTER_GAUSSIAN";
+                    "u -DTIDE_LIGHT_KINDS=" + std::to_string(f.light_kinds) + "u";
+    if (f.spheres) o += " -DTIDE_SPHERES";
+    if (f.shading_normals) o += " -DTIDE_SHADING_NORMALS";
+    if (f.textures) o += " -DTIDE_TEXTURES";
+    if (f.environment) o += " -DTIDE_ENVIRONMENT";
+    if (f.env_map) o += " -DTIDE_ENV_MAP";
+    if (f.gaussian_filter) o += " -DTIDE_FILTER_GAUSSIAN";
     return o;
+}
+
+// The environment, its map and the pixel filter stay the scene's: they decide what is rendered
+// (the environment code reads the scene's environment row, which a scene without one lacks),
+// not how general the code is. The host then uploads zero vertex normals and uvs for scenes
+// without them (Wavefront), which give the geometric normal and texture coordinate 0.
+SceneFeatures DeviceScene::generic_features() const {
+    SceneFeatures f = features;
+    f.spheres = f.shading_normals = f.textures = true;
+    f.light_kinds = TIDE_LIGHT_KINDS_ALL;
+    return f;
 }
 
 std::string DeviceScene::feature_list() const {

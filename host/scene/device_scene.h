@@ -51,7 +51,11 @@ struct DeviceScene {
     SceneFeatures features;
     double build_seconds = 0.0;  // BVH build time
 
-    std::string build_options() const;  // -D options for this scene's features
+    // -D options for this scene's features, or with `generic` for generic_features().
+    std::string build_options(bool generic = false) const;
+    // Every feature that only specializes code turned on (--kernels generic): the kernels then
+    // handle any scene with this scene's environment, filter and light count.
+    SceneFeatures generic_features() const;
     std::string feature_list() const;   // the features in words, for `tide info`
 };
 
