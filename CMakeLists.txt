@@ -33,6 +33,7 @@ add_custom_command(
 add_library(tide_core STATIC
   host/cl/device.cpp
   host/cl/program.cpp
+  host/cl/kernel_cache.cpp
   host/bvh/bvh.cpp
   host/scene/scene.cpp
   host/scene/builtin.cpp

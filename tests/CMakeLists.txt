@@ -7,8 +7,10 @@ target_compile_definitions(tide_tests PRIVATE TIDE_TEST_KERNEL_DIR="${CMAKE_CURR
                                              TIDE_SCENE_DIR="${CMAKE_SOURCE_DIR}/scenes")
 target_link_libraries(tide_tests PRIVATE tide_core GTest::gtest_main)
 
-# PoCL's kernel cache inside the build tree, so test runs never share state with a user's cache.
-set(TIDE_TEST_ENV "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache")
+# PoCL's and Tide's kernel caches inside the build tree, so test runs never share state with a
+# user's caches.
+set(TIDE_TEST_ENV "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache"
+                  "TIDE_CACHE_DIR=${CMAKE_BINARY_DIR}/tide-cache")
 gtest_discover_tests(tide_tests PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 
 # tide info and tide render on the OBJ demo scene in scenes/.
@@ -29,6 +31,11 @@ set_tests_properties(cli_info_obj cli_render_obj cli_render_xml PROPERTIES ENVIR
 add_test(NAME cli_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:tide>)
 set_tests_properties(cli_bad_input PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
+
+add_test(NAME cli_cache_race
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_cache_race.sh $<TARGET_FILE:tide>
+                 ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_cache_race PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
 
 find_program(OCLGRIND oclgrind)
 if(OCLGRIND)

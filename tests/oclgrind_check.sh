@@ -11,6 +11,10 @@ checks=(--data-races --uninitialized --check-api)
 # Oclgrind 21.10 (LLVM 13) cannot run the llvm.experimental.noalias.scope.decl intrinsic that
 # optimized inlining of by-value struct parameters produces: it checks unoptimized code.
 export OCLGRIND_BUILD_OPTIONS=-cl-opt-disable
+# A fresh kernel cache: programs are built (and checked) from source, and the option above,
+# which the cache key does not see, never reaches a user's cache.
+export TIDE_CACHE_DIR=$work/tide-cache
+rm -rf "$TIDE_CACHE_DIR"
 fail=0
 
 run() {  # name, then the command

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "cl/embedded.h"
+#include "cl/kernel_cache.h"
 #include "cl/program.h"
 #include "error.h"
 #include "test_util.h"
@@ -51,6 +52,81 @@ TEST(Program, BuildErrorNamesFileAndLine) {
     }
     ::unsetenv("TIDE_KERNEL_DIR");
     fs::remove_all(dir);
+}
+// The kernel binary cache in a fresh directory under TIDE_CACHE_DIR (set inside the build tree
+// by CTest), restored afterwards.
+class KernelCache : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        const char* base = std::getenv("TIDE_CACHE_DIR");
+        saved_ = base ? base : "";
+        dir_ = (base ? fs::path(base) : fs::temp_directory_path()) /
+               ("cache_test_" + std::to_string(::getpid()));
+        fs::remove_all(dir_);
+        ::setenv("TIDE_CACHE_DIR", dir_.c_str(), 1);
+    }
+    void TearDown() override {
+        fs::remove_all(dir_);
+        if (saved_.empty())
+            ::unsetenv("TIDE_CACHE_DIR");
+        else
+            ::setenv("TIDE_CACHE_DIR", saved_.c_str(), 1);
+    }
+    // Builds shade_lambert and checks the program has its kernel.
+    BuildReport build() {
+        BuildReport r;
+        cl::Program p = build_program(ctx_, dev_.device, {"shade_lambert.cl"}, kOptions, &r);
+        EXPECT_NO_THROW(cl::Kernel(p, "shade_lambert"));
+        return r;
+    }
+    std::string entry() const {
+        return kernel_cache_path(dev_.device, assemble_source({"shade_lambert.cl"}),
+                                 std::string("-cl-std=CL1.2 ") + kOptions);
+    }
+    static constexpr const char* kOptions = "-DTIDE_LIGHT_POW2=1u -DTIDE_MISS_TYPE=0u";
+    DeviceInfo dev_ = test::device();
+    cl::Context ctx_{dev_.device};
+    fs::path dir_;
+    std::string saved_;
+};
+
+TEST_F(KernelCache, SecondBuildHits) {
+    EXPECT_FALSE(build().cache_hit);
+    ASSERT_TRUE(fs::exists(entry()));
+    EXPECT_TRUE(build().cache_hit);
+    // Other options are another entry.
+    BuildReport r;
+    build_program(ctx_, dev_.device, {"shade_lambert.cl"}, std::string(kOptions) + " -DX", &r);
+    EXPECT_FALSE(r.cache_hit);
+}
+
+TEST_F(KernelCache, CorruptEntriesAreRebuilt) {
+    build();
+    const std::string path = entry();
+    const auto size = fs::file_size(path);
+    std::string full;
+    {
+        std::ifstream in(path, std::ios::binary);
+        full.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    // A flipped byte (checksum), a truncated file (size), garbage with a valid header and
+    // checksum (a binary the driver rejects): each is rebuilt and replaced by a good entry.
+    std::string flipped = full, truncated = full.substr(0, full.size() / 2);
+    flipped[flipped.size() / 2] ^= 0x55;
+    for (const std::string& bad : {flipped, truncated}) {
+        std::ofstream(path, std::ios::binary | std::ios::trunc) << bad;
+        EXPECT_FALSE(build().cache_hit);
+        EXPECT_EQ(fs::file_size(path), size);
+        EXPECT_TRUE(build().cache_hit);
+    }
+    std::vector<unsigned char> garbage(4096, 0xab);
+    ASSERT_TRUE(write_cache_entry(path, garbage));
+    EXPECT_FALSE(build().cache_hit);
+    EXPECT_TRUE(build().cache_hit);
+    // No temporary files are left behind.
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(dir_)) files += e.is_regular_file();
+    EXPECT_EQ(files, 1);
 }
 }  // namespace
 }  // namespace tide

@@ -166,6 +166,9 @@ int run_render(const RenderArgs& a) {
                     r.paths, r.bytes_per_path,
                     static_cast<unsigned long long>(device.global_mem >> 20),
                     sort_mode_name(r.sort));
+        std::printf("kernels: %s, built in %.2f s (kernel cache %s)\n",
+                    o.pipeline.kernels == KernelMode::Generic ? "generic" : "specialized",
+                    r.build.seconds, r.build.cache_hit ? "hit" : "miss");
         std::printf("rendered %dx%d, %.2f spp in %.2f s (setup %.2f s): %s samples/s\n", w, h,
                     static_cast<double>(r.samples) / npix, r.seconds, r.setup_seconds,
                     format_count(r.samples / r.seconds).c_str());

@@ -1,11 +1,13 @@
 #include "cl/program.h"
 
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "cl/embedded.h"
+#include "cl/kernel_cache.h"
 #include "error.h"
 
 namespace tide {
@@ -93,20 +95,59 @@ std::string assemble_source_text(const std::string& name, const std::string& tex
 }
 
 cl::Program build_program(const cl::Context& context, const cl::Device& device,
-                          const std::vector<std::string>& files, const std::string& options) {
-    return build_program_source(context, device, assemble_source(files), options);
+                          const std::vector<std::string>& files, const std::string& options,
+                          BuildReport* report) {
+    return build_program_source(context, device, assemble_source(files), options, report);
 }
 
-cl::Program build_program_source(const cl::Context& context, const cl::Device& device,
-                                 const std::string& source, const std::string& options) {
-    cl::Program program(context, source);
-    std::string opts = "-cl-std=CL1.2 " + options;
+namespace {
+// The cached binary of this build, or a null program when there is none that loads.
+cl::Program load_cached(const cl::Context& context, const cl::Device& device,
+                        const std::string& path, const std::string& opts) {
+    std::vector<unsigned char> binary = read_cache_entry(path);
+    if (binary.empty()) return cl::Program();
     try {
+        std::vector<cl_int> status;
+        cl::Program program(context, {device}, cl::Program::Binaries{binary}, &status);
         program.build(std::vector<cl::Device>{device}, opts.c_str());
-    } catch (const cl::Error& e) {
-        std::string log = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device);
-        throw Error("OpenCL program build failed (" + std::to_string(e.err()) + ", options \"" +
-                    opts + "\"):\n" + log);
+        return program;
+    } catch (const cl::Error&) {
+        return cl::Program();  // unloadable (a driver update the key missed): rebuilt
+    }
+}
+}  // namespace
+
+cl::Program build_program_source(const cl::Context& context, const cl::Device& device,
+                                 const std::string& source, const std::string& options,
+                                 BuildReport* report) {
+    auto t0 = std::chrono::steady_clock::now();
+    std::string opts = "-cl-std=CL1.2 " + options;
+    const bool cached = !kernel_cache_dir().empty();
+    const std::string path = cached ? kernel_cache_path(device, source, opts) : "";
+    cl::Program program = cached ? load_cached(context, device, path, opts) : cl::Program();
+    const bool hit = program() != nullptr;
+    if (!hit) {
+        program = cl::Program(context, source);
+        try {
+            program.build(std::vector<cl::Device>{device}, opts.c_str());
+        } catch (const cl::Error& e) {
+            std::string log = program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device);
+            throw Error("OpenCL program build failed (" + std::to_string(e.err()) + ", options \"" +
+                        opts + "\"):\n" + log);
+        }
+        if (cached) {
+            try {  // best effort: a device without binaries, a full disk only cost the next build
+                std::vector<std::vector<unsigned char>> bins =
+                    program.getInfo<CL_PROGRAM_BINARIES>();
+                if (bins.size() == 1 && !bins[0].empty()) write_cache_entry(path, bins[0]);
+            } catch (const cl::Error&) {
+            }
+        }
+    }
+    if (report) {
+        report->cache_hit = hit;
+        report->seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
     return program;
 }

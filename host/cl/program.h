@@ -20,10 +20,20 @@ std::string assemble_source(const std::vector<std::string>& files);
 // its #include "..." lines resolve against kernels/.
 std::string assemble_source_text(const std::string& name, const std::string& text);
 
-// Builds with "-cl-std=CL1.2" plus `options` (all -D options come through here). On failure
-// throws tide::Error whose message holds the build log.
+// How a build went: wall time of building (or loading) the program, and whether the kernel
+// binary cache (cl/kernel_cache.h) had it.
+struct BuildReport {
+    double seconds = 0.0;
+    bool cache_hit = false;
+};
+
+// Builds with "-cl-std=CL1.2" plus `options` (all -D options come through here), from the
+// kernel binary cache when it has this build, else from source (and stores it there). On
+// failure throws tide::Error whose message holds the build log.
 cl::Program build_program(const cl::Context& context, const cl::Device& device,
-                          const std::vector<std::string>& files, const std::string& options);
+                          const std::vector<std::string>& files, const std::string& options,
+                          BuildReport* report = nullptr);
 cl::Program build_program_source(const cl::Context& context, const cl::Device& device,
-                                 const std::string& source, const std::string& options);
+                                 const std::string& source, const std::string& options,
+                                 BuildReport* report = nullptr);
 }  // namespace tide

@@ -35,6 +35,7 @@ RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOp
     r.paths = pool;
     r.sort = wf.sort_mode();
     r.bytes_per_path = Wavefront::bytes_per_path(r.sort);
+    r.build = wf.build_report();
     r.device = device.name;
     auto t1 = clock::now();
     r.setup_seconds = std::chrono::duration<double>(t1 - t0).count();

@@ -31,6 +31,7 @@ struct RenderResult {
     size_t paths = 0;  // pool used: --paths or the memory-sized default, at most the samples
     size_t bytes_per_path = 0;
     SortMode sort = SortMode::None;  // the sort used (--sort auto resolved)
+    BuildReport build;               // program build time, kernel cache hit
     std::string device;
     StageStats stats;
 };

@@ -116,7 +116,8 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     for (Stage s : stages) files.push_back(std::string(stage_name(s)) + ".cl");
     cl::Program program = build_program(
         context_, device.device, files,
-        scene.build_options(generic) + settings.build_options(scene.lights.count, !generic));
+        scene.build_options(generic) + settings.build_options(scene.lights.count, !generic),
+        &build_);
     for (Stage s : stages) kernel(s) = cl::Kernel(program, stage_name(s));
     brdf_types_ = scene.brdf_types;
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cl/device.h"
+#include "cl/program.h"
 #include "cl/stage.h"
 #include "render/film.h"
 #include "render/path_state.h"
@@ -61,6 +62,7 @@ class Wavefront {
     size_t paths() const { return paths_; }
     SortMode sort_mode() const { return sort_; }  // --sort resolved (never Auto)
     KernelMode kernel_mode() const { return kernel_mode_; }
+    const BuildReport& build_report() const { return build_; }  // program build, cache hit
     // Device memory per path in flight: the path state and the queues' slot indices.
     static size_t bytes_per_path(SortMode sort);
 
@@ -103,6 +105,7 @@ class Wavefront {
     std::vector<uint32_t> brdf_types_;
     SortMode sort_ = SortMode::None;
     KernelMode kernel_mode_ = KernelMode::Specialized;
+    BuildReport build_;
     SortKeys keys_;
     size_t paths_ = 0;
     bool profile_ = false;

@@ -1,0 +1,29 @@
+// The kernel binary cache: programs built once are stored as device binaries
+// (CL_PROGRAM_BINARIES) and loaded with clCreateProgramWithBinary next time.
+//
+// An entry's name is a 128-bit hash of everything that decides the binary: the assembled
+// source, the build options, the device name and version and the driver version. Entries live
+// in TIDE_CACHE_DIR, else $XDG_CACHE_HOME/tide, else ~/.cache/tide. The protocol for several
+// processes at once: a writer writes a private temporary file in the same directory and
+// renames it over the entry (rename is atomic), so a reader sees a whole entry or none; each
+// entry carries its size and a checksum, and a corrupt or unloadable one is rebuilt from
+// source and replaced.
+#pragma once
+#include <CL/opencl.hpp>
+#include <string>
+#include <vector>
+
+namespace tide {
+// The cache directory ("" when neither TIDE_CACHE_DIR, XDG_CACHE_HOME nor HOME is set).
+std::string kernel_cache_dir();
+
+// Path of the entry for this build.
+std::string kernel_cache_path(const cl::Device& device, const std::string& source,
+                              const std::string& options);
+
+// The binary stored at `path`, or empty when there is none or it is corrupt.
+std::vector<unsigned char> read_cache_entry(const std::string& path);
+
+// Stores `binary` at `path` atomically; false (and nothing stored) when that fails.
+bool write_cache_entry(const std::string& path, const std::vector<unsigned char>& binary);
+}  // namespace tide
