@@ -37,6 +37,17 @@ add_test(NAME cli_cache_race
                  ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_cache_race PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
 
+# Every stage kernel vectorized by PoCL, but the exceptions listed (with reasons) in the script.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME vectorizer_check
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/vectorizer_check.py
+                   $<TARGET_FILE:tide> ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(vectorizer_check PROPERTIES TIMEOUT 600)
+else()
+  message(WARNING "python3 not found: the vectorizer check is not registered")
+endif()
+
 find_program(OCLGRIND oclgrind)
 if(OCLGRIND)
   add_test(NAME oclgrind_memory_safety

@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""Fails when PoCL reports a stage kernel not vectorized (POCL_VECTORIZER_REMARKS=1, empty
+PoCL and Tide kernel caches), except the kernels listed in EXCEPTIONS below, the one place
+that names them, each with the reason measured here (PoCL 3.1, LLVM 15, skylake-avx512).
+Renders: the Cornell box and the gallery (every BRDF type, sorted by material so the sort
+kernels are compiled), and the gallery with the simple light choices under which the
+Lambert, mirror and dielectric kernels vectorize today.
+Usage: vectorizer_check.py path/to/tide workdir"""
+import importlib.util
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+spec = importlib.util.spec_from_file_location("vr", ROOT / "scripts" / "vectorizer-report.py")
+vr = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(vr)
+
+RUNS = {
+    "cornell": ["cornell"],
+    "gallery": ["gallery", "--sort", "material"],
+    "gallery-simple-lights": ["gallery", "--sort", "type", "--light-pick", "power",
+                              "--triangle-sampling", "area"],
+}
+ALL = set(RUNS)
+TRAVERSAL = "BVH traversal, a data-dependent while loop: 'loop control flow is not understood'"
+CONTRIBUTION = ("--light-pick contribution loops over the lights (light_weight_sum, "
+                "light_pick_weighted) and spherical triangle sampling: 'instruction cannot be "
+                "vectorized', 'instruction return type cannot be vectorized'")
+SPHERICAL = ("spherical triangle sampling's emission pdf (light_pdf_hit): 'instruction "
+             "return type cannot be vectorized'")
+LOBES = ("mixed-lobe sampling selects whole structs and branches per lobe: 'control flow "
+         "cannot be substituted for a select', 'instruction return type cannot be "
+         "vectorized' (<2 x float> from struct phis)")
+# kernel: (runs where it may stay scalar, why)
+EXCEPTIONS = {
+    "extend": (ALL, TRAVERSAL),
+    "connect": (ALL, TRAVERSAL),
+    "accumulate": (ALL, "the loop over a pixel's samples with the NaN count (atomic_inc): "
+                   "'control flow cannot be substituted for a select'"),
+    "sort_count": (ALL, "serial per block by design (a stable sort without atomics): the "
+                   "histogram update through computed addresses, 'unsafe dependent memory "
+                   "operations'"),
+    "sort_scan": (ALL, "serial prefix sum of one key's row per work-item"),
+    "sort_scatter": (ALL, "serial per block by design, as sort_count"),
+    "shade_lambert": ({"cornell", "gallery"}, CONTRIBUTION),
+    "shade_mirror": ({"cornell", "gallery"}, SPHERICAL),
+    "shade_dielectric": ({"cornell", "gallery"}, SPHERICAL),
+    "shade_phong": (ALL, LOBES),
+    "shade_blinn_phong": (ALL, LOBES),
+    "shade_rough_conductor": (ALL, LOBES),
+    "shade_plastic": (ALL, LOBES),
+    "shade_rough_plastic": (ALL, LOBES),
+}
+
+
+def main():
+    tide, work = sys.argv[1], pathlib.Path(sys.argv[2]) / "vectorizer"
+    failures = []
+    for name, args in RUNS.items():
+        cache = work / name
+        shutil.rmtree(cache, ignore_errors=True)
+        env = dict(os.environ, POCL_VECTORIZER_REMARKS="1", POCL_CACHE_DIR=str(cache / "pocl"),
+                   TIDE_CACHE_DIR=str(cache / "tide"))
+        cmd = [tide, "render", *args, "--spp", "1", "--width", "16", "--height", "8", "--quiet"]
+        p = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           text=True)
+        if p.returncode != 0:
+            failures.append(f"{name}: {' '.join(cmd)} exited {p.returncode}\n{p.stdout[-2000:]}")
+            continue
+        kernels = vr.report(p.stdout)
+        if "generate" not in kernels:
+            failures.append(f"{name}: no vectorizer remarks (were the caches empty?)")
+            continue
+        for kernel, remarks in kernels.items():
+            runs, why = EXCEPTIONS.get(kernel, (set(), ""))
+            ok = vr.vectorized(remarks)
+            if ok and name in runs:
+                print(f"note {name}: {kernel} vectorized; its exception may go ({why})")
+            elif not ok and name not in runs:
+                reasons = "; ".join(sorted(set(r for r in remarks if "vectorized" in r)))
+                failures.append(f"{name}: {kernel} not vectorized: {reasons}")
+            else:
+                print(f"ok   {name}: {kernel} {'vectorized' if ok else 'scalar: ' + why}")
+    for f in failures:
+        print("FAIL " + f)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
