@@ -268,7 +268,7 @@ int main(int argc, char** argv) {
         ->add_option("--sort", ra.pipeline.sort,
                      "shade order: type or material (counting sort after extend, each shade "
                      "kernel over its range), none (each over the whole queue), auto (type when "
-                     "the scene has several BRDF types); never changes the image")
+                     "the scene has more than 4 BRDF types, else none); never changes the image")
         ->transform(CLI::CheckedTransformer(
             std::map<std::string, SortMode>{{"auto", SortMode::Auto},
                                             {"none", SortMode::None},

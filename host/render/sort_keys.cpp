@@ -20,8 +20,13 @@ const char* sort_mode_name(SortMode m) {
     return "?";
 }
 
+// Measured by tide_sort_bench on PoCL (2 CPU threads; bench/README.md has the table): with 8
+// BRDF types, sorting by type gave 14-23% more samples/s than no sort, with specialized and
+// generic kernels alike; with 4 types the difference was within the run-to-run noise (-6% to
+// +16%), and with one type the sort only costs its ~0.65 ms per bounce. Sorting also by
+// material never beat sorting by type consistently. Hence: sort by type above 4 types.
 SortMode default_sort(const DeviceScene& scene) {
-    return scene.brdf_types.size() > 1 ? SortMode::Type : SortMode::None;
+    return scene.brdf_types.size() > 4 ? SortMode::Type : SortMode::None;
 }
 
 SortKeys make_sort_keys(SortMode mode, const std::vector<uint32_t>& material_type,

@@ -27,7 +27,8 @@ struct PipelineSettings {
 
 const char* sort_mode_name(SortMode m);
 
-// The default sort for a scene, the rule measured by `tide_bench --sort-study` (README, Bench).
+// The default sort for a scene (--sort auto): by type when the scene has more than 4 BRDF
+// types, else none; the measurements behind the rule are in sort_keys.cpp and bench/README.md.
 SortMode default_sort(const DeviceScene& scene);
 
 // Keys in ascending BRDF type; within type t, with --sort material one key per material of
