@@ -34,6 +34,7 @@ add_custom_command(
 add_library(tide_core STATIC
   host/cl/device.cpp
   host/cl/program.cpp
+  host/cl/kernel_cache.cpp
   host/bvh/bvh.cpp
   host/scene/scene.cpp
   host/scene/builtin.cpp
@@ -52,6 +53,7 @@ add_library(tide_core STATIC
   host/scene/device_scene.cpp
   host/scene/light_bvh.cpp
   host/render/wavefront.cpp
+  host/render/sort_keys.cpp
   host/render/film.cpp
   host/render/image_io.cpp
   host/render/render.cpp

@@ -8,8 +8,10 @@ target_compile_definitions(tide_tests PRIVATE TIDE_TEST_KERNEL_DIR="${CMAKE_CURR
                                              TIDE_SCENE_DIR="${CMAKE_SOURCE_DIR}/scenes")
 target_link_libraries(tide_tests PRIVATE tide_core GTest::gtest_main)
 
-# PoCL's kernel cache inside the build tree, so test runs never share state with a user's cache.
-set(TIDE_TEST_ENV "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache")
+# PoCL's and Tide's kernel caches inside the build tree, so test runs never share state with a
+# user's caches.
+set(TIDE_TEST_ENV "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache"
+                  "TIDE_CACHE_DIR=${CMAKE_BINARY_DIR}/tide-cache")
 gtest_discover_tests(tide_tests PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 
 # tide info and tide render on the OBJ demo scene in scenes/.
@@ -51,6 +53,22 @@ if(TIDE_FUZZ_CXX)
                        TIMEOUT 900)
 else()
   message(WARNING "clang++ not found: the fuzz_readers test is not registered")
+endif()
+
+add_test(NAME cli_cache_race
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_cache_race.sh $<TARGET_FILE:tide>
+                 ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_cache_race PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
+
+# Every stage kernel vectorized by PoCL, but the exceptions listed (with reasons) in the script.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME vectorizer_check
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/vectorizer_check.py
+                   $<TARGET_FILE:tide> ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(vectorizer_check PROPERTIES TIMEOUT 600)
+else()
+  message(WARNING "python3 not found: the vectorizer check is not registered")
 endif()
 
 find_program(OCLGRIND oclgrind)

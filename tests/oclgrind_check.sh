@@ -11,6 +11,10 @@ checks=(--data-races --uninitialized --check-api)
 # Oclgrind 21.10 (LLVM 13) cannot run the llvm.experimental.noalias.scope.decl intrinsic that
 # optimized inlining of by-value struct parameters produces: it checks unoptimized code.
 export OCLGRIND_BUILD_OPTIONS=-cl-opt-disable
+# A fresh kernel cache: programs are built (and checked) from source, and the option above,
+# which the cache key does not see, never reaches a user's cache.
+export TIDE_CACHE_DIR=$work/tide-cache
+rm -rf "$TIDE_CACHE_DIR"
 fail=0
 
 run() {  # name, then the command
@@ -32,8 +36,8 @@ run() {  # name, then the command
     fi
 }
 
-run render "$tide" render cornell --width 16 --height 16 --spp 1 --quiet --out "$work/tiny.exr"
-# Analytic spheres seen from inside and outside, every shade kernel.
+run render "$tide" render cornell --width 16 --height 16 --spp 1 --quiet --sort material --out "$work/tiny.exr"
+# Analytic spheres seen from inside and outside, every shade kernel (and the sort by type).
 run furnace "$tide" render furnace --width 8 --height 8 --spp 1 --quiet --out "$work/furnace.exr"
 run gallery "$tide" render gallery --width 16 --height 8 --spp 1 --quiet --out "$work/gallery.exr"
 # Textures, a point light, an environment map with its sampling tables (oclgrind_check.sh is

@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "cl/device.h"
+#include "cl/program.h"
 #include "cl/stage.h"
 #include "render/film.h"
 #include "render/path_state.h"
+#include "render/sort_keys.h"
 #include "scene/device_scene.h"
 
 namespace tide {
@@ -34,8 +36,9 @@ struct IntegratorSettings {
     bool uniform_hemisphere = false;   // Lambert: uniform instead of cosine sampling
     bool spherical_triangles = false;  // triangle lights by solid angle (Arvo 1995)
 
-    // -D options of the kernels for these settings and this scene's lights.
-    std::string build_options(const DeviceScene& scene) const;
+    // -D options of the kernels for these settings and this scene's lights; with
+    // `fixed_light_count` false (--kernels generic) the count is not a compile-time constant.
+    std::string build_options(const DeviceScene& scene, bool fixed_light_count = true) const;
     // The light picking these settings give for this scene (the rule in wavefront.cpp).
     LightPick effective_light_pick(const DeviceScene& scene) const;
 };
@@ -60,10 +63,15 @@ class Wavefront {
   public:
     // `paths` is the pool size (paths in flight); 0 sizes it from device memory.
     Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
-              const IntegratorSettings& settings, size_t paths, bool profile = false);
+              const IntegratorSettings& settings, const PipelineSettings& pipeline, size_t paths,
+              bool profile = false);
 
     size_t paths() const { return paths_; }
-    static size_t bytes_per_path();
+    SortMode sort_mode() const { return sort_; }  // --sort resolved (never Auto)
+    KernelMode kernel_mode() const { return kernel_mode_; }
+    const BuildReport& build_report() const { return build_; }  // program build, cache hit
+    // Device memory per path in flight: the path state and the queues' slot indices.
+    static size_t bytes_per_path(SortMode sort);
 
     // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film.
     void run_wave(uint64_t begin, uint32_t n);
@@ -73,10 +81,19 @@ class Wavefront {
     const StageStats& stats() const { return stats_; }
 
   private:
+    // Where shade kernel t finds its paths: queue[begin, begin + count).
+    struct ShadeRange {
+        const cl::Buffer* queue = nullptr;
+        uint32_t begin = 0, count = 0;
+    };
+    using ShadeRanges = std::array<ShadeRange, TIDE_BRDF_TYPES>;
+
     void generate(uint64_t begin, uint32_t n);
     void extend(uint32_t n);
-    void shade(uint32_t n);
-    void shade_type(Stage s, uint32_t n);
+    void allocate_sort(const DeviceScene& scene);
+    ShadeRanges sort(uint32_t n);
+    void shade(const ShadeRanges& ranges);
+    void shade_type(Stage s, const ShadeRange& r);
     Counters compact(uint32_t n);
     void connect(uint32_t n);
     void accumulate(uint64_t begin, uint32_t n);
@@ -93,12 +110,18 @@ class Wavefront {
     cl_uint material_count_ = 0;
     cl_uint texture_count_ = 0;
     std::vector<uint32_t> brdf_types_;
+    SortMode sort_ = SortMode::None;
+    KernelMode kernel_mode_ = KernelMode::Specialized;
+    BuildReport build_;
+    SortKeys keys_;
     size_t paths_ = 0;
     bool profile_ = false;
     std::array<cl::Kernel, kStageCount> kernels_;
     SceneBuffers scene_;
     PathStateBuffers state_;
     cl::Buffer queues_[2], shadow_queue_, counters_, film_;
+    cl::Buffer sorted_, sort_hist_, sort_totals_, sort_offsets_, mat_key_;  // --sort type, material
+    std::vector<uint32_t> totals_, offsets_;  // per key; offsets_ is written to sort_offsets_
     int current_ = 0, next_ = 1;
     uint32_t bounce_ = 0;  // bounce of the wave in flight, for the stats
     StageStats stats_;
