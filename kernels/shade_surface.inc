@@ -7,15 +7,14 @@
 // light point (flag TIDE_PATH_SHADOW; not for delta-only models), samples the BRDF for the
 // continuation and applies Russian roulette (flag TIDE_PATH_ALIVE). compact then turns the
 // flags into queues. Paths of other types are left to their own kernel.
-// Inputs: queue[begin, begin + n) of slots with their hit records (with --sort type or
-// material the kernel's range of the sorted queue, else the whole queue). Outputs: flags, rad,
-// org/dir, tp, sh_*.
+// Inputs: queue[o, n) of slots (o: the launch's global offset), their hit records. Outputs:
+// flags, rad, org/dir, tp, sh_*.
 //
 // Straight-line code with one early exit and masked stores, so PoCL can vectorize the loop
 // over work-items (more early returns become a switch the vectorizer rejects).
 
-__kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict queue, uint begin,
-                                uint n, __global const uint* restrict prim_light,
+__kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
+                                __global const uint* restrict prim_light,
                                 __global const uint* restrict mat_type,
                                 __global const float* restrict materials, uint mat_count,
                                 __global const float* restrict light_table,
@@ -23,7 +22,7 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
                                 TIDE_TEX_PARAMS, uint max_depth, uint rr_depth, uint seed) {
     uint i = get_global_id(0);
     if (i >= n) return;
-    uint slot = queue[begin + i];
+    uint slot = queue[i];
     uint prim = ps_hit_prim[slot];
     int hit = prim != TIDE_NO_HIT;
     uint mi = ps_hit_mat[slot];

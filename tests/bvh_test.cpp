@@ -158,7 +158,7 @@ TEST_F(BvhDevice, ClosestAndAnyHitMatchBruteForce) {
     q_.enqueueWriteBuffer(ps.sh_dir_z, CL_TRUE, 0, n_rays * 4, sz.data());
     for (cl::Buffer* b : {&ps.sh_r, &ps.sh_g, &ps.sh_b})
         q_.enqueueWriteBuffer(*b, CL_TRUE, 0, n_rays * 4, one.data());
-    for (cl::Buffer* b : {&ps.rad_r, &ps.rad_g, &ps.rad_b})
+    for (cl::Buffer* b : {&ps.rad_r, &ps.rad_g, &ps.rad_b, &ps.clamped, &ps.sh_clamped})
         q_.enqueueWriteBuffer(*b, CL_TRUE, 0, n_rays * 4, zero.data());
     run("connect", ps, bvh, n_rays);
     std::vector<float> unoccluded = download<float>(ps.rad_r, n_rays);

@@ -254,7 +254,10 @@ Wavefront::ShadeRanges Wavefront::sort(uint32_t n) {
     return r;
 }
 
-// One kernel per BRDF type in the scene, each shading its range of paths.
+// One kernel per BRDF type in the scene, each shading its range of paths. A shade kernel reads
+// queue[get_global_id(0)] for ids below its n, so a range [begin, begin + count) is a launch
+// of count work-items at global offset begin with n = begin + count (the kernels need no
+// range parameter: with --sort none, the offset is 0 and n the queue length).
 void Wavefront::shade(const ShadeRanges& ranges) {
     for (uint32_t t : brdf_types_)
         if (ranges[t].count > 0) shade_type(shade_stage(t), ranges[t]);
@@ -264,8 +267,7 @@ void Wavefront::shade_type(Stage s, const ShadeRange& r) {
     cl::Kernel& k = kernel(s);
     cl_uint a = PathStateBuffers::field_count();
     k.setArg(a++, *r.queue);
-    k.setArg(a++, r.begin);
-    k.setArg(a++, r.count);
+    k.setArg(a++, r.begin + r.count);  // n: the end; work-item ids start at r.begin (the offset)
     k.setArg(a++, scene_.prim_light);
     k.setArg(a++, scene_.material_type);
     k.setArg(a++, scene_.materials);
@@ -281,7 +283,7 @@ void Wavefront::shade_type(Stage s, const ShadeRange& r) {
     k.setArg(a++, settings_.max_depth);
     k.setArg(a++, settings_.rr_depth);
     k.setArg(a++, settings_.seed);
-    launch(s, r.count);
+    launch(s, r.count, r.begin);
 }
 
 Counters Wavefront::compact(uint32_t n) {
@@ -324,11 +326,12 @@ void Wavefront::accumulate(uint64_t begin, uint32_t n) {
     launch(Stage::Accumulate, std::min(n, npix));
 }
 
-void Wavefront::launch(Stage s, uint32_t n) {
+void Wavefront::launch(Stage s, uint32_t n, uint32_t offset) {
     size_t global = (n + kLocalSize - 1) / kLocalSize * kLocalSize;
     cl::Event ev;
-    queue_.enqueueNDRangeKernel(kernel(s), cl::NullRange, cl::NDRange(global),
-                                cl::NDRange(kLocalSize), nullptr, profile_ ? &ev : nullptr);
+    queue_.enqueueNDRangeKernel(kernel(s), offset ? cl::NDRange(offset) : cl::NullRange,
+                                cl::NDRange(global), cl::NDRange(kLocalSize), nullptr,
+                                profile_ ? &ev : nullptr);
     int i = static_cast<int>(s);
     if (stats_.bounce.size() <= bounce_) stats_.bounce.resize(bounce_ + 1);
     StageStats::Row& row = stats_.bounce[bounce_];

@@ -91,7 +91,7 @@ class Wavefront {
     void connect(uint32_t n);
     void accumulate(uint64_t begin, uint32_t n);
     void swap_queues() { std::swap(current_, next_); }
-    void launch(Stage s, uint32_t n);
+    void launch(Stage s, uint32_t n, uint32_t offset = 0);  // n work-items from id `offset`
     cl::Kernel& kernel(Stage s) { return kernels_[static_cast<int>(s)]; }
 
     DeviceInfo device_;
