@@ -39,6 +39,9 @@ run() {  # name, then the command
 run render "$tide" render cornell --width 16 --height 16 --spp 1 --quiet --sort material --out "$work/tiny.exr"
 # Analytic spheres seen from inside and outside, every shade kernel (and the sort by type).
 run furnace "$tide" render furnace --width 8 --height 8 --spp 1 --quiet --out "$work/furnace.exr"
+# Generic kernels (every feature, zero vertex normals and uvs) with the sort by type.
+run generic "$tide" render cornell --width 8 --height 8 --spp 1 --quiet --kernels generic \
+    --sort type --out "$work/generic.exr"
 run gallery "$tide" render gallery --width 16 --height 8 --spp 1 --quiet --out "$work/gallery.exr"
 TIDE_TEST_SMALL=1 run bvh "$tests" --gtest_filter='BvhDevice.*'
 exit $fail

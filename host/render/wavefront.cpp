@@ -124,13 +124,13 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     size_t npix = static_cast<size_t>(camera.width) * camera.height;
     try {
         scene_ = upload_scene(context_, scene);
-        if (generic) {
-            size_t prims = scene.prim_info.size();
-            scene_.tri_normals = zeros_unless(context_, scene_.tri_normals,
-                                              scene.features.shading_normals, 9 * prims);
-            scene_.tri_uvs =
-                zeros_unless(context_, scene_.tri_uvs, scene.features.textures, 6 * prims);
-        }
+        // Beside scene_'s buffers, not over them: Oclgrind 21.10 then reports uninitialized
+        // values in shade (it seems to confuse released buffers' memory with later ones).
+        const size_t prims = scene.prim_info.size();
+        tri_normals_ = zeros_unless(context_, scene_.tri_normals,
+                                    !generic || scene.features.shading_normals, 9 * prims);
+        tri_uvs_ =
+            zeros_unless(context_, scene_.tri_uvs, !generic || scene.features.textures, 6 * prims);
         state_.allocate(context_, paths_);
         for (cl::Buffer& q : queues_) q = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         shadow_queue_ = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
@@ -187,8 +187,8 @@ void Wavefront::extend(uint32_t n) {
     k.setArg(a++, scene_.nodes);
     k.setArg(a++, scene_.tris);
     k.setArg(a++, scene_.prim_info);
-    k.setArg(a++, scene_.tri_normals);
-    k.setArg(a++, scene_.tri_uvs);
+    k.setArg(a++, tri_normals_);
+    k.setArg(a++, tri_uvs_);
     launch(Stage::Extend, n);
 }
 

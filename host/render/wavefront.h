@@ -111,6 +111,7 @@ class Wavefront {
     bool profile_ = false;
     std::array<cl::Kernel, kStageCount> kernels_;
     SceneBuffers scene_;
+    cl::Buffer tri_normals_, tri_uvs_;  // scene_'s, or zeros for generic kernels without them
     PathStateBuffers state_;
     cl::Buffer queues_[2], shadow_queue_, counters_, film_;
     cl::Buffer sorted_, sort_hist_, sort_totals_, sort_offsets_, mat_key_;  // --sort type, material
