@@ -138,13 +138,13 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     size_t npix = static_cast<size_t>(camera.width) * camera.height;
     try {
         scene_ = upload_scene(context_, scene);
-        if (generic) {
-            size_t prims = scene.prim_info.size();
-            scene_.tri_normals = zeros_unless(context_, scene_.tri_normals,
-                                              scene.features.shading_normals, 9 * prims);
-            scene_.tri_uvs =
-                zeros_unless(context_, scene_.tri_uvs, scene.features.textures, 6 * prims);
-        }
+        // Beside scene_'s buffers, not over them: Oclgrind 21.10 then reports uninitialized
+        // values in shade (it seems to confuse released buffers' memory with later ones).
+        const size_t prims = scene.prim_info.size();
+        tri_normals_ = zeros_unless(context_, scene_.tri_normals,
+                                    !generic || scene.features.shading_normals, 9 * prims);
+        tri_uvs_ =
+            zeros_unless(context_, scene_.tri_uvs, !generic || scene.features.textures, 6 * prims);
         state_.allocate(context_, paths_);
         for (cl::Buffer& q : queues_) q = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         shadow_queue_ = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
@@ -201,8 +201,8 @@ void Wavefront::extend(uint32_t n) {
     k.setArg(a++, scene_.nodes);
     k.setArg(a++, scene_.tris);
     k.setArg(a++, scene_.prim_info);
-    k.setArg(a++, scene_.tri_normals);
-    k.setArg(a++, scene_.tri_uvs);
+    k.setArg(a++, tri_normals_);
+    k.setArg(a++, tri_uvs_);
     launch(Stage::Extend, n);
 }
 
@@ -268,7 +268,10 @@ Wavefront::ShadeRanges Wavefront::sort(uint32_t n) {
     return r;
 }
 
-// One kernel per BRDF type in the scene, each shading its range of paths.
+// One kernel per BRDF type in the scene, each shading its range of paths. A shade kernel reads
+// queue[get_global_id(0)] for ids below its n, so a range [begin, begin + count) is a launch
+// of count work-items at global offset begin with n = begin + count (the kernels need no
+// range parameter: with --sort none, the offset is 0 and n the queue length).
 void Wavefront::shade(const ShadeRanges& ranges) {
     for (uint32_t t : brdf_types_)
         if (ranges[t].count > 0) shade_type(shade_stage(t), ranges[t]);
@@ -278,8 +281,7 @@ void Wavefront::shade_type(Stage s, const ShadeRange& r) {
     cl::Kernel& k = kernel(s);
     cl_uint a = PathStateBuffers::field_count();
     k.setArg(a++, *r.queue);
-    k.setArg(a++, r.begin);
-    k.setArg(a++, r.count);
+    k.setArg(a++, r.begin + r.count);  // n: the end; work-item ids start at r.begin (the offset)
     k.setArg(a++, scene_.prim_light);
     k.setArg(a++, scene_.material_type);
     k.setArg(a++, scene_.materials);
@@ -297,7 +299,7 @@ void Wavefront::shade_type(Stage s, const ShadeRange& r) {
     k.setArg(a++, settings_.max_depth);
     k.setArg(a++, settings_.rr_depth);
     k.setArg(a++, settings_.seed);
-    launch(s, r.count);
+    launch(s, r.count, r.begin);
 }
 
 Counters Wavefront::compact(uint32_t n) {
@@ -340,11 +342,12 @@ void Wavefront::accumulate(uint64_t begin, uint32_t n) {
     launch(Stage::Accumulate, std::min(n, npix));
 }
 
-void Wavefront::launch(Stage s, uint32_t n) {
+void Wavefront::launch(Stage s, uint32_t n, uint32_t offset) {
     size_t global = (n + kLocalSize - 1) / kLocalSize * kLocalSize;
     cl::Event ev;
-    queue_.enqueueNDRangeKernel(kernel(s), cl::NullRange, cl::NDRange(global),
-                                cl::NDRange(kLocalSize), nullptr, profile_ ? &ev : nullptr);
+    queue_.enqueueNDRangeKernel(kernel(s), offset ? cl::NDRange(offset) : cl::NullRange,
+                                cl::NDRange(global), cl::NDRange(kLocalSize), nullptr,
+                                profile_ ? &ev : nullptr);
     int i = static_cast<int>(s);
     if (stats_.bounce.size() <= bounce_) stats_.bounce.resize(bounce_ + 1);
     StageStats::Row& row = stats_.bounce[bounce_];

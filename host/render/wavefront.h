@@ -98,7 +98,7 @@ class Wavefront {
     void connect(uint32_t n);
     void accumulate(uint64_t begin, uint32_t n);
     void swap_queues() { std::swap(current_, next_); }
-    void launch(Stage s, uint32_t n);
+    void launch(Stage s, uint32_t n, uint32_t offset = 0);  // n work-items from id `offset`
     cl::Kernel& kernel(Stage s) { return kernels_[static_cast<int>(s)]; }
 
     DeviceInfo device_;
@@ -118,6 +118,7 @@ class Wavefront {
     bool profile_ = false;
     std::array<cl::Kernel, kStageCount> kernels_;
     SceneBuffers scene_;
+    cl::Buffer tri_normals_, tri_uvs_;  // scene_'s, or zeros for generic kernels without them
     PathStateBuffers state_;
     cl::Buffer queues_[2], shadow_queue_, counters_, film_;
     cl::Buffer sorted_, sort_hist_, sort_totals_, sort_offsets_, mat_key_;  // --sort type, material
