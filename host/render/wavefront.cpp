@@ -48,26 +48,15 @@ uint32_t sort_blocks(uint32_t n) {
 }
 }  // namespace
 
-// Picking by contribution gains nothing when the lights are one planar emitter of one
-// radiance (a quad light, as the Cornell box's): the weights are then nearly in proportion to
-// area, which power picking gives for free, without a loop per shading point that also stops
-// the shade kernel's vectorization. Measured on the Cornell box at equal time (8 s, 128x128,
-// bench/equal_time.sh): MSE 7.4e-4 by power against 8.6e-4 by contribution.
-LightPick IntegratorSettings::effective_light_pick(const DeviceScene& scene) const {
-    if (light_pick == LightPick::Contribution && scene.single_planar_light) return LightPick::Power;
-    return light_pick;
-}
-
 std::string IntegratorSettings::build_options(const DeviceScene& scene,
                                               bool fixed_light_count) const {
     const uint32_t light_count = scene.lights.count;
     std::string o = " -DTIDE_ESTIMATOR=" + std::to_string(static_cast<int>(estimator));
-    LightPick pick = effective_light_pick(scene);
-    if (pick == LightPick::Contribution && light_count <= kMaxContributionLights) {
+    if (light_pick == LightPick::Contribution && light_count <= kMaxContributionLights) {
         o += " -DTIDE_PICK_CONTRIBUTION";
         // A compile-time trip count lets small loops unroll (and the shade loop vectorize).
         if (fixed_light_count) o += " -DTIDE_LIGHT_COUNT=" + std::to_string(light_count) + "u";
-    } else if (pick == LightPick::Contribution) {
+    } else if (light_pick == LightPick::Contribution) {
         o += " -DTIDE_PICK_BVH";  // many lights: the light BVH keeps it logarithmic
     }
     if (spherical_triangles) o += " -DTIDE_SPHERICAL_TRIANGLES";

@@ -39,8 +39,6 @@ struct IntegratorSettings {
     // -D options of the kernels for these settings and this scene's lights; with
     // `fixed_light_count` false (--kernels generic) the count is not a compile-time constant.
     std::string build_options(const DeviceScene& scene, bool fixed_light_count = true) const;
-    // The light picking these settings give for this scene (the rule in wavefront.cpp).
-    LightPick effective_light_pick(const DeviceScene& scene) const;
 };
 
 // Picking by contribution loops over every light per shading point (as the lecture shows) up

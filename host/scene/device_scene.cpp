@@ -394,21 +394,6 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     if (!d.light_cdf.empty()) d.light_cdf.back() = 1.0f;
     d.lights.count = count;
     d.light_bvh = build_light_bvh(lights.bounds, count);
-    d.single_planar_light = count > 0;
-    for (uint32_t i = 0; i < count && d.single_planar_light; ++i) {
-        const Row& a = lights.rows[0];
-        const Row& b = lights.rows[i];
-        glm::vec3 na(a[TIDE_LIGHT_N], a[TIDE_LIGHT_N + 1], a[TIDE_LIGHT_N + 2]);
-        glm::vec3 nb(b[TIDE_LIGHT_N], b[TIDE_LIGHT_N + 1], b[TIDE_LIGHT_N + 2]);
-        glm::vec3 pa(a[TIDE_LIGHT_P], a[TIDE_LIGHT_P + 1], a[TIDE_LIGHT_P + 2]);
-        glm::vec3 pb(b[TIDE_LIGHT_P], b[TIDE_LIGHT_P + 1], b[TIDE_LIGHT_P + 2]);
-        bool same_emit = a[TIDE_LIGHT_EMIT] == b[TIDE_LIGHT_EMIT] &&
-                         a[TIDE_LIGHT_EMIT + 1] == b[TIDE_LIGHT_EMIT + 1] &&
-                         a[TIDE_LIGHT_EMIT + 2] == b[TIDE_LIGHT_EMIT + 2];
-        d.single_planar_light = b[TIDE_LIGHT_KIND] == TIDE_LIGHT_TRIANGLE && same_emit &&
-                                glm::dot(na, nb) > 0.9999f &&
-                                std::fabs(glm::dot(na, pb - pa)) <= 1e-5f * diameter;
-    }
     d.lights.lbvh_count = d.light_bvh.node_count;
     for (int k = 0; k < 4; ++k) {
         d.lights_of_kind[k] = lights.of_kind[k];

@@ -45,10 +45,9 @@ struct DeviceScene {
     std::vector<float> texels;         // every bitmap, RGB
     std::vector<float> env_dist;       // environment map sampling (kernels/shared/lights.h)
     uint32_t texture_count = 0;
-    std::vector<float> light_table;    // TIDE_LIGHT_FIELDS x light count, field-major
-    std::vector<float> light_cdf;      // light picking, last entry 1
-    LightBvh light_bvh;                // over the finite lights, for picking among many
-    bool single_planar_light = false;  // every light a triangle of one plane, normal, radiance
+    std::vector<float> light_table;  // TIDE_LIGHT_FIELDS x light count, field-major
+    std::vector<float> light_cdf;    // light picking, last entry 1
+    LightBvh light_bvh;              // over the finite lights, for picking among many
     LightInfo lights{};
     uint32_t lights_of_kind[4] = {0, 0, 0, 0};
     SceneFeatures features;
@@ -59,7 +58,7 @@ struct DeviceScene {
     // Every feature that only specializes code turned on (--kernels generic): the kernels then
     // handle any scene with this scene's environment, filter and light count.
     SceneFeatures generic_features() const;
-    std::string feature_list() const;   // the features in words, for `tide info`
+    std::string feature_list() const;  // the features in words, for `tide info`
 };
 
 // Throws tide::Error for scenes the device cannot render (no primitives, bad indices).

@@ -197,7 +197,7 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
         ny = v_scale(n, sign);
         float d2 = v_length2(v_sub(p, lp));
         cone = d2 > r * r;
-        cone_pdf = 1.0f / (2.0f * TIDE_PI * sphere_cone_one_minus_cos(r * r, d2));
+        cone_pdf = sphere_cone_pdf(r * r, d2);
         pdf_area = TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
         area_light = 1;
     }

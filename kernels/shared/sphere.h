@@ -41,12 +41,17 @@ TIDE_FN float sphere_cone_one_minus_cos(float r2, float d2) {
     return sin2 / (1.0f + cos_max);
 }
 
+// Density of a direction uniform in that cone.
+TIDE_FN float sphere_cone_pdf(float r2, float d2) {
+    return 1.0f / (2.0f * TIDE_PI * sphere_cone_one_minus_cos(r2, d2));
+}
+
 // Solid-angle density of sampling the sphere (centre c, radius r) from point x, for a
 // direction that meets it: uniform in the cone from outside, uniform by area from inside
 // (dist2 and cos_light: the distance^2 to the point met and the cosine there).
 TIDE_FN float sphere_pdf(Vec3 c, float r, Vec3 x, float dist2, float cos_light) {
     float d2 = v_length2(v_sub(x, c)), r2 = r * r;
-    float cone = 1.0f / (2.0f * TIDE_PI * sphere_cone_one_minus_cos(r2, d2));
+    float cone = sphere_cone_pdf(r2, d2);
     float area = cos_light > 0.0f ? dist2 / (cos_light * 4.0f * TIDE_PI * r2) : 0.0f;
     return d2 > r2 ? cone : area;
 }
