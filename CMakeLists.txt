@@ -67,7 +67,8 @@ target_link_libraries(tide_core PUBLIC OpenCL::OpenCL glm::glm PkgConfig::OIIO
                       assimp::assimp)
 target_compile_options(tide_core PRIVATE -Wall -Wextra)
 
-add_executable(tide host/app/main.cpp)
+add_executable(tide host/app/main.cpp host/app/app_util.cpp host/app/cmd_render.cpp
+                    host/app/cmd_info.cpp)
 target_link_libraries(tide PRIVATE tide_core CLI11::CLI11)
 
 include(CTest)
