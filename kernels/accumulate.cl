@@ -37,7 +37,9 @@ __kernel void accumulate(TIDE_PS_PARAMS uint n, ulong wave_begin, uint npix,
         fp.sq_r = add_sat(fp.sq_r, fixed_sq(r));
         fp.sq_g = add_sat(fp.sq_g, fixed_sq(g));
         fp.sq_b = add_sat(fp.sq_b, fixed_sq(b));
+#if TIDE_PS_HAS(CLAMP)
         fp.clamped = add_sat(fp.clamped, fixed_sum(film_value(ps_clamped[s])));
+#endif
         fp.count += 1;
     }
     film[pixel] = fp;

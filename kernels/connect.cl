@@ -8,6 +8,7 @@ __kernel void connect(TIDE_PS_PARAMS __global const uint* restrict queue, uint n
                       __global const BvhNode* restrict nodes,
                       __global const Triangle* restrict tris,
                       __global const uint* restrict prim_info) {
+#if TIDE_PS_HAS(NEE)
     uint i = get_global_id(0);
     if (i >= n) return;
     uint slot = queue[i];
@@ -18,5 +19,8 @@ __kernel void connect(TIDE_PS_PARAMS __global const uint* restrict queue, uint n
     ps_rad_r[slot] += ps_sh_r[slot];
     ps_rad_g[slot] += ps_sh_g[slot];
     ps_rad_b[slot] += ps_sh_b[slot];
+#if TIDE_PS_HAS(CLAMP)
     ps_clamped[slot] += ps_sh_clamped[slot];
+#endif
+#endif
 }

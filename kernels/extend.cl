@@ -18,8 +18,12 @@ __kernel void extend(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
     uint slot = queue[i];
     Vec3 org = vec3(ps_org_x[slot], ps_org_y[slot], ps_org_z[slot]);
     Vec3 dir = vec3(ps_dir_x[slot], ps_dir_y[slot], ps_dir_z[slot]);
-    // Camera rays end at the far clip plane (ps_tmax, written by generate); later rays do not.
-    float tmax = ps_depth[slot] == 0u ? ps_tmax[slot] : TIDE_INF;
+    // Camera rays end at the far clip plane (ps_tmax, written by generate) where it cuts the
+    // scene (the FAR_CLIP path-state group); later rays do not.
+    float tmax = TIDE_INF;
+#if TIDE_PS_HAS(FAR_CLIP)
+    tmax = ps_depth[slot] == 0u ? ps_tmax[slot] : TIDE_INF;
+#endif
     Hit h = bvh_trace(nodes, tris, prim_info, org, dir, tmax, 0);
     ps_hit_t[slot] = h.t;
     ps_hit_prim[slot] = h.prim;
@@ -67,9 +71,13 @@ __kernel void extend(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
     ps_hit_nx[slot] = ng.x;
     ps_hit_ny[slot] = ng.y;
     ps_hit_nz[slot] = ng.z;
+#if TIDE_PS_HAS(SHADING_NORMALS)
     ps_hit_snx[slot] = ns.x;
     ps_hit_sny[slot] = ns.y;
     ps_hit_snz[slot] = ns.z;
+#endif
+#if TIDE_PS_HAS(UV)
     ps_hit_u[slot] = u;
     ps_hit_v[slot] = v;
+#endif
 }

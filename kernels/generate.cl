@@ -60,18 +60,26 @@ __kernel void generate(TIDE_PS_PARAMS __global uint* restrict queue, uint n, ulo
     ps_dir_x[slot] = d.x;
     ps_dir_y[slot] = d.y;
     ps_dir_z[slot] = d.z;
+#if TIDE_PS_HAS(FAR_CLIP)
     ps_tmax[slot] = (cam.far_clip - cam.near_clip) * inv_cos;
+#endif
     ps_tp_r[slot] = 1.0f;
     ps_tp_g[slot] = 1.0f;
     ps_tp_b[slot] = 1.0f;
     ps_rad_r[slot] = 0.0f;
     ps_rad_g[slot] = 0.0f;
     ps_rad_b[slot] = 0.0f;
+#if TIDE_PS_HAS(MIS)
     ps_pdf_prev[slot] = 0.0f;
+#endif
+#if TIDE_PS_HAS(PICK)
     ps_prev_nx[slot] = 0.0f;
     ps_prev_ny[slot] = 0.0f;
     ps_prev_nz[slot] = 1.0f;
     ps_pick_sum[slot] = 0.0f;
+#endif
+#if TIDE_PS_HAS(CLAMP)
     ps_clamped[slot] = 0.0f;
+#endif
     queue[slot] = slot;
 }

@@ -13,6 +13,18 @@
 // Straight-line code with one early exit and masked stores, so PoCL can vectorize the loop
 // over work-items (more early returns become a switch the vectorizer rejects).
 
+// The path-state groups these options need (kernels/shared/path_state.h).
+#if TIDE_ESTIMATOR == TIDE_ESTIMATOR_MIS && !TIDE_PS_HAS(MIS)
+#error "the MIS estimator needs TIDE_PSG_MIS in TIDE_PS_GROUPS"
+#endif
+#if TIDE_ESTIMATOR == TIDE_ESTIMATOR_MIS && \
+    (defined(TIDE_PICK_CONTRIBUTION) || defined(TIDE_PICK_BVH)) && !TIDE_PS_HAS(PICK)
+#error "MIS with contribution picking needs TIDE_PSG_PICK in TIDE_PS_GROUPS"
+#endif
+#if TIDE_ESTIMATOR != TIDE_ESTIMATOR_BSDF && !TIDE_PS_HAS(NEE)
+#error "next-event estimation needs TIDE_PSG_NEE in TIDE_PS_GROUPS"
+#endif
+
 __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
                                 __global const uint* restrict prim_light,
                                 __global const uint* restrict mat_type,
@@ -62,11 +74,18 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     }
 #endif
     int no_mis = depth == 0u || (prev_flags & TIDE_PATH_SPECULAR) != 0u;
+    Vec3 prev_n = vec3(0.0f, 0.0f, 1.0f);  // the pick at x depends on these only by contribution
+    float prev_sum = 0.0f, pdf_prev = 0.0f;
+#if TIDE_PS_HAS(PICK)
+    prev_n = vec3(ps_prev_nx[slot], ps_prev_ny[slot], ps_prev_nz[slot]);
+    prev_sum = ps_pick_sum[slot];
+#endif
+#if TIDE_PS_HAS(MIS)
+    pdf_prev = ps_pdf_prev[slot];
+#endif
     if (!no_mis && li_hit != TIDE_NO_LIGHT)
-        pdf_light *= pick_probability(TIDE_LIGHT_ARGS, li_hit, x,
-                                      vec3(ps_prev_nx[slot], ps_prev_ny[slot], ps_prev_nz[slot]),
-                                      ps_pick_sum[slot]);
-    float w_emit = bsdf_mis_weight(no_mis, ps_pdf_prev[slot], pdf_light);
+        pdf_light *= pick_probability(TIDE_LIGHT_ARGS, li_hit, x, prev_n, prev_sum);
+    float w_emit = bsdf_mis_weight(no_mis, pdf_prev, pdf_light);
     if (emits) {
         Vec3 c = v_scale(v_mul(tp, le), w_emit);
         float removed = 0.0f;
@@ -77,7 +96,9 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
         ps_rad_r[slot] += c.x;
         ps_rad_g[slot] += c.y;
         ps_rad_b[slot] += c.z;
+#if TIDE_PS_HAS(CLAMP)
         ps_clamped[slot] += removed;
+#endif
     }
     int bounce = hit && depth + 2u <= max_depth;  // a longer path may still reach the film
 
@@ -98,6 +119,7 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     // distribution light_cdf), a point or direction on it.
     int shadow = 0;
     float pick_sum = 0.0f;
+#if TIDE_PS_HAS(NEE)
     int nee = TIDE_ESTIMATOR != TIDE_ESTIMATOR_BSDF;
     if (brdf_has_smooth_lobe(TIDE_SHADE_TYPE) && nee) {
         Rand4 rl = rand4(seed, pixel, sample, depth, TIDE_RNG_LIGHT);
@@ -126,9 +148,12 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
             ps_sh_r[slot] = c.x;
             ps_sh_g[slot] = c.y;
             ps_sh_b[slot] = c.z;
+#if TIDE_PS_HAS(CLAMP)
             ps_sh_clamped[slot] = removed;
+#endif
         }
     }
+#endif
 
     // Continuation: sample the BRDF. Russian roulette from rr_depth on survives with the
     // largest component of the sample weight (the albedo for Lambert, as in the lecture),
@@ -152,11 +177,15 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
         ps_tp_r[slot] = tp_next.x;
         ps_tp_g[slot] = tp_next.y;
         ps_tp_b[slot] = tp_next.z;
+#if TIDE_PS_HAS(MIS)
         ps_pdf_prev[slot] = s.pdf;
+#endif
+#if TIDE_PS_HAS(PICK)
         ps_prev_nx[slot] = ns.x;  // for the pick probability of a light this ray hits
         ps_prev_ny[slot] = ns.y;
         ps_prev_nz[slot] = ns.z;
         ps_pick_sum[slot] = pick_sum;
+#endif
         ps_depth[slot] = depth + 1u;
     }
     uint specular = (s.lobe & TIDE_LOBE_DELTA) != 0u ? TIDE_PATH_SPECULAR : 0u;

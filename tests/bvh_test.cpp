@@ -93,7 +93,7 @@ class BvhDevice : public ::testing::Test {
         std::vector<uint32_t> ids(n);
         for (uint32_t i = 0; i < n; ++i) ids[i] = i;
         cl::Buffer queue = upload(ids), nodes = upload(bvh.nodes), tris = upload(bvh.tris);
-        cl_uint a = PathStateBuffers::field_count();
+        cl_uint a = ps.field_count();
         k.setArg(a++, queue);
         k.setArg(a++, n);
         k.setArg(a++, nodes);
@@ -126,7 +126,7 @@ TEST_F(BvhDevice, ClosestAndAnyHitMatchBruteForce) {
     Rays r = random_rays(n_rays, rng);
 
     PathStateBuffers ps;
-    ps.allocate(ctx_, n_rays);
+    ps.allocate(ctx_, n_rays, TIDE_PSG_ALL);
     q_.enqueueWriteBuffer(ps.org_x, CL_TRUE, 0, n_rays * 4, r.ox.data());
     q_.enqueueWriteBuffer(ps.org_y, CL_TRUE, 0, n_rays * 4, r.oy.data());
     q_.enqueueWriteBuffer(ps.org_z, CL_TRUE, 0, n_rays * 4, r.oz.data());

@@ -1,35 +1,52 @@
-// Host side of the path state: one device buffer per field of TIDE_PATH_STATE, in list order,
-// which is also the order of the first kernel parameters of every stage (TIDE_PS_PARAMS).
+// Host side of the path state: one device buffer per field of TIDE_PATH_STATE whose group is
+// in the layout's groups, in list order, which is also the order of the first kernel
+// parameters of every stage (TIDE_PS_PARAMS, built with the same TIDE_PS_GROUPS).
 #pragma once
 #include <CL/opencl.hpp>
 #include <cstddef>
+#include <cstdint>
 
 #include "kernels/shared/path_state.h"
 
 namespace tide {
 struct PathStateBuffers {
-#define TIDE_PS_BUFFER(type, name, doc) cl::Buffer name;
+#define TIDE_PS_BUFFER(type, name, group, doc) cl::Buffer name;
     TIDE_PATH_STATE(TIDE_PS_BUFFER)
 #undef TIDE_PS_BUFFER
+    uint32_t groups = TIDE_PSG_ALL;  // TIDE_PSG_* bits: the fields that exist
 
-    static constexpr size_t bytes_per_path() {
+    static constexpr bool has(uint32_t groups, uint32_t group) {
+        return group == TIDE_PSG_ALWAYS || (groups & group) != 0;
+    }
+    static constexpr size_t bytes_per_path(uint32_t groups) {
         size_t bytes = 0;
-#define TIDE_PS_BYTES(type, name, doc) bytes += sizeof(type);
+#define TIDE_PS_BYTES(type, name, group, doc) \
+    bytes += has(groups, TIDE_PSG_##group) ? sizeof(type) : 0;
         TIDE_PATH_STATE(TIDE_PS_BYTES)
 #undef TIDE_PS_BYTES
         return bytes;
     }
-    static constexpr int field_count() {
+    static constexpr int field_count(uint32_t groups) {
         int n = 0;
-#define TIDE_PS_COUNT(type, name, doc) ++n;
+#define TIDE_PS_COUNT(type, name, group, doc) n += has(groups, TIDE_PSG_##group) ? 1 : 0;
         TIDE_PATH_STATE(TIDE_PS_COUNT)
 #undef TIDE_PS_COUNT
         return n;
     }
+    size_t bytes_per_path() const {
+        return bytes_per_path(groups);
+    }
+    // The index of a stage kernel's first parameter after the path state.
+    cl_uint field_count() const {
+        return static_cast<cl_uint>(field_count(groups));
+    }
 
-    void allocate(const cl::Context& ctx, size_t paths) {
-#define TIDE_PS_ALLOC(type, name, doc) \
-    name = cl::Buffer(ctx, CL_MEM_READ_WRITE, paths * sizeof(type));
+    void allocate(const cl::Context& ctx, size_t paths, uint32_t with_groups) {
+        groups = with_groups;
+#define TIDE_PS_ALLOC(type, name, group, doc)                             \
+    name = has(groups, TIDE_PSG_##group)                                  \
+               ? cl::Buffer(ctx, CL_MEM_READ_WRITE, paths * sizeof(type)) \
+               : cl::Buffer();
         TIDE_PATH_STATE(TIDE_PS_ALLOC)
 #undef TIDE_PS_ALLOC
     }
@@ -37,7 +54,8 @@ struct PathStateBuffers {
     // Sets the path-state parameters 0 .. field_count() - 1 of a stage kernel.
     void set_args(cl::Kernel& k) const {
         cl_uint i = 0;
-#define TIDE_PS_ARG(type, name, doc) k.setArg(i++, name);
+#define TIDE_PS_ARG(type, name, group, doc) \
+    if (has(groups, TIDE_PSG_##group)) k.setArg(i++, name);
         TIDE_PATH_STATE(TIDE_PS_ARG)
 #undef TIDE_PS_ARG
     }

@@ -34,7 +34,7 @@ RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOp
     RenderResult r;
     r.paths = pool;
     r.sort = wf.sort_mode();
-    r.bytes_per_path = Wavefront::bytes_per_path(r.sort);
+    r.bytes_per_path = wf.bytes_per_path();
     r.build = wf.build_report();
     r.device = device.name;
     auto t1 = clock::now();

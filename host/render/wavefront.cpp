@@ -79,11 +79,25 @@ StageStats::Row StageStats::total() const {
     return t;
 }
 
-size_t Wavefront::bytes_per_path(SortMode sort) {
+uint32_t path_state_groups(const SceneFeatures& f, const IntegratorSettings& s,
+                           uint32_t light_count) {
+    uint32_t g = 0;
+    if (f.shading_normals) g |= TIDE_PSG_SHADING_NORMALS;
+    if (f.textures) g |= TIDE_PSG_UV;
+    if (s.estimator == Estimator::Mis) g |= TIDE_PSG_MIS;
+    if (s.estimator == Estimator::Mis && s.light_pick == LightPick::Contribution && light_count > 0)
+        g |= TIDE_PSG_PICK;
+    if (std::isfinite(s.clamp)) g |= TIDE_PSG_CLAMP;
+    if (s.estimator != Estimator::Bsdf) g |= TIDE_PSG_NEE;
+    if (f.far_clip) g |= TIDE_PSG_FAR_CLIP;
+    return g;
+}
+
+size_t Wavefront::bytes_per_path(uint32_t groups, SortMode sort) {
     // Path state plus the slot index in both extension queues and the shadow queue, and in the
     // sorted queue with a sort (its histogram is per block of TIDE_SORT_BLOCK paths: ignored).
     size_t queues = sort == SortMode::None ? 3 : 4;
-    return PathStateBuffers::bytes_per_path() + queues * sizeof(uint32_t);
+    return PathStateBuffers::bytes_per_path(groups) + queues * sizeof(uint32_t);
 }
 
 Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
@@ -99,7 +113,10 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     sort_ = pipeline.sort == SortMode::Auto ? default_sort(scene) : pipeline.sort;
     if (sort_ != SortMode::None)
         keys_ = make_sort_keys(sort_, scene.material_type, scene.brdf_types.front());
-    const size_t bytes_per_path = Wavefront::bytes_per_path(sort_);
+    const bool generic = pipeline.kernels == KernelMode::Generic;
+    const uint32_t groups = path_state_groups(generic ? scene.generic_features() : scene.features,
+                                              settings, scene.lights.count);
+    const size_t bytes_per_path = Wavefront::bytes_per_path(groups, sort_);
     uint64_t budget = device.global_mem / 2;  // leave room for the scene and the film
     size_t fit = static_cast<size_t>(
         std::min<uint64_t>(budget / bytes_per_path, device.max_alloc / sizeof(float)));
@@ -114,13 +131,14 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     queue_ = cl::CommandQueue(context_, device.device,
                               profile ? CL_QUEUE_PROFILING_ENABLE : cl_command_queue_properties(0));
     kernel_mode_ = pipeline.kernels;
-    const bool generic = kernel_mode_ == KernelMode::Generic;
     const std::vector<Stage> stages = build_stages(scene, sort_, kernel_mode_);
     std::vector<std::string> files;
     for (Stage s : stages) files.push_back(std::string(stage_name(s)) + ".cl");
-    cl::Program program = build_program(
-        context_, device.device, files,
-        scene.build_options(generic) + settings.build_options(scene, !generic), &build_);
+    cl::Program program =
+        build_program(context_, device.device, files,
+                      scene.build_options(generic) + settings.build_options(scene, !generic) +
+                          " -DTIDE_PS_GROUPS=" + std::to_string(groups) + "u",
+                      &build_);
     for (Stage s : stages) kernel(s) = cl::Kernel(program, stage_name(s));
     brdf_types_ = scene.brdf_types;
 
@@ -134,7 +152,7 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
                                     !generic || scene.features.shading_normals, 9 * prims);
         tri_uvs_ =
             zeros_unless(context_, scene_.tri_uvs, !generic || scene.features.textures, 6 * prims);
-        state_.allocate(context_, paths_);
+        state_.allocate(context_, paths_, groups);
         for (cl::Buffer& q : queues_) q = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         shadow_queue_ = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         if (sort_ != SortMode::None) allocate_sort(scene);
@@ -173,7 +191,7 @@ void Wavefront::run_wave(uint64_t begin, uint32_t n) {
 
 void Wavefront::generate(uint64_t begin, uint32_t n) {
     cl::Kernel& k = kernel(Stage::Generate);
-    cl_uint a = PathStateBuffers::field_count();
+    cl_uint a = state_.field_count();
     k.setArg(a++, queues_[current_]);
     k.setArg(a++, n);
     k.setArg(a++, cl_ulong(begin));
@@ -184,7 +202,7 @@ void Wavefront::generate(uint64_t begin, uint32_t n) {
 
 void Wavefront::extend(uint32_t n) {
     cl::Kernel& k = kernel(Stage::Extend);
-    cl_uint a = PathStateBuffers::field_count();
+    cl_uint a = state_.field_count();
     k.setArg(a++, queues_[current_]);
     k.setArg(a++, n);
     k.setArg(a++, scene_.nodes);
@@ -219,7 +237,7 @@ Wavefront::ShadeRanges Wavefront::sort(uint32_t n) {
         for (uint32_t t : brdf_types_) r[t] = {&queues_[current_], 0, n};
         return r;
     }
-    cl_uint blocks = sort_blocks(n), a = PathStateBuffers::field_count();
+    cl_uint blocks = sort_blocks(n), a = state_.field_count();
     cl::Kernel& count = kernel(Stage::SortCount);
     count.setArg(a, queues_[current_]);
     count.setArg(a + 1, n);
@@ -268,7 +286,7 @@ void Wavefront::shade(const ShadeRanges& ranges) {
 
 void Wavefront::shade_type(Stage s, const ShadeRange& r) {
     cl::Kernel& k = kernel(s);
-    cl_uint a = PathStateBuffers::field_count();
+    cl_uint a = state_.field_count();
     k.setArg(a++, *r.queue);
     k.setArg(a++, r.begin + r.count);  // n: the end; work-item ids start at r.begin (the offset)
     k.setArg(a++, scene_.prim_light);
@@ -295,7 +313,7 @@ Counters Wavefront::compact(uint32_t n) {
     static const cl_uint zero[2] = {0, 0};  // reset the queue counts, keep nan_dropped
     queue_.enqueueWriteBuffer(counters_, CL_FALSE, 0, sizeof zero, zero);
     cl::Kernel& k = kernel(Stage::Compact);
-    cl_uint a = PathStateBuffers::field_count();
+    cl_uint a = state_.field_count();
     k.setArg(a++, queues_[current_]);
     k.setArg(a++, n);
     k.setArg(a++, queues_[next_]);
@@ -310,7 +328,7 @@ Counters Wavefront::compact(uint32_t n) {
 void Wavefront::connect(uint32_t n) {
     if (n == 0) return;
     cl::Kernel& k = kernel(Stage::Connect);
-    cl_uint a = PathStateBuffers::field_count();
+    cl_uint a = state_.field_count();
     k.setArg(a++, shadow_queue_);
     k.setArg(a++, n);
     k.setArg(a++, scene_.nodes);
@@ -321,7 +339,7 @@ void Wavefront::connect(uint32_t n) {
 
 void Wavefront::accumulate(uint64_t begin, uint32_t n) {
     cl::Kernel& k = kernel(Stage::Accumulate);
-    cl_uint a = PathStateBuffers::field_count();
+    cl_uint a = state_.field_count();
     cl_uint npix = camera_.width * camera_.height;
     k.setArg(a++, n);
     k.setArg(a++, cl_ulong(begin));

@@ -41,6 +41,11 @@ struct IntegratorSettings {
     std::string build_options(const DeviceScene& scene, bool fixed_light_count = true) const;
 };
 
+// The path-state groups (TIDE_PSG_*, kernels/shared/path_state.h) that kernels built for these
+// features and settings need: a path carries only those fields.
+uint32_t path_state_groups(const SceneFeatures& f, const IntegratorSettings& s,
+                           uint32_t light_count);
+
 // Picking by contribution loops over every light per shading point (as the lecture shows) up
 // to this many lights; above, it descends the light BVH (host/scene/light_bvh.h).
 constexpr uint32_t kMaxContributionLights = 64;
@@ -68,8 +73,11 @@ class Wavefront {
     SortMode sort_mode() const { return sort_; }  // --sort resolved (never Auto)
     KernelMode kernel_mode() const { return kernel_mode_; }
     const BuildReport& build_report() const { return build_; }  // program build, cache hit
-    // Device memory per path in flight: the path state and the queues' slot indices.
-    static size_t bytes_per_path(SortMode sort);
+    // Device memory per path in flight: the path state (its TIDE_PSG_* groups) and the queues'
+    // slot indices.
+    static size_t bytes_per_path(uint32_t groups, SortMode sort);
+    size_t bytes_per_path() const { return bytes_per_path(state_.groups, sort_); }
+    uint32_t path_groups() const { return state_.groups; }
 
     // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film.
     void run_wave(uint64_t begin, uint32_t n);

@@ -251,7 +251,7 @@ std::string DeviceScene::build_options(bool generic) const {
 // without them (Wavefront), which give the geometric normal and texture coordinate 0.
 SceneFeatures DeviceScene::generic_features() const {
     SceneFeatures f = features;
-    f.spheres = f.shading_normals = f.textures = true;
+    f.spheres = f.shading_normals = f.textures = f.far_clip = true;
     f.light_kinds = TIDE_LIGHT_KINDS_ALL;
     return f;
 }
@@ -266,6 +266,7 @@ std::string DeviceScene::feature_list() const {
     add(features.textures, "textures");
     add(features.environment, features.env_map ? "environment map" : "constant environment");
     add(features.gaussian_filter, "Gaussian pixel filter");
+    add(features.far_clip, "far clip");
     return s.empty() ? "none beyond triangles" : s;
 }
 
@@ -309,6 +310,14 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
                                    glm::vec3(n.r_max_x, n.r_max_y, n.r_max_z)));
     }
     float diameter = std::max(glm::length(hi - lo), 1e-6f);
+    // The far clip matters only where it cuts the scene: some corner of its bounds lies farther
+    // from the camera (with a margin for rounding).
+    float farthest = 0.0f;
+    for (int c = 0; c < 8; ++c) {
+        glm::vec3 corner(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
+        farthest = std::max(farthest, glm::length(corner - scene.camera.position));
+    }
+    d.features.far_clip = scene.camera.far_clip < 1.001f * farthest + 1e-6f;
     d.lights.scene_diameter = 2.0f * diameter;  // from any point inside, past the bounds
 
     LightRows lights;

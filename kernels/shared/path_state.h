@@ -1,70 +1,141 @@
-// The path state, declared once. Each X(type, name, doc) entry becomes:
+// The path state, declared once. Each X(type, name, group, doc) entry becomes:
 //  - in every stage kernel, a parameter `__global type* restrict ps_<name>` (TIDE_PS_PARAMS),
 //    read and written as `ps_<name>[slot]` (not through a struct of pointers: Oclgrind's
 //    uninitialized-value checker loses track of pointers copied through private structs);
 //  - on the host, one device buffer per field, the setArg order and the bytes per path
 //    (host/render/path_state.h).
 // Fields are SoA columns indexed by the path's slot in the pool. Queues hold slot indices.
+//
+// A field exists only where its group is in TIDE_PS_GROUPS (a -D option the host derives from
+// the scene and the integrator settings, path_state_groups in host/render/wavefront.cpp), so a
+// path carries only what its scene needs. Kernels use a group's fields under TIDE_PS_HAS(group);
+// the checks at the end of this file stop a build whose features need a group it lacks.
 #ifndef TIDE_SHARED_PATH_STATE_H
 #define TIDE_SHARED_PATH_STATE_H
 #include "compat.h"
 
-#define TIDE_PATH_STATE(X)                                                                 \
-    X(uint, pixel, "full-film pixel (y * film_width + x), the key of its randoms")         \
-    X(uint, sample, "sample index within the pixel")                                       \
-    X(uint, depth, "bounces so far: 0 for the camera ray")                                 \
-    X(uint, flags, "TIDE_PATH_* bits")                                                     \
-    X(float, org_x, "origin of the ray to extend")                                         \
-    X(float, org_y, "")                                                                    \
-    X(float, org_z, "")                                                                    \
-    X(float, dir_x, "unit direction of the ray to extend")                                 \
-    X(float, dir_y, "")                                                                    \
-    X(float, dir_z, "")                                                                    \
-    X(float, tp_r, "throughput: product of BRDF x cos / pdf (and 1 / RR survival)")        \
-    X(float, tp_g, "")                                                                     \
-    X(float, tp_b, "")                                                                     \
-    X(float, rad_r, "radiance gathered so far")                                            \
-    X(float, rad_g, "")                                                                    \
-    X(float, rad_b, "")                                                                    \
-    X(float, pdf_prev, "solid-angle pdf of the direction sampled at the last vertex")      \
-    X(float, prev_nx, "shading normal at the last vertex (light-pick probability)")        \
-    X(float, prev_ny, "")                                                                  \
-    X(float, prev_nz, "")                                                                  \
-    X(float, pick_sum, "sum of the light-pick weights at the last vertex")                 \
-    X(float, clamped, "energy removed by the firefly clamp so far (channel mean)")         \
-    X(float, tmax, "generate: camera ray length to the far clip (extend, depth 0)")        \
-    X(float, hit_t, "extend: distance to the closest hit")                                 \
-    X(uint, hit_prim, "extend: primitive hit (leaf order), TIDE_NO_HIT on a miss")         \
-    X(uint, hit_mat, "extend: material of the primitive hit")                              \
-    X(float, hit_px, "extend: hit point, from the barycentrics")                           \
-    X(float, hit_py, "")                                                                   \
-    X(float, hit_pz, "")                                                                   \
-    X(float, hit_nx, "extend: unit geometric normal (winding order) of the primitive hit") \
-    X(float, hit_ny, "")                                                                   \
-    X(float, hit_nz, "")                                                                   \
-    X(float, hit_snx, "extend: unit shading normal (interpolated vertex normals)")         \
-    X(float, hit_sny, "")                                                                  \
-    X(float, hit_snz, "")                                                                  \
-    X(float, hit_u, "extend: texture coordinates of the hit point")                        \
-    X(float, hit_v, "")                                                                    \
-    X(float, sh_org_x, "shadow ray origin (offset off the surface)")                       \
-    X(float, sh_org_y, "")                                                                 \
-    X(float, sh_org_z, "")                                                                 \
-    X(float, sh_dir_x, "shadow ray: light point minus origin, unnormalized; tmax is 1")    \
-    X(float, sh_dir_y, "")                                                                 \
-    X(float, sh_dir_z, "")                                                                 \
-    X(float, sh_r, "shadow ray: radiance it adds when unoccluded (MIS-weighted)")          \
-    X(float, sh_g, "")                                                                     \
-    X(float, sh_b, "")                                                                     \
-    X(float, sh_clamped, "shadow ray: energy the clamp removed from its contribution")
+#define TIDE_PSG_ALWAYS 0u           // every build
+#define TIDE_PSG_SHADING_NORMALS 1u  // TIDE_SHADING_NORMALS: the interpolated normal of a hit
+#define TIDE_PSG_UV 2u               // TIDE_TEXTURES: texture coordinates of a hit
+#define TIDE_PSG_MIS 4u              // the MIS estimator: the last direction's BRDF pdf
+#define TIDE_PSG_PICK 8u             // MIS with contribution picking: the last vertex's pick
+#define TIDE_PSG_CLAMP 16u           // TIDE_CLAMP: the energy the clamp removed
+#define TIDE_PSG_NEE 32u             // next-event estimation: the shadow ray
+#define TIDE_PSG_FAR_CLIP 64u        // camera rays end at the far clip, which cuts the scene
+#define TIDE_PSG_ALL 127u
+
+#define TIDE_PATH_STATE(X)                                                                         \
+    X(uint, pixel, ALWAYS, "full-film pixel (y * film_width + x), the key of its randoms")         \
+    X(uint, sample, ALWAYS, "sample index within the pixel")                                       \
+    X(uint, depth, ALWAYS, "bounces so far: 0 for the camera ray")                                 \
+    X(uint, flags, ALWAYS, "TIDE_PATH_* bits")                                                     \
+    X(float, org_x, ALWAYS, "origin of the ray to extend")                                         \
+    X(float, org_y, ALWAYS, "")                                                                    \
+    X(float, org_z, ALWAYS, "")                                                                    \
+    X(float, dir_x, ALWAYS, "unit direction of the ray to extend")                                 \
+    X(float, dir_y, ALWAYS, "")                                                                    \
+    X(float, dir_z, ALWAYS, "")                                                                    \
+    X(float, tp_r, ALWAYS, "throughput: product of BRDF x cos / pdf (and 1 / RR survival)")        \
+    X(float, tp_g, ALWAYS, "")                                                                     \
+    X(float, tp_b, ALWAYS, "")                                                                     \
+    X(float, rad_r, ALWAYS, "radiance gathered so far")                                            \
+    X(float, rad_g, ALWAYS, "")                                                                    \
+    X(float, rad_b, ALWAYS, "")                                                                    \
+    X(float, pdf_prev, MIS, "solid-angle pdf of the direction sampled at the last vertex")         \
+    X(float, prev_nx, PICK, "shading normal at the last vertex (light-pick probability)")          \
+    X(float, prev_ny, PICK, "")                                                                    \
+    X(float, prev_nz, PICK, "")                                                                    \
+    X(float, pick_sum, PICK, "sum of the light-pick weights at the last vertex")                   \
+    X(float, clamped, CLAMP, "energy removed by the firefly clamp so far (channel mean)")          \
+    X(float, tmax, FAR_CLIP, "generate: camera ray length to the far clip (extend, depth 0)")      \
+    X(float, hit_t, ALWAYS, "extend: distance to the closest hit")                                 \
+    X(uint, hit_prim, ALWAYS, "extend: primitive hit (leaf order), TIDE_NO_HIT on a miss")         \
+    X(uint, hit_mat, ALWAYS, "extend: material of the primitive hit")                              \
+    X(float, hit_px, ALWAYS, "extend: hit point, from the barycentrics")                           \
+    X(float, hit_py, ALWAYS, "")                                                                   \
+    X(float, hit_pz, ALWAYS, "")                                                                   \
+    X(float, hit_nx, ALWAYS, "extend: unit geometric normal (winding order) of the primitive hit") \
+    X(float, hit_ny, ALWAYS, "")                                                                   \
+    X(float, hit_nz, ALWAYS, "")                                                                   \
+    X(float, hit_snx, SHADING_NORMALS,                                                             \
+      "extend: unit shading normal (interpolated vertex normals)")                                 \
+    X(float, hit_sny, SHADING_NORMALS, "")                                                         \
+    X(float, hit_snz, SHADING_NORMALS, "")                                                         \
+    X(float, hit_u, UV, "extend: texture coordinates of the hit point")                            \
+    X(float, hit_v, UV, "")                                                                        \
+    X(float, sh_org_x, NEE, "shadow ray origin (offset off the surface)")                          \
+    X(float, sh_org_y, NEE, "")                                                                    \
+    X(float, sh_org_z, NEE, "")                                                                    \
+    X(float, sh_dir_x, NEE, "shadow ray: light point minus origin, unnormalized; tmax is 1")       \
+    X(float, sh_dir_y, NEE, "")                                                                    \
+    X(float, sh_dir_z, NEE, "")                                                                    \
+    X(float, sh_r, NEE, "shadow ray: radiance it adds when unoccluded (MIS-weighted)")             \
+    X(float, sh_g, NEE, "")                                                                        \
+    X(float, sh_b, NEE, "")                                                                        \
+    X(float, sh_clamped, CLAMP, "shadow ray: energy the clamp removed from its contribution")
 
 #define TIDE_PATH_ALIVE 1u     // set by shade: continue with the ray in org/dir
 #define TIDE_PATH_SHADOW 2u    // set by shade: trace the shadow ray in sh_*
 #define TIDE_PATH_SPECULAR 4u  // set by shade: the continuation came from a delta lobe (no MIS)
 
 #ifdef __OPENCL_C_VERSION__
-#define TIDE_PS_PARAM(type, name, doc) __global type *restrict ps_##name,
+#ifndef TIDE_PS_GROUPS
+#define TIDE_PS_GROUPS TIDE_PSG_ALL
+#endif
+#define TIDE_PS_HAS(group) ((TIDE_PS_GROUPS & TIDE_PSG_##group) != 0u)
+// TIDE_PS_KEEP_<group>(...): its arguments where the group is present, nothing elsewhere.
+#define TIDE_PS_KEEP_ALWAYS(...) __VA_ARGS__
+#define TIDE_PS_KEEP(...) __VA_ARGS__
+#define TIDE_PS_DROP(...)
+#if TIDE_PS_GROUPS & TIDE_PSG_SHADING_NORMALS
+#define TIDE_PS_KEEP_SHADING_NORMALS TIDE_PS_KEEP
+#else
+#define TIDE_PS_KEEP_SHADING_NORMALS TIDE_PS_DROP
+#endif
+#if TIDE_PS_GROUPS & TIDE_PSG_UV
+#define TIDE_PS_KEEP_UV TIDE_PS_KEEP
+#else
+#define TIDE_PS_KEEP_UV TIDE_PS_DROP
+#endif
+#if TIDE_PS_GROUPS & TIDE_PSG_MIS
+#define TIDE_PS_KEEP_MIS TIDE_PS_KEEP
+#else
+#define TIDE_PS_KEEP_MIS TIDE_PS_DROP
+#endif
+#if TIDE_PS_GROUPS & TIDE_PSG_PICK
+#define TIDE_PS_KEEP_PICK TIDE_PS_KEEP
+#else
+#define TIDE_PS_KEEP_PICK TIDE_PS_DROP
+#endif
+#if TIDE_PS_GROUPS & TIDE_PSG_CLAMP
+#define TIDE_PS_KEEP_CLAMP TIDE_PS_KEEP
+#else
+#define TIDE_PS_KEEP_CLAMP TIDE_PS_DROP
+#endif
+#if TIDE_PS_GROUPS & TIDE_PSG_NEE
+#define TIDE_PS_KEEP_NEE TIDE_PS_KEEP
+#else
+#define TIDE_PS_KEEP_NEE TIDE_PS_DROP
+#endif
+#if TIDE_PS_GROUPS & TIDE_PSG_FAR_CLIP
+#define TIDE_PS_KEEP_FAR_CLIP TIDE_PS_KEEP
+#else
+#define TIDE_PS_KEEP_FAR_CLIP TIDE_PS_DROP
+#endif
+#define TIDE_PS_PARAM(type, name, group, doc) \
+    TIDE_PS_KEEP_##group(__global type* restrict ps_##name, )
 // First parameters of every stage kernel: `__kernel void k(TIDE_PS_PARAMS int other, ...)`.
 #define TIDE_PS_PARAMS TIDE_PATH_STATE(TIDE_PS_PARAM)
+
+// A build whose features need a group the host left out is a host bug: stop it here.
+#if defined(TIDE_SHADING_NORMALS) && !TIDE_PS_HAS(SHADING_NORMALS)
+#error "TIDE_SHADING_NORMALS needs TIDE_PSG_SHADING_NORMALS in TIDE_PS_GROUPS"
+#endif
+#if defined(TIDE_TEXTURES) && !TIDE_PS_HAS(UV)
+#error "TIDE_TEXTURES needs TIDE_PSG_UV in TIDE_PS_GROUPS"
+#endif
+#if defined(TIDE_CLAMP) && !TIDE_PS_HAS(CLAMP)
+#error "TIDE_CLAMP needs TIDE_PSG_CLAMP in TIDE_PS_GROUPS"
+#endif
 #endif
 #endif
