@@ -44,8 +44,9 @@ struct Device {
         std::stringstream ss;
         ss << f.rdbuf();
         std::string src = assemble_source_text("tests/kernels/brdf_test.cl", ss.str());
-        program = build_program_source(ctx, info.device, src, "");
-        wrong_phong = build_program_source(ctx, info.device, src, "-DTIDE_TEST_WRONG_PHONG_PDF");
+        program = build_program_source(ctx, info.device, src, "-DTIDE_BECKMANN");
+        wrong_phong = build_program_source(ctx, info.device, src,
+                                           "-DTIDE_BECKMANN -DTIDE_TEST_WRONG_PHONG_PDF");
     }
 };
 
@@ -110,6 +111,57 @@ Samples draw(const cl::Program& prog, const BrdfParams& m, Vec3 wo, uint32_t n, 
     d.q.enqueueReadBuffer(pdf2, CL_FALSE, 0, 4 * n, s.pdf_again.data());
     d.q.enqueueReadBuffer(lobe, CL_TRUE, 0, 4 * n, s.lobe.data());
     return s;
+}
+
+// fast_exp and fast_log (kernels/shared/fastmath.h, Tide's own so that shade kernels vectorize)
+// on the device and in C++, against the C library in double: relative error below 3e-7 (a few
+// ulps) over the float range, exact special values.
+TEST(FastMath, ExpAndLogMatchTheLibrary) {
+    Device& d = Device::get();
+    std::vector<float> x;
+    for (float v = 1e-38f; v < 3e38f; v *= 1.0137f) x.push_back(v);    // log's domain, all octaves
+    for (float v = -87.0f; v <= 88.0f; v += 0.01173f) x.push_back(v);  // exp's
+    for (float v : {1.0f, 2.0f, 0.5f, 1.0f + 1e-7f, 1.0f - 6e-8f, 1e-45f, 3e-39f}) x.push_back(v);
+    const uint32_t n = static_cast<uint32_t>(x.size());
+    std::vector<float> e(n), l(n);
+    cl::Buffer bx(d.ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, 4 * n, x.data());
+    cl::Buffer be(d.ctx, CL_MEM_WRITE_ONLY, 4 * n), bl(d.ctx, CL_MEM_WRITE_ONLY, 4 * n);
+    cl::Kernel k(d.program, "fast_math");
+    k.setArg(0, n);
+    k.setArg(1, bx);
+    k.setArg(2, be);
+    k.setArg(3, bl);
+    d.q.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(pad(n)), cl::NDRange(64));
+    d.q.enqueueReadBuffer(be, CL_FALSE, 0, 4 * n, e.data());
+    d.q.enqueueReadBuffer(bl, CL_TRUE, 0, 4 * n, l.data());
+    auto rel = [](double got, double want) {
+        return std::abs(got - want) / std::max(std::abs(want), 1e-300);
+    };
+    double worst_exp = 0.0, worst_log = 0.0;
+    for (uint32_t i = 0; i < n; ++i) {
+        double want_e = std::exp(static_cast<double>(x[i]));
+        if (want_e >= 1.2e-38 && want_e < 3.4e38) {
+            worst_exp = std::max({worst_exp, rel(e[i], want_e), rel(fast_exp(x[i]), want_e)});
+        }
+        if (x[i] > 0.0f) {
+            double want_l = std::log(static_cast<double>(x[i]));
+            // Near x = 1 the absolute error is what float arguments allow.
+            double tol_scale = std::max(std::abs(want_l), 1e-7);
+            worst_log = std::max({worst_log, std::abs(l[i] - want_l) / tol_scale,
+                                  std::abs(fast_log(x[i]) - want_l) / tol_scale});
+        }
+    }
+    EXPECT_LT(worst_exp, 3e-7);
+    EXPECT_LT(worst_log, 3e-7);
+    EXPECT_EQ(fast_exp(-100.0f), 0.0f);
+    EXPECT_EQ(fast_exp(100.0f), INFINITY);
+    EXPECT_TRUE(std::isnan(fast_exp(NAN)));
+    EXPECT_EQ(fast_log(0.0f), -INFINITY);
+    EXPECT_EQ(fast_log(INFINITY), INFINITY);
+    EXPECT_TRUE(std::isnan(fast_log(-1.0f)));
+    EXPECT_TRUE(std::isnan(fast_log(NAN)));
+    EXPECT_EQ(fast_log(1.0f), 0.0f);
+    EXPECT_EQ(fast_exp(0.0f), 1.0f);
 }
 
 // eval and pdf on the device at given direction pairs.

@@ -2,9 +2,10 @@
 """Fails when PoCL reports a stage kernel not vectorized (POCL_VECTORIZER_REMARKS=1, empty
 PoCL and Tide kernel caches), except the kernels listed in EXCEPTIONS below, the one place
 that names them, each with the reason measured here (PoCL 3.1, LLVM 15, skylake-avx512).
-Renders: the Cornell box and the gallery (every BRDF type, sorted by material so the sort
-kernels are compiled), and the gallery with the simple light choices under which the
-Lambert, mirror and dielectric kernels vectorize today.
+Renders: the Cornell box, the gallery (every BRDF type, sorted by material so the sort
+kernels are compiled; its anisotropic Beckmann aluminium keeps rough_conductor scalar), the
+Veach scene (GGX plates, sphere lights, a constant environment), the textured scene (bitmap
+and checkerboard, point light) and the environment-map scene (a listed exception).
 Usage: vectorizer_check.py path/to/tide workdir"""
 import importlib.util
 import os
@@ -21,19 +22,22 @@ spec.loader.exec_module(vr)
 RUNS = {
     "cornell": ["cornell"],
     "gallery": ["gallery", "--sort", "material"],
-    "gallery-simple-lights": ["gallery", "--sort", "type", "--light-pick", "power",
-                              "--triangle-sampling", "area"],
+    "veach": [str(ROOT / "scenes" / "veach-mis.xml")],
+    "textured": [str(ROOT / "scenes" / "textured.xml")],
+    "env-lit": [str(ROOT / "scenes" / "env-lit.xml")],
+    "cornell-contribution": ["cornell", "--light-pick", "contribution"],
 }
 ALL = set(RUNS)
 TRAVERSAL = "BVH traversal, a data-dependent while loop: 'loop control flow is not understood'"
 CONTRIBUTION = ("--light-pick contribution loops over the lights (light_weight_sum, "
-                "light_pick_weighted) and spherical triangle sampling: 'instruction cannot be "
-                "vectorized', 'instruction return type cannot be vectorized'")
-SPHERICAL = ("spherical triangle sampling's emission pdf (light_pdf_hit): 'instruction "
-             "return type cannot be vectorized'")
-LOBES = ("mixed-lobe sampling selects whole structs and branches per lobe: 'control flow "
-         "cannot be substituted for a select', 'instruction return type cannot be "
-         "vectorized' (<2 x float> from struct phis)")
+                "light_pick_weighted): 'call instruction cannot be vectorized', 'instruction "
+                "cannot be vectorized'")
+ENV_MAP = ("environment-map lookup and sampling (env_u/env_v, env_direction, the cdf "
+           "search): 'call instruction cannot be vectorized', 'instruction return type cannot "
+           "be vectorized'; not found yet")
+BECKMANN = ("Beckmann visible-normal sampling (a scene with a Beckmann material, "
+            "TIDE_BECKMANN): the Newton iteration of beckmann_visible_slopes is a "
+            "data-dependent loop, 'could not determine number of loop iterations'")
 # kernel: (runs where it may stay scalar, why)
 EXCEPTIONS = {
     "extend": (ALL, TRAVERSAL),
@@ -45,15 +49,11 @@ EXCEPTIONS = {
                    "operations'"),
     "sort_scan": (ALL, "serial prefix sum of one key's row per work-item"),
     "sort_scatter": (ALL, "serial per block by design, as sort_count"),
-    "shade_lambert": ({"cornell", "gallery"}, CONTRIBUTION),
-    "shade_mirror": ({"cornell", "gallery"}, SPHERICAL),
-    "shade_dielectric": ({"cornell", "gallery"}, SPHERICAL),
-    "shade_phong": (ALL, LOBES),
-    "shade_blinn_phong": (ALL, LOBES),
-    "shade_rough_conductor": (ALL, LOBES),
-    "shade_plastic": (ALL, LOBES),
-    "shade_rough_plastic": (ALL, LOBES),
+    "shade_lambert": ({"env-lit", "cornell-contribution"}, ENV_MAP + " / " + CONTRIBUTION),
+    "shade_rough_conductor": ({"gallery", "env-lit"}, BECKMANN + " / " + ENV_MAP),
+    "shade_plastic": ({"env-lit"}, ENV_MAP),
 }
+
 
 
 def main():

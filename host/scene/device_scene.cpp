@@ -109,6 +109,8 @@ void pack_textures(const Scene& scene, DeviceScene& d) {
         }
         for (uint32_t c = 0; c < 6; ++c) TIDE_SOA(d.tex_params, n, TIDE_TEXF_UV + c, i) = uv[c];
     }
+    // A checkerboard still reads texel 0 (kernels/shared/texture.h: straight-line code).
+    if (d.texels.size() < 3) d.texels.resize(3, 0.0f);
 }
 
 void pack_materials(const Scene& scene, DeviceScene& d) {
@@ -138,6 +140,8 @@ void pack_materials(const Scene& scene, DeviceScene& d) {
         set(TIDE_MAT_SPEC_TEX, static_cast<float>(m.specular_tex));
         d.material_type.push_back(m.type | (m.flags << 8));
         if (m.albedo_tex >= 0 || m.specular_tex >= 0) d.features.textures = true;
+        if (m.type == TIDE_BRDF_ROUGH_CONDUCTOR && (m.flags & TIDE_BRDF_F_BECKMANN))
+            d.features.beckmann = true;
     }
 }
 
@@ -242,6 +246,14 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.environment) o += " -DTIDE_ENVIRONMENT";
     if (f.env_map) o += " -DTIDE_ENV_MAP";
     if (f.gaussian_filter) o += " -DTIDE_FILTER_GAUSSIAN";
+    if (f.beckmann) o += " -DTIDE_BECKMANN";
+    if (f.env_map && !generic) {  // the sampling search's steps (kernels/shared/lights.h)
+        uint32_t id = static_cast<uint32_t>(lights.env_tex), n = texture_count, env_pow2 = 1;
+        uint32_t size = std::max(TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
+                                 TIDE_SOA(tex_info, n, TIDE_TEXI_HEIGHT, id));
+        while (env_pow2 < size) env_pow2 <<= 1;
+        o += " -DTIDE_ENV_POW2=" + std::to_string(env_pow2) + "u";
+    }
     return o;
 }
 
@@ -251,7 +263,7 @@ std::string DeviceScene::build_options(bool generic) const {
 // without them (Wavefront), which give the geometric normal and texture coordinate 0.
 SceneFeatures DeviceScene::generic_features() const {
     SceneFeatures f = features;
-    f.spheres = f.shading_normals = f.textures = f.far_clip = true;
+    f.spheres = f.shading_normals = f.textures = f.far_clip = f.beckmann = true;
     f.light_kinds = TIDE_LIGHT_KINDS_ALL;
     return f;
 }
@@ -266,6 +278,7 @@ std::string DeviceScene::feature_list() const {
     add(features.textures, "textures");
     add(features.environment, features.env_map ? "environment map" : "constant environment");
     add(features.gaussian_filter, "Gaussian pixel filter");
+    add(features.beckmann, "Beckmann microfacets");
     add(features.far_clip, "far clip");
     return s.empty() ? "none beyond triangles" : s;
 }

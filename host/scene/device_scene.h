@@ -27,6 +27,7 @@ struct SceneFeatures {
     bool environment = false;      // TIDE_ENVIRONMENT: escaped rays see light
     bool env_map = false;          // TIDE_ENV_MAP: the environment is a map
     bool gaussian_filter = false;  // TIDE_FILTER_GAUSSIAN
+    bool beckmann = false;         // TIDE_BECKMANN: a rough conductor has a Beckmann distribution
     bool far_clip = false;         // the camera's far clip cuts the scene (TIDE_PSG_FAR_CLIP)
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
 };

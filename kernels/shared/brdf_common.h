@@ -128,9 +128,15 @@ TIDE_FN float fresnel_conductor1(float cos_i, float eta, float k) {
     float rp = rs * (t3 - t4) / (t3 + t4);
     return clamp01(0.5f * (rp + rs));
 }
+// The channels are chained through `+ 0.0f * f` (exact: f is finite): three independent copies
+// are packed into <3 x float> operations by LLVM's SLP vectorizer, and PoCL's work-item loop
+// vectorizer then rejects the kernel ("instruction return type cannot be vectorized"; measured
+// on the Blinn-Phong shade kernel).
 TIDE_FN Vec3 fresnel_conductor(float cos_i, Vec3 eta, Vec3 k) {
-    return vec3(fresnel_conductor1(cos_i, eta.x, k.x), fresnel_conductor1(cos_i, eta.y, k.y),
-                fresnel_conductor1(cos_i, eta.z, k.z));
+    float fx = fresnel_conductor1(cos_i, eta.x, k.x);
+    float fy = fresnel_conductor1(cos_i + 0.0f * fx, eta.y, k.y);
+    float fz = fresnel_conductor1(cos_i + 0.0f * fy, eta.z, k.z);
+    return vec3(fx, fy, fz);
 }
 
 // Schlick's approximation with an RGB reflectance at normal incidence.

@@ -60,7 +60,11 @@ TIDE_FN Microfacet microfacet_of(BrdfParams m) {
     Microfacet d;
     d.ax = fmax(m.ax, 1e-4f);
     d.ay = fmax(m.ay, 1e-4f);
+#if defined(__OPENCL_C_VERSION__) && !defined(TIDE_BECKMANN)
+    d.beckmann = 0;  // no Beckmann material: its sampling loop stays out of the kernel
+#else
     d.beckmann = (m.flags & TIDE_BRDF_F_BECKMANN) != 0u;
+#endif
     return d;
 }
 

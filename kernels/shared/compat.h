@@ -4,20 +4,23 @@
 // both compilers accept: structs of scalars (never float3 in a shared layout), `TIDE_FN` functions.
 //
 // Math protocol: `fast_*` are the functions where OpenCL's native_* accuracy is enough (directions,
-// sampling, shading); they keep PoCL's work-item loops vectorizable (see POCL_NOTES.md). Plain
+// sampling, shading); they keep PoCL's work-item loops vectorizable (see POCL_NOTES.md).
+// fast_exp and fast_log are Tide's own (fastmath.h), the same code in both languages: PoCL's
+// exp and log, native or not, are calls its vectorizer cannot widen. Plain
 // sqrt/fmin/fmax/fabs/copysign/floor are used where exact IEEE results matter (intersection).
 #ifndef TIDE_SHARED_COMPAT_H
 #define TIDE_SHARED_COMPAT_H
 
 #ifdef __OPENCL_C_VERSION__
-#define TIDE_FN static inline
+// Always inlined: PoCL vectorizes a work-item loop only when no call is left in it, and LLVM's
+// inliner gives up on the larger BRDF functions (measured: the Phong, plastic and rough plastic
+// shade kernels vectorized x8 only with this).
+#define TIDE_FN static inline __attribute__((always_inline))
 #define TIDE_GLOBAL __global
 #define fast_sqrt native_sqrt
 #define fast_rsqrt native_rsqrt
 #define fast_sin native_sin
 #define fast_cos native_cos
-#define fast_exp native_exp
-#define fast_log native_log
 #define bits_of_float as_uint
 #define float_of_bits as_float
 #define int_bits_of_float as_int
@@ -52,12 +55,6 @@ TIDE_FN float fast_sin(float x) {
 TIDE_FN float fast_cos(float x) {
     return std::cos(x);
 }
-TIDE_FN float fast_exp(float x) {
-    return std::exp(x);
-}
-TIDE_FN float fast_log(float x) {
-    return std::log(x);
-}
 TIDE_FN uint bits_of_float(float f) {
     uint u;
     std::memcpy(&u, &f, sizeof u);
@@ -90,5 +87,7 @@ TIDE_FN int64_t sat_add_long(int64_t a, int64_t b) {
 TIDE_FN int is_finite_bits(float x) {
     return (bits_of_float(x) & 0x7f800000u) != 0x7f800000u;
 }
+
+#include "fastmath.h"
 
 #endif

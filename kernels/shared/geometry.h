@@ -118,7 +118,14 @@ TIDE_FN float offset_component(float p, float n) {
     // SLP pass packs into <2 x i32> across components, stopping the work-item vectorizer.
     return (p < origin && p > -origin) ? p + float_scale * n : p_i;
 }
+// The components are chained through `+ 0.0f * x` (exact for finite x, up to the sign of a zero
+// coordinate, which takes the |p| < origin branch either way): independent, they are packed
+// into <2 x float> by LLVM's SLP pass, and PoCL then leaves the shade loop scalar (measured on
+// the Veach scene's shade kernels).
 TIDE_FN Vec3 offset_ray_origin(Vec3 p, Vec3 n) {
-    return vec3(offset_component(p.x, n.x), offset_component(p.y, n.y), offset_component(p.z, n.z));
+    float x = offset_component(p.x, n.x);
+    float y = offset_component(p.y + 0.0f * x, n.y);
+    float z = offset_component(p.z + 0.0f * y, n.z);
+    return vec3(x, y, z);
 }
 #endif

@@ -15,25 +15,35 @@
 #define TIDE_LIGHT_IS(kind, K) \
     (((TIDE_LIGHT_KINDS >> (K)) & 1u) != 0u && (TIDE_LIGHT_KINDS == (1u << (K)) || (kind) == (K)))
 
-// Index k of the first cdf entry greater than u: a branch-free binary search whose trip count,
-// TIDE_LIGHT_POW2 (a power of two >= count, set by the host from the scene), is a compile-time
-// constant, so the loop unrolls and the work-item loop around it still vectorizes.
+// Index k of the first entry greater than u of a cdf of `count` entries: a branch-free binary
+// search in pow2 steps (a power of two >= count, a compile-time constant after inlining), so
+// the loop unrolls and the work-item loop around it still vectorizes. Lights: TIDE_LIGHT_POW2;
+// environment map rows and columns: TIDE_ENV_POW2 (both set by the host from the scene).
 #ifndef TIDE_LIGHT_POW2
 #define TIDE_LIGHT_POW2 1u
 #endif
-TIDE_FN uint light_pick(TIDE_GLOBAL const float* cdf, uint count, float u) {
+#ifndef TIDE_ENV_POW2
+#define TIDE_ENV_POW2 (1u << 31)
+#endif
+TIDE_FN uint cdf_find(TIDE_GLOBAL const float* cdf, uint count, float u, uint pow2) {
     uint k = 0;
 #ifdef __OPENCL_C_VERSION__
 #pragma unroll
 #endif
-    for (uint step = TIDE_LIGHT_POW2; step > 0; step >>= 1) {
+    for (uint step = pow2; step > 0; step >>= 1) {
         if (k + step <= count && cdf[k + step - 1] <= u) k += step;
     }
-    return k < count ? k : (count > 0u ? count - 1u : 0u);  // no lights: row 0, never used
+    return k < count ? k : (count > 0u ? count - 1u : 0u);  // empty: entry 0, never used
+}
+TIDE_FN uint light_pick(TIDE_GLOBAL const float* cdf, uint count, float u) {
+    return cdf_find(cdf, count, u, TIDE_LIGHT_POW2);
 }
 
-TIDE_FN uint light_kind(TIDE_GLOBAL const float* table, uint count, uint li) {
-    return (uint)TIDE_SOA(table, count, TIDE_LIGHT_KIND, li);
+// A float, compared as one: integer compares of one value against several kinds are turned
+// into a switch by LLVM, which PoCL's vectorizer rejects ("loop contains a switch statement",
+// measured with point and environment lights together).
+TIDE_FN float light_kind(TIDE_GLOBAL const float* table, uint count, uint li) {
+    return TIDE_SOA(table, count, TIDE_LIGHT_KIND, li);
 }
 
 // Uniform direction on the sphere, the environment's sampling density 1 / 4 pi.
@@ -55,17 +65,6 @@ TIDE_FN Vec3 env_radiance(TIDE_GLOBAL const float* table, LightInfo info, TIDE_T
 // over its texels, proportional to luminance x sin(theta) (built on the host, made positive
 // wherever bilinear filtering can give light). env_dist holds the marginal cdf over the h rows,
 // then h conditional cdfs over the w columns, then the h x w texel probabilities.
-TIDE_FN uint cdf_search(TIDE_GLOBAL const float* cdf, uint n, float u) {
-    uint lo = 0u, hi = n;
-    while (lo < hi) {
-        uint mid = (lo + hi) >> 1;
-        if (cdf[mid] <= u)
-            lo = mid + 1u;
-        else
-            hi = mid;
-    }
-    return lo < n ? lo : n - 1u;
-}
 // u rescaled to [0, 1) within the cdf step k it fell in.
 TIDE_FN float cdf_remap(TIDE_GLOBAL const float* cdf, uint k, float u) {
     float c0 = k > 0u ? cdf[k - 1u] : 0.0f, c1 = cdf[k];
@@ -87,13 +86,13 @@ TIDE_FN Vec3 env_map_sample(TIDE_TEX_PARAMS, LightInfo li, float u1, float u2, f
     uint n = tex_count, id = (uint)li.env_tex;
     uint w = TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
          h = TIDE_SOA(tex_info, n, TIDE_TEXI_HEIGHT, id);
-    uint row = cdf_search(env_dist, h, u1);
+    uint row = cdf_find(env_dist, h, u1, TIDE_ENV_POW2);
     TIDE_GLOBAL const float* cond = env_dist + h + row * w;
-    uint col = cdf_search(cond, w, u2);
+    uint col = cdf_find(cond, w, u2, TIDE_ENV_POW2);
     float v = ((float)row + cdf_remap(env_dist, row, u1)) / (float)h;
     float u = ((float)col + cdf_remap(cond, col, u2)) / (float)w;
     float pmf = env_dist[h + w * h + row * w + col];
-    float st = sin(v * TIDE_PI);
+    float st = fast_sin(v * TIDE_PI);
     *pdf = st > 0.0f ? pmf * (float)(w * h) / (2.0f * TIDE_PI * TIDE_PI * st) : 0.0f;
     return env_direction(li, u, v);
 }
@@ -157,7 +156,7 @@ typedef struct {
 TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info, TIDE_TEX_PARAMS,
                                  uint li, Vec3 p, float u1, float u2) {
     uint lc = info.count;
-    uint kind = light_kind(table, lc, li);
+    float kind = light_kind(table, lc, li);
     Vec3 lp = soa_vec3(table, lc, TIDE_LIGHT_P, li);
     LightSample s;
     s.le = soa_vec3(table, lc, TIDE_LIGHT_EMIT, li);
@@ -243,7 +242,7 @@ TIDE_FN float env_pdf(TIDE_TEX_PARAMS, LightInfo info, Vec3 d) {
 // reaches its point at distance^2 dist2 and cosine cos_light (area lights).
 TIDE_FN float light_pdf_hit(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3 x, float dist2,
                             float cos_light) {
-    uint kind = light_kind(table, lc, li);
+    float kind = light_kind(table, lc, li);
     float inv_area = TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
     float pdf = cos_light > 0.0f ? inv_area * dist2 / cos_light : 0.0f;
 #ifdef TIDE_SPHERICAL_TRIANGLES
@@ -268,7 +267,7 @@ TIDE_FN float light_pdf_hit(TIDE_GLOBAL const float* table, uint lc, uint li, Ve
 // where the light cannot contribute at all: x behind a one-sided emitter, or the light's
 // bounding sphere wholly below the surface. Distances are clamped to the bounding radius.
 TIDE_FN float light_weight(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3 x, Vec3 n) {
-    uint kind = light_kind(table, lc, li);
+    float kind = light_kind(table, lc, li);
     Vec3 lp = soa_vec3(table, lc, TIDE_LIGHT_P, li);
     Vec3 le = soa_vec3(table, lc, TIDE_LIGHT_EMIT, li);
     float level = (le.x + le.y + le.z) * (1.0f / 3.0f);

@@ -70,11 +70,13 @@ TIDE_FN Vec3 sphere_sample_normal(Vec3 c, float r, Vec3 x, float u1, float u2) {
     float sin_max = sqrt(sin2_max);
     float cos_alpha = sin2_t / sin_max + cos_t * sqrt(fmax(0.0f, 1.0f - sin2_t / sin2_max));
     float sin2_alpha = fmax(0.0f, 1.0f - cos_alpha * cos_alpha);
-    Vec3 axis = v_scale(to_x, fast_rsqrt(d2));
-    Vec3 outside = direction_around(axis, sin2_alpha, cos_alpha, 2.0f * TIDE_PI * u2);
+    // Inside: uniform over the sphere, around z. One direction_around with selected inputs (two
+    // calls get packed into <2 x float> by LLVM's SLP pass, which stops PoCL's vectorizer).
+    int outside = d2 > r2;
     float z = 1.0f - 2.0f * u1;
-    Vec3 inside = direction_around(vec3(0.0f, 0.0f, 1.0f), 1.0f - z * z, z, 2.0f * TIDE_PI * u2);
-    return v_select(d2 > r2, outside, inside);
+    Vec3 axis = v_select(outside, v_scale(to_x, fast_rsqrt(d2)), vec3(0.0f, 0.0f, 1.0f));
+    return direction_around(axis, outside ? sin2_alpha : 1.0f - z * z, outside ? cos_alpha : z,
+                            2.0f * TIDE_PI * u2);
 }
 
 // Mitsuba's sphere parameterization: u = phi / 2 pi, v = theta / pi about +z.

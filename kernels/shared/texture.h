@@ -36,34 +36,34 @@ TIDE_FN Vec3 tex_eval(TIDE_TEX_PARAMS, uint id, float u0, float v0) {
     float m5 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 5u, id);
     float u = m0 * u0 + m1 * v0 + m2, v = m3 * u0 + m4 * v0 + m5;
     uint kind = TIDE_SOA(tex_info, n, TIDE_TEXI_KIND, id);
+    // Straight-line code for every kind (a return per kind becomes a switch, which stops PoCL's
+    // vectorizer): a checkerboard reads a clamped texel it then ignores (texels has at least
+    // one RGB value, device_scene.cpp), nearest filtering is bilinear with zero weights.
     // Checkerboard: colour0 where both fractional coordinates are above 1/2 or both are not.
     float fu = u - floor(u), fv = v - floor(v);
     int even = (fu > 0.5f) == (fv > 0.5f);
     Vec3 checker = v_select(even, soa_vec3(tex_params, n, TIDE_TEXF_COLOR0, id),
                             soa_vec3(tex_params, n, TIDE_TEXF_COLOR1, id));
-    if (kind == TIDE_TEX_CHECKERBOARD) return checker;
-    uint offset = TIDE_SOA(tex_info, n, TIDE_TEXI_OFFSET, id);
-    int w = (int)TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id);
-    int h = (int)TIDE_SOA(tex_info, n, TIDE_TEXI_HEIGHT, id);
+    int bitmap = kind != TIDE_TEX_CHECKERBOARD;
+    uint offset = bitmap ? TIDE_SOA(tex_info, n, TIDE_TEXI_OFFSET, id) : 0u;
+    int w = bitmap ? (int)TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id) : 1;
+    int h = bitmap ? (int)TIDE_SOA(tex_info, n, TIDE_TEXI_HEIGHT, id) : 1;
     uint flags = TIDE_SOA(tex_info, n, TIDE_TEXI_FLAGS, id);
     // Wrap before scaling, so huge coordinates do not lose the fraction in the int conversion.
     int cu = (flags & TIDE_TEX_F_CLAMP_U) != 0u, cv = (flags & TIDE_TEX_F_CLAMP_V) != 0u;
     float su = cu ? fmin(fmax(u, 0.0f), 1.0f) : fu;
     float sv = cv ? fmin(fmax(v, 0.0f), 1.0f) : fv;
     float x = su * (float)w - 0.5f, y = sv * (float)h - 0.5f;
-    if ((flags & TIDE_TEX_F_NEAREST) != 0u) {
-        int xi = tex_wrap((int)floor(x + 0.5f), w, cu), yi = tex_wrap((int)floor(y + 0.5f), h, cv);
-        return tex_texel(texels, offset, w, xi, yi);
-    }
-    float fx = floor(x), fy = floor(y);
-    float ax = x - fx, ay = y - fy;
+    int nearest = (flags & TIDE_TEX_F_NEAREST) != 0u;
+    float fx = floor(nearest ? x + 0.5f : x), fy = floor(nearest ? y + 0.5f : y);
+    float ax = nearest ? 0.0f : x - fx, ay = nearest ? 0.0f : y - fy;
     int x0 = tex_wrap((int)fx, w, cu), x1 = tex_wrap((int)fx + 1, w, cu);
     int y0 = tex_wrap((int)fy, h, cv), y1 = tex_wrap((int)fy + 1, h, cv);
     Vec3 top = v_add(v_scale(tex_texel(texels, offset, w, x0, y0), 1.0f - ax),
                      v_scale(tex_texel(texels, offset, w, x1, y0), ax));
     Vec3 bottom = v_add(v_scale(tex_texel(texels, offset, w, x0, y1), 1.0f - ax),
                         v_scale(tex_texel(texels, offset, w, x1, y1), ax));
-    return v_add(v_scale(top, 1.0f - ay), v_scale(bottom, ay));
+    return v_select(bitmap, v_add(v_scale(top, 1.0f - ay), v_scale(bottom, ay)), checker);
 }
 
 // Environment map coordinates of world direction d (Mitsuba's envmap: u from atan2(x, -z), v
@@ -71,18 +71,18 @@ TIDE_FN Vec3 tex_eval(TIDE_TEX_PARAMS, uint id, float u0, float v0) {
 TIDE_FN float env_u(LightInfo li, Vec3 d) {
     float x = li.env_m00 * d.x + li.env_m01 * d.y + li.env_m02 * d.z;
     float z = li.env_m20 * d.x + li.env_m21 * d.y + li.env_m22 * d.z;
-    float u = atan2(x, -z) * (0.5f * TIDE_INV_PI);
+    float u = fast_atan2(x, -z) * (0.5f * TIDE_INV_PI);
     return u - floor(u);
 }
 TIDE_FN float env_v(LightInfo li, Vec3 d) {
     float y = li.env_m10 * d.x + li.env_m11 * d.y + li.env_m12 * d.z;
-    return acos(fmin(1.0f, fmax(-1.0f, y))) * TIDE_INV_PI;
+    return fast_acos(y) * TIDE_INV_PI;
 }
 // World direction of map coordinates (u, v): the inverse of env_u, env_v.
 TIDE_FN Vec3 env_direction(LightInfo li, float u, float v) {
     float theta = v * TIDE_PI, phi = u * 2.0f * TIDE_PI;
-    float st = sin(theta);
-    Vec3 m = vec3(st * sin(phi), cos(theta), -st * cos(phi));
+    float st = fast_sin(theta);
+    Vec3 m = vec3(st * fast_sin(phi), fast_cos(theta), -st * fast_cos(phi));
     return vec3(li.env_m00 * m.x + li.env_m10 * m.y + li.env_m20 * m.z,
                 li.env_m01 * m.x + li.env_m11 * m.y + li.env_m21 * m.z,
                 li.env_m02 * m.x + li.env_m12 * m.y + li.env_m22 * m.z);

@@ -90,3 +90,12 @@ __kernel void stress_brdf(uint type, uint seed, uint n, __global uint* restrict 
              : 0u;
     out[i] = f;
 }
+
+// fast_exp and fast_log (shared/fastmath.h) of each x, as the kernels compute them.
+__kernel void fast_math(uint n, __global const float* restrict x, __global float* restrict e,
+                        __global float* restrict l) {
+    uint i = get_global_id(0);
+    if (i >= n) return;
+    e[i] = fast_exp(x[i]);
+    l[i] = fast_log(x[i]);
+}
