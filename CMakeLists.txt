@@ -68,8 +68,9 @@ target_link_libraries(tide_core PUBLIC OpenCL::OpenCL glm::glm PkgConfig::OIIO
 target_compile_options(tide_core PRIVATE -Wall -Wextra)
 
 add_executable(tide host/app/main.cpp host/app/app_util.cpp host/app/cmd_render.cpp
-                    host/app/cmd_info.cpp)
-target_link_libraries(tide PRIVATE tide_core CLI11::CLI11)
+                    host/app/cmd_info.cpp host/app/cmd_bench.cpp)
+# tide_throughput: bench/throughput (bench/CMakeLists.txt), behind `tide bench throughput`.
+target_link_libraries(tide PRIVATE tide_core tide_throughput CLI11::CLI11)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -9,6 +9,7 @@ packages=(
   libglm-dev libopenimageio-dev openimageio-tools
   libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libtinyobjloader-dev libpugixml-dev
   libassimp-dev
+  libembree-dev nlohmann-json3-dev  # tide bench throughput: the Embree baseline, its JSON
   clang-14 libclang-rt-14-dev  # tests/fuzz: clang++ and libFuzzer (libclang_rt.fuzzer-x86_64.a)
   oclgrind
 )

@@ -51,9 +51,20 @@ TIDE_FN float slab_entry(SlabRay s, float mnx, float mny, float mnz, float mxx, 
     return tn <= tf * 1.0000004f ? tn : TIDE_INF;
 }
 
+// TIDE_COUNTERS (defined only by the throughput bench, bench/throughput/) counts the work of
+// each trace in the Hit; normal builds compile none of it.
+#ifdef TIDE_COUNTERS
+#define TIDE_COUNT(statement) statement
+#else
+#define TIDE_COUNT(statement)
+#endif
+
 typedef struct {
     float t, b1, b2;
     uint prim;  // index in leaf order, TIDE_NO_HIT for a miss
+#ifdef TIDE_COUNTERS
+    uint node_visits, tri_tests;  // nodes fetched (two box tests each), primitives tested
+#endif
 } Hit;
 #define TIDE_NO_HIT 0xffffffffu
 
@@ -70,6 +81,7 @@ TIDE_FN Hit bvh_trace(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triang
     best.b1 = 0.0f;
     best.b2 = 0.0f;
     best.prim = TIDE_NO_HIT;
+    TIDE_COUNT(best.node_visits = 0u; best.tri_tests = 0u;)
     WatertightRay wr = watertight_setup(org, dir);
     SlabRay sr = slab_setup(org, dir);
     uint stack[TIDE_BVH_STACK];
@@ -77,6 +89,7 @@ TIDE_FN Hit bvh_trace(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triang
     uint node = 0;
     for (;;) {
         BvhNode nd = nodes[node];
+        TIDE_COUNT(best.node_visits++;)
         float tl = slab_entry(sr, nd.l_min_x, nd.l_min_y, nd.l_min_z, nd.l_max_x, nd.l_max_y,
                               nd.l_max_z, best.t);
         float tr = slab_entry(sr, nd.r_min_x, nd.r_min_y, nd.r_min_z, nd.r_max_x, nd.r_max_y,
@@ -95,6 +108,7 @@ TIDE_FN Hit bvh_trace(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triang
             }
             for (uint i = index; i < index + count; ++i) {
                 TriHit h;
+                TIDE_COUNT(best.tri_tests++;)
 #ifdef TIDE_SPHERES
                 if ((prim_info[i] & TIDE_PRIM_SPHERE) != 0u) {
                     h.t = sphere_intersect(sphere_center(tris[i]), tris[i].v1x, org, dir, best.t);
