@@ -29,3 +29,22 @@ target_include_directories(tide_throughput PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tide_throughput PUBLIC tide_core embree nlohmann_json::nlohmann_json)
 # The native baseline is the same C++ as everything else here; built for this machine.
 target_compile_options(tide_throughput PRIVATE -O3 -march=native -Wall -Wextra)
+# GCC calls libm's fminf/fmaxf for std::fmin/fmax (it expands them inline only when NaNs and
+# signed zeros need no care), which made the native traversal 2.5x slower than the same code on
+# PoCL, whose LLVM expands them inline. The slab and triangle tests never see NaNs (zero
+# direction components are replaced, kernels/shared/bvh.h) and no sign of zero decides
+# anything, so the native traversal is built to expand them: the hits are checked against
+# Embree on every run.
+set_source_files_properties(throughput/native.cpp PROPERTIES COMPILE_OPTIONS
+                            "-fno-math-errno;-ffinite-math-only;-fno-signed-zeros")
+
+if(BUILD_TESTING)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME bench_throughput_smoke
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/throughput/smoke_test.py
+                     $<TARGET_FILE:tide> ${CMAKE_CURRENT_BINARY_DIR}/throughput-smoke)
+    set_tests_properties(bench_throughput_smoke PROPERTIES TIMEOUT 120 ENVIRONMENT
+                         "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;TIDE_CACHE_DIR=${CMAKE_BINARY_DIR}/tide-cache")
+  endif()
+endif()

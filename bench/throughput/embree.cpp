@@ -137,13 +137,14 @@ std::string EmbreeTracer::version() const {
 void EmbreeTracer::trace(const RayBatch& b, EmbreeCall call, Hits& out) const {
     out.t.resize(b.size());
     out.prim.resize(b.size());
-    parallel_chunks(b.size(), threads_, 4096, [&](size_t begin, size_t end) {
-        if (call == EmbreeCall::Stream) {
-            trace_stream(scene_, b, begin, end, out);
-            return;
-        }
-        for (size_t i = begin; i < end; ++i) trace_one(scene_, b, i, out);
-    });
+    parallel_chunks(b.size(), threads_, chunk_for(b.size(), threads_),
+                    [&](size_t begin, size_t end) {
+                        if (call == EmbreeCall::Stream) {
+                            trace_stream(scene_, b, begin, end, out);
+                            return;
+                        }
+                        for (size_t i = begin; i < end; ++i) trace_one(scene_, b, i, out);
+                    });
 }
 
 void EmbreeTracer::trace_sample(const RayBatch& b, const std::vector<size_t>& index,

@@ -8,6 +8,11 @@
 #include <vector>
 
 namespace tide::bench {
+// A chunk size that gives every thread many chunks, in [64, 4096].
+inline size_t chunk_for(size_t n, int threads) {
+    return std::clamp<size_t>(n / (16 * static_cast<size_t>(threads)), 64, 4096);
+}
+
 // Calls f(begin, end) over [0, n) in chunks of `chunk`, on `threads` threads (the caller's
 // thread is one of them).
 template <class F>

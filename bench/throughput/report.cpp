@@ -6,6 +6,7 @@ namespace tide::bench {
 namespace {
 nlohmann::ordered_json timing_json(const Timing& t) {
     return {{"first_ms", t.first_ms},
+            {"first_launch_extra_ms", t.first_ms - t.median_ms},
             {"passes_per_repeat", t.passes},
             {"repeat_ms", t.ms},
             {"min_ms", t.min_ms},
