@@ -23,6 +23,7 @@ add_library(tide_throughput STATIC
   throughput/opencl.cpp
   throughput/timing.cpp
   throughput/report.cpp
+  throughput/render_profile.cpp
   throughput/throughput.cpp
   ${TIDE_BENCH_KERNELS})
 target_include_directories(tide_throughput PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -87,6 +87,7 @@ nlohmann::ordered_json to_json(const RunInfo& run, const std::vector<SceneResult
                       {"opencl_cache_hit", s.opencl_build.cache_hit},
                       {"counters_build_s", s.counters_build_seconds},
                       {"batches", jb}});
+        if (s.has_profile) js.back()["render_profile"] = to_json(s.profile);
     }
     j["scenes"] = js;
     return j;

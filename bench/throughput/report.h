@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "throughput/opencl.h"
+#include "throughput/render_profile.h"
 #include "throughput/timing.h"
 
 namespace tide::bench {
@@ -27,6 +28,8 @@ struct SceneResult {
     BuildReport opencl_build;
     double counters_build_seconds = 0.0;
     std::vector<BatchResult> batches;
+    bool has_profile = false;  // a profiled render was asked for
+    RenderProfile profile;
 };
 
 struct RunInfo {

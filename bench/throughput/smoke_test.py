@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Smoke test of `tide bench throughput`: tiny batches on the Cornell box. Asserts the table
 has its three rows (primary and diffuse extend, shadow connect), that no hit differs from
-Embree's on the checked rays, that the counters counted, and that the JSON holds the printed
-figures. Timings are never asserted. Usage: smoke_test.py TIDE WORKDIR"""
+Embree's on the checked rays, that the counters counted, that the profiled render printed its
+bounces, and that the JSON holds the printed figures. Timings are never asserted. Usage: smoke_test.py TIDE WORKDIR"""
 import json
 import os
 import subprocess
@@ -13,7 +13,8 @@ os.makedirs(work, exist_ok=True)
 out_json = os.path.join(work, "throughput.json")
 rays = 8192
 cmd = [tide, "bench", "throughput", "--scenes", "cornell", "--rays", str(rays), "--repeats",
-       "2", "--min-time", "0.01", "--check", str(rays), "--json", out_json]
+       "2", "--min-time", "0.01", "--check", str(rays), "--render-size", "16", "--render-spp",
+       "1", "--json", out_json]
 run = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
 print(run.stdout, run.stderr)
 assert run.returncode == 0, f"exit status {run.returncode}"
@@ -42,4 +43,8 @@ for b in scene["batches"]:
         assert f"{t['median_mrays_per_s']:.2f}" == median and f"{t['best_mrays_per_s']:.2f}" == best
     for k in ("opencl/native", "opencl/embree1", "opencl/embree1M"):
         assert b["ratios_of_median"][k] > 0.0
+assert "render profile: cornell 16x16, 1 spp" in run.stdout
+prof = scene["render_profile"]
+assert prof["bounces"][0]["extended"] == 256 and prof["bounces"][0]["occupancy"] == 1.0
+assert prof["mitems_per_s"]["extend"] > 0.0 and prof["mitems_per_s"]["connect"] > 0.0
 print("smoke test passed")

@@ -77,15 +77,21 @@ SceneResult run_scene(const std::string& name, const DeviceInfo& dev, const Thro
     s.bvh_nodes = ds.bvh.nodes.size();
     s.bvh_depth = ds.bvh.depth;
     s.bvh_seconds = ds.build_seconds;
-    std::vector<RayBatch> batches = make_ray_batches(scene, ds.bvh, o.rays, o.threads);
-    EmbreeTracer embree(ds.bvh.tris, o.threads);
-    *embree_version = embree.version();
-    s.embree_seconds = embree.build_seconds();
-    NativeTracer native(ds.bvh, ds.prim_info, o.threads);
-    ClTracer cl(dev, ds, o.rays);
-    s.opencl_build = cl.build_report();
-    s.counters_build_seconds = cl.counters_build_seconds();
-    for (const RayBatch& b : batches) s.batches.push_back(run_batch(b, cl, native, embree, o));
+    {
+        std::vector<RayBatch> batches = make_ray_batches(scene, ds.bvh, o.rays, o.threads);
+        EmbreeTracer embree(ds.bvh.tris, o.threads);
+        *embree_version = embree.version();
+        s.embree_seconds = embree.build_seconds();
+        NativeTracer native(ds.bvh, ds.prim_info, o.threads);
+        ClTracer cl(dev, ds, o.rays);
+        s.opencl_build = cl.build_report();
+        s.counters_build_seconds = cl.counters_build_seconds();
+        for (const RayBatch& b : batches) s.batches.push_back(run_batch(b, cl, native, embree, o));
+    }  // their memory freed before the render
+    if (o.render_spp > 0) {
+        s.profile = profile_render(scene, dev, o.render_size, o.render_spp);
+        s.has_profile = true;
+    }
     return s;
 }
 }  // namespace
@@ -93,6 +99,8 @@ SceneResult run_scene(const std::string& name, const DeviceInfo& dev, const Thro
 int run_throughput(const ThroughputOptions& o) {
     if (o.rays == 0 || o.rays > (1u << 26)) throw Error("--rays must be between 1 and 67108864");
     if (o.repeats < 1) throw Error("--repeats must be at least 1");
+    if (o.render_size < 1 || o.render_size > 8192)
+        throw Error("--render-size must be between 1 and 8192");
     if (o.threads < 1) throw Error("--threads must be at least 1");
     if (!(o.min_seconds >= 0.0)) throw Error("--min-time must be >= 0");
     std::vector<std::string> names = o.scenes.empty() ? throughput_scene_names() : o.scenes;
@@ -119,6 +127,7 @@ int run_throughput(const ThroughputOptions& o) {
     for (const std::string& n : names) {
         scenes.push_back(run_scene(n, dev, o, &run.embree_version));
         print_scene(scenes.back());
+        if (scenes.back().has_profile) print_render_profile(n, scenes.back().profile);
         std::fflush(stdout);
     }
     run.load_after = load_average();

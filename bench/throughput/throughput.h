@@ -15,6 +15,8 @@ struct ThroughputOptions {
     int repeats = 5;
     double min_seconds = 0.1;   // per repeat
     size_t check_rays = 10000;  // sample checked against Embree, per batch
+    int render_size = 256;      // the profiled render: size x size pixels
+    uint32_t render_spp = 2;    // its samples per pixel; 0: no render
     std::string device;         // --device SPEC
     std::string json;           // "" for none
 };

@@ -23,6 +23,12 @@ Command add_bench_command(CLI::App& app) {
         ->capture_default_str();
     t->add_option("--check", o->check_rays, "rays per batch checked against Embree")
         ->capture_default_str();
+    t->add_option("--render-size", o->render_size, "profiled render: image width and height")
+        ->capture_default_str();
+    t->add_option("--render-spp", o->render_spp,
+                  "profiled render: samples per pixel (0: none); per-stage ms per bounce, queue "
+                  "occupancy")
+        ->capture_default_str();
     t->add_option("--device", o->device, "OpenCL device index or name substring");
     t->add_option("--json", o->json, "also write every figure and ratio to this JSON file");
     return {bench, [o] { return bench::run_throughput(*o); }};
