@@ -57,6 +57,7 @@ add_library(tide_core STATIC
   host/render/film.cpp
   host/render/image_io.cpp
   host/render/render.cpp
+  host/render/memory_budget.cpp
   ${TIDE_EMBEDDED})
 target_include_directories(tide_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR})
 target_compile_definitions(tide_core PUBLIC
@@ -67,8 +68,9 @@ target_link_libraries(tide_core PUBLIC OpenCL::OpenCL glm::glm PkgConfig::OIIO
                       assimp::assimp)
 target_compile_options(tide_core PRIVATE -Wall -Wextra)
 
-add_executable(tide host/app/main.cpp host/app/app_util.cpp host/app/cmd_render.cpp
-                    host/app/cmd_info.cpp)
+add_executable(tide host/app/main.cpp host/app/app_util.cpp host/app/render_args.cpp
+                    host/app/partial.cpp host/app/cmd_render.cpp host/app/cmd_info.cpp
+                    host/app/cmd_merge.cpp host/app/cmd_compare.cpp)
 target_link_libraries(tide PRIVATE tide_core CLI11::CLI11)
 
 include(CTest)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Equal-time error of Tide's light-transport options: for each scene, a reference at high spp
 # (cached in $OUT by scene, size and spp), then each configuration rendered for the same wall
-# time; prints the RMS error against the reference (idiff, from openimageio-tools), its square
+# time; prints the RMS error of R, G, B against the reference (tide compare: idiff's
+# measure; idiff itself would also count the EXR's exact-sum channels), its square
 # (the MSE) and the samples per pixel reached (waves of 65536 paths, so the time limit bites
 # finely). The configurations differ in one option each
 # from the default (MIS, light picking by power, triangle lights by area, cosine
@@ -24,8 +25,9 @@ run() {  # scene label width height ref_spp
         # shellcheck disable=SC2086
         spp=$("$tide" render "$scene" --width "$w" --height "$h" --spp 1000000 --time-limit "$secs" --paths 65536 \
             $c --out "$out/$label.exr" | sed -n 's/.*rendered [0-9x]*, \([0-9.]*\) spp.*/\1/p')
-        # idiff exits non-zero when the images differ, which they do.
-        rms=$({ idiff "$out/$label.exr" "$ref" 2>/dev/null || true; } | sed -n 's/ *RMS error = //p')
+        # tide compare exits non-zero when the images differ, which they do.
+        rms=$({ "$tide" compare "$out/$label.exr" "$ref" 2>/dev/null || true; } |
+            sed -n 's/ *RMS error = //p')
         mse=$(awk -v r="$rms" 'BEGIN { printf "%.4g", r * r }')
         printf '%-10s %-26s %12s %12s %8s\n' "$label" "$c" "$rms" "$mse" "$spp"
     done

@@ -80,3 +80,8 @@ if(OCLGRIND)
 else()
   message(WARNING "oclgrind not found: the memory-safety test is not registered")
 endif()
+
+# Partial renders: --samples and tide merge, --resume (after a time limit and after SIGTERM),
+# checkpoints, merge's refusals, tide compare's exit codes; all bit for bit.
+add_test(NAME cli_partial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_partial.sh $<TARGET_FILE:tide>)
+set_tests_properties(cli_partial PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}" TIMEOUT 300)

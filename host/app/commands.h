@@ -15,6 +15,8 @@ struct Command {
 Command add_render_command(CLI::App& app);   // cmd_render.cpp
 Command add_info_command(CLI::App& app);     // cmd_info.cpp
 Command add_devices_command(CLI::App& app);  // cmd_info.cpp
+Command add_merge_command(CLI::App& app);    // cmd_merge.cpp
+Command add_compare_command(CLI::App& app);  // cmd_compare.cpp
 
 // -D name=value pairs (a Mitsuba scene's $name parameters).
 std::map<std::string, std::string> parse_defines(const std::vector<std::string>& list);

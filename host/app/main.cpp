@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
     CLI::App app{"tide: an OpenCL wavefront path tracer"};
     app.require_subcommand(1);
     std::vector<Command> commands = {add_render_command(app), add_devices_command(app),
-                                     add_info_command(app)};
+                                     add_info_command(app), add_merge_command(app),
+                                     add_compare_command(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

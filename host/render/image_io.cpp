@@ -3,7 +3,9 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <unistd.h>
 
@@ -15,7 +17,57 @@ float srgb_encode(float v) {
     v = std::clamp(v, 0.0f, 1.0f);
     return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
 }
+
+// The FilmPixel fields in declaration order, as the film.* channels name them.
+constexpr std::array<const char*, 8> kFilmFields = {"sum_r", "sum_g", "sum_b", "sq_r",
+                                                    "sq_g",  "sq_b",  "count", "clamped"};
+static_assert(sizeof(FilmPixel) == kFilmFields.size() * sizeof(int64_t),
+              "FilmPixel is 8 64-bit fields");
+
+int64_t field(const FilmPixel& p, size_t f) {
+    int64_t v[8];
+    std::memcpy(v, &p, sizeof v);
+    return v[f];
+}
+
+std::string channel_name(size_t f, bool hi) {
+    return std::string("film.") + kFilmFields[f] + (hi ? ".hi" : ".lo");
+}
+
+// R, G, B as FLOAT, then the lossless film channels as UINT, one pixel after another.
+struct ExrPixel {
+    float rgb[3];
+    uint32_t halves[2 * kFilmFields.size()];
+};
+static_assert(sizeof(ExrPixel) == 3 * 4 + 16 * 4, "no padding in an EXR pixel");
+
+std::vector<ExrPixel> exr_pixels(const Film& film, OIIO::ImageSpec& spec) {
+    spec.channelformats.assign(3, OIIO::TypeDesc::FLOAT);
+    for (size_t f = 0; f < kFilmFields.size(); ++f)
+        for (bool hi : {false, true}) {
+            spec.channelnames.push_back(channel_name(f, hi));
+            spec.channelformats.push_back(OIIO::TypeDesc::UINT32);
+        }
+    spec.nchannels = static_cast<int>(spec.channelnames.size());
+    std::vector<float> rgb = film.rgb();
+    std::vector<ExrPixel> px(film.size());
+    for (size_t i = 0; i < px.size(); ++i) {
+        std::copy_n(&rgb[3 * i], 3, px[i].rgb);
+        for (size_t f = 0; f < kFilmFields.size(); ++f) {
+            uint64_t v = static_cast<uint64_t>(field(film.pixels[i], f));
+            px[i].halves[2 * f] = static_cast<uint32_t>(v);
+            px[i].halves[2 * f + 1] = static_cast<uint32_t>(v >> 32);
+        }
+    }
+    return px;
+}
 }  // namespace
+
+std::string metadata_value(const Metadata& md, const std::string& key) {
+    for (const auto& [k, v] : md)
+        if (k == key) return v;
+    return "";
+}
 
 void write_image(const std::string& path, const Film& film, const Metadata& metadata) {
     namespace fs = std::filesystem;
@@ -27,18 +79,31 @@ void write_image(const std::string& path, const Film& film, const Metadata& meta
     if (!out) throw Error(path + ": no image format for this extension (" + OIIO::geterror() + ")");
     std::string ext = target.extension().string();
     bool is_float = ext == ".exr" || ext == ".hdr" || ext == ".pfm";
+    bool lossless = ext == ".exr";
     OIIO::ImageSpec spec(film.width, film.height, 3,
                          is_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
     for (const auto& [k, v] : metadata) spec.attribute(k, v);
-    std::vector<float> rgb = film.rgb();
-    if (!is_float) {
-        for (float& v : rgb) v = srgb_encode(v);
-        spec.attribute("oiio:ColorSpace", "sRGB");
-    } else {
+    std::vector<float> rgb;
+    std::vector<ExrPixel> exr;
+    const void* data = nullptr;
+    OIIO::TypeDesc format = OIIO::TypeDesc::FLOAT;
+    if (lossless) {
         spec.attribute("oiio:ColorSpace", "Linear");
+        spec.attribute("compression", "zip");
+        exr = exr_pixels(film, spec);
+        data = exr.data();
+        format = OIIO::TypeDesc::UNKNOWN;  // the per-channel formats of spec.channelformats
+    } else {
+        rgb = film.rgb();
+        if (!is_float) {
+            for (float& v : rgb) v = srgb_encode(v);
+            spec.attribute("oiio:ColorSpace", "sRGB");
+        } else {
+            spec.attribute("oiio:ColorSpace", "Linear");
+        }
+        data = rgb.data();
     }
-    bool ok = out->open(tmp.string(), spec) &&
-              out->write_image(OIIO::TypeDesc::FLOAT, rgb.data()) && out->close();
+    bool ok = out->open(tmp.string(), spec) && out->write_image(format, data) && out->close();
     if (!ok) {
         std::string err = out->geterror();
         std::error_code ec;
@@ -53,4 +118,44 @@ void write_image(const std::string& path, const Film& film, const Metadata& meta
     }
 }
 
+FilmFile read_film_file(const std::string& path) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) throw Error(path + ": cannot read image (" + OIIO::geterror() + ")");
+    const OIIO::ImageSpec& spec = in->spec();
+    FilmFile f;
+    f.film.width = spec.width;
+    f.film.height = spec.height;
+    for (const OIIO::ParamValue& p : spec.extra_attribs) {
+        std::string name = p.name().string();
+        if (name.rfind("tide:", 0) == 0) f.metadata.emplace_back(name, p.get_string());
+    }
+    // Byte offset of each channel in a native pixel, and where each film half sits.
+    std::vector<size_t> offset(spec.nchannels + 1, 0);
+    for (int c = 0; c < spec.nchannels; ++c)
+        offset[c + 1] = offset[c] + spec.channelformat(c).size();
+    std::vector<int> channel(2 * kFilmFields.size(), -1);
+    for (size_t h = 0; h < channel.size(); ++h) {
+        channel[h] = spec.channelindex(channel_name(h / 2, h % 2 == 1));
+        if (channel[h] < 0 || spec.channelformat(channel[h]) != OIIO::TypeDesc::UINT32)
+            throw Error(path + ": no exact film sums (channel " + channel_name(h / 2, h % 2) +
+                        "); only EXR files written by tide render can be merged or resumed");
+    }
+    const size_t npix = static_cast<size_t>(spec.width) * spec.height;
+    std::vector<unsigned char> raw(npix * offset[spec.nchannels]);
+    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UNKNOWN, raw.data()))
+        throw Error(path + ": cannot read image: " + in->geterror());
+    f.film.pixels.resize(npix);
+    for (size_t i = 0; i < npix; ++i) {
+        const unsigned char* p = raw.data() + i * offset[spec.nchannels];
+        int64_t v[kFilmFields.size()];
+        for (size_t k = 0; k < kFilmFields.size(); ++k) {
+            uint32_t lo, hi;
+            std::memcpy(&lo, p + offset[channel[2 * k]], 4);
+            std::memcpy(&hi, p + offset[channel[2 * k + 1]], 4);
+            v[k] = static_cast<int64_t>((static_cast<uint64_t>(hi) << 32) | lo);
+        }
+        std::memcpy(&f.film.pixels[i], v, sizeof v);
+    }
+    return f;
+}
 }  // namespace tide

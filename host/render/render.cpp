@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "error.h"
+#include "render/memory_budget.h"
 #include "scene/device_scene.h"
 
 namespace tide {
@@ -29,7 +30,8 @@ RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOp
     Camera cam = make_camera(scene.camera, width, height);
     uint64_t npix = static_cast<uint64_t>(cam.width) * cam.height;  // the crop window
     uint64_t total = npix * o.spp;
-    Wavefront wf(device, ds, cam, o.integrator, o.pipeline, o.paths, o.profile);
+    size_t paths = o.memory_budget ? paths_for_budget(ds, cam, o, device) : o.paths;
+    Wavefront wf(device, ds, cam, o.integrator, o.pipeline, paths, o.profile);
     size_t pool = std::min<uint64_t>(wf.paths(), total);
     RenderResult r;
     r.paths = pool;
@@ -40,18 +42,26 @@ RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOp
     auto t1 = clock::now();
     r.setup_seconds = std::chrono::duration<double>(t1 - t0).count();
 
-    uint64_t begin = npix * o.first_sample, done = 0;
-    while (done < total) {
+    uint64_t begin = npix * o.first_sample, done = std::min(o.skip, total);
+    double last_checkpoint = 0.0;
+    while (done < total && !(o.stop && o.stop->load())) {
         uint32_t n = static_cast<uint32_t>(std::min<uint64_t>(pool, total - done));
         wf.run_wave(begin + done, n);
         done += n;
         double elapsed = std::chrono::duration<double>(clock::now() - t1).count();
         if (progress) progress(done, total, elapsed);
+        if (o.checkpoint && done < total && elapsed - last_checkpoint >= o.checkpoint_seconds) {
+            o.checkpoint(wf.read_film(), done);
+            last_checkpoint = elapsed;
+        }
         if (o.time_limit > 0.0 && elapsed >= o.time_limit) break;
     }
     r.film = wf.read_film();
     r.seconds = std::chrono::duration<double>(clock::now() - t1).count();
-    r.samples = done;
+    r.samples = done - std::min(o.skip, total);
+    r.first_linear = begin;
+    r.linear_done = done;
+    r.complete = done == total;
     r.nan_dropped = wf.nan_dropped();
     r.stats = wf.stats();
     return r;

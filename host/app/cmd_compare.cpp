@@ -1,0 +1,155 @@
+// `tide compare A B`: OpenImageIO's idiff semantics through ImageBufAlgo::compare. A value
+// fails when |A - B| > --fail and |A - B| / mean(|A|, |B|) > --failrelative; the images fail
+// when more than --failpercent of the pixels fail or any difference exceeds --hardfail
+// (warnings alike). The colour channels (R, G, B) are compared; for two Tide EXRs the exact
+// film sums are compared too (--exact: they must be identical). Exit status: 0 pass (or
+// warn), 1 fail, 2 error (unreadable files, different sizes).
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <memory>
+
+#include "app/commands.h"
+#include "error.h"
+#include "render/image_io.h"
+
+namespace tide::app {
+namespace {
+struct CompareArgs {
+    std::string a, b, diff;
+    float fail = 1e-6f, fail_relative = 0.0f, fail_percent = 0.0f;
+    float hard_fail = std::numeric_limits<float>::infinity();
+    float warn = 1e-6f, warn_relative = 0.0f, warn_percent = 0.0f;
+    float hard_warn = std::numeric_limits<float>::infinity();
+    float scale = 1.0f;
+    bool exact = false, quiet = false;
+};
+
+OIIO::ImageBuf read(const std::string& path) {
+    OIIO::ImageBuf buf(path);
+    if (!buf.read(0, 0, true, OIIO::TypeDesc::FLOAT))
+        throw Error(path + ": cannot read image (" + buf.geterror() + ")");
+    return buf;
+}
+
+// The channels compared: R, G, B when present, else the first three (or fewer).
+OIIO::ROI colour_roi(const OIIO::ImageBuf& buf, const std::string& path) {
+    const OIIO::ImageSpec& s = buf.spec();
+    OIIO::ROI roi = buf.roi();
+    int r = s.channelindex("R");
+    if (r >= 0 && s.channelindex("G") == r + 1 && s.channelindex("B") == r + 2) {
+        roi.chbegin = r;
+        roi.chend = r + 3;
+    } else {
+        roi.chbegin = 0;
+        roi.chend = std::min(3, s.nchannels);
+    }
+    if (roi.nchannels() < 1) throw Error(path + ": no channels");
+    return roi;
+}
+
+OIIO::ImageBuf colour_channels(const OIIO::ImageBuf& buf, const OIIO::ROI& roi) {
+    std::vector<int> order;
+    for (int c = roi.chbegin; c < roi.chend; ++c) order.push_back(c);
+    return OIIO::ImageBufAlgo::channels(buf, roi.nchannels(), order);
+}
+
+// -1: not both Tide EXRs; 0: the sums differ; 1: identical.
+int sums_identical(const std::string& a, const std::string& b) {
+    try {
+        Film fa = read_film_file(a).film, fb = read_film_file(b).film;
+        return fa.size() == fb.size() &&
+               std::memcmp(fa.pixels.data(), fb.pixels.data(), fa.size() * sizeof(FilmPixel)) == 0;
+    } catch (const Error&) {
+        return -1;
+    }
+}
+
+int run_compare(const CompareArgs& a) {
+    OIIO::ImageBuf A = read(a.a), B = read(a.b);
+    OIIO::ROI ra = colour_roi(A, a.a), rb = colour_roi(B, a.b);
+    if (ra.width() != rb.width() || ra.height() != rb.height() || ra.nchannels() != rb.nchannels())
+        throw Error("images differ in size: " + a.a + " is " + std::to_string(ra.width()) + "x" +
+                    std::to_string(ra.height()) + "x" + std::to_string(ra.nchannels()) + ", " +
+                    a.b + " is " + std::to_string(rb.width()) + "x" + std::to_string(rb.height()) +
+                    "x" + std::to_string(rb.nchannels()));
+    // Colour channels of both in buffers of their own, so that the channel ranges line up.
+    OIIO::ImageBuf ca = colour_channels(A, ra), cb = colour_channels(B, rb);
+    OIIO::ImageBufAlgo::CompareResults cr =
+        OIIO::ImageBufAlgo::compare(ca, cb, a.fail, a.warn, a.fail_relative, a.warn_relative);
+    // cr.error is also set when values fail: only a message means the comparison failed.
+    if (cr.error && (ca.has_error() || cb.has_error()))
+        throw Error("compare failed: " + ca.geterror() + cb.geterror());
+    const double npels = static_cast<double>(ca.spec().image_pixels());
+    const bool fail = cr.nfail > a.fail_percent / 100.0 * npels || cr.maxerror > a.hard_fail;
+    const bool warn =
+        !fail && (cr.nwarn > a.warn_percent / 100.0 * npels || cr.maxerror > a.hard_warn);
+    const int exact = sums_identical(a.a, a.b);
+    const bool exact_fail = a.exact && exact != 1;
+    if (!a.quiet) {
+        std::printf("Comparing \"%s\" and \"%s\"\n", a.a.c_str(), a.b.c_str());
+        std::printf("  Mean error = %.6g\n  RMS error = %.6g\n  Peak SNR = %.6g\n", cr.meanerror,
+                    cr.rms_error, cr.PSNR);
+        char channel = cr.maxc >= 0 && cr.maxc < 3 ? "RGB"[cr.maxc] : '?';
+        std::printf("  Max error  = %.6g @ (%d, %d, %c)\n", cr.maxerror, cr.maxx, cr.maxy, channel);
+        std::printf("  %llu pixels (%.4g%%) over %g\n", static_cast<unsigned long long>(cr.nwarn),
+                    100.0 * cr.nwarn / npels, a.warn);
+        std::printf("  %llu pixels (%.4g%%) over %g\n", static_cast<unsigned long long>(cr.nfail),
+                    100.0 * cr.nfail / npels, a.fail);
+        if (exact >= 0)
+            std::printf("  exact film sums: %s\n", exact ? "identical" : "differ");
+        else if (a.exact)
+            std::printf("  exact film sums: not both Tide EXRs\n");
+        std::printf("%s\n", fail || exact_fail ? "FAILURE" : warn ? "WARNING" : "PASS");
+    }
+    if (!a.diff.empty() && (cr.maxerror > 0.0 || exact == 0)) {
+        OIIO::ImageBuf d = OIIO::ImageBufAlgo::absdiff(ca, cb);
+        if (a.scale != 1.0f) d = OIIO::ImageBufAlgo::mul(d, a.scale);
+        if (!d.write(a.diff)) throw Error(a.diff + ": cannot write (" + d.geterror() + ")");
+        if (!a.quiet) std::printf("wrote %s (|A - B| x %g)\n", a.diff.c_str(), a.scale);
+    }
+    return fail || exact_fail ? 1 : 0;
+}
+}  // namespace
+
+Command add_compare_command(CLI::App& app) {
+    auto a = std::make_shared<CompareArgs>();
+    CLI::App* c = app.add_subcommand(
+        "compare", "compare two images with idiff's thresholds (exit 0 pass, 1 fail, 2 error)");
+    c->add_option("a", a->a, "first image")->required();
+    c->add_option("b", a->b, "second image")->required();
+    c->add_option("--fail", a->fail, "failure threshold of |A - B| per value")
+        ->capture_default_str();
+    c->add_option("--failrelative", a->fail_relative,
+                  "also required for failure: |A - B| / mean(|A|, |B|) above this (0: off)")
+        ->capture_default_str();
+    c->add_option("--failpercent", a->fail_percent,
+                  "fail only when more than this percentage of pixels fail")
+        ->capture_default_str();
+    c->add_option("--hardfail", a->hard_fail, "fail when any difference exceeds this");
+    c->add_option("--warn", a->warn, "warning threshold of |A - B| per value")
+        ->capture_default_str();
+    c->add_option("--warnrelative", a->warn_relative, "relative warning threshold (0: off)")
+        ->capture_default_str();
+    c->add_option("--warnpercent", a->warn_percent, "warn above this percentage of pixels")
+        ->capture_default_str();
+    c->add_option("--hardwarn", a->hard_warn, "warn when any difference exceeds this");
+    c->add_option("--diff", a->diff, "write |A - B| (scaled by --scale) here when they differ");
+    c->add_option("--scale", a->scale, "scale of the difference image")->capture_default_str();
+    c->add_flag("--exact", a->exact, "also fail unless both carry identical exact film sums");
+    c->add_flag("--quiet,-q", a->quiet, "print nothing but errors");
+    // Errors exit 2, as idiff's do (not 1, which means the images differ).
+    return {c, [a] {
+                try {
+                    return run_compare(*a);
+                } catch (const Error& e) {
+                    std::fprintf(stderr, "tide: error: %s\n", e.what());
+                    return 2;
+                }
+            }};
+}
+}  // namespace tide::app

@@ -1,0 +1,55 @@
+#include "render/memory_budget.h"
+
+#include <algorithm>
+#include <string>
+
+#include "error.h"
+#include "render/render.h"
+#include "render/sort_keys.h"
+#include "render/wavefront.h"
+
+namespace tide {
+namespace {
+template <typename T>
+uint64_t bytes(const std::vector<T>& v) {
+    return static_cast<uint64_t>(v.size()) * sizeof(T);
+}
+
+std::string mib(uint64_t b) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f MiB", static_cast<double>(b) / (1 << 20));
+    return buf;
+}
+}  // namespace
+
+uint64_t scene_bytes(const DeviceScene& s) {
+    return bytes(s.bvh.nodes) + bytes(s.bvh.tris) + bytes(s.prim_info) + bytes(s.prim_light) +
+           bytes(s.tri_normals) + bytes(s.tri_uvs) + bytes(s.materials) + bytes(s.material_type) +
+           bytes(s.tex_info) + bytes(s.tex_params) + bytes(s.texels) + bytes(s.env_dist) +
+           bytes(s.light_table) + bytes(s.light_cdf) + bytes(s.light_bvh.nodes) +
+           bytes(s.light_bvh.trail);
+}
+
+size_t paths_for_budget(const DeviceScene& scene, const Camera& camera, const RenderOptions& o,
+                        const DeviceInfo& device) {
+    const SortMode sort = o.pipeline.sort == SortMode::Auto ? default_sort(scene) : o.pipeline.sort;
+    const uint64_t per_path = Wavefront::bytes_per_path(sort);
+    const uint64_t fixed = scene_bytes(scene) +
+                           static_cast<uint64_t>(camera.width) * camera.height * sizeof(FilmPixel);
+    const uint64_t budget = o.memory_budget;
+    const uint64_t fit = budget > fixed ? (budget - fixed) / per_path : 0;
+    std::string sizes = "scene " + mib(scene_bytes(scene)) + " + film " +
+                        mib(fixed - scene_bytes(scene)) + " + " + std::to_string(per_path) +
+                        " bytes per path";
+    if (budget > device.global_mem)
+        throw Error("--memory " + mib(budget) + " exceeds the device's " + mib(device.global_mem));
+    if (fit < kMinPaths)
+        throw Error("--memory " + mib(budget) + " is too small: " + sizes + " x at least " +
+                    std::to_string(kMinPaths) + " paths needs " +
+                    mib(fixed + kMinPaths * per_path));
+    if (o.paths > fit)
+        throw Error("--paths " + std::to_string(o.paths) + " does not fit --memory " + mib(budget) +
+                    ": " + sizes + " leaves room for " + std::to_string(fit) + " paths");
+    return o.paths ? o.paths : static_cast<size_t>(std::min<uint64_t>(fit, 1u << 20));
+}
+}  // namespace tide

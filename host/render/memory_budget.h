@@ -1,0 +1,24 @@
+// --memory MB: the path pool sized to fit a device-memory budget beside the scene and the film.
+// Path state and queues cost Wavefront::bytes_per_path per path in flight; the scene's buffers
+// and the film are fixed costs. A budget that leaves fewer than kMinPaths is an error naming
+// every size.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "cl/device.h"
+#include "scene/device_scene.h"
+
+namespace tide {
+struct RenderOptions;
+
+constexpr size_t kMinPaths = 1024;  // below this a wave is mostly launch overhead
+
+// Device bytes of the scene's buffers (BVH, primitives, materials, textures, lights).
+uint64_t scene_bytes(const DeviceScene& scene);
+
+// The pool for `o.memory_budget` (bytes): as many paths as fit, at most the default pool
+// (1M) and at most `o.paths` when given. Throws tide::Error when fewer than kMinPaths fit.
+size_t paths_for_budget(const DeviceScene& scene, const Camera& camera, const RenderOptions& o,
+                        const DeviceInfo& device);
+}  // namespace tide

@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# Partial renders through the CLI, each checked bit for bit against one uninterrupted render:
+# --samples 0:64 and 64:128 merged by tide merge; a render stopped by its time limit and
+# resumed with --resume (with checkpoints on the way); a render stopped by SIGTERM (it writes
+# its outputs marked partial and exits 143) and resumed. Also merge's refusals (other seed,
+# overlapping samples, not a Tide EXR) and tide compare's exit codes (0 pass, 1 fail, 2 error).
+# Usage: cli_partial.sh path/to/tide
+set -u
+tide=$(realpath "$1")
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cd "$tmp" || exit 1
+fail=0
+size=(cornell --width 32 --height 32)
+scene=("${size[@]}" --max-depth 4 --quiet)
+
+check() {  # description, expected exit code, then the command
+    local what=$1 want=$2
+    shift 2
+    "$@" >out 2>err
+    local rc=$?
+    if [[ $rc -ne $want ]]; then
+        echo "FAIL $what: exit code $rc (want $want)"
+        cat out err
+        fail=1
+    else
+        echo "ok   $what"
+    fi
+}
+same() {  # description, two EXRs that must hold identical film sums
+    check "$1" 0 "$tide" compare --exact "$2" "$3"
+}
+
+check "render [0,128)" 0 "$tide" render "${scene[@]}" --spp 128 --out full.exr
+check "render [0,64)" 0 "$tide" render "${scene[@]}" --samples 0:64 --out a.exr
+check "render [64,128)" 0 "$tide" render "${scene[@]}" --samples 64:128 --out b.exr --paths 3000
+check "merge" 0 "$tide" merge b.exr a.exr -o merged.exr
+same "merged [0,64) + [64,128) = [0,128)" merged.exr full.exr
+check "compare: [0,64) differs from [0,128)" 1 "$tide" compare a.exr full.exr --diff d.exr
+[[ -f d.exr ]] || { echo "FAIL compare --diff wrote no d.exr"; fail=1; }
+check "compare: within --fail 10" 0 "$tide" compare a.exr full.exr --fail 10
+check "compare: 100% may fail" 0 "$tide" compare a.exr full.exr --failpercent 100
+check "compare: missing file" 2 "$tide" compare a.exr missing.exr
+
+check "render [0,64) seed 7" 0 "$tide" render "${scene[@]}" --samples 64:128 --seed 7 --out s7.exr
+check "merge refuses another seed" 1 "$tide" merge a.exr s7.exr -o x.exr
+grep -q "tide:seed" err || { echo "FAIL: the seed error does not name tide:seed"; fail=1; }
+check "merge refuses overlapping samples" 1 "$tide" merge a.exr a.exr -o x.exr
+grep -q "overlapping" err || { echo "FAIL: no 'overlapping' in the error"; fail=1; }
+check "render a png" 0 "$tide" render "${scene[@]}" --spp 1 --out p.png
+check "merge refuses a png" 1 "$tide" merge a.exr p.png -o x.exr
+
+# Stopped by the time limit after its first wave of 5000 paths (not a whole sample), resumed
+# with checkpoints every 10 ms.
+check "render stopped by --time-limit" 0 "$tide" render "${scene[@]}" --spp 128 --paths 5000 \
+    --time-limit 0.000001 --out part.exr
+check "resume with checkpoints" 0 "$tide" render "${scene[@]}" --spp 128 --paths 7000 \
+    --resume part.exr --checkpoint 0.01 --out resumed.exr
+same "resumed = uninterrupted" resumed.exr full.exr
+check "resume refuses other options" 1 "$tide" render "${size[@]}" --spp 128 --max-depth 5 \
+    --resume part.exr --out x.exr
+
+# SIGTERM after the first checkpoint: the outputs are written, marked partial, exit 128 + 15.
+spp=512
+"$tide" render "${size[@]}" --max-depth 4 --spp $spp --paths 4096 --checkpoint 0.2 \
+    --out term.exr >term.log 2>&1 &
+pid=$!
+for _ in $(seq 600); do
+    grep -q checkpoint term.log && break
+    sleep 0.05
+done
+kill -TERM $pid
+wait $pid
+rc=$?
+if [[ $rc -ne 143 ]]; then
+    echo "FAIL SIGTERM: exit code $rc (want 143)"
+    cat term.log
+    fail=1
+else
+    echo "ok   SIGTERM: exit 143, $(grep -o 'stopped by signal.*' term.log)"
+fi
+oiiotool --info -v term.exr | grep -q 'tide:partial: "1"' ||
+    { echo "FAIL SIGTERM: term.exr is not marked partial"; fail=1; }
+check "resume after SIGTERM" 0 "$tide" render "${scene[@]}" --spp $spp --resume term.exr \
+    --out term-resumed.exr
+check "uninterrupted render" 0 "$tide" render "${scene[@]}" --spp $spp --out term-full.exr
+same "resumed after SIGTERM = uninterrupted" term-resumed.exr term-full.exr
+exit $fail
