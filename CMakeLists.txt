@@ -69,7 +69,7 @@ target_link_libraries(tide_core PUBLIC OpenCL::OpenCL glm::glm PkgConfig::OIIO
 target_compile_options(tide_core PRIVATE -Wall -Wextra)
 
 add_executable(tide host/app/main.cpp host/app/app_util.cpp host/app/render_args.cpp
-                    host/app/partial.cpp host/app/cmd_render.cpp host/app/cmd_info.cpp
+                    host/app/partial.cpp host/app/render_job.cpp host/app/cmd_render.cpp host/app/cmd_info.cpp
                     host/app/cmd_merge.cpp host/app/cmd_compare.cpp)
 target_link_libraries(tide PRIVATE tide_core CLI11::CLI11)
 

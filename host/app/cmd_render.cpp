@@ -12,6 +12,7 @@
 #include "app/commands.h"
 #include "app/partial.h"
 #include "app/render_args.h"
+#include "app/render_job.h"
 #include "cl/device.h"
 #include "error.h"
 #include "render/image_io.h"
@@ -48,134 +49,13 @@ struct StopOnSignals {
     }
 };
 
-// --resume FILE: its film, checked against this render; sets o.skip.
-Film resume_from(const std::string& file, const Metadata& identity, RenderOptions& o,
-                 uint64_t npix) {
-    FilmFile f = read_film_file(file);
-    Metadata want = identity;
-    check_same_render(f.metadata, file, want, "this render's options");
-    Ranges r = parse_ranges(metadata_value(f.metadata, "tide:sample_ranges"), file);
-    uint64_t begin = npix * o.first_sample, end = begin + npix * o.spp;
-    if (r.size() != 1 || r[0].first != begin || r[0].second > end)
-        throw Error(file + " holds linear samples " + format_ranges(r) + ", not a start of [" +
-                    std::to_string(begin) + ", " + std::to_string(end) +
-                    ") that this render asks for (give the same --spp or --samples)");
-    o.skip = r[0].second - begin;
-    return f.film;
-}
-
-void print_summary(const RenderArgs& a, const RenderOptions& o, const RenderResult& r,
-                   const DeviceInfo& device, const Film& film) {
-    Film::Summary e = film.summary();
-    uint64_t npix = film.size();
-    std::printf("paths in flight: %zu (%zu bytes per path, device memory %llu MiB), sort %s\n",
-                r.paths, r.bytes_per_path, static_cast<unsigned long long>(device.global_mem >> 20),
-                sort_mode_name(r.sort));
-    std::printf("kernels: %s, built in %.2f s (kernel cache %s)\n",
-                o.pipeline.kernels == KernelMode::Generic ? "generic" : "specialized",
-                r.build.seconds, r.build.cache_hit ? "hit" : "miss");
-    std::printf("rendered %dx%d, %.2f spp in %.2f s (setup %.2f s): %s samples/s\n", film.width,
-                film.height, static_cast<double>(film.samples()) / npix, r.seconds, r.setup_seconds,
-                format_count(r.samples / r.seconds).c_str());
-    std::printf(
-        "estimated error: mean radiance %.5g +- %.2g (1 s.e.), rms per-pixel "
-        "standard error %.3g (%.2f%% of the mean)\n",
-        e.mean, e.mean_std_error, e.rms_std_error,
-        e.mean > 0.0 ? 100.0 * e.rms_std_error / e.mean : 0.0);
-    Film::ClampReport cr = film.clamp_report();
-    if (std::isfinite(o.integrator.clamp))
-        std::printf("firefly clamp %g removed %.4g (%.3g%% of the energy)\n", o.integrator.clamp,
-                    cr.removed, 100.0 * cr.fraction());
-    if (r.nan_dropped)
-        std::printf("warning: %u samples were NaN or Inf and were counted as black\n",
-                    r.nan_dropped);
-    (void)a;
-}
-
 int run_render(const RenderArgs& a) {
-    Scene scene = load_scene(a.scene, parse_defines(a.defines));
     DeviceInfo device = select_device(a.device);
-    RenderOptions o = make_render_options(a, scene);
-    Camera cam = make_camera(scene.camera, o.width > 0 ? o.width : scene.width,
-                             o.height > 0 ? o.height : scene.height);
-    const uint64_t npix = static_cast<uint64_t>(cam.width) * cam.height;
-    const Metadata identity = render_identity(a, o, cam.width, cam.height);
-    bool has_exr = false;
-    for (const std::string& p : a.outputs)
-        has_exr |= p.size() > 4 && p.substr(p.size() - 4) == ".exr";
-    if (o.checkpoint_seconds > 0.0 && !has_exr)
-        throw Error("--checkpoint needs an .exr --out (the file a later --resume reads)");
-    Film base;  // --resume: the samples already done
-    if (!a.resume.empty()) base = resume_from(a.resume, identity, o, npix);
-
-    auto metadata = [&](const Film& film, uint64_t done, double seconds, uint32_t nan) {
-        Metadata md = identity;
-        md.insert(md.end(),
-                  {{"tide:scene", a.scene},
-                   {"tide:samples",
-                    std::to_string(o.first_sample) + ":" + std::to_string(o.first_sample + o.spp)},
-                   {"tide:sample_ranges",
-                    format_ranges({{npix * o.first_sample, npix * o.first_sample + done}})},
-                   {"tide:partial", done < npix * o.spp ? "1" : "0"},
-                   {"tide:spp", std::to_string(static_cast<double>(film.samples()) / npix)},
-                   {"tide:render_time", std::to_string(seconds)},
-                   {"tide:device", device.name + " (" + device.platform_name + ")"},
-                   {"tide:version", TIDE_VERSION},
-                   {"tide:nan_dropped", std::to_string(nan)},
-                   {"tide:clamp_removed_fraction", std::to_string(film.clamp_report().fraction())},
-                   {"Software", std::string("tide ") + TIDE_VERSION}});
-        return md;
-    };
-    auto with_base = [&](Film film) {
-        if (!a.resume.empty()) film.merge(base);
-        return film;
-    };
-    if (o.checkpoint_seconds > 0.0)
-        o.checkpoint = [&](const Film& film, uint64_t done) {
-            Film f = with_base(film);
-            Metadata md = metadata(f, done, 0.0, 0);
-            for (const std::string& path : a.outputs) write_image(path, f, md);
-            if (!a.quiet)
-                std::printf("checkpoint: %llu of %llu samples\n",
-                            static_cast<unsigned long long>(done),
-                            static_cast<unsigned long long>(npix * o.spp));
-            std::fflush(stdout);
-        };
-
-    bool tty = !a.quiet && isatty(fileno(stderr));
-    if (!a.quiet)
-        std::printf("tide %s: %s on %s (%s)\n", TIDE_VERSION, a.scene.c_str(), device.name.c_str(),
-                    device.platform_name.c_str());
-    if (!a.quiet && o.skip)
-        std::printf("resuming %s: %llu of %llu samples done\n", a.resume.c_str(),
-                    static_cast<unsigned long long>(o.skip),
-                    static_cast<unsigned long long>(npix * o.spp));
-    std::fflush(stdout);
-    ProgressFn progress;
-    if (tty)
-        progress = [&](uint64_t done, uint64_t total, double s) {
-            double rate = s > 0.0 ? (done - o.skip) / s : 0.0;
-            double eta = rate > 0.0 ? (total - done) / rate : 0.0;
-            std::fprintf(stderr, "\r  %s / %s samples, %s samples/s, ETA %.0f s   ",
-                         format_count(done).c_str(), format_count(total).c_str(),
-                         format_count(rate).c_str(), eta);
-            std::fflush(stderr);
-        };
     StopOnSignals signals;
-    o.stop = &g_stop;
-    RenderResult r = render(scene, device, o, progress);
-    if (tty) std::fprintf(stderr, "\n");
-    Film film = with_base(r.film);
-    if (!a.quiet) print_summary(a, o, r, device, film);
-    Metadata md = metadata(film, r.linear_done, r.seconds, r.nan_dropped);
-    for (const std::string& path : a.outputs) {
-        write_image(path, film, md);
-        if (!a.quiet) std::printf("wrote %s%s\n", path.c_str(), r.complete ? "" : " (partial)");
-    }
+    JobResult r = render_to_files(a, device, &g_stop);
     if (g_stop && !r.complete) {
-        std::fprintf(stderr, "tide: stopped by signal %d after %llu of %llu samples%s\n",
-                     static_cast<int>(g_signal), static_cast<unsigned long long>(r.linear_done),
-                     static_cast<unsigned long long>(npix * o.spp),
+        std::fprintf(stderr, "tide: stopped by signal %d at %.2f spp%s\n",
+                     static_cast<int>(g_signal), r.spp,
                      a.outputs.empty() ? "" : "; the outputs are marked partial (--resume)");
         return 128 + static_cast<int>(g_signal);
     }
