@@ -70,8 +70,10 @@ target_compile_options(tide_core PRIVATE -Wall -Wextra)
 
 add_executable(tide host/app/main.cpp host/app/app_util.cpp host/app/render_args.cpp
                     host/app/partial.cpp host/app/render_job.cpp host/app/cmd_render.cpp host/app/cmd_info.cpp
-                    host/app/cmd_merge.cpp host/app/cmd_compare.cpp)
-target_link_libraries(tide PRIVATE tide_core CLI11::CLI11)
+                    host/app/cmd_merge.cpp host/app/cmd_compare.cpp
+                    host/app/cmd_batch.cpp)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(tide PRIVATE tide_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 include(CTest)
 if(BUILD_TESTING)

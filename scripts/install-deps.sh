@@ -11,6 +11,8 @@ packages=(
   libassimp-dev
   clang-14 libclang-rt-14-dev  # tests/fuzz: clang++ and libFuzzer (libclang_rt.fuzzer-x86_64.a)
   oclgrind
+  nlohmann-json3-dev  # tide batch: the jobs file
+  slurm-wlm munge parallel  # tests/cli_slurm.sh, tests/cli_parallel.sh: split renders for real
 )
 
 missing=()

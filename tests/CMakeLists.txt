@@ -87,3 +87,7 @@ endif()
 # checkpoints, merge's refusals, tide compare's exit codes; all bit for bit.
 add_test(NAME cli_partial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_partial.sh $<TARGET_FILE:tide>)
 set_tests_properties(cli_partial PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}" TIMEOUT 300)
+
+# tide batch: good and bad jobs, the report, the exit status; jobs bitwise like tide render.
+add_test(NAME cli_batch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_batch.sh $<TARGET_FILE:tide>)
+set_tests_properties(cli_batch PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}" TIMEOUT 300)

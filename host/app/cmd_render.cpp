@@ -2,12 +2,8 @@
 // --samples A:B renders a sample range for tide merge; --checkpoint writes the outputs so far
 // every few seconds; SIGINT and SIGTERM stop after the wave in flight and write the outputs
 // (marked partial); --resume continues a partial .exr bit for bit.
-#include <atomic>
-#include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <memory>
-#include <unistd.h>
 
 #include "app/commands.h"
 #include "app/partial.h"
@@ -21,43 +17,14 @@
 
 namespace tide::app {
 namespace {
-std::atomic<bool> g_stop{false};
-volatile std::sig_atomic_t g_signal = 0;
-static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler stores g_stop");
-
-extern "C" void on_stop_signal(int sig) {
-    g_signal = sig;
-    g_stop.store(true);
-}
-
-// Stops the render after the wave in flight on SIGINT or SIGTERM while it lives.
-struct StopOnSignals {
-    struct sigaction old_int {
-    }, old_term{};
-    StopOnSignals() {
-        g_stop = false;
-        g_signal = 0;
-        struct sigaction sa {};
-        sa.sa_handler = on_stop_signal;
-        sigemptyset(&sa.sa_mask);
-        sigaction(SIGINT, &sa, &old_int);
-        sigaction(SIGTERM, &sa, &old_term);
-    }
-    ~StopOnSignals() {
-        sigaction(SIGINT, &old_int, nullptr);
-        sigaction(SIGTERM, &old_term, nullptr);
-    }
-};
-
 int run_render(const RenderArgs& a) {
     DeviceInfo device = select_device(a.device);
     StopOnSignals signals;
-    JobResult r = render_to_files(a, device, &g_stop);
-    if (g_stop && !r.complete) {
-        std::fprintf(stderr, "tide: stopped by signal %d at %.2f spp%s\n",
-                     static_cast<int>(g_signal), r.spp,
+    JobResult r = render_to_files(a, device, signals.flag());
+    if (signals.stopped() && !r.complete) {
+        std::fprintf(stderr, "tide: stopped by signal %d at %.2f spp%s\n", signals.signal(), r.spp,
                      a.outputs.empty() ? "" : "; the outputs are marked partial (--resume)");
-        return 128 + static_cast<int>(g_signal);
+        return 128 + signals.signal();
     }
     return 0;
 }

@@ -17,6 +17,7 @@ Command add_info_command(CLI::App& app);     // cmd_info.cpp
 Command add_devices_command(CLI::App& app);  // cmd_info.cpp
 Command add_merge_command(CLI::App& app);    // cmd_merge.cpp
 Command add_compare_command(CLI::App& app);  // cmd_compare.cpp
+Command add_batch_command(CLI::App& app);    // cmd_batch.cpp
 
 // -D name=value pairs (a Mitsuba scene's $name parameters).
 std::map<std::string, std::string> parse_defines(const std::vector<std::string>& list);

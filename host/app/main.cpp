@@ -11,9 +11,9 @@ int main(int argc, char** argv) {
     using namespace tide::app;
     CLI::App app{"tide: an OpenCL wavefront path tracer"};
     app.require_subcommand(1);
-    std::vector<Command> commands = {add_render_command(app), add_devices_command(app),
-                                     add_info_command(app), add_merge_command(app),
-                                     add_compare_command(app)};
+    std::vector<Command> commands = {add_render_command(app),  add_devices_command(app),
+                                     add_info_command(app),    add_merge_command(app),
+                                     add_compare_command(app), add_batch_command(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,6 +1,7 @@
 #include "app/render_job.h"
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <unistd.h>
 
@@ -12,6 +13,39 @@
 #include "scene/scene.h"
 
 namespace tide::app {
+namespace {
+std::atomic<bool> g_stop{false};
+volatile std::sig_atomic_t g_signal = 0;
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler stores g_stop");
+struct sigaction g_old_int {
+}, g_old_term{};
+
+extern "C" void on_stop_signal(int sig) {
+    g_signal = sig;
+    g_stop.store(true);
+}
+}  // namespace
+
+StopOnSignals::StopOnSignals() {
+    g_stop = false;
+    g_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &g_old_int);
+    sigaction(SIGTERM, &sa, &g_old_term);
+}
+StopOnSignals::~StopOnSignals() {
+    sigaction(SIGINT, &g_old_int, nullptr);
+    sigaction(SIGTERM, &g_old_term, nullptr);
+}
+const std::atomic<bool>* StopOnSignals::flag() const {
+    return &g_stop;
+}
+int StopOnSignals::signal() const {
+    return static_cast<int>(g_signal);
+}
+
 namespace {
 // --resume FILE: its film, checked against this render; sets o.skip.
 Film resume_from(const std::string& file, const Metadata& identity, RenderOptions& o,

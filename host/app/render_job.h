@@ -21,6 +21,17 @@ struct JobResult {
     std::vector<std::string> outputs;
 };
 
+// While it lives, SIGINT and SIGTERM set flag() (renders stop after the wave in flight)
+// instead of killing the process. One at a time.
+class StopOnSignals {
+  public:
+    StopOnSignals();
+    ~StopOnSignals();
+    const std::atomic<bool>* flag() const;
+    bool stopped() const { return flag()->load(); }
+    int signal() const;  // the signal that stopped it, 0: none
+};
+
 // Throws tide::Error on bad input. `stop`: as RenderOptions::stop.
 JobResult render_to_files(const RenderArgs& a, const DeviceInfo& device,
                           const std::atomic<bool>* stop);
