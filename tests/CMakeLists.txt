@@ -91,3 +91,7 @@ set_tests_properties(cli_partial PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}" TIMEO
 # tide batch: good and bad jobs, the report, the exit status; jobs bitwise like tide render.
 add_test(NAME cli_batch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_batch.sh $<TARGET_FILE:tide>)
 set_tests_properties(cli_batch PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}" TIMEOUT 300)
+
+# --memory: the pool within the budget, the sizes reported, errors naming the sizes.
+add_test(NAME cli_memory COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_memory.sh $<TARGET_FILE:tide>)
+set_tests_properties(cli_memory PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")

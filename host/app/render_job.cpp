@@ -9,6 +9,7 @@
 #include "app/partial.h"
 #include "error.h"
 #include "render/image_io.h"
+#include "render/memory_budget.h"
 #include "render/render.h"
 #include "scene/scene.h"
 
@@ -67,9 +68,14 @@ void print_summary(const RenderOptions& o, const RenderResult& r, const DeviceIn
                    const Film& film) {
     Film::Summary e = film.summary();
     uint64_t npix = film.size();
-    std::printf("paths in flight: %zu (%zu bytes per path, device memory %llu MiB), sort %s\n",
-                r.paths, r.bytes_per_path, static_cast<unsigned long long>(device.global_mem >> 20),
-                sort_mode_name(r.sort));
+    const uint64_t pool = static_cast<uint64_t>(r.paths) * r.bytes_per_path;
+    std::printf(
+        "paths in flight: %zu (%zu bytes per path: %s; scene %s, film %s; total %s of %s "
+        "device memory), sort %s\n",
+        r.paths, r.bytes_per_path, format_bytes(pool).c_str(), format_bytes(r.scene_bytes).c_str(),
+        format_bytes(r.film_bytes).c_str(),
+        format_bytes(pool + r.scene_bytes + r.film_bytes).c_str(),
+        format_bytes(device.global_mem).c_str(), sort_mode_name(r.sort));
     std::printf("kernels: %s, built in %.2f s (kernel cache %s)\n",
                 o.pipeline.kernels == KernelMode::Generic ? "generic" : "specialized",
                 r.build.seconds, r.build.cache_hit ? "hit" : "miss");

@@ -16,11 +16,20 @@ uint64_t bytes(const std::vector<T>& v) {
 }
 
 std::string mib(uint64_t b) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.1f MiB", static_cast<double>(b) / (1 << 20));
-    return buf;
+    return format_bytes(b);
 }
 }  // namespace
+
+std::string format_bytes(uint64_t b) {
+    char buf[32];
+    if (b >= (1u << 20))
+        std::snprintf(buf, sizeof buf, "%.1f MiB", static_cast<double>(b) / (1 << 20));
+    else if (b >= 1024)
+        std::snprintf(buf, sizeof buf, "%.1f KiB", static_cast<double>(b) / 1024);
+    else
+        std::snprintf(buf, sizeof buf, "%llu bytes", static_cast<unsigned long long>(b));
+    return buf;
+}
 
 uint64_t scene_bytes(const DeviceScene& s) {
     return bytes(s.bvh.nodes) + bytes(s.bvh.tris) + bytes(s.prim_info) + bytes(s.prim_light) +

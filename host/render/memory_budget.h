@@ -5,6 +5,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "cl/device.h"
 #include "scene/device_scene.h"
@@ -13,6 +14,9 @@ namespace tide {
 struct RenderOptions;
 
 constexpr size_t kMinPaths = 1024;  // below this a wave is mostly launch overhead
+
+// "16.0 MiB", "12.5 KiB", "200 bytes".
+std::string format_bytes(uint64_t bytes);
 
 // Device bytes of the scene's buffers (BVH, primitives, materials, textures, lights).
 uint64_t scene_bytes(const DeviceScene& scene);

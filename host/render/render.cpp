@@ -37,6 +37,8 @@ RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOp
     r.paths = pool;
     r.sort = wf.sort_mode();
     r.bytes_per_path = Wavefront::bytes_per_path(r.sort);
+    r.scene_bytes = scene_bytes(ds);
+    r.film_bytes = npix * sizeof(FilmPixel);
     r.build = wf.build_report();
     r.device = device.name;
     auto t1 = clock::now();

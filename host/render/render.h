@@ -44,6 +44,7 @@ struct RenderResult {
     uint32_t nan_dropped = 0;
     size_t paths = 0;  // pool used: --paths or the memory-sized default, at most the samples
     size_t bytes_per_path = 0;
+    uint64_t scene_bytes = 0, film_bytes = 0;  // device memory beside the pool
     SortMode sort = SortMode::None;  // the sort used (--sort auto resolved)
     BuildReport build;               // program build time, kernel cache hit
     std::string device;
