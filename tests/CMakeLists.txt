@@ -95,3 +95,13 @@ set_tests_properties(cli_batch PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}" TIMEOUT
 # --memory: the pool within the budget, the sizes reported, errors naming the sizes.
 add_test(NAME cli_memory COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_memory.sh $<TARGET_FILE:tide>)
 set_tests_properties(cli_memory PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
+
+# Split renders on existing engines, for real: GNU parallel, and a single-node Slurm cluster
+# (munged, slurmctld, slurmd on loopback, started and stopped by the test). Skipped (exit 77)
+# when GNU parallel or slurm-wlm and munge are not installed.
+add_test(NAME cli_parallel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_parallel.sh $<TARGET_FILE:tide>
+                                   ${CMAKE_SOURCE_DIR})
+add_test(NAME cli_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_slurm.sh $<TARGET_FILE:tide>
+                                ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_parallel cli_slurm PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}"
+                     SKIP_RETURN_CODE 77 TIMEOUT 120)
