@@ -47,6 +47,9 @@ check "merge refuses another seed" 1 "$tide" merge a.exr s7.exr -o x.exr
 grep -q "tide:seed" err || { echo "FAIL: the seed error does not name tide:seed"; fail=1; }
 check "merge refuses overlapping samples" 1 "$tide" merge a.exr a.exr -o x.exr
 grep -q "overlapping" err || { echo "FAIL: no 'overlapping' in the error"; fail=1; }
+check "--samples 5:5 refused" 1 "$tide" render "${scene[@]}" --samples 5:5 --out x.exr
+check "--samples with --spp refused" 1 "$tide" render "${scene[@]}" --samples 0:4 --spp 4 --out x.exr
+check "--checkpoint without an .exr refused" 1 "$tide" render "${scene[@]}" --checkpoint 1 --out x.png
 check "render a png" 0 "$tide" render "${scene[@]}" --spp 1 --out p.png
 check "merge refuses a png" 1 "$tide" merge a.exr p.png -o x.exr
 
