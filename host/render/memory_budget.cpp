@@ -59,6 +59,7 @@ size_t paths_for_budget(const DeviceScene& scene, const Camera& camera, const Re
     if (o.paths > fit)
         throw Error("--paths " + std::to_string(o.paths) + " does not fit --memory " + mib(budget) +
                     ": " + sizes + " leaves room for " + std::to_string(fit) + " paths");
+    // At most 1M paths, as Wavefront's default pool (kDefaultMaxPaths in wavefront.cpp).
     return o.paths ? o.paths : static_cast<size_t>(std::min<uint64_t>(fit, 1u << 20));
 }
 }  // namespace tide
