@@ -3,9 +3,11 @@ include(GoogleTest)
 
 add_executable(tide_tests test_util.cpp shared_test.cpp program_test.cpp bvh_test.cpp
                           brdf_test.cpp render_test.cpp light_test.cpp estimator_test.cpp
-                          obj_test.cpp mitsuba_test.cpp ply_test.cpp scenes_test.cpp)
+                          obj_test.cpp mitsuba_test.cpp ply_test.cpp scenes_test.cpp
+                          reference_test.cpp image_io_test.cpp)
 target_compile_definitions(tide_tests PRIVATE TIDE_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels"
-                                             TIDE_SCENE_DIR="${CMAKE_SOURCE_DIR}/scenes")
+                                             TIDE_SCENE_DIR="${CMAKE_SOURCE_DIR}/scenes"
+                                             TIDE_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references")
 target_link_libraries(tide_tests PRIVATE tide_core GTest::gtest_main)
 
 # PoCL's and Tide's kernel caches inside the build tree, so test runs never share state with a
@@ -80,3 +82,26 @@ if(OCLGRIND)
 else()
   message(WARNING "oclgrind not found: the memory-safety test is not registered")
 endif()
+
+# Partial renders: --samples and tide merge, --resume (after a time limit and after SIGTERM),
+# checkpoints, merge's refusals, tide compare's exit codes; all bit for bit.
+add_test(NAME cli_partial COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_partial.sh $<TARGET_FILE:tide>)
+set_tests_properties(cli_partial PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}" TIMEOUT 300)
+
+# tide batch: good and bad jobs, the report, the exit status; jobs bitwise like tide render.
+add_test(NAME cli_batch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_batch.sh $<TARGET_FILE:tide>)
+set_tests_properties(cli_batch PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}" TIMEOUT 300)
+
+# --memory: the pool within the budget, the sizes reported, errors naming the sizes.
+add_test(NAME cli_memory COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_memory.sh $<TARGET_FILE:tide>)
+set_tests_properties(cli_memory PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
+
+# Split renders on existing engines, for real: GNU parallel, and a single-node Slurm cluster
+# (munged, slurmctld, slurmd on loopback, started and stopped by the test). Skipped (exit 77)
+# when GNU parallel or slurm-wlm and munge are not installed.
+add_test(NAME cli_parallel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_parallel.sh $<TARGET_FILE:tide>
+                                   ${CMAKE_SOURCE_DIR})
+add_test(NAME cli_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_slurm.sh $<TARGET_FILE:tide>
+                                ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_parallel cli_slurm PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}"
+                     SKIP_RETURN_CODE 77 TIMEOUT 120)

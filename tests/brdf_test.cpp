@@ -162,6 +162,17 @@ TEST(FastMath, ExpAndLogMatchTheLibrary) {
     EXPECT_TRUE(std::isnan(fast_log(NAN)));
     EXPECT_EQ(fast_log(1.0f), 0.0f);
     EXPECT_EQ(fast_exp(0.0f), 1.0f);
+    // atan2 and acos (environment-map coordinates), C++ build: absolute error below 3e-7 rad.
+    double worst_angle = 0.0;
+    for (int i = 0; i < 100000; ++i) {
+        float a = -3.2f + 6.4f * i / 100000.0f;
+        float y = std::sin(a), x = std::cos(a), c = -1.0f + 2.0f * i / 99999.0f;
+        worst_angle = std::max({worst_angle, std::abs(fast_atan2(y, x) - std::atan2(double(y), x)),
+                                std::abs(fast_acos(c) - std::acos(double(c)))});
+    }
+    EXPECT_LT(worst_angle, 3e-7);
+    EXPECT_EQ(fast_atan2(0.0f, 0.0f), 0.0f);
+    EXPECT_FLOAT_EQ(fast_acos(-1.0f), TIDE_PI);
 }
 
 // eval and pdf on the device at given direction pairs.

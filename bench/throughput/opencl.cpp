@@ -46,7 +46,9 @@ ClTracer::ClTracer(const DeviceInfo& device, const DeviceScene& scene, size_t ca
     const size_t prims = scene.prim_info.size();
     tri_normals_ = scene.features.shading_normals ? scene_.tri_normals : zeros(context_, 9 * prims);
     tri_uvs_ = scene.features.textures ? scene_.tri_uvs : zeros(context_, 6 * prims);
-    state_.allocate(context_, capacity);
+    // Every path-state field (no TIDE_PS_GROUPS in the options): the batches set the far-clip
+    // and clamp fields too; traversal is the same code whatever the fields.
+    state_.allocate(context_, capacity, TIDE_PSG_ALL);
     std::vector<uint32_t> slots(capacity);
     std::iota(slots.begin(), slots.end(), 0u);
     slots_ =
@@ -54,7 +56,7 @@ ClTracer::ClTracer(const DeviceInfo& device, const DeviceScene& scene, size_t ca
     visits_ = cl::Buffer(context_, CL_MEM_READ_WRITE, capacity * 4);
     tests_ = cl::Buffer(context_, CL_MEM_READ_WRITE, capacity * 4);
     for (cl::Kernel* k : {&extend_, &connect_, &counters_}) state_.set_args(*k);
-    cl_uint a = PathStateBuffers::field_count();
+    cl_uint a = state_.field_count();
     extend_.setArg(a + 0, slots_);
     extend_.setArg(a + 2, scene_.nodes);
     extend_.setArg(a + 3, scene_.tris);
@@ -97,7 +99,7 @@ void ClTracer::load(const RayBatch& b) {
         write(queue_, state_.tmax, b.tmax);
         fill(queue_, state_.depth, n, b.camera ? 0u : 1u);
     }
-    cl_uint a = PathStateBuffers::field_count();
+    cl_uint a = state_.field_count();
     (b.any_hit ? connect_ : extend_).setArg(a + 1, static_cast<cl_uint>(n));
     counters_.setArg(a + 0, static_cast<cl_uint>(n));
     counters_.setArg(a + 1, static_cast<cl_int>(b.any_hit ? 1 : 0));

@@ -93,6 +93,12 @@ uint32_t path_state_groups(const SceneFeatures& f, const IntegratorSettings& s,
     return g;
 }
 
+uint32_t path_state_groups(const DeviceScene& scene, const IntegratorSettings& s, KernelMode mode) {
+    return path_state_groups(
+        mode == KernelMode::Generic ? scene.generic_features() : scene.features, s,
+        scene.lights.count);
+}
+
 size_t Wavefront::bytes_per_path(uint32_t groups, SortMode sort) {
     // Path state plus the slot index in both extension queues and the shadow queue, and in the
     // sorted queue with a sort (its histogram is per block of TIDE_SORT_BLOCK paths: ignored).
@@ -114,8 +120,7 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     if (sort_ != SortMode::None)
         keys_ = make_sort_keys(sort_, scene.material_type, scene.brdf_types.front());
     const bool generic = pipeline.kernels == KernelMode::Generic;
-    const uint32_t groups = path_state_groups(generic ? scene.generic_features() : scene.features,
-                                              settings, scene.lights.count);
+    const uint32_t groups = path_state_groups(scene, settings, pipeline.kernels);
     const size_t bytes_per_path = Wavefront::bytes_per_path(groups, sort_);
     uint64_t budget = device.global_mem / 2;  // leave room for the scene and the film
     size_t fit = static_cast<size_t>(

@@ -45,6 +45,8 @@ struct IntegratorSettings {
 // features and settings need: a path carries only those fields.
 uint32_t path_state_groups(const SceneFeatures& f, const IntegratorSettings& s,
                            uint32_t light_count);
+// The same for a scene's kernels in a kernel mode (generic kernels have every feature).
+uint32_t path_state_groups(const DeviceScene& scene, const IntegratorSettings& s, KernelMode mode);
 
 // Picking by contribution loops over every light per shading point (as the lecture shows) up
 // to this many lights; above, it descends the light BVH (host/scene/light_bvh.h).
