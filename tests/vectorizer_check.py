@@ -32,9 +32,9 @@ TRAVERSAL = "BVH traversal, a data-dependent while loop: 'loop control flow is n
 CONTRIBUTION = ("--light-pick contribution loops over the lights (light_weight_sum, "
                 "light_pick_weighted): 'call instruction cannot be vectorized', 'instruction "
                 "cannot be vectorized'")
-ENV_MAP = ("environment-map lookup and sampling (env_u/env_v, env_direction, the cdf "
-           "search): 'call instruction cannot be vectorized', 'instruction return type cannot "
-           "be vectorized'; not found yet")
+ENV_MAP = ("the Lambert kernel of an environment-map scene (the kernel that also shades "
+           "escaped rays): 'control flow cannot be substituted for a select'; cause not "
+           "found yet")
 BECKMANN = ("Beckmann visible-normal sampling (a scene with a Beckmann material, "
             "TIDE_BECKMANN): the Newton iteration of beckmann_visible_slopes is a "
             "data-dependent loop, 'could not determine number of loop iterations'")
@@ -50,8 +50,7 @@ EXCEPTIONS = {
     "sort_scan": (ALL, "serial prefix sum of one key's row per work-item"),
     "sort_scatter": (ALL, "serial per block by design, as sort_count"),
     "shade_lambert": ({"env-lit", "cornell-contribution"}, ENV_MAP + " / " + CONTRIBUTION),
-    "shade_rough_conductor": ({"gallery", "env-lit"}, BECKMANN + " / " + ENV_MAP),
-    "shade_plastic": ({"env-lit"}, ENV_MAP),
+    "shade_rough_conductor": ({"gallery"}, BECKMANN),
 }
 
 

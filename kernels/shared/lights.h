@@ -92,9 +92,10 @@ TIDE_FN Vec3 env_map_sample(TIDE_TEX_PARAMS, LightInfo li, float u1, float u2, f
     float v = ((float)row + cdf_remap(env_dist, row, u1)) / (float)h;
     float u = ((float)col + cdf_remap(cond, col, u2)) / (float)w;
     float pmf = env_dist[h + w * h + row * w + col];
-    float st = fast_sin(v * TIDE_PI);
+    Vec3 d = env_direction(li, u, v);
+    float st = fast_sin(v * TIDE_PI + 0.0f * d.x);  // chained: see env_direction
     *pdf = st > 0.0f ? pmf * (float)(w * h) / (2.0f * TIDE_PI * TIDE_PI * st) : 0.0f;
-    return env_direction(li, u, v);
+    return d;
 }
 
 // Solid angle of triangle (v0, v0 + e1, v0 + e2) seen from x (Van Oosterom and Strackee 1983).

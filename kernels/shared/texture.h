@@ -81,8 +81,12 @@ TIDE_FN float env_v(LightInfo li, Vec3 d) {
 // World direction of map coordinates (u, v): the inverse of env_u, env_v.
 TIDE_FN Vec3 env_direction(LightInfo li, float u, float v) {
     float theta = v * TIDE_PI, phi = u * 2.0f * TIDE_PI;
+    // Chained through `+ 0.0f * previous` against SLP packing (see fresnel_conductor).
     float st = fast_sin(theta);
-    Vec3 m = vec3(st * fast_sin(phi), fast_cos(theta), -st * fast_cos(phi));
+    float ct = fast_cos(theta + 0.0f * st);
+    float sp = fast_sin(phi + 0.0f * ct);
+    float cp = fast_cos(phi + 0.0f * sp);
+    Vec3 m = vec3(st * sp, ct, -st * cp);
     return vec3(li.env_m00 * m.x + li.env_m10 * m.y + li.env_m20 * m.z,
                 li.env_m01 * m.x + li.env_m11 * m.y + li.env_m21 * m.z,
                 li.env_m02 * m.x + li.env_m12 * m.y + li.env_m22 * m.z);
