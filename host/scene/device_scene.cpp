@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "error.h"
 
@@ -312,6 +313,7 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     d.lights.scene_diameter = 2.0f * diameter;  // from any point inside, past the bounds
 
     LightRows lights;
+    size_t zero_area_emitters = 0;
     for (uint32_t i = 0; i < d.bvh.order.size(); ++i) {
         uint32_t src = d.bvh.order[i];
         uint32_t mi = material_of[src];
@@ -353,7 +355,9 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
                                                    e2 = glm::vec3(t.v2x, t.v2y, t.v2z) - v0,
                                                    n = glm::cross(e1, e2);
                 double area = 0.5 * glm::length(glm::dvec3(n));
-                if (area > 0.0) {  // degenerate emitters are never hit nor sampled
+                // Degenerate emitters are never hit; sampling them would divide by zero.
+                if (!(area > 0.0) || !std::isfinite(1.0 / area)) ++zero_area_emitters;
+                if (area > 0.0 && std::isfinite(static_cast<float>(1.0 / area))) {
                     put(row, TIDE_LIGHT_P, v0);
                     put(row, TIDE_LIGHT_E1, e1);
                     put(row, TIDE_LIGHT_E2, e2);
@@ -365,6 +369,11 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
         }
         d.prim_light.push_back(light);
     }
+    if (zero_area_emitters > 0)
+        std::fprintf(stderr,
+                     "tide: warning: %s: %zu emitting triangle(s) of zero area ignored: they "
+                     "cannot emit\n",
+                     scene.name.c_str(), zero_area_emitters);
     for (const PointLight& pl : scene.point_lights) {
         if (!positive(pl.intensity)) continue;
         Row row{};

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <glm/gtc/type_ptr.hpp>
@@ -128,10 +129,34 @@ void check_regular_files(const std::string& path) {
     }
 }
 
+// tinyobjloader reads a number it cannot parse ("nan", "inf", "1e999", a typo) as 0, which
+// would silently move the vertex: every number of the v, vn and vt lines is checked here first.
+void check_numbers(const std::string& path) {
+    std::ifstream f(path);
+    int line_no = 0;
+    for (std::string line; std::getline(f, line);) {
+        ++line_no;
+        std::istringstream in(line);
+        std::string key, tok;
+        in >> key;
+        if (key != "v" && key != "vn" && key != "vt") continue;
+        while (in >> tok && tok[0] != '#') {
+            char* end = nullptr;
+            double x = std::strtod(tok.c_str(), &end);
+            if (end == tok.c_str() || *end != '\0')
+                throw Error(where(path, line_no) + ": '" + tok + "' is not a number");
+            if (!std::isfinite(x) || std::fabs(x) > 3.4028234663852886e38)
+                throw Error(where(path, line_no) + ": " + key + " coordinate '" + tok +
+                            "' is not finite");
+        }
+    }
+}
+
 // Parses an OBJ file with tinyobjloader, triangulated, and checks what would silently change
 // the image: rejected face indices and non-finite vertices, normals and texture coordinates.
 void read_obj(const std::string& path, tinyobj::ObjReader& reader) {
     check_regular_files(path);
+    check_numbers(path);
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;

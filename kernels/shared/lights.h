@@ -210,7 +210,9 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
     s.pdf = cone ? cone_pdf : (cos_l > 0.0f ? pdf_area * dist2 / cos_l : 0.0f);
     s.valid = area_light && cos_l > 0.0f && dist2 > 0.0f;
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_POINT)) {
-        s.target = lp;
+        // The shadow ray stops 1e-4 of the distance short of the light (pbrt's and Mitsuba's
+        // ShadowEpsilon), so a point light lying on a surface is not hidden by that surface.
+        s.target = v_sub(lp, v_scale(d, 1e-4f));
         s.le = v_scale(s.le, 1.0f / dist2);
         s.pdf = 1.0f;
         s.delta = 1;

@@ -1,0 +1,455 @@
+// The hard cases of scenes/hard/ (issue 8), each with its expected answer. Every render here
+// also fails on any NaN or Inf: a sample dropped by any stage, or a non-finite pixel.
+// Statistics: fixed seeds; renders compared with each other are Z-tested block by block (4 x 4
+// pixels, channel mean) against their combined standard error, and pixels with a known exact
+// value are Z-tested one by one, both at family-wise significance 0.01 (Sidak over the blocks
+// or pixels and channels, never looser than 3 s.e.). Every block or pixel must pass.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "error.h"
+#include "render/render.h"
+#include "test_util.h"
+
+namespace tide {
+namespace {
+using glm::dvec3;
+using glm::vec3;
+
+std::string hard(const std::string& file) {
+    return std::string(TIDE_SCENE_DIR) + "/hard/" + file;
+}
+
+// Every stage's drop counter is zero and every pixel is finite.
+void expect_clean(const RenderResult& r) {
+    EXPECT_EQ(r.nan_dropped, 0u) << "samples dropped for NaN or Inf";
+    for (float v : r.film.rgb()) ASSERT_TRUE(std::isfinite(v));
+}
+
+struct Settings {
+    uint32_t spp = 16, seed = 1;
+    uint32_t max_depth = 0;  // 0: the scene's, else 16
+    float clamp = INFINITY;
+};
+
+RenderResult render_scene(const Scene& s, const Settings& st) {
+    RenderOptions o;
+    o.spp = st.spp;
+    o.integrator.seed = st.seed;
+    o.integrator.max_depth = st.max_depth ? st.max_depth : (s.max_depth ? s.max_depth : 16);
+    o.integrator.clamp = st.clamp;
+    RenderResult r = render(s, test::device(), o);
+    expect_clean(r);
+    return r;
+}
+RenderResult render_file(const std::string& file, const Settings& st) {
+    return render_scene(load_scene(hard(file)), st);
+}
+
+double channel_mean(const dvec3& v) {
+    return (v.r + v.g + v.b) / 3.0;
+}
+
+// The film's standard error, widened by what its fixed-point squares cannot resolve: each
+// square is rounded to 2^-20 (TIDE_FILM_SQ_SCALE), so the variance is known to within half
+// of that. Without it, pixels of large mean and tiny variance report an s.e. of 0.
+dvec3 std_error(const Film& f, size_t i) {
+    dvec3 se = f.std_error(i);
+    double q = 0.5 / TIDE_FILM_SQ_SCALE / double(std::max<int64_t>(f.pixels[i].count, 1));
+    return glm::sqrt(se * se + dvec3(q));
+}
+
+// Block means (4 x 4 pixels) of two renders of one size agree; `skip` leaves out blocks.
+void expect_same_image(const RenderResult& a, const RenderResult& b, const char* what,
+                       const std::function<bool(int, int)>& skip = {}) {
+    ASSERT_EQ(a.film.width, b.film.width);
+    ASSERT_EQ(a.film.height, b.film.height);
+    const int k = 4, nx = a.film.width / k, ny = a.film.height / k;
+    const double z = std::max(3.0, test::sidak_z(0.01, double(nx) * ny));
+    int bad = 0, tested = 0;
+    for (int by = 0; by < ny; ++by)
+        for (int bx = 0; bx < nx; ++bx) {
+            if (skip && skip(bx * k, by * k)) continue;
+            double ma = 0, mb = 0, va = 0, vb = 0;
+            for (int y = by * k; y < (by + 1) * k; ++y)
+                for (int x = bx * k; x < (bx + 1) * k; ++x) {
+                    size_t i = size_t(y) * a.film.width + x;
+                    ma += channel_mean(a.film.mean(i));
+                    mb += channel_mean(b.film.mean(i));
+                    // Channels correlate: the channel-mean s.e. is at most the mean s.e.
+                    double sa = channel_mean(std_error(a.film, i)),
+                           sb = channel_mean(std_error(b.film, i));
+                    va += sa * sa;
+                    vb += sb * sb;
+                }
+            ++tested;
+            double se = std::sqrt(va + vb), d = std::fabs(ma - mb);
+            if (d > z * se + 1e-9 * (ma + mb) && ++bad <= 5)
+                ADD_FAILURE() << what << ": block (" << bx << ", " << by << ") " << ma / (k * k)
+                              << " vs " << mb / (k * k) << ", z = " << d / se;
+        }
+    EXPECT_EQ(bad, 0) << what;
+    EXPECT_GT(tested, 0);
+}
+
+// Rays through five points of pixel (x, y), the camera model of kernels/generate.cl.
+struct Ray {
+    vec3 o, d;
+};
+std::vector<Ray> pixel_probes(const Scene& s, int w, int h, int x, int y) {
+    Camera c = make_camera(s.camera, w, h);
+    vec3 o(c.pos_x, c.pos_y, c.pos_z), fwd(c.fwd_x, c.fwd_y, c.fwd_z),
+        right(c.right_x, c.right_y, c.right_z), up(c.up_x, c.up_y, c.up_z);
+    std::vector<Ray> out;
+    const float offs[5][2] = {
+        {0.5f, 0.5f}, {0.01f, 0.01f}, {0.99f, 0.01f}, {0.01f, 0.99f}, {0.99f, 0.99f}};
+    for (const auto& f : offs) {
+        float sx = (x + f[0]) / w, ty = (y + f[1]) / h;
+        out.push_back({o, glm::normalize(fwd + (2 * sx - 1) * right + (1 - 2 * ty) * up)});
+    }
+    return out;
+}
+
+// Exact radiance along a probe ray, or nullopt where the test does not know it.
+using Exact = std::function<std::optional<dvec3>(const Ray&)>;
+
+// Every pixel whose five probes have exact values is within z s.e. (plus `rel` of the value,
+// plus the values' spread over the pixel) of their mean; at least min_pixels are tested.
+void expect_exact(const Scene& s, const RenderResult& r, const Exact& exact, double rel,
+                  int min_pixels) {
+    const int w = r.film.width, h = r.film.height;
+    const double z = std::max(3.0, test::sidak_z(0.01, 3.0 * w * h));
+    int tested = 0, bad = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            dvec3 sum(0.0), lo(1e30), hi(-1e30);
+            bool known = true;
+            for (const Ray& ray : pixel_probes(s, w, h, x, y)) {
+                std::optional<dvec3> e = exact(ray);
+                if (!e) {
+                    known = false;
+                    break;
+                }
+                sum += *e;
+                lo = glm::min(lo, *e);
+                hi = glm::max(hi, *e);
+            }
+            if (!known) continue;
+            ++tested;
+            size_t i = size_t(y) * w + x;
+            dvec3 expected = sum / 5.0, m = r.film.mean(i), se = std_error(r.film, i);
+            for (int c = 0; c < 3; ++c) {
+                double tol = z * se[c] + rel * expected[c] + (hi[c] - lo[c]) + 1e-6;
+                if (std::fabs(m[c] - expected[c]) > tol && ++bad <= 5)
+                    ADD_FAILURE() << "pixel (" << x << ", " << y << ") channel " << c << ": "
+                                  << m[c] << " +- " << se[c] << ", expected " << expected[c];
+            }
+        }
+    EXPECT_EQ(bad, 0);
+    EXPECT_GE(tested, min_pixels);
+}
+
+// Every pixel of r within [lo, hi] up to z s.e. (Sidak over pixels and channels).
+void expect_bounded(const RenderResult& r, double lo, double hi, const char* what) {
+    const double z = std::max(3.0, test::sidak_z(0.01, 3.0 * r.film.size()));
+    int bad = 0;
+    for (size_t i = 0; i < r.film.size(); ++i) {
+        dvec3 m = r.film.mean(i), se = std_error(r.film, i);
+        for (int c = 0; c < 3; ++c)
+            if ((m[c] + z * se[c] + 1e-5 < lo || m[c] - z * se[c] - 1e-5 > hi) && ++bad <= 5)
+                ADD_FAILURE() << what << ": pixel " << i << " channel " << c << ": " << m[c]
+                              << " +- " << se[c] << " outside [" << lo << ", " << hi << "]";
+    }
+    EXPECT_EQ(bad, 0) << what;
+}
+
+// Scale and position --------------------------------------------------------------------------
+
+TEST(HardScale, CornellBoxScaledOrMovedRendersAsTheOriginal) {
+    Settings st;
+    st.spp = 64;
+    st.max_depth = 16;
+    RenderResult ref = render_file("cornell-ref.xml", st);
+    uint32_t seed = 2;
+    for (const char* f :
+         {"cornell-scale-1e-3.xml", "cornell-scale-1e4.xml", "cornell-translate-1e5.xml"}) {
+        SCOPED_TRACE(f);
+        st.seed = seed++;
+        expect_same_image(render_file(f, st), ref, f);
+    }
+}
+
+// A point light 1 degree above the plane: L = albedo / pi x I cos / r^2 on the plane.
+TEST(HardScale, GrazingShadowRaysFollowTheInverseSquareLaw) {
+    Scene s = load_scene(hard("grazing-shadow.xml"));
+    ASSERT_EQ(s.point_lights.size(), 1u);
+    const dvec3 lp(s.point_lights[0].position), in(s.point_lights[0].intensity);
+    Settings st;
+    st.spp = 16;
+    RenderResult r = render_scene(s, st);
+    Exact exact = [&](const Ray& ray) -> std::optional<dvec3> {
+        if (ray.d.z >= 0) return std::nullopt;
+        dvec3 p = dvec3(ray.o) + dvec3(ray.d) * (-double(ray.o.z) / ray.d.z);
+        if (std::fabs(p.x) > 0.999 || std::fabs(p.y) > 0.999) return std::nullopt;
+        dvec3 d = lp - p;
+        double r2 = glm::dot(d, d), cos = d.z / std::sqrt(r2);
+        return 0.5 / 3.14159265358979 * in * cos / r2;
+    };
+    expect_exact(s, r, exact, 1e-3, 500);
+}
+
+// Geometry ------------------------------------------------------------------------------------
+
+TEST(HardGeometry, DegenerateTrianglesAndSliversLeaveNoHoles) {
+    Settings st;
+    st.spp = 32;
+    RenderResult r = render_file("degenerate.xml", st);
+    Scene s = load_scene(hard("degenerate.xml"));
+    expect_exact(
+        s, r, [](const Ray&) { return std::optional<dvec3>(dvec3(0.5)); }, 0.0, 32 * 32);
+}
+
+TEST(HardGeometry, NanVertexIsRejectedAtLoadNamingFileAndLine) {
+    try {
+        load_scene(hard("nan-vertex.xml"));
+        FAIL() << "a NaN vertex was accepted";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("nan-vertex.obj:4"), std::string::npos) << e.what();
+    }
+}
+
+// Shading normals -----------------------------------------------------------------------------
+
+// A Lambertian plane (albedo 0.5) in a constant sky of 1: with the rule of shade_common.h,
+// directions below the geometric surface are dropped (no leak: at most 0.5) and the lobe
+// around a normal leaning 80 degrees keeps at least (1 + cos 80) / 2 of it above the surface
+// (no black fringe: at least 0.5 x 0.58 = 0.29).
+TEST(HardShading, BentNormalsNeitherLeakNorLeaveBlackFringes) {
+    Settings st;
+    st.spp = 32;
+    RenderResult r = render_file("bent-normals.xml", st);
+    expect_bounded(r, 0.29, 0.5, "bent normals");
+}
+
+TEST(HardShading, BackFacingShadingNormalsShadeAsTheirFrontFace) {
+    Settings st;
+    RenderResult up = render_file("upright-normals.xml", st),
+                 down = render_file("flipped-normals.xml", st);
+    ASSERT_EQ(up.film.size(), down.film.size());
+    for (size_t i = 0; i < up.film.size(); ++i)
+        ASSERT_EQ(std::memcmp(&up.film.pixels[i], &down.film.pixels[i], sizeof(FilmPixel)), 0)
+            << "pixel " << i;
+    Scene s = load_scene(hard("upright-normals.xml"));
+    expect_exact(
+        s, up, [](const Ray&) { return std::optional<dvec3>(dvec3(0.5)); }, 0.0, 500);
+}
+
+// BRDF extremes -------------------------------------------------------------------------------
+
+// Spheres of extreme lobes in a white furnace (sky 1): nothing passive reflects more than it
+// receives, and the sky around them is 1.
+TEST(HardBrdf, ExtremeLobesConserveEnergyInAFurnace) {
+    Settings st;
+    st.spp = 32;
+    for (const char* f :
+         {"phong-5e4.xml", "phong-1e6.xml", "blinn-5e4.xml", "blinn-1e6.xml", "rough-ggx-1e-4.xml",
+          "rough-beckmann-1e-4.xml", "roughplastic-1e-4.xml"}) {
+        SCOPED_TRACE(f);
+        expect_bounded(render_file(f, st), 0.0, 1.0, f);
+    }
+}
+
+// Modified Phong (kd 0.2, ks 0.8) reflects at least its diffuse part, 0.2, of the furnace.
+TEST(HardBrdf, HugePhongExponentsKeepTheirDiffusePart) {
+    Settings st;
+    st.spp = 32;
+    for (const char* f : {"phong-5e4.xml", "phong-1e6.xml"}) {
+        SCOPED_TRACE(f);
+        expect_bounded(render_file(f, st), 0.2, 1.0, f);
+    }
+}
+
+// Gold's Schlick F0 is 1 in red: as the exponent grows the Blinn-Phong lobe becomes a mirror
+// that reflects all the red of the sky.
+TEST(HardBrdf, HugeBlinnPhongExponentsApproachTheMirror) {
+    Settings st;
+    st.spp = 32;
+    for (const char* f : {"blinn-5e4.xml", "blinn-1e6.xml"}) {
+        SCOPED_TRACE(f);
+        RenderResult r = render_file(f, st);
+        Scene s = load_scene(hard(f));
+        const int w = r.film.width, h = r.film.height;
+        int tested = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                // Pixels well inside the sphere's outline (G and the normal vary little).
+                Ray c = pixel_probes(s, w, h, x, y)[0];
+                float b = glm::dot(c.o, c.d), q = b * b - (glm::dot(c.o, c.o) - 1.0f);
+                if (q < 0.5f) continue;
+                ++tested;
+                double red = r.film.mean(size_t(y) * w + x).r;
+                EXPECT_NEAR(red, 1.0, 0.02) << "pixel (" << x << ", " << y << ")";
+            }
+        EXPECT_GT(tested, 100);
+    }
+}
+
+// Roughness 1e-4 is the smooth limit for either distribution: the two renders agree.
+TEST(HardBrdf, RoughnessTenThousandthIsTheSameSmoothLimitForGgxAndBeckmann) {
+    Settings a, b;
+    a.spp = b.spp = 32;
+    b.seed = 2;
+    expect_same_image(render_file("rough-ggx-1e-4.xml", a),
+                      render_file("rough-beckmann-1e-4.xml", b), "ggx vs beckmann");
+}
+
+// Over a Lambertian plane (0.5) in a sky of 1, glass of index 1 is invisible: the plane is 0.5
+// and the sky 1 everywhere. Index 1 + 1e-3 is nearly so (2e-3 allowed).
+TEST(HardBrdf, GlassOfIndexOneIsInvisible) {
+    Exact exact = [](const Ray& ray) -> std::optional<dvec3> {
+        if (ray.d.y >= 0) return dvec3(1.0);
+        dvec3 p = dvec3(ray.o) + dvec3(ray.d) * (-double(ray.o.y) / ray.d.y);
+        if (std::fabs(std::fabs(p.x) - 3.0) < 0.01 || std::fabs(std::fabs(p.z) - 3.0) < 0.01)
+            return std::nullopt;  // the plane's edge
+        return dvec3(std::fabs(p.x) < 3.0 && std::fabs(p.z) < 3.0 ? 0.5 : 1.0);
+    };
+    Settings st;
+    st.spp = 64;
+    for (const char* f : {"glass-ior-1.xml", "glass-ior-1.001.xml"}) {
+        SCOPED_TRACE(f);
+        Scene s = load_scene(hard(f));
+        expect_exact(s, render_scene(s, st), exact, std::string(f) == "glass-ior-1.xml" ? 0 : 2e-3,
+                     900);
+    }
+}
+
+// Dielectrics are lossless: in a white furnace every pixel is 1, whether rays refract into a
+// glass sphere or are totally reflected by an air bubble in glass (max_depth unlimited).
+TEST(HardBrdf, GlassAndTotalInternalReflectionConserveEnergy) {
+    Settings st;
+    st.spp = 16;
+    for (const char* f : {"glass-furnace.xml", "glass-tir.xml"}) {
+        SCOPED_TRACE(f);
+        expect_bounded(render_file(f, st), 1.0 - 1e-4, 1.0 + 1e-4, f);
+    }
+}
+
+TEST(HardBrdf, GrazingCameraOverAGlossyPlane) {
+    Settings st;
+    st.spp = 32;
+    RenderResult r = render_file("grazing-glossy.xml", st);
+    expect_bounded(r, 0.0, 1.0, "grazing glossy");
+    // The lower half of the image is the plane: lit, no black pixels (self-intersection).
+    for (int y = r.film.height / 2 + 1; y < r.film.height; ++y)
+        for (int x = 0; x < r.film.width; ++x)
+            EXPECT_GT(channel_mean(r.film.mean(size_t(y) * r.film.width + x)), 0.05)
+                << "pixel (" << x << ", " << y << ")";
+}
+
+// Lights --------------------------------------------------------------------------------------
+
+// The point light lies on the floor: the floor gets no direct light (it sees the light at
+// 90 degrees), the wall albedo / pi x I cos / r^2.
+TEST(HardLights, PointLightOnASurface) {
+    Scene s = load_scene(hard("point-light-on-surface.xml"));
+    ASSERT_EQ(s.point_lights.size(), 1u);
+    const dvec3 lp(s.point_lights[0].position), in(s.point_lights[0].intensity);
+    Settings st;
+    st.spp = 16;
+    RenderResult r = render_scene(s, st);
+    Exact exact = [&](const Ray& ray) -> std::optional<dvec3> {
+        double tf = ray.d.y < 0 ? -double(ray.o.y) / ray.d.y : 1e30;
+        double tw = ray.d.z < 0 ? (-1.0 - ray.o.z) / ray.d.z : 1e30;
+        dvec3 o(ray.o), d(ray.d);
+        if (tf < tw) {
+            dvec3 p = o + d * tf;
+            if (std::fabs(p.x) > 1.99 || p.z > 1.99) return std::nullopt;
+            return dvec3(0.0);
+        }
+        dvec3 p = o + d * tw;
+        if (std::fabs(p.x) > 1.99 || p.y < 0.01 || p.y > 1.99) return std::nullopt;
+        dvec3 l = lp - p;
+        double r2 = glm::dot(l, l), cos = l.z / std::sqrt(r2);
+        return 0.5 / 3.14159265358979 * in * cos / r2;
+    };
+    expect_exact(s, r, exact, 1e-3, 300);
+}
+
+TEST(HardLights, ZeroAreaEmitterIsIgnoredWithAWarning) {
+    Scene s = load_scene(hard("zero-area-emitter.xml"));
+    Settings st;
+    st.spp = 64;
+    testing::internal::CaptureStderr();
+    RenderResult r = render_scene(s, st);
+    std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_NE(err.find("1 emitting triangle(s) of zero area ignored"), std::string::npos) << err;
+    st.seed = 2;
+    expect_same_image(r, render_file("cornell-ref.xml", st), "zero-area emitter");
+}
+
+// Seen from a few radii, a sphere light is a point light of intensity pi r^2 L. The pixel
+// that may see the sphere itself (and the blocks around it) is left out.
+TEST(HardLights, TinyVeryBrightLightIsItsPointLight) {
+    Scene s = load_scene(hard("tiny-light.xml"));
+    ASSERT_EQ(s.spheres.size(), 1u);
+    Settings st;
+    st.spp = 64;
+    RenderResult tiny = render_scene(s, st);
+    st.seed = 2;
+    RenderResult point = render_file("tiny-light-ref.xml", st);
+    Camera c = make_camera(s.camera, tiny.film.width, tiny.film.height);
+    vec3 d = s.spheres[0].center - vec3(c.pos_x, c.pos_y, c.pos_z), fwd(c.fwd_x, c.fwd_y, c.fwd_z);
+    d /= glm::dot(d, fwd);
+    float sx = 0.5f * (1.0f + glm::dot(d, vec3(c.right_x, c.right_y, c.right_z)) /
+                                  glm::dot(vec3(c.right_x, c.right_y, c.right_z),
+                                           vec3(c.right_x, c.right_y, c.right_z)));
+    float ty =
+        0.5f * (1.0f - glm::dot(d, vec3(c.up_x, c.up_y, c.up_z)) /
+                           glm::dot(vec3(c.up_x, c.up_y, c.up_z), vec3(c.up_x, c.up_y, c.up_z)));
+    int px = int(sx * tiny.film.width), py = int(ty * tiny.film.height);
+    expect_same_image(tiny, point, "tiny light vs point light", [&](int x, int y) {
+        return px >= x - 1 && px < x + 5 && py >= y - 1 && py < y + 5;
+    });
+}
+
+// The same seed with and without --clamp: the paths are the same, so per pixel the clamped
+// mean plus the energy the clamp removed is the unclamped mean (channel means).
+TEST(HardLights, TinyVeryBrightLightClampRemovesWhatItReports) {
+    Scene s = load_scene(hard("tiny-light.xml"));
+    Settings st;
+    st.spp = 16;
+    RenderResult full = render_scene(s, st);
+    st.clamp = 1.0f;
+    RenderResult clamped = render_scene(s, st);
+    EXPECT_GT(clamped.film.clamp_report().fraction(), 0.01);
+    for (size_t i = 0; i < full.film.size(); ++i) {
+        const FilmPixel& p = clamped.film.pixels[i];
+        double removed = double(p.clamped) / TIDE_FILM_SUM_SCALE / double(p.count);
+        double a = channel_mean(clamped.film.mean(i)) + removed,
+               b = channel_mean(full.film.mean(i));
+        ASSERT_NEAR(a, b, 1e-4 * b + 1e-5) << "pixel " << i;
+    }
+}
+
+TEST(HardLights, NoLightIsExactlyBlack) {
+    RenderResult r = render_file("no-light.xml", Settings{});
+    for (const FilmPixel& p : r.film.pixels) {
+        ASSERT_EQ(p.sum_r | p.sum_g | p.sum_b | p.sq_r | p.sq_g | p.sq_b, 0);
+        ASSERT_EQ(p.count, 16);
+    }
+}
+
+TEST(HardLights, CameraInsideAClosedObjectSeesNoLight) {
+    RenderResult r = render_file("camera-inside.xml", Settings{});
+    for (const FilmPixel& p : r.film.pixels) {
+        ASSERT_EQ(p.sum_r | p.sum_g | p.sum_b, 0) << "light leaked into the cube";
+        ASSERT_EQ(p.count, 16);
+    }
+}
+}  // namespace
+}  // namespace tide
