@@ -2,6 +2,7 @@
 // triangle with the same watertight test compiled as C++.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <thread>
@@ -204,6 +205,121 @@ TEST_F(BvhDevice, ClosestAndAnyHitMatchBruteForce) {
     EXPECT_LT(hits, static_cast<int>(n_rays));
     EXPECT_GT(occluded, static_cast<int>(n_rays / 10));
     EXPECT_LT(occluded, static_cast<int>(n_rays * 9 / 10));
+}
+
+// Closed meshes probed from inside (issue 8): the cube [-1, 1]^3 as an 8 x 8 grid per face and
+// a subdivided octahedron (vertices on the axes), with rays exactly along the axes, through
+// every vertex and edge midpoint, and in random directions, from the centre, from points on
+// the axes and from random interior points. A watertight traversal lets none escape.
+std::vector<Triangle> closed_cube(int n) {
+    std::vector<Triangle> tris;
+    for (int axis = 0; axis < 3; ++axis)
+        for (int side = -1; side <= 1; side += 2)
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) {
+                    auto p = [&](int a, int b) {
+                        float q[3];
+                        q[axis] = float(side);
+                        q[(axis + 1) % 3] = -1.0f + 2.0f * a / n;
+                        q[(axis + 2) % 3] = -1.0f + 2.0f * b / n;
+                        return vec3(q[0], q[1], q[2]);
+                    };
+                    Vec3 a = p(i, j), b = p(i + 1, j), c = p(i + 1, j + 1), d = p(i, j + 1);
+                    tris.push_back({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z});
+                    tris.push_back({a.x, a.y, a.z, c.x, c.y, c.z, d.x, d.y, d.z});
+                }
+    return tris;
+}
+std::vector<Triangle> closed_octahedron(int levels) {
+    std::vector<std::array<Vec3, 3>> f;
+    const Vec3 ax[6] = {vec3(1, 0, 0),  vec3(-1, 0, 0), vec3(0, 1, 0),
+                        vec3(0, -1, 0), vec3(0, 0, 1),  vec3(0, 0, -1)};
+    for (int x = 0; x < 2; ++x)
+        for (int y = 2; y < 4; ++y)
+            for (int z = 4; z < 6; ++z) f.push_back({ax[x], ax[y], ax[z]});
+    // Midpoints are computed from the sorted pair, so shared edges split at one point.
+    auto mid = [](Vec3 a, Vec3 b) {
+        bool s = a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.z < b.z)));
+        Vec3 p = s ? a : b, q = s ? b : a;
+        return vec3(0.5f * (p.x + q.x), 0.5f * (p.y + q.y), 0.5f * (p.z + q.z));
+    };
+    for (int l = 0; l < levels; ++l) {
+        std::vector<std::array<Vec3, 3>> g;
+        for (const auto& t : f) {
+            Vec3 ab = mid(t[0], t[1]), bc = mid(t[1], t[2]), ca = mid(t[2], t[0]);
+            g.push_back({t[0], ab, ca});
+            g.push_back({ab, t[1], bc});
+            g.push_back({ca, bc, t[2]});
+            g.push_back({ab, bc, ca});
+        }
+        f.swap(g);
+    }
+    std::vector<Triangle> tris;
+    for (const auto& t : f)
+        tris.push_back({t[0].x, t[0].y, t[0].z, t[1].x, t[1].y, t[1].z, t[2].x, t[2].y, t[2].z});
+    return tris;
+}
+
+TEST_F(BvhDevice, ClosedMeshesLetNoRayEscapeFromInside) {
+    const uint32_t n_rays = test::small() ? 4096 : 500000;  // per mesh: 1e6 in all
+    for (int mesh = 0; mesh < 2; ++mesh) {
+        SCOPED_TRACE(mesh == 0 ? "cube" : "octahedron");
+        std::vector<Triangle> tris = mesh == 0 ? closed_cube(8) : closed_octahedron(4);
+        Bvh bvh = build_bvh(tris);
+        // Targets: the axes, every vertex and edge midpoint, then random directions.
+        std::vector<Vec3> targets;
+        for (int k = 0; k < 3; ++k)
+            for (float s : {-1.0f, 1.0f})
+                targets.push_back(vec3(k == 0 ? s : 0.0f, k == 1 ? s : 0.0f, k == 2 ? s : 0.0f));
+        for (const Triangle& t : tris) {
+            targets.push_back(tri_v0(t));
+            targets.push_back(v_scale(v_add(tri_v0(t), tri_v1(t)), 0.5f));
+            targets.push_back(v_scale(v_add(tri_v1(t), tri_v2(t)), 0.5f));
+        }
+        const float inner = mesh == 0 ? 0.9f : 0.5f;  // inside the octahedron: |x|+|y|+|z| < 1
+        std::vector<Vec3> origins = {vec3(0, 0, 0), vec3(0.5f * inner, 0, 0),
+                                     vec3(0, -0.3f * inner, 0), vec3(0, 0, 0.7f * inner)};
+        std::mt19937 rng(2026 + mesh);
+        std::uniform_real_distribution<float> u(-inner / 1.8f, inner / 1.8f);
+        std::normal_distribution<float> g;
+        Rays r;
+        for (uint32_t i = 0; i < n_rays; ++i) {
+            Vec3 o = i < 4 * targets.size() ? origins[i % 4] : vec3(u(rng), u(rng), u(rng));
+            Vec3 d =
+                i < 4 * targets.size() ? v_sub(targets[i / 4], o) : vec3(g(rng), g(rng), g(rng));
+            // Axis rays from axis points stay exact; the others are normalized.
+            if (!(d.x == 0 && d.y == 0) && !(d.y == 0 && d.z == 0) && !(d.x == 0 && d.z == 0))
+                d = v_normalize(d);
+            r.ox.push_back(o.x);
+            r.oy.push_back(o.y);
+            r.oz.push_back(o.z);
+            r.dx.push_back(d.x);
+            r.dy.push_back(d.y);
+            r.dz.push_back(d.z);
+        }
+        PathStateBuffers ps;
+        ps.allocate(ctx_, n_rays);
+        q_.enqueueWriteBuffer(ps.org_x, CL_TRUE, 0, n_rays * 4, r.ox.data());
+        q_.enqueueWriteBuffer(ps.org_y, CL_TRUE, 0, n_rays * 4, r.oy.data());
+        q_.enqueueWriteBuffer(ps.org_z, CL_TRUE, 0, n_rays * 4, r.oz.data());
+        q_.enqueueWriteBuffer(ps.dir_x, CL_TRUE, 0, n_rays * 4, r.dx.data());
+        q_.enqueueWriteBuffer(ps.dir_y, CL_TRUE, 0, n_rays * 4, r.dy.data());
+        q_.enqueueWriteBuffer(ps.dir_z, CL_TRUE, 0, n_rays * 4, r.dz.data());
+        std::vector<uint32_t> depth0(n_rays, 0u);
+        std::vector<float> unbounded(n_rays, TIDE_INF);
+        q_.enqueueWriteBuffer(ps.depth, CL_TRUE, 0, n_rays * 4, depth0.data());
+        q_.enqueueWriteBuffer(ps.tmax, CL_TRUE, 0, n_rays * 4, unbounded.data());
+        run("extend", ps, bvh, n_rays);
+        std::vector<uint32_t> prim = download<uint32_t>(ps.hit_prim, n_rays);
+        std::vector<float> t = download<float>(ps.hit_t, n_rays);
+        int escaped = 0;
+        for (uint32_t i = 0; i < n_rays; ++i)
+            if ((prim[i] == TIDE_NO_HIT || !(t[i] > 0.0f) || t[i] > 4.0f) && ++escaped <= 5)
+                ADD_FAILURE() << "ray " << i << " from (" << r.ox[i] << ", " << r.oy[i] << ", "
+                              << r.oz[i] << ") along (" << r.dx[i] << ", " << r.dy[i] << ", "
+                              << r.dz[i] << ") escaped";
+        EXPECT_EQ(escaped, 0);
+    }
 }
 
 TEST(BvhBuild, EveryTriangleOnceInLeafOrder) {

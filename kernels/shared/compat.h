@@ -9,6 +9,15 @@
 #ifndef TIDE_SHARED_COMPAT_H
 #define TIDE_SHARED_COMPAT_H
 
+// TIDE_NO_CONTRACT, first in a block: no contraction of a * b + c into an FMA in that block.
+#ifdef __OPENCL_C_VERSION__
+#define TIDE_NO_CONTRACT _Pragma("OPENCL FP_CONTRACT OFF")
+#elif defined(__clang__)
+#define TIDE_NO_CONTRACT _Pragma("STDC FP_CONTRACT OFF")
+#else
+#define TIDE_NO_CONTRACT  // GCC contracts only with -mfma, which the host build does not use
+#endif
+
 #ifdef __OPENCL_C_VERSION__
 #define TIDE_FN static inline
 #define TIDE_GLOBAL __global

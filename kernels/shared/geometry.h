@@ -81,6 +81,9 @@ typedef struct {
 } TriHit;
 
 TIDE_FN TriHit watertight_intersect(WatertightRay r, Triangle tri, float tmax) {
+    // No fused multiply-add: an edge shared by two triangles must get exactly opposite edge
+    // functions in both, and fma(a, b, -c d) is not the negation of fma(c, d, -a b).
+    TIDE_NO_CONTRACT
     TriHit h;
     h.t = -1.0f;
     h.b1 = 0.0f;
