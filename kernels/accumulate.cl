@@ -1,7 +1,10 @@
 // accumulate: adds one finished wave into the film. Work-item i owns one pixel and adds that
 // pixel's slots i, i + npix, ... in order, so no two work-items touch one pixel and no atomics
 // are needed; the sums are exact fixed-point integers, so the image does not depend on --paths.
-// NaN/Inf samples are zeroed and counted. Inputs: rad of slots [0, n). Outputs: film, counters.
+// NaN/Inf samples are zeroed and counted; so are the samples a shade kernel ended at a NaN
+// (flag TIDE_PATH_NAN) and, with TIDE_CLAMP, those the firefly clamp cut: one atomic per
+// work-item and counter, only when its count is not zero.
+// Inputs: rad, flags, clamped of slots [0, n). Outputs: film, counters.
 #include "shared/path_state.h"
 #include "shared/scene_types.h"
 
@@ -22,12 +25,17 @@ __kernel void accumulate(TIDE_PS_PARAMS uint n, ulong wave_begin, uint npix,
     if (i >= n || i >= npix) return;
     uint pixel = (uint)((wave_begin + i) % npix);
     FilmPixel fp = film[pixel];
+    uint nan_accumulate = 0u, nan_shade = 0u, clamped = 0u;
     for (uint s = i; s < n; s += npix) {
         float r = ps_rad_r[s], g = ps_rad_g[s], b = ps_rad_b[s];
         if (!is_finite_bits(r) || !is_finite_bits(g) || !is_finite_bits(b)) {
-            atomic_inc(&counters->nan_dropped);
+            ++nan_accumulate;
             r = g = b = 0.0f;
         }
+        nan_shade += (ps_flags[s] & TIDE_PATH_NAN) != 0u;
+#ifdef TIDE_CLAMP
+        clamped += ps_clamped[s] > 0.0f;
+#endif
         r = film_value(r);
         g = film_value(g);
         b = film_value(b);
@@ -41,4 +49,7 @@ __kernel void accumulate(TIDE_PS_PARAMS uint n, ulong wave_begin, uint npix,
         fp.count += 1;
     }
     film[pixel] = fp;
+    if (nan_accumulate) atomic_add(&counters->nan_accumulate, nan_accumulate);
+    if (nan_shade) atomic_add(&counters->nan_shade, nan_shade);
+    if (clamped) atomic_add(&counters->clamped, clamped);
 }

@@ -67,6 +67,9 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
                                       vec3(ps_prev_nx[slot], ps_prev_ny[slot], ps_prev_nz[slot]),
                                       ps_pick_sum[slot]);
     float w_emit = bsdf_mis_weight(no_mis, ps_pdf_prev[slot], pdf_light);
+    // A NaN or Inf in a contribution, the throughput or the direction ends the path here: what
+    // it carried so far is kept, the bad value never leaves this kernel (flag TIDE_PATH_NAN).
+    int nan = 0;
     if (emits) {
         Vec3 c = v_scale(v_mul(tp, le), w_emit);
         float removed = 0.0f;
@@ -74,6 +77,10 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
         int camera = depth == 0u;  // emitters the camera sees directly are never fireflies
         c = v_select(camera, c, clamped);
         removed = camera ? 0.0f : removed;
+        int ok = v_is_finite(c) & is_finite_bits(removed);
+        nan = !ok;
+        c = v_select(ok, c, vec3(0.0f, 0.0f, 0.0f));
+        removed = ok ? removed : 0.0f;
         ps_rad_r[slot] += c.x;
         ps_rad_g[slot] += c.y;
         ps_rad_b[slot] += c.z;
@@ -117,6 +124,9 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
             float k = nee_mis_weight(ls.delta, pdf_l, pdf_b) / pdf_l;
             float removed = 0.0f;
             Vec3 c = clamp_contribution(v_scale(v_mul(v_mul(tp, f), ls.le), k), &removed);
+            int ok = v_is_finite(c) & is_finite_bits(removed) & v_is_finite(ls.target);
+            nan |= !ok;
+            shadow = ok;
             ps_sh_org_x[slot] = org.x;
             ps_sh_org_y[slot] = org.y;
             ps_sh_org_z[slot] = org.z;
@@ -138,8 +148,11 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     Vec3 wi = frame_to_world(frame, s.wi);
     float q = depth + 1u >= rr_depth ? fmin(1.0f, v_max_component(s.weight) * s.eta * s.eta) : 1.0f;
     Vec3 tp_next = v_scale(v_mul(tp, s.weight), 1.0f / q);
-    int alive = bounce && s.lobe != 0u && rb.d < q && v_max_component(tp_next) > 0.0f &&
-                same_side(wi, nf, s.wi.z);
+    int cont = bounce && s.lobe != 0u && rb.d < q;
+    int cont_ok = v_is_finite(tp_next) & v_is_finite(wi) & is_finite_bits(s.pdf);
+    nan |= cont && !cont_ok;
+    int alive =
+        cont && cont_ok && v_max_component(tp_next) > 0.0f && same_side(wi, nf, s.wi.z) && !nan;
     if (alive) {
         // Leave on wi's side; a component-wise select (a whole-struct one stops the vectorizer).
         Vec3 o = v_select(v_dot(wi, nf) < 0.0f, offset_ray_origin(p, v_neg(nf)), org);
@@ -160,5 +173,7 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
         ps_depth[slot] = depth + 1u;
     }
     uint specular = (s.lobe & TIDE_LOBE_DELTA) != 0u ? TIDE_PATH_SPECULAR : 0u;
-    ps_flags[slot] = (alive ? TIDE_PATH_ALIVE | specular : 0u) | (shadow ? TIDE_PATH_SHADOW : 0u);
+    uint nan_flag = nan ? TIDE_PATH_NAN : (prev_flags & TIDE_PATH_NAN);
+    ps_flags[slot] = (alive ? TIDE_PATH_ALIVE | specular : 0u) |
+                     (shadow && !nan ? TIDE_PATH_SHADOW : 0u) | nan_flag;
 }

@@ -106,6 +106,8 @@ class BvhDevice : public ::testing::Test {
             k.setArg(a++, unused);
             k.setArg(a++, unused);
         }
+        cl::Buffer counters = upload(std::vector<Counters>(1, Counters{}));
+        if (std::string(name) == "connect") k.setArg(a++, counters);
         size_t global = (n + 63) / 64 * 64;
         q_.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(64));
         q_.finish();

@@ -14,6 +14,7 @@
 
 #include "error.h"
 #include "render/render.h"
+#include "scene/builtin.h"
 #include "test_util.h"
 
 namespace tide {
@@ -450,6 +451,37 @@ TEST(HardLights, CameraInsideAClosedObjectSeesNoLight) {
         ASSERT_EQ(p.sum_r | p.sum_g | p.sum_b, 0) << "light leaked into the cube";
         ASSERT_EQ(p.count, 16);
     }
+}
+// Counters -----------------------------------------------------------------------------------
+
+// A light of radiance 3e38 (finite, the largest float order): its next-event contributions
+// overflow to Inf in the shade kernel, which ends those paths and counts them there; nothing
+// non-finite reaches connect or accumulate, and the image stays finite.
+TEST(HardCounters, InfinitiesAreCountedInTheStageThatMadeThem) {
+    Scene s = make_cornell_box();
+    for (SceneMaterial& m : s.materials)
+        if (m.emission != vec3(0.0f)) m.emission = vec3(3e38f);
+    RenderOptions o;
+    o.width = o.height = 16;
+    o.spp = 4;
+    RenderResult r = render(s, test::device(), o);
+    EXPECT_GT(r.drops.nan_shade, 0u);
+    EXPECT_EQ(r.drops.nan_connect, 0u);
+    EXPECT_EQ(r.drops.nan_accumulate, 0u);
+    EXPECT_EQ(r.nan_dropped, r.drops.nan_shade);
+    EXPECT_LE(r.drops.nan_shade, r.samples);
+    for (float v : r.film.rgb()) ASSERT_TRUE(std::isfinite(v));
+}
+
+TEST(HardCounters, ClampedSamplesAreCountedOnlyWithAClamp) {
+    Scene s = load_scene(hard("tiny-light.xml"));
+    Settings st;
+    st.spp = 4;
+    EXPECT_EQ(render_scene(s, st).drops.clamped, 0u);
+    st.clamp = 1.0f;
+    RenderResult r = render_scene(s, st);
+    EXPECT_GT(r.drops.clamped, r.samples / 100);
+    EXPECT_LE(r.drops.clamped, r.samples);
 }
 }  // namespace
 }  // namespace tide

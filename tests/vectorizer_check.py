@@ -38,8 +38,9 @@ LOBES = ("mixed-lobe sampling selects whole structs and branches per lobe: 'cont
 EXCEPTIONS = {
     "extend": (ALL, TRAVERSAL),
     "connect": (ALL, TRAVERSAL),
-    "accumulate": (ALL, "the loop over a pixel's samples with the NaN count (atomic_inc): "
-                   "'control flow cannot be substituted for a select'"),
+    "accumulate": (ALL, "the loop over a pixel's samples (a data-dependent trip count) with "
+                   "the NaN and clamp counts: 'could not determine number of loop iterations', "
+                   "'value that could not be identified as reduction is used outside the loop'"),
     "sort_count": (ALL, "serial per block by design (a stable sort without atomics): the "
                    "histogram update through computed addresses, 'unsafe dependent memory "
                    "operations'"),

@@ -105,9 +105,12 @@ int run_render(const RenderArgs& a) {
         if (std::isfinite(o.integrator.clamp))
             std::printf("firefly clamp %g removed %.4g (%.3g%% of the energy)\n",
                         o.integrator.clamp, cr.removed, 100.0 * cr.fraction());
+        std::printf(
+            "dropped for NaN/Inf: shade %u, connect %u, accumulate %u; clamped %u samples\n",
+            r.drops.nan_shade, r.drops.nan_connect, r.drops.nan_accumulate, r.drops.clamped);
         if (r.nan_dropped)
-            std::printf("warning: %u samples were NaN or Inf and were counted as black\n",
-                        r.nan_dropped);
+            std::printf("warning: %llu samples met a NaN or Inf; their bad part counts as black\n",
+                        static_cast<unsigned long long>(r.nan_dropped));
     }
     Metadata md = {
         {"tide:scene", a.scene},
@@ -118,6 +121,10 @@ int run_render(const RenderArgs& a) {
         {"tide:device", device.name + " (" + device.platform_name + ")"},
         {"tide:version", TIDE_VERSION},
         {"tide:nan_dropped", std::to_string(r.nan_dropped)},
+        {"tide:nan_shade", std::to_string(r.drops.nan_shade)},
+        {"tide:nan_connect", std::to_string(r.drops.nan_connect)},
+        {"tide:nan_accumulate", std::to_string(r.drops.nan_accumulate)},
+        {"tide:clamped_samples", std::to_string(r.drops.clamped)},
         {"tide:clamp", a.clamp},
         {"tide:clamp_removed_fraction", std::to_string(r.film.clamp_report().fraction())},
         {"tide:estimator", a.estimator == Estimator::Mis   ? "mis"

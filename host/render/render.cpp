@@ -52,7 +52,8 @@ RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOp
     r.film = wf.read_film();
     r.seconds = std::chrono::duration<double>(clock::now() - t1).count();
     r.samples = done;
-    r.nan_dropped = wf.nan_dropped();
+    r.drops = wf.drop_counts();
+    r.nan_dropped = r.drops.nan_total();
     r.stats = wf.stats();
     return r;
 }

@@ -27,7 +27,8 @@ struct RenderResult {
     double seconds = 0.0;        // waves only (no compile, no upload)
     double setup_seconds = 0.0;  // BVH build, program build, upload
     uint64_t samples = 0;
-    uint32_t nan_dropped = 0;
+    uint64_t nan_dropped = 0;  // drops.nan_total(): samples dropped for NaN/Inf by any stage
+    DropCounts drops;
     size_t paths = 0;  // pool used: --paths or the memory-sized default, at most the samples
     size_t bytes_per_path = 0;
     SortMode sort = SortMode::None;  // the sort used (--sort auto resolved)

@@ -292,7 +292,7 @@ void Wavefront::shade_type(Stage s, const ShadeRange& r) {
 }
 
 Counters Wavefront::compact(uint32_t n) {
-    static const cl_uint zero[2] = {0, 0};  // reset the queue counts, keep nan_dropped
+    static const cl_uint zero[2] = {0, 0};  // reset the queue counts, keep the cumulative ones
     queue_.enqueueWriteBuffer(counters_, CL_FALSE, 0, sizeof zero, zero);
     cl::Kernel& k = kernel(Stage::Compact);
     cl_uint a = PathStateBuffers::field_count();
@@ -316,6 +316,7 @@ void Wavefront::connect(uint32_t n) {
     k.setArg(a++, scene_.nodes);
     k.setArg(a++, scene_.tris);
     k.setArg(a++, scene_.prim_info);
+    k.setArg(a++, counters_);
     launch(Stage::Connect, n);
 }
 
@@ -360,9 +361,9 @@ Film Wavefront::read_film() {
     return f;
 }
 
-uint32_t Wavefront::nan_dropped() {
+DropCounts Wavefront::drop_counts() {
     Counters c{};
     queue_.enqueueReadBuffer(counters_, CL_TRUE, 0, sizeof(Counters), &c);
-    return c.nan_dropped;
+    return {c.nan_shade, c.nan_connect, c.nan_accumulate, c.clamped};
 }
 }  // namespace tide

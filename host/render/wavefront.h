@@ -47,6 +47,15 @@ constexpr uint32_t kMaxContributionLights = 64;
 
 // Per-stage totals, by bounce. Seconds come from OpenCL profiling events (only when
 // profiling is on); items are the queue lengths launched (rays, paths).
+// Per-stage drop counters of a render (kernels/shared/scene_types.h, Counters): samples
+// whose NaN or Inf was caught in the shade kernels, in connect and in accumulate (each counted
+// once, by the stage that produced it), and samples the firefly clamp cut.
+struct DropCounts {
+    uint32_t nan_shade = 0, nan_connect = 0, nan_accumulate = 0;
+    uint32_t clamped = 0;
+    uint64_t nan_total() const { return uint64_t(nan_shade) + nan_connect + nan_accumulate; }
+};
+
 struct StageStats {
     struct Row {
         std::array<double, kStageCount> seconds{};
@@ -75,7 +84,7 @@ class Wavefront {
     void run_wave(uint64_t begin, uint32_t n);
 
     Film read_film();
-    uint32_t nan_dropped();  // samples zeroed for NaN/Inf so far
+    DropCounts drop_counts();  // dropped for NaN/Inf per stage and clamped, so far
     const StageStats& stats() const { return stats_; }
 
   private:

@@ -17,7 +17,7 @@ static_assert(sizeof(BvhNode) == 64, "BvhNode layout differs between C++ and Ope
 static_assert(sizeof(Camera) == 96, "Camera layout differs between C++ and OpenCL");
 static_assert(sizeof(LightInfo) == 64, "LightInfo layout differs between C++ and OpenCL");
 static_assert(sizeof(FilmPixel) == 64, "FilmPixel layout differs between C++ and OpenCL");
-static_assert(sizeof(Counters) == 16, "Counters layout differs between C++ and OpenCL");
+static_assert(sizeof(Counters) == 32, "Counters layout differs between C++ and OpenCL");
 
 // What the kernels are built for (DESIGN.md: model only what a scene needs).
 struct SceneFeatures {

@@ -61,6 +61,7 @@
 #define TIDE_PATH_ALIVE 1u     // set by shade: continue with the ray in org/dir
 #define TIDE_PATH_SHADOW 2u    // set by shade: trace the shadow ray in sh_*
 #define TIDE_PATH_SPECULAR 4u  // set by shade: the continuation came from a delta lobe (no MIS)
+#define TIDE_PATH_NAN 8u       // set by shade, kept to the end: a NaN/Inf ended the path there
 
 #ifdef __OPENCL_C_VERSION__
 #define TIDE_PS_PARAM(type, name, doc) __global type *restrict ps_##name,

@@ -120,11 +120,17 @@ typedef struct {
     long clamped;              // energy removed by the firefly clamp (channel mean) x SUM_SCALE
 } FilmPixel;
 
-// Queue counters, read by the host once per bounce. The first two are reset every bounce.
+// Queue counters, read by the host once per bounce. The first two are reset every bounce; the
+// others are cumulative over the render: what each stage dropped for NaN or Inf, counted in the
+// stage that produced it, and the samples the firefly clamp cut. 32 bytes.
 typedef struct {
-    uint next_count;    // paths pushed to the next extension queue
-    uint shadow_count;  // shadow rays pushed to the shadow queue
-    uint nan_dropped;   // samples whose radiance was NaN or Inf (zeroed; cumulative)
-    uint pad;
+    uint next_count;      // paths pushed to the next extension queue
+    uint shadow_count;    // shadow rays pushed to the shadow queue
+    uint nan_accumulate;  // samples whose radiance reached accumulate as NaN or Inf (zeroed)
+    uint nan_shade;       // samples a shade kernel ended at a NaN or Inf contribution,
+                          // throughput or direction (flag TIDE_PATH_NAN, counted by accumulate)
+    uint nan_connect;     // shadow contributions connect dropped: adding them gave NaN or Inf
+    uint clamped;         // samples the firefly clamp cut (built with TIDE_CLAMP only)
+    uint pad0, pad1;
 } Counters;
 #endif

@@ -50,6 +50,15 @@ TIDE_FN float v_length2(Vec3 a) {
 TIDE_FN Vec3 v_normalize(Vec3 a) {
     return v_scale(a, fast_rsqrt(v_dot(a, a)));
 }
+// All components finite: one test of their sum, which is NaN or Inf when any component is
+// (or when it overflows, also a bad value). Compares, not is_finite_bits: bit tests of the
+// components, or of their sum, get packed into vector-typed IR by the SLP pass, which stops
+// PoCL's work-item vectorizer in the shade kernels. The kernels are built without
+// -cl-fast-relaxed-math (finite-math-only would fold these compares to true).
+TIDE_FN int v_is_finite(Vec3 a) {
+    float s = a.x + a.y + a.z;
+    return s < TIDE_INF && s > -TIDE_INF;
+}
 TIDE_FN float v_max_component(Vec3 a) {
     return fmax(a.x, fmax(a.y, a.z));
 }
