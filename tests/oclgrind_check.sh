@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Memory safety under Oclgrind (an OpenCL device simulator with data-race, uninitialized-value
-# and API checks): a tiny render and the BVH test's kernels. Oclgrind is also a second OpenCL
+# and API checks): tiny renders (the built-in scenes, scenes/ and every hard case of
+# scenes/hard/) and the BVH test's kernels. Oclgrind is also a second OpenCL
 # implementation, so code that works only on PoCL fails here. Any report fails the test.
 # Usage: oclgrind_check.sh oclgrind tide tide_tests workdir
 set -u
@@ -50,5 +51,16 @@ run textured "$tide" render "$scenes/textured.xml" --width 8 --height 8 --spp 1 
     --out "$work/textured.exr"
 run env-lit "$tide" render "$scenes/env-lit.xml" --width 8 --height 8 --spp 1 --quiet \
     --out "$work/env-lit.exr"
+# Every hard case of scenes/hard/ (issue 8), tiny: 4 x 4 pixels, 2 samples, depth 4, and a pool
+# of 16 paths (--paths: the default pool makes Oclgrind interpret thousands of idle
+# work-items per launch). About 1 s each; the tiny light again with the firefly clamp.
+for scene in "$scenes"/hard/*.xml; do
+    name=$(basename "$scene" .xml)
+    [[ $name == nan-vertex ]] && continue  # rejected at load (tests/hard_test.cpp)
+    run "hard-$name" "$tide" render "$scene" --width 4 --height 4 --spp 2 --max-depth 4 \
+        --paths 16 --quiet --out "$work/hard-$name.exr"
+done
+run hard-tiny-light-clamp "$tide" render "$scenes/hard/tiny-light.xml" --width 4 --height 4 \
+    --spp 2 --max-depth 4 --paths 16 --clamp 1 --quiet --out "$work/hard-tiny-light-clamp.exr"
 TIDE_TEST_SMALL=1 run bvh "$tests" --gtest_filter='BvhDevice.*'
 exit $fail
