@@ -263,7 +263,9 @@ std::vector<Triangle> closed_octahedron(int levels) {
 }
 
 TEST_F(BvhDevice, ClosedMeshesLetNoRayEscapeFromInside) {
-    const uint32_t n_rays = test::small() ? 4096 : 500000;  // per mesh: 1e6 in all
+    // Per mesh: 1e6 in all; under Oclgrind (small) the first 256, along the axes and through
+    // the first vertices and edges.
+    const uint32_t n_rays = test::small() ? 256 : 500000;
     for (int mesh = 0; mesh < 2; ++mesh) {
         SCOPED_TRACE(mesh == 0 ? "cube" : "octahedron");
         std::vector<Triangle> tris = mesh == 0 ? closed_cube(8) : closed_octahedron(4);
