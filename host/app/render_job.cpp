@@ -91,9 +91,11 @@ void print_summary(const RenderOptions& o, const RenderResult& r, const DeviceIn
     if (std::isfinite(o.integrator.clamp))
         std::printf("firefly clamp %g removed %.4g (%.3g%% of the energy)\n", o.integrator.clamp,
                     cr.removed, 100.0 * cr.fraction());
+    std::printf("dropped for NaN/Inf: shade %u, connect %u, accumulate %u; clamped %u samples\n",
+                r.drops.nan_shade, r.drops.nan_connect, r.drops.nan_accumulate, r.drops.clamped);
     if (r.nan_dropped)
-        std::printf("warning: %u samples were NaN or Inf and were counted as black\n",
-                    r.nan_dropped);
+        std::printf("warning: %llu samples met a NaN or Inf; their bad part counts as black\n",
+                    static_cast<unsigned long long>(r.nan_dropped));
 }
 }  // namespace
 
@@ -113,7 +115,7 @@ JobResult render_to_files(const RenderArgs& a, const DeviceInfo& device,
     Film base;  // --resume: the samples already done
     if (!a.resume.empty()) base = resume_from(a.resume, identity, o, npix);
 
-    auto metadata = [&](const Film& film, uint64_t done, double seconds, uint32_t nan) {
+    auto metadata = [&](const Film& film, uint64_t done, double seconds, const DropCounts& drops) {
         Metadata md = identity;
         md.insert(md.end(),
                   {{"tide:scene", a.scene},
@@ -126,7 +128,11 @@ JobResult render_to_files(const RenderArgs& a, const DeviceInfo& device,
                    {"tide:render_time", std::to_string(seconds)},
                    {"tide:device", device.name + " (" + device.platform_name + ")"},
                    {"tide:version", TIDE_VERSION},
-                   {"tide:nan_dropped", std::to_string(nan)},
+                   {"tide:nan_dropped", std::to_string(drops.nan_total())},
+                   {"tide:nan_shade", std::to_string(drops.nan_shade)},
+                   {"tide:nan_connect", std::to_string(drops.nan_connect)},
+                   {"tide:nan_accumulate", std::to_string(drops.nan_accumulate)},
+                   {"tide:clamped_samples", std::to_string(drops.clamped)},
                    {"tide:clamp_removed_fraction", std::to_string(film.clamp_report().fraction())},
                    {"Software", std::string("tide ") + TIDE_VERSION}});
         return md;
@@ -138,7 +144,7 @@ JobResult render_to_files(const RenderArgs& a, const DeviceInfo& device,
     if (o.checkpoint_seconds > 0.0)
         o.checkpoint = [&](const Film& film, uint64_t done) {
             Film f = with_base(film);
-            Metadata md = metadata(f, done, 0.0, 0);
+            Metadata md = metadata(f, done, 0.0, DropCounts{});
             for (const std::string& path : a.outputs) write_image(path, f, md);
             if (!a.quiet)
                 std::printf("checkpoint: %llu of %llu samples\n",
@@ -171,7 +177,7 @@ JobResult render_to_files(const RenderArgs& a, const DeviceInfo& device,
     if (tty) std::fprintf(stderr, "\n");
     Film film = with_base(r.film);
     if (!a.quiet) print_summary(o, r, device, film);
-    Metadata md = metadata(film, r.linear_done, r.seconds, r.nan_dropped);
+    Metadata md = metadata(film, r.linear_done, r.seconds, r.drops);
     JobResult j;
     for (const std::string& path : a.outputs) {
         write_image(path, film, md);

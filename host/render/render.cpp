@@ -64,7 +64,8 @@ RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOp
     r.first_linear = begin;
     r.linear_done = done;
     r.complete = done == total;
-    r.nan_dropped = wf.nan_dropped();
+    r.drops = wf.drop_counts();
+    r.nan_dropped = r.drops.nan_total();
     r.stats = wf.stats();
     return r;
 }

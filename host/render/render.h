@@ -41,12 +41,13 @@ struct RenderResult {
     uint64_t first_linear = 0;   // the range's first linear sample index, sample * pixels
     uint64_t linear_done = 0;    // linear samples of the range done, skip included
     bool complete = false;       // the whole range is done (no time limit or stop hit)
-    uint32_t nan_dropped = 0;
+    uint64_t nan_dropped = 0;    // drops.nan_total(): samples dropped for NaN/Inf by any stage
+    DropCounts drops;
     size_t paths = 0;  // pool used: --paths or the memory-sized default, at most the samples
     size_t bytes_per_path = 0;
     uint64_t scene_bytes = 0, film_bytes = 0;  // device memory beside the pool
-    SortMode sort = SortMode::None;  // the sort used (--sort auto resolved)
-    BuildReport build;               // program build time, kernel cache hit
+    SortMode sort = SortMode::None;            // the sort used (--sort auto resolved)
+    BuildReport build;                         // program build time, kernel cache hit
     std::string device;
     StageStats stats;
 };

@@ -11,6 +11,15 @@
 #ifndef TIDE_SHARED_COMPAT_H
 #define TIDE_SHARED_COMPAT_H
 
+// TIDE_NO_CONTRACT, first in a block: no contraction of a * b + c into an FMA in that block.
+#ifdef __OPENCL_C_VERSION__
+#define TIDE_NO_CONTRACT _Pragma("OPENCL FP_CONTRACT OFF")
+#elif defined(__clang__)
+#define TIDE_NO_CONTRACT _Pragma("STDC FP_CONTRACT OFF")
+#else
+#define TIDE_NO_CONTRACT  // GCC contracts only with -mfma, which the host build does not use
+#endif
+
 #ifdef __OPENCL_C_VERSION__
 // Always inlined: PoCL vectorizes a work-item loop only when no call is left in it, and LLVM's
 // inliner gives up on the larger BRDF functions (measured: the Phong, plastic and rough plastic
