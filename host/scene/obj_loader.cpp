@@ -134,20 +134,27 @@ void check_regular_files(const std::string& path) {
 void check_numbers(const std::string& path) {
     std::ifstream f(path);
     int line_no = 0;
+    size_t seen_v = 0, seen_vn = 0, seen_vt = 0;
     for (std::string line; std::getline(f, line);) {
         ++line_no;
         std::istringstream in(line);
         std::string key, tok;
         in >> key;
-        if (key != "v" && key != "vn" && key != "vt") continue;
+        size_t* seen = key == "v"    ? &seen_v
+                       : key == "vn" ? &seen_vn
+                       : key == "vt" ? &seen_vt
+                                     : nullptr;
+        if (!seen) continue;
+        ++*seen;
+        const char* what = key == "v" ? "vertex" : key == "vn" ? "normal" : "texture coordinate";
         while (in >> tok && tok[0] != '#') {
             char* end = nullptr;
             double x = std::strtod(tok.c_str(), &end);
             if (end == tok.c_str() || *end != '\0')
                 throw Error(where(path, line_no) + ": '" + tok + "' is not a number");
             if (!std::isfinite(x) || std::fabs(x) > 3.4028234663852886e38)
-                throw Error(where(path, line_no) + ": " + key + " coordinate '" + tok +
-                            "' is not finite");
+                throw Error(where(path, line_no) + ": " + what + " " + std::to_string(*seen) +
+                            " is not finite ('" + tok + "')");
         }
     }
 }
