@@ -36,6 +36,7 @@ cp "$src"/scenes/*.ply "$src"/tests/fuzz/seeds/*.ply "$work/ply/"
 mkdir -p "$work/tmp"
 export TMPDIR=$work/tmp
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$src/tests/fuzz/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 fail=0
 for reader in xml obj ply; do
