@@ -67,6 +67,9 @@ ClTracer::ClTracer(const DeviceInfo& device, const DeviceScene& scene, size_t ca
     connect_.setArg(a + 2, scene_.nodes);
     connect_.setArg(a + 3, scene_.tris);
     connect_.setArg(a + 4, scene_.prim_info);
+    Counters zero{};  // connect counts overflowing sums (none here)
+    drops_ = cl::Buffer(context_, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, sizeof zero, &zero);
+    connect_.setArg(a + 5, drops_);
     counters_.setArg(a + 2, scene_.nodes);
     counters_.setArg(a + 3, scene_.tris);
     counters_.setArg(a + 4, scene_.prim_info);

@@ -39,7 +39,7 @@ class ClTracer {
     cl::CommandQueue queue_;
     cl::Kernel extend_, connect_, counters_;
     SceneBuffers scene_;
-    cl::Buffer tri_normals_, tri_uvs_, slots_, visits_, tests_;
+    cl::Buffer tri_normals_, tri_uvs_, slots_, visits_, tests_, drops_;
     PathStateBuffers state_;
     size_t capacity_;
     BuildReport build_, counters_build_;

@@ -122,6 +122,11 @@ cl::Program build_program_source(const cl::Context& context, const cl::Device& d
                                  BuildReport* report) {
     auto t0 = std::chrono::steady_clock::now();
     std::string opts = "-cl-std=CL1.2 " + options;
+    // Oclgrind (the memory-safety check) cannot run what inlining leaves behind
+    // (kernels/shared/compat.h); its kernels are the same code without inlining.
+    const std::string platform =
+        cl::Platform(device.getInfo<CL_DEVICE_PLATFORM>()).getInfo<CL_PLATFORM_NAME>();
+    if (platform.find("Oclgrind") != std::string::npos) opts += " -DTIDE_NO_INLINE";
     const bool cached = !kernel_cache_dir().empty();
     const std::string path = cached ? kernel_cache_path(device, source, opts) : "";
     cl::Program program = cached ? load_cached(context, device, path, opts) : cl::Program();

@@ -24,7 +24,14 @@
 // Always inlined: PoCL vectorizes a work-item loop only when no call is left in it, and LLVM's
 // inliner gives up on the larger BRDF functions (measured: the Phong, plastic and rough plastic
 // shade kernels vectorized x8 only with this).
+// Oclgrind 21.10 cannot run the llvm.experimental.noalias.scope.decl calls that inlining leaves
+// in these kernels (measured: shade_lambert fails to load), so the host builds for it with
+// TIDE_NO_INLINE: the same code as calls, which it checks the same way.
+#ifdef TIDE_NO_INLINE
+#define TIDE_FN static inline __attribute__((noinline))
+#else
 #define TIDE_FN static inline __attribute__((always_inline))
+#endif
 #define TIDE_GLOBAL __global
 #define fast_sqrt native_sqrt
 #define fast_rsqrt native_rsqrt
