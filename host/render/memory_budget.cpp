@@ -14,10 +14,6 @@ template <typename T>
 uint64_t bytes(const std::vector<T>& v) {
     return static_cast<uint64_t>(v.size()) * sizeof(T);
 }
-
-std::string mib(uint64_t b) {
-    return format_bytes(b);
-}
 }  // namespace
 
 std::string format_bytes(uint64_t b) {
@@ -48,18 +44,20 @@ size_t paths_for_budget(const DeviceScene& scene, const Camera& camera, const Re
                            static_cast<uint64_t>(camera.width) * camera.height * sizeof(FilmPixel);
     const uint64_t budget = o.memory_budget;
     const uint64_t fit = budget > fixed ? (budget - fixed) / per_path : 0;
-    std::string sizes = "scene " + mib(scene_bytes(scene)) + " + film " +
-                        mib(fixed - scene_bytes(scene)) + " + " + std::to_string(per_path) +
-                        " bytes per path";
+    std::string sizes = "scene " + format_bytes(scene_bytes(scene)) + " + film " +
+                        format_bytes(fixed - scene_bytes(scene)) + " + " +
+                        std::to_string(per_path) + " bytes per path";
     if (budget > device.global_mem)
-        throw Error("--memory " + mib(budget) + " exceeds the device's " + mib(device.global_mem));
+        throw Error("--memory " + format_bytes(budget) + " exceeds the device's " +
+                    format_bytes(device.global_mem));
     if (fit < kMinPaths)
-        throw Error("--memory " + mib(budget) + " is too small: " + sizes + " x at least " +
-                    std::to_string(kMinPaths) + " paths needs " +
-                    mib(fixed + kMinPaths * per_path));
+        throw Error("--memory " + format_bytes(budget) + " is too small: " + sizes +
+                    " x at least " + std::to_string(kMinPaths) + " paths needs " +
+                    format_bytes(fixed + kMinPaths * per_path));
     if (o.paths > fit)
-        throw Error("--paths " + std::to_string(o.paths) + " does not fit --memory " + mib(budget) +
-                    ": " + sizes + " leaves room for " + std::to_string(fit) + " paths");
+        throw Error("--paths " + std::to_string(o.paths) + " does not fit --memory " +
+                    format_bytes(budget) + ": " + sizes + " leaves room for " +
+                    std::to_string(fit) + " paths");
     // At most 1M paths, as Wavefront's default pool (kDefaultMaxPaths in wavefront.cpp).
     return o.paths ? o.paths : static_cast<size_t>(std::min<uint64_t>(fit, 1u << 20));
 }

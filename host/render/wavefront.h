@@ -88,7 +88,6 @@ class Wavefront {
     // slot indices.
     static size_t bytes_per_path(uint32_t groups, SortMode sort);
     size_t bytes_per_path() const { return bytes_per_path(state_.groups, sort_); }
-    uint32_t path_groups() const { return state_.groups; }
 
     // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film.
     void run_wave(uint64_t begin, uint32_t n);
