@@ -9,14 +9,14 @@
 #include "shared/scene_types.h"
 
 // Fixed-point value of one sample (already finite, >= 0 and clamped).
-long fixed_sum(float v) {
+long fixed_sum(real v) {
     return convert_long_rte(v * TIDE_FILM_SUM_SCALE);
 }
-long fixed_sq(float v) {
+long fixed_sq(real v) {
     return convert_long_rte(v * v * TIDE_FILM_SQ_SCALE);
 }
-float film_value(float v) {
-    return clamp(v, 0.0f, TIDE_FILM_MAX_VALUE);
+real film_value(real v) {
+    return clamp(v, RL(0.0), TIDE_FILM_MAX_VALUE);
 }
 
 __kernel void accumulate(TIDE_PS_PARAMS uint n, ulong wave_begin, uint npix,
@@ -27,14 +27,14 @@ __kernel void accumulate(TIDE_PS_PARAMS uint n, ulong wave_begin, uint npix,
     FilmPixel fp = film[pixel];
     uint nan_accumulate = 0u, nan_shade = 0u, clamped = 0u;
     for (uint s = i; s < n; s += npix) {
-        float r = ps_rad_r[s], g = ps_rad_g[s], b = ps_rad_b[s];
+        real r = ps_rad_r[s], g = ps_rad_g[s], b = ps_rad_b[s];
         if (!is_finite_bits(r) || !is_finite_bits(g) || !is_finite_bits(b)) {
             ++nan_accumulate;
-            r = g = b = 0.0f;
+            r = g = b = RL(0.0);
         }
         nan_shade += (ps_flags[s] & TIDE_PATH_NAN) != 0u;
 #ifdef TIDE_CLAMP
-        clamped += ps_clamped[s] > 0.0f;
+        clamped += ps_clamped[s] > RL(0.0);
 #endif
         r = film_value(r);
         g = film_value(g);

@@ -17,7 +17,7 @@ __kernel void connect(TIDE_PS_PARAMS __global const uint* restrict queue, uint n
     uint slot = queue[i];
     Vec3 org = vec3(ps_sh_org_x[slot], ps_sh_org_y[slot], ps_sh_org_z[slot]);
     Vec3 dir = vec3(ps_sh_dir_x[slot], ps_sh_dir_y[slot], ps_sh_dir_z[slot]);
-    Hit h = bvh_trace(nodes, tris, prim_info, org, dir, 1.0f, 1);
+    Hit h = bvh_trace(nodes, tris, prim_info, org, dir, RL(1.0), 1);
     if (h.prim != TIDE_NO_HIT) return;
     Vec3 rad = vec3(ps_rad_r[slot] + ps_sh_r[slot], ps_rad_g[slot] + ps_sh_g[slot],
                     ps_rad_b[slot] + ps_sh_b[slot]);

@@ -20,7 +20,7 @@ __kernel void extend(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
     Vec3 dir = vec3(ps_dir_x[slot], ps_dir_y[slot], ps_dir_z[slot]);
     // Camera rays end at the far clip plane (ps_tmax, written by generate) where it cuts the
     // scene (the FAR_CLIP path-state group); later rays do not.
-    float tmax = TIDE_INF;
+    real tmax = TIDE_INF;
 #if TIDE_PS_HAS(FAR_CLIP)
     tmax = ps_depth[slot] == 0u ? ps_tmax[slot] : TIDE_INF;
 #endif
@@ -28,13 +28,13 @@ __kernel void extend(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
     ps_hit_t[slot] = h.t;
     ps_hit_prim[slot] = h.prim;
     // Misses get defined values too: shade computes on every lane and masks the results.
-    Vec3 p = org, ng = vec3(0.0f, 0.0f, 1.0f), ns = ng;
-    float u = 0.0f, v = 0.0f;
+    Vec3 p = org, ng = vec3(RL(0.0), RL(0.0), RL(1.0)), ns = ng;
+    real u = RL(0.0), v = RL(0.0);
     uint info = 0u;
     if (h.prim != TIDE_NO_HIT) {
         info = prim_info[h.prim];
         Triangle tri = load_triangle(tris, h.prim);
-        float b0 = 1.0f - h.b1 - h.b2;
+        real b0 = RL(1.0) - h.b1 - h.b2;
         p = tri_point(tri, h.b1, h.b2);
         ng = v_normalize(tri_normal(tri));
         ns = ng;
@@ -44,8 +44,8 @@ __kernel void extend(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
         Vec3 n1 = vec3(tri_normals[k + 3u], tri_normals[k + 4u], tri_normals[k + 5u]);
         Vec3 n2 = vec3(tri_normals[k + 6u], tri_normals[k + 7u], tri_normals[k + 8u]);
         Vec3 nsum = v_add(v_scale(n0, b0), v_add(v_scale(n1, h.b1), v_scale(n2, h.b2)));
-        float len2 = v_length2(nsum);
-        ns = len2 > 1e-20f ? v_scale(nsum, fast_rsqrt(len2)) : ng;  // zero: no vertex normals
+        real len2 = v_length2(nsum);
+        ns = len2 > RL(1e-20) ? v_scale(nsum, fast_rsqrt(len2)) : ng;  // zero: no vertex normals
 #endif
 #ifdef TIDE_TEXTURES
         uint j = 6u * h.prim;
@@ -56,7 +56,7 @@ __kernel void extend(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
         if ((info & TIDE_PRIM_SPHERE) != 0u) {
             Vec3 c = sphere_center(tri);
             p = sphere_point(c, tri.v1x, v_add(org, v_scale(dir, h.t)));
-            Vec3 out = v_scale(v_sub(p, c), 1.0f / tri.v1x);
+            Vec3 out = v_scale(v_sub(p, c), RL(1.0) / tri.v1x);
             ng = v_scale(out, tri.v1y);
             ns = ng;
             u = sphere_u(out);

@@ -13,12 +13,13 @@
 // a per-pixel average. Box (Mitsuba's default, radius 1/2 pixel) or, with TIDE_FILTER_GAUSSIAN,
 // a Gaussian of cam.filter_stddev truncated at 4 sigma (Mitsuba's gaussian rfilter), sampled by
 // its inverse CDF per axis.
-TIDE_FN float2 filter_offset(Camera cam, float u1, float u2) {
+TIDE_FN real2 filter_offset(Camera cam, real u1, real u2) {
 #ifdef TIDE_FILTER_GAUSSIAN
-    float sq = cam.filter_stddev * 1.41421356f, e = erf(4.0f / 1.41421356f);
-    return (float2)(sq * erf_inv((2.0f * u1 - 1.0f) * e), sq * erf_inv((2.0f * u2 - 1.0f) * e));
+    real sq = cam.filter_stddev * RL(1.4142135623730951), e = erf(RL(4.0) / RL(1.4142135623730951));
+    return (real2)(sq * erf_inv((RL(2.0) * u1 - RL(1.0)) * e),
+                   sq * erf_inv((RL(2.0) * u2 - RL(1.0)) * e));
 #else
-    return (float2)(u1 - 0.5f, u2 - 0.5f);
+    return (real2)(u1 - RL(0.5), u2 - RL(0.5));
 #endif
 }
 
@@ -38,17 +39,18 @@ __kernel void generate(TIDE_PS_PARAMS __global uint* restrict queue, uint n, ulo
     uint fx = cam.crop_x + px, fy = cam.crop_y + py;
     uint film_pixel = fy * cam.film_width + fx;
     Rand4 r = rand4(seed, film_pixel, sample, 0u, TIDE_RNG_CAMERA);
-    float2 off = filter_offset(cam, r.a, r.b);
-    float s = ((float)fx + 0.5f + off.x) / (float)cam.film_width;
-    float t = ((float)fy + 0.5f + off.y) / (float)cam.film_height;
+    real2 off = filter_offset(cam, r.a, r.b);
+    real s = ((real)fx + RL(0.5) + off.x) / (real)cam.film_width;
+    real t = ((real)fy + RL(0.5) + off.y) / (real)cam.film_height;
     Vec3 fwd = vec3(cam.fwd_x, cam.fwd_y, cam.fwd_z);
-    Vec3 d = v_add(fwd, v_scale(vec3(cam.right_x, cam.right_y, cam.right_z), 2.0f * s - 1.0f));
-    d = v_add(d, v_scale(vec3(cam.up_x, cam.up_y, cam.up_z), 1.0f - 2.0f * t));
+    Vec3 d =
+        v_add(fwd, v_scale(vec3(cam.right_x, cam.right_y, cam.right_z), RL(2.0) * s - RL(1.0)));
+    d = v_add(d, v_scale(vec3(cam.up_x, cam.up_y, cam.up_z), RL(1.0) - RL(2.0) * t));
     d = v_normalize(d);
     // The clip planes are at fixed depth along the forward axis, so along the ray they are at
     // depth / cos(angle to the axis). The ray starts on the near plane (with near 0 the origin
     // is the camera's bit for bit) and extend stops it at the far plane.
-    float inv_cos = 1.0f / v_dot(d, fwd);
+    real inv_cos = RL(1.0) / v_dot(d, fwd);
     Vec3 org = v_add(vec3(cam.pos_x, cam.pos_y, cam.pos_z), v_scale(d, cam.near_clip * inv_cos));
     ps_pixel[slot] = film_pixel;
     ps_sample[slot] = sample;
@@ -61,25 +63,25 @@ __kernel void generate(TIDE_PS_PARAMS __global uint* restrict queue, uint n, ulo
     ps_dir_y[slot] = d.y;
     ps_dir_z[slot] = d.z;
 #if TIDE_PS_HAS(FAR_CLIP)
-    ps_tmax[slot] = (cam.far_clip - cam.near_clip) * inv_cos;
+    ps_tmax[slot] = ((real)cam.far_clip - cam.near_clip) * inv_cos;
 #endif
-    ps_tp_r[slot] = 1.0f;
-    ps_tp_g[slot] = 1.0f;
-    ps_tp_b[slot] = 1.0f;
-    ps_rad_r[slot] = 0.0f;
-    ps_rad_g[slot] = 0.0f;
-    ps_rad_b[slot] = 0.0f;
+    ps_tp_r[slot] = RL(1.0);
+    ps_tp_g[slot] = RL(1.0);
+    ps_tp_b[slot] = RL(1.0);
+    ps_rad_r[slot] = RL(0.0);
+    ps_rad_g[slot] = RL(0.0);
+    ps_rad_b[slot] = RL(0.0);
 #if TIDE_PS_HAS(MIS)
-    ps_pdf_prev[slot] = 0.0f;
+    ps_pdf_prev[slot] = RL(0.0);
 #endif
 #if TIDE_PS_HAS(PICK)
-    ps_prev_nx[slot] = 0.0f;
-    ps_prev_ny[slot] = 0.0f;
-    ps_prev_nz[slot] = 1.0f;
-    ps_pick_sum[slot] = 0.0f;
+    ps_prev_nx[slot] = RL(0.0);
+    ps_prev_ny[slot] = RL(0.0);
+    ps_prev_nz[slot] = RL(1.0);
+    ps_pick_sum[slot] = RL(0.0);
 #endif
 #if TIDE_PS_HAS(CLAMP)
-    ps_clamped[slot] = 0.0f;
+    ps_clamped[slot] = RL(0.0);
 #endif
     queue[slot] = slot;
 }

@@ -57,10 +57,10 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     // BRDF-sampled hits are weighted against the chance that next-event estimation at the
     // previous vertex (ray origin x) picked the same light and point or direction.
     Vec3 le = soa_vec3(materials, mat_count, TIDE_MAT_EMIT, mi);
-    float cos_emit = -v_dot(ng, dir);
-    float t = ps_hit_t[slot];
-    int emits = hit && cos_emit > 0.0f && v_max_component(le) > 0.0f;
-    float pdf_light = 0.0f;
+    real cos_emit = -v_dot(ng, dir);
+    real t = ps_hit_t[slot];
+    int emits = hit && cos_emit > RL(0.0) && v_max_component(le) > RL(0.0);
+    real pdf_light = RL(0.0);
     uint li_hit = emits ? prim_light[prim] : TIDE_NO_LIGHT;
     Vec3 x = vec3(ps_org_x[slot], ps_org_y[slot], ps_org_z[slot]);
     if (li_hit != TIDE_NO_LIGHT)
@@ -74,8 +74,9 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     }
 #endif
     int no_mis = depth == 0u || (prev_flags & TIDE_PATH_SPECULAR) != 0u;
-    Vec3 prev_n = vec3(0.0f, 0.0f, 1.0f);  // the pick at x depends on these only by contribution
-    float prev_sum = 0.0f, pdf_prev = 0.0f;
+    // The pick at x depends on prev_n and prev_sum only by contribution.
+    Vec3 prev_n = vec3(RL(0.0), RL(0.0), RL(1.0));
+    real prev_sum = RL(0.0), pdf_prev = RL(0.0);
 #if TIDE_PS_HAS(PICK)
     prev_n = vec3(ps_prev_nx[slot], ps_prev_ny[slot], ps_prev_nz[slot]);
     prev_sum = ps_pick_sum[slot];
@@ -85,21 +86,21 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
 #endif
     if (!no_mis && li_hit != TIDE_NO_LIGHT)
         pdf_light *= pick_probability(TIDE_LIGHT_ARGS, li_hit, x, prev_n, prev_sum);
-    float w_emit = bsdf_mis_weight(no_mis, pdf_prev, pdf_light);
+    real w_emit = bsdf_mis_weight(no_mis, pdf_prev, pdf_light);
     // A NaN or Inf in a contribution, the throughput or the direction ends the path here: what
     // it carried so far is kept, the bad value never leaves this kernel (flag TIDE_PATH_NAN).
     int nan = 0;
     if (emits) {
         Vec3 c = v_scale(v_mul(tp, le), w_emit);
-        float removed = 0.0f;
+        real removed = RL(0.0);
         Vec3 clamped = clamp_contribution(c, &removed);
         int camera = depth == 0u;  // emitters the camera sees directly are never fireflies
         c = v_select(camera, c, clamped);
-        removed = camera ? 0.0f : removed;
+        removed = camera ? RL(0.0) : removed;
         int ok = v_is_finite(c) & is_finite_bits(removed);
         nan = !ok;
-        c = v_select(ok, c, vec3(0.0f, 0.0f, 0.0f));
-        removed = ok ? removed : 0.0f;
+        c = v_select(ok, c, vec3(RL(0.0), RL(0.0), RL(0.0)));
+        removed = ok ? removed : RL(0.0);
         ps_rad_r[slot] += c.x;
         ps_rad_g[slot] += c.y;
         ps_rad_b[slot] += c.z;
@@ -125,26 +126,26 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     // Next-event estimation: a light picked by potential contribution (or by the static
     // distribution light_cdf), a point or direction on it.
     int shadow = 0;
-    float pick_sum = 0.0f;
+    real pick_sum = RL(0.0);
 #if TIDE_PS_HAS(NEE)
     int nee = TIDE_ESTIMATOR != TIDE_ESTIMATOR_BSDF;
     if (brdf_has_smooth_lobe(TIDE_SHADE_TYPE) && nee) {
         Rand4 rl = rand4(seed, pixel, sample, depth, TIDE_RNG_LIGHT);
-        float pick = 0.0f;
+        real pick = RL(0.0);
         uint li = pick_light(TIDE_LIGHT_ARGS, org, ns, rl.a, &pick_sum, &pick);
         int picked = li != TIDE_NO_LIGHT;  // none can contribute (light BVH)
         li = picked ? li : 0u;
-        pick = picked ? pick : 0.0f;
+        pick = picked ? pick : RL(0.0);
         LightSample ls = light_sample(light_table, lights, TIDE_TEX_ARGS, li, org, rl.b, rl.c);
         Vec3 wl = frame_to_local(frame, ls.wi);
         Vec3 f = brdf_eval(m, wo, wl);  // includes the cosine at the shading point
-        float pdf_b = brdf_pdf(m, wo, wl);
-        shadow = bounce && lights.count > 0u && ls.valid && pick > 0.0f && wl.z > 0.0f &&
-                 v_max_component(f) > 0.0f && same_side(ls.wi, nf, wl.z);
+        real pdf_b = brdf_pdf(m, wo, wl);
+        shadow = bounce && lights.count > 0u && ls.valid && pick > RL(0.0) && wl.z > RL(0.0) &&
+                 v_max_component(f) > RL(0.0) && same_side(ls.wi, nf, wl.z);
         if (shadow) {
-            float pdf_l = pick * ls.pdf;
-            float k = nee_mis_weight(ls.delta, pdf_l, pdf_b) / pdf_l;
-            float removed = 0.0f;
+            real pdf_l = pick * ls.pdf;
+            real k = nee_mis_weight(ls.delta, pdf_l, pdf_b) / pdf_l;
+            real removed = RL(0.0);
             Vec3 c = clamp_contribution(v_scale(v_mul(v_mul(tp, f), ls.le), k), &removed);
             int ok = v_is_finite(c) & is_finite_bits(removed) & v_is_finite(ls.target);
             nan |= !ok;
@@ -171,16 +172,17 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     Rand4 rb = rand4(seed, pixel, sample, depth, TIDE_RNG_BSDF);
     BrdfSample s = brdf_sample(m, wo, rb.a, rb.b, rb.c);
     Vec3 wi = frame_to_world(frame, s.wi);
-    float q = depth + 1u >= rr_depth ? fmin(1.0f, v_max_component(s.weight) * s.eta * s.eta) : 1.0f;
-    Vec3 tp_next = v_scale(v_mul(tp, s.weight), 1.0f / q);
+    real q =
+        depth + 1u >= rr_depth ? fmin(RL(1.0), v_max_component(s.weight) * s.eta * s.eta) : RL(1.0);
+    Vec3 tp_next = v_scale(v_mul(tp, s.weight), RL(1.0) / q);
     int cont = bounce && s.lobe != 0u && rb.d < q;
     int cont_ok = v_is_finite(tp_next) & v_is_finite(wi) & is_finite_bits(s.pdf);
     nan |= cont && !cont_ok;
     int alive =
-        cont && cont_ok && v_max_component(tp_next) > 0.0f && same_side(wi, nf, s.wi.z) && !nan;
+        cont && cont_ok && v_max_component(tp_next) > RL(0.0) && same_side(wi, nf, s.wi.z) && !nan;
     if (alive) {
         // Leave on wi's side; a component-wise select (a whole-struct one stops the vectorizer).
-        Vec3 o = v_select(v_dot(wi, nf) < 0.0f, offset_ray_origin(p, v_neg(nf)), org);
+        Vec3 o = v_select(v_dot(wi, nf) < RL(0.0), offset_ray_origin(p, v_neg(nf)), org);
         ps_org_x[slot] = o.x;
         ps_org_y[slot] = o.y;
         ps_org_z[slot] = o.z;

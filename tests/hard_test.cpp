@@ -6,11 +6,14 @@
 // or pixels and channels, never looser than 3 s.e.). Every block or pixel must pass.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "error.h"
 #include "render/render.h"
@@ -36,6 +39,8 @@ struct Settings {
     uint32_t spp = 16, seed = 1;
     uint32_t max_depth = 0;  // 0: the scene's, else 16
     float clamp = INFINITY;
+    int size = 0;  // width and height; 0: the scene's
+    Precision precision = Precision::Float;
 };
 
 RenderResult render_scene(const Scene& s, const Settings& st) {
@@ -44,6 +49,8 @@ RenderResult render_scene(const Scene& s, const Settings& st) {
     o.integrator.seed = st.seed;
     o.integrator.max_depth = st.max_depth ? st.max_depth : (s.max_depth ? s.max_depth : 16);
     o.integrator.clamp = st.clamp;
+    o.integrator.precision = st.precision;
+    o.width = o.height = st.size;
     RenderResult r = render(s, test::device(), o);
     expect_clean(r);
     return r;
@@ -482,6 +489,66 @@ TEST(HardCounters, ClampedSamplesAreCountedOnlyWithAClamp) {
     RenderResult r = render_scene(s, st);
     EXPECT_GT(r.drops.clamped, r.samples / 100);
     EXPECT_LE(r.drops.clamped, r.samples);
+}
+
+// Precision ----------------------------------------------------------------------------------
+
+// The hard cases a test renders: every scene of scenes/hard/ but the include of the Cornell
+// variants and the NaN vertex (rejected at load), and the tiny light with the firefly clamp.
+struct HardCase {
+    std::string name, file;
+    float clamp = INFINITY;
+};
+std::vector<HardCase> hard_cases() {
+    std::vector<HardCase> cases;
+    for (const auto& e : std::filesystem::directory_iterator(hard(""))) {
+        const std::string stem = e.path().stem().string();
+        if (e.path().extension() != ".xml" || stem == "cornell-parts" || stem == "nan-vertex")
+            continue;
+        cases.push_back({stem, e.path().filename().string()});
+    }
+    std::sort(cases.begin(), cases.end(),
+              [](const HardCase& a, const HardCase& b) { return a.name < b.name; });
+    cases.push_back({"tiny-light --clamp 1", "tiny-light.xml", 1.0f});
+    return cases;
+}
+
+// The double-precision build of the kernels (--precision double) renders every hard case
+// clean (no sample dropped for NaN or Inf, every pixel finite), and the float build agrees
+// with it within noise: block means (4 x 4 pixels) Z-tested at family-wise significance 0.01
+// per case (expect_same_image). Both use the same seed and the same float random numbers, so
+// most paths are the same and their difference is far below the noise; treating the two
+// renders as independent (variance of the difference = sum of the variances) only widens the
+// test where they are positively correlated, so the test is conservative. 16 x 16 pixels, 4 spp.
+TEST(HardPrecision, DoubleRendersEveryCaseCleanAndFloatAgreesWithIt) {
+    std::vector<HardCase> cases = hard_cases();
+    ASSERT_GE(cases.size(), 30u);
+    for (const HardCase& c : cases) {
+        SCOPED_TRACE(c.name);
+        Settings st;
+        st.spp = 4;
+        st.size = 16;
+        st.clamp = c.clamp;
+        Scene s = load_scene(hard(c.file));
+        RenderResult f = render_scene(s, st);  // expect_clean on both
+        st.precision = Precision::Double;
+        RenderResult d = render_scene(s, st);
+        EXPECT_EQ(d.samples, f.samples);
+        expect_same_image(f, d, c.name.c_str());
+    }
+}
+
+// The double kernels' path state takes 8 bytes per real field: more bytes per path than float.
+TEST(HardPrecision, DoublePathStateIsWider) {
+    Settings st;
+    st.spp = 1;
+    st.size = 8;
+    Scene s = load_scene(hard("cornell-ref.xml"));
+    RenderResult f = render_scene(s, st);
+    st.precision = Precision::Double;
+    RenderResult d = render_scene(s, st);
+    EXPECT_GT(d.bytes_per_path, f.bytes_per_path);
+    EXPECT_LT(d.bytes_per_path, 2 * f.bytes_per_path);  // uint fields and queues stay 4 bytes
 }
 }  // namespace
 }  // namespace tide

@@ -123,6 +123,13 @@ void add_render_options(CLI::App* render, RenderArgs& a) {
                      "inf: none")
         ->capture_default_str();
     render
+        ->add_option("--precision", a.precision,
+                     "the kernels' arithmetic: float, or double (the reference to measure the "
+                     "float build's error against; needs a device with cl_khr_fp64)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, Precision>{
+            {"float", Precision::Float}, {"double", Precision::Double}}))
+        ->default_str("float");
+    render
         ->add_option("--sort", a.pipeline.sort,
                      "shade order: type or material (counting sort after extend, each shade "
                      "kernel over its range), none (each over the whole queue), auto (type when "
@@ -181,6 +188,7 @@ RenderOptions make_render_options(const RenderArgs& a, const Scene& scene) {
     if (end == a.clamp.c_str() || *end || std::isnan(c) || !(c > 0.0f))
         throw Error("--clamp " + a.clamp + ": a positive number or inf expected");
     o.integrator.clamp = c;
+    o.integrator.precision = a.precision;
     return o;
 }
 
@@ -198,6 +206,7 @@ Metadata render_identity(const RenderArgs& a, const RenderOptions& o, int width,
             {"tide:hemisphere", s.uniform_hemisphere ? "uniform" : "cosine"},
             {"tide:triangle_sampling", s.spherical_triangles ? "spherical" : "area"},
             {"tide:clamp", a.clamp},
+            {"tide:precision", precision_name(s.precision)},
             {"tide:defines", defines.empty() ? "none" : defines}};
 }
 }  // namespace tide::app

@@ -76,14 +76,15 @@ void print_summary(const RenderOptions& o, const RenderResult& r, const DeviceIn
         format_bytes(r.film_bytes).c_str(),
         format_bytes(pool + r.scene_bytes + r.film_bytes).c_str(),
         format_bytes(device.global_mem).c_str(), sort_mode_name(r.sort));
-    std::printf("kernels: %s, built in %.2f s (kernel cache %s)\n",
+    std::printf("kernels: %s, %s precision, built in %.2f s (kernel cache %s)\n",
                 o.pipeline.kernels == KernelMode::Generic ? "generic" : "specialized",
-                r.build.seconds, r.build.cache_hit ? "hit" : "miss");
+                precision_name(o.integrator.precision), r.build.seconds,
+                r.build.cache_hit ? "hit" : "miss");
     std::printf("rendered %dx%d, %.2f spp in %.2f s (setup %.2f s): %s samples/s\n", film.width,
                 film.height, static_cast<double>(film.samples()) / npix, r.seconds, r.setup_seconds,
                 format_count(r.samples / r.seconds).c_str());
     std::printf(
-        "estimated error: mean radiance %.5g +- %.2g (1 s.e.), rms per-pixel "
+        "estimated error: mean radiance %.7g +- %.2g (1 s.e.), rms per-pixel "
         "standard error %.3g (%.2f%% of the mean)\n",
         e.mean, e.mean_std_error, e.rms_std_error,
         e.mean > 0.0 ? 100.0 * e.rms_std_error / e.mean : 0.0);

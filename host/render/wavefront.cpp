@@ -43,15 +43,29 @@ cl::Buffer zeros_unless(const cl::Context& ctx, const cl::Buffer& b, bool presen
     return cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, z.size() * 4, z.data());
 }
 
+// Double kernels need cl_khr_fp64 (OpenCL 1.2 makes double optional).
+void require_fp64(const DeviceInfo& device) {
+    const std::string ext = device.device.getInfo<CL_DEVICE_EXTENSIONS>();
+    if (ext.find("cl_khr_fp64") == std::string::npos)
+        throw Error("--precision double: device " + std::to_string(device.index) + " (" +
+                    device.name + ", " + device.platform_name +
+                    ") has no double precision (cl_khr_fp64)");
+}
+
 uint32_t sort_blocks(uint32_t n) {
     return (n + TIDE_SORT_BLOCK - 1) / TIDE_SORT_BLOCK;
 }
 }  // namespace
 
+const char* precision_name(Precision p) {
+    return p == Precision::Double ? "double" : "float";
+}
+
 std::string IntegratorSettings::build_options(const DeviceScene& scene,
                                               bool fixed_light_count) const {
     const uint32_t light_count = scene.lights.count;
     std::string o = " -DTIDE_ESTIMATOR=" + std::to_string(static_cast<int>(estimator));
+    if (precision == Precision::Double) o += " -DTIDE_DOUBLE";
     if (light_pick == LightPick::Contribution && light_count <= kMaxContributionLights) {
         o += " -DTIDE_PICK_CONTRIBUTION";
         // A compile-time trip count lets small loops unroll (and the shade loop vectorize).
@@ -99,11 +113,12 @@ uint32_t path_state_groups(const DeviceScene& scene, const IntegratorSettings& s
         scene.lights.count);
 }
 
-size_t Wavefront::bytes_per_path(uint32_t groups, SortMode sort) {
+size_t Wavefront::bytes_per_path(uint32_t groups, SortMode sort, Precision precision) {
     // Path state plus the slot index in both extension queues and the shadow queue, and in the
     // sorted queue with a sort (its histogram is per block of TIDE_SORT_BLOCK paths: ignored).
     size_t queues = sort == SortMode::None ? 3 : 4;
-    return PathStateBuffers::bytes_per_path(groups) + queues * sizeof(uint32_t);
+    return PathStateBuffers::bytes_per_path(groups, real_bytes(precision)) +
+           queues * sizeof(uint32_t);
 }
 
 Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
@@ -116,15 +131,16 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
       material_count_(scene.material_count),
       texture_count_(scene.texture_count),
       profile_(profile) {
+    if (settings.precision == Precision::Double) require_fp64(device);
     sort_ = pipeline.sort == SortMode::Auto ? default_sort(scene) : pipeline.sort;
     if (sort_ != SortMode::None)
         keys_ = make_sort_keys(sort_, scene.material_type, scene.brdf_types.front());
     const bool generic = pipeline.kernels == KernelMode::Generic;
     const uint32_t groups = path_state_groups(scene, settings, pipeline.kernels);
-    const size_t bytes_per_path = Wavefront::bytes_per_path(groups, sort_);
+    const size_t bytes_per_path = Wavefront::bytes_per_path(groups, sort_, settings.precision);
     uint64_t budget = device.global_mem / 2;  // leave room for the scene and the film
-    size_t fit = static_cast<size_t>(
-        std::min<uint64_t>(budget / bytes_per_path, device.max_alloc / sizeof(float)));
+    size_t fit = static_cast<size_t>(std::min<uint64_t>(
+        budget / bytes_per_path, device.max_alloc / real_bytes(settings.precision)));
     paths_ = paths ? paths : std::min(fit, kDefaultMaxPaths);
     if (paths_ > fit || paths_ > UINT32_MAX)
         throw Error("--paths " + std::to_string(paths_) + " needs " + mib(paths_ * bytes_per_path) +
@@ -157,7 +173,7 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
                                     !generic || scene.features.shading_normals, 9 * prims);
         tri_uvs_ =
             zeros_unless(context_, scene_.tri_uvs, !generic || scene.features.textures, 6 * prims);
-        state_.allocate(context_, paths_, groups);
+        state_.allocate(context_, paths_, groups, real_bytes(settings.precision));
         for (cl::Buffer& q : queues_) q = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         shadow_queue_ = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         if (sort_ != SortMode::None) allocate_sort(scene);

@@ -20,6 +20,14 @@
 namespace tide {
 enum class Estimator { Mis, Nee, Bsdf };
 enum class LightPick { Contribution, Power, Uniform };
+// The kernels' arithmetic (kernels/shared/compat.h, `real`): float, or double (-DTIDE_DOUBLE),
+// the reference the float build's error is measured against; needs cl_khr_fp64.
+enum class Precision { Float, Double };
+const char* precision_name(Precision p);
+// Bytes of a `real` path-state field.
+inline size_t real_bytes(Precision p) {
+    return p == Precision::Double ? sizeof(double) : sizeof(float);
+}
 
 struct IntegratorSettings {
     uint32_t max_depth = 16;  // Mitsuba's max_depth: 1 = emitters only, 2 = direct light
@@ -35,6 +43,7 @@ struct IntegratorSettings {
     float clamp = INFINITY;            // longest contribution; inf: no clamp (the kernels omit it)
     bool uniform_hemisphere = false;   // Lambert: uniform instead of cosine sampling
     bool spherical_triangles = false;  // triangle lights by solid angle (Arvo 1995)
+    Precision precision = Precision::Float;
 
     // -D options of the kernels for these settings and this scene's lights; with
     // `fixed_light_count` false (--kernels generic) the count is not a compile-time constant.
@@ -84,10 +93,12 @@ class Wavefront {
     SortMode sort_mode() const { return sort_; }  // --sort resolved (never Auto)
     KernelMode kernel_mode() const { return kernel_mode_; }
     const BuildReport& build_report() const { return build_; }  // program build, cache hit
-    // Device memory per path in flight: the path state (its TIDE_PSG_* groups) and the queues'
-    // slot indices.
-    static size_t bytes_per_path(uint32_t groups, SortMode sort);
-    size_t bytes_per_path() const { return bytes_per_path(state_.groups, sort_); }
+    // Device memory per path in flight: the path state (its TIDE_PSG_* groups, its `real`
+    // fields in the kernels' precision) and the queues' slot indices.
+    static size_t bytes_per_path(uint32_t groups, SortMode sort, Precision precision);
+    size_t bytes_per_path() const {
+        return bytes_per_path(state_.groups, sort_, settings_.precision);
+    }
 
     // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film.
     void run_wave(uint64_t begin, uint32_t n);

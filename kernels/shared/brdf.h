@@ -28,11 +28,11 @@ TIDE_FN Vec3 brdf_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
         case TIDE_BRDF_ROUGH_PLASTIC:
             return plastic_eval(m, wo, wi);
         default:
-            return vec3(0.0f, 0.0f, 0.0f);  // mirror, dielectric: delta lobes only
+            return vec3(RL(0.0), RL(0.0), RL(0.0));  // mirror, dielectric: delta lobes only
     }
 }
 
-TIDE_FN float brdf_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
+TIDE_FN real brdf_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
     switch (m.type) {
         case TIDE_BRDF_LAMBERT:
             return lambert_pdf(m, wo, wi);
@@ -46,11 +46,11 @@ TIDE_FN float brdf_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
         case TIDE_BRDF_ROUGH_PLASTIC:
             return plastic_pdf(m, wo, wi);
         default:
-            return 0.0f;
+            return RL(0.0);
     }
 }
 
-TIDE_FN BrdfSample brdf_sample(BrdfParams m, Vec3 wo, float u1, float u2, float u3) {
+TIDE_FN BrdfSample brdf_sample(BrdfParams m, Vec3 wo, real u1, real u2, real u3) {
     switch (m.type) {
         case TIDE_BRDF_LAMBERT:
             return lambert_sample(m, wo, u1, u2);

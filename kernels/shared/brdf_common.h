@@ -28,43 +28,43 @@
 #define TIDE_LOBE_DELTA 4u  // a Dirac lobe: never evaluated by next-event estimation
 
 // Exponents above this make the modified-Phong lobe a mirror (delta).
-#define TIDE_PHONG_DELTA_EXPONENT 1e7f
+#define TIDE_PHONG_DELTA_EXPONENT RL(1e7)
 
 typedef struct {
     uint type, flags;
-    Vec3 kd;         // diffuse albedo (Lambert, Phong, plastic base)
-    Vec3 ks;         // specular: mirror tint, Phong ks, Schlick F0
-    Vec3 eta, k;     // conductor complex index of refraction per channel
-    float exponent;  // Phong and Blinn-Phong exponent
-    float ax, ay;    // microfacet roughness along the tangent and the bitangent
-    float ior;       // dielectric and plastic coat: inside over outside
+    Vec3 kd;        // diffuse albedo (Lambert, Phong, plastic base)
+    Vec3 ks;        // specular: mirror tint, Phong ks, Schlick F0
+    Vec3 eta, k;    // conductor complex index of refraction per channel
+    real exponent;  // Phong and Blinn-Phong exponent
+    real ax, ay;    // microfacet roughness along the tangent and the bitangent
+    real ior;       // dielectric and plastic coat: inside over outside
 } BrdfParams;
 
 typedef struct {
     Vec3 wi;
     Vec3 weight;  // f cos / pdf (for a delta lobe: the lobe's throughput); zero on failure
-    float pdf;    // solid-angle density; for delta lobes the lobe's selection probability
+    real pdf;     // solid-angle density; for delta lobes the lobe's selection probability
     uint lobe;    // TIDE_LOBE_* bits, 0 on failure
-    float eta;    // relative index crossed (transmission), else 1
+    real eta;     // relative index crossed (transmission), else 1
 } BrdfSample;
 
 TIDE_FN BrdfSample brdf_sample_none(void) {
     BrdfSample s;
-    s.wi = vec3(0.0f, 0.0f, 1.0f);
-    s.weight = vec3(0.0f, 0.0f, 0.0f);
-    s.pdf = 0.0f;
+    s.wi = vec3(RL(0.0), RL(0.0), RL(1.0));
+    s.weight = vec3(RL(0.0), RL(0.0), RL(0.0));
+    s.pdf = RL(0.0);
     s.lobe = 0u;
-    s.eta = 1.0f;
+    s.eta = RL(1.0);
     return s;
 }
 
 // The record of a sampled non-delta reflection: weight = f cos / pdf. A direction below the
 // surface or without density (also a NaN pdf) is a failed sample.
-TIDE_FN BrdfSample reflection_sample(Vec3 wi, Vec3 f_cos, float pdf) {
+TIDE_FN BrdfSample reflection_sample(Vec3 wi, Vec3 f_cos, real pdf) {
     BrdfSample s = brdf_sample_none();
-    if (!(wi.z > 0.0f && pdf > 0.0f)) return s;
+    if (!(wi.z > RL(0.0) && pdf > RL(0.0))) return s;
     s.wi = wi;
-    s.weight = v_scale(f_cos, 1.0f / pdf);
+    s.weight = v_scale(f_cos, RL(1.0) / pdf);
     s.pdf = pdf;
     s.lobe = TIDE_LOBE_REFLECT;
     return s;
@@ -73,81 +73,82 @@ TIDE_FN BrdfSample reflection_sample(Vec3 wi, Vec3 f_cos, float pdf) {
 TIDE_FN Vec3 reflect_z(Vec3 w) {
     return vec3(-w.x, -w.y, w.z);
 }
-TIDE_FN float luminance(Vec3 c) {
-    return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
+TIDE_FN real luminance(Vec3 c) {
+    return RL(0.2126) * c.x + RL(0.7152) * c.y + RL(0.0722) * c.z;
 }
-TIDE_FN float clamp01(float x) {
-    return fmin(fmax(x, 0.0f), 1.0f);
+TIDE_FN real clamp01(real x) {
+    return fmin(fmax(x, RL(0.0)), RL(1.0));
 }
-TIDE_FN float safe_sqrt(float x) {
-    return fast_sqrt(fmax(x, 0.0f));
+TIDE_FN real safe_sqrt(real x) {
+    return fast_sqrt(fmax(x, RL(0.0)));
 }
 
 // log(1 - x) for x in [0, 1), accurate for tiny x (huge Phong exponents): a series below 1e-2
 // (error < x^5 / 5), the plain form above. No full-precision library calls, so stage kernels
 // keep vectorizing.
-TIDE_FN float log_one_minus(float x) {
+TIDE_FN real log_one_minus(real x) {
     x = clamp01(x);  // rounding may push sin^2 past 1: log(0) = -inf, not NaN
-    float series = -x * (1.0f + x * (0.5f + x * (1.0f / 3.0f + x * 0.25f)));
-    return x < 1e-2f ? series : fast_log(1.0f - x);
+    real series = -x * (RL(1.0) + x * (RL(0.5) + x * (RL(1.0) / RL(3.0) + x * RL(0.25))));
+    return x < RL(1e-2) ? series : fast_log(RL(1.0) - x);
 }
 // 1 - exp(y) for y <= 0, accurate for tiny |y|.
-TIDE_FN float one_minus_exp(float y) {
-    float series = -y * (1.0f + y * (0.5f + y * (1.0f / 6.0f + y * (1.0f / 24.0f))));
-    return y > -1e-2f ? series : 1.0f - fast_exp(y);
+TIDE_FN real one_minus_exp(real y) {
+    real series =
+        -y * (RL(1.0) + y * (RL(0.5) + y * (RL(1.0) / RL(6.0) + y * (RL(1.0) / RL(24.0)))));
+    return y > -RL(1e-2) ? series : RL(1.0) - fast_exp(y);
 }
 // c^a for c = cos(theta) given sin^2(theta): exp(a/2 log(1 - sin^2)), stable for huge a.
-TIDE_FN float pow_cos(float sin2, float a) {
-    return fast_exp(0.5f * a * log_one_minus(sin2));
+TIDE_FN real pow_cos(real sin2, real a) {
+    return fast_exp(RL(0.5) * a * log_one_minus(sin2));
 }
 
 // Exact Fresnel reflectance of a dielectric for unpolarised light. eta = inside / outside;
 // cos_i < 0 means the ray arrives from inside. Total internal reflection gives 1.
-TIDE_FN float fresnel_dielectric(float cos_i, float eta) {
-    float e = cos_i < 0.0f ? 1.0f / eta : eta;
-    float c = fabs(cos_i);
-    float sin2_t = (1.0f - c * c) / (e * e);
-    float cos_t = safe_sqrt(1.0f - sin2_t);
-    float rs = (c - e * cos_t) / (c + e * cos_t);
-    float rp = (e * c - cos_t) / (e * c + cos_t);
-    return sin2_t >= 1.0f ? 1.0f : 0.5f * (rs * rs + rp * rp);
+TIDE_FN real fresnel_dielectric(real cos_i, real eta) {
+    real e = cos_i < RL(0.0) ? RL(1.0) / eta : eta;
+    real c = fabs(cos_i);
+    real sin2_t = (RL(1.0) - c * c) / (e * e);
+    real cos_t = safe_sqrt(RL(1.0) - sin2_t);
+    real rs = (c - e * cos_t) / (c + e * cos_t);
+    real rp = (e * c - cos_t) / (e * c + cos_t);
+    return sin2_t >= RL(1.0) ? RL(1.0) : RL(0.5) * (rs * rs + rp * rp);
 }
 
 // Exact Fresnel reflectance of a conductor with complex index eta + i k, one channel.
-TIDE_FN float fresnel_conductor1(float cos_i, float eta, float k) {
-    float c = clamp01(cos_i), c2 = c * c, s2 = 1.0f - c2;
-    float eta2 = eta * eta, k2 = k * k;
-    float t0 = eta2 - k2 - s2;
-    float a2b2 = safe_sqrt(t0 * t0 + 4.0f * eta2 * k2);
-    float t1 = a2b2 + c2;
-    float a = safe_sqrt(0.5f * (a2b2 + t0));
-    float t2 = 2.0f * c * a;
-    float rs = (t1 - t2) / (t1 + t2);
-    float t3 = c2 * a2b2 + s2 * s2;
-    float t4 = t2 * s2;
-    float rp = rs * (t3 - t4) / (t3 + t4);
-    return clamp01(0.5f * (rp + rs));
+TIDE_FN real fresnel_conductor1(real cos_i, real eta, real k) {
+    real c = clamp01(cos_i), c2 = c * c, s2 = RL(1.0) - c2;
+    real eta2 = eta * eta, k2 = k * k;
+    real t0 = eta2 - k2 - s2;
+    real a2b2 = safe_sqrt(t0 * t0 + RL(4.0) * eta2 * k2);
+    real t1 = a2b2 + c2;
+    real a = safe_sqrt(RL(0.5) * (a2b2 + t0));
+    real t2 = RL(2.0) * c * a;
+    real rs = (t1 - t2) / (t1 + t2);
+    real t3 = c2 * a2b2 + s2 * s2;
+    real t4 = t2 * s2;
+    real rp = rs * (t3 - t4) / (t3 + t4);
+    return clamp01(RL(0.5) * (rp + rs));
 }
 // The channels are chained through `+ 0.0f * f` (exact: f is finite): three independent copies
 // are packed into <3 x float> operations by LLVM's SLP vectorizer, and PoCL's work-item loop
 // vectorizer then rejects the kernel ("instruction return type cannot be vectorized"; measured
 // on the Blinn-Phong shade kernel).
-TIDE_FN Vec3 fresnel_conductor(float cos_i, Vec3 eta, Vec3 k) {
-    float fx = fresnel_conductor1(cos_i, eta.x, k.x);
-    float fy = fresnel_conductor1(cos_i + 0.0f * fx, eta.y, k.y);
-    float fz = fresnel_conductor1(cos_i + 0.0f * fy, eta.z, k.z);
+TIDE_FN Vec3 fresnel_conductor(real cos_i, Vec3 eta, Vec3 k) {
+    real fx = fresnel_conductor1(cos_i, eta.x, k.x);
+    real fy = fresnel_conductor1(cos_i + RL(0.0) * fx, eta.y, k.y);
+    real fz = fresnel_conductor1(cos_i + RL(0.0) * fy, eta.z, k.z);
     return vec3(fx, fy, fz);
 }
 
 // Schlick's approximation with an RGB reflectance at normal incidence.
-TIDE_FN Vec3 fresnel_schlick(Vec3 f0, float cos_i) {
-    float m = 1.0f - clamp01(cos_i);
-    float m5 = m * m * m * m * m;
-    return v_add(f0, v_scale(v_sub(vec3(1.0f, 1.0f, 1.0f), f0), m5));
+TIDE_FN Vec3 fresnel_schlick(Vec3 f0, real cos_i) {
+    real m = RL(1.0) - clamp01(cos_i);
+    real m5 = m * m * m * m * m;
+    return v_add(f0, v_scale(v_sub(vec3(RL(1.0), RL(1.0), RL(1.0)), f0), m5));
 }
 
 // The metal Fresnel term of a material: exact with (eta, k) or Schlick with ks as F0.
-TIDE_FN Vec3 fresnel_metal(BrdfParams m, float cos_i) {
+TIDE_FN Vec3 fresnel_metal(BrdfParams m, real cos_i) {
     return v_select((m.flags & TIDE_BRDF_F_CONDUCTOR) != 0u, fresnel_conductor(cos_i, m.eta, m.k),
                     fresnel_schlick(m.ks, cos_i));
 }

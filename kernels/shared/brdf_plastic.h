@@ -11,14 +11,15 @@
 #include "brdf_microfacet.h"
 #include "sampling.h"
 
-TIDE_FN float plastic_coat_prob(BrdfParams m, float cos_o) {
-    float f = fresnel_dielectric(cos_o, m.ior);
-    float b = (1.0f - f) * luminance(m.kd);
-    return f + b > 0.0f ? f / (f + b) : 1.0f;
+TIDE_FN real plastic_coat_prob(BrdfParams m, real cos_o) {
+    real f = fresnel_dielectric(cos_o, m.ior);
+    real b = (RL(1.0) - f) * luminance(m.kd);
+    return f + b > RL(0.0) ? f / (f + b) : RL(1.0);
 }
 
 TIDE_FN Vec3 plastic_base_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
-    float t = (1.0f - fresnel_dielectric(wi.z, m.ior)) * (1.0f - fresnel_dielectric(wo.z, m.ior));
+    real t =
+        (RL(1.0) - fresnel_dielectric(wi.z, m.ior)) * (RL(1.0) - fresnel_dielectric(wo.z, m.ior));
     return v_scale(m.kd, t * TIDE_INV_PI * wi.z);
 }
 
@@ -32,33 +33,33 @@ TIDE_FN Microfacet coat_microfacet(BrdfParams m) {
 TIDE_FN Vec3 rough_coat_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
     Microfacet d = coat_microfacet(m);
     Vec3 h = v_normalize(v_add(wo, wi));
-    float f = fresnel_dielectric(v_dot(wo, h), m.ior);
-    float k = f * mf_d(d, h) * mf_g2(d, wo, wi) / (4.0f * wo.z);
+    real f = fresnel_dielectric(v_dot(wo, h), m.ior);
+    real k = f * mf_d(d, h) * mf_g2(d, wo, wi) / (RL(4.0) * wo.z);
     return vec3(k, k, k);
 }
 
 TIDE_FN Vec3 plastic_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
-    if (wo.z <= 0.0f || wi.z <= 0.0f) return vec3(0.0f, 0.0f, 0.0f);
+    if (wo.z <= RL(0.0) || wi.z <= RL(0.0)) return vec3(RL(0.0), RL(0.0), RL(0.0));
     Vec3 base = plastic_base_eval(m, wo, wi);
     return m.type == TIDE_BRDF_ROUGH_PLASTIC ? v_add(base, rough_coat_eval(m, wo, wi)) : base;
 }
 
-TIDE_FN float plastic_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
-    if (wo.z <= 0.0f || wi.z <= 0.0f) return 0.0f;
-    float pc = plastic_coat_prob(m, wo.z);
-    float coat = m.type == TIDE_BRDF_ROUGH_PLASTIC
-                     ? pc * mf_reflection_pdf(coat_microfacet(m), wo, wi)
-                     : 0.0f;
-    return coat + (1.0f - pc) * wi.z * TIDE_INV_PI;
+TIDE_FN real plastic_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
+    if (wo.z <= RL(0.0) || wi.z <= RL(0.0)) return RL(0.0);
+    real pc = plastic_coat_prob(m, wo.z);
+    real coat = m.type == TIDE_BRDF_ROUGH_PLASTIC
+                    ? pc * mf_reflection_pdf(coat_microfacet(m), wo, wi)
+                    : RL(0.0);
+    return coat + (RL(1.0) - pc) * wi.z * TIDE_INV_PI;
 }
 
-TIDE_FN BrdfSample plastic_sample(BrdfParams m, Vec3 wo, float u1, float u2, float u3) {
+TIDE_FN BrdfSample plastic_sample(BrdfParams m, Vec3 wo, real u1, real u2, real u3) {
     BrdfSample s = brdf_sample_none();
-    if (wo.z <= 0.0f) return s;
-    float pc = plastic_coat_prob(m, wo.z);
+    if (wo.z <= RL(0.0)) return s;
+    real pc = plastic_coat_prob(m, wo.z);
     int rough = m.type == TIDE_BRDF_ROUGH_PLASTIC;
     if (u3 < pc && !rough) {
-        float f = fresnel_dielectric(wo.z, m.ior);
+        real f = fresnel_dielectric(wo.z, m.ior);
         s.wi = reflect_z(wo);
         s.weight = vec3(f / pc, f / pc, f / pc);
         s.pdf = pc;

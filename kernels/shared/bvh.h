@@ -29,8 +29,8 @@ typedef struct {
     Vec3 org, inv;
 } SlabRay;
 
-TIDE_FN float safe_inverse(float d) {
-    return 1.0f / (fabs(d) > 1e-30f ? d : copysign(1e-30f, d));
+TIDE_FN real safe_inverse(real d) {
+    return RL(1.0) / (fabs(d) > RL(1e-30) ? d : copysign(RL(1e-30), d));
 }
 TIDE_FN SlabRay slab_setup(Vec3 org, Vec3 dir) {
     SlabRay s;
@@ -41,14 +41,14 @@ TIDE_FN SlabRay slab_setup(Vec3 org, Vec3 dir) {
 
 // Entry distance of the ray into the box, or TIDE_INF for a miss within (0, tmax). The far
 // distance is scaled by 1 + 2 gamma(3) (Ize 2013) so rounding never culls a box the ray touches.
-TIDE_FN float slab_entry(SlabRay s, float mnx, float mny, float mnz, float mxx, float mxy,
-                         float mxz, float tmax) {
-    float tx0 = (mnx - s.org.x) * s.inv.x, tx1 = (mxx - s.org.x) * s.inv.x;
-    float ty0 = (mny - s.org.y) * s.inv.y, ty1 = (mxy - s.org.y) * s.inv.y;
-    float tz0 = (mnz - s.org.z) * s.inv.z, tz1 = (mxz - s.org.z) * s.inv.z;
-    float tn = fmax(fmax(fmin(tx0, tx1), fmin(ty0, ty1)), fmax(fmin(tz0, tz1), 0.0f));
-    float tf = fmin(fmin(fmax(tx0, tx1), fmax(ty0, ty1)), fmin(fmax(tz0, tz1), tmax));
-    return tn <= tf * 1.0000004f ? tn : TIDE_INF;
+TIDE_FN real slab_entry(SlabRay s, real mnx, real mny, real mnz, real mxx, real mxy, real mxz,
+                        real tmax) {
+    real tx0 = (mnx - s.org.x) * s.inv.x, tx1 = (mxx - s.org.x) * s.inv.x;
+    real ty0 = (mny - s.org.y) * s.inv.y, ty1 = (mxy - s.org.y) * s.inv.y;
+    real tz0 = (mnz - s.org.z) * s.inv.z, tz1 = (mxz - s.org.z) * s.inv.z;
+    real tn = fmax(fmax(fmin(tx0, tx1), fmin(ty0, ty1)), fmax(fmin(tz0, tz1), RL(0.0)));
+    real tf = fmin(fmin(fmax(tx0, tx1), fmax(ty0, ty1)), fmin(fmax(tz0, tz1), tmax));
+    return tn <= tf * RL(1.0000004) ? tn : TIDE_INF;
 }
 
 // TIDE_COUNTERS (defined only by the throughput bench, bench/throughput/) counts the work of
@@ -60,7 +60,7 @@ TIDE_FN float slab_entry(SlabRay s, float mnx, float mny, float mnz, float mxx, 
 #endif
 
 typedef struct {
-    float t, b1, b2;
+    real t, b1, b2;
     uint prim;  // index in leaf order, TIDE_NO_HIT for a miss
 #ifdef TIDE_COUNTERS
     uint node_visits, tri_tests;  // nodes fetched (two box tests each), primitives tested
@@ -71,15 +71,15 @@ typedef struct {
 // Closest hit with t in (0, tmax). any_hit != 0 stops at the first hit found (shadow rays).
 // prim_info (scene_types.h) is read only in builds with TIDE_SPHERES, to tell spheres apart.
 TIDE_FN Hit bvh_trace(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triangle* tris,
-                      TIDE_GLOBAL const uint* prim_info, Vec3 org, Vec3 dir, float tmax,
+                      TIDE_GLOBAL const uint* prim_info, Vec3 org, Vec3 dir, real tmax,
                       int any_hit) {
 #ifndef TIDE_SPHERES
     (void)prim_info;
 #endif
     Hit best;
     best.t = tmax;
-    best.b1 = 0.0f;
-    best.b2 = 0.0f;
+    best.b1 = RL(0.0);
+    best.b2 = RL(0.0);
     best.prim = TIDE_NO_HIT;
     TIDE_COUNT(best.node_visits = 0u; best.tri_tests = 0u;)
     WatertightRay wr = watertight_setup(org, dir);
@@ -90,15 +90,15 @@ TIDE_FN Hit bvh_trace(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triang
     for (;;) {
         BvhNode nd = nodes[node];
         TIDE_COUNT(best.node_visits++;)
-        float tl = slab_entry(sr, nd.l_min_x, nd.l_min_y, nd.l_min_z, nd.l_max_x, nd.l_max_y,
-                              nd.l_max_z, best.t);
-        float tr = slab_entry(sr, nd.r_min_x, nd.r_min_y, nd.r_min_z, nd.r_max_x, nd.r_max_y,
-                              nd.r_max_z, best.t);
+        real tl = slab_entry(sr, nd.l_min_x, nd.l_min_y, nd.l_min_z, nd.l_max_x, nd.l_max_y,
+                             nd.l_max_z, best.t);
+        real tr = slab_entry(sr, nd.r_min_x, nd.r_min_y, nd.r_min_z, nd.r_max_x, nd.r_max_y,
+                             nd.r_max_z, best.t);
         // Leaves are intersected at once; inner children are visited nearest first.
         uint next[2];
         int n_next = 0;
         for (int side = 0; side < 2; ++side) {
-            float te = side == 0 ? tl : tr;
+            real te = side == 0 ? tl : tr;
             uint index = side == 0 ? nd.l_index : nd.r_index;
             uint count = side == 0 ? nd.l_count : nd.r_count;
             if (te == TIDE_INF) continue;
@@ -112,12 +112,12 @@ TIDE_FN Hit bvh_trace(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triang
 #ifdef TIDE_SPHERES
                 if ((prim_info[i] & TIDE_PRIM_SPHERE) != 0u) {
                     h.t = sphere_intersect(sphere_center(tris[i]), tris[i].v1x, org, dir, best.t);
-                    h.b1 = 0.0f;
-                    h.b2 = 0.0f;
+                    h.b1 = RL(0.0);
+                    h.b2 = RL(0.0);
                 } else
 #endif
                     h = watertight_intersect(wr, tris[i], best.t);
-                if (h.t > 0.0f) {
+                if (h.t > RL(0.0)) {
                     best.t = h.t;
                     best.b1 = h.b1;
                     best.b2 = h.b2;

@@ -5,8 +5,20 @@
 // 1e-7 over the whole float range (tests/brdf_test.cpp checks them on the device and in C++ against
 // the C library); branch-free, with selects for the special values. Included by compat.h
 // after the bit helpers.
+// The double build (TIDE_DOUBLE) uses the library's double functions instead.
 #ifndef TIDE_SHARED_FASTMATH_H
 #define TIDE_SHARED_FASTMATH_H
+
+#ifdef TIDE_DOUBLE
+#define fast_exp exp
+#define fast_log log
+#define fast_atan atan
+#define fast_atan2 atan2
+// acos x for x in [-1, 1] (clamped, as the float version).
+TIDE_FN real fast_acos(real x) {
+    return acos(fmin(fmax(x, RL(-1.0)), RL(1.0)));
+}
+#else
 
 // e^x: 0 below -87.34 (the smallest normal), +inf above 88.72, NaN for NaN.
 TIDE_FN float fast_exp(float x) {
@@ -84,4 +96,5 @@ TIDE_FN float fast_acos(float x) {
     float c = fmin(fmax(x, -1.0f), 1.0f);
     return fast_atan2(sqrt((1.0f - c) * (1.0f + c)), c);
 }
+#endif  // TIDE_DOUBLE
 #endif

@@ -41,8 +41,8 @@ TIDE_FN Vec3 tri_normal(Triangle t) {
     return v_cross(v_sub(tri_v1(t), tri_v0(t)), v_sub(tri_v2(t), tri_v0(t)));
 }
 // Point from barycentrics (b1 weights v1, b2 weights v2): more precise than o + t d.
-TIDE_FN Vec3 tri_point(Triangle t, float b1, float b2) {
-    Vec3 p = v_scale(tri_v0(t), 1.0f - b1 - b2);
+TIDE_FN Vec3 tri_point(Triangle t, real b1, real b2) {
+    Vec3 p = v_scale(tri_v0(t), RL(1.0) - b1 - b2);
     return v_add(p, v_add(v_scale(tri_v1(t), b1), v_scale(tri_v2(t), b2)));
 }
 
@@ -51,25 +51,25 @@ TIDE_FN Vec3 tri_point(Triangle t, float b1, float b2) {
 typedef struct {
     Vec3 org;
     int kx, ky, kz;
-    float sx, sy, sz;
+    real sx, sy, sz;
 } WatertightRay;
 
 TIDE_FN WatertightRay watertight_setup(Vec3 org, Vec3 dir) {
     WatertightRay r;
     r.org = org;
-    float ax = fabs(dir.x), ay = fabs(dir.y), az = fabs(dir.z);
+    real ax = fabs(dir.x), ay = fabs(dir.y), az = fabs(dir.z);
     r.kz = (ax > ay) ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
     r.kx = r.kz == 2 ? 0 : r.kz + 1;
     r.ky = r.kx == 2 ? 0 : r.kx + 1;
-    float dz = v_get(dir, r.kz);
-    if (dz < 0.0f) {  // keep the winding of the permuted space
+    real dz = v_get(dir, r.kz);
+    if (dz < RL(0.0)) {  // keep the winding of the permuted space
         int k = r.kx;
         r.kx = r.ky;
         r.ky = k;
     }
     r.sx = v_get(dir, r.kx) / dz;
     r.sy = v_get(dir, r.ky) / dz;
-    r.sz = 1.0f / dz;
+    r.sz = RL(1.0) / dz;
     return r;
 }
 
@@ -77,46 +77,54 @@ TIDE_FN WatertightRay watertight_setup(Vec3 org, Vec3 dir) {
 // Edges shared by two triangles are hit by exactly one or both, never by neither; degenerate
 // triangles (det == 0) are never hit.
 typedef struct {
-    float t, b1, b2;
+    real t, b1, b2;
 } TriHit;
 
-TIDE_FN TriHit watertight_intersect(WatertightRay r, Triangle tri, float tmax) {
+TIDE_FN TriHit watertight_intersect(WatertightRay r, Triangle tri, real tmax) {
     // No fused multiply-add: an edge shared by two triangles must get exactly opposite edge
     // functions in both, and fma(a, b, -c d) is not the negation of fma(c, d, -a b).
     TIDE_NO_CONTRACT
     TriHit h;
-    h.t = -1.0f;
-    h.b1 = 0.0f;
-    h.b2 = 0.0f;
+    h.t = -RL(1.0);
+    h.b1 = RL(0.0);
+    h.b2 = RL(0.0);
     Vec3 a = v_sub(tri_v0(tri), r.org), b = v_sub(tri_v1(tri), r.org),
          c = v_sub(tri_v2(tri), r.org);
-    float az = v_get(a, r.kz), bz = v_get(b, r.kz), cz = v_get(c, r.kz);
-    float ax = v_get(a, r.kx) - r.sx * az, ay = v_get(a, r.ky) - r.sy * az;
-    float bx = v_get(b, r.kx) - r.sx * bz, by = v_get(b, r.ky) - r.sy * bz;
-    float cx = v_get(c, r.kx) - r.sx * cz, cy = v_get(c, r.ky) - r.sy * cz;
-    float u = cx * by - cy * bx;
-    float v = ax * cy - ay * cx;
-    float w = bx * ay - by * ax;
-    if ((u < 0.0f || v < 0.0f || w < 0.0f) && (u > 0.0f || v > 0.0f || w > 0.0f)) return h;
-    float det = u + v + w;
-    if (det == 0.0f) return h;
-    float tt = u * (r.sz * az) + v * (r.sz * bz) + w * (r.sz * cz);
-    float sdet = copysign(1.0f, det);
-    if (tt * sdet <= 0.0f || tt * sdet > tmax * fabs(det)) return h;
-    float inv = 1.0f / det;
+    real az = v_get(a, r.kz), bz = v_get(b, r.kz), cz = v_get(c, r.kz);
+    real ax = v_get(a, r.kx) - r.sx * az, ay = v_get(a, r.ky) - r.sy * az;
+    real bx = v_get(b, r.kx) - r.sx * bz, by = v_get(b, r.ky) - r.sy * bz;
+    real cx = v_get(c, r.kx) - r.sx * cz, cy = v_get(c, r.ky) - r.sy * cz;
+    real u = cx * by - cy * bx;
+    real v = ax * cy - ay * cx;
+    real w = bx * ay - by * ax;
+    if ((u < RL(0.0) || v < RL(0.0) || w < RL(0.0)) && (u > RL(0.0) || v > RL(0.0) || w > RL(0.0)))
+        return h;
+    real det = u + v + w;
+    if (det == RL(0.0)) return h;
+    real tt = u * (r.sz * az) + v * (r.sz * bz) + w * (r.sz * cz);
+    real sdet = copysign(RL(1.0), det);
+    if (tt * sdet <= RL(0.0) || tt * sdet > tmax * fabs(det)) return h;
+    real inv = RL(1.0) / det;
     h.t = tt * inv;
     h.b1 = v * inv;
     h.b2 = w * inv;
     return h;
 }
 
-// Ray origin offset along the geometric normal by an integer number of float ULPs, so that the
-// offset scales with the coordinates' magnitude: Waechter and Binder, "A Fast and Robust Method
-// for Avoiding Self-Intersection", Ray Tracing Gems ch. 6. n points to the side the ray leaves on.
-TIDE_FN float offset_component(float p, float n) {
-    const float origin = 1.0f / 32.0f, float_scale = 1.0f / 65536.0f, int_scale = 256.0f;
-    int of_i = (int)(int_scale * n);
-    float p_i = float_of_int_bits(int_bits_of_float(p) + (p < 0.0f ? -of_i : of_i));
+// Ray origin offset along the geometric normal by an integer number of ULPs of real, so that
+// the offset scales with the coordinates' magnitude: Waechter and Binder, "A Fast and Robust
+// Method for Avoiding Self-Intersection", Ray Tracing Gems ch. 6. n points to the side the ray
+// leaves on. Near the origin the offset is absolute: 2^-16 in float; in double the same 2^7
+// epsilons (2^-45), as the hit point's rounding error shrinks by the same 2^-29.
+#ifdef TIDE_DOUBLE
+#define TIDE_OFFSET_ABS RL(2.8421709430404007e-14)  // 2^-45
+#else
+#define TIDE_OFFSET_ABS (RL(1.0) / RL(65536.0))
+#endif
+TIDE_FN real offset_component(real p, real n) {
+    const real origin = RL(1.0) / RL(32.0), float_scale = TIDE_OFFSET_ABS, int_scale = RL(256.0);
+    real_int of_i = (real_int)(int_scale * n);
+    real p_i = real_of_int_bits(int_bits_of_real(p) + (p < RL(0.0) ? -of_i : of_i));
     // Two compares rather than fabs(p) < origin: PoCL implements fabs as a bit mask, which its
     // SLP pass packs into <2 x i32> across components, stopping the work-item vectorizer.
     return (p < origin && p > -origin) ? p + float_scale * n : p_i;
@@ -126,9 +134,9 @@ TIDE_FN float offset_component(float p, float n) {
 // into <2 x float> by LLVM's SLP pass, and PoCL then leaves the shade loop scalar (measured on
 // the Veach scene's shade kernels).
 TIDE_FN Vec3 offset_ray_origin(Vec3 p, Vec3 n) {
-    float x = offset_component(p.x, n.x);
-    float y = offset_component(p.y + 0.0f * x, n.y);
-    float z = offset_component(p.z + 0.0f * y, n.z);
+    real x = offset_component(p.x, n.x);
+    real y = offset_component(p.y + RL(0.0) * x, n.y);
+    real z = offset_component(p.z + RL(0.0) * y, n.z);
     return vec3(x, y, z);
 }
 #endif

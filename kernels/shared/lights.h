@@ -25,7 +25,7 @@
 #ifndef TIDE_ENV_POW2
 #define TIDE_ENV_POW2 (1u << 31)
 #endif
-TIDE_FN uint cdf_find(TIDE_GLOBAL const float* cdf, uint count, float u, uint pow2) {
+TIDE_FN uint cdf_find(TIDE_GLOBAL const float* cdf, uint count, real u, uint pow2) {
     uint k = 0;
 #ifdef __OPENCL_C_VERSION__
 #pragma unroll
@@ -35,21 +35,22 @@ TIDE_FN uint cdf_find(TIDE_GLOBAL const float* cdf, uint count, float u, uint po
     }
     return k < count ? k : (count > 0u ? count - 1u : 0u);  // empty: entry 0, never used
 }
-TIDE_FN uint light_pick(TIDE_GLOBAL const float* cdf, uint count, float u) {
+TIDE_FN uint light_pick(TIDE_GLOBAL const float* cdf, uint count, real u) {
     return cdf_find(cdf, count, u, TIDE_LIGHT_POW2);
 }
 
 // A float, compared as one: integer compares of one value against several kinds are turned
 // into a switch by LLVM, which PoCL's vectorizer rejects ("loop contains a switch statement",
 // measured with point and environment lights together).
-TIDE_FN float light_kind(TIDE_GLOBAL const float* table, uint count, uint li) {
+TIDE_FN real light_kind(TIDE_GLOBAL const float* table, uint count, uint li) {
     return TIDE_SOA(table, count, TIDE_LIGHT_KIND, li);
 }
 
 // Uniform direction on the sphere, the environment's sampling density 1 / 4 pi.
-TIDE_FN Vec3 sample_uniform_sphere(float u1, float u2) {
-    float z = 1.0f - 2.0f * u1;
-    return direction_around(vec3(0.0f, 0.0f, 1.0f), 1.0f - z * z, z, 2.0f * TIDE_PI * u2);
+TIDE_FN Vec3 sample_uniform_sphere(real u1, real u2) {
+    real z = RL(1.0) - RL(2.0) * u1;
+    return direction_around(vec3(RL(0.0), RL(0.0), RL(1.0)), RL(1.0) - z * z, z,
+                            RL(2.0) * TIDE_PI * u2);
 }
 
 // Radiance of the environment (row info.env_light) along world direction d.
@@ -66,52 +67,52 @@ TIDE_FN Vec3 env_radiance(TIDE_GLOBAL const float* table, LightInfo info, TIDE_T
 // wherever bilinear filtering can give light). env_dist holds the marginal cdf over the h rows,
 // then h conditional cdfs over the w columns, then the h x w texel probabilities.
 // u rescaled to [0, 1) within the cdf step k it fell in.
-TIDE_FN float cdf_remap(TIDE_GLOBAL const float* cdf, uint k, float u) {
-    float c0 = k > 0u ? cdf[k - 1u] : 0.0f, c1 = cdf[k];
-    return c1 > c0 ? fmin(fmax((u - c0) / (c1 - c0), 0.0f), 0.99999994f) : 0.5f;
+TIDE_FN real cdf_remap(TIDE_GLOBAL const float* cdf, uint k, real u) {
+    real c0 = k > 0u ? cdf[k - 1u] : RL(0.0), c1 = cdf[k];
+    return c1 > c0 ? fmin(fmax((u - c0) / (c1 - c0), RL(0.0)), RL(0.99999994)) : RL(0.5);
 }
-TIDE_FN float env_map_pdf(TIDE_TEX_PARAMS, LightInfo li, Vec3 d) {
+TIDE_FN real env_map_pdf(TIDE_TEX_PARAMS, LightInfo li, Vec3 d) {
     uint n = tex_count, id = (uint)li.env_tex;
     uint w = TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
          h = TIDE_SOA(tex_info, n, TIDE_TEXI_HEIGHT, id);
-    float u = env_u(li, d), v = env_v(li, d);
-    uint col = (uint)(u * (float)w), row = (uint)(v * (float)h);
+    real u = env_u(li, d), v = env_v(li, d);
+    uint col = (uint)(u * (real)w), row = (uint)(v * (real)h);
     col = col < w ? col : w - 1u;
     row = row < h ? row : h - 1u;
-    float pmf = env_dist[h + w * h + row * w + col];
-    float st = sin(v * TIDE_PI);
-    return st > 0.0f ? pmf * (float)(w * h) / (2.0f * TIDE_PI * TIDE_PI * st) : 0.0f;
+    real pmf = env_dist[h + w * h + row * w + col];
+    real st = sin(v * TIDE_PI);
+    return st > RL(0.0) ? pmf * (real)(w * h) / (RL(2.0) * TIDE_PI * TIDE_PI * st) : RL(0.0);
 }
-TIDE_FN Vec3 env_map_sample(TIDE_TEX_PARAMS, LightInfo li, float u1, float u2, float* pdf) {
+TIDE_FN Vec3 env_map_sample(TIDE_TEX_PARAMS, LightInfo li, real u1, real u2, real* pdf) {
     uint n = tex_count, id = (uint)li.env_tex;
     uint w = TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
          h = TIDE_SOA(tex_info, n, TIDE_TEXI_HEIGHT, id);
     uint row = cdf_find(env_dist, h, u1, TIDE_ENV_POW2);
     TIDE_GLOBAL const float* cond = env_dist + h + row * w;
     uint col = cdf_find(cond, w, u2, TIDE_ENV_POW2);
-    float v = ((float)row + cdf_remap(env_dist, row, u1)) / (float)h;
-    float u = ((float)col + cdf_remap(cond, col, u2)) / (float)w;
-    float pmf = env_dist[h + w * h + row * w + col];
+    real v = ((real)row + cdf_remap(env_dist, row, u1)) / (real)h;
+    real u = ((real)col + cdf_remap(cond, col, u2)) / (real)w;
+    real pmf = env_dist[h + w * h + row * w + col];
     Vec3 d = env_direction(li, u, v);
-    float st = fast_sin(v * TIDE_PI + 0.0f * d.x);  // chained: see env_direction
-    *pdf = st > 0.0f ? pmf * (float)(w * h) / (2.0f * TIDE_PI * TIDE_PI * st) : 0.0f;
+    real st = fast_sin(v * TIDE_PI + RL(0.0) * d.x);  // chained: see env_direction
+    *pdf = st > RL(0.0) ? pmf * (real)(w * h) / (RL(2.0) * TIDE_PI * TIDE_PI * st) : RL(0.0);
     return d;
 }
 
 // Solid angle of triangle (v0, v0 + e1, v0 + e2) seen from x (Van Oosterom and Strackee 1983).
-TIDE_FN float triangle_solid_angle(Vec3 x, Vec3 v0, Vec3 e1, Vec3 e2) {
+TIDE_FN real triangle_solid_angle(Vec3 x, Vec3 v0, Vec3 e1, Vec3 e2) {
     Vec3 a = v_normalize(v_sub(v0, x)), b = v_normalize(v_sub(v_add(v0, e1), x)),
          c = v_normalize(v_sub(v_add(v0, e2), x));
-    float num = fabs(v_dot(a, v_cross(b, c)));
-    float den = 1.0f + v_dot(a, b) + v_dot(b, c) + v_dot(c, a);
-    return 2.0f * atan2(num, den);
+    real num = fabs(v_dot(a, v_cross(b, c)));
+    real den = RL(1.0) + v_dot(a, b) + v_dot(b, c) + v_dot(c, a);
+    return RL(2.0) * atan2(num, den);
 }
 // Spherical sampling of triangles (TIDE_SPHERICAL_TRIANGLES) is used where the solid angle is
 // in this range (as pbrt-v4): below it, area sampling is as good and float precision fails
 // Arvo's construction; above it, the triangle is nearly a hemisphere.
-#define TIDE_SPHERICAL_MIN 3e-4f
-#define TIDE_SPHERICAL_MAX 6.22f
-TIDE_FN int use_spherical(float omega) {
+#define TIDE_SPHERICAL_MIN RL(3e-4)
+#define TIDE_SPHERICAL_MAX RL(6.22)
+TIDE_FN int use_spherical(real omega) {
 #ifdef TIDE_SPHERICAL_TRIANGLES
     return omega > TIDE_SPHERICAL_MIN && omega < TIDE_SPHERICAL_MAX;
 #else
@@ -123,31 +124,31 @@ TIDE_FN int use_spherical(float omega) {
 // (Arvo 1995, "Stratified Sampling of Spherical Triangles"): u1 picks the sub-triangle of area
 // u1 x Omega, whose new corner c' lies on arc ac; u2 picks the point on arc b c' with the
 // right density.
-TIDE_FN Vec3 sample_spherical_triangle(Vec3 a, Vec3 b, Vec3 c, float u1, float u2) {
+TIDE_FN Vec3 sample_spherical_triangle(Vec3 a, Vec3 b, Vec3 c, real u1, real u2) {
     Vec3 n_ab = v_normalize(v_cross(a, b)), n_ac = v_normalize(v_cross(a, c)), n_ba = v_neg(n_ab),
          n_bc = v_normalize(v_cross(b, c)), n_ca = v_neg(n_ac), n_cb = v_neg(n_bc);
-    float alpha = acos(fmin(1.0f, fmax(-1.0f, v_dot(n_ab, n_ac))));
-    float beta = acos(fmin(1.0f, fmax(-1.0f, v_dot(n_bc, n_ba))));
-    float gamma = acos(fmin(1.0f, fmax(-1.0f, v_dot(n_ca, n_cb))));
-    float area = alpha + beta + gamma - TIDE_PI;
-    float sub = u1 * area;
-    float s = sin(sub - alpha), t = cos(sub - alpha);
-    float cos_alpha = cos(alpha), sin_alpha = sin(alpha);
-    float uu = t - cos_alpha, vv = s + sin_alpha * v_dot(a, b);
-    float q = ((vv * t - uu * s) * cos_alpha - vv) / ((vv * s + uu * t) * sin_alpha);
-    q = fmin(1.0f, fmax(-1.0f, q));
+    real alpha = acos(fmin(RL(1.0), fmax(-RL(1.0), v_dot(n_ab, n_ac))));
+    real beta = acos(fmin(RL(1.0), fmax(-RL(1.0), v_dot(n_bc, n_ba))));
+    real gamma = acos(fmin(RL(1.0), fmax(-RL(1.0), v_dot(n_ca, n_cb))));
+    real area = alpha + beta + gamma - TIDE_PI;
+    real sub = u1 * area;
+    real s = sin(sub - alpha), t = cos(sub - alpha);
+    real cos_alpha = cos(alpha), sin_alpha = sin(alpha);
+    real uu = t - cos_alpha, vv = s + sin_alpha * v_dot(a, b);
+    real q = ((vv * t - uu * s) * cos_alpha - vv) / ((vv * s + uu * t) * sin_alpha);
+    q = fmin(RL(1.0), fmax(-RL(1.0), q));
     Vec3 c_perp = v_normalize(v_sub(c, v_scale(a, v_dot(c, a))));
-    Vec3 c2 = v_add(v_scale(a, q), v_scale(c_perp, sqrt(fmax(0.0f, 1.0f - q * q))));
-    float z = 1.0f - u2 * (1.0f - v_dot(c2, b));
+    Vec3 c2 = v_add(v_scale(a, q), v_scale(c_perp, sqrt(fmax(RL(0.0), RL(1.0) - q * q))));
+    real z = RL(1.0) - u2 * (RL(1.0) - v_dot(c2, b));
     Vec3 perp = v_normalize(v_sub(c2, v_scale(b, v_dot(c2, b))));
-    return v_add(v_scale(b, z), v_scale(perp, sqrt(fmax(0.0f, 1.0f - z * z))));
+    return v_add(v_scale(b, z), v_scale(perp, sqrt(fmax(RL(0.0), RL(1.0) - z * z))));
 }
 
 typedef struct {
     Vec3 wi;      // unit direction from the shading point to the light
     Vec3 target;  // end of the shadow ray
     Vec3 le;      // radiance arriving along wi (point lights: intensity / distance^2)
-    float pdf;    // solid-angle density of wi given the light (pick not included); delta: 1
+    real pdf;     // solid-angle density of wi given the light (pick not included); delta: 1
     int delta;    // a point light: not reachable by BRDF sampling, so no MIS
     int valid;    // the light can illuminate the shading point along wi
 } LightSample;
@@ -155,17 +156,17 @@ typedef struct {
 // Next-event sample of light li from p: the shading point offset to the side it leaves on,
 // so an emitting sphere through the shading point knows which side it is seen from.
 TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info, TIDE_TEX_PARAMS,
-                                 uint li, Vec3 p, float u1, float u2) {
+                                 uint li, Vec3 p, real u1, real u2) {
     uint lc = info.count;
-    float kind = light_kind(table, lc, li);
+    real kind = light_kind(table, lc, li);
     Vec3 lp = soa_vec3(table, lc, TIDE_LIGHT_P, li);
     LightSample s;
     s.le = soa_vec3(table, lc, TIDE_LIGHT_EMIT, li);
     s.delta = 0;
     // Area lights: a point y with emitting normal ny and density pdf_area per unit area.
     // Or a direction uniform in a solid angle (cone = 1) of density cone_pdf.
-    Vec3 y = lp, ny = vec3(0.0f, 0.0f, 1.0f);
-    float pdf_area = 0.0f, cone_pdf = 0.0f;
+    Vec3 y = lp, ny = vec3(RL(0.0), RL(0.0), RL(1.0));
+    real pdf_area = RL(0.0), cone_pdf = RL(0.0);
     int area_light = 0, cone = 0;
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_TRIANGLE)) {
         Vec3 e1 = soa_vec3(table, lc, TIDE_LIGHT_E1, li),
@@ -176,89 +177,89 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
         pdf_area = TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
         area_light = 1;
 #ifdef TIDE_SPHERICAL_TRIANGLES
-        float omega = triangle_solid_angle(p, lp, e1, e2);
+        real omega = triangle_solid_angle(p, lp, e1, e2);
         if (use_spherical(
                 omega)) {  // the point where a direction uniform in the solid angle meets it
             Vec3 w = sample_spherical_triangle(v_normalize(v_sub(lp, p)),
                                                v_normalize(v_sub(v_add(lp, e1), p)),
                                                v_normalize(v_sub(v_add(lp, e2), p)), u1, u2);
-            float tt = v_dot(ny, v_sub(lp, p)) / v_dot(ny, w);
+            real tt = v_dot(ny, v_sub(lp, p)) / v_dot(ny, w);
             y = v_add(p, v_scale(w, tt));
-            cone_pdf = 1.0f / omega;
+            cone_pdf = RL(1.0) / omega;
             cone = 1;
         }
 #endif
     }
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPHERE)) {
-        float r = TIDE_SOA(table, lc, TIDE_LIGHT_E1, li);
-        float sign = TIDE_SOA(table, lc, TIDE_LIGHT_E1 + 1u, li);
+        real r = TIDE_SOA(table, lc, TIDE_LIGHT_E1, li);
+        real sign = TIDE_SOA(table, lc, TIDE_LIGHT_E1 + 1u, li);
         Vec3 n = sphere_sample_normal(lp, r, p, u1, u2);
         y = v_add(lp, v_scale(n, r));
         ny = v_scale(n, sign);
-        float d2 = v_length2(v_sub(p, lp));
+        real d2 = v_length2(v_sub(p, lp));
         cone = d2 > r * r;
         cone_pdf = sphere_cone_pdf(r * r, d2);
         pdf_area = TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
         area_light = 1;
     }
     Vec3 d = v_sub(y, p);
-    float dist2 = v_length2(d);
+    real dist2 = v_length2(d);
     Vec3 wi = v_scale(d, fast_rsqrt(dist2));
-    float cos_l = -v_dot(ny, wi);
+    real cos_l = -v_dot(ny, wi);
     s.wi = wi;
     s.target = offset_ray_origin(y, ny);
-    s.pdf = cone ? cone_pdf : (cos_l > 0.0f ? pdf_area * dist2 / cos_l : 0.0f);
-    s.valid = area_light && cos_l > 0.0f && dist2 > 0.0f;
+    s.pdf = cone ? cone_pdf : (cos_l > RL(0.0) ? pdf_area * dist2 / cos_l : RL(0.0));
+    s.valid = area_light && cos_l > RL(0.0) && dist2 > RL(0.0);
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_POINT)) {
         // The shadow ray stops 1e-4 of the distance short of the light (pbrt's and Mitsuba's
         // ShadowEpsilon), so a point light lying on a surface is not hidden by that surface.
-        s.target = v_sub(lp, v_scale(d, 1e-4f));
-        s.le = v_scale(s.le, 1.0f / dist2);
-        s.pdf = 1.0f;
+        s.target = v_sub(lp, v_scale(d, RL(1e-4)));
+        s.le = v_scale(s.le, RL(1.0) / dist2);
+        s.pdf = RL(1.0);
         s.delta = 1;
-        s.valid = dist2 > 0.0f;
+        s.valid = dist2 > RL(0.0);
     }
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_ENV)) {
         s.wi = sample_uniform_sphere(u1, u2);
-        s.pdf = 0.25f * TIDE_INV_PI;
+        s.pdf = RL(0.25) * TIDE_INV_PI;
 #ifdef TIDE_ENV_MAP
         s.wi = env_map_sample(TIDE_TEX_ARGS, info, u1, u2, &s.pdf);
 #endif
         s.target = v_add(p, v_scale(s.wi, info.scene_diameter));
         s.le = env_radiance(table, info, TIDE_TEX_ARGS, s.wi);
-        s.valid = s.pdf > 0.0f;
+        s.valid = s.pdf > RL(0.0);
     }
     return s;
 }
 
 // Solid-angle density with which next-event estimation samples environment direction d.
-TIDE_FN float env_pdf(TIDE_TEX_PARAMS, LightInfo info, Vec3 d) {
+TIDE_FN real env_pdf(TIDE_TEX_PARAMS, LightInfo info, Vec3 d) {
 #ifdef TIDE_ENV_MAP
     return env_map_pdf(TIDE_TEX_ARGS, info, d);
 #else
     (void)d;
-    return 0.25f * TIDE_INV_PI;
+    return RL(0.25) * TIDE_INV_PI;
 #endif
 }
 
 // Solid-angle density with which next-event estimation from x, having picked light li,
 // reaches its point at distance^2 dist2 and cosine cos_light (area lights).
-TIDE_FN float light_pdf_hit(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3 x, float dist2,
-                            float cos_light) {
-    float kind = light_kind(table, lc, li);
-    float inv_area = TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
-    float pdf = cos_light > 0.0f ? inv_area * dist2 / cos_light : 0.0f;
+TIDE_FN real light_pdf_hit(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3 x, real dist2,
+                           real cos_light) {
+    real kind = light_kind(table, lc, li);
+    real inv_area = TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
+    real pdf = cos_light > RL(0.0) ? inv_area * dist2 / cos_light : RL(0.0);
 #ifdef TIDE_SPHERICAL_TRIANGLES
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_TRIANGLE)) {
-        float omega = triangle_solid_angle(x, soa_vec3(table, lc, TIDE_LIGHT_P, li),
-                                           soa_vec3(table, lc, TIDE_LIGHT_E1, li),
-                                           soa_vec3(table, lc, TIDE_LIGHT_E2, li));
-        pdf = use_spherical(omega) && cos_light > 0.0f ? 1.0f / omega : pdf;
+        real omega = triangle_solid_angle(x, soa_vec3(table, lc, TIDE_LIGHT_P, li),
+                                          soa_vec3(table, lc, TIDE_LIGHT_E1, li),
+                                          soa_vec3(table, lc, TIDE_LIGHT_E2, li));
+        pdf = use_spherical(omega) && cos_light > RL(0.0) ? RL(1.0) / omega : pdf;
     }
 #endif
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPHERE)) {
         Vec3 c = soa_vec3(table, lc, TIDE_LIGHT_P, li);
-        float r = TIDE_SOA(table, lc, TIDE_LIGHT_E1, li);
+        real r = TIDE_SOA(table, lc, TIDE_LIGHT_E1, li);
         pdf = sphere_pdf(c, r, x, dist2, cos_light);
     }
     return pdf;
@@ -269,38 +270,39 @@ TIDE_FN float light_pdf_hit(TIDE_GLOBAL const float* table, uint lc, uint li, Ve
 // normal n (mean emission x projected size x a cosine bound / distance^2). It is zero only
 // where the light cannot contribute at all: x behind a one-sided emitter, or the light's
 // bounding sphere wholly below the surface. Distances are clamped to the bounding radius.
-TIDE_FN float light_weight(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3 x, Vec3 n) {
-    float kind = light_kind(table, lc, li);
+TIDE_FN real light_weight(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3 x, Vec3 n) {
+    real kind = light_kind(table, lc, li);
     Vec3 lp = soa_vec3(table, lc, TIDE_LIGHT_P, li);
     Vec3 le = soa_vec3(table, lc, TIDE_LIGHT_EMIT, li);
-    float level = (le.x + le.y + le.z) * (1.0f / 3.0f);
+    real level = (le.x + le.y + le.z) * (RL(1.0) / RL(3.0));
     // Bounding sphere (centre c, radius r), projected area and the one-sided test.
     Vec3 c = lp;
-    float r = 0.0f, size = 1.0f;
+    real r = RL(0.0), size = RL(1.0);
     int front = 1;
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_TRIANGLE)) {
         Vec3 e1 = soa_vec3(table, lc, TIDE_LIGHT_E1, li),
              e2 = soa_vec3(table, lc, TIDE_LIGHT_E2, li);
-        c = v_add(lp, v_scale(v_add(e1, e2), 1.0f / 3.0f));
+        c = v_add(lp, v_scale(v_add(e1, e2), RL(1.0) / RL(3.0)));
         r = sqrt(fmax(v_length2(v_sub(lp, c)), fmax(v_length2(v_sub(v_add(lp, e1), c)),
                                                     v_length2(v_sub(v_add(lp, e2), c)))));
-        size = 1.0f / TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
-        front = v_dot(soa_vec3(table, lc, TIDE_LIGHT_N, li), v_sub(x, lp)) > 0.0f;
+        size = RL(1.0) / TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
+        front = v_dot(soa_vec3(table, lc, TIDE_LIGHT_N, li), v_sub(x, lp)) > RL(0.0);
     }
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPHERE)) {
         r = TIDE_SOA(table, lc, TIDE_LIGHT_E1, li);
         size = TIDE_PI * r * r;
-        float sign = TIDE_SOA(table, lc, TIDE_LIGHT_E1 + 1u, li);
-        front = (v_length2(v_sub(x, c)) > r * r) == (sign > 0.0f);
+        real sign = TIDE_SOA(table, lc, TIDE_LIGHT_E1 + 1u, li);
+        front = (v_length2(v_sub(x, c)) > r * r) == (sign > RL(0.0));
     }
     Vec3 d = v_sub(c, x);
-    float d2 = fmax(v_length2(d), r * r + 1e-30f);
+    real d2 = fmax(v_length2(d), r * r + RL(1e-30));
     // cos of max(0, angle to the centre - angular radius): a bound over the light's directions.
-    float cos_c = v_dot(n, d) * fast_rsqrt(d2);
-    float sin_c = sqrt(fmax(0.0f, 1.0f - cos_c * cos_c));
-    float sin_r = fmin(1.0f, r * fast_rsqrt(d2)), cos_r = sqrt(fmax(0.0f, 1.0f - sin_r * sin_r));
-    float cos_bound = cos_sub_clamped(sin_c, cos_c, sin_r, cos_r);
-    float w = front ? level * size * fmax(cos_bound, 0.0f) / d2 : 0.0f;
+    real cos_c = v_dot(n, d) * fast_rsqrt(d2);
+    real sin_c = sqrt(fmax(RL(0.0), RL(1.0) - cos_c * cos_c));
+    real sin_r = fmin(RL(1.0), r * fast_rsqrt(d2)),
+         cos_r = sqrt(fmax(RL(0.0), RL(1.0) - sin_r * sin_r));
+    real cos_bound = cos_sub_clamped(sin_c, cos_c, sin_r, cos_r);
+    real w = front ? level * size * fmax(cos_bound, RL(0.0)) / d2 : RL(0.0);
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_ENV)) w = TIDE_PI * level;
     return w;
 }
@@ -309,25 +311,25 @@ TIDE_FN float light_weight(TIDE_GLOBAL const float* table, uint lc, uint li, Vec
 #define TIDE_LIGHT_COUNT lc
 #endif
 // Sum of the weights of all lights at (x, n).
-TIDE_FN float light_weight_sum(TIDE_GLOBAL const float* table, uint lc, Vec3 x, Vec3 n) {
-    float sum = 0.0f;
+TIDE_FN real light_weight_sum(TIDE_GLOBAL const float* table, uint lc, Vec3 x, Vec3 n) {
+    real sum = RL(0.0);
     for (uint k = 0; k < TIDE_LIGHT_COUNT; ++k) sum += light_weight(table, lc, k, x, n);
     return sum;
 }
 // The light whose prefix sum of weights first exceeds u x sum (the last one with a weight).
 // *weight gets the picked light's weight (its probability times sum).
-TIDE_FN uint light_pick_weighted(TIDE_GLOBAL const float* table, uint lc, Vec3 x, Vec3 n, float sum,
-                                 float u, float* weight) {
-    float target = u * sum, acc = 0.0f, picked_w = 0.0f;
+TIDE_FN uint light_pick_weighted(TIDE_GLOBAL const float* table, uint lc, Vec3 x, Vec3 n, real sum,
+                                 real u, real* weight) {
+    real target = u * sum, acc = RL(0.0), picked_w = RL(0.0);
     uint pick = 0u;
     int found = 0;
     for (uint k = 0; k < TIDE_LIGHT_COUNT; ++k) {
-        float w = light_weight(table, lc, k, x, n);
+        real w = light_weight(table, lc, k, x, n);
         acc += w;
-        int take = !found && w > 0.0f;
+        int take = !found && w > RL(0.0);
         pick = take ? k : pick;
         picked_w = take ? w : picked_w;
-        found = found || (w > 0.0f && acc > target);
+        found = found || (w > RL(0.0) && acc > target);
     }
     *weight = picked_w;
     return pick;

@@ -29,50 +29,49 @@
     X(uint, sample, ALWAYS, "sample index within the pixel")                                       \
     X(uint, depth, ALWAYS, "bounces so far: 0 for the camera ray")                                 \
     X(uint, flags, ALWAYS, "TIDE_PATH_* bits")                                                     \
-    X(float, org_x, ALWAYS, "origin of the ray to extend")                                         \
-    X(float, org_y, ALWAYS, "")                                                                    \
-    X(float, org_z, ALWAYS, "")                                                                    \
-    X(float, dir_x, ALWAYS, "unit direction of the ray to extend")                                 \
-    X(float, dir_y, ALWAYS, "")                                                                    \
-    X(float, dir_z, ALWAYS, "")                                                                    \
-    X(float, tp_r, ALWAYS, "throughput: product of BRDF x cos / pdf (and 1 / RR survival)")        \
-    X(float, tp_g, ALWAYS, "")                                                                     \
-    X(float, tp_b, ALWAYS, "")                                                                     \
-    X(float, rad_r, ALWAYS, "radiance gathered so far")                                            \
-    X(float, rad_g, ALWAYS, "")                                                                    \
-    X(float, rad_b, ALWAYS, "")                                                                    \
-    X(float, pdf_prev, MIS, "solid-angle pdf of the direction sampled at the last vertex")         \
-    X(float, prev_nx, PICK, "shading normal at the last vertex (light-pick probability)")          \
-    X(float, prev_ny, PICK, "")                                                                    \
-    X(float, prev_nz, PICK, "")                                                                    \
-    X(float, pick_sum, PICK, "sum of the light-pick weights at the last vertex")                   \
-    X(float, clamped, CLAMP, "energy removed by the firefly clamp so far (channel mean)")          \
-    X(float, tmax, FAR_CLIP, "generate: camera ray length to the far clip (extend, depth 0)")      \
-    X(float, hit_t, ALWAYS, "extend: distance to the closest hit")                                 \
+    X(real, org_x, ALWAYS, "origin of the ray to extend")                                          \
+    X(real, org_y, ALWAYS, "")                                                                     \
+    X(real, org_z, ALWAYS, "")                                                                     \
+    X(real, dir_x, ALWAYS, "unit direction of the ray to extend")                                  \
+    X(real, dir_y, ALWAYS, "")                                                                     \
+    X(real, dir_z, ALWAYS, "")                                                                     \
+    X(real, tp_r, ALWAYS, "throughput: product of BRDF x cos / pdf (and 1 / RR survival)")         \
+    X(real, tp_g, ALWAYS, "")                                                                      \
+    X(real, tp_b, ALWAYS, "")                                                                      \
+    X(real, rad_r, ALWAYS, "radiance gathered so far")                                             \
+    X(real, rad_g, ALWAYS, "")                                                                     \
+    X(real, rad_b, ALWAYS, "")                                                                     \
+    X(real, pdf_prev, MIS, "solid-angle pdf of the direction sampled at the last vertex")          \
+    X(real, prev_nx, PICK, "shading normal at the last vertex (light-pick probability)")           \
+    X(real, prev_ny, PICK, "")                                                                     \
+    X(real, prev_nz, PICK, "")                                                                     \
+    X(real, pick_sum, PICK, "sum of the light-pick weights at the last vertex")                    \
+    X(real, clamped, CLAMP, "energy removed by the firefly clamp so far (channel mean)")           \
+    X(real, tmax, FAR_CLIP, "generate: camera ray length to the far clip (extend, depth 0)")       \
+    X(real, hit_t, ALWAYS, "extend: distance to the closest hit")                                  \
     X(uint, hit_prim, ALWAYS, "extend: primitive hit (leaf order), TIDE_NO_HIT on a miss")         \
     X(uint, hit_mat, ALWAYS, "extend: material of the primitive hit")                              \
-    X(float, hit_px, ALWAYS, "extend: hit point, from the barycentrics")                           \
-    X(float, hit_py, ALWAYS, "")                                                                   \
-    X(float, hit_pz, ALWAYS, "")                                                                   \
-    X(float, hit_nx, ALWAYS, "extend: unit geometric normal (winding order) of the primitive hit") \
-    X(float, hit_ny, ALWAYS, "")                                                                   \
-    X(float, hit_nz, ALWAYS, "")                                                                   \
-    X(float, hit_snx, SHADING_NORMALS,                                                             \
-      "extend: unit shading normal (interpolated vertex normals)")                                 \
-    X(float, hit_sny, SHADING_NORMALS, "")                                                         \
-    X(float, hit_snz, SHADING_NORMALS, "")                                                         \
-    X(float, hit_u, UV, "extend: texture coordinates of the hit point")                            \
-    X(float, hit_v, UV, "")                                                                        \
-    X(float, sh_org_x, NEE, "shadow ray origin (offset off the surface)")                          \
-    X(float, sh_org_y, NEE, "")                                                                    \
-    X(float, sh_org_z, NEE, "")                                                                    \
-    X(float, sh_dir_x, NEE, "shadow ray: light point minus origin, unnormalized; tmax is 1")       \
-    X(float, sh_dir_y, NEE, "")                                                                    \
-    X(float, sh_dir_z, NEE, "")                                                                    \
-    X(float, sh_r, NEE, "shadow ray: radiance it adds when unoccluded (MIS-weighted)")             \
-    X(float, sh_g, NEE, "")                                                                        \
-    X(float, sh_b, NEE, "")                                                                        \
-    X(float, sh_clamped, CLAMP, "shadow ray: energy the clamp removed from its contribution")
+    X(real, hit_px, ALWAYS, "extend: hit point, from the barycentrics")                            \
+    X(real, hit_py, ALWAYS, "")                                                                    \
+    X(real, hit_pz, ALWAYS, "")                                                                    \
+    X(real, hit_nx, ALWAYS, "extend: unit geometric normal (winding order) of the primitive hit")  \
+    X(real, hit_ny, ALWAYS, "")                                                                    \
+    X(real, hit_nz, ALWAYS, "")                                                                    \
+    X(real, hit_snx, SHADING_NORMALS, "extend: unit shading normal (interpolated vertex normals)") \
+    X(real, hit_sny, SHADING_NORMALS, "")                                                          \
+    X(real, hit_snz, SHADING_NORMALS, "")                                                          \
+    X(real, hit_u, UV, "extend: texture coordinates of the hit point")                             \
+    X(real, hit_v, UV, "")                                                                         \
+    X(real, sh_org_x, NEE, "shadow ray origin (offset off the surface)")                           \
+    X(real, sh_org_y, NEE, "")                                                                     \
+    X(real, sh_org_z, NEE, "")                                                                     \
+    X(real, sh_dir_x, NEE, "shadow ray: light point minus origin, unnormalized; tmax is 1")        \
+    X(real, sh_dir_y, NEE, "")                                                                     \
+    X(real, sh_dir_z, NEE, "")                                                                     \
+    X(real, sh_r, NEE, "shadow ray: radiance it adds when unoccluded (MIS-weighted)")              \
+    X(real, sh_g, NEE, "")                                                                         \
+    X(real, sh_b, NEE, "")                                                                         \
+    X(real, sh_clamped, CLAMP, "shadow ray: energy the clamp removed from its contribution")
 
 #define TIDE_PATH_ALIVE 1u     // set by shade: continue with the ray in org/dir
 #define TIDE_PATH_SHADOW 2u    // set by shade: trace the shadow ray in sh_*

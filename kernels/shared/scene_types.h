@@ -110,9 +110,9 @@ typedef struct {
 
 // One film pixel, 64 bytes: exact 64-bit fixed-point sums, so adding samples in any order or
 // split over any number of runs gives the same bits (DESIGN.md, Determinism).
-#define TIDE_FILM_SUM_SCALE 16777216.0f  // 2^24: value units per radiance unit
-#define TIDE_FILM_SQ_SCALE 1048576.0f    // 2^20: value units per squared radiance unit
-#define TIDE_FILM_MAX_VALUE 262144.0f    // 2^18: per-sample clamp keeping squares in range
+#define TIDE_FILM_SUM_SCALE RL(16777216.0)  // 2^24: value units per radiance unit
+#define TIDE_FILM_SQ_SCALE RL(1048576.0)    // 2^20: value units per squared radiance unit
+#define TIDE_FILM_MAX_VALUE RL(262144.0)    // 2^18: per-sample clamp keeping squares in range
 typedef struct {
     long sum_r, sum_g, sum_b;  // sum of radiance x TIDE_FILM_SUM_SCALE
     long sq_r, sq_g, sq_b;     // sum of radiance^2 x TIDE_FILM_SQ_SCALE

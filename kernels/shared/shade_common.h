@@ -13,7 +13,7 @@
 
 // Shading normal: the geometric normal turned towards the incoming ray (two-sided surfaces).
 TIDE_FN Vec3 facing_normal(Vec3 n, Vec3 dir) {
-    return v_scale(n, v_dot(n, dir) < 0.0f ? 1.0f : -1.0f);
+    return v_scale(n, v_dot(n, dir) < RL(0.0) ? RL(1.0) : -RL(1.0));
 }
 
 // Shading normals (TIDE_SHADING_NORMALS), the rule: the interpolated normal ns is turned to the
@@ -23,13 +23,13 @@ TIDE_FN Vec3 facing_normal(Vec3 n, Vec3 dir) {
 // the side of the geometric surface that their shading-frame cosine claims (same_side), so no
 // light leaks through the surface and no path continues into it.
 TIDE_FN Vec3 shading_normal(Vec3 ns, Vec3 nf, Vec3 wo) {
-    Vec3 o = v_scale(ns, v_dot(ns, nf) < 0.0f ? -1.0f : 1.0f);
-    int agree = (v_dot(o, wo) > 0.0f) == (v_dot(nf, wo) > 0.0f);
+    Vec3 o = v_scale(ns, v_dot(ns, nf) < RL(0.0) ? -RL(1.0) : RL(1.0));
+    int agree = (v_dot(o, wo) > RL(0.0)) == (v_dot(nf, wo) > RL(0.0));
     return v_select(agree, o, nf);
 }
-TIDE_FN int same_side(Vec3 w, Vec3 nf, float local_z) {
+TIDE_FN int same_side(Vec3 w, Vec3 nf, real local_z) {
 #ifdef TIDE_SHADING_NORMALS
-    return (v_dot(w, nf) > 0.0f) == (local_z > 0.0f);
+    return (v_dot(w, nf) > RL(0.0)) == (local_z > RL(0.0));
 #else
     return 1;  // the frame normal is nf itself
 #endif
@@ -47,21 +47,21 @@ TIDE_FN int same_side(Vec3 w, Vec3 nf, float local_z) {
 #endif
 // Weight of emission reached by BRDF sampling with density pdf_b, which next-event estimation
 // reaches with density pdf_l; no_mis: at the camera or after a delta lobe.
-TIDE_FN float bsdf_mis_weight(int no_mis, float pdf_b, float pdf_l) {
+TIDE_FN real bsdf_mis_weight(int no_mis, real pdf_b, real pdf_l) {
 #if TIDE_ESTIMATOR == TIDE_ESTIMATOR_NEE
-    return no_mis ? 1.0f : 0.0f;
+    return no_mis ? RL(1.0) : RL(0.0);
 #elif TIDE_ESTIMATOR == TIDE_ESTIMATOR_BSDF
-    return 1.0f;
+    return RL(1.0);
 #else
-    return no_mis ? 1.0f : power_heuristic(pdf_b, pdf_l);
+    return no_mis ? RL(1.0) : power_heuristic(pdf_b, pdf_l);
 #endif
 }
 // Weight of a next-event sample with density pdf_l that BRDF sampling reaches with pdf_b.
-TIDE_FN float nee_mis_weight(int delta, float pdf_l, float pdf_b) {
+TIDE_FN real nee_mis_weight(int delta, real pdf_l, real pdf_b) {
 #if TIDE_ESTIMATOR == TIDE_ESTIMATOR_MIS
-    return delta ? 1.0f : power_heuristic(pdf_l, pdf_b);
+    return delta ? RL(1.0) : power_heuristic(pdf_l, pdf_b);
 #else
-    return 1.0f;
+    return RL(1.0);
 #endif
 }
 
@@ -74,12 +74,12 @@ TIDE_FN float nee_mis_weight(int delta, float pdf_l, float pdf_b) {
 
 // With the light BVH (TIDE_PICK_BVH), the environment is picked against the tree with
 // probability w_env / (w_env + importance of the root).
-TIDE_FN float env_pick_share(TIDE_LIGHT_PARAMS, Vec3 x, Vec3 n) {
-    if (lights.env_light == TIDE_NO_LIGHT) return 0.0f;
-    if (lights.lbvh_count == 0u) return 1.0f;
-    float w_env = light_weight(light_table, lights.count, lights.env_light, x, n);
-    float w_tree = lbvh_importance(light_nodes, lights.lbvh_count, 0u, x, n) * TIDE_INV_PI;
-    return w_env + w_tree > 0.0f ? w_env / (w_env + w_tree) : 0.0f;
+TIDE_FN real env_pick_share(TIDE_LIGHT_PARAMS, Vec3 x, Vec3 n) {
+    if (lights.env_light == TIDE_NO_LIGHT) return RL(0.0);
+    if (lights.lbvh_count == 0u) return RL(1.0);
+    real w_env = light_weight(light_table, lights.count, lights.env_light, x, n);
+    real w_tree = lbvh_importance(light_nodes, lights.lbvh_count, 0u, x, n) * TIDE_INV_PI;
+    return w_env + w_tree > RL(0.0) ? w_env / (w_env + w_tree) : RL(0.0);
 }
 
 // A light picked at (x, n) with u: by potential contribution over all lights
@@ -87,23 +87,23 @@ TIDE_FN float env_pick_share(TIDE_LIGHT_PARAMS, Vec3 x, Vec3 n) {
 // (TIDE_PICK_BVH; TIDE_NO_LIGHT where no light can contribute), or from the static
 // distribution light_cdf. *prob gets the probability of the light picked, the value
 // pick_probability() gives for it (computed here, so no second pass over the lights).
-TIDE_FN uint pick_light(TIDE_LIGHT_PARAMS, Vec3 x, Vec3 n, float u, float* sum, float* prob) {
+TIDE_FN uint pick_light(TIDE_LIGHT_PARAMS, Vec3 x, Vec3 n, real u, real* sum, real* prob) {
     (void)light_nodes;
     (void)light_trail;
-    *sum = 0.0f;
+    *sum = RL(0.0);
 #if defined(TIDE_PICK_CONTRIBUTION)
     *sum = light_weight_sum(light_table, lights.count, x, n);
-    float w = 0.0f;
+    real w = RL(0.0);
     uint li = light_pick_weighted(light_table, lights.count, x, n, *sum, u, &w);
-    *prob = *sum > 0.0f ? w / *sum : 0.0f;
+    *prob = *sum > RL(0.0) ? w / *sum : RL(0.0);
     return li;
 #elif defined(TIDE_PICK_BVH)
-    float p_env = env_pick_share(TIDE_LIGHT_ARGS, x, n), p_tree = 0.0f;
+    real p_env = env_pick_share(TIDE_LIGHT_ARGS, x, n), p_tree = RL(0.0);
     *prob = p_env;
     if (u < p_env) return lights.env_light;
     uint li =
-        lbvh_pick(light_nodes, lights.lbvh_count, x, n, (u - p_env) / (1.0f - p_env), &p_tree);
-    *prob = (1.0f - p_env) * p_tree;
+        lbvh_pick(light_nodes, lights.lbvh_count, x, n, (u - p_env) / (RL(1.0) - p_env), &p_tree);
+    *prob = (RL(1.0) - p_env) * p_tree;
     return li;
 #else
     uint li = light_pick(light_cdf, lights.count, u);
@@ -113,7 +113,7 @@ TIDE_FN uint pick_light(TIDE_LIGHT_PARAMS, Vec3 x, Vec3 n, float u, float* sum, 
 }
 
 // Probability that pick_light at (x, n) chooses light li (sum: the weight sum it reported).
-TIDE_FN float pick_probability(TIDE_LIGHT_PARAMS, uint li, Vec3 x, Vec3 n, float sum) {
+TIDE_FN real pick_probability(TIDE_LIGHT_PARAMS, uint li, Vec3 x, Vec3 n, real sum) {
     (void)light_cdf;
     (void)light_nodes;
     (void)light_trail;
@@ -121,11 +121,11 @@ TIDE_FN float pick_probability(TIDE_LIGHT_PARAMS, uint li, Vec3 x, Vec3 n, float
     (void)n;
     (void)sum;
 #if defined(TIDE_PICK_CONTRIBUTION)
-    return sum > 0.0f ? light_weight(light_table, lights.count, li, x, n) / sum : 0.0f;
+    return sum > RL(0.0) ? light_weight(light_table, lights.count, li, x, n) / sum : RL(0.0);
 #elif defined(TIDE_PICK_BVH)
-    float p_env = env_pick_share(TIDE_LIGHT_ARGS, x, n);
+    real p_env = env_pick_share(TIDE_LIGHT_ARGS, x, n);
     if (li == lights.env_light) return p_env;
-    return (1.0f - p_env) *
+    return (RL(1.0) - p_env) *
            lbvh_pick_probability(light_nodes, lights.lbvh_count, light_trail[li], x, n);
 #else
     return TIDE_SOA(light_table, lights.count, TIDE_LIGHT_PICK, li);
@@ -136,21 +136,21 @@ TIDE_FN float pick_probability(TIDE_LIGHT_PARAMS, uint li, Vec3 x, Vec3 n, float
 // radiance x MIS weight, one per light found) longer than M as an RGB vector is scaled to
 // length M; *removed gets the channel mean of what was cut, for the energy report. Emitters
 // seen directly by the camera are not clamped.
-TIDE_FN Vec3 clamp_contribution(Vec3 c, float* removed) {
+TIDE_FN Vec3 clamp_contribution(Vec3 c, real* removed) {
 #ifdef TIDE_CLAMP
-    float len2 = v_length2(c);
-    float scale = len2 > TIDE_CLAMP * TIDE_CLAMP ? TIDE_CLAMP * fast_rsqrt(len2) : 1.0f;
-    *removed = (1.0f - scale) * (c.x + c.y + c.z) * (1.0f / 3.0f);
+    real len2 = v_length2(c);
+    real scale = len2 > TIDE_CLAMP * TIDE_CLAMP ? TIDE_CLAMP * fast_rsqrt(len2) : RL(1.0);
+    *removed = (RL(1.0) - scale) * (c.x + c.y + c.z) * (RL(1.0) / RL(3.0));
     return v_scale(c, scale);
 #else
-    *removed = 0.0f;
+    *removed = RL(0.0);
     return c;
 #endif
 }
 
 // Textured kd and ks (TIDE_TEXTURES): the material's texture indices, -1 for none.
 TIDE_FN void apply_textures(BrdfParams* m, TIDE_GLOBAL const float* materials, uint mat_count,
-                            uint mi, TIDE_TEX_PARAMS, float u, float v) {
+                            uint mi, TIDE_TEX_PARAMS, real u, real v) {
     int ta = (int)TIDE_SOA(materials, mat_count, TIDE_MAT_ALBEDO_TEX, mi);
     int ts = (int)TIDE_SOA(materials, mat_count, TIDE_MAT_SPEC_TEX, mi);
     if (ta >= 0) m->kd = tex_eval(TIDE_TEX_ARGS, (uint)ta, u, v);

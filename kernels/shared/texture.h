@@ -26,22 +26,22 @@ TIDE_FN Vec3 tex_texel(TIDE_GLOBAL const float* texels, uint offset, int w, int 
     return vec3(texels[k], texels[k + 1u], texels[k + 2u]);
 }
 
-TIDE_FN Vec3 tex_eval(TIDE_TEX_PARAMS, uint id, float u0, float v0) {
+TIDE_FN Vec3 tex_eval(TIDE_TEX_PARAMS, uint id, real u0, real v0) {
     uint n = tex_count;
-    float m0 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV, id);
-    float m1 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 1u, id);
-    float m2 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 2u, id);
-    float m3 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 3u, id);
-    float m4 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 4u, id);
-    float m5 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 5u, id);
-    float u = m0 * u0 + m1 * v0 + m2, v = m3 * u0 + m4 * v0 + m5;
+    real m0 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV, id);
+    real m1 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 1u, id);
+    real m2 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 2u, id);
+    real m3 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 3u, id);
+    real m4 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 4u, id);
+    real m5 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 5u, id);
+    real u = m0 * u0 + m1 * v0 + m2, v = m3 * u0 + m4 * v0 + m5;
     uint kind = TIDE_SOA(tex_info, n, TIDE_TEXI_KIND, id);
     // Straight-line code for every kind (a return per kind becomes a switch, which stops PoCL's
     // vectorizer): a checkerboard reads a clamped texel it then ignores (texels has at least
     // one RGB value, device_scene.cpp), nearest filtering is bilinear with zero weights.
     // Checkerboard: colour0 where both fractional coordinates are above 1/2 or both are not.
-    float fu = u - floor(u), fv = v - floor(v);
-    int even = (fu > 0.5f) == (fv > 0.5f);
+    real fu = u - floor(u), fv = v - floor(v);
+    int even = (fu > RL(0.5)) == (fv > RL(0.5));
     Vec3 checker = v_select(even, soa_vec3(tex_params, n, TIDE_TEXF_COLOR0, id),
                             soa_vec3(tex_params, n, TIDE_TEXF_COLOR1, id));
     int bitmap = kind != TIDE_TEX_CHECKERBOARD;
@@ -51,41 +51,41 @@ TIDE_FN Vec3 tex_eval(TIDE_TEX_PARAMS, uint id, float u0, float v0) {
     uint flags = TIDE_SOA(tex_info, n, TIDE_TEXI_FLAGS, id);
     // Wrap before scaling, so huge coordinates do not lose the fraction in the int conversion.
     int cu = (flags & TIDE_TEX_F_CLAMP_U) != 0u, cv = (flags & TIDE_TEX_F_CLAMP_V) != 0u;
-    float su = cu ? fmin(fmax(u, 0.0f), 1.0f) : fu;
-    float sv = cv ? fmin(fmax(v, 0.0f), 1.0f) : fv;
-    float x = su * (float)w - 0.5f, y = sv * (float)h - 0.5f;
+    real su = cu ? fmin(fmax(u, RL(0.0)), RL(1.0)) : fu;
+    real sv = cv ? fmin(fmax(v, RL(0.0)), RL(1.0)) : fv;
+    real x = su * (real)w - RL(0.5), y = sv * (real)h - RL(0.5);
     int nearest = (flags & TIDE_TEX_F_NEAREST) != 0u;
-    float fx = floor(nearest ? x + 0.5f : x), fy = floor(nearest ? y + 0.5f : y);
-    float ax = nearest ? 0.0f : x - fx, ay = nearest ? 0.0f : y - fy;
+    real fx = floor(nearest ? x + RL(0.5) : x), fy = floor(nearest ? y + RL(0.5) : y);
+    real ax = nearest ? RL(0.0) : x - fx, ay = nearest ? RL(0.0) : y - fy;
     int x0 = tex_wrap((int)fx, w, cu), x1 = tex_wrap((int)fx + 1, w, cu);
     int y0 = tex_wrap((int)fy, h, cv), y1 = tex_wrap((int)fy + 1, h, cv);
-    Vec3 top = v_add(v_scale(tex_texel(texels, offset, w, x0, y0), 1.0f - ax),
+    Vec3 top = v_add(v_scale(tex_texel(texels, offset, w, x0, y0), RL(1.0) - ax),
                      v_scale(tex_texel(texels, offset, w, x1, y0), ax));
-    Vec3 bottom = v_add(v_scale(tex_texel(texels, offset, w, x0, y1), 1.0f - ax),
+    Vec3 bottom = v_add(v_scale(tex_texel(texels, offset, w, x0, y1), RL(1.0) - ax),
                         v_scale(tex_texel(texels, offset, w, x1, y1), ax));
-    return v_select(bitmap, v_add(v_scale(top, 1.0f - ay), v_scale(bottom, ay)), checker);
+    return v_select(bitmap, v_add(v_scale(top, RL(1.0) - ay), v_scale(bottom, ay)), checker);
 }
 
 // Environment map coordinates of world direction d (Mitsuba's envmap: u from atan2(x, -z), v
 // from acos(y), in the map's frame; world_to_map is a rotation).
-TIDE_FN float env_u(LightInfo li, Vec3 d) {
-    float x = li.env_m00 * d.x + li.env_m01 * d.y + li.env_m02 * d.z;
-    float z = li.env_m20 * d.x + li.env_m21 * d.y + li.env_m22 * d.z;
-    float u = fast_atan2(x, -z) * (0.5f * TIDE_INV_PI);
+TIDE_FN real env_u(LightInfo li, Vec3 d) {
+    real x = li.env_m00 * d.x + li.env_m01 * d.y + li.env_m02 * d.z;
+    real z = li.env_m20 * d.x + li.env_m21 * d.y + li.env_m22 * d.z;
+    real u = fast_atan2(x, -z) * (RL(0.5) * TIDE_INV_PI);
     return u - floor(u);
 }
-TIDE_FN float env_v(LightInfo li, Vec3 d) {
-    float y = li.env_m10 * d.x + li.env_m11 * d.y + li.env_m12 * d.z;
+TIDE_FN real env_v(LightInfo li, Vec3 d) {
+    real y = li.env_m10 * d.x + li.env_m11 * d.y + li.env_m12 * d.z;
     return fast_acos(y) * TIDE_INV_PI;
 }
 // World direction of map coordinates (u, v): the inverse of env_u, env_v.
-TIDE_FN Vec3 env_direction(LightInfo li, float u, float v) {
-    float theta = v * TIDE_PI, phi = u * 2.0f * TIDE_PI;
+TIDE_FN Vec3 env_direction(LightInfo li, real u, real v) {
+    real theta = v * TIDE_PI, phi = u * RL(2.0) * TIDE_PI;
     // Chained through `+ 0.0f * previous` against SLP packing (see fresnel_conductor).
-    float st = fast_sin(theta);
-    float ct = fast_cos(theta + 0.0f * st);
-    float sp = fast_sin(phi + 0.0f * ct);
-    float cp = fast_cos(phi + 0.0f * sp);
+    real st = fast_sin(theta);
+    real ct = fast_cos(theta + RL(0.0) * st);
+    real sp = fast_sin(phi + RL(0.0) * ct);
+    real cp = fast_cos(phi + RL(0.0) * sp);
     Vec3 m = vec3(st * sp, ct, -st * cp);
     return vec3(li.env_m00 * m.x + li.env_m10 * m.y + li.env_m20 * m.z,
                 li.env_m01 * m.x + li.env_m11 * m.y + li.env_m21 * m.z,

@@ -12,11 +12,11 @@
 #include "compat.h"
 
 typedef struct {
-    float x, y, z;
-    float unused_[2];  // see above: > 16 bytes, so never coerced to <2 x float>
+    real x, y, z;
+    real unused_[2];  // see above: > 16 bytes, so never coerced to <2 x float>
 } Vec3;
 
-TIDE_FN Vec3 vec3(float x, float y, float z) {
+TIDE_FN Vec3 vec3(real x, real y, real z) {
     Vec3 r;
     r.x = x;
     r.y = y;
@@ -32,19 +32,19 @@ TIDE_FN Vec3 v_sub(Vec3 a, Vec3 b) {
 TIDE_FN Vec3 v_mul(Vec3 a, Vec3 b) {
     return vec3(a.x * b.x, a.y * b.y, a.z * b.z);
 }
-TIDE_FN Vec3 v_scale(Vec3 a, float s) {
+TIDE_FN Vec3 v_scale(Vec3 a, real s) {
     return vec3(a.x * s, a.y * s, a.z * s);
 }
 TIDE_FN Vec3 v_neg(Vec3 a) {
     return vec3(-a.x, -a.y, -a.z);
 }
-TIDE_FN float v_dot(Vec3 a, Vec3 b) {
+TIDE_FN real v_dot(Vec3 a, Vec3 b) {
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 TIDE_FN Vec3 v_cross(Vec3 a, Vec3 b) {
     return vec3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
 }
-TIDE_FN float v_length2(Vec3 a) {
+TIDE_FN real v_length2(Vec3 a) {
     return v_dot(a, a);
 }
 TIDE_FN Vec3 v_normalize(Vec3 a) {
@@ -56,10 +56,10 @@ TIDE_FN Vec3 v_normalize(Vec3 a) {
 // PoCL's work-item vectorizer in the shade kernels. The kernels are built without
 // -cl-fast-relaxed-math (finite-math-only would fold these compares to true).
 TIDE_FN int v_is_finite(Vec3 a) {
-    float s = a.x + a.y + a.z;
+    real s = a.x + a.y + a.z;
     return s < TIDE_INF && s > -TIDE_INF;
 }
-TIDE_FN float v_max_component(Vec3 a) {
+TIDE_FN real v_max_component(Vec3 a) {
     return fmax(a.x, fmax(a.y, a.z));
 }
 // Per-component select. Never `c ? a : b` on whole Vec3s in kernel code: the x86-64 ABI packs
@@ -69,7 +69,7 @@ TIDE_FN Vec3 v_select(int c, Vec3 a, Vec3 b) {
     return vec3(c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z);
 }
 // Component by runtime index 0..2 (selects, no private-array indexing).
-TIDE_FN float v_get(Vec3 a, int k) {
+TIDE_FN real v_get(Vec3 a, int k) {
     return k == 0 ? a.x : (k == 1 ? a.y : a.z);
 }
 
@@ -79,11 +79,11 @@ typedef struct {
     Vec3 t, b, n;
 } Frame;
 TIDE_FN Frame frame_from_normal(Vec3 n) {
-    float s = copysign(1.0f, n.z);
-    float a = -1.0f / (s + n.z);
-    float b = n.x * n.y * a;
+    real s = copysign(RL(1.0), n.z);
+    real a = -RL(1.0) / (s + n.z);
+    real b = n.x * n.y * a;
     Frame f;
-    f.t = vec3(1.0f + s * n.x * n.x * a, s * b, -s * n.x);
+    f.t = vec3(RL(1.0) + s * n.x * n.x * a, s * b, -s * n.x);
     f.b = vec3(b, s + n.y * n.y * a, -n.y);
     f.n = n;
     return f;
