@@ -45,6 +45,10 @@ check "compare: missing file" 2 "$tide" compare a.exr missing.exr
 check "render [0,64) seed 7" 0 "$tide" render "${scene[@]}" --samples 64:128 --seed 7 --out s7.exr
 check "merge refuses another seed" 1 "$tide" merge a.exr s7.exr -o x.exr
 grep -q "tide:seed" err || { echo "FAIL: the seed error does not name tide:seed"; fail=1; }
+check "render [64,128) in double" 0 "$tide" render "${scene[@]}" --samples 64:128 \
+    --precision double --out dbl.exr
+check "merge refuses another precision" 1 "$tide" merge a.exr dbl.exr -o x.exr
+grep -q "tide:precision" err || { echo "FAIL: the precision error does not name tide:precision"; fail=1; }
 check "merge refuses overlapping samples" 1 "$tide" merge a.exr a.exr -o x.exr
 grep -q "overlapping" err || { echo "FAIL: no 'overlapping' in the error"; fail=1; }
 check "--samples 5:5 refused" 1 "$tide" render "${scene[@]}" --samples 5:5 --out x.exr

@@ -522,7 +522,7 @@ std::vector<HardCase> hard_cases() {
 // test where they are positively correlated, so the test is conservative. 16 x 16 pixels, 4 spp.
 TEST(HardPrecision, DoubleRendersEveryCaseCleanAndFloatAgreesWithIt) {
     std::vector<HardCase> cases = hard_cases();
-    ASSERT_GE(cases.size(), 30u);
+    ASSERT_GE(cases.size(), 28u);  // 27 scenes and the clamp (when written)
     for (const HardCase& c : cases) {
         SCOPED_TRACE(c.name);
         Settings st;

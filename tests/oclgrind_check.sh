@@ -62,5 +62,12 @@ for scene in "$scenes"/hard/*.xml; do
 done
 run hard-tiny-light-clamp "$tide" render "$scenes/hard/tiny-light.xml" --width 4 --height 4 \
     --spp 2 --max-depth 4 --paths 16 --clamp 1 --quiet --out "$work/hard-tiny-light-clamp.exr"
+# The double-precision kernels (--precision double) on two hard cases, tiny as above (the
+# furnace in double, every shade kernel, took 3 minutes here: left out).
+for name in cornell-ref glass-tir; do
+    run "hard-$name-double" "$tide" render "$scenes/hard/$name.xml" --width 4 --height 4 \
+        --spp 2 --max-depth 4 --paths 16 --precision double --quiet \
+        --out "$work/hard-$name-double.exr"
+done
 TIDE_TEST_SMALL=1 run bvh "$tests" --gtest_filter='BvhDevice.*'
 exit $fail
