@@ -16,7 +16,7 @@
 #define fast_atan2 atan2
 // acos x for x in [-1, 1] (clamped, as the float version).
 TIDE_FN real fast_acos(real x) {
-    return acos(fmin(fmax(x, RL(-1.0)), RL(1.0)));
+    return acos(fmin(fmax(x, -RL(1.0)), RL(1.0)));
 }
 #else
 
