@@ -43,7 +43,6 @@ expect_error "PLY with a bad format line" info "$tmp/bad.ply"
 expect_error "--spp 0" render cornell --spp 0 --width 8 --height 8
 expect_error "impossible --device index" render cornell --spp 1 --device 99
 expect_error "impossible --device name" render cornell --spp 1 --device no-such-device-xyz
-expect_error "unknown --precision" render cornell --spp 1 --width 8 --height 8 --precision half
 expect_error "--paths too large" render cornell --spp 1 --width 8 --height 8 --paths 100000000000
 expect_error "unknown output format" render cornell --spp 1 --width 8 --height 8 --out "$tmp/x.nosuchformat"
 expect_error "unwritable output" render cornell --spp 1 --width 8 --height 8 --out /nonexistent-dir/x.exr

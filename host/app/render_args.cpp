@@ -126,9 +126,8 @@ void add_render_options(CLI::App* render, RenderArgs& a) {
         ->add_option("--precision", a.precision,
                      "the kernels' arithmetic: float, or double (the reference to measure the "
                      "float build's error against; needs a device with cl_khr_fp64)")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, Precision>{
-            {"float", Precision::Float}, {"double", Precision::Double}}))
-        ->default_str("float");
+        ->check(CLI::IsMember({"float", "double"}))
+        ->capture_default_str();
     render
         ->add_option("--sort", a.pipeline.sort,
                      "shade order: type or material (counting sort after extend, each shade "
@@ -188,7 +187,7 @@ RenderOptions make_render_options(const RenderArgs& a, const Scene& scene) {
     if (end == a.clamp.c_str() || *end || std::isnan(c) || !(c > 0.0f))
         throw Error("--clamp " + a.clamp + ": a positive number or inf expected");
     o.integrator.clamp = c;
-    o.integrator.precision = a.precision;
+    o.integrator.precision = a.precision == "double" ? Precision::Double : Precision::Float;
     return o;
 }
 

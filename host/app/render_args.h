@@ -30,7 +30,7 @@ struct RenderArgs {
     std::string hemisphere = "cosine";
     std::string triangle_sampling = "area";
     std::string clamp = "inf";
-    Precision precision = Precision::Float;
+    std::string precision = "float";
     int rr_depth = -1;  // -1: the scene's, else 5
     PipelineSettings pipeline;
     double checkpoint = 0.0;  // --checkpoint SECONDS
