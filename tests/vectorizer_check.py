@@ -5,7 +5,8 @@ that names them, each with the reason measured here (PoCL 3.1, LLVM 15, skylake-
 Renders: the Cornell box, the gallery (every BRDF type, sorted by material so the sort
 kernels are compiled; its anisotropic Beckmann aluminium keeps rough_conductor scalar), the
 Veach scene (GGX plates, sphere lights, a constant environment), the textured scene (bitmap
-and checkerboard, point light) and the environment-map scene (a listed exception).
+and checkerboard, point light), the environment-map scene, and the Cornell box with contribution
+picking (a listed exception) and with spherical triangle sampling.
 Usage: vectorizer_check.py path/to/tide workdir"""
 import importlib.util
 import os
@@ -26,15 +27,13 @@ RUNS = {
     "textured": [str(ROOT / "scenes" / "textured.xml")],
     "env-lit": [str(ROOT / "scenes" / "env-lit.xml")],
     "cornell-contribution": ["cornell", "--light-pick", "contribution"],
+    "cornell-spherical": ["cornell", "--triangle-sampling", "spherical"],
 }
 ALL = set(RUNS)
 TRAVERSAL = "BVH traversal, a data-dependent while loop: 'loop control flow is not understood'"
 CONTRIBUTION = ("--light-pick contribution loops over the lights (light_weight_sum, "
                 "light_pick_weighted): 'call instruction cannot be vectorized', 'instruction "
                 "cannot be vectorized'")
-ENV_MAP = ("the Lambert kernel of an environment-map scene (the kernel that also shades "
-           "escaped rays): 'control flow cannot be substituted for a select'; cause not "
-           "found yet")
 BECKMANN = ("Beckmann visible-normal sampling (a scene with a Beckmann material, "
             "TIDE_BECKMANN): the Newton iteration of beckmann_visible_slopes is a "
             "data-dependent loop, 'could not determine number of loop iterations'")
@@ -50,7 +49,7 @@ EXCEPTIONS = {
                    "operations'"),
     "sort_scan": (ALL, "serial prefix sum of one key's row per work-item"),
     "sort_scatter": (ALL, "serial per block by design, as sort_count"),
-    "shade_lambert": ({"env-lit", "cornell-contribution"}, ENV_MAP + " / " + CONTRIBUTION),
+    "shade_lambert": ({"cornell-contribution"}, CONTRIBUTION),
     "shade_rough_conductor": ({"gallery"}, BECKMANN),
 }
 

@@ -31,7 +31,8 @@ RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOp
     uint64_t npix = static_cast<uint64_t>(cam.width) * cam.height;  // the crop window
     uint64_t total = npix * o.spp;
     size_t paths = o.memory_budget ? paths_for_budget(ds, cam, o, device) : o.paths;
-    Wavefront wf(device, ds, cam, o.integrator, o.pipeline, paths, o.profile);
+    if (!o.paths) paths = static_cast<size_t>(std::min<uint64_t>(paths, total));  // 0 stays 0
+    Wavefront wf(device, ds, cam, o.integrator, o.pipeline, paths, o.profile, total);
     size_t pool = std::min<uint64_t>(wf.paths(), total);
     RenderResult r;
     r.paths = pool;

@@ -108,7 +108,7 @@ size_t Wavefront::bytes_per_path(uint32_t groups, SortMode sort) {
 
 Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
                      const IntegratorSettings& settings, const PipelineSettings& pipeline,
-                     size_t paths, bool profile)
+                     size_t paths, bool profile, uint64_t max_paths)
     : device_(device),
       camera_(camera),
       settings_(settings),
@@ -125,7 +125,9 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     uint64_t budget = device.global_mem / 2;  // leave room for the scene and the film
     size_t fit = static_cast<size_t>(
         std::min<uint64_t>(budget / bytes_per_path, device.max_alloc / sizeof(float)));
-    paths_ = paths ? paths : std::min(fit, kDefaultMaxPaths);
+    paths_ = paths ? paths
+                   : static_cast<size_t>(std::min<uint64_t>(
+                         {fit, kDefaultMaxPaths, std::max<uint64_t>(max_paths, 1)}));
     if (paths_ > fit || paths_ > UINT32_MAX)
         throw Error("--paths " + std::to_string(paths_) + " needs " + mib(paths_ * bytes_per_path) +
                     " of device memory (" + std::to_string(bytes_per_path) +

@@ -75,10 +75,11 @@ struct StageStats {
 
 class Wavefront {
   public:
-    // `paths` is the pool size (paths in flight); 0 sizes it from device memory.
+    // `paths` is the pool size (paths in flight); 0 sizes it from device memory, to at most
+    // `max_paths` (the samples of the render: a pool larger than them would never fill).
     Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
               const IntegratorSettings& settings, const PipelineSettings& pipeline, size_t paths,
-              bool profile = false);
+              bool profile = false, uint64_t max_paths = UINT64_MAX);
 
     size_t paths() const { return paths_; }
     SortMode sort_mode() const { return sort_; }  // --sort resolved (never Auto)

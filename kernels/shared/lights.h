@@ -79,7 +79,7 @@ TIDE_FN float env_map_pdf(TIDE_TEX_PARAMS, LightInfo li, Vec3 d) {
     col = col < w ? col : w - 1u;
     row = row < h ? row : h - 1u;
     float pmf = env_dist[h + w * h + row * w + col];
-    float st = sin(v * TIDE_PI);
+    float st = fast_sin(v * TIDE_PI);  // a precise sin is a call: the kernel stays scalar
     return st > 0.0f ? pmf * (float)(w * h) / (2.0f * TIDE_PI * TIDE_PI * st) : 0.0f;
 }
 TIDE_FN Vec3 env_map_sample(TIDE_TEX_PARAMS, LightInfo li, float u1, float u2, float* pdf) {
@@ -100,11 +100,13 @@ TIDE_FN Vec3 env_map_sample(TIDE_TEX_PARAMS, LightInfo li, float u1, float u2, f
 
 // Solid angle of triangle (v0, v0 + e1, v0 + e2) seen from x (Van Oosterom and Strackee 1983).
 TIDE_FN float triangle_solid_angle(Vec3 x, Vec3 v0, Vec3 e1, Vec3 e2) {
-    Vec3 a = v_normalize(v_sub(v0, x)), b = v_normalize(v_sub(v_add(v0, e1), x)),
-         c = v_normalize(v_sub(v_add(v0, e2), x));
+    // Chained against SLP packing (v_chain).
+    Vec3 a = v_normalize(v_sub(v0, x));
+    Vec3 b = v_normalize(v_sub(v_add(v0, e1), v_chain(x, a.x)));
+    Vec3 c = v_normalize(v_sub(v_add(v0, e2), v_chain(x, b.x)));
     float num = fabs(v_dot(a, v_cross(b, c)));
     float den = 1.0f + v_dot(a, b) + v_dot(b, c) + v_dot(c, a);
-    return 2.0f * atan2(num, den);
+    return 2.0f * fast_atan2(num, den);
 }
 // Spherical sampling of triangles (TIDE_SPHERICAL_TRIANGLES) is used where the solid angle is
 // in this range (as pbrt-v4): below it, area sampling is as good and float precision fails
@@ -124,15 +126,22 @@ TIDE_FN int use_spherical(float omega) {
 // u1 x Omega, whose new corner c' lies on arc ac; u2 picks the point on arc b c' with the
 // right density.
 TIDE_FN Vec3 sample_spherical_triangle(Vec3 a, Vec3 b, Vec3 c, float u1, float u2) {
-    Vec3 n_ab = v_normalize(v_cross(a, b)), n_ac = v_normalize(v_cross(a, c)), n_ba = v_neg(n_ab),
-         n_bc = v_normalize(v_cross(b, c)), n_ca = v_neg(n_ac), n_cb = v_neg(n_bc);
-    float alpha = acos(fmin(1.0f, fmax(-1.0f, v_dot(n_ab, n_ac))));
-    float beta = acos(fmin(1.0f, fmax(-1.0f, v_dot(n_bc, n_ba))));
-    float gamma = acos(fmin(1.0f, fmax(-1.0f, v_dot(n_ca, n_cb))));
+    Vec3 n_ab = v_normalize(v_cross(a, b));
+    Vec3 n_ac = v_normalize(v_cross(v_chain(a, n_ab.x), c));  // chained (v_chain)
+    Vec3 n_bc = v_normalize(v_cross(v_chain(b, n_ac.x), c));
+    Vec3 n_ba = v_neg(n_ab), n_ca = v_neg(n_ac), n_cb = v_neg(n_bc);
+    float alpha = fast_acos(fmin(1.0f, fmax(-1.0f, v_dot(n_ab, n_ac))));
+    float beta = fast_acos(fmin(1.0f, fmax(-1.0f, v_dot(n_bc, n_ba))));
+    float gamma = fast_acos(fmin(1.0f, fmax(-1.0f, v_dot(n_ca, n_cb))));
     float area = alpha + beta + gamma - TIDE_PI;
     float sub = u1 * area;
-    float s = sin(sub - alpha), t = cos(sub - alpha);
-    float cos_alpha = cos(alpha), sin_alpha = sin(alpha);
+    // fast_* (Tide's acos and atan2, within 3e-7 rad; the native sin and cos): the library
+    // calls stay calls that stop the vectorizer. Chained through `+ 0.0f * previous` against
+    // SLP packing (see fresnel_conductor).
+    float s = fast_sin(sub - alpha);
+    float t = fast_cos(sub - alpha + 0.0f * s);
+    float cos_alpha = fast_cos(alpha + 0.0f * t);
+    float sin_alpha = fast_sin(alpha + 0.0f * cos_alpha);
     float uu = t - cos_alpha, vv = s + sin_alpha * v_dot(a, b);
     float q = ((vv * t - uu * s) * cos_alpha - vv) / ((vv * s + uu * t) * sin_alpha);
     q = fmin(1.0f, fmax(-1.0f, q));

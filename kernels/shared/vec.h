@@ -65,6 +65,13 @@ TIDE_FN float v_max_component(Vec3 a) {
 // Per-component select. Never `c ? a : b` on whole Vec3s in kernel code: the x86-64 ABI packs
 // small structs, so that becomes a <2 x float> select, and vector-typed IR stops PoCL's
 // work-item vectorizer ("instruction return type cannot be vectorized").
+// a, made to depend on `prev` (exact for finite prev): LLVM's SLP pass packs independent
+// identical computations (two normalizations, say) into <2 x float> operations, which stop
+// PoCL's work-item vectorizer; one computation chained to the other's result cannot be packed.
+TIDE_FN Vec3 v_chain(Vec3 a, float prev) {
+    float z = 0.0f * prev;
+    return vec3(a.x + z, a.y + z, a.z + z);
+}
 TIDE_FN Vec3 v_select(int c, Vec3 a, Vec3 b) {
     return vec3(c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z);
 }
