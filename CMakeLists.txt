@@ -74,7 +74,8 @@ add_executable(tide host/app/main.cpp host/app/app_util.cpp host/app/render_args
                     host/app/cmd_batch.cpp host/app/cmd_bench.cpp)
 find_package(nlohmann_json REQUIRED)
 # tide_throughput: bench/throughput (bench/CMakeLists.txt), behind `tide bench throughput`.
-target_link_libraries(tide PRIVATE tide_core tide_throughput CLI11::CLI11
+# tide_peers: bench/peers, behind `tide bench peers`.
+target_link_libraries(tide PRIVATE tide_core tide_throughput tide_peers CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 
 include(CTest)

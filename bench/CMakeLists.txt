@@ -39,6 +39,29 @@ target_compile_options(tide_throughput PRIVATE -O3 -march=native -Wall -Wextra)
 set_source_files_properties(throughput/native.cpp PROPERTIES COMPILE_OPTIONS
                             "-fno-math-errno;-ffinite-math-only;-fno-signed-zeros")
 
+# `tide bench peers` (peers/peers.h): Tide against Mitsuba 3 through its Python package, run by
+# peers/mitsuba_render.py, embedded here so that the binary runs the driver it was built with.
+set(TIDE_PEERS_DRIVER ${CMAKE_BINARY_DIR}/generated/mitsuba_render_py.cpp)
+add_custom_command(
+  OUTPUT ${TIDE_PEERS_DRIVER}
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/peers/mitsuba_render.py
+          -DOUT=${TIDE_PEERS_DRIVER} -DNAME=kMitsubaRenderPy
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/throughput/embed_text.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/peers/mitsuba_render.py
+          ${CMAKE_CURRENT_SOURCE_DIR}/throughput/embed_text.cmake
+  COMMENT "Embedding the Mitsuba driver")
+add_library(tide_peers STATIC
+  peers/image_error.cpp
+  peers/image_cache.cpp
+  peers/mitsuba.cpp
+  peers/report.cpp
+  peers/peers.cpp
+  ${TIDE_PEERS_DRIVER})
+target_include_directories(tide_peers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tide_peers PUBLIC tide_core nlohmann_json::nlohmann_json)
+target_compile_definitions(tide_peers PRIVATE TIDE_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
+target_compile_options(tide_peers PRIVATE -Wall -Wextra)
+
 if(BUILD_TESTING)
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_Interpreter_FOUND)
@@ -47,5 +70,14 @@ if(BUILD_TESTING)
                      $<TARGET_FILE:tide> ${CMAKE_CURRENT_BINARY_DIR}/throughput-smoke)
     set_tests_properties(bench_throughput_smoke PROPERTIES TIMEOUT 120 ENVIRONMENT
                          "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;TIDE_CACHE_DIR=${CMAKE_BINARY_DIR}/tide-cache")
+    # Runs where Mitsuba is not importable too (it asserts the skip message then):
+    # TIDE_PEERS_PYTHON at configure time points it at a Python with Mitsuba (a venv's).
+    set(TIDE_PEERS_PYTHON "$ENV{TIDE_PEERS_PYTHON}" CACHE STRING
+        "Python with Mitsuba 3 for the bench_peers_smoke test (empty: python3)")
+    add_test(NAME bench_peers_smoke
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/peers/smoke_test.py
+                     $<TARGET_FILE:tide> ${CMAKE_CURRENT_BINARY_DIR}/peers-smoke)
+    set_tests_properties(bench_peers_smoke PROPERTIES TIMEOUT 300 ENVIRONMENT
+                         "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;TIDE_CACHE_DIR=${CMAKE_BINARY_DIR}/tide-cache;TIDE_PEERS_PYTHON=${TIDE_PEERS_PYTHON}")
   endif()
 endif()

@@ -1,8 +1,10 @@
 // `tide bench throughput`: traversal throughput of the OpenCL kernels against a native build of
-// the same algorithm and against Embree, on the same rays (bench/throughput/).
+// the same algorithm and against Embree, on the same rays (bench/throughput/). `tide bench
+// peers`: Tide against Mitsuba 3 on the same scene files, speed and error (bench/peers/).
 #include <memory>
 
 #include "app/commands.h"
+#include "peers/peers.h"
 #include "throughput/throughput.h"
 
 namespace tide::app {
@@ -31,6 +33,36 @@ Command add_bench_command(CLI::App& app) {
         ->capture_default_str();
     t->add_option("--device", o->device, "OpenCL device index or name substring");
     t->add_option("--json", o->json, "also write every figure and ratio to this JSON file");
-    return {bench, [o] { return bench::run_throughput(*o); }};
+
+    auto p = std::make_shared<bench::PeersOptions>();
+    CLI::App* c = bench->add_subcommand(
+        "peers",
+        "Tide against Mitsuba 3 (llvm_ad_rgb, scalar_rgb) on the same scenes: samples/s, MSE "
+        "against one reference, their ratios");
+    c->add_option("--scenes", p->scenes, "scene files (default: every scenes/*.xml)")
+        ->delimiter(',');
+    c->add_option("--python", p->python,
+                  "the Python that imports mitsuba (default: $TIDE_PEERS_PYTHON, else python3)");
+    c->add_option("--variants", p->variants, "Mitsuba variants: llvm_ad_rgb, scalar_rgb")
+        ->delimiter(',')
+        ->capture_default_str();
+    c->add_option("--width", p->width, "image width (the height keeps the scene's aspect)")
+        ->capture_default_str();
+    c->add_option("--spp", p->spp, "samples per pixel of the timed renders")->capture_default_str();
+    c->add_option("--max-depth", p->max_depth, "path depth (Mitsuba's max_depth), every renderer")
+        ->capture_default_str();
+    c->add_option("--repeats", p->repeats, "timed renders per renderer (seeds 0, 1, ...)")
+        ->capture_default_str();
+    c->add_option("--threads", p->threads, "threads of Dr.Jit and of PoCL (POCL_CPU_MAX_CU_NUM)")
+        ->capture_default_str();
+    c->add_option("--ref-spp", p->ref_spp, "spp of the common reference (Mitsuba llvm_ad_rgb)")
+        ->capture_default_str();
+    c->add_option("--tide-ref-spp", p->tide_ref_spp,
+                  "spp of Tide's high-spp image (its bias against the reference)")
+        ->capture_default_str();
+    c->add_option("--device", p->device, "OpenCL device index or name substring");
+    c->add_option("--keep", p->keep, "keep the timed images in this directory");
+    c->add_option("--json", p->json, "also write every figure and ratio to this JSON file");
+    return {bench, [o, t, p] { return *t ? bench::run_throughput(*o) : bench::run_peers(*p); }};
 }
 }  // namespace tide::app

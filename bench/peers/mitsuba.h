@@ -1,0 +1,48 @@
+// `tide bench peers`: Mitsuba 3 run through its Python package, by the driver
+// bench/peers/mitsuba_render.py (embedded in the binary at build time and written to the
+// bench's work directory), one process per scene and variant.
+#pragma once
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace tide::bench {
+struct MitsubaProbe {
+    bool ok = false;
+    std::string reason;  // why not, when !ok
+    std::string mitsuba, drjit, libllvm;
+    std::vector<std::string> variants;
+};
+
+struct MitsubaSettings {
+    std::string variant;
+    int width = 0, height = 0;
+    uint32_t spp = 0, max_depth = 0, seed = 0;
+    int threads = 2;
+    int repeats = 1;  // timed renders, seeds seed, seed + 1, ...: OUT<r>.exr
+    int passes = 0;   // > 0: a reference, the mean of `passes` renders written to OUT
+};
+
+// What the driver printed (its JSON line), or why it failed.
+struct MitsubaRun {
+    bool ok = false;
+    std::string error;  // the failure's telling line (a Python exception, an LLVM error)
+    nlohmann::json info;
+};
+
+class MitsubaDriver {
+  public:
+    // Writes the driver into work_dir. Throws tide::Error when it cannot.
+    MitsubaDriver(std::string python, const std::string& work_dir);
+    const std::string& python() const { return python_; }
+    static const char* text();  // the driver's source (part of the reference cache key)
+
+    MitsubaProbe probe() const;
+    MitsubaRun render(const std::string& scene, const MitsubaSettings& s,
+                      const std::string& out) const;
+
+  private:
+    std::string python_, script_;
+};
+}  // namespace tide::bench

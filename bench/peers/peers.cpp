@@ -1,0 +1,388 @@
+#include "peers/peers.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "cl/device.h"
+#include "error.h"
+#include "peers/image_cache.h"
+#include "peers/image_error.h"
+#include "peers/mitsuba.h"
+#include "peers/report.h"
+#include "render/render.h"
+
+namespace tide::bench {
+namespace fs = std::filesystem;
+namespace {
+constexpr uint32_t kReferenceSeed = 1000000;  // far from the timed renders' seeds 0, 1, ...
+constexpr uint32_t kWarmupSeed = 2000003;
+constexpr uint32_t kSppPerPass = 64;  // the reference's passes (their spread: its variance)
+
+// What every renderer is given for one scene.
+struct Settings {
+    int width = 0, height = 0;
+    uint32_t spp = 0, max_depth = 0, rr_depth = 5;
+    int threads = 2, repeats = 1;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    size_t n = v.size();
+    return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string load_average() {
+    std::ifstream in("/proc/loadavg");
+    std::string a, b, c;
+    in >> a >> b >> c;
+    return in ? a + " " + b + " " + c : "unknown";
+}
+
+std::vector<std::string> default_scenes() {
+    std::vector<std::string> out;
+    std::error_code ec;
+    for (const fs::directory_entry& e : fs::directory_iterator(TIDE_SCENES_DIR, ec))
+        if (e.path().extension() == ".xml") out.push_back(e.path().string());
+    std::sort(out.begin(), out.end());
+    if (out.empty())
+        throw Error(std::string("no scenes/*.xml in ") + TIDE_SCENES_DIR + " (give --scenes)");
+    return out;
+}
+
+RenderOptions tide_options(const Settings& s, uint32_t spp, uint32_t seed) {
+    RenderOptions o;
+    o.width = s.width;
+    o.height = s.height;
+    o.spp = spp;
+    o.integrator.max_depth = s.max_depth;
+    o.integrator.rr_depth = s.rr_depth;
+    o.integrator.seed = seed;
+    return o;
+}
+
+PeerRow failed_row(const std::string& renderer, const std::string& why) {
+    PeerRow r;
+    r.renderer = renderer;
+    r.error = why;
+    return r;
+}
+
+// Fills the row's figures from its per-render seconds and errors.
+void finish_row(PeerRow& r, const Settings& s, const std::vector<ImageError>& errors) {
+    r.median_seconds = median(r.seconds);
+    r.samples_per_s = static_cast<double>(s.width) * s.height * s.spp / r.median_seconds;
+    for (const ImageError& e : errors) {
+        r.mse.push_back(e.mse);
+        r.mean_mse += e.mse / errors.size();
+        r.mean_rel_mse += e.rel_mse / errors.size();
+    }
+    r.efficiency = 1.0 / (r.mean_mse * r.median_seconds);
+    r.ok = true;
+}
+
+// The first render in the process: program build (or kernel cache read) and PoCL's compile
+// on first launch; its seconds, setup included.
+double tide_warmup(const Scene& scene, const DeviceInfo& dev, const Settings& s) {
+    RenderResult w = render(scene, dev, tide_options(s, 1, kWarmupSeed));
+    return w.setup_seconds + w.seconds;
+}
+
+PeerRow tide_timed(const Scene& scene, double load_seconds, double first_seconds,
+                   const DeviceInfo& dev, const Settings& s, const RgbImage& reference,
+                   const RgbImage& own) {
+    PeerRow r;
+    r.renderer = "tide";
+    r.load_seconds = load_seconds;
+    r.first_seconds = first_seconds;
+    std::vector<ImageError> errors;
+    double own_mse = 0.0;
+    for (int k = 0; k < s.repeats; ++k) {
+        RenderResult t = render(scene, dev, tide_options(s, s.spp, static_cast<uint32_t>(k)));
+        RgbImage img = film_rgb(t.film);
+        r.seconds.push_back(t.seconds);
+        r.setup_seconds += t.setup_seconds / s.repeats;
+        errors.push_back(image_error(img, reference));
+        own_mse += image_error(img, own).mse / s.repeats;
+        if (k == 0) r.image_mean = image_mean(img);
+    }
+    r.mse_own = own_mse;
+    finish_row(r, s, errors);
+    return r;
+}
+
+// Tide's high-spp image of the scene (cached).
+RgbImage tide_high(const Scene& scene, const std::string& path, const DeviceInfo& dev,
+                   const Settings& s, uint32_t spp, const ImageCache& cache, HighSpp& h) {
+    KeyHash key;
+    add_scene_files(key, path)
+        .add("tide-high-v1")
+        .add(std::to_string(s.width) + "x" + std::to_string(s.height))
+        .add(std::to_string(spp) + " " + std::to_string(s.max_depth) + " " +
+             std::to_string(s.rr_depth))
+        .add(tide_build_id())
+        .add(dev.name + dev.driver);
+    h = {"tide", spp, 0.0, 0.0, 0.0, false, key.hex()};
+    RgbImage img;
+    nlohmann::json meta;
+    if (cache.load(h.key, img, meta)) {
+        h.cached = true;
+        h.seconds = meta.value("seconds", 0.0);
+        h.var_of_mean = meta.value("var_of_mean", 0.0);
+    } else {
+        RenderResult r = render(scene, dev, tide_options(s, spp, kReferenceSeed));
+        img = film_rgb(r.film);
+        const double se = r.film.summary().rms_std_error;
+        h.seconds = r.seconds;
+        h.var_of_mean = se * se;
+        cache.store(h.key, {{"seconds", h.seconds}, {"var_of_mean", h.var_of_mean}, {"spp", spp}},
+                    &img);
+    }
+    h.mean = image_mean(img);
+    return img;
+}
+
+// The common reference: Mitsuba's llvm_ad_rgb at spp (cached). False with `why` on failure.
+bool mitsuba_reference(const MitsubaDriver& drv, const MitsubaProbe& probe, const std::string& path,
+                       const Settings& s, uint32_t spp, const ImageCache& cache,
+                       const std::string& work, RgbImage& img, HighSpp& h, std::string& why) {
+    MitsubaSettings m{"llvm_ad_rgb",  s.width,   s.height, 0, s.max_depth,
+                      kReferenceSeed, s.threads, 1,        0};
+    m.passes = static_cast<int>(std::max<uint32_t>(2, spp / kSppPerPass));
+    m.spp = spp / static_cast<uint32_t>(m.passes);
+    KeyHash key;
+    add_scene_files(key, path)
+        .add("mitsuba-reference-v1")
+        .add(std::to_string(s.width) + "x" + std::to_string(s.height))
+        .add(std::to_string(m.passes) + "x" + std::to_string(m.spp) + " " +
+             std::to_string(s.max_depth))
+        .add(probe.mitsuba + " " + probe.drjit + " " + probe.libllvm)
+        .add(MitsubaDriver::text());
+    h = {"llvm_ad_rgb", m.spp * static_cast<uint32_t>(m.passes), 0.0, 0.0, 0.0, false, key.hex()};
+    nlohmann::json meta;
+    if (cache.load(h.key, img, meta)) {
+        h.cached = true;
+    } else {
+        const std::string out =
+            cache.enabled() ? cache.image_path(h.key) : work + "/reference-" + h.key + ".exr";
+        MitsubaRun run = drv.render(path, m, out);
+        if (!run.ok) {
+            why = run.error;
+            return false;
+        }
+        meta = {{"seconds", run.info.value("seconds", 0.0)},
+                {"var_of_mean", run.info.value("var_of_mean", 0.0)},
+                {"passes", m.passes},
+                {"spp", h.spp}};
+        img = read_rgb(out);
+        cache.store(h.key, meta);
+    }
+    h.seconds = meta.value("seconds", 0.0);
+    h.var_of_mean = meta.value("var_of_mean", 0.0);
+    h.mean = image_mean(img);
+    return true;
+}
+
+PeerRow mitsuba_timed(const MitsubaDriver& drv, const std::string& variant, const std::string& path,
+                      const Settings& s, const std::string& work, const std::string& name,
+                      const RgbImage& reference) {
+    PeerRow r;
+    r.renderer = variant;
+    MitsubaSettings m{variant, s.width, s.height, s.spp, s.max_depth, 0, s.threads, s.repeats, 0};
+    const std::string prefix = work + "/" + name + "-" + variant + "-";
+    MitsubaRun run = drv.render(path, m, prefix);
+    if (!run.ok) {
+        r.error = run.error;
+        return r;
+    }
+    r.load_seconds = run.info.value("load_seconds", 0.0);
+    r.first_seconds = run.info.value("first_render_seconds", 0.0);
+    r.seconds = run.info.value("seconds", std::vector<double>{});
+    std::vector<ImageError> errors;
+    for (int k = 0; k < s.repeats; ++k) {
+        RgbImage img = read_rgb(prefix + std::to_string(k) + ".exr");
+        errors.push_back(image_error(img, reference));
+        if (k == 0) r.image_mean = image_mean(img);
+    }
+    finish_row(r, s, errors);
+    return r;
+}
+
+void check_options(const PeersOptions& o) {
+    if (o.width < 1 || o.width > 8192) throw Error("--width must be between 1 and 8192");
+    if (o.spp < 1 || o.spp > (1u << 20)) throw Error("--spp must be between 1 and 1048576");
+    if (o.max_depth < 1 || o.max_depth > 1024) throw Error("--max-depth must be 1 .. 1024");
+    if (o.repeats < 1 || o.repeats > 100) throw Error("--repeats must be between 1 and 100");
+    if (o.threads < 1 || o.threads > 1024) throw Error("--threads must be between 1 and 1024");
+    if (o.ref_spp < 2 || o.ref_spp > (1u << 20))
+        throw Error("--ref-spp must be between 2 and 1048576");
+    if (o.tide_ref_spp < 2 || o.tide_ref_spp > (1u << 20))
+        throw Error("--tide-ref-spp must be between 2 and 1048576");
+    for (const std::string& v : o.variants)
+        if (v != "llvm_ad_rgb" && v != "scalar_rgb")
+            throw Error("unknown variant '" + v + "' (llvm_ad_rgb, scalar_rgb)");
+    for (const std::string& s : o.scenes)
+        if (!fs::is_regular_file(s)) throw Error("no scene file " + s);
+}
+
+// Removes the temporary work directory on the way out.
+struct WorkDir {
+    std::string path;
+    bool temporary = false;
+    ~WorkDir() {
+        std::error_code ec;
+        if (temporary) fs::remove_all(path, ec);
+    }
+};
+}  // namespace
+
+int run_peers(const PeersOptions& o) {
+    check_options(o);
+    std::string python = o.python;
+    if (python.empty())
+        python = std::getenv("TIDE_PEERS_PYTHON") ? std::getenv("TIDE_PEERS_PYTHON") : "";
+    if (python.empty()) python = "python3";
+    std::vector<std::string> paths = o.scenes.empty() ? default_scenes() : o.scenes;
+
+    WorkDir work;
+    if (!o.keep.empty()) {
+        fs::create_directories(o.keep);
+        work.path = o.keep;
+    } else {
+        std::string tmpl = (fs::temp_directory_path() / "tide-peers-XXXXXX").string();
+        if (!::mkdtemp(tmpl.data())) throw Error("cannot make a temporary directory " + tmpl);
+        work.path = tmpl;
+        work.temporary = true;
+    }
+    MitsubaDriver drv(python, work.path);
+    MitsubaProbe probe = drv.probe();
+    if (!probe.ok) {
+        std::printf(
+            "tide bench peers: skipped: Mitsuba 3 not importable by %s (pip install "
+            "mitsuba): %s\n",
+            python.c_str(), probe.reason.c_str());
+        return 0;
+    }
+    // PoCL's CPU device runs this many threads (read when OpenCL starts; a value already in
+    // the environment wins).
+    ::setenv("POCL_CPU_MAX_CU_NUM", std::to_string(o.threads).c_str(), 0);
+    DeviceInfo dev = select_device(o.device);
+    ImageCache cache;
+
+    PeersRun run;
+    run.settings = {{"width", o.width},
+                    {"spp", o.spp},
+                    {"max_depth", o.max_depth},
+                    {"rr_depth", 5},
+                    {"repeats", o.repeats},
+                    {"threads", o.threads},
+                    {"ref_spp", o.ref_spp},
+                    {"tide_ref_spp", o.tide_ref_spp},
+                    {"tide_version", TIDE_VERSION},
+                    {"device", dev.name + " (" + dev.platform_name + ", " + dev.driver + ")"},
+                    {"compute_units", dev.compute_units},
+                    {"python", python},
+                    {"mitsuba", probe.mitsuba},
+                    {"drjit", probe.drjit},
+                    {"libllvm", probe.libllvm},
+                    {"cache", cache.enabled() ? cache.image_path("*") : "none"},
+                    {"load_average_before", load_average()}};
+    std::printf(
+        "tide bench peers: Tide %s on %s (%u compute units) against Mitsuba %s (Dr.Jit %s, %s; "
+        "%d threads), by %s; width %d, spp %u, max_depth %u, %d repeats; load average %s\n",
+        TIDE_VERSION, dev.name.c_str(), dev.compute_units, probe.mitsuba.c_str(),
+        probe.drjit.c_str(), probe.libllvm.empty() ? "no libLLVM" : probe.libllvm.c_str(),
+        o.threads, python.c_str(), o.width, o.spp, o.max_depth, o.repeats, load_average().c_str());
+    std::printf("%-12s %-12s %7s %8s %9s %11s %11s %11s %11s\n", "scene", "renderer", "load s",
+                "first s", "render s", "samples/s", "MSE", "relMSE", "1/(MSE s)");
+    std::fflush(stdout);
+
+    for (const std::string& path : paths) {
+        SceneRun sr;
+        sr.path = path;
+        sr.name = fs::path(path).stem().string();
+        run.scenes.push_back(sr);
+        SceneRun& s = run.scenes.back();
+        Scene scene;
+        auto t0 = std::chrono::steady_clock::now();
+        try {
+            scene = load_scene(path);
+        } catch (const Error& e) {
+            s.skipped = std::string("Tide refuses it: ") + e.what();
+        }
+        const double load_seconds = seconds_since(t0);
+        if (s.skipped.empty() && scene.camera.crop_width > 0) s.skipped = "a crop window";
+        Settings set;
+        set.width = o.width;
+        set.height = std::max(1, static_cast<int>(std::lround(static_cast<double>(o.width) *
+                                                              scene.height / scene.width)));
+        set.spp = o.spp;
+        set.max_depth = o.max_depth;
+        set.rr_depth = scene.rr_depth ? scene.rr_depth : 5;
+        set.threads = o.threads;
+        set.repeats = o.repeats;
+        if (s.skipped.empty() && (static_cast<int64_t>(o.width) * scene.height) % scene.width)
+            std::printf(
+                "%-12s warning: %dx%d does not keep the film's aspect ratio exactly; "
+                "Tide keeps the vertical field of view, Mitsuba the fov_axis one\n",
+                s.name.c_str(), set.width, set.height);
+        s.width = set.width;
+        s.height = set.height;
+        RgbImage ref, own;
+        std::string why;
+        if (s.skipped.empty() && !mitsuba_reference(drv, probe, path, set, o.ref_spp, cache,
+                                                    work.path, ref, s.reference, why))
+            s.skipped = why;
+        if (!s.skipped.empty()) {
+            print_scene(s);
+            std::fflush(stdout);
+            continue;
+        }
+        double first_seconds = 0.0;
+        try {
+            first_seconds = tide_warmup(scene, dev, set);
+            own = tide_high(scene, path, dev, set, o.tide_ref_spp, cache, s.tide_high);
+        } catch (const Error& e) {
+            s.skipped = std::string("Tide cannot render it: ") + e.what();
+            print_scene(s);
+            continue;
+        }
+        ImageError b = image_error(own, ref);
+        s.bias.mse = b.mse;
+        s.bias.rel_mse = b.rel_mse;
+        s.bias.bias2 = b.mse - s.reference.var_of_mean - s.tide_high.var_of_mean;
+        s.bias.rel_mean_diff = s.reference.mean != 0.0
+                                   ? (s.tide_high.mean - s.reference.mean) / s.reference.mean
+                                   : 0.0;
+        try {
+            s.rows.push_back(tide_timed(scene, load_seconds, first_seconds, dev, set, ref, own));
+        } catch (const Error& e) {
+            s.rows.push_back(failed_row("tide", e.what()));
+        }
+        for (const std::string& v : o.variants) try {
+                s.rows.push_back(mitsuba_timed(drv, v, path, set, work.path, s.name, ref));
+            } catch (const Error& e) {
+                s.rows.push_back(failed_row(v, e.what()));
+            }
+        print_scene(s);
+        std::fflush(stdout);
+    }
+    run.settings["load_average_after"] = load_average();
+    std::printf("load average after: %s\n", load_average().c_str());
+    if (!o.json.empty()) {
+        std::ofstream f(o.json);
+        f << to_json(run).dump(2) << "\n";
+        if (!f) throw Error("cannot write " + o.json);
+        std::printf("wrote %s\n", o.json.c_str());
+    }
+    return 0;
+}
+}  // namespace tide::bench
