@@ -16,6 +16,15 @@ packages=(
   slurm-wlm munge parallel  # tests/cli_slurm.sh, tests/cli_parallel.sh: split renders for real
 )
 
+# --peers: also what `tide bench peers` needs beside `pip install mitsuba` in a venv (not part
+# of CI, whose smoke test then checks the skip path): python3-venv, and an LLVM for Dr.Jit's
+# LLVM backend (Mitsuba's llvm_ad_rgb): Dr.Jit emits llvm.minimum/maximum, which x86 code
+# generation learned in LLVM 17, so Debian 12's default libLLVM 14 and 15 abort on its first
+# kernel; libllvm19 is Debian 12's (bookworm updates).
+if [[ "${1:-}" == "--peers" ]]; then
+  packages+=(python3-venv libllvm19)
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

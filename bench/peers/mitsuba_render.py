@@ -66,7 +66,11 @@ def first_or_new(parent, tag, type_):
 
 
 def overridden_xml(path, a):
-    root = ET.parse(path).getroot()
+    # Comments dropped first: XML forbids "--" inside them, which Mitsuba's parser (pugixml) and
+    # Tide's accept and Python's rejects (scenes/ply-demo.xml has one).
+    with open(path, encoding="utf-8") as f:
+        text = re.sub(r"<!--.*?-->", "", f.read(), flags=re.S)
+    root = ET.fromstring(text)
     if root.tag != "scene":
         raise SystemExit(f"{path}: the root element is <{root.tag}>, not <scene>")
     sensors = root.findall("sensor")
@@ -142,10 +146,9 @@ def main():
                 spp=a.spp, max_depth=a.max_depth)
 
     t = time.perf_counter()
-    xml = overridden_xml(a.scene, a)
     mi.file_resolver().prepend(os.path.dirname(os.path.abspath(a.scene)))
     try:
-        scene = mi.load_string(xml)
+        scene = mi.load_string(overridden_xml(a.scene, a))
     except Exception as e:
         # Say why with the file's own line numbers: load it as it is.
         try:

@@ -6,8 +6,8 @@ does not exist, the bench is skipped with its message and exit status 0. Where t
 cannot import mitsuba, the same holds for it. Where it can: on the Cornell box and the gallery
 (which Mitsuba refuses: it has no Blinn-Phong BSDF), the table has a row per renderer with
 positive figures, the gallery is skipped with Mitsuba's reason, the JSON holds the printed
-figures and ratios, and a rerun takes both high-spp images from the cache. Timings are never
-asserted."""
+figures and ratios, and a rerun takes both high-spp images from the cache. Bad options get an
+error and a non-zero exit status. Timings are never asserted."""
 import json
 import os
 import subprocess
@@ -33,6 +33,13 @@ def bench(*args):
 def skip_message(py):
     return f"skipped: Mitsuba 3 not importable by {py} (pip install mitsuba)"
 
+
+for bad, message in ((["--width", "0"], "--width must be between 1 and 8192"),
+                     (["--scenes", os.path.join(work, "none.xml")], "no scene file"),
+                     (["--variants", "cuda_ad_rgb"], "unknown variant 'cuda_ad_rgb'"),
+                     (["--ref-spp", "1"], "--ref-spp must be between 2")):
+    run = subprocess.run([tide, "bench", "peers"] + bad, capture_output=True, text=True, timeout=60)
+    assert run.returncode != 0 and message in run.stderr, (bad, run.returncode, run.stderr)
 
 missing = os.path.join(work, "no-such-python")
 out = bench("--python", missing, "--scenes", cornell)
