@@ -43,6 +43,34 @@ class MitsubaDriver {
                       const std::string& out) const;
 
   private:
+    friend class MitsubaSession;
+    std::vector<std::string> argv(const std::string& scene, const MitsubaSettings& s) const;
     std::string python_, script_;
+};
+
+// The driver in --serve mode: the scene loaded and warmed up once, then one timed render per
+// call, so that the bench can interleave renderers render by render. The caller ignores
+// SIGPIPE while sessions live (a driver that died must read as an error, not end the bench).
+class MitsubaSession {
+  public:
+    MitsubaSession(const MitsubaDriver& driver, const std::string& scene, const MitsubaSettings& s);
+    ~MitsubaSession();
+    MitsubaSession(const MitsubaSession&) = delete;
+    MitsubaSession& operator=(const MitsubaSession&) = delete;
+
+    bool ok() const { return error_.empty(); }
+    const std::string& error() const { return error_; }
+    const nlohmann::json& info() const { return info_; }  // load and warm-up seconds
+    // A timed render with this seed written to `out`: its seconds, or < 0 (error() says why).
+    double render(uint32_t seed, const std::string& out);
+
+  private:
+    bool next_json(nlohmann::json& j);  // false with error_ set when the driver ended
+    int pid_ = -1;
+    FILE* to_ = nullptr;    // the driver's stdin
+    FILE* from_ = nullptr;  // its stdout and stderr
+    std::string output_;    // what it printed besides the answers
+    std::string error_;
+    nlohmann::json info_;
 };
 }  // namespace tide::bench

@@ -10,6 +10,10 @@
         once untimed (warm-up: the llvm variants JIT-compile their kernel on the first render),
         then R timed renders with seeds S, S+1, ...; writes PREFIX<r>.exr for each and prints one
         JSON line with the times.
+    mitsuba_render.py SCENE.xml ... --serve
+        loads and warms up as above, prints the JSON line, then reads lines "SEED OUT.exr" from
+        stdin and answers each with a timed render written to OUT.exr and a JSON line
+        {"seconds": S}: the bench interleaves renderers render by render this way.
     mitsuba_render.py SCENE.xml ... --passes P --out FILE.exr
         the reference: P renders of N spp (seeds S, S+1, ...) averaged into FILE.exr, with the
         variance of that mean per pixel, averaged over pixels and channels, in the JSON
@@ -119,6 +123,9 @@ def main():
     p.add_argument("--repeats", type=int, default=1)
     p.add_argument("--passes", type=int, default=0, help="reference: passes averaged")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--serve", action="store_true",
+                   help="after the warm-up, read lines 'SEED OUT.exr' from stdin and answer each "
+                        "with a timed render and a JSON line; an empty line or EOF ends")
     p.add_argument("--out", default="")
     a = p.parse_args()
 
@@ -133,8 +140,8 @@ def main():
         info["variants"] = mi.variants()
         print(json.dumps(info))
         return
-    if not a.scene or not a.out:
-        p.error("SCENE and --out are required (or --probe)")
+    if not a.scene or not (a.out or a.serve):
+        p.error("SCENE and --out (or --serve) are required (or --probe)")
     if a.variant not in mi.variants():
         raise SystemExit(f"variant {a.variant} is not in this Mitsuba build ({mi.variants()})")
     if a.variant.startswith("llvm") and not libllvm:
@@ -182,6 +189,16 @@ def main():
         info.update(passes=a.passes, seconds=seconds,
                     var_of_mean=float(v if isinstance(v, float) else v[0]))
         mi.Bitmap(mean).write(a.out)
+    elif a.serve:  # one timed render per request, so that the bench can interleave renderers
+        print(json.dumps(info), flush=True)
+        for line in sys.stdin:
+            if not line.strip():
+                break
+            seed, out = line.split(maxsplit=1)
+            img, s = render(int(seed))
+            mi.Bitmap(img).write(out.strip())
+            print(json.dumps({"seconds": s}), flush=True)
+        return
     else:
         times = []
         for r in range(a.repeats):

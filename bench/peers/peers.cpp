@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <csignal>
 #include <fstream>
+#include <memory>
 
 #include "cl/device.h"
 #include "error.h"
@@ -69,13 +71,6 @@ RenderOptions tide_options(const Settings& s, uint32_t spp, uint32_t seed) {
     return o;
 }
 
-PeerRow failed_row(const std::string& renderer, const std::string& why) {
-    PeerRow r;
-    r.renderer = renderer;
-    r.error = why;
-    return r;
-}
-
 // Fills the row's figures from its per-render seconds and errors.
 void finish_row(PeerRow& r, const Settings& s, const std::vector<ImageError>& errors) {
     r.median_seconds = median(r.seconds);
@@ -94,29 +89,6 @@ void finish_row(PeerRow& r, const Settings& s, const std::vector<ImageError>& er
 double tide_warmup(const Scene& scene, const DeviceInfo& dev, const Settings& s) {
     RenderResult w = render(scene, dev, tide_options(s, 1, kWarmupSeed));
     return w.setup_seconds + w.seconds;
-}
-
-PeerRow tide_timed(const Scene& scene, double load_seconds, double first_seconds,
-                   const DeviceInfo& dev, const Settings& s, const RgbImage& reference,
-                   const RgbImage& own) {
-    PeerRow r;
-    r.renderer = "tide";
-    r.load_seconds = load_seconds;
-    r.first_seconds = first_seconds;
-    std::vector<ImageError> errors;
-    double own_mse = 0.0;
-    for (int k = 0; k < s.repeats; ++k) {
-        RenderResult t = render(scene, dev, tide_options(s, s.spp, static_cast<uint32_t>(k)));
-        RgbImage img = film_rgb(t.film);
-        r.seconds.push_back(t.seconds);
-        r.setup_seconds += t.setup_seconds / s.repeats;
-        errors.push_back(image_error(img, reference));
-        own_mse += image_error(img, own).mse / s.repeats;
-        if (k == 0) r.image_mean = image_mean(img);
-    }
-    r.mse_own = own_mse;
-    finish_row(r, s, errors);
-    return r;
 }
 
 // Tide's high-spp image of the scene (cached).
@@ -191,29 +163,68 @@ bool mitsuba_reference(const MitsubaDriver& drv, const MitsubaProbe& probe, cons
     return true;
 }
 
-PeerRow mitsuba_timed(const MitsubaDriver& drv, const std::string& variant, const std::string& path,
-                      const Settings& s, const std::string& work, const std::string& name,
-                      const RgbImage& reference) {
-    PeerRow r;
-    r.renderer = variant;
-    MitsubaSettings m{variant, s.width, s.height, s.spp, s.max_depth, 0, s.threads, s.repeats, 0};
-    const std::string prefix = work + "/" + name + "-" + variant + "-";
-    MitsubaRun run = drv.render(path, m, prefix);
-    if (!run.ok) {
-        r.error = run.error;
-        return r;
+// The timed renders of one scene, renderer after renderer for each seed in turn, so that
+// load on the machine hits them alike: Tide in process, each Mitsuba variant in its driver
+// (scene loaded and warmed up once). Fills the rows, Tide's first.
+void timed_renders(SceneRun& sr, const Scene& scene, double load_seconds, double first_seconds,
+                   const DeviceInfo& dev, const Settings& s, const MitsubaDriver& drv,
+                   const std::vector<std::string>& variants, const std::string& work,
+                   const RgbImage& reference, const RgbImage& own) {
+    PeerRow tide;
+    tide.renderer = "tide";
+    tide.load_seconds = load_seconds;
+    tide.first_seconds = first_seconds;
+    std::vector<PeerRow> rows(variants.size());
+    std::vector<std::unique_ptr<MitsubaSession>> sessions;
+    for (size_t v = 0; v < variants.size(); ++v) {
+        MitsubaSettings m{variants[v], s.width, s.height, s.spp, s.max_depth, 0, s.threads, 1, 0};
+        sessions.push_back(std::make_unique<MitsubaSession>(drv, sr.path, m));
+        rows[v].renderer = variants[v];
+        rows[v].load_seconds = sessions[v]->info().value("load_seconds", 0.0);
+        rows[v].first_seconds = sessions[v]->info().value("first_render_seconds", 0.0);
     }
-    r.load_seconds = run.info.value("load_seconds", 0.0);
-    r.first_seconds = run.info.value("first_render_seconds", 0.0);
-    r.seconds = run.info.value("seconds", std::vector<double>{});
-    std::vector<ImageError> errors;
+    std::vector<std::vector<ImageError>> errors(variants.size() + 1);
+    bool tide_ok = true;
     for (int k = 0; k < s.repeats; ++k) {
-        RgbImage img = read_rgb(prefix + std::to_string(k) + ".exr");
-        errors.push_back(image_error(img, reference));
-        if (k == 0) r.image_mean = image_mean(img);
+        try {
+            if (tide_ok) {
+                RenderResult t =
+                    render(scene, dev, tide_options(s, s.spp, static_cast<uint32_t>(k)));
+                RgbImage img = film_rgb(t.film);
+                tide.seconds.push_back(t.seconds);
+                tide.setup_seconds += t.setup_seconds / s.repeats;
+                errors[0].push_back(image_error(img, reference));
+                tide.mse_own += image_error(img, own).mse / s.repeats;
+                if (k == 0) tide.image_mean = image_mean(img);
+            }
+        } catch (const Error& e) {
+            tide_ok = false;
+            tide.error = e.what();
+        }
+        for (size_t v = 0; v < variants.size(); ++v) {
+            MitsubaSession& m = *sessions[v];
+            if (!m.ok()) continue;
+            const std::string out =
+                work + "/" + sr.name + "-" + variants[v] + "-" + std::to_string(k) + ".exr";
+            const double seconds = m.render(static_cast<uint32_t>(k), out);
+            if (seconds < 0.0) continue;
+            try {
+                RgbImage img = read_rgb(out);
+                rows[v].seconds.push_back(seconds);
+                errors[v + 1].push_back(image_error(img, reference));
+                if (k == 0) rows[v].image_mean = image_mean(img);
+            } catch (const Error& e) {
+                rows[v].error = e.what();
+            }
+        }
     }
-    finish_row(r, s, errors);
-    return r;
+    if (tide_ok) finish_row(tide, s, errors[0]);
+    sr.rows.push_back(tide);
+    for (size_t v = 0; v < variants.size(); ++v) {
+        if (!sessions[v]->ok()) rows[v].error = sessions[v]->error();
+        if (rows[v].error.empty()) finish_row(rows[v], s, errors[v + 1]);
+        sr.rows.push_back(rows[v]);
+    }
 }
 
 void check_options(const PeersOptions& o) {
@@ -262,6 +273,11 @@ int run_peers(const PeersOptions& o) {
         work.path = tmpl;
         work.temporary = true;
     }
+    // A Mitsuba driver that dies must read as that renderer's error, not end the bench.
+    struct IgnoreSigpipe {
+        void (*old)(int) = std::signal(SIGPIPE, SIG_IGN);
+        ~IgnoreSigpipe() { std::signal(SIGPIPE, old == SIG_ERR ? SIG_DFL : old); }
+    } ignore_sigpipe;
     MitsubaDriver drv(python, work.path);
     MitsubaProbe probe = drv.probe();
     if (!probe.ok) {
@@ -362,16 +378,8 @@ int run_peers(const PeersOptions& o) {
         s.bias.rel_mean_diff = s.reference.mean != 0.0
                                    ? (s.tide_high.mean - s.reference.mean) / s.reference.mean
                                    : 0.0;
-        try {
-            s.rows.push_back(tide_timed(scene, load_seconds, first_seconds, dev, set, ref, own));
-        } catch (const Error& e) {
-            s.rows.push_back(failed_row("tide", e.what()));
-        }
-        for (const std::string& v : o.variants) try {
-                s.rows.push_back(mitsuba_timed(drv, v, path, set, work.path, s.name, ref));
-            } catch (const Error& e) {
-                s.rows.push_back(failed_row(v, e.what()));
-            }
+        timed_renders(s, scene, load_seconds, first_seconds, dev, set, drv, o.variants, work.path,
+                      ref, own);
         print_scene(s);
         std::fflush(stdout);
     }
