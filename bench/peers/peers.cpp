@@ -174,6 +174,7 @@ void timed_renders(SceneRun& sr, const Scene& scene, double load_seconds, double
     tide.renderer = "tide";
     tide.load_seconds = load_seconds;
     tide.first_seconds = first_seconds;
+    tide.mse_own = 0.0;
     std::vector<PeerRow> rows(variants.size());
     std::vector<std::unique_ptr<MitsubaSession>> sessions;
     for (size_t v = 0; v < variants.size(); ++v) {
