@@ -79,7 +79,8 @@ def overridden_xml(path, a):
         raise SystemExit(f"{path}: the root element is <{root.tag}>, not <scene>")
     sensors = root.findall("sensor")
     if len(sensors) != 1:
-        raise SystemExit(f"{path}: {len(sensors)} <sensor> elements (one expected)")
+        raise SystemExit(f"{path}: {len(sensors)} <sensor> elements (the bench overrides the "
+                         "film and sampler of exactly one)")
     sensor = sensors[0]
 
     film = first_or_new(sensor, "film", "hdrfilm")
