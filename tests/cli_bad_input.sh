@@ -2,48 +2,26 @@
 # Bad input to `tide render` gives a one-line error on stderr and a non-zero exit, never a crash.
 # Usage: cli_bad_input.sh path/to/tide
 set -u
-tide=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "$0")/cli_lib.sh"
 touch "$tmp/unreadable.obj" && chmod 000 "$tmp/unreadable.obj"
-fail=0
 
-expect_error() {  # description, then the arguments
-    local what=$1
-    shift
-    "$tide" "$@" >"$tmp/out" 2>"$tmp/err"
-    local rc=$?
-    local lines
-    lines=$(wc -l <"$tmp/err")
-    if [[ $rc -eq 0 || $rc -ge 128 ]]; then
-        echo "FAIL $what: exit code $rc (want 1..127)"
-        fail=1
-    elif [[ $lines -ne 1 ]]; then
-        echo "FAIL $what: $lines lines on stderr (want 1):"
-        cat "$tmp/err"
-        fail=1
-    else
-        echo "ok   $what: $(cat "$tmp/err")"
-    fi
-}
-
-expect_error "unknown scene name" render no-such-scene --spp 1 --width 8 --height 8
-expect_error "missing file" render "$tmp/missing.xml" --spp 1
+expect_error "unknown scene name" "" render no-such-scene --spp 1 --width 8 --height 8
+expect_error "missing file" "" render "$tmp/missing.xml" --spp 1
 if [[ $(id -u) -ne 0 ]]; then
-    expect_error "unreadable file" render "$tmp/unreadable.obj" --spp 1
+    expect_error "unreadable file" "" render "$tmp/unreadable.obj" --spp 1
 else
     # root reads mode-000 files: a directory is unreadable as a scene for everyone.
     mkdir "$tmp/dir.obj"
-    expect_error "unreadable file" render "$tmp/dir.obj" --spp 1
+    expect_error "unreadable file" "" render "$tmp/dir.obj" --spp 1
 fi
 printf 'ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n' >"$tmp/huge.ply"
-expect_error "PLY declaring 10^9 vertices" render "$tmp/huge.ply" --spp 1
+expect_error "PLY declaring 10^9 vertices" "" render "$tmp/huge.ply" --spp 1
 printf 'ply\nformat ascii 9.0\n' >"$tmp/bad.ply"
-expect_error "PLY with a bad format line" info "$tmp/bad.ply"
-expect_error "--spp 0" render cornell --spp 0 --width 8 --height 8
-expect_error "impossible --device index" render cornell --spp 1 --device 99
-expect_error "impossible --device name" render cornell --spp 1 --device no-such-device-xyz
-expect_error "--paths too large" render cornell --spp 1 --width 8 --height 8 --paths 100000000000
-expect_error "unknown output format" render cornell --spp 1 --width 8 --height 8 --out "$tmp/x.nosuchformat"
-expect_error "unwritable output" render cornell --spp 1 --width 8 --height 8 --out /nonexistent-dir/x.exr
+expect_error "PLY with a bad format line" "" info "$tmp/bad.ply"
+expect_error "--spp 0" "" render cornell --spp 0 --width 8 --height 8
+expect_error "impossible --device index" "" render cornell --spp 1 --device 99
+expect_error "impossible --device name" "" render cornell --spp 1 --device no-such-device-xyz
+expect_error "--paths too large" "" render cornell --spp 1 --width 8 --height 8 --paths 100000000000
+expect_error "unknown output format" "" render cornell --spp 1 --width 8 --height 8 --out "$tmp/x.nosuchformat"
+expect_error "unwritable output" "" render cornell --spp 1 --width 8 --height 8 --out /nonexistent-dir/x.exr
 exit $fail

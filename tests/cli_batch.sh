@@ -4,11 +4,8 @@
 # command), the summary table and the JSON report list all three, and the exit status is 1.
 # A job with a bad option fails with tide render's own message. Usage: cli_batch.sh path/to/tide
 set -u
-tide=$(realpath "$1")
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "$0")/cli_lib.sh"
 cd "$tmp" || exit 1
-fail=0
 cat >jobs.json <<'JSON'
 {"jobs": [
   {"name": "box", "scene": "cornell", "spp": 8, "out": ["out/box.exr", "out/box.png"],

@@ -3,24 +3,7 @@
 # reports bytes per path and the total; budgets that cannot fit give one-line errors with the
 # sizes. Usage: cli_memory.sh path/to/tide
 set -u
-tide=$1
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-
-expect_error() {  # description, pattern the message must match, then the arguments
-    local what=$1 pattern=$2
-    shift 2
-    "$tide" "$@" >"$tmp/out" 2>"$tmp/err"
-    local rc=$?
-    if [[ $rc -eq 0 || $rc -ge 128 ]] || ! grep -Eq -e "$pattern" "$tmp/err"; then
-        echo "FAIL $what: exit $rc, stderr:"
-        cat "$tmp/err"
-        fail=1
-    else
-        echo "ok   $what: $(cat "$tmp/err")"
-    fi
-}
+source "$(dirname "$0")/cli_lib.sh"
 
 # 512x512: the film alone is 16 MiB.
 expect_error "film beyond the budget" \

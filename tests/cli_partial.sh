@@ -6,30 +6,10 @@
 # overlapping samples, not a Tide EXR) and tide compare's exit codes (0 pass, 1 fail, 2 error).
 # Usage: cli_partial.sh path/to/tide
 set -u
-tide=$(realpath "$1")
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "$0")/cli_lib.sh"
 cd "$tmp" || exit 1
-fail=0
 size=(cornell --width 32 --height 32)
 scene=("${size[@]}" --max-depth 4 --quiet)
-
-check() {  # description, expected exit code, then the command
-    local what=$1 want=$2
-    shift 2
-    "$@" >out 2>err
-    local rc=$?
-    if [[ $rc -ne $want ]]; then
-        echo "FAIL $what: exit code $rc (want $want)"
-        cat out err
-        fail=1
-    else
-        echo "ok   $what"
-    fi
-}
-same() {  # description, two EXRs that must hold identical film sums
-    check "$1" 0 "$tide" compare --exact "$2" "$3"
-}
 
 check "render [0,128)" 0 "$tide" render "${scene[@]}" --spp 128 --out full.exr
 check "render [0,64)" 0 "$tide" render "${scene[@]}" --samples 0:64 --out a.exr
