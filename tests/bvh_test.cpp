@@ -88,6 +88,24 @@ class BvhDevice : public ::testing::Test {
         q_.enqueueReadBuffer(b, CL_TRUE, 0, n * sizeof(T), v.data());
         return v;
     }
+    // A path state holding rays r as camera rays (depth 0), which extend ends at their tmax:
+    // here unbounded.
+    PathStateBuffers camera_rays(const Rays& r) {
+        const size_t n = r.ox.size();
+        PathStateBuffers ps;
+        ps.allocate(ctx_, n, TIDE_PSG_ALL);
+        q_.enqueueWriteBuffer(ps.org_x, CL_TRUE, 0, n * 4, r.ox.data());
+        q_.enqueueWriteBuffer(ps.org_y, CL_TRUE, 0, n * 4, r.oy.data());
+        q_.enqueueWriteBuffer(ps.org_z, CL_TRUE, 0, n * 4, r.oz.data());
+        q_.enqueueWriteBuffer(ps.dir_x, CL_TRUE, 0, n * 4, r.dx.data());
+        q_.enqueueWriteBuffer(ps.dir_y, CL_TRUE, 0, n * 4, r.dy.data());
+        q_.enqueueWriteBuffer(ps.dir_z, CL_TRUE, 0, n * 4, r.dz.data());
+        std::vector<uint32_t> depth0(n, 0u);
+        std::vector<float> unbounded(n, TIDE_INF);
+        q_.enqueueWriteBuffer(ps.depth, CL_TRUE, 0, n * 4, depth0.data());
+        q_.enqueueWriteBuffer(ps.tmax, CL_TRUE, 0, n * 4, unbounded.data());
+        return ps;
+    }
     void run(const char* name, PathStateBuffers& ps, const Bvh& bvh, uint32_t n) {
         cl::Kernel k(program_, name);
         ps.set_args(k);
@@ -128,19 +146,7 @@ TEST_F(BvhDevice, ClosestAndAnyHitMatchBruteForce) {
     ASSERT_LE(bvh.depth, TIDE_BVH_STACK);
     Rays r = random_rays(n_rays, rng);
 
-    PathStateBuffers ps;
-    ps.allocate(ctx_, n_rays, TIDE_PSG_ALL);
-    q_.enqueueWriteBuffer(ps.org_x, CL_TRUE, 0, n_rays * 4, r.ox.data());
-    q_.enqueueWriteBuffer(ps.org_y, CL_TRUE, 0, n_rays * 4, r.oy.data());
-    q_.enqueueWriteBuffer(ps.org_z, CL_TRUE, 0, n_rays * 4, r.oz.data());
-    q_.enqueueWriteBuffer(ps.dir_x, CL_TRUE, 0, n_rays * 4, r.dx.data());
-    q_.enqueueWriteBuffer(ps.dir_y, CL_TRUE, 0, n_rays * 4, r.dy.data());
-    q_.enqueueWriteBuffer(ps.dir_z, CL_TRUE, 0, n_rays * 4, r.dz.data());
-    // As camera rays (depth 0), which extend ends at their tmax: here unbounded.
-    std::vector<uint32_t> depth0(n_rays, 0u);
-    std::vector<float> unbounded(n_rays, TIDE_INF);
-    q_.enqueueWriteBuffer(ps.depth, CL_TRUE, 0, n_rays * 4, depth0.data());
-    q_.enqueueWriteBuffer(ps.tmax, CL_TRUE, 0, n_rays * 4, unbounded.data());
+    PathStateBuffers ps = camera_rays(r);
     run("extend", ps, bvh, n_rays);
     std::vector<float> t = download<float>(ps.hit_t, n_rays);
     std::vector<uint32_t> prim = download<uint32_t>(ps.hit_prim, n_rays);
@@ -301,18 +307,7 @@ TEST_F(BvhDevice, ClosedMeshesLetNoRayEscapeFromInside) {
             r.dy.push_back(d.y);
             r.dz.push_back(d.z);
         }
-        PathStateBuffers ps;
-        ps.allocate(ctx_, n_rays, TIDE_PSG_ALL);
-        q_.enqueueWriteBuffer(ps.org_x, CL_TRUE, 0, n_rays * 4, r.ox.data());
-        q_.enqueueWriteBuffer(ps.org_y, CL_TRUE, 0, n_rays * 4, r.oy.data());
-        q_.enqueueWriteBuffer(ps.org_z, CL_TRUE, 0, n_rays * 4, r.oz.data());
-        q_.enqueueWriteBuffer(ps.dir_x, CL_TRUE, 0, n_rays * 4, r.dx.data());
-        q_.enqueueWriteBuffer(ps.dir_y, CL_TRUE, 0, n_rays * 4, r.dy.data());
-        q_.enqueueWriteBuffer(ps.dir_z, CL_TRUE, 0, n_rays * 4, r.dz.data());
-        std::vector<uint32_t> depth0(n_rays, 0u);
-        std::vector<float> unbounded(n_rays, TIDE_INF);
-        q_.enqueueWriteBuffer(ps.depth, CL_TRUE, 0, n_rays * 4, depth0.data());
-        q_.enqueueWriteBuffer(ps.tmax, CL_TRUE, 0, n_rays * 4, unbounded.data());
+        PathStateBuffers ps = camera_rays(r);
         run("extend", ps, bvh, n_rays);
         std::vector<uint32_t> prim = download<uint32_t>(ps.hit_prim, n_rays);
         std::vector<float> t = download<float>(ps.hit_t, n_rays);
