@@ -53,6 +53,7 @@ add_library(tide_core STATIC
   host/scene/device_scene.cpp
   host/scene/light_bvh.cpp
   host/render/wavefront.cpp
+  host/render/megakernel.cpp
   host/render/sort_keys.cpp
   host/render/film.cpp
   host/render/image_io.cpp

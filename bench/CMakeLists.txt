@@ -24,6 +24,7 @@ add_library(tide_throughput STATIC
   throughput/timing.cpp
   throughput/report.cpp
   throughput/render_profile.cpp
+  throughput/pipelines.cpp
   throughput/throughput.cpp
   ${TIDE_BENCH_KERNELS})
 target_include_directories(tide_throughput PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

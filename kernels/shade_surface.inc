@@ -2,28 +2,15 @@
 // TIDE_SHADE_KERNEL (the kernel name) and TIDE_SHADE_TYPE (a TIDE_BRDF_* constant), so every
 // kernel is specialised to one model and its switches fold away.
 //
-// For every path in the extension queue whose material has this kernel's type: adds the
-// MIS-weighted emission when the ray hit an emitter, prepares a next-event shadow ray to a
-// light point (flag TIDE_PATH_SHADOW; not for delta-only models), samples the BRDF for the
-// continuation and applies Russian roulette (flag TIDE_PATH_ALIVE). compact then turns the
-// flags into queues. Paths of other types are left to their own kernel.
+// For every path in the extension queue whose material has this kernel's type, the shade code
+// of shared/shade_path.h; compact then turns the flags into queues. Paths of other types are
+// left to their own kernel (escaped ones to the kernel of TIDE_MISS_TYPE).
 // Inputs: queue[o, n) of slots (o: the launch's global offset), their hit records. Outputs:
 // flags, rad, org/dir, tp, sh_*.
 //
-// Straight-line code with one early exit and masked stores, so PoCL can vectorize the loop
-// over work-items (more early returns become a switch the vectorizer rejects).
-
-// The path-state groups these options need (kernels/shared/path_state.h).
-#if TIDE_ESTIMATOR == TIDE_ESTIMATOR_MIS && !TIDE_PS_HAS(MIS)
-#error "the MIS estimator needs TIDE_PSG_MIS in TIDE_PS_GROUPS"
-#endif
-#if TIDE_ESTIMATOR == TIDE_ESTIMATOR_MIS && \
-    (defined(TIDE_PICK_CONTRIBUTION) || defined(TIDE_PICK_BVH)) && !TIDE_PS_HAS(PICK)
-#error "MIS with contribution picking needs TIDE_PSG_PICK in TIDE_PS_GROUPS"
-#endif
-#if TIDE_ESTIMATOR != TIDE_ESTIMATOR_BSDF && !TIDE_PS_HAS(NEE)
-#error "next-event estimation needs TIDE_PSG_NEE in TIDE_PS_GROUPS"
-#endif
+// One early exit and masked stores, so PoCL can vectorize the loop over work-items (more
+// early returns become a switch the vectorizer rejects).
+#include "shared/shade_path.h"
 
 __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
                                 __global const uint* restrict prim_light,
@@ -34,175 +21,8 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     uint i = get_global_id(0);
     if (i >= n) return;
     uint slot = queue[i];
-    uint prim = ps_hit_prim[slot];
-    int hit = prim != TIDE_NO_HIT;
-    uint mi = ps_hit_mat[slot];
-    uint word = mat_type[mi];
-    // Escaped paths belong to the kernel of the scene's lowest type (TIDE_MISS_TYPE, set by
-    // the host), which adds the environment and ends them.
-    if (hit ? TIDE_MAT_TYPE_OF(word) != TIDE_SHADE_TYPE : TIDE_SHADE_TYPE != TIDE_MISS_TYPE) return;
-    BrdfParams m = material_params(materials, mat_count, word, mi);
-    m.type = TIDE_SHADE_TYPE;
-#ifdef TIDE_TEXTURES
-    apply_textures(&m, materials, mat_count, mi, TIDE_TEX_ARGS, ps_hit_u[slot], ps_hit_v[slot]);
-#endif
-    uint depth = ps_depth[slot], pixel = ps_pixel[slot], sample = ps_sample[slot];
-    uint prev_flags = ps_flags[slot];
-    Vec3 dir = vec3(ps_dir_x[slot], ps_dir_y[slot], ps_dir_z[slot]);
-    Vec3 ng = vec3(ps_hit_nx[slot], ps_hit_ny[slot], ps_hit_nz[slot]);
-    Vec3 p = vec3(ps_hit_px[slot], ps_hit_py[slot], ps_hit_pz[slot]);
-    Vec3 tp = vec3(ps_tp_r[slot], ps_tp_g[slot], ps_tp_b[slot]);
-
-    // Emission, one-sided along the winding normal, and the environment for escaped rays.
-    // BRDF-sampled hits are weighted against the chance that next-event estimation at the
-    // previous vertex (ray origin x) picked the same light and point or direction.
-    Vec3 le = soa_vec3(materials, mat_count, TIDE_MAT_EMIT, mi);
-    float cos_emit = -v_dot(ng, dir);
-    float t = ps_hit_t[slot];
-    int emits = hit && cos_emit > 0.0f && v_max_component(le) > 0.0f;
-    float pdf_light = 0.0f;
-    uint li_hit = emits ? prim_light[prim] : TIDE_NO_LIGHT;
-    Vec3 x = vec3(ps_org_x[slot], ps_org_y[slot], ps_org_z[slot]);
-    if (li_hit != TIDE_NO_LIGHT)
-        pdf_light = light_pdf_hit(light_table, lights.count, li_hit, x, t * t, cos_emit);
-#ifdef TIDE_ENVIRONMENT
-    if (!hit) {
-        le = env_radiance(light_table, lights, TIDE_TEX_ARGS, dir);
-        li_hit = lights.env_light;
-        pdf_light = env_pdf(TIDE_TEX_ARGS, lights, dir);
-        emits = 1;
-    }
-#endif
-    int no_mis = depth == 0u || (prev_flags & TIDE_PATH_SPECULAR) != 0u;
-    Vec3 prev_n = vec3(0.0f, 0.0f, 1.0f);  // the pick at x depends on these only by contribution
-    float prev_sum = 0.0f, pdf_prev = 0.0f;
-#if TIDE_PS_HAS(PICK)
-    prev_n = vec3(ps_prev_nx[slot], ps_prev_ny[slot], ps_prev_nz[slot]);
-    prev_sum = ps_pick_sum[slot];
-#endif
-#if TIDE_PS_HAS(MIS)
-    pdf_prev = ps_pdf_prev[slot];
-#endif
-    if (!no_mis && li_hit != TIDE_NO_LIGHT)
-        pdf_light *= pick_probability(TIDE_LIGHT_ARGS, li_hit, x, prev_n, prev_sum);
-    float w_emit = bsdf_mis_weight(no_mis, pdf_prev, pdf_light);
-    // A NaN or Inf in a contribution, the throughput or the direction ends the path here: what
-    // it carried so far is kept, the bad value never leaves this kernel (flag TIDE_PATH_NAN).
-    int nan = 0;
-    if (emits) {
-        Vec3 c = v_scale(v_mul(tp, le), w_emit);
-        float removed = 0.0f;
-        Vec3 clamped = clamp_contribution(c, &removed);
-        int camera = depth == 0u;  // emitters the camera sees directly are never fireflies
-        c = v_select(camera, c, clamped);
-        removed = camera ? 0.0f : removed;
-        int ok = v_is_finite(c) & is_finite_bits(removed);
-        nan = !ok;
-        c = v_select(ok, c, vec3(0.0f, 0.0f, 0.0f));
-        removed = ok ? removed : 0.0f;
-        ps_rad_r[slot] += c.x;
-        ps_rad_g[slot] += c.y;
-        ps_rad_b[slot] += c.z;
-#if TIDE_PS_HAS(CLAMP)
-        ps_clamped[slot] += removed;
-#endif
-    }
-    int bounce = hit && depth + 2u <= max_depth;  // a longer path may still reach the film
-
-    // Frame: opaque models are two-sided (normal turned towards the viewer); transmissive
-    // ones keep the winding normal, so wo.z < 0 means inside. nf is the geometric normal of
-    // that side, which places ray origins; the BRDF frame uses the shading normal
-    // (shade_common.h has the rule).
-    Vec3 nf = brdf_is_transmissive(TIDE_SHADE_TYPE) ? ng : facing_normal(ng, dir);
-    Vec3 ns = nf;
-#ifdef TIDE_SHADING_NORMALS
-    ns = shading_normal(vec3(ps_hit_snx[slot], ps_hit_sny[slot], ps_hit_snz[slot]), nf, v_neg(dir));
-#endif
-    Frame frame = frame_from_normal(ns);
-    Vec3 wo = frame_to_local(frame, v_neg(dir));
-    Vec3 org = offset_ray_origin(p, nf);
-
-    // Next-event estimation: a light picked by potential contribution (or by the static
-    // distribution light_cdf), a point or direction on it.
-    int shadow = 0;
-    float pick_sum = 0.0f;
-#if TIDE_PS_HAS(NEE)
-    int nee = TIDE_ESTIMATOR != TIDE_ESTIMATOR_BSDF;
-    if (brdf_has_smooth_lobe(TIDE_SHADE_TYPE) && nee) {
-        Rand4 rl = rand4(seed, pixel, sample, depth, TIDE_RNG_LIGHT);
-        float pick = 0.0f;
-        uint li = pick_light(TIDE_LIGHT_ARGS, org, ns, rl.a, &pick_sum, &pick);
-        int picked = li != TIDE_NO_LIGHT;  // none can contribute (light BVH)
-        li = picked ? li : 0u;
-        pick = picked ? pick : 0.0f;
-        LightSample ls = light_sample(light_table, lights, TIDE_TEX_ARGS, li, org, rl.b, rl.c);
-        Vec3 wl = frame_to_local(frame, ls.wi);
-        Vec3 f = brdf_eval(m, wo, wl);  // includes the cosine at the shading point
-        float pdf_b = brdf_pdf(m, wo, wl);
-        shadow = bounce && lights.count > 0u && ls.valid && pick > 0.0f && wl.z > 0.0f &&
-                 v_max_component(f) > 0.0f && same_side(ls.wi, nf, wl.z);
-        if (shadow) {
-            float pdf_l = pick * ls.pdf;
-            float k = nee_mis_weight(ls.delta, pdf_l, pdf_b) / pdf_l;
-            float removed = 0.0f;
-            Vec3 c = clamp_contribution(v_scale(v_mul(v_mul(tp, f), ls.le), k), &removed);
-            int ok = v_is_finite(c) & is_finite_bits(removed) & v_is_finite(ls.target);
-            nan |= !ok;
-            shadow = ok;
-            ps_sh_org_x[slot] = org.x;
-            ps_sh_org_y[slot] = org.y;
-            ps_sh_org_z[slot] = org.z;
-            ps_sh_dir_x[slot] = ls.target.x - org.x;
-            ps_sh_dir_y[slot] = ls.target.y - org.y;
-            ps_sh_dir_z[slot] = ls.target.z - org.z;
-            ps_sh_r[slot] = c.x;
-            ps_sh_g[slot] = c.y;
-            ps_sh_b[slot] = c.z;
-#if TIDE_PS_HAS(CLAMP)
-            ps_sh_clamped[slot] = removed;
-#endif
-        }
-    }
-#endif
-
-    // Continuation: sample the BRDF. Russian roulette from rr_depth on survives with the
-    // largest component of the sample weight (the albedo for Lambert, as in the lecture),
-    // counting refraction's 1 / eta^2 out so glass does not end paths.
-    Rand4 rb = rand4(seed, pixel, sample, depth, TIDE_RNG_BSDF);
-    BrdfSample s = brdf_sample(m, wo, rb.a, rb.b, rb.c);
-    Vec3 wi = frame_to_world(frame, s.wi);
-    float q = depth + 1u >= rr_depth ? fmin(1.0f, v_max_component(s.weight) * s.eta * s.eta) : 1.0f;
-    Vec3 tp_next = v_scale(v_mul(tp, s.weight), 1.0f / q);
-    int cont = bounce && s.lobe != 0u && rb.d < q;
-    int cont_ok = v_is_finite(tp_next) & v_is_finite(wi) & is_finite_bits(s.pdf);
-    nan |= cont && !cont_ok;
-    int alive =
-        cont && cont_ok && v_max_component(tp_next) > 0.0f && same_side(wi, nf, s.wi.z) && !nan;
-    if (alive) {
-        // Leave on wi's side; a component-wise select (a whole-struct one stops the vectorizer).
-        Vec3 o = v_select(v_dot(wi, nf) < 0.0f, offset_ray_origin(p, v_neg(nf)), org);
-        ps_org_x[slot] = o.x;
-        ps_org_y[slot] = o.y;
-        ps_org_z[slot] = o.z;
-        ps_dir_x[slot] = wi.x;
-        ps_dir_y[slot] = wi.y;
-        ps_dir_z[slot] = wi.z;
-        ps_tp_r[slot] = tp_next.x;
-        ps_tp_g[slot] = tp_next.y;
-        ps_tp_b[slot] = tp_next.z;
-#if TIDE_PS_HAS(MIS)
-        ps_pdf_prev[slot] = s.pdf;
-#endif
-#if TIDE_PS_HAS(PICK)
-        ps_prev_nx[slot] = ns.x;  // for the pick probability of a light this ray hits
-        ps_prev_ny[slot] = ns.y;
-        ps_prev_nz[slot] = ns.z;
-        ps_pick_sum[slot] = pick_sum;
-#endif
-        ps_depth[slot] = depth + 1u;
-    }
-    uint specular = (s.lobe & TIDE_LOBE_DELTA) != 0u ? TIDE_PATH_SPECULAR : 0u;
-    uint nan_flag = nan ? TIDE_PATH_NAN : (prev_flags & TIDE_PATH_NAN);
-    ps_flags[slot] = (alive ? TIDE_PATH_ALIVE | specular : 0u) |
-                     (shadow && !nan ? TIDE_PATH_SHADOW : 0u) | nan_flag;
+    uint word = mat_type[ps_hit_mat[slot]];
+    if (shade_type_of(ps_hit_prim[slot], word) != TIDE_SHADE_TYPE) return;
+    shade_path(TIDE_PS_ARGS slot, TIDE_SHADE_TYPE, word, prim_light, materials, mat_count,
+               TIDE_LIGHT_ARGS, TIDE_TEX_ARGS, max_depth, rr_depth, seed);
 }

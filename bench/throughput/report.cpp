@@ -47,6 +47,22 @@ void print_scene(const SceneResult& s) {
     }
 }
 
+void print_pipeline_summary(const std::vector<SceneResult>& scenes) {
+    bool any = false;
+    for (const SceneResult& s : scenes) any |= s.has_pipelines;
+    if (!any) return;
+    std::printf("\nwavefront against megakernel, M samples/s (median/best of the repeats):\n");
+    std::printf("%-8s %-12s %5s %15s %15s | %s\n", "summary", "scene", "types", "wavefront",
+                "megakernel", "wavefront/megakernel");
+    for (const SceneResult& s : scenes) {
+        if (!s.has_pipelines) continue;
+        const PipelineComparison& c = s.pipelines;
+        std::printf("%-8s %-12s %5zu %7.3f/%-7.3f %7.3f/%-7.3f | %.2f\n", "summary", s.name.c_str(),
+                    c.brdf_types, c.timing[0].median_mrays, c.timing[0].best_mrays,
+                    c.timing[1].median_mrays, c.timing[1].best_mrays, c.ratio());
+    }
+}
+
 nlohmann::ordered_json to_json(const RunInfo& run, const std::vector<SceneResult>& scenes) {
     nlohmann::ordered_json j = {{"device", run.device},
                                 {"embree_version", run.embree_version},
@@ -88,6 +104,7 @@ nlohmann::ordered_json to_json(const RunInfo& run, const std::vector<SceneResult
                       {"counters_build_s", s.counters_build_seconds},
                       {"batches", jb}});
         if (s.has_profile) js.back()["render_profile"] = to_json(s.profile);
+        if (s.has_pipelines) js.back()["pipelines"] = to_json(s.pipelines);
     }
     j["scenes"] = js;
     return j;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "throughput/opencl.h"
+#include "throughput/pipelines.h"
 #include "throughput/render_profile.h"
 #include "throughput/timing.h"
 
@@ -30,6 +31,8 @@ struct SceneResult {
     std::vector<BatchResult> batches;
     bool has_profile = false;  // a profiled render was asked for
     RenderProfile profile;
+    bool has_pipelines = false;  // the wavefront against the megakernel was asked for
+    PipelineComparison pipelines;
 };
 
 struct RunInfo {
@@ -40,5 +43,7 @@ struct RunInfo {
 };
 
 void print_scene(const SceneResult& s);
+// The wavefront/megakernel table of every scene compared, at the end of the run.
+void print_pipeline_summary(const std::vector<SceneResult>& scenes);
 nlohmann::ordered_json to_json(const RunInfo& run, const std::vector<SceneResult>& scenes);
 }  // namespace tide::bench

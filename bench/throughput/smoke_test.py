@@ -14,7 +14,7 @@ out_json = os.path.join(work, "throughput.json")
 rays = 8192
 cmd = [tide, "bench", "throughput", "--scenes", "cornell", "--rays", str(rays), "--repeats",
        "2", "--min-time", "0.01", "--check", str(rays), "--render-size", "16", "--render-spp",
-       "1", "--json", out_json]
+       "1", "--pipeline-spp", "2", "--json", out_json]
 run = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
 print(run.stdout, run.stderr)
 assert run.returncode == 0, f"exit status {run.returncode}"
@@ -47,4 +47,18 @@ assert "render profile: cornell 16x16, 1 spp" in run.stdout
 prof = scene["render_profile"]
 assert prof["bounces"][0]["extended"] == 256 and prof["bounces"][0]["occupancy"] == 1.0
 assert prof["mitems_per_s"]["extend"] > 0.0 and prof["mitems_per_s"]["connect"] > 0.0
+
+# Wavefront against megakernel: the per-scene row and the summary row, as in the JSON.
+pipes = [l.split() for l in run.stdout.splitlines() if l.startswith(("pipelines ", "summary "))]
+(row,) = [f for f in pipes if f[0] == "pipelines" and f[1] == "cornell"]
+(summary,) = [f for f in pipes if f[0] == "summary" and f[1] == "cornell"]
+pj = scene["pipelines"]
+assert pj["size"] == 16 and pj["spp"] == 2 and pj["samples_per_pass"] == 512, pj
+assert pj["brdf_types"] == 1 and summary[2] == "1"
+for i, name in enumerate(["wavefront", "megakernel"]):
+    t = pj[name]
+    assert len(t["repeat_ms"]) == 2 and t["median_msamples_per_s"] > 0.0
+    assert row[2 + i] == f"{t['median_msamples_per_s']:.3f}", (row, t)
+    assert summary[3 + i] == f"{t['median_msamples_per_s']:.3f}/{t['best_msamples_per_s']:.3f}"
+assert row[-1] == summary[-1] == f"{pj['wavefront/megakernel']:.2f}", (row, summary)
 print("smoke test passed")

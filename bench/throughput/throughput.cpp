@@ -92,6 +92,11 @@ SceneResult run_scene(const std::string& name, const DeviceInfo& dev, const Thro
         s.profile = profile_render(scene, dev, o.render_size, o.render_spp);
         s.has_profile = true;
     }
+    if (o.pipeline_spp > 0) {
+        s.pipelines =
+            compare_pipelines(scene, dev, o.render_size, o.pipeline_spp, o.repeats, o.min_seconds);
+        s.has_pipelines = true;
+    }
     return s;
 }
 }  // namespace
@@ -107,7 +112,7 @@ int run_throughput(const ThroughputOptions& o) {
     const std::vector<std::string> known = throughput_scene_names();
     for (const std::string& n : names)
         if (std::find(known.begin(), known.end(), n) == known.end())
-            throw Error("unknown bench scene '" + n + "' (cornell, spheres100k, spheres1m)");
+            throw Error("unknown bench scene '" + n + "' (" + scene_list() + ")");
     DeviceInfo dev = select_device(o.device);
     RunInfo run;
     run.device = dev.name + " (" + dev.platform_name + ", " + dev.driver + ")";
@@ -128,8 +133,10 @@ int run_throughput(const ThroughputOptions& o) {
         scenes.push_back(run_scene(n, dev, o, &run.embree_version));
         print_scene(scenes.back());
         if (scenes.back().has_profile) print_render_profile(n, scenes.back().profile);
+        if (scenes.back().has_pipelines) print_pipelines(n, scenes.back().pipelines);
         std::fflush(stdout);
     }
+    print_pipeline_summary(scenes);
     run.load_after = load_average();
     std::printf("\nEmbree %s; load average after: %s\n", run.embree_version.c_str(),
                 run.load_after.c_str());

@@ -1,7 +1,8 @@
 // `tide bench throughput`: extend (closest hit) and connect (any hit) Mrays/s of the OpenCL
 // kernels, of the same BVH and algorithm compiled natively, and of Embree 3, on the same ray
 // batches in one run; their ratios; hits checked against Embree; node visits and triangle
-// tests per ray. The JSON file holds every figure printed.
+// tests per ray; samples/s of the wavefront and of a megakernel of the same code. The JSON
+// file holds every figure printed.
 #pragma once
 #include <cstddef>
 #include <string>
@@ -17,8 +18,10 @@ struct ThroughputOptions {
     size_t check_rays = 10000;  // sample checked against Embree, per batch
     int render_size = 256;      // the profiled render: size x size pixels
     uint32_t render_spp = 2;    // its samples per pixel; 0: no render
-    std::string device;         // --device SPEC
-    std::string json;           // "" for none
+    // Wavefront against megakernel: renders of render_size^2 pixels at this spp; 0: none.
+    uint32_t pipeline_spp = 4;
+    std::string device;  // --device SPEC
+    std::string json;    // "" for none
 };
 
 // Prints the tables (and writes the JSON); returns the exit status. Throws tide::Error on bad

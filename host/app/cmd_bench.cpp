@@ -14,7 +14,8 @@ Command add_bench_command(CLI::App& app) {
         "throughput",
         "extend and connect Mrays/s: OpenCL kernels, the same BVH traversal as native C++, Embree");
     t->add_option("--scenes", o->scenes,
-                  "bench scenes: cornell (32 triangles), spheres100k, spheres1m (default: all)")
+                  "bench scenes: cornell (32 triangles), spheres100k, mixed100k (8 BRDF "
+                  "types), spheres1m (default: all)")
         ->delimiter(',');
     t->add_option("--rays", o->rays, "rays per batch")->capture_default_str();
     t->add_option("--repeats", o->repeats, "timed repeats per tracer")->capture_default_str();
@@ -28,6 +29,10 @@ Command add_bench_command(CLI::App& app) {
     t->add_option("--render-spp", o->render_spp,
                   "profiled render: samples per pixel (0: none); per-stage ms per bounce, queue "
                   "occupancy")
+        ->capture_default_str();
+    t->add_option("--pipeline-spp", o->pipeline_spp,
+                  "wavefront against megakernel: samples per pixel of each timed render (of "
+                  "--render-size pixels squared; 0: none)")
         ->capture_default_str();
     t->add_option("--device", o->device, "OpenCL device index or name substring");
     t->add_option("--json", o->json, "also write every figure and ratio to this JSON file");

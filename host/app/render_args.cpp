@@ -140,6 +140,14 @@ void add_render_options(CLI::App* render, RenderArgs& a) {
         ->transform(CLI::CheckedTransformer(std::map<std::string, KernelMode>{
             {"specialized", KernelMode::Specialized}, {"generic", KernelMode::Generic}}))
         ->default_str("specialized");
+    render
+        ->add_option("--pipeline", a.pipeline.pipeline,
+                     "wavefront: one kernel per stage with queues between them; megakernel: the "
+                     "same code as one kernel per path, for comparison (no --sort); never "
+                     "changes the image")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, Pipeline>{
+            {"wavefront", Pipeline::Wavefront}, {"megakernel", Pipeline::Megakernel}}))
+        ->default_str("wavefront");
     render->add_option("-D", a.defines, "name=value for a Mitsuba scene's $name (repeatable)");
 }
 

@@ -76,9 +76,10 @@ void print_summary(const RenderOptions& o, const RenderResult& r, const DeviceIn
         format_bytes(r.film_bytes).c_str(),
         format_bytes(pool + r.scene_bytes + r.film_bytes).c_str(),
         format_bytes(device.global_mem).c_str(), sort_mode_name(r.sort));
-    std::printf("kernels: %s, built in %.2f s (kernel cache %s)\n",
+    std::printf("kernels: %s, %s pipeline, built in %.2f s (kernel cache %s)\n",
                 o.pipeline.kernels == KernelMode::Generic ? "generic" : "specialized",
-                r.build.seconds, r.build.cache_hit ? "hit" : "miss");
+                pipeline_name(o.pipeline.pipeline), r.build.seconds,
+                r.build.cache_hit ? "hit" : "miss");
     std::printf("rendered %dx%d, %.2f spp in %.2f s (setup %.2f s): %s samples/s\n", film.width,
                 film.height, static_cast<double>(film.samples()) / npix, r.seconds, r.setup_seconds,
                 format_count(r.samples / r.seconds).c_str());

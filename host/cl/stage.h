@@ -1,7 +1,9 @@
 // The pipeline stages: one kernel and one .cl file each (kernels/<stage_name>.cl). Used for
 // kernel names, profiling timers and log lines. The shade stage has one kernel per BRDF type,
 // in the order of the TIDE_BRDF_* constants; the sort by shading key three (histogram, scan,
-// scatter), launched only with --sort type or material.
+// scatter), launched only with --sort type or material. The megakernel (--pipeline megakernel)
+// is all of generate, extend, shade and connect in one kernel, for comparison; it is no stage
+// of the wavefront.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -23,9 +25,10 @@ enum class Stage {
     ShadeRoughPlastic,
     Compact,
     Connect,
-    Accumulate
+    Accumulate,
+    Megakernel
 };
-constexpr int kStageCount = 16;
+constexpr int kStageCount = 17;
 
 constexpr Stage stage_at(int i) {
     return static_cast<Stage>(i);
@@ -36,6 +39,9 @@ constexpr Stage shade_stage(uint32_t brdf_type) {
 }
 constexpr bool is_shade_stage(Stage s) {
     return s >= Stage::ShadeLambert && s <= Stage::ShadeRoughPlastic;
+}
+constexpr bool is_wavefront_stage(Stage s) {
+    return s != Stage::Megakernel;
 }
 constexpr bool is_sort_stage(Stage s) {
     return s >= Stage::SortCount && s <= Stage::SortScatter;
@@ -57,7 +63,8 @@ constexpr const char* stage_name(Stage s) {
                                      "shade_rough_plastic",
                                      "compact",
                                      "connect",
-                                     "accumulate"};
+                                     "accumulate",
+                                     "megakernel"};
     return names[static_cast<int>(s)];
 }
 }  // namespace tide

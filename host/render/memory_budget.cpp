@@ -4,6 +4,7 @@
 #include <string>
 
 #include "error.h"
+#include "render/megakernel.h"
 #include "render/render.h"
 #include "render/sort_keys.h"
 #include "render/wavefront.h"
@@ -38,8 +39,10 @@ uint64_t scene_bytes(const DeviceScene& s) {
 size_t paths_for_budget(const DeviceScene& scene, const Camera& camera, const RenderOptions& o,
                         const DeviceInfo& device) {
     const SortMode sort = o.pipeline.sort == SortMode::Auto ? default_sort(scene) : o.pipeline.sort;
-    const uint64_t per_path =
-        Wavefront::bytes_per_path(path_state_groups(scene, o.integrator, o.pipeline.kernels), sort);
+    const uint32_t groups = path_state_groups(scene, o.integrator, o.pipeline.kernels);
+    const uint64_t per_path = o.pipeline.pipeline == Pipeline::Megakernel
+                                  ? Megakernel::bytes_per_path(groups)
+                                  : Wavefront::bytes_per_path(groups, sort);
     const uint64_t fixed = scene_bytes(scene) +
                            static_cast<uint64_t>(camera.width) * camera.height * sizeof(FilmPixel);
     const uint64_t budget = o.memory_budget;

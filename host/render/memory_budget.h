@@ -1,6 +1,7 @@
 // --memory MB: the path pool sized to fit a device-memory budget beside the scene and the film.
 // Path state and queues cost Wavefront::bytes_per_path per path in flight (the path-state
-// groups the scene and settings need); the scene's buffers
+// groups the scene and settings need; the megakernel: Megakernel::bytes_per_path, no queues);
+// the scene's buffers
 // and the film are fixed costs. A budget that leaves fewer than kMinPaths is an error naming
 // every size.
 #pragma once

@@ -17,7 +17,7 @@ struct RenderOptions {
     uint32_t spp = 16;          // samples per pixel
     uint32_t first_sample = 0;  // renders sample indices [first_sample, first_sample + spp)
     IntegratorSettings integrator;
-    PipelineSettings pipeline;  // --sort, --kernels: never change the image
+    PipelineSettings pipeline;  // --pipeline, --sort, --kernels: never change the image
     size_t paths = 0;           // paths in flight; 0: sized from device memory
     double time_limit = 0.0;    // seconds; 0: none. Stops after the wave that passes it.
     bool profile = false;       // per-stage times from OpenCL profiling events

@@ -6,6 +6,10 @@
 #include "scene/device_scene.h"
 
 namespace tide {
+const char* pipeline_name(Pipeline p) {
+    return p == Pipeline::Megakernel ? "megakernel" : "wavefront";
+}
+
 const char* sort_mode_name(SortMode m) {
     switch (m) {
         case SortMode::Auto:

@@ -1,6 +1,6 @@
-// Pipeline choices that never change the image: how the shade stage gets its paths (--sort)
-// and what the kernels are specialized for (--kernels), and the key numbering of the counting
-// sort after extend (kernels/sort_*.cl).
+// Pipeline choices that never change the image: wavefront or megakernel (--pipeline), how the
+// shade stage gets its paths (--sort), what the kernels are specialized for (--kernels), and the
+// key numbering of the counting sort after extend (kernels/sort_*.cl).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -19,11 +19,18 @@ enum class SortMode { Auto, None, Type, Material };
 // specialized: the kernels are built for the scene's features (DeviceScene::build_options);
 // generic: for every feature, one build for any scene (DeviceScene::generic_features).
 enum class KernelMode { Specialized, Generic };
+// wavefront: one kernel per stage, queues between them (host/render/wavefront.h). megakernel:
+// the same code as one kernel that traces a path from the camera to its end
+// (host/render/megakernel.h), for comparison.
+enum class Pipeline { Wavefront, Megakernel };
 
 struct PipelineSettings {
-    SortMode sort = SortMode::Auto;
+    SortMode sort = SortMode::Auto;  // wavefront only
     KernelMode kernels = KernelMode::Specialized;
+    Pipeline pipeline = Pipeline::Wavefront;
 };
+
+const char* pipeline_name(Pipeline p);
 
 const char* sort_mode_name(SortMode m);
 

@@ -24,7 +24,8 @@ std::vector<Stage> build_stages(const DeviceScene& scene, SortMode sort, KernelM
     std::vector<Stage> stages;
     for (int i = 0; i < kStageCount; ++i) {
         Stage s = stage_at(i);
-        if (!is_shade_stage(s) && (!is_sort_stage(s) || sort != SortMode::None))
+        if (is_wavefront_stage(s) && !is_shade_stage(s) &&
+            (!is_sort_stage(s) || sort != SortMode::None))
             stages.push_back(s);
     }
     for (uint32_t t = 0; t < TIDE_BRDF_TYPES; ++t)

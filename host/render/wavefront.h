@@ -91,6 +91,7 @@ class Wavefront {
 
     // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film.
     void run_wave(uint64_t begin, uint32_t n);
+    void finish() { queue_.finish(); }  // waits for the waves enqueued
 
     Film read_film();
     DropCounts drop_counts();  // dropped for NaN/Inf per stage and clamped, so far

@@ -125,8 +125,12 @@
 #endif
 #define TIDE_PS_PARAM(type, name, group, doc) \
     TIDE_PS_KEEP_##group(__global type* restrict ps_##name, )
-// First parameters of every stage kernel: `__kernel void k(TIDE_PS_PARAMS int other, ...)`.
+// First parameters of every stage kernel: `__kernel void k(TIDE_PS_PARAMS int other, ...)`,
+// and of the per-path stage functions (kernels/shared/*_path.h) that the stage kernels and the
+// megakernel call: `f(TIDE_PS_ARGS slot, ...)` passes the pointers on.
 #define TIDE_PS_PARAMS TIDE_PATH_STATE(TIDE_PS_PARAM)
+#define TIDE_PS_ARG(type, name, group, doc) TIDE_PS_KEEP_##group(ps_##name, )
+#define TIDE_PS_ARGS TIDE_PATH_STATE(TIDE_PS_ARG)
 
 // A build whose features need a group the host left out is a host bug: stop it here.
 #if defined(TIDE_SHADING_NORMALS) && !TIDE_PS_HAS(SHADING_NORMALS)

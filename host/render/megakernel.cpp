@@ -1,0 +1,163 @@
+#include "render/megakernel.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "cl/program.h"
+#include "error.h"
+#include "render/memory_budget.h"
+
+namespace tide {
+namespace {
+constexpr size_t kLocalSize = 64;              // as the wavefront's stages
+constexpr size_t kDefaultMaxPaths = 1u << 20;  // as the wavefront's default pool
+
+// As the wavefront's: generic kernels read vertex normals and uvs of every primitive; scenes
+// without them get zeros (the geometric normal, uv 0).
+cl::Buffer zeros_unless(const cl::Context& ctx, const cl::Buffer& b, bool present, size_t n) {
+    if (present) return b;
+    std::vector<float> z(std::max<size_t>(1, n), 0.0f);
+    return cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, z.size() * 4, z.data());
+}
+}  // namespace
+
+size_t Megakernel::bytes_per_path(uint32_t groups) {
+    return PathStateBuffers::bytes_per_path(groups);
+}
+
+Megakernel::Megakernel(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
+                       const IntegratorSettings& settings, const PipelineSettings& pipeline,
+                       size_t paths, bool profile)
+    : camera_(camera), profile_(profile) {
+    if (pipeline.sort != SortMode::Auto)
+        throw Error(std::string("--sort ") + sort_mode_name(pipeline.sort) +
+                    ": the megakernel shades every path where it is (give --sort with "
+                    "--pipeline wavefront only)");
+    const bool generic = pipeline.kernels == KernelMode::Generic;
+    const uint32_t groups = path_state_groups(scene, settings, pipeline.kernels);
+    const size_t per_path = bytes_per_path(groups);
+    uint64_t budget = device.global_mem / 2;  // as the wavefront: room for the scene and film
+    size_t fit = static_cast<size_t>(
+        std::min<uint64_t>(budget / per_path, device.max_alloc / sizeof(float)));
+    paths_ = paths ? paths : std::min(fit, kDefaultMaxPaths);
+    if (paths_ > fit || paths_ > UINT32_MAX)
+        throw Error("--paths " + std::to_string(paths_) + " needs " +
+                    format_bytes(paths_ * per_path) + " of device memory (" +
+                    std::to_string(per_path) + " bytes per path); the device has " +
+                    format_bytes(device.global_mem) + ", largest buffer " +
+                    format_bytes(device.max_alloc) + ": at most " + std::to_string(fit) + " paths");
+    context_ = cl::Context(device.device);
+    queue_ = cl::CommandQueue(context_, device.device,
+                              profile ? CL_QUEUE_PROFILING_ENABLE : cl_command_queue_properties(0));
+    // The wavefront's options: the same features, settings and path-state layout.
+    cl::Program program =
+        build_program(context_, device.device, {"megakernel.cl", "accumulate.cl"},
+                      scene.build_options(generic) + settings.build_options(scene, !generic) +
+                          " -DTIDE_PS_GROUPS=" + std::to_string(groups) + "u",
+                      &build_);
+    megakernel_ = cl::Kernel(program, stage_name(Stage::Megakernel));
+    accumulate_ = cl::Kernel(program, stage_name(Stage::Accumulate));
+
+    size_t npix = static_cast<size_t>(camera.width) * camera.height;
+    try {
+        scene_ = upload_scene(context_, scene);
+        const size_t prims = scene.prim_info.size();
+        tri_normals_ = zeros_unless(context_, scene_.tri_normals,
+                                    !generic || scene.features.shading_normals, 9 * prims);
+        tri_uvs_ =
+            zeros_unless(context_, scene_.tri_uvs, !generic || scene.features.textures, 6 * prims);
+        state_.allocate(context_, paths_, groups);
+        counters_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(Counters));
+        film_ = cl::Buffer(context_, CL_MEM_READ_WRITE, npix * sizeof(FilmPixel));
+        Counters zero{};  // writes, not fills (Oclgrind, as the wavefront)
+        std::vector<FilmPixel> black(npix);
+        queue_.enqueueWriteBuffer(counters_, CL_TRUE, 0, sizeof(Counters), &zero);
+        queue_.enqueueWriteBuffer(film_, CL_TRUE, 0, npix * sizeof(FilmPixel), black.data());
+    } catch (const cl::Error& e) {
+        throw Error(std::string("device memory allocation failed (") + e.what() + " " +
+                    std::to_string(e.err()) + "): " + std::to_string(paths_) + " paths x " +
+                    std::to_string(per_path) + " bytes + film " +
+                    format_bytes(npix * sizeof(FilmPixel)) + " on a device with " +
+                    format_bytes(device.global_mem));
+    }
+    state_.set_args(megakernel_);
+    state_.set_args(accumulate_);
+    // Everything after n and wave_begin is the same for every wave.
+    cl_uint a = state_.field_count() + 2;
+    cl::Kernel& k = megakernel_;
+    k.setArg(a++, camera_);
+    k.setArg(a++, scene_.nodes);
+    k.setArg(a++, scene_.tris);
+    k.setArg(a++, scene_.prim_info);
+    k.setArg(a++, tri_normals_);
+    k.setArg(a++, tri_uvs_);
+    k.setArg(a++, scene_.prim_light);
+    k.setArg(a++, scene_.material_type);
+    k.setArg(a++, scene_.materials);
+    k.setArg(a++, cl_uint(scene.material_count));
+    k.setArg(a++, scene_.light_table);
+    k.setArg(a++, scene_.light_cdf);
+    k.setArg(a++, scene_.light_nodes);
+    k.setArg(a++, scene_.light_trail);
+    k.setArg(a++, scene.lights);
+    k.setArg(a++, scene_.tex_info);
+    k.setArg(a++, scene_.tex_params);
+    k.setArg(a++, scene_.texels);
+    k.setArg(a++, cl_uint(scene.texture_count));
+    k.setArg(a++, scene_.env_dist);
+    k.setArg(a++, settings.max_depth);
+    k.setArg(a++, settings.rr_depth);
+    k.setArg(a++, settings.seed);
+    k.setArg(a++, counters_);
+}
+
+// One wave: every path from the camera to its end in one launch, then the film.
+void Megakernel::run_wave(uint64_t begin, uint32_t n) {
+    cl_uint a = state_.field_count();
+    megakernel_.setArg(a, n);
+    megakernel_.setArg(a + 1, cl_ulong(begin));
+    launch(Stage::Megakernel, megakernel_, n);
+    cl_uint npix = camera_.width * camera_.height;
+    accumulate_.setArg(a, n);
+    accumulate_.setArg(a + 1, cl_ulong(begin));
+    accumulate_.setArg(a + 2, npix);
+    accumulate_.setArg(a + 3, film_);
+    accumulate_.setArg(a + 4, counters_);
+    launch(Stage::Accumulate, accumulate_, std::min(n, npix));
+}
+
+void Megakernel::launch(Stage s, cl::Kernel& k, uint32_t n) {
+    size_t global = (n + kLocalSize - 1) / kLocalSize * kLocalSize;
+    cl::Event ev;
+    queue_.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize),
+                                nullptr, profile_ ? &ev : nullptr);
+    int i = static_cast<int>(s);
+    if (stats_.bounce.empty()) stats_.bounce.resize(1);
+    StageStats::Row& row = stats_.bounce[0];
+    row.items[i] += n;
+    row.launches[i] += 1;
+    if (profile_) {
+        ev.wait();
+        cl_ulong t0 = ev.getProfilingInfo<CL_PROFILING_COMMAND_START>();
+        cl_ulong t1 = ev.getProfilingInfo<CL_PROFILING_COMMAND_END>();
+        row.seconds[i] += static_cast<double>(t1 - t0) * 1e-9;
+    }
+}
+
+Film Megakernel::read_film() {
+    Film f;
+    f.width = static_cast<int>(camera_.width);
+    f.height = static_cast<int>(camera_.height);
+    f.pixels.resize(static_cast<size_t>(f.width) * f.height);
+    queue_.enqueueReadBuffer(film_, CL_TRUE, 0, f.pixels.size() * sizeof(FilmPixel),
+                             f.pixels.data());
+    return f;
+}
+
+DropCounts Megakernel::drop_counts() {
+    Counters c{};
+    queue_.enqueueReadBuffer(counters_, CL_TRUE, 0, sizeof(Counters), &c);
+    return {c.nan_shade, c.nan_connect, c.nan_accumulate, c.clamped};
+}
+}  // namespace tide

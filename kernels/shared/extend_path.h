@@ -1,0 +1,86 @@
+// extend_path: the closest hit of one path's ray, the body of the extend stage
+// (kernels/extend.cl) and of every megakernel bounce (kernels/megakernel.cl).
+// Reads the org/dir of `slot`; writes its hit_t, hit_prim, hit_mat, and for hits the point,
+// the unit geometric normal (winding order; outwards for spheres, inwards with flip_normals),
+// the unit shading normal (interpolated vertex normals with TIDE_SHADING_NORMALS, else the
+// geometric one) and the texture coordinates (with TIDE_TEXTURES). Traversal never vectorizes
+// across work-items, so the primitive's data is read here, keeping the shade kernels free of
+// vertex loads. OpenCL only: the path state is kernel parameters.
+#ifndef TIDE_SHARED_EXTEND_PATH_H
+#define TIDE_SHARED_EXTEND_PATH_H
+#include "bvh.h"
+#include "path_state.h"
+
+#ifdef __OPENCL_C_VERSION__
+TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restrict nodes,
+                         __global const Triangle* restrict tris,
+                         __global const uint* restrict prim_info,
+                         __global const float* restrict tri_normals,
+                         __global const float* restrict tri_uvs) {
+    Vec3 org = vec3(ps_org_x[slot], ps_org_y[slot], ps_org_z[slot]);
+    Vec3 dir = vec3(ps_dir_x[slot], ps_dir_y[slot], ps_dir_z[slot]);
+    // Camera rays end at the far clip plane (ps_tmax, written by generate) where it cuts the
+    // scene (the FAR_CLIP path-state group); later rays do not.
+    float tmax = TIDE_INF;
+#if TIDE_PS_HAS(FAR_CLIP)
+    tmax = ps_depth[slot] == 0u ? ps_tmax[slot] : TIDE_INF;
+#endif
+    Hit h = bvh_trace(nodes, tris, prim_info, org, dir, tmax, 0);
+    ps_hit_t[slot] = h.t;
+    ps_hit_prim[slot] = h.prim;
+    // Misses get defined values too: shade computes on every lane and masks the results.
+    Vec3 p = org, ng = vec3(0.0f, 0.0f, 1.0f), ns = ng;
+    float u = 0.0f, v = 0.0f;
+    uint info = 0u;
+    if (h.prim != TIDE_NO_HIT) {
+        info = prim_info[h.prim];
+        Triangle tri = load_triangle(tris, h.prim);
+        float b0 = 1.0f - h.b1 - h.b2;
+        p = tri_point(tri, h.b1, h.b2);
+        ng = v_normalize(tri_normal(tri));
+        ns = ng;
+#ifdef TIDE_SHADING_NORMALS
+        uint k = 9u * h.prim;
+        Vec3 n0 = vec3(tri_normals[k], tri_normals[k + 1u], tri_normals[k + 2u]);
+        Vec3 n1 = vec3(tri_normals[k + 3u], tri_normals[k + 4u], tri_normals[k + 5u]);
+        Vec3 n2 = vec3(tri_normals[k + 6u], tri_normals[k + 7u], tri_normals[k + 8u]);
+        Vec3 nsum = v_add(v_scale(n0, b0), v_add(v_scale(n1, h.b1), v_scale(n2, h.b2)));
+        float len2 = v_length2(nsum);
+        ns = len2 > 1e-20f ? v_scale(nsum, fast_rsqrt(len2)) : ng;  // zero: no vertex normals
+#endif
+#ifdef TIDE_TEXTURES
+        uint j = 6u * h.prim;
+        u = b0 * tri_uvs[j] + h.b1 * tri_uvs[j + 2u] + h.b2 * tri_uvs[j + 4u];
+        v = b0 * tri_uvs[j + 1u] + h.b1 * tri_uvs[j + 3u] + h.b2 * tri_uvs[j + 5u];
+#endif
+#ifdef TIDE_SPHERES
+        if ((info & TIDE_PRIM_SPHERE) != 0u) {
+            Vec3 c = sphere_center(tri);
+            p = sphere_point(c, tri.v1x, v_add(org, v_scale(dir, h.t)));
+            Vec3 out = v_scale(v_sub(p, c), 1.0f / tri.v1x);
+            ng = v_scale(out, tri.v1y);
+            ns = ng;
+            u = sphere_u(out);
+            v = sphere_v(out);
+        }
+#endif
+    }
+    ps_hit_mat[slot] = TIDE_PRIM_MATERIAL(info);
+    ps_hit_px[slot] = p.x;
+    ps_hit_py[slot] = p.y;
+    ps_hit_pz[slot] = p.z;
+    ps_hit_nx[slot] = ng.x;
+    ps_hit_ny[slot] = ng.y;
+    ps_hit_nz[slot] = ng.z;
+#if TIDE_PS_HAS(SHADING_NORMALS)
+    ps_hit_snx[slot] = ns.x;
+    ps_hit_sny[slot] = ns.y;
+    ps_hit_snz[slot] = ns.z;
+#endif
+#if TIDE_PS_HAS(UV)
+    ps_hit_u[slot] = u;
+    ps_hit_v[slot] = v;
+#endif
+}
+#endif
+#endif

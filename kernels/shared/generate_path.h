@@ -1,0 +1,86 @@
+// generate_path: the camera ray of one linear sample, the body of the generate stage
+// (kernels/generate.cl) and the start of every megakernel path (kernels/megakernel.cl).
+// Sample j = wave_begin + slot covers pixel j % npix of the crop window (npix pixels), sample
+// j / npix. Writes the path state of `slot`. OpenCL only: the path state is kernel parameters.
+#ifndef TIDE_SHARED_GENERATE_PATH_H
+#define TIDE_SHARED_GENERATE_PATH_H
+#include "path_state.h"
+#include "rng.h"
+#include "scene_types.h"
+#include "special.h"
+#include "vec.h"
+
+#ifdef __OPENCL_C_VERSION__
+// Offset of a camera sample from its pixel centre, drawn from the pixel filter itself (filter
+// importance sampling): every sample still belongs to exactly one pixel, so accumulation stays
+// a per-pixel average. Box (Mitsuba's default, radius 1/2 pixel) or, with TIDE_FILTER_GAUSSIAN,
+// a Gaussian of cam.filter_stddev truncated at 4 sigma (Mitsuba's gaussian rfilter), sampled by
+// its inverse CDF per axis.
+TIDE_FN float2 filter_offset(Camera cam, float u1, float u2) {
+#ifdef TIDE_FILTER_GAUSSIAN
+    float sq = cam.filter_stddev * 1.41421356f, e = erf(4.0f / 1.41421356f);
+    return (float2)(sq * erf_inv((2.0f * u1 - 1.0f) * e), sq * erf_inv((2.0f * u2 - 1.0f) * e));
+#else
+    return (float2)(u1 - 0.5f, u2 - 0.5f);
+#endif
+}
+
+// Remainders are computed from the quotients: LLVM turns a div/rem pair into a `freeze`
+// instruction that Oclgrind 21.10's uninitialized-value checker cannot handle.
+TIDE_FN void generate_path(TIDE_PS_PARAMS uint slot, ulong wave_begin, Camera cam, uint seed) {
+    uint npix = cam.width * cam.height;
+    ulong j = wave_begin + slot;
+    uint sample = (uint)(j / npix);
+    uint pixel = (uint)(j - (ulong)sample * npix);
+    // Pixel of the crop window -> pixel of the full film, which keys the random numbers, so a
+    // crop renders bitwise the same samples as the full film does in that window.
+    uint py = pixel / cam.width, px = pixel - py * cam.width;
+    uint fx = cam.crop_x + px, fy = cam.crop_y + py;
+    uint film_pixel = fy * cam.film_width + fx;
+    Rand4 r = rand4(seed, film_pixel, sample, 0u, TIDE_RNG_CAMERA);
+    float2 off = filter_offset(cam, r.a, r.b);
+    float s = ((float)fx + 0.5f + off.x) / (float)cam.film_width;
+    float t = ((float)fy + 0.5f + off.y) / (float)cam.film_height;
+    Vec3 fwd = vec3(cam.fwd_x, cam.fwd_y, cam.fwd_z);
+    Vec3 d = v_add(fwd, v_scale(vec3(cam.right_x, cam.right_y, cam.right_z), 2.0f * s - 1.0f));
+    d = v_add(d, v_scale(vec3(cam.up_x, cam.up_y, cam.up_z), 1.0f - 2.0f * t));
+    d = v_normalize(d);
+    // The clip planes are at fixed depth along the forward axis, so along the ray they are at
+    // depth / cos(angle to the axis). The ray starts on the near plane (with near 0 the origin
+    // is the camera's bit for bit) and extend stops it at the far plane.
+    float inv_cos = 1.0f / v_dot(d, fwd);
+    Vec3 org = v_add(vec3(cam.pos_x, cam.pos_y, cam.pos_z), v_scale(d, cam.near_clip * inv_cos));
+    ps_pixel[slot] = film_pixel;
+    ps_sample[slot] = sample;
+    ps_depth[slot] = 0u;
+    ps_flags[slot] = TIDE_PATH_ALIVE;
+    ps_org_x[slot] = org.x;
+    ps_org_y[slot] = org.y;
+    ps_org_z[slot] = org.z;
+    ps_dir_x[slot] = d.x;
+    ps_dir_y[slot] = d.y;
+    ps_dir_z[slot] = d.z;
+#if TIDE_PS_HAS(FAR_CLIP)
+    ps_tmax[slot] = (cam.far_clip - cam.near_clip) * inv_cos;
+#endif
+    ps_tp_r[slot] = 1.0f;
+    ps_tp_g[slot] = 1.0f;
+    ps_tp_b[slot] = 1.0f;
+    ps_rad_r[slot] = 0.0f;
+    ps_rad_g[slot] = 0.0f;
+    ps_rad_b[slot] = 0.0f;
+#if TIDE_PS_HAS(MIS)
+    ps_pdf_prev[slot] = 0.0f;
+#endif
+#if TIDE_PS_HAS(PICK)
+    ps_prev_nx[slot] = 0.0f;
+    ps_prev_ny[slot] = 0.0f;
+    ps_prev_nz[slot] = 1.0f;
+    ps_pick_sum[slot] = 0.0f;
+#endif
+#if TIDE_PS_HAS(CLAMP)
+    ps_clamped[slot] = 0.0f;
+#endif
+}
+#endif
+#endif

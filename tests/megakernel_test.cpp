@@ -1,0 +1,99 @@
+// The megakernel pipeline (--pipeline megakernel) against the wavefront: the same per-path code
+// (kernels/shared/*_path.h), the same counter-based random numbers and fixed-point film sums,
+// so the images must agree bit for bit, whatever the wave size, on scenes that cover every
+// BRDF type, textures, an environment map, sphere lights and MIS.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+
+#include "error.h"
+#include "render/render.h"
+#include "scene/builtin.h"
+#include "test_util.h"
+
+namespace tide {
+namespace {
+bool bitwise_equal(const Film& a, const Film& b) {
+    return a.pixels.size() == b.pixels.size() &&
+           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(FilmPixel)) == 0;
+}
+
+Scene scene_named(const std::string& name) {
+    if (name.find(".xml") == std::string::npos) return load_scene(name);
+    return load_scene(std::string(TIDE_SCENE_DIR) + "/" + name);
+}
+
+RenderOptions tiny(Pipeline p) {
+    RenderOptions o;
+    o.width = 24;
+    o.height = 16;
+    o.spp = 2;
+    o.paths = 500;  // several waves, not a multiple of the pixel count or of the work-group size
+    o.integrator.seed = 9;
+    o.pipeline.pipeline = p;
+    return o;
+}
+
+void expect_same_bits(const Scene& s, RenderOptions o, const std::string& what) {
+    o.pipeline.pipeline = Pipeline::Wavefront;
+    RenderResult wf = render(s, test::device(), o);
+    o.pipeline.pipeline = Pipeline::Megakernel;
+    o.pipeline.sort = SortMode::Auto;
+    RenderResult mk = render(s, test::device(), o);
+    ASSERT_EQ(mk.samples, wf.samples) << what;
+    EXPECT_GT(wf.film.summary().mean, 0.0) << what;  // not a black image on both sides
+    EXPECT_TRUE(bitwise_equal(wf.film, mk.film)) << what;
+    EXPECT_EQ(wf.drops.nan_total(), mk.drops.nan_total()) << what;
+    EXPECT_EQ(wf.drops.clamped, mk.drops.clamped) << what;
+}
+
+TEST(Determinism, MegakernelGivesTheWavefrontsBits) {
+    for (const char* name : {"cornell", "gallery", "textured.xml", "env-lit.xml", "veach-mis.xml"})
+        expect_same_bits(scene_named(name), tiny(Pipeline::Wavefront), name);
+}
+
+// Settings that change the kernels' code: other estimators, light picking by contribution,
+// the firefly clamp, and the generic build.
+TEST(Determinism, MegakernelGivesTheWavefrontsBitsWithOtherSettings) {
+    Scene cornell = make_cornell_box();
+    RenderOptions o = tiny(Pipeline::Wavefront);
+    o.integrator.light_pick = LightPick::Contribution;
+    o.integrator.clamp = 0.5f;
+    expect_same_bits(cornell, o, "cornell, contribution picking, clamp 0.5");
+    o = tiny(Pipeline::Wavefront);
+    o.integrator.estimator = Estimator::Bsdf;
+    expect_same_bits(cornell, o, "cornell, BRDF sampling only");
+    o = tiny(Pipeline::Wavefront);
+    o.pipeline.kernels = KernelMode::Generic;
+    expect_same_bits(make_gallery(), o, "gallery, generic kernels");
+}
+
+// A split sample range on the megakernel merges to the wavefront's whole render.
+TEST(Determinism, MegakernelSampleRangesMergeToTheWavefrontsBits) {
+    Scene s = make_cornell_box();
+    RenderOptions o = tiny(Pipeline::Wavefront);
+    o.spp = 3;
+    RenderResult whole = render(s, test::device(), o);
+    o.pipeline.pipeline = Pipeline::Megakernel;
+    o.spp = 1;
+    RenderResult first = render(s, test::device(), o);
+    o.first_sample = 1;
+    o.spp = 2;
+    RenderResult rest = render(s, test::device(), o);
+    first.film.merge(rest.film);
+    EXPECT_TRUE(bitwise_equal(whole.film, first.film));
+}
+
+TEST(Megakernel, RefusesASortMode) {
+    RenderOptions o = tiny(Pipeline::Megakernel);
+    o.pipeline.sort = SortMode::Type;
+    try {
+        render(make_cornell_box(), test::device(), o);
+        FAIL() << "no error for --sort with the megakernel";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("--sort type"), std::string::npos) << e.what();
+    }
+}
+}  // namespace
+}  // namespace tide
