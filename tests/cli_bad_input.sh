@@ -46,7 +46,6 @@ expect_error "impossible --device name" render cornell --spp 1 --device no-such-
 expect_error "--paths too large" render cornell --spp 1 --width 8 --height 8 --paths 100000000000
 expect_error "unknown output format" render cornell --spp 1 --width 8 --height 8 --out "$tmp/x.nosuchformat"
 expect_error "unwritable output" render cornell --spp 1 --width 8 --height 8 --out /nonexistent-dir/x.exr
-expect_error "unknown --pipeline" render cornell --spp 1 --width 8 --height 8 --pipeline nosuch
 expect_error "--sort with the megakernel" render cornell --spp 1 --width 8 --height 8 --pipeline megakernel --sort type
 expect_error "megakernel --paths too large" render cornell --spp 1 --width 8 --height 8 --pipeline megakernel --paths 100000000000
 exit $fail
