@@ -44,6 +44,9 @@ run furnace "$tide" render furnace --width 8 --height 8 --spp 1 --quiet --out "$
 run generic "$tide" render cornell --width 8 --height 8 --spp 1 --quiet --kernels generic \
     --sort type --out "$work/generic.exr"
 run gallery "$tide" render gallery --width 16 --height 8 --spp 1 --quiet --out "$work/gallery.exr"
+# The megakernel (every BRDF type in one kernel), waves of 64 paths.
+run megakernel "$tide" render gallery --width 16 --height 8 --spp 1 --quiet --pipeline megakernel \
+    --paths 64 --out "$work/megakernel.exr"
 # Textures, a point light, an environment map with its sampling tables (oclgrind_check.sh is
 # in tests/, the scenes in ../scenes).
 scenes=$(dirname "$0")/../scenes
