@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Memory safety under Oclgrind (an OpenCL device simulator with data-race, uninitialized-value
-# and API checks): tiny renders (the built-in scenes, scenes/ and every hard case of
-# scenes/hard/) and the BVH test's kernels. Oclgrind is also a second OpenCL
+# and API checks): tiny renders (the built-in scenes, scenes/, the megakernel and every hard
+# case of scenes/hard/) and the BVH test's kernels. Oclgrind is also a second OpenCL
 # implementation, so code that works only on PoCL fails here. Any report fails the test.
 # Usage: oclgrind_check.sh oclgrind tide tide_tests workdir
 set -u
