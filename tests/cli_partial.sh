@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Partial renders through the CLI, each checked bit for bit against one uninterrupted render:
 # --samples 0:64 and 64:128 merged by tide merge; a render stopped by its time limit and
-# resumed with --resume (with checkpoints on the way); a render stopped by SIGTERM (it writes
-# its outputs marked partial and exits 143) and resumed. Also merge's refusals (other seed,
+# resumed with --resume (with checkpoints on the way), also across pipelines (--pipeline
+# megakernel); a render stopped by SIGTERM (it writes its outputs marked partial and exits
+# 143) and resumed. Also merge's refusals (other seed,
 # overlapping samples, not a Tide EXR) and tide compare's exit codes (0 pass, 1 fail, 2 error).
 # Usage: cli_partial.sh path/to/tide
 set -u
@@ -62,6 +63,17 @@ check "resume with checkpoints" 0 "$tide" render "${scene[@]}" --spp 128 --paths
 same "resumed = uninterrupted" resumed.exr full.exr
 check "resume refuses other options" 1 "$tide" render "${size[@]}" --spp 128 --max-depth 5 \
     --resume part.exr --out x.exr
+# The megakernel: stopped by the time limit, resumed with checkpoints by the wavefront, and a
+# sample range of its own merged with the wavefront's: the pipelines never change the image.
+check "megakernel stopped by --time-limit" 0 "$tide" render "${scene[@]}" --spp 128 --paths 5000 \
+    --time-limit 0.000001 --pipeline megakernel --out mk-part.exr
+check "megakernel part resumed by the wavefront" 0 "$tide" render "${scene[@]}" --spp 128 \
+    --resume mk-part.exr --checkpoint 0.01 --out mk-resumed.exr
+same "megakernel part + wavefront rest = uninterrupted" mk-resumed.exr full.exr
+check "megakernel [64,128)" 0 "$tide" render "${scene[@]}" --samples 64:128 --pipeline megakernel \
+    --out mk-b.exr
+check "merge a wavefront and a megakernel range" 0 "$tide" merge a.exr mk-b.exr -o mk-merged.exr
+same "wavefront [0,64) + megakernel [64,128) = [0,128)" mk-merged.exr full.exr
 
 # SIGTERM after the first checkpoint: the outputs are written, marked partial, exit 128 + 15.
 spp=512
