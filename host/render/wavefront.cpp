@@ -7,15 +7,11 @@
 #include "cl/program.h"
 #include "error.h"
 #include "kernels/shared/sort.h"
+#include "render/memory_budget.h"
 
 namespace tide {
 namespace {
-constexpr size_t kLocalSize = 64;              // every stage; compact requires exactly this
-constexpr size_t kDefaultMaxPaths = 1u << 20;  // >= 1M rays per launch saturates PoCL
-
-std::string mib(uint64_t bytes) {
-    return std::to_string(bytes >> 20) + " MiB";
-}
+constexpr size_t kLocalSize = 64;  // every stage; compact requires exactly this
 
 // The stages to build: every stage but shade and sort, the sort's with a sort, and the shade
 // kernels of the BRDF types present (DESIGN.md: model only what a scene needs), or of every
@@ -24,7 +20,8 @@ std::vector<Stage> build_stages(const DeviceScene& scene, SortMode sort, KernelM
     std::vector<Stage> stages;
     for (int i = 0; i < kStageCount; ++i) {
         Stage s = stage_at(i);
-        if (!is_shade_stage(s) && (!is_sort_stage(s) || sort != SortMode::None))
+        if (is_wavefront_stage(s) && !is_shade_stage(s) &&
+            (!is_sort_stage(s) || sort != SortMode::None))
             stages.push_back(s);
     }
     for (uint32_t t = 0; t < TIDE_BRDF_TYPES; ++t)
@@ -33,14 +30,6 @@ std::vector<Stage> build_stages(const DeviceScene& scene, SortMode sort, KernelM
                 scene.brdf_types.end())
             stages.push_back(shade_stage(t));
     return stages;
-}
-
-// Generic kernels read vertex normals and uvs of every primitive; scenes without them get
-// zeros (extend then keeps the geometric normal, and uv 0).
-cl::Buffer zeros_unless(const cl::Context& ctx, const cl::Buffer& b, bool present, size_t n) {
-    if (present) return b;
-    std::vector<float> z(std::max<size_t>(1, n), 0.0f);
-    return cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, z.size() * 4, z.data());
 }
 
 uint32_t sort_blocks(uint32_t n) {
@@ -122,18 +111,7 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     const bool generic = pipeline.kernels == KernelMode::Generic;
     const uint32_t groups = path_state_groups(scene, settings, pipeline.kernels);
     const size_t bytes_per_path = Wavefront::bytes_per_path(groups, sort_);
-    uint64_t budget = device.global_mem / 2;  // leave room for the scene and the film
-    size_t fit = static_cast<size_t>(
-        std::min<uint64_t>(budget / bytes_per_path, device.max_alloc / sizeof(float)));
-    paths_ = paths ? paths
-                   : static_cast<size_t>(std::min<uint64_t>(
-                         {fit, kDefaultMaxPaths, std::max<uint64_t>(max_paths, 1)}));
-    if (paths_ > fit || paths_ > UINT32_MAX)
-        throw Error("--paths " + std::to_string(paths_) + " needs " + mib(paths_ * bytes_per_path) +
-                    " of device memory (" + std::to_string(bytes_per_path) +
-                    " bytes per path); the device has " + mib(device.global_mem) +
-                    ", largest buffer " + mib(device.max_alloc) + ": at most " +
-                    std::to_string(fit) + " paths");
+    paths_ = pool_paths(device, bytes_per_path, paths, max_paths);
     context_ = cl::Context(device.device);
     queue_ = cl::CommandQueue(context_, device.device,
                               profile ? CL_QUEUE_PROFILING_ENABLE : cl_command_queue_properties(0));
@@ -152,13 +130,9 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     size_t npix = static_cast<size_t>(camera.width) * camera.height;
     try {
         scene_ = upload_scene(context_, scene);
-        // Beside scene_'s buffers, not over them: Oclgrind 21.10 then reports uninitialized
-        // values in shade (it seems to confuse released buffers' memory with later ones).
-        const size_t prims = scene.prim_info.size();
-        tri_normals_ = zeros_unless(context_, scene_.tri_normals,
-                                    !generic || scene.features.shading_normals, 9 * prims);
-        tri_uvs_ =
-            zeros_unless(context_, scene_.tri_uvs, !generic || scene.features.textures, 6 * prims);
+        VertexAttributes va = vertex_attributes(context_, scene_, scene, generic);
+        tri_normals_ = va.normals;
+        tri_uvs_ = va.uvs;
         state_.allocate(context_, paths_, groups);
         for (cl::Buffer& q : queues_) q = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         shadow_queue_ = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
@@ -174,7 +148,8 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
         throw Error(std::string("device memory allocation failed (") + e.what() + " " +
                     std::to_string(e.err()) + "): " + std::to_string(paths_) + " paths x " +
                     std::to_string(bytes_per_path) + " bytes + film " +
-                    mib(npix * sizeof(FilmPixel)) + " on a device with " + mib(device.global_mem));
+                    format_bytes(npix * sizeof(FilmPixel)) + " on a device with " +
+                    format_bytes(device.global_mem));
     }
     for (cl::Kernel& k : kernels_)
         if (k()) state_.set_args(k);

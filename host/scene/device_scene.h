@@ -72,4 +72,15 @@ struct SceneBuffers {
         light_table, light_cdf, light_nodes, light_trail, tex_info, tex_params, texels, env_dist;
 };
 SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s);
+
+// The vertex normals and uvs the extend kernel reads: the scene's, or zeros where generic
+// kernels (which read both for every primitive) meet a scene without them; extend then keeps
+// the geometric normal, and uv 0. New buffers beside b's, not over them: Oclgrind 21.10
+// reports uninitialized values in shade otherwise (it seems to confuse released buffers'
+// memory with later ones).
+struct VertexAttributes {
+    cl::Buffer normals, uvs;
+};
+VertexAttributes vertex_attributes(const cl::Context& context, const SceneBuffers& b,
+                                   const DeviceScene& s, bool generic);
 }  // namespace tide
