@@ -58,6 +58,7 @@ add_library(tide_core STATIC
   host/render/image_io.cpp
   host/render/render.cpp
   host/render/memory_budget.cpp
+  host/render/image_error.cpp
   ${TIDE_EMBEDDED})
 target_include_directories(tide_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR})
 target_compile_definitions(tide_core PUBLIC
@@ -74,7 +75,7 @@ add_executable(tide host/app/main.cpp host/app/app_util.cpp host/app/render_args
                     host/app/cmd_batch.cpp host/app/cmd_bench.cpp)
 find_package(nlohmann_json REQUIRED)
 # tide_throughput: bench/throughput (bench/CMakeLists.txt), behind `tide bench throughput`.
-target_link_libraries(tide PRIVATE tide_core tide_throughput CLI11::CLI11
+target_link_libraries(tide PRIVATE tide_core tide_throughput tide_convergence CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 
 include(CTest)

@@ -39,6 +39,28 @@ target_compile_options(tide_throughput PRIVATE -O3 -march=native -Wall -Wextra)
 set_source_files_properties(throughput/native.cpp PROPERTIES COMPILE_OPTIONS
                             "-fno-math-errno;-ffinite-math-only;-fno-signed-zeros")
 
+# `tide bench convergence` (convergence/convergence.h): error against time, linked into tide.
+set(TIDE_PLOT_PY ${CMAKE_BINARY_DIR}/generated/convergence_plot_py.cpp)
+add_custom_command(
+  OUTPUT ${TIDE_PLOT_PY}
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/convergence/plot.py
+          -DOUT=${TIDE_PLOT_PY} -DNAME=kConvergencePlotPy
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/throughput/embed_text.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/convergence/plot.py
+          ${CMAKE_CURRENT_SOURCE_DIR}/throughput/embed_text.cmake
+  COMMENT "Embedding the convergence plot script")
+add_library(tide_convergence STATIC
+  convergence/configs.cpp
+  convergence/reference.cpp
+  convergence/report.cpp
+  convergence/convergence.cpp
+  ${TIDE_PLOT_PY})
+target_include_directories(tide_convergence PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tide_convergence PUBLIC tide_core nlohmann_json::nlohmann_json)
+target_compile_definitions(tide_convergence PRIVATE
+                           TIDE_SOURCE_SCENE_DIR="${CMAKE_SOURCE_DIR}/scenes")
+target_compile_options(tide_convergence PRIVATE -Wall -Wextra)
+
 if(BUILD_TESTING)
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_Interpreter_FOUND)
@@ -46,6 +68,13 @@ if(BUILD_TESTING)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/throughput/smoke_test.py
                      $<TARGET_FILE:tide> ${CMAKE_CURRENT_BINARY_DIR}/throughput-smoke)
     set_tests_properties(bench_throughput_smoke PROPERTIES TIMEOUT 120 ENVIRONMENT
+                         "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;TIDE_CACHE_DIR=${CMAKE_BINARY_DIR}/tide-cache")
+    # A tiny run: files, rows, MSE falling with spp, the reference cache hit and rebuilt.
+    add_test(NAME bench_convergence_smoke
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/convergence/smoke_test.py
+                     $<TARGET_FILE:tide> ${CMAKE_CURRENT_BINARY_DIR}/convergence-smoke
+                     ${CMAKE_SOURCE_DIR}/scenes/veach-mis.xml)
+    set_tests_properties(bench_convergence_smoke PROPERTIES TIMEOUT 300 ENVIRONMENT
                          "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;TIDE_CACHE_DIR=${CMAKE_BINARY_DIR}/tide-cache")
   endif()
 endif()

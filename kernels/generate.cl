@@ -3,7 +3,7 @@
 // window (npix pixels), sample j / npix.
 // Outputs: the path state of slots [0, n) and the extension queue holding slots 0..n-1.
 #include "shared/path_state.h"
-#include "shared/rng.h"
+#include "shared/sampler.h"
 #include "shared/scene_types.h"
 #include "shared/special.h"
 #include "shared/vec.h"
@@ -37,7 +37,7 @@ __kernel void generate(TIDE_PS_PARAMS __global uint* restrict queue, uint n, ulo
     uint py = pixel / cam.width, px = pixel - py * cam.width;
     uint fx = cam.crop_x + px, fy = cam.crop_y + py;
     uint film_pixel = fy * cam.film_width + fx;
-    Rand4 r = rand4(seed, film_pixel, sample, 0u, TIDE_RNG_CAMERA);
+    Rand4 r = sample_rand4(seed, film_pixel, sample, 0u, TIDE_RNG_CAMERA);
     float2 off = filter_offset(cam, r.a, r.b);
     float s = ((float)fx + 0.5f + off.x) / (float)cam.film_width;
     float t = ((float)fy + 0.5f + off.y) / (float)cam.film_height;

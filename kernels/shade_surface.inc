@@ -129,7 +129,7 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
 #if TIDE_PS_HAS(NEE)
     int nee = TIDE_ESTIMATOR != TIDE_ESTIMATOR_BSDF;
     if (brdf_has_smooth_lobe(TIDE_SHADE_TYPE) && nee) {
-        Rand4 rl = rand4(seed, pixel, sample, depth, TIDE_RNG_LIGHT);
+        Rand4 rl = sample_rand4(seed, pixel, sample, depth, TIDE_RNG_LIGHT);
         float pick = 0.0f;
         uint li = pick_light(TIDE_LIGHT_ARGS, org, ns, rl.a, &pick_sum, &pick);
         int picked = li != TIDE_NO_LIGHT;  // none can contribute (light BVH)
@@ -168,7 +168,7 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     // Continuation: sample the BRDF. Russian roulette from rr_depth on survives with the
     // largest component of the sample weight (the albedo for Lambert, as in the lecture),
     // counting refraction's 1 / eta^2 out so glass does not end paths.
-    Rand4 rb = rand4(seed, pixel, sample, depth, TIDE_RNG_BSDF);
+    Rand4 rb = sample_rand4(seed, pixel, sample, depth, TIDE_RNG_BSDF);
     BrdfSample s = brdf_sample(m, wo, rb.a, rb.b, rb.c);
     Vec3 wi = frame_to_world(frame, s.wi);
     float q = depth + 1u >= rr_depth ? fmin(1.0f, v_max_component(s.weight) * s.eta * s.eta) : 1.0f;

@@ -14,6 +14,7 @@ packages=(
   oclgrind
   nlohmann-json3-dev  # tide batch: the jobs file
   slurm-wlm munge parallel  # tests/cli_slurm.sh, tests/cli_parallel.sh: split renders for real
+  python3-matplotlib  # tide bench convergence: the PNG plots (bench/convergence/plot.py)
 )
 
 missing=()

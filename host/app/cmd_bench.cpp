@@ -1,11 +1,49 @@
 // `tide bench throughput`: traversal throughput of the OpenCL kernels against a native build of
 // the same algorithm and against Embree, on the same rays (bench/throughput/).
+// `tide bench convergence`: error against time per scene and configuration
+// (bench/convergence/).
 #include <memory>
 
 #include "app/commands.h"
+#include "convergence/convergence.h"
 #include "throughput/throughput.h"
 
 namespace tide::app {
+namespace {
+CLI::App* add_convergence_command(CLI::App* bench, convergence::ConvergenceOptions& o) {
+    CLI::App* c = bench->add_subcommand(
+        "convergence",
+        "MSE, relMSE and efficiency against time per scene and configuration, against a cached "
+        "reference; CSV, JSON, PNG plots, summary.md");
+    c->add_option("--scenes", o.scenes,
+                  "built-in names, names of scenes/*.xml, or files (default: cornell, veach-mis, "
+                  "gallery, env-lit)")
+        ->delimiter(',');
+    c->add_option("--configs", o.configs,
+                  "configurations (default: all): baseline, estimator=nee, estimator=bsdf, "
+                  "hemisphere=uniform, light-pick=contribution, light-pick=uniform, "
+                  "sampler=sobol, sort=type, sort=material, clamp=on")
+        ->delimiter(',');
+    c->add_option("--min-spp", o.min_spp, "first spp (doubled up to --max-spp)")
+        ->capture_default_str();
+    c->add_option("--max-spp", o.max_spp, "largest spp")->capture_default_str();
+    c->add_option("--reference-factor", o.reference_factor,
+                  "reference spp = this x --max-spp (at least 16)")
+        ->capture_default_str();
+    c->add_option("--width", o.width, "image width")->capture_default_str();
+    c->add_option("--height", o.height, "image height (0: from the scene's aspect ratio)")
+        ->capture_default_str();
+    c->add_option("--seed", o.seed, "seed of the measured renders (the reference: seed + 1000)")
+        ->capture_default_str();
+    c->add_option("--out", o.out, "output directory")->capture_default_str();
+    c->add_option("--cache", o.cache,
+                  "reference cache directory (default: the kernel cache's, convergence/)");
+    c->add_option("--device", o.device, "OpenCL device index or name substring");
+    c->add_flag("!--no-plots", o.plots, "write no PNG plots");
+    return c;
+}
+}  // namespace
+
 Command add_bench_command(CLI::App& app) {
     CLI::App* bench = app.add_subcommand("bench", "benchmarks (timings, never asserted in tests)");
     bench->require_subcommand(1);
@@ -31,6 +69,10 @@ Command add_bench_command(CLI::App& app) {
         ->capture_default_str();
     t->add_option("--device", o->device, "OpenCL device index or name substring");
     t->add_option("--json", o->json, "also write every figure and ratio to this JSON file");
-    return {bench, [o] { return bench::run_throughput(*o); }};
+    auto co = std::make_shared<convergence::ConvergenceOptions>();
+    CLI::App* c = add_convergence_command(bench, *co);
+    return {bench, [o, co, c] {
+                return *c ? convergence::run_convergence(*co) : bench::run_throughput(*o);
+            }};
 }
 }  // namespace tide::app

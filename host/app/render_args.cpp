@@ -114,6 +114,13 @@ void add_render_options(CLI::App* render, RenderArgs& a) {
                      "angle, Arvo 1995, where it is between 3e-4 and 6.22 sr, else by area)")
         ->check(CLI::IsMember({"spherical", "area"}))
         ->capture_default_str();
+    render
+        ->add_option("--sampler", a.sampler,
+                     "independent: a hash per sample and dimension; sobol: Owen-scrambled "
+                     "Sobol points per dimension group (Burley 2020)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, Sampler>{
+            {"independent", Sampler::Independent}, {"sobol", Sampler::Sobol}}))
+        ->default_str("independent");
     render->add_option("--hemisphere", a.hemisphere, "Lambert sampling: cosine or uniform")
         ->check(CLI::IsMember({"cosine", "uniform"}))
         ->capture_default_str();
@@ -175,6 +182,7 @@ RenderOptions make_render_options(const RenderArgs& a, const Scene& scene) {
     o.integrator.estimator = a.estimator;
     o.integrator.light_pick = a.light_pick;
     o.integrator.uniform_hemisphere = a.hemisphere == "uniform";
+    o.integrator.sampler = a.sampler;
     o.integrator.spherical_triangles = a.triangle_sampling == "spherical";
     char* end = nullptr;
     float c = std::strtof(a.clamp.c_str(), &end);
@@ -196,6 +204,7 @@ Metadata render_identity(const RenderArgs& a, const RenderOptions& o, int width,
             {"tide:estimator", estimator_name(s.estimator)},
             {"tide:light_pick", light_pick_name(s.light_pick)},
             {"tide:hemisphere", s.uniform_hemisphere ? "uniform" : "cosine"},
+            {"tide:sampler", s.sampler == Sampler::Sobol ? "sobol" : "independent"},
             {"tide:triangle_sampling", s.spherical_triangles ? "spherical" : "area"},
             {"tide:clamp", a.clamp},
             {"tide:defines", defines.empty() ? "none" : defines}};

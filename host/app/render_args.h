@@ -28,6 +28,7 @@ struct RenderArgs {
     Estimator estimator = Estimator::Mis;
     LightPick light_pick = LightPick::Power;
     std::string hemisphere = "cosine";
+    Sampler sampler = Sampler::Independent;
     std::string triangle_sampling = "area";
     std::string clamp = "inf";
     int rr_depth = -1;  // -1: the scene's, else 5

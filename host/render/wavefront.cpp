@@ -60,6 +60,7 @@ std::string IntegratorSettings::build_options(const DeviceScene& scene,
         o += " -DTIDE_PICK_BVH";  // many lights: the light BVH keeps it logarithmic
     }
     if (spherical_triangles) o += " -DTIDE_SPHERICAL_TRIANGLES";
+    if (sampler == Sampler::Sobol) o += " -DTIDE_SOBOL";
     if (std::isfinite(clamp)) {
         char buf[64];
         std::snprintf(buf, sizeof buf, " -DTIDE_CLAMP=%.9ef", clamp);

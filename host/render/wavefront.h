@@ -20,6 +20,9 @@
 namespace tide {
 enum class Estimator { Mis, Nee, Bsdf };
 enum class LightPick { Contribution, Power, Uniform };
+// Where the uniforms come from (kernels/shared/sampler.h): a hash per (sample, dimension), or
+// Owen-scrambled Sobol points (Burley 2020) per dimension group.
+enum class Sampler { Independent, Sobol };
 
 struct IntegratorSettings {
     uint32_t max_depth = 16;  // Mitsuba's max_depth: 1 = emitters only, 2 = direct light
@@ -35,6 +38,7 @@ struct IntegratorSettings {
     float clamp = INFINITY;            // longest contribution; inf: no clamp (the kernels omit it)
     bool uniform_hemisphere = false;   // Lambert: uniform instead of cosine sampling
     bool spherical_triangles = false;  // triangle lights by solid angle (Arvo 1995)
+    Sampler sampler = Sampler::Independent;
 
     // -D options of the kernels for these settings and this scene's lights; with
     // `fixed_light_count` false (--kernels generic) the count is not a compile-time constant.

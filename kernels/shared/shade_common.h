@@ -7,7 +7,7 @@
 #include "lights.h"
 #include "material.h"
 #include "path_state.h"
-#include "rng.h"
+#include "sampler.h"
 #include "sampling.h"
 #include "texture.h"
 
