@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <random>
 #include <set>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "cl/program.h"
@@ -19,11 +21,15 @@
 
 namespace tide {
 namespace {
-// Direction numbers by the Sobol recurrence from Joe and Kuo's primitive polynomials
-// (new-joe-kuo-6.21201: d = 2: s 1, a 0, m 1; d = 3: s 2, a 1, m 1 3; d = 4: s 3, a 1, m 1 3 1).
+// Direction numbers by the Sobol recurrence (Joe and Kuo's new-joe-kuo-6.21201: dimension 2 is
+// s 1, a 0, m 1); s 0: dimension 1, the van der Corput sequence.
 std::vector<uint32_t> joe_kuo(int s, uint32_t a, std::vector<uint32_t> m) {
     std::vector<uint32_t> v(33);
     for (int k = 1; k <= 32; ++k) {
+        if (s == 0) {
+            v[k] = 1u << (32 - k);
+            continue;
+        }
         if (k <= s) {
             v[k] = m[k - 1] << (32 - k);
             continue;
@@ -36,12 +42,22 @@ std::vector<uint32_t> joe_kuo(int s, uint32_t a, std::vector<uint32_t> m) {
     return {v.begin() + 1, v.end()};
 }
 
-TEST(Sobol, DirectionNumbersFollowTheRecurrence) {
-    std::vector<std::vector<uint32_t>> want = {
-        {}, joe_kuo(1, 0, {1}), joe_kuo(2, 1, {1, 3}), joe_kuo(3, 1, {1, 3, 1})};
-    for (int b = 0; b < 32; ++b) {
-        EXPECT_EQ(tide_sobol_directions[0][b], 0x80000000u >> b);
-        for (int d = 1; d < 4; ++d) EXPECT_EQ(tide_sobol_directions[d][b], want[d][b]) << d << b;
+// Dimensions 0 and 1 against the XOR of the direction numbers of the index bits.
+TEST(Sobol, DimensionsZeroAndOneAreSobols) {
+    const std::vector<uint32_t> v0 = joe_kuo(0, 0, {}), v1 = joe_kuo(1, 0, {1});
+    EXPECT_EQ(v1[3], 0xf0000000u);  // the table of Burley's listing: 0x80000000, 0xc0000000,
+    EXPECT_EQ(v1[4], 0x88000000u);  // 0xa0000000, 0xf0000000, 0x88000000, ...
+    std::mt19937 rng(7);
+    for (int n = 0; n < 100000; ++n) {
+        uint32_t i = n < 1024 ? uint32_t(n) : uint32_t(rng());
+        uint32_t x0 = 0, x1 = 0;
+        for (int b = 0; b < 32; ++b)
+            if ((i >> b) & 1u) {
+                x0 ^= v0[b];
+                x1 ^= v1[b];
+            }
+        ASSERT_EQ(sobol_dimension0(i), x0) << i;
+        ASSERT_EQ(sobol_dimension1(i), x1) << i;
     }
 }
 
@@ -49,33 +65,62 @@ uint32_t component(const Uint4& u, int d) {
     return d == 0 ? u.x : d == 1 ? u.y : d == 2 ? u.z : u.w;
 }
 
-// Counts of the first 2^k points of a key in every elementary interval 2^-a x 2^-(k-a)
-// of dims (dx, dy): exactly one each for a (0, k, 2)-net.
-bool is_net(uint32_t seed, uint32_t pixel, uint32_t bounce, uint32_t group, int k, int dx, int dy) {
+// Whether 2^k points (x, y), as 32-bit fractions, put exactly one point in every elementary
+// interval 2^-a x 2^-(k-a): a (0, k, 2)-net in base 2.
+bool is_net(const std::vector<std::pair<uint32_t, uint32_t>>& p, int k) {
     const uint32_t n = 1u << k;
-    std::vector<Uint4> p(n);
-    for (uint32_t i = 0; i < n; ++i) p[i] = sobol_bits4(seed, pixel, i, bounce, group);
+    if (p.size() != n) return false;
     for (int a = 0; a <= k; ++a) {
         std::vector<int> count(n, 0);
-        for (const Uint4& q : p) {
-            uint64_t x = uint64_t(component(q, dx)) >> (32 - a);
-            uint64_t y = uint64_t(component(q, dy)) >> (32 - (k - a));
+        for (const auto& [px, py] : p) {
+            uint64_t x = uint64_t(px) >> (32 - a), y = uint64_t(py) >> (32 - (k - a));
             if (++count[(x << (k - a)) | y] > 1) return false;
         }
     }
     return true;
 }
 
+// Dims (dx, dy) of the first 2^k Sobol points of one key.
+bool is_net(uint32_t seed, uint32_t pixel, uint32_t bounce, uint32_t group, int k, int dx, int dy) {
+    std::vector<std::pair<uint32_t, uint32_t>> p;
+    for (uint32_t i = 0; i < (1u << k); ++i) {
+        Uint4 q = sobol_bits4(seed, pixel, i, bounce, group);
+        p.push_back({component(q, dx), component(q, dy)});
+    }
+    return is_net(p, k);
+}
+
 struct Key {
     uint32_t seed, pixel, bounce, group;
 };
-const Key kKeys[] = {{0, 0, 0, 0}, {0, 1, 0, 1}, {7, 12345, 3, 2}, {123456789, 65535, 15, 1}};
+const Key kKeys[] = {
+    {0, 0, 0, 0},   {0, 1, 0, 1}, {7, 12345, 3, 2}, {99, 777, 1, 0}, {123456789, 65535, 15, 1},
+    {5, 4242, 7, 2}};
 
-TEST(Sobol, FirstTwoDimensionsOfEveryGroupAreA0k2Net) {
+// Each group's two 2D points: (a, b) and (c, d), for the light group (b, c) and (a, d).
+TEST(Sobol, EveryPairOfEveryGroupIsA0k2Net) {
+    for (const Key& key : kKeys) {
+        const bool light = key.group == TIDE_RNG_LIGHT;
+        const int pairs[2][2] = {{light ? 1 : 0, light ? 2 : 1}, {light ? 0 : 2, 3}};
+        for (const auto& d : pairs)
+            for (int k = 0; k <= 10; ++k)
+                EXPECT_TRUE(is_net(key.seed, key.pixel, key.bounce, key.group, k, d[0], d[1]))
+                    << "k " << k << ", dims " << d[0] << d[1] << ", group " << key.group;
+    }
+}
+
+// A negative control of the net test: the independent sampler's first 2^k points of a pixel
+// are not nets (for k >= 2 at these fixed seeds; a random set is a net with tiny probability).
+TEST(Sobol, IndependentPointsAreNoNets) {
     for (const Key& key : kKeys)
-        for (int k = 0; k <= 10; ++k)
-            EXPECT_TRUE(is_net(key.seed, key.pixel, key.bounce, key.group, k, 0, 1))
-                << "k " << k << ", pixel " << key.pixel << ", group " << key.group;
+        for (int k = 2; k <= 10; ++k) {
+            std::vector<std::pair<uint32_t, uint32_t>> p;
+            for (uint32_t i = 0; i < (1u << k); ++i) {
+                Rand4 r = rand4(key.seed, key.pixel, i, key.bounce, key.group);
+                p.push_back({uint32_t(r.a * 4294967296.0), uint32_t(r.b * 4294967296.0)});
+            }
+            EXPECT_FALSE(is_net(p, k)) << "k " << k;
+        }
 }
 
 // Every dimension alone is a (0, 1)-sequence: 2^k points, one in each interval of 2^-k.
@@ -105,7 +150,7 @@ TEST(Sobol, ScramblesDifferPerPixelGroupBounceAndSeed) {
     EXPECT_GT(first.size(), 16u * 3 * 4 * 2 - 2);  // 384 keys; a collision or two is chance
     int plain = 0;
     for (uint32_t i = 0; i < 64; ++i)
-        plain += sobol_bits4(0, 3, i, 0, 0).x == sobol_dimension(i, 0);
+        plain += sobol_bits4(0, 3, i, 0, 0).x == sobol_dimension0(i);
     EXPECT_LT(plain, 4);
 }
 

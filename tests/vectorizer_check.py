@@ -5,7 +5,8 @@ that names them, each with the reason measured here (PoCL 3.1, LLVM 15, skylake-
 Renders: the Cornell box, the gallery (every BRDF type, sorted by material so the sort
 kernels are compiled; its anisotropic Beckmann aluminium keeps rough_conductor scalar), the
 Veach scene (GGX plates, sphere lights, a constant environment), the textured scene (bitmap
-and checkerboard, point light) and the environment-map scene (a listed exception).
+and checkerboard, point light), the environment-map scene (a listed exception), and the
+Cornell box and the gallery with --sampler sobol.
 Usage: vectorizer_check.py path/to/tide workdir"""
 import importlib.util
 import os
@@ -26,6 +27,8 @@ RUNS = {
     "textured": [str(ROOT / "scenes" / "textured.xml")],
     "env-lit": [str(ROOT / "scenes" / "env-lit.xml")],
     "cornell-contribution": ["cornell", "--light-pick", "contribution"],
+    "cornell-sobol": ["cornell", "--sampler", "sobol"],
+    "gallery-sobol": ["gallery", "--sort", "material", "--sampler", "sobol"],
 }
 ALL = set(RUNS)
 TRAVERSAL = "BVH traversal, a data-dependent while loop: 'loop control flow is not understood'"
@@ -51,7 +54,7 @@ EXCEPTIONS = {
     "sort_scan": (ALL, "serial prefix sum of one key's row per work-item"),
     "sort_scatter": (ALL, "serial per block by design, as sort_count"),
     "shade_lambert": ({"env-lit", "cornell-contribution"}, ENV_MAP + " / " + CONTRIBUTION),
-    "shade_rough_conductor": ({"gallery"}, BECKMANN),
+    "shade_rough_conductor": ({"gallery", "gallery-sobol"}, BECKMANN),
 }
 
 

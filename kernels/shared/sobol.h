@@ -1,47 +1,23 @@
 // Owen-scrambled Sobol points, after Burley 2020, "Practical Hash-based Owen Scrambling"
-// (JCGT 9(4)): the first four Sobol dimensions from their direction numbers, each scrambled by
-// a hash-based nested uniform (Owen) scramble, the sample index shuffled by the same scramble.
+// (JCGT 9(4)): the first two Sobol dimensions (a (0, 2)-sequence), each scrambled by the
+// hash-based nested uniform (Owen) scramble, the sample index shuffled by the same scramble.
 // One call yields the four uniforms of one dimension group (rng.h: camera, light, BSDF per
-// bounce); every group has its own seeds, a hash of (seed, pixel, bounce, group), which
-// decorrelates the groups (Burley's padding by shuffling). Every value is a pure function of
-// (seed, pixel, sample index, bounce, group), as rand4's are: any split of the sample indices
-// renders, and merges into, the same image.
-// The first 2^k indices of one pixel and group give, in dims (0, 1), a (0, k, 2)-net: one point
-// in every elementary interval of area 2^-k (tested for k <= 10).
+// bounce) as two such 2D points, each with its own shuffle and scramble seeds, a hash of
+// (seed, pixel, bounce, group): Burley's padding by shuffling, which decorrelates the pairs and
+// groups (pbrt-v4's PaddedSobolSampler does the same). Two padded pairs rather than Sobol
+// dimensions 1-4: every 2D sample a kernel takes (pixel jitter, point on a light, BSDF
+// direction) is then a (0, 2)-sequence, and dimensions 0 and 1 need no loop over the index
+// bits (dimension 1 by a subset transform below): a 24-column loop over a table of direction
+// numbers kept PoCL from vectorizing generate, and unrolled it became vector code that stopped
+// every stage's vectorization (measured with tests/vectorizer_check.py).
+// Every value is a pure function of (seed, pixel, sample index, bounce, group), as rand4's are:
+// any split of the sample indices renders, and merges into, the same image.
+// The first 2^k indices of one pixel and group give, in each 2D point, a (0, k, 2)-net: one
+// point in every elementary interval of area 2^-k (tested for k <= 10).
 #ifndef TIDE_SHARED_SOBOL_H
 #define TIDE_SHARED_SOBOL_H
 #include "compat.h"
 #include "rng.h"
-
-#ifdef __OPENCL_C_VERSION__
-#define TIDE_SOBOL_TABLE __constant
-#else
-#define TIDE_SOBOL_TABLE static const
-#endif
-
-// Direction numbers v_1..v_32 of dimensions 1 to 4 (Joe and Kuo 2008; dimension 1 is the van
-// der Corput sequence), the table of Burley's listing. Bit b of the index selects column b.
-TIDE_SOBOL_TABLE uint tide_sobol_directions[4][32] = {
-    {0x80000000u, 0x40000000u, 0x20000000u, 0x10000000u, 0x08000000u, 0x04000000u, 0x02000000u,
-     0x01000000u, 0x00800000u, 0x00400000u, 0x00200000u, 0x00100000u, 0x00080000u, 0x00040000u,
-     0x00020000u, 0x00010000u, 0x00008000u, 0x00004000u, 0x00002000u, 0x00001000u, 0x00000800u,
-     0x00000400u, 0x00000200u, 0x00000100u, 0x00000080u, 0x00000040u, 0x00000020u, 0x00000010u,
-     0x00000008u, 0x00000004u, 0x00000002u, 0x00000001u},
-    {0x80000000u, 0xc0000000u, 0xa0000000u, 0xf0000000u, 0x88000000u, 0xcc000000u, 0xaa000000u,
-     0xff000000u, 0x80800000u, 0xc0c00000u, 0xa0a00000u, 0xf0f00000u, 0x88880000u, 0xcccc0000u,
-     0xaaaa0000u, 0xffff0000u, 0x80008000u, 0xc000c000u, 0xa000a000u, 0xf000f000u, 0x88008800u,
-     0xcc00cc00u, 0xaa00aa00u, 0xff00ff00u, 0x80808080u, 0xc0c0c0c0u, 0xa0a0a0a0u, 0xf0f0f0f0u,
-     0x88888888u, 0xccccccccu, 0xaaaaaaaau, 0xffffffffu},
-    {0x80000000u, 0xc0000000u, 0x60000000u, 0x90000000u, 0xe8000000u, 0x5c000000u, 0x8e000000u,
-     0xc5000000u, 0x68800000u, 0x9cc00000u, 0xee600000u, 0x55900000u, 0x80680000u, 0xc09c0000u,
-     0x60ee0000u, 0x90550000u, 0xe8808000u, 0x5cc0c000u, 0x8e606000u, 0xc5909000u, 0x6868e800u,
-     0x9c9c5c00u, 0xeeee8e00u, 0x5555c500u, 0x8000e880u, 0xc0005cc0u, 0x60008e60u, 0x9000c590u,
-     0xe8006868u, 0x5c009c9cu, 0x8e00eeeeu, 0xc5005555u},
-    {0x80000000u, 0xc0000000u, 0x20000000u, 0x50000000u, 0xf8000000u, 0x74000000u, 0xa2000000u,
-     0x93000000u, 0xd8800000u, 0x25400000u, 0x59e00000u, 0xe6d00000u, 0x78080000u, 0xb40c0000u,
-     0x82020000u, 0xc3050000u, 0x208f8000u, 0x51474000u, 0xfbea2000u, 0x75d93000u, 0xa0858800u,
-     0x914e5400u, 0xdbe79e00u, 0x25db6d00u, 0x58800080u, 0xe54000c0u, 0x79e00020u, 0xb6d00050u,
-     0x800800f8u, 0xc00c0074u, 0x200200a2u, 0x50050093u}};
 
 // Bit reversal by swaps of halves (OpenCL 1.2 has no bit-reverse built-in); straight-line code
 // that PoCL's vectorizer widens.
@@ -74,17 +50,42 @@ TIDE_FN uint sobol_hash_combine(uint seed, uint v) {
     return seed ^ (v + (seed << 6) + (seed >> 2));
 }
 
-// Dimension d (0..3) of Sobol point `index`, unscrambled: the XOR of the direction numbers of
-// the index's set bits. A fixed trip count (unrolled) keeps the work-item loop vectorizable.
-TIDE_FN uint sobol_dimension(uint index, uint d) {
-    uint x = 0u;
-    for (uint bit = 0u; bit < 32u; ++bit)
-        x ^= (0u - ((index >> bit) & 1u)) & tide_sobol_directions[d][bit];
-    return x;
+// Sobol dimension 0 of point `index` as a 32-bit fraction: the van der Corput sequence.
+TIDE_FN uint sobol_dimension0(uint index) {
+    return reverse_bits32(index);
 }
 
-// The seeds of one dimension group: h.x shuffles the index, h.y keys the four dimensions'
-// scrambles. A different key from rand4's (the last word), so the two samplers' streams differ.
+// Sobol dimension 1 (primitive polynomial x + 1): its direction number for index bit b has,
+// counting from the top, bit t set iff binomial(b, t) is odd, i.e. iff t's bits are a subset
+// of b's (Lucas). So fraction bit t is the parity of the index bits b that are supersets of t:
+// a superset transform over the 5-bit positions, in 5 shift-and-xor steps, then reversed.
+// Tested against the direction numbers of the Sobol recurrence.
+TIDE_FN uint sobol_dimension1(uint index) {
+    uint w = index;
+    w ^= (w >> 1) & 0x55555555u;
+    w ^= (w >> 2) & 0x33333333u;
+    w ^= (w >> 4) & 0x0f0f0f0fu;
+    w ^= (w >> 8) & 0x00ff00ffu;
+    w ^= (w >> 16) & 0x0000ffffu;
+    return reverse_bits32(w);
+}
+
+// One scrambled 2D Sobol point: the index shuffled with `shuffle`, each dimension scrambled
+// with its own seed from `scramble`.
+typedef struct {
+    uint x, y;
+} Uint2;
+TIDE_FN Uint2 sobol_point2(uint index, uint shuffle, uint scramble) {
+    uint i = nested_uniform_scramble(index, shuffle);
+    Uint2 p;
+    p.x = nested_uniform_scramble(sobol_dimension0(i), sobol_hash_combine(scramble, 0u));
+    p.y = nested_uniform_scramble(sobol_dimension1(i), sobol_hash_combine(scramble, 1u));
+    return p;
+}
+
+// The seeds of one dimension group, one word each: x and y shuffle and scramble its first
+// pair, z and w its second. A different key from rand4's (the last word), so the two samplers'
+// streams differ.
 TIDE_FN Uint4 sobol_group_seeds(uint seed, uint pixel, uint bounce, uint group) {
     Uint4 k;
     k.x = pixel;
@@ -94,15 +95,18 @@ TIDE_FN Uint4 sobol_group_seeds(uint seed, uint pixel, uint bounce, uint group) 
     return pcg4d(k);
 }
 
-// Four scrambled Sobol values (32 bits each) of sample `sample` of one group.
+// The four scrambled Sobol values (32-bit fractions) of sample `sample` of one group: two 2D
+// points, placed where the kernels take their 2D samples: (a, b) and (c, d), but for the light
+// group, whose a picks a light and (b, c) is the point on it: (b, c) and (a, d).
 TIDE_FN Uint4 sobol_bits4(uint seed, uint pixel, uint sample, uint bounce, uint group) {
     Uint4 g = sobol_group_seeds(seed, pixel, bounce, group);
-    uint index = nested_uniform_scramble(sample, g.x);
+    Uint2 p = sobol_point2(sample, g.x, g.y), q = sobol_point2(sample, g.z, g.w);
+    int light = group == TIDE_RNG_LIGHT;
     Uint4 r;
-    r.x = nested_uniform_scramble(sobol_dimension(index, 0u), sobol_hash_combine(g.y, 0u));
-    r.y = nested_uniform_scramble(sobol_dimension(index, 1u), sobol_hash_combine(g.y, 1u));
-    r.z = nested_uniform_scramble(sobol_dimension(index, 2u), sobol_hash_combine(g.y, 2u));
-    r.w = nested_uniform_scramble(sobol_dimension(index, 3u), sobol_hash_combine(g.y, 3u));
+    r.x = light ? q.x : p.x;
+    r.y = light ? p.x : p.y;
+    r.z = light ? p.y : q.x;
+    r.w = q.y;
     return r;
 }
 
