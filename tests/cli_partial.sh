@@ -2,8 +2,9 @@
 # Partial renders through the CLI, each checked bit for bit against one uninterrupted render:
 # --samples 0:64 and 64:128 merged by tide merge; a render stopped by its time limit and
 # resumed with --resume (with checkpoints on the way); a render stopped by SIGTERM (it writes
-# its outputs marked partial and exits 143) and resumed. Also merge's refusals (other seed,
-# overlapping samples, not a Tide EXR) and tide compare's exit codes (0 pass, 1 fail, 2 error).
+# its outputs marked partial and exits 143) and resumed; --samples with --sampler sobol. Also
+# merge's refusals (other seed, other sampler, overlapping samples, not a Tide EXR) and tide
+# compare's exit codes (0 pass, 1 fail, 2 error).
 # Usage: cli_partial.sh path/to/tide
 set -u
 tide=$(realpath "$1")
@@ -45,6 +46,16 @@ check "compare: missing file" 2 "$tide" compare a.exr missing.exr
 check "render [0,64) seed 7" 0 "$tide" render "${scene[@]}" --samples 64:128 --seed 7 --out s7.exr
 check "merge refuses another seed" 1 "$tide" merge a.exr s7.exr -o x.exr
 grep -q "tide:seed" err || { echo "FAIL: the seed error does not name tide:seed"; fail=1; }
+# --sampler sobol: absolute sample indices too, so [0,64) + [64,128) = [0,128); recorded as
+# tide:sampler, which merge compares.
+sobol=("${scene[@]}" --sampler sobol)
+check "sobol render [0,128)" 0 "$tide" render "${sobol[@]}" --spp 128 --out sfull.exr
+check "sobol render [0,64)" 0 "$tide" render "${sobol[@]}" --samples 0:64 --out sa.exr
+check "sobol render [64,128)" 0 "$tide" render "${sobol[@]}" --samples 64:128 --out sb.exr
+check "sobol merge" 0 "$tide" merge sa.exr sb.exr -o smerged.exr
+same "sobol: merged [0,64) + [64,128) = [0,128)" smerged.exr sfull.exr
+check "merge refuses another sampler" 1 "$tide" merge a.exr sb.exr -o x.exr
+grep -q "tide:sampler" err || { echo "FAIL: the sampler error does not name tide:sampler"; fail=1; }
 check "merge refuses overlapping samples" 1 "$tide" merge a.exr a.exr -o x.exr
 grep -q "overlapping" err || { echo "FAIL: no 'overlapping' in the error"; fail=1; }
 check "--samples 5:5 refused" 1 "$tide" render "${scene[@]}" --samples 5:5 --out x.exr
