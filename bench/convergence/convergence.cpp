@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "cl/kernel_cache.h"
 #include "convergence/configs.h"
@@ -53,11 +54,12 @@ RenderOptions scene_options(const Scene& scene, const ConvergenceOptions& o) {
     return r;
 }
 
-// One configuration on one scene: a short warm-up render (PoCL compiles each kernel on its
-// first launch), then samples [0, spp) at doubling spp, each step adding its samples to the
-// film of the last.
-ConfigResult run_config(const Scene& scene, const DeviceInfo& dev, const RenderOptions& base,
-                        const Config& c, const ConvergenceOptions& o, const Film& reference) {
+// One round of one configuration on one scene: a short warm-up render (PoCL compiles each
+// kernel on its first launch), then samples [0, spp) at doubling spp, each step adding its
+// samples to the film of the last. Points hold each step's own seconds (not cumulative).
+std::vector<ConvergencePoint> run_round(const Scene& scene, const DeviceInfo& dev,
+                                        const RenderOptions& base, const Config& c,
+                                        const ConvergenceOptions& o, const Film& reference) {
     RenderOptions r = base;
     const uint32_t max_depth = r.integrator.max_depth, rr_depth = r.integrator.rr_depth;
     r.integrator = c.integrator;
@@ -68,9 +70,8 @@ ConfigResult run_config(const Scene& scene, const DeviceInfo& dev, const RenderO
     r.spp = 1;
     render(scene, dev, r);
     r.integrator.seed = o.seed;
-    ConfigResult out{c.name, c.axis, {}};
+    std::vector<ConvergencePoint> points;
     Film film;
-    double seconds = 0.0;
     uint32_t done = 0;
     for (uint32_t spp = o.min_spp; spp <= o.max_spp; spp *= 2) {
         r.first_sample = done;
@@ -80,15 +81,40 @@ ConfigResult run_config(const Scene& scene, const DeviceInfo& dev, const RenderO
             film = std::move(step.film);
         else
             film.merge(step.film);
-        seconds += step.seconds;
         done = spp;
         ImageError e = image_error(film, reference);
-        out.points.push_back({spp, seconds, e.mse, e.rel_mse});
-        std::printf("  %-24s %5u spp %8.3f s  MSE %.4g  relMSE %.4g\n", c.name.c_str(), spp,
-                    seconds, e.mse, e.rel_mse);
-        std::fflush(stdout);
+        points.push_back({spp, step.seconds, e.mse, e.rel_mse});
         if (spp > o.max_spp / 2) break;  // no overflow of spp *= 2
     }
+    return points;
+}
+
+// Every configuration on one scene, in `rounds` interleaved rounds (round 1 runs each
+// configuration once, then round 2...): the images are the same bits every round, and each
+// step keeps its shortest time, which a load spike on a shared machine then leaves out.
+std::vector<ConfigResult> run_configs(const Scene& scene, const DeviceInfo& dev,
+                                      const RenderOptions& base, const std::vector<Config>& configs,
+                                      const ConvergenceOptions& o, const Film& reference) {
+    std::vector<ConfigResult> out;
+    for (const Config& c : configs) out.push_back({c.name, c.axis, {}});
+    for (uint32_t round = 0; round < o.rounds; ++round)
+        for (size_t i = 0; i < configs.size(); ++i) {
+            std::vector<ConvergencePoint> p = run_round(scene, dev, base, configs[i], o, reference);
+            std::vector<ConvergencePoint>& best = out[i].points;
+            if (round == 0) best = p;
+            for (size_t k = 0; k < p.size(); ++k)
+                best[k].seconds = std::min(best[k].seconds, p[k].seconds);
+        }
+    for (ConfigResult& c : out) {
+        double seconds = 0.0;
+        for (ConvergencePoint& p : c.points) {
+            seconds += p.seconds;
+            p.seconds = seconds;  // samples [0, spp): all steps so far
+            std::printf("  %-24s %5u spp %8.3f s  MSE %.4g  relMSE %.4g\n", c.name.c_str(), p.spp,
+                        p.seconds, p.mse, p.rel_mse);
+        }
+    }
+    std::fflush(stdout);
     return out;
 }
 
@@ -120,19 +146,30 @@ std::string command_line(const ConvergenceOptions& o, const std::vector<std::str
     cmd += " --width " + std::to_string(o.width);
     if (o.height) cmd += " --height " + std::to_string(o.height);
     if (o.seed != 1) cmd += " --seed " + std::to_string(o.seed);
+    if (o.rounds != 1) cmd += " --rounds " + std::to_string(o.rounds);
     return cmd;
 }
 
-bool have_matplotlib() {
-    return std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") == 0;
+// The first Python with matplotlib of: $TIDE_PYTHON, python3 on the PATH, /usr/bin/python3
+// (Debian's python3-matplotlib is for the latter; a PATH may put another python3 first).
+std::string python_with_matplotlib() {
+    std::vector<std::string> candidates = {"python3", "/usr/bin/python3"};
+    if (const char* p = std::getenv("TIDE_PYTHON"); p && *p)
+        candidates.insert(candidates.begin(), p);
+    for (const std::string& py : candidates)
+        if (std::system(("'" + py + "' -c 'import matplotlib' >/dev/null 2>&1").c_str()) == 0)
+            return py;
+    return "";
 }
 
 void make_plots(const ConvergenceOptions& o) {
     if (!o.plots) return;
-    if (!have_matplotlib()) {
+    const std::string py = python_with_matplotlib();
+    if (py.empty()) {
         std::printf(
-            "plots skipped: python3 with matplotlib not found (Debian: python3-matplotlib, "
-            "in scripts/install-deps.sh); CSV, JSON and summary.md are written\n");
+            "plots skipped: no python3 with matplotlib found ($TIDE_PYTHON, python3, "
+            "/usr/bin/python3; Debian: python3-matplotlib, in scripts/install-deps.sh); "
+            "CSV, JSON and summary.md are written\n");
         return;
     }
     const fs::path script = fs::path(o.out) / "plot.py";
@@ -141,8 +178,9 @@ void make_plots(const ConvergenceOptions& o) {
         f << kConvergencePlotPy;
         if (!f) throw Error(script.string() + ": cannot write");
     }
-    const std::string cmd = "python3 '" + script.string() + "' '" +
+    const std::string cmd = "'" + py + "' '" + script.string() + "' '" +
                             (fs::path(o.out) / "convergence.csv").string() + "' '" + o.out + "'";
+    std::fflush(stdout);
     if (std::system(cmd.c_str()) != 0) throw Error("plotting failed: " + cmd);
 }
 }  // namespace
@@ -151,6 +189,7 @@ int run_convergence(const ConvergenceOptions& o) {
     if (o.min_spp == 0 || o.max_spp < o.min_spp)
         throw Error("--min-spp and --max-spp: 1 <= min-spp <= max-spp expected");
     if (o.reference_factor < 16) throw Error("--reference-factor: at least 16");
+    if (o.rounds < 1) throw Error("--rounds: at least 1");
     if (o.width <= 0 || o.height < 0) throw Error("--width, --height: positive sizes expected");
     const std::vector<std::string> names =
         o.scenes.empty() ? std::vector<std::string>{"cornell", "veach-mis", "gallery", "env-lit"}
@@ -189,8 +228,7 @@ int run_convergence(const ConvergenceOptions& o) {
         std::printf("  reference %s: %s (own MSE %.3g, relMSE %.3g)\n",
                     s.reference.cached ? "cache hit" : "rendered and stored",
                     s.reference.path.c_str(), s.reference.own.mse, s.reference.own.rel_mse);
-        for (const Config& c : configs)
-            s.configs.push_back(run_config(scene, dev, base, c, o, s.reference.film));
+        s.configs = run_configs(scene, dev, base, configs, o, s.reference.film);
         results.push_back(std::move(s));
     }
     const fs::path out(o.out);

@@ -1,7 +1,9 @@
 // `tide bench convergence`: error against time. For each scene of a suite and each
 // configuration (configs.h), renders samples [0, spp) at doubling spp in process (the samples
 // of each step added to the last step's, so a point's time is that of all its samples), and
-// measures MSE, relMSE and efficiency against a cached high-spp reference (reference.h).
+// measures MSE, relMSE and efficiency against a cached high-spp reference (reference.h). With
+// --rounds R, every configuration runs R times, interleaved, and each step keeps its shortest
+// time (the images are the same bits each time).
 // Writes convergence.csv, convergence.json, summary.md and, through bench/convergence/plot.py
 // (python3 with matplotlib), one PNG per scene.
 #pragma once
@@ -17,6 +19,7 @@ struct ConvergenceOptions {
     uint32_t reference_factor = 16;  // the reference has this many times max_spp (>= 16)
     int width = 64, height = 0;      // height 0: from the scene's aspect ratio
     uint32_t seed = 1;               // the references use seed + 1000
+    uint32_t rounds = 1;             // interleaved rounds; each step's shortest time counts
     std::string out = "convergence";
     std::string cache;  // "" : <kernel cache dir>/convergence
     std::string device;

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """Smoke test of `tide bench convergence`: a tiny run (one scene, two configurations, 16x16,
-1 to 4 spp, a fresh reference cache). Asserts the outputs exist (the PNG where matplotlib is
-installed), the CSV has one row per (configuration, spp), every configuration's MSE falls from
-the first to the last spp, the JSON agrees with the CSV, summary.md ranks both configurations;
-then that a second run hits the reference cache, and that changing the scene file's bytes
-builds a new reference. Timings are never asserted.
+1 to 4 spp, 2 rounds, a fresh reference cache). Asserts the outputs exist (the PNG, unless the
+command says no matplotlib was found), the CSV has one row per (configuration, spp), every
+configuration's MSE falls from the first to the last spp, the JSON agrees with the CSV,
+summary.md ranks both configurations; then that a second run hits the reference cache, and
+that changing the scene file's bytes builds a new reference. Timings are never asserted.
 Usage: smoke_test.py TIDE WORKDIR SCENE.xml"""
 import csv
 import json
@@ -21,7 +21,8 @@ shutil.copy(scene_src, scene)
 cache, out = os.path.join(work, "cache"), os.path.join(work, "out")
 configs = ["baseline", "sampler=sobol"]
 cmd = [tide, "bench", "convergence", "--scenes", scene, "--configs", ",".join(configs),
-       "--width", "16", "--height", "16", "--max-spp", "4", "--out", out, "--cache", cache]
+       "--width", "16", "--height", "16", "--max-spp", "4", "--rounds", "2", "--out", out,
+       "--cache", cache]
 
 
 def run():
@@ -36,11 +37,10 @@ assert "reference rendered and stored" in first, "the first run must render the 
 for f in ["convergence.csv", "convergence.json", "summary.md"]:
     assert os.path.getsize(os.path.join(out, f)) > 0, f"{f} missing or empty"
 png = os.path.join(out, "convergence-smoke-scene.png")
-has_mpl = subprocess.run([sys.executable, "-c", "import matplotlib"]).returncode == 0
-if has_mpl:
-    assert os.path.getsize(png) > 0, "plot missing"
+if "plots skipped" in first:  # no python3 with matplotlib: said so, and no plot
+    assert not os.path.exists(png), "plots skipped, yet a plot was written"
 else:
-    assert "plots skipped" in first, "no matplotlib: the command must say the plots are skipped"
+    assert os.path.getsize(png) > 0, "plot missing"
 
 rows = list(csv.DictReader(open(os.path.join(out, "convergence.csv"))))
 assert [(r["config"], int(r["spp"])) for r in rows] == [

@@ -35,6 +35,10 @@ CLI::App* add_convergence_command(CLI::App* bench, convergence::ConvergenceOptio
         ->capture_default_str();
     c->add_option("--seed", o.seed, "seed of the measured renders (the reference: seed + 1000)")
         ->capture_default_str();
+    c->add_option("--rounds", o.rounds,
+                  "rounds over all configurations (interleaved); each step keeps its shortest "
+                  "time")
+        ->capture_default_str();
     c->add_option("--out", o.out, "output directory")->capture_default_str();
     c->add_option("--cache", o.cache,
                   "reference cache directory (default: the kernel cache's, convergence/)");
