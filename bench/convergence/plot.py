@@ -1,8 +1,11 @@
 #!/usr/bin/env python3
 """Plots of `tide bench convergence`: one PNG per scene, convergence-<scene>.png, with MSE and
 relMSE against render time on log-log axes, one line per configuration (markers at the
-doubling spp). Usage: plot.py convergence.csv OUTDIR. Needs matplotlib (python3-matplotlib)."""
+doubling spp), and a dotted line at the reference's own error (from convergence.json beside the
+CSV): the floor every measured error includes. Usage: plot.py convergence.csv OUTDIR. Needs
+matplotlib (python3-matplotlib)."""
 import csv
+import json
 import os
 import re
 import sys
@@ -26,6 +29,12 @@ def main():
             configs = scenes.setdefault(row["scene"], {})
             configs.setdefault(row["config"], []).append(
                 (float(row["seconds"]), float(row["mse"]), float(row["rel_mse"])))
+    own = {}
+    doc_path = os.path.join(os.path.dirname(os.path.abspath(csv_path)), "convergence.json")
+    if os.path.exists(doc_path):
+        for sc in json.load(open(doc_path)).get("scenes", []):
+            ref = sc["reference"]
+            own[sc["scene"]] = (ref["own_mse"], ref["own_rel_mse"], ref["spp"])
     markers = "os^vD<>ph*"
     for scene, configs in scenes.items():
         fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), dpi=80)
@@ -42,6 +51,11 @@ def main():
                 style.update(linestyle="--", linewidth=2.0)
             axes[0].loglog(t, [p[1] for p in pts], **style)
             axes[1].loglog(t, [p[2] for p in pts], **style)
+        if scene in own:
+            mse, rel, spp = own[scene]
+            for ax, v in zip(axes, [mse, rel]):
+                ax.axhline(v, color="grey", linestyle=":", linewidth=1.0,
+                           label=f"reference's own ({spp} spp)")
         for ax, label in zip(axes, ["MSE", "relMSE"]):
             ax.set_xlabel("render time (s)")
             ax.set_ylabel(label)
