@@ -149,8 +149,7 @@ TEST(Sobol, ScramblesDifferPerPixelGroupBounceAndSeed) {
                     first.insert(sobol_bits4(seed, pixel, 0, bounce, group).x);
     EXPECT_GT(first.size(), 16u * 3 * 4 * 2 - 2);  // 384 keys; a collision or two is chance
     int plain = 0;
-    for (uint32_t i = 0; i < 64; ++i)
-        plain += sobol_bits4(0, 3, i, 0, 0).x == sobol_dimension0(i);
+    for (uint32_t i = 0; i < 64; ++i) plain += sobol_bits4(0, 3, i, 0, 0).x == sobol_dimension0(i);
     EXPECT_LT(plain, 4);
 }
 
