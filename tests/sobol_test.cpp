@@ -61,6 +61,20 @@ TEST(Sobol, DimensionsZeroAndOneAreSobols) {
     }
 }
 
+// sobol_point2's shortcut is the plain formula: the shuffled index, each dimension scrambled.
+TEST(Sobol, PointIsTheScrambledSobolPoint) {
+    std::mt19937 rng(3);
+    for (int n = 0; n < 100000; ++n) {
+        uint32_t index = rng(), shuffle = rng(), scramble = rng();
+        uint32_t i = nested_uniform_scramble(index, shuffle);
+        Uint2 p = sobol_point2(index, shuffle, scramble);
+        ASSERT_EQ(p.x,
+                  nested_uniform_scramble(sobol_dimension0(i), sobol_hash_combine(scramble, 0u)));
+        ASSERT_EQ(p.y,
+                  nested_uniform_scramble(sobol_dimension1(i), sobol_hash_combine(scramble, 1u)));
+    }
+}
+
 uint32_t component(const Uint4& u, int d) {
     return d == 0 ? u.x : d == 1 ? u.y : d == 2 ? u.z : u.w;
 }

@@ -60,26 +60,32 @@ TIDE_FN uint sobol_dimension0(uint index) {
 // of b's (Lucas). So fraction bit t is the parity of the index bits b that are supersets of t:
 // a superset transform over the 5-bit positions, in 5 shift-and-xor steps, then reversed.
 // Tested against the direction numbers of the Sobol recurrence.
-TIDE_FN uint sobol_dimension1(uint index) {
+TIDE_FN uint sobol_superset_parity(uint index) {
     uint w = index;
     w ^= (w >> 1) & 0x55555555u;
     w ^= (w >> 2) & 0x33333333u;
     w ^= (w >> 4) & 0x0f0f0f0fu;
     w ^= (w >> 8) & 0x00ff00ffu;
     w ^= (w >> 16) & 0x0000ffffu;
-    return reverse_bits32(w);
+    return w;
+}
+TIDE_FN uint sobol_dimension1(uint index) {
+    return reverse_bits32(sobol_superset_parity(index));
 }
 
 // One scrambled 2D Sobol point: the index shuffled with `shuffle`, each dimension scrambled
-// with its own seed from `scramble`.
+// with its own seed from `scramble`. nested_uniform_scramble(reverse_bits32(v), s) is
+// reverse_bits32(laine_karras_permutation(v, s)) (the two inner reversals cancel), which saves
+// four reversals per point: the values are those of the plain formulas (tested).
 typedef struct {
     uint x, y;
 } Uint2;
 TIDE_FN Uint2 sobol_point2(uint index, uint shuffle, uint scramble) {
     uint i = nested_uniform_scramble(index, shuffle);
     Uint2 p;
-    p.x = nested_uniform_scramble(sobol_dimension0(i), sobol_hash_combine(scramble, 0u));
-    p.y = nested_uniform_scramble(sobol_dimension1(i), sobol_hash_combine(scramble, 1u));
+    p.x = reverse_bits32(laine_karras_permutation(i, sobol_hash_combine(scramble, 0u)));
+    p.y = reverse_bits32(
+        laine_karras_permutation(sobol_superset_parity(i), sobol_hash_combine(scramble, 1u)));
     return p;
 }
 
