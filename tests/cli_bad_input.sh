@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Bad input to `tide render` gives a one-line error on stderr and a non-zero exit, never a crash.
+# Bad input to `tide render` (and to `tide bench convergence`) gives a one-line error on stderr
+# and a non-zero exit, never a crash.
 # Usage: cli_bad_input.sh path/to/tide
 set -u
 tide=$1
@@ -46,4 +47,10 @@ expect_error "impossible --device name" render cornell --spp 1 --device no-such-
 expect_error "--paths too large" render cornell --spp 1 --width 8 --height 8 --paths 100000000000
 expect_error "unknown output format" render cornell --spp 1 --width 8 --height 8 --out "$tmp/x.nosuchformat"
 expect_error "unwritable output" render cornell --spp 1 --width 8 --height 8 --out /nonexistent-dir/x.exr
+expect_error "bench convergence: unknown configuration" bench convergence --configs no-such \
+    --out "$tmp/conv"
+expect_error "bench convergence: unknown scene" bench convergence --scenes no-such-scene \
+    --out "$tmp/conv"
+expect_error "bench convergence: --max-spp below --min-spp" bench convergence --min-spp 4 \
+    --max-spp 2 --out "$tmp/conv"
 exit $fail
