@@ -5,8 +5,9 @@ that names them, each with the reason measured here (PoCL 3.1, LLVM 15, skylake-
 Renders: the Cornell box, the gallery (every BRDF type, sorted by material so the sort
 kernels are compiled; its anisotropic Beckmann aluminium keeps rough_conductor scalar), the
 Veach scene (GGX plates, sphere lights, a constant environment), the textured scene (bitmap
-and checkerboard, point light), the environment-map scene, and the Cornell box with contribution
-picking (a listed exception) and with spherical triangle sampling.
+and checkerboard, point light), the environment-map scene, the Cornell box with contribution
+picking (a listed exception) and with spherical triangle sampling, and the Cornell box and the
+gallery with --sampler sobol.
 Usage: vectorizer_check.py path/to/tide workdir"""
 import importlib.util
 import os
@@ -28,6 +29,8 @@ RUNS = {
     "env-lit": [str(ROOT / "scenes" / "env-lit.xml")],
     "cornell-contribution": ["cornell", "--light-pick", "contribution"],
     "cornell-spherical": ["cornell", "--triangle-sampling", "spherical"],
+    "cornell-sobol": ["cornell", "--sampler", "sobol"],
+    "gallery-sobol": ["gallery", "--sort", "material", "--sampler", "sobol"],
 }
 ALL = set(RUNS)
 TRAVERSAL = "BVH traversal, a data-dependent while loop: 'loop control flow is not understood'"
@@ -50,7 +53,7 @@ EXCEPTIONS = {
     "sort_scan": (ALL, "serial prefix sum of one key's row per work-item"),
     "sort_scatter": (ALL, "serial per block by design, as sort_count"),
     "shade_lambert": ({"cornell-contribution"}, CONTRIBUTION),
-    "shade_rough_conductor": ({"gallery"}, BECKMANN),
+    "shade_rough_conductor": ({"gallery", "gallery-sobol"}, BECKMANN),
 }
 
 

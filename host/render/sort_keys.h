@@ -34,7 +34,7 @@ const char* pipeline_name(Pipeline p);
 
 const char* sort_mode_name(SortMode m);
 
-// The default sort for a scene (--sort auto): by type when the scene has more than 4 BRDF
+// The default sort for a scene (--sort auto): by type when the scene has 2 or more BRDF
 // types, else none; the measurements behind the rule are in sort_keys.cpp and bench/README.md.
 SortMode default_sort(const DeviceScene& scene);
 

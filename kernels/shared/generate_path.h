@@ -5,7 +5,7 @@
 #ifndef TIDE_SHARED_GENERATE_PATH_H
 #define TIDE_SHARED_GENERATE_PATH_H
 #include "path_state.h"
-#include "rng.h"
+#include "sampler.h"
 #include "scene_types.h"
 #include "special.h"
 #include "vec.h"
@@ -37,7 +37,7 @@ TIDE_FN void generate_path(TIDE_PS_PARAMS uint slot, ulong wave_begin, Camera ca
     uint py = pixel / cam.width, px = pixel - py * cam.width;
     uint fx = cam.crop_x + px, fy = cam.crop_y + py;
     uint film_pixel = fy * cam.film_width + fx;
-    Rand4 r = rand4(seed, film_pixel, sample, 0u, TIDE_RNG_CAMERA);
+    Rand4 r = sample_rand4(seed, film_pixel, sample, 0u, TIDE_RNG_CAMERA);
     float2 off = filter_offset(cam, r.a, r.b);
     float s = ((float)fx + 0.5f + off.x) / (float)cam.film_width;
     float t = ((float)fy + 0.5f + off.y) / (float)cam.film_height;
