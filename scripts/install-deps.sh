@@ -14,7 +14,17 @@ packages=(
   oclgrind
   nlohmann-json3-dev  # tide batch: the jobs file
   slurm-wlm munge parallel  # tests/cli_slurm.sh, tests/cli_parallel.sh: split renders for real
+  python3-matplotlib  # tide bench convergence: the PNG plots (bench/convergence/plot.py)
 )
+
+# --peers: also what `tide bench peers` needs beside `pip install mitsuba` in a venv (not part
+# of CI, whose smoke test then checks the skip path): python3-venv, and an LLVM for Dr.Jit's
+# LLVM backend (Mitsuba's llvm_ad_rgb): Dr.Jit emits llvm.minimum/maximum, which x86 code
+# generation learned in LLVM 17, so Debian 12's default libLLVM 14 and 15 abort on its first
+# kernel; libllvm19 is Debian 12's (bookworm updates).
+if [[ "${1:-}" == "--peers" ]]; then
+  packages+=(python3-venv libllvm19)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,35 +1,17 @@
 #!/usr/bin/env bash
 # Partial renders through the CLI, each checked bit for bit against one uninterrupted render:
 # --samples 0:64 and 64:128 merged by tide merge; a render stopped by its time limit and
-# resumed with --resume (with checkpoints on the way); a render stopped by SIGTERM (it writes
-# its outputs marked partial and exits 143) and resumed. Also merge's refusals (other seed,
-# overlapping samples, not a Tide EXR) and tide compare's exit codes (0 pass, 1 fail, 2 error).
+# resumed with --resume (with checkpoints on the way), also across pipelines (--pipeline
+# megakernel); a render stopped by SIGTERM (it writes its outputs marked partial and exits
+# 143) and resumed; --samples with --sampler sobol. Also merge's refusals (other seed, other
+# sampler, overlapping samples, not a Tide EXR) and tide compare's exit codes (0 pass, 1 fail,
+# 2 error).
 # Usage: cli_partial.sh path/to/tide
 set -u
-tide=$(realpath "$1")
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "$0")/cli_lib.sh"
 cd "$tmp" || exit 1
-fail=0
 size=(cornell --width 32 --height 32)
 scene=("${size[@]}" --max-depth 4 --quiet)
-
-check() {  # description, expected exit code, then the command
-    local what=$1 want=$2
-    shift 2
-    "$@" >out 2>err
-    local rc=$?
-    if [[ $rc -ne $want ]]; then
-        echo "FAIL $what: exit code $rc (want $want)"
-        cat out err
-        fail=1
-    else
-        echo "ok   $what"
-    fi
-}
-same() {  # description, two EXRs that must hold identical film sums
-    check "$1" 0 "$tide" compare --exact "$2" "$3"
-}
 
 check "render [0,128)" 0 "$tide" render "${scene[@]}" --spp 128 --out full.exr
 check "render [0,64)" 0 "$tide" render "${scene[@]}" --samples 0:64 --out a.exr
@@ -49,6 +31,16 @@ check "render [64,128) in double" 0 "$tide" render "${scene[@]}" --samples 64:12
     --precision double --out dbl.exr
 check "merge refuses another precision" 1 "$tide" merge a.exr dbl.exr -o x.exr
 grep -q "tide:precision" err || { echo "FAIL: the precision error does not name tide:precision"; fail=1; }
+# --sampler sobol: absolute sample indices too, so [0,64) + [64,128) = [0,128); recorded as
+# tide:sampler, which merge compares.
+sobol=("${scene[@]}" --sampler sobol)
+check "sobol render [0,128)" 0 "$tide" render "${sobol[@]}" --spp 128 --out sfull.exr
+check "sobol render [0,64)" 0 "$tide" render "${sobol[@]}" --samples 0:64 --out sa.exr
+check "sobol render [64,128)" 0 "$tide" render "${sobol[@]}" --samples 64:128 --out sb.exr
+check "sobol merge" 0 "$tide" merge sa.exr sb.exr -o smerged.exr
+same "sobol: merged [0,64) + [64,128) = [0,128)" smerged.exr sfull.exr
+check "merge refuses another sampler" 1 "$tide" merge a.exr sb.exr -o x.exr
+grep -q "tide:sampler" err || { echo "FAIL: the sampler error does not name tide:sampler"; fail=1; }
 check "merge refuses overlapping samples" 1 "$tide" merge a.exr a.exr -o x.exr
 grep -q "overlapping" err || { echo "FAIL: no 'overlapping' in the error"; fail=1; }
 check "--samples 5:5 refused" 1 "$tide" render "${scene[@]}" --samples 5:5 --out x.exr
@@ -66,6 +58,17 @@ check "resume with checkpoints" 0 "$tide" render "${scene[@]}" --spp 128 --paths
 same "resumed = uninterrupted" resumed.exr full.exr
 check "resume refuses other options" 1 "$tide" render "${size[@]}" --spp 128 --max-depth 5 \
     --resume part.exr --out x.exr
+# The megakernel: stopped by the time limit, resumed with checkpoints by the wavefront, and a
+# sample range of its own merged with the wavefront's: the pipelines never change the image.
+check "megakernel stopped by --time-limit" 0 "$tide" render "${scene[@]}" --spp 128 --paths 5000 \
+    --time-limit 0.000001 --pipeline megakernel --out mk-part.exr
+check "megakernel part resumed by the wavefront" 0 "$tide" render "${scene[@]}" --spp 128 \
+    --resume mk-part.exr --checkpoint 0.01 --out mk-resumed.exr
+same "megakernel part + wavefront rest = uninterrupted" mk-resumed.exr full.exr
+check "megakernel [64,128)" 0 "$tide" render "${scene[@]}" --samples 64:128 --pipeline megakernel \
+    --out mk-b.exr
+check "merge a wavefront and a megakernel range" 0 "$tide" merge a.exr mk-b.exr -o mk-merged.exr
+same "wavefront [0,64) + megakernel [64,128) = [0,128)" mk-merged.exr full.exr
 
 # SIGTERM after the first checkpoint: the outputs are written, marked partial, exit 128 + 15.
 spp=512

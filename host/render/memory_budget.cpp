@@ -4,6 +4,7 @@
 #include <string>
 
 #include "error.h"
+#include "render/megakernel.h"
 #include "render/render.h"
 #include "render/sort_keys.h"
 #include "render/wavefront.h"
@@ -27,6 +28,22 @@ std::string format_bytes(uint64_t b) {
     return buf;
 }
 
+size_t pool_paths(const DeviceInfo& device, size_t per_path, size_t field_bytes, size_t paths,
+                  uint64_t max_paths) {
+    const uint64_t budget = device.global_mem / 2;
+    const uint64_t fit = std::min<uint64_t>(budget / per_path, device.max_alloc / field_bytes);
+    const uint64_t n =
+        paths ? paths
+              : std::min<uint64_t>({fit, kDefaultMaxPaths, std::max<uint64_t>(max_paths, 1)});
+    if (n > fit || n > UINT32_MAX)
+        throw Error("--paths " + std::to_string(n) + " needs " + format_bytes(n * per_path) +
+                    " of device memory (" + std::to_string(per_path) +
+                    " bytes per path); the device has " + format_bytes(device.global_mem) +
+                    ", largest buffer " + format_bytes(device.max_alloc) + ": at most " +
+                    std::to_string(fit) + " paths");
+    return static_cast<size_t>(n);
+}
+
 uint64_t scene_bytes(const DeviceScene& s) {
     return bytes(s.bvh.nodes) + bytes(s.bvh.tris) + bytes(s.prim_info) + bytes(s.prim_light) +
            bytes(s.tri_normals) + bytes(s.tri_uvs) + bytes(s.materials) + bytes(s.material_type) +
@@ -38,8 +55,11 @@ uint64_t scene_bytes(const DeviceScene& s) {
 size_t paths_for_budget(const DeviceScene& scene, const Camera& camera, const RenderOptions& o,
                         const DeviceInfo& device) {
     const SortMode sort = o.pipeline.sort == SortMode::Auto ? default_sort(scene) : o.pipeline.sort;
-    const uint64_t per_path = Wavefront::bytes_per_path(
-        path_state_groups(scene, o.integrator, o.pipeline.kernels), sort, o.integrator.precision);
+    const uint32_t groups = path_state_groups(scene, o.integrator, o.pipeline.kernels);
+    const Precision precision = o.integrator.precision;
+    const uint64_t per_path = o.pipeline.pipeline == Pipeline::Megakernel
+                                  ? Megakernel::bytes_per_path(groups, precision)
+                                  : Wavefront::bytes_per_path(groups, sort, precision);
     const uint64_t fixed = scene_bytes(scene) +
                            static_cast<uint64_t>(camera.width) * camera.height * sizeof(FilmPixel);
     const uint64_t budget = o.memory_budget;
@@ -58,7 +78,6 @@ size_t paths_for_budget(const DeviceScene& scene, const Camera& camera, const Re
         throw Error("--paths " + std::to_string(o.paths) + " does not fit --memory " +
                     format_bytes(budget) + ": " + sizes + " leaves room for " +
                     std::to_string(fit) + " paths");
-    // At most 1M paths, as Wavefront's default pool (kDefaultMaxPaths in wavefront.cpp).
-    return o.paths ? o.paths : static_cast<size_t>(std::min<uint64_t>(fit, 1u << 20));
+    return o.paths ? o.paths : static_cast<size_t>(std::min<uint64_t>(fit, kDefaultMaxPaths));
 }
 }  // namespace tide

@@ -6,6 +6,10 @@
 #include "scene/device_scene.h"
 
 namespace tide {
+const char* pipeline_name(Pipeline p) {
+    return p == Pipeline::Megakernel ? "megakernel" : "wavefront";
+}
+
 const char* sort_mode_name(SortMode m) {
     switch (m) {
         case SortMode::Auto:
@@ -20,13 +24,15 @@ const char* sort_mode_name(SortMode m) {
     return "?";
 }
 
-// Measured by tide_sort_bench on PoCL (2 CPU threads; bench/README.md has the table): with 8
-// BRDF types, sorting by type gave 14-23% more samples/s than no sort, with specialized and
-// generic kernels alike; with 4 types the difference was within the run-to-run noise (-6% to
-// +16%), and with one type the sort only costs its ~0.65 ms per bounce. Sorting also by
-// material never beat sorting by type consistently. Hence: sort by type above 4 types.
+// Measured by tide_sort_bench on PoCL (2 CPU threads, 256x256, 4 spp; bench/README.md has the
+// table), with the shade kernels vectorized: a vectorized kernel computes every lane of the
+// queue it walks, so without a sort each of k shade kernels costs about a whole queue's shading.
+// Shade milliseconds per bounce (profiling events), no sort against by type, sort included:
+// 2 types 4.44 against 3.48; 4 types 9.20 against 3.77 (samples/s +28%); 8 types 71.8 against
+// 9.8 (samples/s 2.1x). With one type the sort only costs its ~0.35 ms. Sorting also by
+// material never beat sorting by type in shade time. Hence: sort by type from 2 types on.
 SortMode default_sort(const DeviceScene& scene) {
-    return scene.brdf_types.size() > 4 ? SortMode::Type : SortMode::None;
+    return scene.brdf_types.size() >= 2 ? SortMode::Type : SortMode::None;
 }
 
 SortKeys make_sort_keys(SortMode mode, const std::vector<uint32_t>& material_type,

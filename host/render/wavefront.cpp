@@ -7,15 +7,11 @@
 #include "cl/program.h"
 #include "error.h"
 #include "kernels/shared/sort.h"
+#include "render/memory_budget.h"
 
 namespace tide {
 namespace {
-constexpr size_t kLocalSize = 64;              // every stage; compact requires exactly this
-constexpr size_t kDefaultMaxPaths = 1u << 20;  // >= 1M rays per launch saturates PoCL
-
-std::string mib(uint64_t bytes) {
-    return std::to_string(bytes >> 20) + " MiB";
-}
+constexpr size_t kLocalSize = 64;  // every stage; compact requires exactly this
 
 // The stages to build: every stage but shade and sort, the sort's with a sort, and the shade
 // kernels of the BRDF types present (DESIGN.md: model only what a scene needs), or of every
@@ -24,7 +20,8 @@ std::vector<Stage> build_stages(const DeviceScene& scene, SortMode sort, KernelM
     std::vector<Stage> stages;
     for (int i = 0; i < kStageCount; ++i) {
         Stage s = stage_at(i);
-        if (!is_shade_stage(s) && (!is_sort_stage(s) || sort != SortMode::None))
+        if (is_wavefront_stage(s) && !is_shade_stage(s) &&
+            (!is_sort_stage(s) || sort != SortMode::None))
             stages.push_back(s);
     }
     for (uint32_t t = 0; t < TIDE_BRDF_TYPES; ++t)
@@ -35,13 +32,10 @@ std::vector<Stage> build_stages(const DeviceScene& scene, SortMode sort, KernelM
     return stages;
 }
 
-// Generic kernels read vertex normals and uvs of every primitive; scenes without them get
-// zeros (extend then keeps the geometric normal, and uv 0).
-cl::Buffer zeros_unless(const cl::Context& ctx, const cl::Buffer& b, bool present, size_t n) {
-    if (present) return b;
-    std::vector<float> z(std::max<size_t>(1, n), 0.0f);
-    return cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, z.size() * 4, z.data());
+uint32_t sort_blocks(uint32_t n) {
+    return (n + TIDE_SORT_BLOCK - 1) / TIDE_SORT_BLOCK;
 }
+}  // namespace
 
 // Double kernels need cl_khr_fp64 (OpenCL 1.2 makes double optional).
 void require_fp64(const DeviceInfo& device) {
@@ -51,11 +45,6 @@ void require_fp64(const DeviceInfo& device) {
                     device.name + ", " + device.platform_name +
                     ") has no double precision (cl_khr_fp64)");
 }
-
-uint32_t sort_blocks(uint32_t n) {
-    return (n + TIDE_SORT_BLOCK - 1) / TIDE_SORT_BLOCK;
-}
-}  // namespace
 
 const char* precision_name(Precision p) {
     return p == Precision::Double ? "double" : "float";
@@ -74,6 +63,7 @@ std::string IntegratorSettings::build_options(const DeviceScene& scene,
         o += " -DTIDE_PICK_BVH";  // many lights: the light BVH keeps it logarithmic
     }
     if (spherical_triangles) o += " -DTIDE_SPHERICAL_TRIANGLES";
+    if (sampler == Sampler::Sobol) o += " -DTIDE_SOBOL";
     if (std::isfinite(clamp)) {
         char buf[64];
         std::snprintf(buf, sizeof buf, " -DTIDE_CLAMP=%.9ef", clamp);
@@ -123,7 +113,7 @@ size_t Wavefront::bytes_per_path(uint32_t groups, SortMode sort, Precision preci
 
 Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
                      const IntegratorSettings& settings, const PipelineSettings& pipeline,
-                     size_t paths, bool profile)
+                     size_t paths, bool profile, uint64_t max_paths)
     : device_(device),
       camera_(camera),
       settings_(settings),
@@ -138,16 +128,7 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     const bool generic = pipeline.kernels == KernelMode::Generic;
     const uint32_t groups = path_state_groups(scene, settings, pipeline.kernels);
     const size_t bytes_per_path = Wavefront::bytes_per_path(groups, sort_, settings.precision);
-    uint64_t budget = device.global_mem / 2;  // leave room for the scene and the film
-    size_t fit = static_cast<size_t>(std::min<uint64_t>(
-        budget / bytes_per_path, device.max_alloc / real_bytes(settings.precision)));
-    paths_ = paths ? paths : std::min(fit, kDefaultMaxPaths);
-    if (paths_ > fit || paths_ > UINT32_MAX)
-        throw Error("--paths " + std::to_string(paths_) + " needs " + mib(paths_ * bytes_per_path) +
-                    " of device memory (" + std::to_string(bytes_per_path) +
-                    " bytes per path); the device has " + mib(device.global_mem) +
-                    ", largest buffer " + mib(device.max_alloc) + ": at most " +
-                    std::to_string(fit) + " paths");
+    paths_ = pool_paths(device, bytes_per_path, real_bytes(settings.precision), paths, max_paths);
     context_ = cl::Context(device.device);
     queue_ = cl::CommandQueue(context_, device.device,
                               profile ? CL_QUEUE_PROFILING_ENABLE : cl_command_queue_properties(0));
@@ -166,13 +147,9 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     size_t npix = static_cast<size_t>(camera.width) * camera.height;
     try {
         scene_ = upload_scene(context_, scene);
-        // Beside scene_'s buffers, not over them: Oclgrind 21.10 then reports uninitialized
-        // values in shade (it seems to confuse released buffers' memory with later ones).
-        const size_t prims = scene.prim_info.size();
-        tri_normals_ = zeros_unless(context_, scene_.tri_normals,
-                                    !generic || scene.features.shading_normals, 9 * prims);
-        tri_uvs_ =
-            zeros_unless(context_, scene_.tri_uvs, !generic || scene.features.textures, 6 * prims);
+        VertexAttributes va = vertex_attributes(context_, scene_, scene, generic);
+        tri_normals_ = va.normals;
+        tri_uvs_ = va.uvs;
         state_.allocate(context_, paths_, groups, real_bytes(settings.precision));
         for (cl::Buffer& q : queues_) q = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         shadow_queue_ = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
@@ -188,7 +165,8 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
         throw Error(std::string("device memory allocation failed (") + e.what() + " " +
                     std::to_string(e.err()) + "): " + std::to_string(paths_) + " paths x " +
                     std::to_string(bytes_per_path) + " bytes + film " +
-                    mib(npix * sizeof(FilmPixel)) + " on a device with " + mib(device.global_mem));
+                    format_bytes(npix * sizeof(FilmPixel)) + " on a device with " +
+                    format_bytes(device.global_mem));
     }
     for (cl::Kernel& k : kernels_)
         if (k()) state_.set_args(k);

@@ -28,6 +28,11 @@ const char* precision_name(Precision p);
 inline size_t real_bytes(Precision p) {
     return p == Precision::Double ? sizeof(double) : sizeof(float);
 }
+// Throws tide::Error naming the device where it has no cl_khr_fp64 (double kernels).
+void require_fp64(const DeviceInfo& device);
+// Where the uniforms come from (kernels/shared/sampler.h): a hash per (sample, dimension), or
+// Owen-scrambled Sobol points (Burley 2020) per dimension group.
+enum class Sampler { Independent, Sobol };
 
 struct IntegratorSettings {
     uint32_t max_depth = 16;  // Mitsuba's max_depth: 1 = emitters only, 2 = direct light
@@ -44,6 +49,7 @@ struct IntegratorSettings {
     bool uniform_hemisphere = false;   // Lambert: uniform instead of cosine sampling
     bool spherical_triangles = false;  // triangle lights by solid angle (Arvo 1995)
     Precision precision = Precision::Float;
+    Sampler sampler = Sampler::Independent;
 
     // -D options of the kernels for these settings and this scene's lights; with
     // `fixed_light_count` false (--kernels generic) the count is not a compile-time constant.
@@ -84,10 +90,11 @@ struct StageStats {
 
 class Wavefront {
   public:
-    // `paths` is the pool size (paths in flight); 0 sizes it from device memory.
+    // `paths` is the pool size (paths in flight); 0 sizes it from device memory, to at most
+    // `max_paths` (the samples of the render: a pool larger than them would never fill).
     Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
               const IntegratorSettings& settings, const PipelineSettings& pipeline, size_t paths,
-              bool profile = false);
+              bool profile = false, uint64_t max_paths = UINT64_MAX);
 
     size_t paths() const { return paths_; }
     SortMode sort_mode() const { return sort_; }  // --sort resolved (never Auto)
@@ -102,6 +109,7 @@ class Wavefront {
 
     // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film.
     void run_wave(uint64_t begin, uint32_t n);
+    void finish() { queue_.finish(); }  // waits for the waves enqueued
 
     Film read_film();
     DropCounts drop_counts();  // dropped for NaN/Inf per stage and clamped, so far

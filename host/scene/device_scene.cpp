@@ -443,6 +443,18 @@ cl::Buffer make_buffer(const cl::Context& ctx, const std::vector<T>& v) {
 }
 }  // namespace
 
+VertexAttributes vertex_attributes(const cl::Context& context, const SceneBuffers& b,
+                                   const DeviceScene& s, bool generic) {
+    auto zeros_unless = [&](const cl::Buffer& buf, bool present, size_t n) {
+        if (present) return buf;
+        std::vector<float> z(std::max<size_t>(1, n), 0.0f);
+        return cl::Buffer(context, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, z.size() * 4, z.data());
+    };
+    const size_t prims = s.prim_info.size();
+    return {zeros_unless(b.tri_normals, !generic || s.features.shading_normals, 9 * prims),
+            zeros_unless(b.tri_uvs, !generic || s.features.textures, 6 * prims)};
+}
+
 SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s) {
     SceneBuffers b;
     b.nodes = make_buffer(context, s.bvh.nodes);

@@ -49,8 +49,7 @@ TIDE_FN real light_kind(TIDE_GLOBAL const float* table, uint count, uint li) {
 // Uniform direction on the sphere, the environment's sampling density 1 / 4 pi.
 TIDE_FN Vec3 sample_uniform_sphere(real u1, real u2) {
     real z = RL(1.0) - RL(2.0) * u1;
-    return direction_around(vec3(RL(0.0), RL(0.0), RL(1.0)), RL(1.0) - z * z, z,
-                            RL(2.0) * TIDE_PI * u2);
+    return direction_around(vec3(RL(0.0), RL(0.0), RL(1.0)), RL(1.0) - z * z, z, RL(2.0) * TIDE_PI * u2);
 }
 
 // Radiance of the environment (row info.env_light) along world direction d.
@@ -80,7 +79,7 @@ TIDE_FN real env_map_pdf(TIDE_TEX_PARAMS, LightInfo li, Vec3 d) {
     col = col < w ? col : w - 1u;
     row = row < h ? row : h - 1u;
     real pmf = env_dist[h + w * h + row * w + col];
-    real st = sin(v * TIDE_PI);
+    real st = fast_sin(v * TIDE_PI);  // a precise sin is a call: the kernel stays scalar
     return st > RL(0.0) ? pmf * (real)(w * h) / (RL(2.0) * TIDE_PI * TIDE_PI * st) : RL(0.0);
 }
 TIDE_FN Vec3 env_map_sample(TIDE_TEX_PARAMS, LightInfo li, real u1, real u2, real* pdf) {
@@ -101,11 +100,13 @@ TIDE_FN Vec3 env_map_sample(TIDE_TEX_PARAMS, LightInfo li, real u1, real u2, rea
 
 // Solid angle of triangle (v0, v0 + e1, v0 + e2) seen from x (Van Oosterom and Strackee 1983).
 TIDE_FN real triangle_solid_angle(Vec3 x, Vec3 v0, Vec3 e1, Vec3 e2) {
-    Vec3 a = v_normalize(v_sub(v0, x)), b = v_normalize(v_sub(v_add(v0, e1), x)),
-         c = v_normalize(v_sub(v_add(v0, e2), x));
+    // Chained against SLP packing (v_chain).
+    Vec3 a = v_normalize(v_sub(v0, x));
+    Vec3 b = v_normalize(v_sub(v_add(v0, e1), v_chain(x, a.x)));
+    Vec3 c = v_normalize(v_sub(v_add(v0, e2), v_chain(x, b.x)));
     real num = fabs(v_dot(a, v_cross(b, c)));
     real den = RL(1.0) + v_dot(a, b) + v_dot(b, c) + v_dot(c, a);
-    return RL(2.0) * atan2(num, den);
+    return RL(2.0) * fast_atan2(num, den);
 }
 // Spherical sampling of triangles (TIDE_SPHERICAL_TRIANGLES) is used where the solid angle is
 // in this range (as pbrt-v4): below it, area sampling is as good and float precision fails
@@ -125,15 +126,22 @@ TIDE_FN int use_spherical(real omega) {
 // u1 x Omega, whose new corner c' lies on arc ac; u2 picks the point on arc b c' with the
 // right density.
 TIDE_FN Vec3 sample_spherical_triangle(Vec3 a, Vec3 b, Vec3 c, real u1, real u2) {
-    Vec3 n_ab = v_normalize(v_cross(a, b)), n_ac = v_normalize(v_cross(a, c)), n_ba = v_neg(n_ab),
-         n_bc = v_normalize(v_cross(b, c)), n_ca = v_neg(n_ac), n_cb = v_neg(n_bc);
-    real alpha = acos(fmin(RL(1.0), fmax(-RL(1.0), v_dot(n_ab, n_ac))));
-    real beta = acos(fmin(RL(1.0), fmax(-RL(1.0), v_dot(n_bc, n_ba))));
-    real gamma = acos(fmin(RL(1.0), fmax(-RL(1.0), v_dot(n_ca, n_cb))));
+    Vec3 n_ab = v_normalize(v_cross(a, b));
+    Vec3 n_ac = v_normalize(v_cross(v_chain(a, n_ab.x), c));  // chained (v_chain)
+    Vec3 n_bc = v_normalize(v_cross(v_chain(b, n_ac.x), c));
+    Vec3 n_ba = v_neg(n_ab), n_ca = v_neg(n_ac), n_cb = v_neg(n_bc);
+    real alpha = fast_acos(fmin(RL(1.0), fmax(-RL(1.0), v_dot(n_ab, n_ac))));
+    real beta = fast_acos(fmin(RL(1.0), fmax(-RL(1.0), v_dot(n_bc, n_ba))));
+    real gamma = fast_acos(fmin(RL(1.0), fmax(-RL(1.0), v_dot(n_ca, n_cb))));
     real area = alpha + beta + gamma - TIDE_PI;
     real sub = u1 * area;
-    real s = sin(sub - alpha), t = cos(sub - alpha);
-    real cos_alpha = cos(alpha), sin_alpha = sin(alpha);
+    // fast_* (Tide's acos and atan2, within 3e-7 rad; the native sin and cos): the library
+    // calls stay calls that stop the vectorizer. Chained through `+ 0.0f * previous` against
+    // SLP packing (see fresnel_conductor).
+    real s = fast_sin(sub - alpha);
+    real t = fast_cos(sub - alpha + RL(0.0) * s);
+    real cos_alpha = fast_cos(alpha + RL(0.0) * t);
+    real sin_alpha = fast_sin(alpha + RL(0.0) * cos_alpha);
     real uu = t - cos_alpha, vv = s + sin_alpha * v_dot(a, b);
     real q = ((vv * t - uu * s) * cos_alpha - vv) / ((vv * s + uu * t) * sin_alpha);
     q = fmin(RL(1.0), fmax(-RL(1.0), q));
@@ -148,7 +156,7 @@ typedef struct {
     Vec3 wi;      // unit direction from the shading point to the light
     Vec3 target;  // end of the shadow ray
     Vec3 le;      // radiance arriving along wi (point lights: intensity / distance^2)
-    real pdf;     // solid-angle density of wi given the light (pick not included); delta: 1
+    real pdf;    // solid-angle density of wi given the light (pick not included); delta: 1
     int delta;    // a point light: not reachable by BRDF sampling, so no MIS
     int valid;    // the light can illuminate the shading point along wi
 } LightSample;
@@ -245,15 +253,15 @@ TIDE_FN real env_pdf(TIDE_TEX_PARAMS, LightInfo info, Vec3 d) {
 // Solid-angle density with which next-event estimation from x, having picked light li,
 // reaches its point at distance^2 dist2 and cosine cos_light (area lights).
 TIDE_FN real light_pdf_hit(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3 x, real dist2,
-                           real cos_light) {
+                            real cos_light) {
     real kind = light_kind(table, lc, li);
     real inv_area = TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
     real pdf = cos_light > RL(0.0) ? inv_area * dist2 / cos_light : RL(0.0);
 #ifdef TIDE_SPHERICAL_TRIANGLES
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_TRIANGLE)) {
         real omega = triangle_solid_angle(x, soa_vec3(table, lc, TIDE_LIGHT_P, li),
-                                          soa_vec3(table, lc, TIDE_LIGHT_E1, li),
-                                          soa_vec3(table, lc, TIDE_LIGHT_E2, li));
+                                           soa_vec3(table, lc, TIDE_LIGHT_E1, li),
+                                           soa_vec3(table, lc, TIDE_LIGHT_E2, li));
         pdf = use_spherical(omega) && cos_light > RL(0.0) ? RL(1.0) / omega : pdf;
     }
 #endif
@@ -299,8 +307,7 @@ TIDE_FN real light_weight(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3
     // cos of max(0, angle to the centre - angular radius): a bound over the light's directions.
     real cos_c = v_dot(n, d) * fast_rsqrt(d2);
     real sin_c = sqrt(fmax(RL(0.0), RL(1.0) - cos_c * cos_c));
-    real sin_r = fmin(RL(1.0), r * fast_rsqrt(d2)),
-         cos_r = sqrt(fmax(RL(0.0), RL(1.0) - sin_r * sin_r));
+    real sin_r = fmin(RL(1.0), r * fast_rsqrt(d2)), cos_r = sqrt(fmax(RL(0.0), RL(1.0) - sin_r * sin_r));
     real cos_bound = cos_sub_clamped(sin_c, cos_c, sin_r, cos_r);
     real w = front ? level * size * fmax(cos_bound, RL(0.0)) / d2 : RL(0.0);
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_ENV)) w = TIDE_PI * level;
