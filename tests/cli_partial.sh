@@ -27,6 +27,10 @@ check "compare: missing file" 2 "$tide" compare a.exr missing.exr
 check "render [0,64) seed 7" 0 "$tide" render "${scene[@]}" --samples 64:128 --seed 7 --out s7.exr
 check "merge refuses another seed" 1 "$tide" merge a.exr s7.exr -o x.exr
 grep -q "tide:seed" err || { echo "FAIL: the seed error does not name tide:seed"; fail=1; }
+check "render [64,128) in double" 0 "$tide" render "${scene[@]}" --samples 64:128 \
+    --precision double --out dbl.exr
+check "merge refuses another precision" 1 "$tide" merge a.exr dbl.exr -o x.exr
+grep -q "tide:precision" err || { echo "FAIL: the precision error does not name tide:precision"; fail=1; }
 # --sampler sobol: absolute sample indices too, so [0,64) + [64,128) = [0,128); recorded as
 # tide:sampler, which merge compares.
 sobol=("${scene[@]}" --sampler sobol)

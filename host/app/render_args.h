@@ -31,6 +31,7 @@ struct RenderArgs {
     Sampler sampler = Sampler::Independent;
     std::string triangle_sampling = "area";
     std::string clamp = "inf";
+    std::string precision = "float";
     int rr_depth = -1;  // -1: the scene's, else 5
     PipelineSettings pipeline;
     double checkpoint = 0.0;  // --checkpoint SECONDS

@@ -13,8 +13,8 @@ namespace {
 constexpr size_t kLocalSize = 64;  // as the wavefront's stages
 }  // namespace
 
-size_t Megakernel::bytes_per_path(uint32_t groups) {
-    return PathStateBuffers::bytes_per_path(groups);
+size_t Megakernel::bytes_per_path(uint32_t groups, Precision precision) {
+    return PathStateBuffers::bytes_per_path(groups, real_bytes(precision));
 }
 
 Megakernel::Megakernel(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
@@ -27,8 +27,9 @@ Megakernel::Megakernel(const DeviceInfo& device, const DeviceScene& scene, const
                     "--pipeline wavefront only)");
     const bool generic = pipeline.kernels == KernelMode::Generic;
     const uint32_t groups = path_state_groups(scene, settings, pipeline.kernels);
-    const size_t per_path = bytes_per_path(groups);
-    paths_ = pool_paths(device, per_path, paths, max_paths);
+    if (settings.precision == Precision::Double) require_fp64(device);
+    const size_t per_path = bytes_per_path(groups, settings.precision);
+    paths_ = pool_paths(device, per_path, real_bytes(settings.precision), paths, max_paths);
     context_ = cl::Context(device.device);
     queue_ = cl::CommandQueue(context_, device.device,
                               profile ? CL_QUEUE_PROFILING_ENABLE : cl_command_queue_properties(0));
@@ -47,7 +48,7 @@ Megakernel::Megakernel(const DeviceInfo& device, const DeviceScene& scene, const
         VertexAttributes va = vertex_attributes(context_, scene_, scene, generic);
         tri_normals_ = va.normals;
         tri_uvs_ = va.uvs;
-        state_.allocate(context_, paths_, groups);
+        state_.allocate(context_, paths_, groups, real_bytes(settings.precision));
         counters_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(Counters));
         film_ = cl::Buffer(context_, CL_MEM_READ_WRITE, npix * sizeof(FilmPixel));
         Counters zero{};  // writes, not fills (Oclgrind, as the wavefront)

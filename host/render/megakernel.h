@@ -24,8 +24,8 @@ class Megakernel {
     SortMode sort_mode() const { return SortMode::None; }
     const BuildReport& build_report() const { return build_; }
     // Device memory per path: the path state only (no queues).
-    static size_t bytes_per_path(uint32_t groups);
-    size_t bytes_per_path() const { return bytes_per_path(state_.groups); }
+    static size_t bytes_per_path(uint32_t groups, Precision precision);
+    size_t bytes_per_path() const { return state_.bytes_per_path(); }
 
     // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film.
     void run_wave(uint64_t begin, uint32_t n);

@@ -28,9 +28,10 @@ std::string format_bytes(uint64_t b) {
     return buf;
 }
 
-size_t pool_paths(const DeviceInfo& device, size_t per_path, size_t paths, uint64_t max_paths) {
+size_t pool_paths(const DeviceInfo& device, size_t per_path, size_t field_bytes, size_t paths,
+                  uint64_t max_paths) {
     const uint64_t budget = device.global_mem / 2;
-    const uint64_t fit = std::min<uint64_t>(budget / per_path, device.max_alloc / sizeof(float));
+    const uint64_t fit = std::min<uint64_t>(budget / per_path, device.max_alloc / field_bytes);
     const uint64_t n =
         paths ? paths
               : std::min<uint64_t>({fit, kDefaultMaxPaths, std::max<uint64_t>(max_paths, 1)});
@@ -55,9 +56,10 @@ size_t paths_for_budget(const DeviceScene& scene, const Camera& camera, const Re
                         const DeviceInfo& device) {
     const SortMode sort = o.pipeline.sort == SortMode::Auto ? default_sort(scene) : o.pipeline.sort;
     const uint32_t groups = path_state_groups(scene, o.integrator, o.pipeline.kernels);
+    const Precision precision = o.integrator.precision;
     const uint64_t per_path = o.pipeline.pipeline == Pipeline::Megakernel
-                                  ? Megakernel::bytes_per_path(groups)
-                                  : Wavefront::bytes_per_path(groups, sort);
+                                  ? Megakernel::bytes_per_path(groups, precision)
+                                  : Wavefront::bytes_per_path(groups, sort, precision);
     const uint64_t fixed = scene_bytes(scene) +
                            static_cast<uint64_t>(camera.width) * camera.height * sizeof(FilmPixel);
     const uint64_t budget = o.memory_budget;

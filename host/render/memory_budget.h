@@ -24,11 +24,13 @@ std::string format_bytes(uint64_t bytes);
 // Device bytes of the scene's buffers (BVH, primitives, materials, textures, lights).
 uint64_t scene_bytes(const DeviceScene& scene);
 
-// The pool of a pipeline whose paths cost `per_path` device bytes each: `paths` when given,
-// else as many as fit in half the device's memory (the rest for the scene and the film), at
+// The pool of a pipeline whose paths cost `per_path` device bytes each, its largest buffer
+// `field_bytes` per path (one path-state field): `paths` when given, else as many as fit in
+// half the device's memory (the rest for the scene and the film) and its largest buffer, at
 // most kDefaultMaxPaths and at most `max_paths` (the samples of the render: a larger pool would
 // never fill). Throws tide::Error naming the sizes when `paths` cannot fit.
-size_t pool_paths(const DeviceInfo& device, size_t per_path, size_t paths, uint64_t max_paths);
+size_t pool_paths(const DeviceInfo& device, size_t per_path, size_t field_bytes, size_t paths,
+                  uint64_t max_paths);
 
 // The pool for `o.memory_budget` (bytes): as many paths as fit, at most the default pool
 // (1M) and at most `o.paths` when given. Throws tide::Error when fewer than kMinPaths fit.

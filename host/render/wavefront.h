@@ -20,6 +20,16 @@
 namespace tide {
 enum class Estimator { Mis, Nee, Bsdf };
 enum class LightPick { Contribution, Power, Uniform };
+// The kernels' arithmetic (kernels/shared/compat.h, `real`): float, or double (-DTIDE_DOUBLE),
+// the reference the float build's error is measured against; needs cl_khr_fp64.
+enum class Precision { Float, Double };
+const char* precision_name(Precision p);
+// Bytes of a `real` path-state field.
+inline size_t real_bytes(Precision p) {
+    return p == Precision::Double ? sizeof(double) : sizeof(float);
+}
+// Throws tide::Error naming the device where it has no cl_khr_fp64 (double kernels).
+void require_fp64(const DeviceInfo& device);
 // Where the uniforms come from (kernels/shared/sampler.h): a hash per (sample, dimension), or
 // Owen-scrambled Sobol points (Burley 2020) per dimension group.
 enum class Sampler { Independent, Sobol };
@@ -38,6 +48,7 @@ struct IntegratorSettings {
     float clamp = INFINITY;            // longest contribution; inf: no clamp (the kernels omit it)
     bool uniform_hemisphere = false;   // Lambert: uniform instead of cosine sampling
     bool spherical_triangles = false;  // triangle lights by solid angle (Arvo 1995)
+    Precision precision = Precision::Float;
     Sampler sampler = Sampler::Independent;
 
     // -D options of the kernels for these settings and this scene's lights; with
@@ -89,10 +100,12 @@ class Wavefront {
     SortMode sort_mode() const { return sort_; }  // --sort resolved (never Auto)
     KernelMode kernel_mode() const { return kernel_mode_; }
     const BuildReport& build_report() const { return build_; }  // program build, cache hit
-    // Device memory per path in flight: the path state (its TIDE_PSG_* groups) and the queues'
-    // slot indices.
-    static size_t bytes_per_path(uint32_t groups, SortMode sort);
-    size_t bytes_per_path() const { return bytes_per_path(state_.groups, sort_); }
+    // Device memory per path in flight: the path state (its TIDE_PSG_* groups, its `real`
+    // fields in the kernels' precision) and the queues' slot indices.
+    static size_t bytes_per_path(uint32_t groups, SortMode sort, Precision precision);
+    size_t bytes_per_path() const {
+        return bytes_per_path(state_.groups, sort_, settings_.precision);
+    }
 
     // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film.
     void run_wave(uint64_t begin, uint32_t n);
