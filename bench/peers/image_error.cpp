@@ -2,8 +2,6 @@
 
 #include <OpenImageIO/imageio.h>
 
-#include <cmath>
-#include <limits>
 #include <memory>
 
 #include "error.h"
@@ -41,15 +39,7 @@ ImageError image_error(const RgbImage& v, const RgbImage& ref) {
         throw Error("image sizes differ: " + std::to_string(v.width) + "x" +
                     std::to_string(v.height) + " against a reference of " +
                     std::to_string(ref.width) + "x" + std::to_string(ref.height));
-    double se = 0.0, rel = 0.0;
-    for (size_t i = 0; i < v.rgb.size(); ++i) {
-        double r = ref.rgb[i];
-        double d = std::isfinite(v.rgb[i]) ? v.rgb[i] - r : std::numeric_limits<double>::infinity();
-        se += d * d;
-        rel += d * d / (r * r + 0.01);
-    }
-    const double n = v.rgb.empty() ? 1.0 : static_cast<double>(v.rgb.size());
-    return {se / n, rel / n};
+    return tide::image_error(v.rgb, ref.rgb);
 }
 
 double image_mean(const RgbImage& image) {

@@ -1,13 +1,15 @@
 // `tide bench peers`: RGB images from either renderer (a Mitsuba EXR, a Tide film) and their
-// error against a reference: MSE and relMSE over pixels and channels, the mean radiance.
-// Kept apart from the bench's driving code so that another bench can share it.
+// error against a reference (MSE and relMSE over pixels and channels, host/render/image_error.h),
+// the mean radiance.
 #pragma once
 #include <string>
 #include <vector>
 
 #include "render/film.h"
+#include "render/image_error.h"
 
 namespace tide::bench {
+using tide::ImageError;
 struct RgbImage {
     int width = 0, height = 0;
     std::vector<float> rgb;  // 3 floats per pixel, row by row
@@ -20,12 +22,8 @@ RgbImage read_rgb(const std::string& path);
 void write_rgb(const std::string& path, const RgbImage& image);
 RgbImage film_rgb(const Film& film);
 
-struct ImageError {
-    double mse = 0.0;      // mean over pixels and channels of (v - r)^2
-    double rel_mse = 0.0;  // the same of (v - r)^2 / (r^2 + 0.01)
-};
-// Throws tide::Error when the sizes differ. Non-finite values of `v` count as errors of
-// infinity (a renderer that writes NaN must not look accurate).
+// MSE and relMSE of v against ref (tide::image_error, host/render/image_error.h). Throws
+// tide::Error when the sizes differ.
 ImageError image_error(const RgbImage& v, const RgbImage& ref);
 // The mean over pixels and channels.
 double image_mean(const RgbImage& image);

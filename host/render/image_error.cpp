@@ -1,5 +1,7 @@
 #include "render/image_error.h"
 
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "error.h"
@@ -15,19 +17,20 @@ ImageError image_error(const Film& image, const Film& reference) {
                     std::to_string(image.height) + " image against a " +
                     std::to_string(reference.width) + "x" + std::to_string(reference.height) +
                     " reference");
+    return image_error(image.rgb(), reference.rgb());
+}
+
+ImageError image_error(const std::vector<float>& image, const std::vector<float>& reference) {
     ImageError e;
-    const size_t n = image.size();
-    for (size_t i = 0; i < n; ++i) {
-        glm::dvec3 v = image.mean(i), r = reference.mean(i);
-        for (int c = 0; c < 3; ++c) {
-            double d2 = (v[c] - r[c]) * (v[c] - r[c]);
-            e.mse += d2;
-            e.rel_mse += d2 / (r[c] * r[c] + kRelEpsilon);
-        }
+    for (size_t i = 0; i < image.size(); ++i) {
+        double r = reference[i];
+        double d = std::isfinite(image[i]) ? image[i] - r : std::numeric_limits<double>::infinity();
+        e.mse += d * d;
+        e.rel_mse += d * d / (r * r + kRelEpsilon);
     }
-    if (n > 0) {
-        e.mse /= 3.0 * n;
-        e.rel_mse /= 3.0 * n;
+    if (!image.empty()) {
+        e.mse /= static_cast<double>(image.size());
+        e.rel_mse /= static_cast<double>(image.size());
     }
     return e;
 }

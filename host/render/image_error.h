@@ -4,6 +4,8 @@
 // expected contribution to an MSE measured against it (E[(v - r)^2] = MSE(v) + Var(r) for
 // independent v and r).
 #pragma once
+#include <vector>
+
 #include "render/film.h"
 
 namespace tide {
@@ -13,6 +15,10 @@ struct ImageError {
 
 // Throws tide::Error when the sizes differ.
 ImageError image_error(const Film& image, const Film& reference);
+// The same over RGB values of two images (3 floats per pixel, equal counts; the caller checks
+// the sizes): a non-finite value of `image` counts as an error of infinity (a renderer that
+// writes NaN must not look accurate).
+ImageError image_error(const std::vector<float>& image, const std::vector<float>& reference);
 
 // Mean over pixels and channels of the reference's squared standard error, plain and divided
 // by (r^2 + 0.01): what its own noise adds, in expectation, to image_error's two figures.
