@@ -63,14 +63,10 @@ double channel_mean(const dvec3& v) {
     return (v.r + v.g + v.b) / 3.0;
 }
 
-// The film's standard error, widened by what its fixed-point squares cannot resolve: each
-// square is rounded to 2^-20 (TIDE_FILM_SQ_SCALE), so the variance is known to within half
-// of that. Without it, pixels of large mean and tiny variance report an s.e. of 0.
-dvec3 std_error(const Film& f, size_t i) {
-    dvec3 se = f.std_error(i);
-    double q = 0.5 / TIDE_FILM_SQ_SCALE / double(std::max<int64_t>(f.pixels[i].count, 1));
-    return glm::sqrt(se * se + dvec3(q));
-}
+using test::Exact;
+using test::pixel_probes;
+using test::Ray;
+using test::std_error;
 
 // Block means (4 x 4 pixels) of two renders of one size agree; `skip` leaves out blocks.
 void expect_same_image(const RenderResult& a, const RenderResult& b, const char* what,
@@ -105,61 +101,10 @@ void expect_same_image(const RenderResult& a, const RenderResult& b, const char*
     EXPECT_GT(tested, 0);
 }
 
-// Rays through five points of pixel (x, y), the camera model of kernels/generate.cl.
-struct Ray {
-    vec3 o, d;
-};
-std::vector<Ray> pixel_probes(const Scene& s, int w, int h, int x, int y) {
-    Camera c = make_camera(s.camera, w, h);
-    vec3 o(c.pos_x, c.pos_y, c.pos_z), fwd(c.fwd_x, c.fwd_y, c.fwd_z),
-        right(c.right_x, c.right_y, c.right_z), up(c.up_x, c.up_y, c.up_z);
-    std::vector<Ray> out;
-    const float offs[5][2] = {
-        {0.5f, 0.5f}, {0.01f, 0.01f}, {0.99f, 0.01f}, {0.01f, 0.99f}, {0.99f, 0.99f}};
-    for (const auto& f : offs) {
-        float sx = (x + f[0]) / w, ty = (y + f[1]) / h;
-        out.push_back({o, glm::normalize(fwd + (2 * sx - 1) * right + (1 - 2 * ty) * up)});
-    }
-    return out;
-}
-
-// Exact radiance along a probe ray, or nullopt where the test does not know it.
-using Exact = std::function<std::optional<dvec3>(const Ray&)>;
-
-// Every pixel whose five probes have exact values is within z s.e. (plus `rel` of the value,
-// plus the values' spread over the pixel) of their mean; at least min_pixels are tested.
+// Every pixel with exact probe values is within its tolerance (test::expect_exact_pixels).
 void expect_exact(const Scene& s, const RenderResult& r, const Exact& exact, double rel,
                   int min_pixels) {
-    const int w = r.film.width, h = r.film.height;
-    const double z = std::max(3.0, test::sidak_z(0.01, 3.0 * w * h));
-    int tested = 0, bad = 0;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            dvec3 sum(0.0), lo(1e30), hi(-1e30);
-            bool known = true;
-            for (const Ray& ray : pixel_probes(s, w, h, x, y)) {
-                std::optional<dvec3> e = exact(ray);
-                if (!e) {
-                    known = false;
-                    break;
-                }
-                sum += *e;
-                lo = glm::min(lo, *e);
-                hi = glm::max(hi, *e);
-            }
-            if (!known) continue;
-            ++tested;
-            size_t i = size_t(y) * w + x;
-            dvec3 expected = sum / 5.0, m = r.film.mean(i), se = std_error(r.film, i);
-            for (int c = 0; c < 3; ++c) {
-                double tol = z * se[c] + rel * expected[c] + (hi[c] - lo[c]) + 1e-6;
-                if (std::fabs(m[c] - expected[c]) > tol && ++bad <= 5)
-                    ADD_FAILURE() << "pixel (" << x << ", " << y << ") channel " << c << ": "
-                                  << m[c] << " +- " << se[c] << ", expected " << expected[c];
-            }
-        }
-    EXPECT_EQ(bad, 0);
-    EXPECT_GE(tested, min_pixels);
+    test::expect_exact_pixels(s, r.film, exact, rel, static_cast<size_t>(min_pixels));
 }
 
 // Every pixel of r within [lo, hi] up to z s.e. (Sidak over pixels and channels).

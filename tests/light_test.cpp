@@ -20,25 +20,8 @@ namespace {
 using glm::dvec3;
 using glm::vec3;
 
-struct Ray {
-    vec3 o, d;
-};
-
-// Rays through five points of pixel (x, y): its centre and corners (the camera model of
-// kernels/generate.cl).
-std::vector<Ray> pixel_probes(const Scene& s, int w, int h, int x, int y) {
-    Camera c = make_camera(s.camera, w, h);
-    vec3 o(c.pos_x, c.pos_y, c.pos_z), fwd(c.fwd_x, c.fwd_y, c.fwd_z),
-        right(c.right_x, c.right_y, c.right_z), up(c.up_x, c.up_y, c.up_z);
-    std::vector<Ray> out;
-    const float offs[5][2] = {
-        {0.5f, 0.5f}, {0.01f, 0.01f}, {0.99f, 0.01f}, {0.01f, 0.99f}, {0.99f, 0.99f}};
-    for (const auto& f : offs) {
-        float sx = (x + f[0]) / w, ty = (y + f[1]) / h;
-        out.push_back({o, glm::normalize(fwd + (2 * sx - 1) * right + (1 - 2 * ty) * up)});
-    }
-    return out;
-}
+using test::Exact;
+using test::Ray;
 
 float hit_sphere(const Ray& r, vec3 c, float rad) {
     vec3 f = r.o - c;
@@ -50,9 +33,6 @@ float hit_sphere(const Ray& r, vec3 c, float rad) {
 float hit_plane_z0(const Ray& r) {
     return r.d.z != 0 ? -r.o.z / r.d.z : -1;
 }
-
-// The exact radiance of a probe ray, or nullopt where the test does not know it.
-using Exact = std::function<std::optional<dvec3>(const Ray&)>;
 
 // Renders and compares every pixel whose five probes all have a known exact value; the
 // expectation is their mean, the tolerance `rel` of it plus their spread.
@@ -68,36 +48,7 @@ void expect_exact(const Scene& s, int w, int h, uint32_t spp, uint32_t max_depth
     o.integrator.seed = 7;
     RenderResult r = render(s, test::device(), o);
     ASSERT_EQ(r.nan_dropped, 0u);
-    const double z = std::max(3.0, test::sidak_z(0.01, 3.0 * w * h));
-    size_t tested = 0;
-    int bad = 0;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            dvec3 sum(0.0), lo(1e30), hi(-1e30);
-            bool known = true;
-            for (const Ray& ray : pixel_probes(s, w, h, x, y)) {
-                std::optional<dvec3> e = exact(ray);
-                if (!e) {
-                    known = false;
-                    break;
-                }
-                sum += *e;
-                lo = glm::min(lo, *e);
-                hi = glm::max(hi, *e);
-            }
-            if (!known) continue;
-            ++tested;
-            size_t i = static_cast<size_t>(y) * w + x;
-            dvec3 expected = sum / 5.0, m = r.film.mean(i), se = r.film.std_error(i);
-            for (int c = 0; c < 3; ++c) {
-                double tol = z * se[c] + rel * expected[c] + (hi[c] - lo[c]) + 1e-6;
-                if (std::fabs(m[c] - expected[c]) > tol && ++bad <= 5)
-                    ADD_FAILURE() << "pixel (" << x << ", " << y << ") channel " << c << ": "
-                                  << m[c] << " +- " << se[c] << ", expected " << expected[c];
-            }
-        }
-    EXPECT_EQ(bad, 0);
-    EXPECT_GE(tested, min_pixels) << "too few pixels lie on one surface";
+    test::expect_exact_pixels(s, r.film, exact, rel, min_pixels);
 }
 
 Scene env_scene(vec3 radiance) {
