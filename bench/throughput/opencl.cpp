@@ -55,24 +55,22 @@ ClTracer::ClTracer(const DeviceInfo& device, const DeviceScene& scene, size_t ca
         cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, capacity * 4, slots.data());
     visits_ = cl::Buffer(context_, CL_MEM_READ_WRITE, capacity * 4);
     tests_ = cl::Buffer(context_, CL_MEM_READ_WRITE, capacity * 4);
-    for (cl::Kernel* k : {&extend_, &connect_, &counters_}) state_.set_args(*k);
+    Counters zero{};  // connect counts overflowing sums (none here)
+    drops_ = cl::Buffer(context_, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, sizeof zero, &zero);
+    // Every traversal kernel takes the path state, two per-batch or queue arguments, then the
+    // scene's nodes, triangles and primitive info.
     cl_uint a = state_.field_count();
+    for (cl::Kernel* k : {&extend_, &connect_, &counters_}) {
+        state_.set_args(*k);
+        k->setArg(a + 2, scene_.nodes);
+        k->setArg(a + 3, scene_.tris);
+        k->setArg(a + 4, scene_.prim_info);
+    }
     extend_.setArg(a + 0, slots_);
-    extend_.setArg(a + 2, scene_.nodes);
-    extend_.setArg(a + 3, scene_.tris);
-    extend_.setArg(a + 4, scene_.prim_info);
     extend_.setArg(a + 5, tri_normals_);
     extend_.setArg(a + 6, tri_uvs_);
     connect_.setArg(a + 0, slots_);
-    connect_.setArg(a + 2, scene_.nodes);
-    connect_.setArg(a + 3, scene_.tris);
-    connect_.setArg(a + 4, scene_.prim_info);
-    Counters zero{};  // connect counts overflowing sums (none here)
-    drops_ = cl::Buffer(context_, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, sizeof zero, &zero);
     connect_.setArg(a + 5, drops_);
-    counters_.setArg(a + 2, scene_.nodes);
-    counters_.setArg(a + 3, scene_.tris);
-    counters_.setArg(a + 4, scene_.prim_info);
     counters_.setArg(a + 5, visits_);
     counters_.setArg(a + 6, tests_);
 }
