@@ -9,10 +9,6 @@
 #include "render/memory_budget.h"
 
 namespace tide {
-namespace {
-constexpr size_t kLocalSize = 64;  // as the wavefront's stages
-}  // namespace
-
 size_t Megakernel::bytes_per_path(uint32_t groups, Precision precision) {
     return PathStateBuffers::bytes_per_path(groups, real_bytes(precision));
 }
@@ -109,36 +105,15 @@ void Megakernel::run_wave(uint64_t begin, uint32_t n) {
 }
 
 void Megakernel::launch(Stage s, cl::Kernel& k, uint32_t n) {
-    size_t global = (n + kLocalSize - 1) / kLocalSize * kLocalSize;
-    cl::Event ev;
-    queue_.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(global), cl::NDRange(kLocalSize),
-                                nullptr, profile_ ? &ev : nullptr);
-    int i = static_cast<int>(s);
     if (stats_.bounce.empty()) stats_.bounce.resize(1);
-    StageStats::Row& row = stats_.bounce[0];
-    row.items[i] += n;
-    row.launches[i] += 1;
-    if (profile_) {
-        ev.wait();
-        cl_ulong t0 = ev.getProfilingInfo<CL_PROFILING_COMMAND_START>();
-        cl_ulong t1 = ev.getProfilingInfo<CL_PROFILING_COMMAND_END>();
-        row.seconds[i] += static_cast<double>(t1 - t0) * 1e-9;
-    }
+    launch_stage(queue_, k, s, n, 0, profile_, stats_.bounce[0]);
 }
 
 Film Megakernel::read_film() {
-    Film f;
-    f.width = static_cast<int>(camera_.width);
-    f.height = static_cast<int>(camera_.height);
-    f.pixels.resize(static_cast<size_t>(f.width) * f.height);
-    queue_.enqueueReadBuffer(film_, CL_TRUE, 0, f.pixels.size() * sizeof(FilmPixel),
-                             f.pixels.data());
-    return f;
+    return read_device_film(queue_, film_, camera_);
 }
 
 DropCounts Megakernel::drop_counts() {
-    Counters c{};
-    queue_.enqueueReadBuffer(counters_, CL_TRUE, 0, sizeof(Counters), &c);
-    return {c.nan_shade, c.nan_connect, c.nan_accumulate, c.clamped};
+    return read_drop_counts(queue_, counters_);
 }
 }  // namespace tide

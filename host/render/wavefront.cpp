@@ -350,17 +350,28 @@ void Wavefront::accumulate(uint64_t begin, uint32_t n) {
 }
 
 void Wavefront::launch(Stage s, uint32_t n, uint32_t offset) {
+    if (stats_.bounce.size() <= bounce_) stats_.bounce.resize(bounce_ + 1);
+    launch_stage(queue_, kernel(s), s, n, offset, profile_, stats_.bounce[bounce_]);
+}
+
+Film Wavefront::read_film() {
+    return read_device_film(queue_, film_, camera_);
+}
+
+DropCounts Wavefront::drop_counts() {
+    return read_drop_counts(queue_, counters_);
+}
+
+void launch_stage(cl::CommandQueue& queue, cl::Kernel& k, Stage s, uint32_t n, uint32_t offset,
+                  bool profile, StageStats::Row& row) {
     size_t global = (n + kLocalSize - 1) / kLocalSize * kLocalSize;
     cl::Event ev;
-    queue_.enqueueNDRangeKernel(kernel(s), offset ? cl::NDRange(offset) : cl::NullRange,
-                                cl::NDRange(global), cl::NDRange(kLocalSize), nullptr,
-                                profile_ ? &ev : nullptr);
+    queue.enqueueNDRangeKernel(k, offset ? cl::NDRange(offset) : cl::NullRange, cl::NDRange(global),
+                               cl::NDRange(kLocalSize), nullptr, profile ? &ev : nullptr);
     int i = static_cast<int>(s);
-    if (stats_.bounce.size() <= bounce_) stats_.bounce.resize(bounce_ + 1);
-    StageStats::Row& row = stats_.bounce[bounce_];
     row.items[i] += n;
     row.launches[i] += 1;
-    if (profile_) {
+    if (profile) {
         ev.wait();
         cl_ulong t0 = ev.getProfilingInfo<CL_PROFILING_COMMAND_START>();
         cl_ulong t1 = ev.getProfilingInfo<CL_PROFILING_COMMAND_END>();
@@ -368,19 +379,18 @@ void Wavefront::launch(Stage s, uint32_t n, uint32_t offset) {
     }
 }
 
-Film Wavefront::read_film() {
+Film read_device_film(cl::CommandQueue& queue, const cl::Buffer& film, const Camera& camera) {
     Film f;
-    f.width = static_cast<int>(camera_.width);
-    f.height = static_cast<int>(camera_.height);
+    f.width = static_cast<int>(camera.width);
+    f.height = static_cast<int>(camera.height);
     f.pixels.resize(static_cast<size_t>(f.width) * f.height);
-    queue_.enqueueReadBuffer(film_, CL_TRUE, 0, f.pixels.size() * sizeof(FilmPixel),
-                             f.pixels.data());
+    queue.enqueueReadBuffer(film, CL_TRUE, 0, f.pixels.size() * sizeof(FilmPixel), f.pixels.data());
     return f;
 }
 
-DropCounts Wavefront::drop_counts() {
+DropCounts read_drop_counts(cl::CommandQueue& queue, const cl::Buffer& counters) {
     Counters c{};
-    queue_.enqueueReadBuffer(counters_, CL_TRUE, 0, sizeof(Counters), &c);
+    queue.enqueueReadBuffer(counters, CL_TRUE, 0, sizeof(Counters), &c);
     return {c.nan_shade, c.nan_connect, c.nan_accumulate, c.clamped};
 }
 }  // namespace tide

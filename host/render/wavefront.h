@@ -88,6 +88,14 @@ struct StageStats {
     Row total() const;
 };
 
+// Shared by the two pipelines (Wavefront, Megakernel). launch_stage: n work-items of k from
+// id `offset`, in work-groups of 64, counted in `row` (with profiling, also the kernel's time,
+// waiting for it). read_device_film, read_drop_counts: the film and the drop counters so far.
+void launch_stage(cl::CommandQueue& queue, cl::Kernel& k, Stage s, uint32_t n, uint32_t offset,
+                  bool profile, StageStats::Row& row);
+Film read_device_film(cl::CommandQueue& queue, const cl::Buffer& film, const Camera& camera);
+DropCounts read_drop_counts(cl::CommandQueue& queue, const cl::Buffer& counters);
+
 class Wavefront {
   public:
     // `paths` is the pool size (paths in flight); 0 sizes it from device memory, to at most

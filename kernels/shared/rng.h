@@ -43,18 +43,20 @@ typedef struct {
 TIDE_FN float u01_of_bits(uint h) {
     return (float)(h >> 8) * (1.0f / 16777216.0f);
 }
-TIDE_FN Rand4 rand4(uint seed, uint pixel, uint sample, uint bounce, uint group) {
-    Uint4 k;
-    k.x = pixel;
-    k.y = sample;
-    k.z = seed;
-    k.w = (bounce << 8) | group;
-    Uint4 h = pcg4d(k);
+TIDE_FN Rand4 rand4_of_bits(Uint4 h) {
     Rand4 r;
     r.a = u01_of_bits(h.x);
     r.b = u01_of_bits(h.y);
     r.c = u01_of_bits(h.z);
     r.d = u01_of_bits(h.w);
     return r;
+}
+TIDE_FN Rand4 rand4(uint seed, uint pixel, uint sample, uint bounce, uint group) {
+    Uint4 k;
+    k.x = pixel;
+    k.y = sample;
+    k.z = seed;
+    k.w = (bounce << 8) | group;
+    return rand4_of_bits(pcg4d(k));
 }
 #endif

@@ -118,12 +118,6 @@ TIDE_FN Uint4 sobol_bits4(uint seed, uint pixel, uint sample, uint bounce, uint 
 
 // The same as rand4 (24 bits each, in [0, 1)), from the scrambled Sobol sequence.
 TIDE_FN Rand4 sobol_rand4(uint seed, uint pixel, uint sample, uint bounce, uint group) {
-    Uint4 h = sobol_bits4(seed, pixel, sample, bounce, group);
-    Rand4 r;
-    r.a = u01_of_bits(h.x);
-    r.b = u01_of_bits(h.y);
-    r.c = u01_of_bits(h.z);
-    r.d = u01_of_bits(h.w);
-    return r;
+    return rand4_of_bits(sobol_bits4(seed, pixel, sample, bounce, group));
 }
 #endif
