@@ -205,25 +205,17 @@ TEST(HardShading, BackFacingShadingNormalsShadeAsTheirFrontFace) {
 // BRDF extremes -------------------------------------------------------------------------------
 
 // Spheres of extreme lobes in a white furnace (sky 1): nothing passive reflects more than it
-// receives, and the sky around them is 1.
-TEST(HardBrdf, ExtremeLobesConserveEnergyInAFurnace) {
+// receives, and the sky around them is 1. Modified Phong (kd 0.2, ks 0.8) also reflects at
+// least its diffuse part, 0.2, of the furnace (one render per file serves both bounds).
+TEST(HardBrdf, ExtremeLobesConserveEnergyAndPhongKeepsItsDiffusePart) {
     Settings st;
     st.spp = 32;
     for (const char* f :
          {"phong-5e4.xml", "phong-1e6.xml", "blinn-5e4.xml", "blinn-1e6.xml", "rough-ggx-1e-4.xml",
           "rough-beckmann-1e-4.xml", "roughplastic-1e-4.xml"}) {
         SCOPED_TRACE(f);
-        expect_bounded(render_file(f, st), 0.0, 1.0, f);
-    }
-}
-
-// Modified Phong (kd 0.2, ks 0.8) reflects at least its diffuse part, 0.2, of the furnace.
-TEST(HardBrdf, HugePhongExponentsKeepTheirDiffusePart) {
-    Settings st;
-    st.spp = 32;
-    for (const char* f : {"phong-5e4.xml", "phong-1e6.xml"}) {
-        SCOPED_TRACE(f);
-        expect_bounded(render_file(f, st), 0.2, 1.0, f);
+        const bool phong = std::strncmp(f, "phong-", 6) == 0;
+        expect_bounded(render_file(f, st), phong ? 0.2 : 0.0, 1.0, f);
     }
 }
 

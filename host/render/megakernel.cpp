@@ -45,18 +45,9 @@ Megakernel::Megakernel(const DeviceInfo& device, const DeviceScene& scene, const
         tri_normals_ = va.normals;
         tri_uvs_ = va.uvs;
         state_.allocate(context_, paths_, groups, real_bytes(settings.precision));
-        counters_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(Counters));
-        film_ = cl::Buffer(context_, CL_MEM_READ_WRITE, npix * sizeof(FilmPixel));
-        Counters zero{};  // writes, not fills (Oclgrind, as the wavefront)
-        std::vector<FilmPixel> black(npix);
-        queue_.enqueueWriteBuffer(counters_, CL_TRUE, 0, sizeof(Counters), &zero);
-        queue_.enqueueWriteBuffer(film_, CL_TRUE, 0, npix * sizeof(FilmPixel), black.data());
+        allocate_film(context_, queue_, npix, film_, counters_);
     } catch (const cl::Error& e) {
-        throw Error(std::string("device memory allocation failed (") + e.what() + " " +
-                    std::to_string(e.err()) + "): " + std::to_string(paths_) + " paths x " +
-                    std::to_string(per_path) + " bytes + film " +
-                    format_bytes(npix * sizeof(FilmPixel)) + " on a device with " +
-                    format_bytes(device.global_mem));
+        throw allocation_error(e, paths_, per_path, npix, device);
     }
     state_.set_args(megakernel_);
     state_.set_args(accumulate_);

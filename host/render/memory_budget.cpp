@@ -78,6 +78,9 @@ size_t paths_for_budget(const DeviceScene& scene, const Camera& camera, const Re
         throw Error("--paths " + std::to_string(o.paths) + " does not fit --memory " +
                     format_bytes(budget) + ": " + sizes + " leaves room for " +
                     std::to_string(fit) + " paths");
-    return o.paths ? o.paths : static_cast<size_t>(std::min<uint64_t>(fit, kDefaultMaxPaths));
+    const uint64_t samples = static_cast<uint64_t>(camera.width) * camera.height * o.spp;
+    return o.paths ? o.paths
+                   : static_cast<size_t>(std::min<uint64_t>(
+                         {fit, kDefaultMaxPaths, std::max<uint64_t>(samples, 1)}));
 }
 }  // namespace tide

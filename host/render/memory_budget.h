@@ -33,7 +33,8 @@ size_t pool_paths(const DeviceInfo& device, size_t per_path, size_t field_bytes,
                   uint64_t max_paths);
 
 // The pool for `o.memory_budget` (bytes): as many paths as fit, at most the default pool
-// (1M) and at most `o.paths` when given. Throws tide::Error when fewer than kMinPaths fit.
+// (1M) and the render's samples; `o.paths` when given. Throws tide::Error when fewer than kMinPaths
+// fit.
 size_t paths_for_budget(const DeviceScene& scene, const Camera& camera, const RenderOptions& o,
                         const DeviceInfo& device);
 }  // namespace tide

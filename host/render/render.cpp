@@ -79,7 +79,6 @@ RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOp
     Camera cam = make_camera(scene.camera, width, height);
     size_t paths = o.memory_budget ? paths_for_budget(ds, cam, o, device) : o.paths;
     const uint64_t total = static_cast<uint64_t>(cam.width) * cam.height * o.spp;
-    if (!o.paths) paths = static_cast<size_t>(std::min<uint64_t>(paths, total));  // 0 stays 0
     if (o.pipeline.pipeline == Pipeline::Megakernel) {
         Megakernel mk(device, ds, cam, o.integrator, o.pipeline, paths, o.profile, total);
         return run_waves(mk, ds, cam, device, o, progress, t0);

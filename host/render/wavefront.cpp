@@ -154,19 +154,9 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
         for (cl::Buffer& q : queues_) q = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         shadow_queue_ = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         if (sort_ != SortMode::None) allocate_sort(scene);
-        counters_ = cl::Buffer(context_, CL_MEM_READ_WRITE, sizeof(Counters));
-        film_ = cl::Buffer(context_, CL_MEM_READ_WRITE, npix * sizeof(FilmPixel));
-        // Writes, not clEnqueueFillBuffer: Oclgrind 21.10 does not count fills as initialization.
-        Counters zero{};
-        std::vector<FilmPixel> black(npix);
-        queue_.enqueueWriteBuffer(counters_, CL_TRUE, 0, sizeof(Counters), &zero);
-        queue_.enqueueWriteBuffer(film_, CL_TRUE, 0, npix * sizeof(FilmPixel), black.data());
+        allocate_film(context_, queue_, npix, film_, counters_);
     } catch (const cl::Error& e) {
-        throw Error(std::string("device memory allocation failed (") + e.what() + " " +
-                    std::to_string(e.err()) + "): " + std::to_string(paths_) + " paths x " +
-                    std::to_string(bytes_per_path) + " bytes + film " +
-                    format_bytes(npix * sizeof(FilmPixel)) + " on a device with " +
-                    format_bytes(device.global_mem));
+        throw allocation_error(e, paths_, bytes_per_path, npix, device);
     }
     for (cl::Kernel& k : kernels_)
         if (k()) state_.set_args(k);
@@ -377,6 +367,26 @@ void launch_stage(cl::CommandQueue& queue, cl::Kernel& k, Stage s, uint32_t n, u
         cl_ulong t1 = ev.getProfilingInfo<CL_PROFILING_COMMAND_END>();
         row.seconds[i] += static_cast<double>(t1 - t0) * 1e-9;
     }
+}
+
+void allocate_film(const cl::Context& context, cl::CommandQueue& queue, size_t npix,
+                   cl::Buffer& film, cl::Buffer& counters) {
+    counters = cl::Buffer(context, CL_MEM_READ_WRITE, sizeof(Counters));
+    film = cl::Buffer(context, CL_MEM_READ_WRITE, npix * sizeof(FilmPixel));
+    // Writes, not clEnqueueFillBuffer: Oclgrind 21.10 does not count fills as initialization.
+    Counters zero{};
+    std::vector<FilmPixel> black(npix);
+    queue.enqueueWriteBuffer(counters, CL_TRUE, 0, sizeof(Counters), &zero);
+    queue.enqueueWriteBuffer(film, CL_TRUE, 0, npix * sizeof(FilmPixel), black.data());
+}
+
+Error allocation_error(const cl::Error& e, size_t paths, size_t bytes_per_path, size_t npix,
+                       const DeviceInfo& device) {
+    return Error(std::string("device memory allocation failed (") + e.what() + " " +
+                 std::to_string(e.err()) + "): " + std::to_string(paths) + " paths x " +
+                 std::to_string(bytes_per_path) + " bytes + film " +
+                 format_bytes(npix * sizeof(FilmPixel)) + " on a device with " +
+                 format_bytes(device.global_mem));
 }
 
 Film read_device_film(cl::CommandQueue& queue, const cl::Buffer& film, const Camera& camera) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cl/device.h"
+#include "error.h"
 #include "cl/program.h"
 #include "cl/stage.h"
 #include "render/film.h"
@@ -90,9 +91,15 @@ struct StageStats {
 
 // Shared by the two pipelines (Wavefront, Megakernel). launch_stage: n work-items of k from
 // id `offset`, in work-groups of 64, counted in `row` (with profiling, also the kernel's time,
-// waiting for it). read_device_film, read_drop_counts: the film and the drop counters so far.
+// waiting for it). allocate_film: a black film of npix pixels and zero drop counters.
+// allocation_error: the error for a failed device allocation, naming the sizes.
+// read_device_film, read_drop_counts: the film and the drop counters so far.
 void launch_stage(cl::CommandQueue& queue, cl::Kernel& k, Stage s, uint32_t n, uint32_t offset,
                   bool profile, StageStats::Row& row);
+void allocate_film(const cl::Context& context, cl::CommandQueue& queue, size_t npix,
+                   cl::Buffer& film, cl::Buffer& counters);
+Error allocation_error(const cl::Error& e, size_t paths, size_t bytes_per_path, size_t npix,
+                       const DeviceInfo& device);
 Film read_device_film(cl::CommandQueue& queue, const cl::Buffer& film, const Camera& camera);
 DropCounts read_drop_counts(cl::CommandQueue& queue, const cl::Buffer& counters);
 
