@@ -75,7 +75,6 @@ class BvhDevice : public ::testing::Test {
         dev_ = test::device();
         ctx_ = cl::Context(dev_.device);
         q_ = cl::CommandQueue(ctx_, dev_.device);
-        program_ = build_program(ctx_, dev_.device, {"extend.cl", "connect.cl"}, "");
     }
     template <typename T>
     cl::Buffer upload(const std::vector<T>& v) {
@@ -106,7 +105,13 @@ class BvhDevice : public ::testing::Test {
         q_.enqueueWriteBuffer(ps.tmax, CL_TRUE, 0, n * 4, unbounded.data());
         return ps;
     }
+    // The kernels are built with the tree's own stack size, as renders build them.
     void run(const char* name, PathStateBuffers& ps, const Bvh& bvh, uint32_t n) {
+        if (program_stack_ != bvh.stack) {
+            program_ = build_program(ctx_, dev_.device, {"extend.cl", "connect.cl"},
+                                     "-DTIDE_BVH_STACK=" + std::to_string(bvh.stack));
+            program_stack_ = bvh.stack;
+        }
         cl::Kernel k(program_, name);
         ps.set_args(k);
         std::vector<uint32_t> ids(n);
@@ -134,6 +139,7 @@ class BvhDevice : public ::testing::Test {
     cl::Context ctx_;
     cl::CommandQueue q_;
     cl::Program program_;
+    int program_stack_ = 0;
 };
 
 TEST_F(BvhDevice, ClosestAndAnyHitMatchBruteForce) {
@@ -143,7 +149,7 @@ TEST_F(BvhDevice, ClosestAndAnyHitMatchBruteForce) {
     // Fewer, larger triangles when small, so hits and misses stay balanced.
     std::vector<Triangle> mesh = random_mesh(n_tris, rng, test::small() ? 0.3f : 0.08f);
     Bvh bvh = build_bvh(mesh);
-    ASSERT_LE(bvh.depth, TIDE_BVH_STACK);
+    ASSERT_LE(bvh.stack, TIDE_BVH_STACK);
     Rays r = random_rays(n_rays, rng);
 
     PathStateBuffers ps = camera_rays(r);
@@ -328,19 +334,33 @@ TEST(BvhBuild, EveryTriangleOnceInLeafOrder) {
     std::vector<int> seen(mesh.size(), 0);
     for (uint32_t i : bvh.order) seen[i]++;
     for (int s : seen) ASSERT_EQ(s, 1);
-    // Each leaf range lies inside the node's box for that child.
+    // Each leaf range lies inside its slot's box, every node but the root is some slot's child
+    // once, and empty slots (none but after the used ones) have inside-out boxes.
     size_t leaf_tris = 0;
-    for (const BvhNode& n : bvh.nodes)
-        for (int side = 0; side < 2; ++side) {
-            uint32_t count = side ? n.r_count : n.l_count, index = side ? n.r_index : n.l_index;
-            if (count == 0) {
-                EXPECT_LT(index, bvh.nodes.size());
+    std::vector<int> parents(bvh.nodes.size(), 0);
+    for (const BvhNode& n : bvh.nodes) {
+        bool empty_seen = false;
+        for (int c = 0; c < TIDE_BVH_WIDTH; ++c) {
+            const float lo[3] = {n.bounds[0][c], n.bounds[1][c], n.bounds[2][c]};
+            const float hi[3] = {n.bounds[3][c], n.bounds[4][c], n.bounds[5][c]};
+            if (lo[0] > hi[0]) {  // empty
+                empty_seen = true;
+                for (int a = 0; a < 3; ++a) {
+                    EXPECT_EQ(lo[a], INFINITY);
+                    EXPECT_EQ(hi[a], -INFINITY);
+                }
+                EXPECT_EQ(n.count[c], 0u);
                 continue;
             }
-            leaf_tris += count;
-            const float* lo = side ? &n.r_min_x : &n.l_min_x;
-            const float* hi = side ? &n.r_max_x : &n.l_max_x;
-            for (uint32_t t = index; t < index + count; ++t) {
+            EXPECT_FALSE(empty_seen) << "a used slot after an empty one";
+            if (n.count[c] == 0) {
+                ASSERT_LT(n.child[c], bvh.nodes.size());
+                EXPECT_GT(n.child[c], 0u);
+                parents[n.child[c]]++;
+                continue;
+            }
+            leaf_tris += n.count[c];
+            for (uint32_t t = n.child[c]; t < n.child[c] + n.count[c]; ++t) {
                 const float* v = &bvh.tris[t].v0x;
                 for (int k = 0; k < 9; ++k) {
                     EXPECT_GE(v[k], lo[k % 3]);
@@ -348,7 +368,33 @@ TEST(BvhBuild, EveryTriangleOnceInLeafOrder) {
                 }
             }
         }
+    }
     EXPECT_EQ(leaf_tris, mesh.size());
+    EXPECT_EQ(parents[0], 0);
+    for (size_t i = 1; i < parents.size(); ++i) EXPECT_EQ(parents[i], 1) << "node " << i;
+    // Wide nodes are mostly full: a 5000-triangle soup needs far fewer than the binary tree's
+    // thousand-odd inner nodes, in fewer levels.
+    EXPECT_LT(bvh.nodes.size() * (TIDE_BVH_WIDTH - 1), 2 * mesh.size());
+    EXPECT_LT(bvh.depth, bvh.binary_depth);
+    EXPECT_GE(bvh.stack, 1);
 }
+
+TEST(BvhBuild, OneLeafSceneIsOneNodeWithOneChild) {
+    std::vector<Triangle> one = {{0, 0, 0, 1, 0, 0, 0, 1, 0}};
+    Bvh bvh = build_bvh(one);
+    ASSERT_EQ(bvh.nodes.size(), 1u);
+    EXPECT_EQ(bvh.nodes[0].count[0], 1u);
+    EXPECT_EQ(bvh.nodes[0].child[0], 0u);
+    for (int c = 1; c < TIDE_BVH_WIDTH; ++c) EXPECT_EQ(bvh.nodes[0].bounds[0][c], INFINITY);
+    // C++ traversal (the shared header) finds it, and misses beside it.
+    Hit h = bvh_trace(bvh.nodes.data(), bvh.tris.data(), nullptr, vec3(0.25f, 0.25f, 1.0f),
+                      vec3(0.0f, 0.0f, -1.0f), TIDE_INF, 0);
+    EXPECT_EQ(h.prim, 0u);
+    EXPECT_FLOAT_EQ(h.t, 1.0f);
+    h = bvh_trace(bvh.nodes.data(), bvh.tris.data(), nullptr, vec3(0.75f, 0.75f, 1.0f),
+                  vec3(0.0f, 0.0f, -1.0f), TIDE_INF, 0);
+    EXPECT_EQ(h.prim, TIDE_NO_HIT);
+}
+
 }  // namespace
 }  // namespace tide

@@ -57,8 +57,11 @@ int run_info(const std::string& spec, const std::vector<std::string>& defines) {
     std::printf("\nshade kernels:");
     for (uint32_t t : d.brdf_types) std::printf(" %s", stage_name(shade_stage(t)));
     std::printf("\nbuild options: %s\n", d.build_options().c_str());
-    std::printf("BVH: %zu nodes, depth %d, built in %.3f s\n", d.bvh.nodes.size(), d.bvh.depth,
-                d.build_seconds);
+    std::printf(
+        "BVH: %zu nodes of %d children, depth %d (binary %d), %d stack entries, built in "
+        "%.3f s\n",
+        d.bvh.nodes.size(), TIDE_BVH_WIDTH, d.bvh.depth, d.bvh.binary_depth, d.bvh.stack,
+        d.build_seconds);
     std::printf("camera: %dx%d default, vertical fov %.2f degrees\n", scene.width, scene.height,
                 scene.camera.vfov_deg);
     return 0;

@@ -4,6 +4,7 @@
 #include <glm/glm.hpp>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace tide {
 namespace {
@@ -164,22 +165,78 @@ class Builder {
     int max_depth_ = 0;
 };
 
-void set_child(BvhNode& n, int side, const Box& b, uint32_t index, uint32_t count) {
-    float* f = side == 0 ? &n.l_min_x : &n.r_min_x;  // 8 words: min xyz, index, max xyz, count
-    f[0] = b.lo.x;
-    f[1] = b.lo.y;
-    f[2] = b.lo.z;
-    f[4] = b.hi.x;
-    f[5] = b.hi.y;
-    f[6] = b.hi.z;
-    if (side == 0) {
-        n.l_index = index;
-        n.l_count = count;
-    } else {
-        n.r_index = index;
-        n.r_count = count;
+// Collapses the binary tree into W-wide nodes (the device layout, kernels/shared/bvh.h): each
+// wide node starts from a binary inner node's two children and repeatedly opens the inner
+// child of largest surface area, until it has W children or only leaves (Wald et al. 2008,
+// "Getting Rid of Packets").
+class Collapser {
+  public:
+    Collapser(const std::vector<BuildNode>& bn, std::vector<BvhNode>& out) : bn_(bn), out_(out) {}
+
+    // Emits the wide node for binary node `b`, depth first; returns {node index, the stack
+    // entries traversing its subtree needs, its depth}.
+    struct Result {
+        uint32_t index;
+        int stack, depth;
+    };
+    Result emit(int b) {
+        std::vector<int> kids;
+        if (bn_[b].left < 0)
+            kids.push_back(b);  // the root is a leaf: a node with that one leaf
+        else
+            kids = {bn_[b].left, bn_[b].right};
+        for (;;) {
+            int open = -1;
+            float open_area = -1.0f;
+            for (size_t i = 0; i < kids.size(); ++i)
+                if (bn_[kids[i]].left >= 0 && bn_[kids[i]].box.area() > open_area) {
+                    open = static_cast<int>(i);
+                    open_area = bn_[kids[i]].box.area();
+                }
+            if (open < 0 || kids.size() == TIDE_BVH_WIDTH) break;
+            int k = kids[open];
+            kids[open] = bn_[k].left;
+            kids.push_back(bn_[k].right);
+        }
+        uint32_t id = static_cast<uint32_t>(out_.size());
+        out_.emplace_back();
+        BvhNode n{};
+        for (int i = 0; i < TIDE_BVH_WIDTH; ++i) {
+            for (int a = 0; a < 3; ++a) {
+                n.bounds[a][i] = std::numeric_limits<float>::infinity();
+                n.bounds[3 + a][i] = -std::numeric_limits<float>::infinity();
+            }
+        }
+        int inner = 0, child_stack = 0, child_depth = 0;
+        for (size_t i = 0; i < kids.size(); ++i) {
+            const BuildNode& c = bn_[kids[i]];
+            for (int a = 0; a < 3; ++a) {
+                n.bounds[a][i] = c.box.lo[a];
+                n.bounds[3 + a][i] = c.box.hi[a];
+            }
+            if (c.left < 0) {
+                n.child[i] = c.first;
+                n.count[i] = c.count;
+                continue;
+            }
+            Result r = emit(kids[i]);
+            n.child[i] = r.index;
+            n.count[i] = 0;
+            ++inner;
+            child_stack = std::max(child_stack, r.stack);
+            child_depth = std::max(child_depth, r.depth);
+        }
+        out_[id] = n;
+        // All inner children are pushed, then the nearest popped and descended into with the
+        // others still stacked.
+        int stack = inner == 0 ? 0 : std::max(inner, inner - 1 + child_stack);
+        return {id, stack, child_depth + 1};
     }
-}
+
+  private:
+    const std::vector<BuildNode>& bn_;
+    std::vector<BvhNode>& out_;
+};
 }  // namespace
 
 Bvh build_bvh(const std::vector<Triangle>& tris, const BvhOptions& options,
@@ -190,38 +247,15 @@ Bvh build_bvh(const std::vector<Triangle>& tris, const BvhOptions& options,
         throw std::invalid_argument("build_bvh: one bounds entry per primitive expected");
     Builder b(tris, bounds, options);
     b.build(0, static_cast<uint32_t>(tris.size()), 0);
-    out.depth = b.max_depth();
+    out.binary_depth = b.max_depth();
     out.order = b.index();
     for (uint32_t i : out.order) out.tris.push_back(tris[i]);
-
-    // Flatten: one device node per inner build node, children stored inline (Aila-Laine).
-    const std::vector<BuildNode>& bn = b.nodes();
-    std::vector<int> flat_of(bn.size(), -1);
-    std::vector<int> inner;
-    for (size_t i = 0; i < bn.size(); ++i)
-        if (bn[i].left >= 0) {
-            flat_of[i] = static_cast<int>(inner.size());
-            inner.push_back(static_cast<int>(i));
-        }
-    if (inner.empty()) {  // the root is a leaf: both children are that leaf (tested twice, rare)
-        BvhNode n{};
-        set_child(n, 0, bn[0].box, bn[0].first, bn[0].count);
-        set_child(n, 1, bn[0].box, bn[0].first, bn[0].count);
-        out.nodes.push_back(n);
-        return out;
-    }
-    for (int i : inner) {
-        BvhNode n{};
-        int kids[2] = {bn[i].left, bn[i].right};
-        for (int side = 0; side < 2; ++side) {
-            const BuildNode& c = bn[kids[side]];
-            if (c.left >= 0)
-                set_child(n, side, c.box, static_cast<uint32_t>(flat_of[kids[side]]), 0);
-            else
-                set_child(n, side, c.box, c.first, c.count);
-        }
-        out.nodes.push_back(n);
-    }
+    Collapser::Result root = Collapser(b.nodes(), out.nodes).emit(0);
+    out.depth = root.depth;
+    out.stack = std::max(root.stack, 1);
+    if (out.stack > TIDE_BVH_STACK)  // cannot happen: see TIDE_BVH_STACK
+        throw std::logic_error("build_bvh: the tree needs " + std::to_string(out.stack) +
+                               " stack entries, more than " + std::to_string(TIDE_BVH_STACK));
     return out;
 }
 }  // namespace tide

@@ -1,5 +1,5 @@
 // Binned-SAH BVH builder (Wald 2007, "On fast Construction of SAH-based Bounding Volume
-// Hierarchies"), flattened to the device layout of kernels/shared/bvh.h.
+// Hierarchies"): a binary tree, collapsed to the wide device layout of kernels/shared/bvh.h.
 #pragma once
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -12,14 +12,16 @@ struct BvhOptions {
     int bins = 16;                       // SAH bins per axis
     int max_leaf = 8;                    // a node with more triangles is always split
     float trav_cost = 1.0f;              // cost of one node visit relative to one triangle test
-    int max_depth = TIDE_BVH_STACK - 4;  // traversal stack bound; deeper nodes split at the median
+    int max_depth = TIDE_BVH_MAX_DEPTH;  // deeper binary nodes split at the median
 };
 
 struct Bvh {
     std::vector<BvhNode> nodes;   // nodes[0] is the root
     std::vector<Triangle> tris;   // triangles in leaf order
     std::vector<uint32_t> order;  // order[leaf index] = index of the input triangle
-    int depth = 0;                // deepest leaf
+    int depth = 1;                // wide nodes on the longest root-to-leaf path
+    int binary_depth = 0;         // deepest leaf of the binary tree it was collapsed from
+    int stack = 1;                // traversal stack entries this tree needs (-DTIDE_BVH_STACK)
 };
 
 // Box of a primitive that is not a triangle (an analytic sphere stored in a Triangle record);

@@ -241,6 +241,8 @@ std::string DeviceScene::build_options(bool generic) const {
     std::string o = "-DTIDE_LIGHT_POW2=" + std::to_string(pow2) +
                     "u -DTIDE_MISS_TYPE=" + std::to_string(brdf_types.front()) +
                     "u -DTIDE_LIGHT_KINDS=" + std::to_string(f.light_kinds) + "u";
+    // Generic kernels keep the stack bound of any tree (kernels/shared/bvh.h).
+    if (!generic) o += " -DTIDE_BVH_STACK=" + std::to_string(bvh.stack);
     if (f.spheres) o += " -DTIDE_SPHERES";
     if (f.shading_normals) o += " -DTIDE_SHADING_NORMALS";
     if (f.textures) o += " -DTIDE_TEXTURES";
@@ -316,13 +318,12 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     d.bvh = build_bvh(prims, BvhOptions{}, d.features.spheres ? &bounds : nullptr);
     d.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    glm::vec3 lo(INFINITY), hi(-INFINITY);
-    for (const BvhNode& n : d.bvh.nodes) {
-        lo = glm::min(lo, glm::min(glm::vec3(n.l_min_x, n.l_min_y, n.l_min_z),
-                                   glm::vec3(n.r_min_x, n.r_min_y, n.r_min_z)));
-        hi = glm::max(hi, glm::max(glm::vec3(n.l_max_x, n.l_max_y, n.l_max_z),
-                                   glm::vec3(n.r_max_x, n.r_max_y, n.r_max_z)));
-    }
+    glm::vec3 lo(INFINITY), hi(-INFINITY);  // the root's children (empty slots are inside out)
+    for (int i = 0; i < TIDE_BVH_WIDTH; ++i)
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = std::min(lo[a], d.bvh.nodes[0].bounds[a][i]);
+            hi[a] = std::max(hi[a], d.bvh.nodes[0].bounds[3 + a][i]);
+        }
     float diameter = std::max(glm::length(hi - lo), 1e-6f);
     // The far clip matters only where it cuts the scene: some corner of its bounds lies farther
     // from the camera (with a margin for rounding).

@@ -1,32 +1,40 @@
-// The device BVH: a binary tree whose nodes hold both children's boxes (Aila and Laine 2009), so
-// one node fetch tests two boxes. Built and flattened on the host (host/bvh/), traversed here by
-// the extend (closest hit) and connect (any hit) kernels and by the C++ tests.
+// The device BVH: a TIDE_BVH_WIDTH-wide tree (8 children per node) collapsed from the binary
+// SAH tree of host/bvh/. A node holds its children's boxes as rows of W floats (structure of
+// arrays), so one node fetch tests all W boxes with W-wide vector arithmetic inside one
+// work-item (wide.h). Traversed here by the extend (closest hit) and connect (any hit) kernels,
+// by the C++ tests and by the native bench baseline.
 #ifndef TIDE_SHARED_BVH_H
 #define TIDE_SHARED_BVH_H
 #include "geometry.h"
 #include "scene_types.h"
 #include "sphere.h"
+#include "wide.h"
 
-// 64 bytes. A child with count == 0 is an inner node: `index` is its node index. A child with
-// count > 0 is a leaf: triangles [index, index + count) in leaf order. A tree that is one leaf
-// has that leaf as both children of its root node.
+// 256 bytes (W = 8). Child slot i: count[i] == 0 is an inner node (child[i] its node index) or
+// an empty slot, count[i] > 0 a leaf (primitives [child[i], child[i] + count[i]) in leaf
+// order). Rows of `bounds`: low x, y, z, then high x, y, z; an empty slot's box is low +inf,
+// high -inf, which every ray misses.
 typedef struct {
-    float l_min_x, l_min_y, l_min_z;
-    uint l_index;
-    float l_max_x, l_max_y, l_max_z;
-    uint l_count;
-    float r_min_x, r_min_y, r_min_z;
-    uint r_index;
-    float r_max_x, r_max_y, r_max_z;
-    uint r_count;
+    float bounds[6][TIDE_BVH_WIDTH];
+    uint child[TIDE_BVH_WIDTH];
+    uint count[TIDE_BVH_WIDTH];
 } BvhNode;
 
-#define TIDE_BVH_STACK 64
+// Deepest leaf of the binary tree the builder makes (deeper nodes split at the median).
+#define TIDE_BVH_MAX_DEPTH 60
+// Traversal stack entries. The host passes the tree's own need (-DTIDE_BVH_STACK, Bvh::stack);
+// without it, the bound for any tree of the builder: a wide node pushes at most W - 1 children
+// beyond the one it descends into, and collapsing never deepens the binary tree.
+#ifndef TIDE_BVH_STACK
+#define TIDE_BVH_STACK ((TIDE_BVH_WIDTH - 1) * TIDE_BVH_MAX_DEPTH + 1)
+#endif
 
 // Per-ray constants of the slab test. Zero direction components become tiny ones with the same
-// sign, so (bound - org) * inv never forms 0 * inf.
+// sign, so (bound - org) * inv never forms 0 * inf. `near_*` is the row of the box side the
+// ray enters each slab by (low where the direction is positive), `far_*` the other one.
 typedef struct {
-    Vec3 org, inv;
+    wreal org_x, org_y, org_z, inv_x, inv_y, inv_z;
+    int near_x, near_y, near_z, far_x, far_y, far_z;
 } SlabRay;
 
 TIDE_FN real safe_inverse(real d) {
@@ -34,21 +42,37 @@ TIDE_FN real safe_inverse(real d) {
 }
 TIDE_FN SlabRay slab_setup(Vec3 org, Vec3 dir) {
     SlabRay s;
-    s.org = org;
-    s.inv = vec3(safe_inverse(dir.x), safe_inverse(dir.y), safe_inverse(dir.z));
+    real ix = safe_inverse(dir.x), iy = safe_inverse(dir.y), iz = safe_inverse(dir.z);
+    s.org_x = wsplat(org.x);
+    s.org_y = wsplat(org.y);
+    s.org_z = wsplat(org.z);
+    s.inv_x = wsplat(ix);
+    s.inv_y = wsplat(iy);
+    s.inv_z = wsplat(iz);
+    s.near_x = ix >= RL(0.0) ? 0 : 3;
+    s.near_y = iy >= RL(0.0) ? 1 : 4;
+    s.near_z = iz >= RL(0.0) ? 2 : 5;
+    s.far_x = 3 - s.near_x;
+    s.far_y = 5 - s.near_y;
+    s.far_z = 7 - s.near_z;
     return s;
 }
 
-// Entry distance of the ray into the box, or TIDE_INF for a miss within (0, tmax). The far
-// distance is scaled by 1 + 2 gamma(3) (Ize 2013) so rounding never culls a box the ray touches.
-TIDE_FN real slab_entry(SlabRay s, real mnx, real mny, real mnz, real mxx, real mxy, real mxz,
-                        real tmax) {
-    real tx0 = (mnx - s.org.x) * s.inv.x, tx1 = (mxx - s.org.x) * s.inv.x;
-    real ty0 = (mny - s.org.y) * s.inv.y, ty1 = (mxy - s.org.y) * s.inv.y;
-    real tz0 = (mnz - s.org.z) * s.inv.z, tz1 = (mxz - s.org.z) * s.inv.z;
-    real tn = fmax(fmax(fmin(tx0, tx1), fmin(ty0, ty1)), fmax(fmin(tz0, tz1), RL(0.0)));
-    real tf = fmin(fmin(fmax(tx0, tx1), fmax(ty0, ty1)), fmin(fmax(tz0, tz1), tmax));
-    return tn <= tf * RL(1.0000004) ? tn : TIDE_INF;
+// The far distance is scaled by 1 + 2 gamma(3) (Ize 2013) so rounding never culls a box the
+// ray touches; a stacked child is dropped by the same margin.
+#define TIDE_SLAB_MARGIN RL(1.0000004)
+
+// Entry distances of the ray into the node's W boxes (`entry`), and bit i set where box i is
+// entered within (0, tmax).
+TIDE_FN uint slab_test(SlabRay s, TIDE_GLOBAL const BvhNode* node, real tmax, real* entry) {
+    wreal tn = wmax(wmax((wload(node->bounds[s.near_x]) - s.org_x) * s.inv_x,
+                         (wload(node->bounds[s.near_y]) - s.org_y) * s.inv_y),
+                    wmax((wload(node->bounds[s.near_z]) - s.org_z) * s.inv_z, wsplat(RL(0.0))));
+    wreal tf = wmin(wmin((wload(node->bounds[s.far_x]) - s.org_x) * s.inv_x,
+                         (wload(node->bounds[s.far_y]) - s.org_y) * s.inv_y),
+                    wmin((wload(node->bounds[s.far_z]) - s.org_z) * s.inv_z, wsplat(tmax)));
+    wstore(tn, entry);
+    return wbits(tn <= tf * TIDE_SLAB_MARGIN);
 }
 
 // TIDE_COUNTERS (defined only by the throughput bench, bench/throughput/) counts the work of
@@ -63,13 +87,14 @@ typedef struct {
     real t, b1, b2;
     uint prim;  // index in leaf order, TIDE_NO_HIT for a miss
 #ifdef TIDE_COUNTERS
-    uint node_visits, tri_tests;  // nodes fetched (two box tests each), primitives tested
+    uint node_visits, tri_tests;  // nodes fetched (W box tests each), primitives tested
 #endif
 } Hit;
 #define TIDE_NO_HIT 0xffffffffu
-
 // Closest hit with t in (0, tmax). any_hit != 0 stops at the first hit found (shadow rays).
 // prim_info (scene_types.h) is read only in builds with TIDE_SPHERES, to tell spheres apart.
+// Per node: leaves are intersected at once, inner children go on the stack nearest on top,
+// and a stacked child whose entry lies beyond the closest hit found since is skipped.
 TIDE_FN Hit bvh_trace(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triangle* tris,
                       TIDE_GLOBAL const uint* prim_info, Vec3 org, Vec3 dir, real tmax,
                       int any_hit) {
@@ -84,26 +109,29 @@ TIDE_FN Hit bvh_trace(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triang
     TIDE_COUNT(best.node_visits = 0u; best.tri_tests = 0u;)
     WatertightRay wr = watertight_setup(org, dir);
     SlabRay sr = slab_setup(org, dir);
-    uint stack[TIDE_BVH_STACK];
+    uint stack_node[TIDE_BVH_STACK];
+    real stack_t[TIDE_BVH_STACK];
     int sp = 0;
     uint node = 0;
     for (;;) {
-        BvhNode nd = nodes[node];
+        TIDE_GLOBAL const BvhNode* nd = nodes + node;
         TIDE_COUNT(best.node_visits++;)
-        real tl = slab_entry(sr, nd.l_min_x, nd.l_min_y, nd.l_min_z, nd.l_max_x, nd.l_max_y,
-                             nd.l_max_z, best.t);
-        real tr = slab_entry(sr, nd.r_min_x, nd.r_min_y, nd.r_min_z, nd.r_max_x, nd.r_max_y,
-                             nd.r_max_z, best.t);
-        // Leaves are intersected at once; inner children are visited nearest first.
-        uint next[2];
-        int n_next = 0;
-        for (int side = 0; side < 2; ++side) {
-            real te = side == 0 ? tl : tr;
-            uint index = side == 0 ? nd.l_index : nd.r_index;
-            uint count = side == 0 ? nd.l_count : nd.r_count;
-            if (te == TIDE_INF) continue;
-            if (count == 0) {
-                next[n_next++] = index;
+        real entry[TIDE_BVH_WIDTH];
+        uint hits = slab_test(sr, nd, best.t, entry);
+        const int base = sp;
+        while (hits != 0u) {
+            uint c = lowest_bit(hits);
+            hits &= hits - 1u;
+            uint index = nd->child[c], count = nd->count[c];
+            if (count == 0u) {  // inner: insert into this node's run of the stack, by entry
+                real te = entry[c];
+                int j = sp++;
+                for (; j > base && stack_t[j - 1] < te; --j) {
+                    stack_t[j] = stack_t[j - 1];
+                    stack_node[j] = stack_node[j - 1];
+                }
+                stack_t[j] = te;
+                stack_node[j] = index;
                 continue;
             }
             for (uint i = index; i < index + count; ++i) {
@@ -126,19 +154,11 @@ TIDE_FN Hit bvh_trace(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triang
                 }
             }
         }
-        if (n_next == 2) {
-            int left_first = tl <= tr;
-            uint near_child = left_first ? next[0] : next[1];
-            uint far_child = left_first ? next[1] : next[0];
-            if (sp < TIDE_BVH_STACK) stack[sp++] = far_child;
-            node = near_child;
-        } else if (n_next == 1) {
-            node = next[0];
-        } else {
-            if (sp == 0) break;
-            node = stack[--sp];
-        }
+        do {
+            if (sp == 0) return best;
+            --sp;
+        } while (stack_t[sp] > best.t * TIDE_SLAB_MARGIN);
+        node = stack_node[sp];
     }
-    return best;
 }
 #endif
