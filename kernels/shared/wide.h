@@ -61,6 +61,9 @@ TIDE_FN uint lowest_bit(uint x) {
 #else
 // Passing these by value changes the ABI without AVX (GCC's -Wpsabi); all are inlined.
 #pragma GCC diagnostic ignored "-Wpsabi"
+#if defined(__AVX__) || defined(__SSE__)
+#include <immintrin.h>  // movemask: the native baseline is built with -march=native
+#endif
 typedef float wreal __attribute__((vector_size(4 * TIDE_BVH_WIDTH)));
 typedef int wmask __attribute__((vector_size(4 * TIDE_BVH_WIDTH)));
 TIDE_FN wreal wload(const float* p) {
@@ -75,9 +78,15 @@ TIDE_FN void wstore(wreal v, float* p) {
     std::memcpy(p, &v, sizeof v);
 }
 TIDE_FN uint wbits(wmask m) {
+#if defined(__AVX__) && TIDE_BVH_WIDTH == 8
+    return (uint)_mm256_movemask_ps((__m256)m);
+#elif defined(__SSE__) && TIDE_BVH_WIDTH == 4
+    return (uint)_mm_movemask_ps((__m128)m);
+#else
     uint b = 0u;
     for (int i = 0; i < TIDE_BVH_WIDTH; ++i) b |= (uint)(m[i] & 1) << i;
     return b;
+#endif
 }
 TIDE_FN uint lowest_bit(uint x) {
     return (uint)__builtin_ctz(x);
