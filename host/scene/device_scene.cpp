@@ -241,8 +241,14 @@ std::string DeviceScene::build_options(bool generic) const {
     std::string o = "-DTIDE_LIGHT_POW2=" + std::to_string(pow2) +
                     "u -DTIDE_MISS_TYPE=" + std::to_string(brdf_types.front()) +
                     "u -DTIDE_LIGHT_KINDS=" + std::to_string(f.light_kinds) + "u";
-    // Generic kernels keep the stack bound of any tree (kernels/shared/bvh.h).
-    if (!generic) o += " -DTIDE_BVH_STACK=" + std::to_string(bvh.stack);
+    // The traversal stack: the tree's need rounded up to a power of two (at least 8), so that
+    // scenes of similar trees share programs; generic kernels keep the bound for any tree
+    // (kernels/shared/bvh.h).
+    if (!generic) {
+        int stack = 8;
+        while (stack < bvh.stack) stack *= 2;
+        o += " -DTIDE_BVH_STACK=" + std::to_string(std::min(stack, TIDE_BVH_STACK));
+    }
     if (f.spheres) o += " -DTIDE_SPHERES";
     if (f.shading_normals) o += " -DTIDE_SHADING_NORMALS";
     if (f.textures) o += " -DTIDE_TEXTURES";
