@@ -379,6 +379,37 @@ TEST(BvhBuild, EveryTriangleOnceInLeafOrder) {
     EXPECT_GE(bvh.stack, 1);
 }
 
+// Triangles at exponentially spaced positions make the SAH peel a few off per level: a
+// chain-like binary tree (depth 26 for these 240), far deeper than a balanced one (8).
+TEST(BvhBuild, DeepChainsStayWithinTheStackAndAreTraversedExactly) {
+    std::vector<Triangle> chain;
+    std::vector<float> at;
+    for (int i = 0; i < 240; ++i) {
+        float x = std::pow(1.3f, static_cast<float>(i));
+        at.push_back(x);
+        chain.push_back({x, -1, -1, x, 1, -1, x, 0, 1});  // a triangle in the plane at x
+    }
+    Bvh bvh = build_bvh(chain);
+    EXPECT_GE(bvh.binary_depth, 20);
+    EXPECT_LE(bvh.stack, TIDE_BVH_STACK);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(-0.3f, 0.3f);
+    for (int i = 0; i < 240; ++i) {
+        // From just before triangle i, along +x: the closest hit is triangle i's plane; from
+        // beyond the last one, along -x: the last one's.
+        Vec3 o = vec3(at[i] * 0.99f, u(rng), u(rng));
+        Hit h =
+            bvh_trace(bvh.nodes.data(), bvh.tris.data(), nullptr, o, vec3(1, 0, 0), TIDE_INF, 0);
+        Hit ref = brute_force(bvh.tris, o, vec3(1, 0, 0), TIDE_INF, false);
+        ASSERT_NE(h.prim, TIDE_NO_HIT) << "ray " << i;
+        EXPECT_EQ(h.prim, ref.prim) << "ray " << i;
+        EXPECT_EQ(bvh.order[h.prim], static_cast<uint32_t>(i));
+        Hit any =
+            bvh_trace(bvh.nodes.data(), bvh.tris.data(), nullptr, o, vec3(1, 0, 0), TIDE_INF, 1);
+        EXPECT_NE(any.prim, TIDE_NO_HIT);
+    }
+}
+
 TEST(BvhBuild, OneLeafSceneIsOneNodeWithOneChild) {
     std::vector<Triangle> one = {{0, 0, 0, 1, 0, 0, 0, 1, 0}};
     Bvh bvh = build_bvh(one);

@@ -253,9 +253,10 @@ Bvh build_bvh(const std::vector<Triangle>& tris, const BvhOptions& options,
     Collapser::Result root = Collapser(b.nodes(), out.nodes).emit(0);
     out.depth = root.depth;
     out.stack = std::max(root.stack, 1);
-    if (out.stack > TIDE_BVH_STACK)  // cannot happen: see TIDE_BVH_STACK
-        throw std::logic_error("build_bvh: the tree needs " + std::to_string(out.stack) +
-                               " stack entries, more than " + std::to_string(TIDE_BVH_STACK));
+    if (out.stack > TIDE_BVH_STACK)
+        throw std::runtime_error("BVH: the tree needs " + std::to_string(out.stack) +
+                                 " traversal stack entries, more than the kernels' bound of " +
+                                 std::to_string(TIDE_BVH_STACK));
     return out;
 }
 }  // namespace tide

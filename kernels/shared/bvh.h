@@ -20,11 +20,12 @@ typedef struct {
     uint count[TIDE_BVH_WIDTH];
 } BvhNode;
 
-// Deepest leaf of the binary tree the builder makes (deeper nodes split at the median).
+// Binary depth from which the builder splits at the median (BvhOptions::max_depth).
 #define TIDE_BVH_MAX_DEPTH 60
-// Traversal stack entries. The host passes the tree's own need (-DTIDE_BVH_STACK, Bvh::stack);
-// without it, the bound for any tree of the builder: a wide node pushes at most W - 1 children
-// beyond the one it descends into, and collapsing never deepens the binary tree.
+// Traversal stack entries. The host passes the tree's own need (-DTIDE_BVH_STACK, Bvh::stack,
+// rounded up); without it, room for W - 1 stacked children at each of TIDE_BVH_MAX_DEPTH
+// levels, which no tree of the builder has come near (random soups of 1k-100k triangles need
+// 22-36). build_bvh refuses a tree that needs more.
 #ifndef TIDE_BVH_STACK
 #define TIDE_BVH_STACK ((TIDE_BVH_WIDTH - 1) * TIDE_BVH_MAX_DEPTH + 1)
 #endif
