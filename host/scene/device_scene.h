@@ -13,7 +13,8 @@
 
 namespace tide {
 static_assert(sizeof(Triangle) == 36, "Triangle layout differs between C++ and OpenCL");
-static_assert(sizeof(BvhNode) == 32 * TIDE_BVH_WIDTH, "BvhNode layout differs between C++ and OpenCL");
+static_assert(sizeof(BvhNode) == 32 * TIDE_BVH_WIDTH,
+              "BvhNode layout differs between C++ and OpenCL");
 static_assert(sizeof(Camera) == 96, "Camera layout differs between C++ and OpenCL");
 static_assert(sizeof(LightInfo) == 64, "LightInfo layout differs between C++ and OpenCL");
 static_assert(sizeof(FilmPixel) == 64, "FilmPixel layout differs between C++ and OpenCL");

@@ -92,6 +92,7 @@ typedef struct {
 #endif
 } Hit;
 #define TIDE_NO_HIT 0xffffffffu
+
 // Closest hit with t in (0, tmax). any_hit != 0 stops at the first hit found (shadow rays).
 // prim_info (scene_types.h) is read only in builds with TIDE_SPHERES, to tell spheres apart.
 // Per node: leaves are intersected at once, inner children go on the stack nearest on top,
