@@ -3,18 +3,24 @@ target_link_libraries(tide_bench PRIVATE tide_core CLI11::CLI11)
 add_executable(tide_sort_bench sort_bench.cpp)
 target_link_libraries(tide_sort_bench PRIVATE tide_core CLI11::CLI11)
 
+# Embeds the text file IN (relative to this directory) as the C++ string NAME in a generated
+# source, whose path goes into OUT_VAR.
+function(tide_embed_text OUT_VAR IN NAME COMMENT)
+  set(out ${CMAKE_BINARY_DIR}/generated/${NAME}.cpp)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/${IN} -DOUT=${out} -DNAME=${NAME}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/throughput/embed_text.cmake
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${IN} ${CMAKE_CURRENT_SOURCE_DIR}/throughput/embed_text.cmake
+    COMMENT "${COMMENT}")
+  set(${OUT_VAR} ${out} PARENT_SCOPE)
+endfunction()
+
 # `tide bench throughput` (throughput/throughput.h): linked into the tide executable.
 find_package(embree 3 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-set(TIDE_BENCH_KERNELS ${CMAKE_BINARY_DIR}/generated/trace_counters_cl.cpp)
-add_custom_command(
-  OUTPUT ${TIDE_BENCH_KERNELS}
-  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/throughput/trace_counters.cl
-          -DOUT=${TIDE_BENCH_KERNELS} -DNAME=kTraceCountersCl
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/throughput/embed_text.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/throughput/trace_counters.cl
-          ${CMAKE_CURRENT_SOURCE_DIR}/throughput/embed_text.cmake
-  COMMENT "Embedding bench kernels")
+tide_embed_text(TIDE_BENCH_KERNELS throughput/trace_counters.cl kTraceCountersCl
+                "Embedding bench kernels")
 add_library(tide_throughput STATIC
   throughput/scenes.cpp
   throughput/rays.cpp
@@ -42,15 +48,8 @@ set_source_files_properties(throughput/native.cpp PROPERTIES COMPILE_OPTIONS
 
 # `tide bench peers` (peers/peers.h): Tide against Mitsuba 3 through its Python package, run by
 # peers/mitsuba_render.py, embedded here so that the binary runs the driver it was built with.
-set(TIDE_PEERS_DRIVER ${CMAKE_BINARY_DIR}/generated/mitsuba_render_py.cpp)
-add_custom_command(
-  OUTPUT ${TIDE_PEERS_DRIVER}
-  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/peers/mitsuba_render.py
-          -DOUT=${TIDE_PEERS_DRIVER} -DNAME=kMitsubaRenderPy
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/throughput/embed_text.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/peers/mitsuba_render.py
-          ${CMAKE_CURRENT_SOURCE_DIR}/throughput/embed_text.cmake
-  COMMENT "Embedding the Mitsuba driver")
+tide_embed_text(TIDE_PEERS_DRIVER peers/mitsuba_render.py kMitsubaRenderPy
+                "Embedding the Mitsuba driver")
 add_library(tide_peers STATIC
   peers/image_error.cpp
   peers/image_cache.cpp
@@ -63,15 +62,8 @@ target_link_libraries(tide_peers PUBLIC tide_core nlohmann_json::nlohmann_json)
 target_compile_definitions(tide_peers PRIVATE TIDE_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes")
 target_compile_options(tide_peers PRIVATE -Wall -Wextra)
 # `tide bench convergence` (convergence/convergence.h): error against time, linked into tide.
-set(TIDE_PLOT_PY ${CMAKE_BINARY_DIR}/generated/convergence_plot_py.cpp)
-add_custom_command(
-  OUTPUT ${TIDE_PLOT_PY}
-  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/convergence/plot.py
-          -DOUT=${TIDE_PLOT_PY} -DNAME=kConvergencePlotPy
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/throughput/embed_text.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/convergence/plot.py
-          ${CMAKE_CURRENT_SOURCE_DIR}/throughput/embed_text.cmake
-  COMMENT "Embedding the convergence plot script")
+tide_embed_text(TIDE_PLOT_PY convergence/plot.py kConvergencePlotPy
+                "Embedding the convergence plot script")
 add_library(tide_convergence STATIC
   convergence/configs.cpp
   convergence/reference.cpp

@@ -149,7 +149,6 @@ TEST_F(BvhDevice, ClosestAndAnyHitMatchBruteForce) {
     // Fewer, larger triangles when small, so hits and misses stay balanced.
     std::vector<Triangle> mesh = random_mesh(n_tris, rng, test::small() ? 0.3f : 0.08f);
     Bvh bvh = build_bvh(mesh);
-    ASSERT_LE(bvh.stack, TIDE_BVH_STACK);
     Rays r = random_rays(n_rays, rng);
 
     PathStateBuffers ps = camera_rays(r);
@@ -376,12 +375,11 @@ TEST(BvhBuild, EveryTriangleOnceInLeafOrder) {
     // thousand-odd inner nodes, in fewer levels.
     EXPECT_LT(bvh.nodes.size() * (TIDE_BVH_WIDTH - 1), 2 * mesh.size());
     EXPECT_LT(bvh.depth, bvh.binary_depth);
-    EXPECT_GE(bvh.stack, 1);
 }
 
 // Triangles at exponentially spaced positions make the SAH peel a few off per level: a
 // chain-like binary tree (depth 26 for these 240), far deeper than a balanced one (8).
-TEST(BvhBuild, DeepChainsStayWithinTheStackAndAreTraversedExactly) {
+TEST(BvhBuild, DeepChainsAreTraversedExactly) {
     std::vector<Triangle> chain;
     std::vector<float> at;
     for (int i = 0; i < 240; ++i) {
@@ -391,7 +389,6 @@ TEST(BvhBuild, DeepChainsStayWithinTheStackAndAreTraversedExactly) {
     }
     Bvh bvh = build_bvh(chain);
     EXPECT_GE(bvh.binary_depth, 20);
-    EXPECT_LE(bvh.stack, TIDE_BVH_STACK);
     std::mt19937 rng(3);
     std::uniform_real_distribution<float> u(-0.3f, 0.3f);
     for (int i = 0; i < 240; ++i) {

@@ -244,9 +244,7 @@ TEST(Clamp, InfIsBitwiseTheUnclampedRender) {
     o.integrator.clamp = INFINITY;
     RenderResult b = render(s, test::device(), o);
     ASSERT_EQ(a.film.pixels.size(), b.film.pixels.size());
-    EXPECT_EQ(std::memcmp(a.film.pixels.data(), b.film.pixels.data(),
-                          a.film.pixels.size() * sizeof(FilmPixel)),
-              0);
+    EXPECT_TRUE(test::bitwise_equal(a.film, b.film));
     o.integrator.clamp = 0.5f;  // a real clamp removes energy and reports it
     RenderResult c = render(s, test::device(), o);
     EXPECT_GT(c.film.clamp_report().removed, 0.0);

@@ -14,11 +14,6 @@
 
 namespace tide {
 namespace {
-bool bitwise_equal(const Film& a, const Film& b) {
-    return a.pixels.size() == b.pixels.size() &&
-           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(FilmPixel)) == 0;
-}
-
 Scene scene_named(const std::string& name) {
     if (name.find(".xml") == std::string::npos) return load_scene(name);
     return load_scene(std::string(TIDE_SCENE_DIR) + "/" + name);
@@ -43,7 +38,7 @@ void expect_same_bits(const Scene& s, RenderOptions o, const std::string& what) 
     RenderResult mk = render(s, test::device(), o);
     ASSERT_EQ(mk.samples, wf.samples) << what;
     EXPECT_GT(wf.film.summary().mean, 0.0) << what;  // not a black image on both sides
-    EXPECT_TRUE(bitwise_equal(wf.film, mk.film)) << what;
+    EXPECT_TRUE(test::bitwise_equal(wf.film, mk.film)) << what;
     EXPECT_EQ(wf.drops.nan_total(), mk.drops.nan_total()) << what;
     EXPECT_EQ(wf.drops.clamped, mk.drops.clamped) << what;
 }
@@ -82,7 +77,7 @@ TEST(Determinism, MegakernelSampleRangesMergeToTheWavefrontsBits) {
     o.spp = 2;
     RenderResult rest = render(s, test::device(), o);
     first.film.merge(rest.film);
-    EXPECT_TRUE(bitwise_equal(whole.film, first.film));
+    EXPECT_TRUE(test::bitwise_equal(whole.film, first.film));
 }
 
 TEST(Megakernel, RefusesASortMode) {

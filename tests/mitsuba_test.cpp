@@ -194,9 +194,7 @@ TEST(MitsubaLoader, XmlCornellBoxRendersBitwiseLikeTheBuiltIn) {
     DeviceInfo dev = test::device();
     RenderResult a = render(xml, dev, o), b = render(builtin, dev, o);
     ASSERT_EQ(a.film.pixels.size(), b.film.pixels.size());
-    EXPECT_EQ(std::memcmp(a.film.pixels.data(), b.film.pixels.data(),
-                          a.film.pixels.size() * sizeof(FilmPixel)),
-              0);
+    EXPECT_TRUE(test::bitwise_equal(a.film, b.film));
     EXPECT_GT(a.film.summary().mean, 0.01);
 }
 }  // namespace
@@ -249,12 +247,8 @@ TEST(MitsubaLoader, GaussianPixelFilter) {
     DeviceInfo dev = test::device();
     RenderResult g1 = render(gauss, dev, o), g2 = render(gauss, dev, o), b = render(box, dev, o);
     EXPECT_EQ(g1.nan_dropped, 0u);
-    EXPECT_EQ(std::memcmp(g1.film.pixels.data(), g2.film.pixels.data(),
-                          g1.film.pixels.size() * sizeof(FilmPixel)),
-              0);
-    EXPECT_NE(std::memcmp(g1.film.pixels.data(), b.film.pixels.data(),
-                          g1.film.pixels.size() * sizeof(FilmPixel)),
-              0);
+    EXPECT_TRUE(test::bitwise_equal(g1.film, g2.film));
+    EXPECT_FALSE(test::bitwise_equal(g1.film, b.film));
     // Same mean radiance within 4 combined standard errors (the filter only moves samples
     // within about two pixels; its bias at the image border is far below this noise).
     RenderOptions more = o;

@@ -11,11 +11,6 @@
 
 namespace tide {
 namespace {
-bool bitwise_equal(const Film& a, const Film& b) {
-    return a.pixels.size() == b.pixels.size() &&
-           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(FilmPixel)) == 0;
-}
-
 void expect_all_finite(const RenderResult& r) {
     EXPECT_EQ(r.nan_dropped, 0u);
     for (float v : r.film.rgb()) ASSERT_TRUE(std::isfinite(v));
@@ -78,11 +73,11 @@ TEST(Determinism, SameSeedSameBitsWhateverThePoolSize) {
     RenderResult b = render(s, dev, o);
     o.paths = 0;  // the default pool: the whole render in one wave
     RenderResult c = render(s, dev, o);
-    EXPECT_TRUE(bitwise_equal(a.film, b.film));
-    EXPECT_TRUE(bitwise_equal(a.film, c.film));
+    EXPECT_TRUE(test::bitwise_equal(a.film, b.film));
+    EXPECT_TRUE(test::bitwise_equal(a.film, c.film));
     o.integrator.seed = 12;
     RenderResult d = render(s, dev, o);
-    EXPECT_FALSE(bitwise_equal(a.film, d.film));
+    EXPECT_FALSE(test::bitwise_equal(a.film, d.film));
 }
 
 TEST(Determinism, SplitSampleRangesMergeToTheSameBits) {
@@ -97,7 +92,7 @@ TEST(Determinism, SplitSampleRangesMergeToTheSameBits) {
     o.first_sample = 1;
     RenderResult rest = render(s, dev, o);
     first.film.merge(rest.film);
-    EXPECT_TRUE(bitwise_equal(whole.film, first.film));
+    EXPECT_TRUE(test::bitwise_equal(whole.film, first.film));
 }
 
 // The sort only reorders which work-item shades which slot: a path's state lives in its slot and
@@ -119,7 +114,7 @@ TEST(Determinism, SortModesGiveTheSameBits) {
             o.pipeline.sort = m;
             RenderResult r = render(s, dev, o);
             EXPECT_EQ(r.sort, m);
-            EXPECT_TRUE(bitwise_equal(none.film, r.film))
+            EXPECT_TRUE(test::bitwise_equal(none.film, r.film))
                 << s.name << ", --sort " << sort_mode_name(m);
         }
     }
@@ -144,7 +139,7 @@ TEST(Determinism, GenericKernelsGiveTheSameBits) {
         RenderResult spec = render(s, dev, o);
         o.pipeline.kernels = KernelMode::Generic;
         RenderResult gen = render(s, dev, o);
-        EXPECT_TRUE(bitwise_equal(spec.film, gen.film)) << s.name;
+        EXPECT_TRUE(test::bitwise_equal(spec.film, gen.film)) << s.name;
     }
 }
 

@@ -214,11 +214,6 @@ RenderOptions cornell(uint32_t spp, uint32_t seed, Sampler sampler) {
     return o;
 }
 
-bool bitwise_equal(const Film& a, const Film& b) {
-    return a.pixels.size() == b.pixels.size() &&
-           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(FilmPixel)) == 0;
-}
-
 // Sample indices are absolute with Sobol too: [0, 4) merged with [4, 16) is [0, 16) bit for
 // bit; and the image is not the independent sampler's.
 TEST(Sobol, SplitSampleRangesMergeToTheSameBits) {
@@ -232,9 +227,9 @@ TEST(Sobol, SplitSampleRangesMergeToTheSameBits) {
     o.first_sample = 4;
     RenderResult rest = render(s, dev, o);
     first.film.merge(rest.film);
-    EXPECT_TRUE(bitwise_equal(whole.film, first.film));
+    EXPECT_TRUE(test::bitwise_equal(whole.film, first.film));
     RenderResult indep = render(s, dev, cornell(16, 5, Sampler::Independent));
-    EXPECT_FALSE(bitwise_equal(whole.film, indep.film));
+    EXPECT_FALSE(test::bitwise_equal(whole.film, indep.film));
 }
 
 // Per channel, the image means of a Sobol and an independent render of the Cornell box agree

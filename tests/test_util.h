@@ -1,6 +1,7 @@
 // Shared helpers of the test suite.
 #pragma once
 #include <cstdlib>
+#include <cstring>
 #include <functional>
 #include <glm/glm.hpp>
 #include <optional>
@@ -21,6 +22,11 @@ inline DeviceInfo device() {
 inline bool small() {
     const char* s = std::getenv("TIDE_TEST_SMALL");
     return s && std::string(s) == "1";
+}
+// The two films hold the same bits (same size, every accumulator equal).
+inline bool bitwise_equal(const Film& a, const Film& b) {
+    return a.pixels.size() == b.pixels.size() &&
+           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(FilmPixel)) == 0;
 }
 // Two-sided normal quantile z with P(|Z| > z) = p (bisection on erfc; tests only).
 double normal_two_sided_quantile(double p);

@@ -29,12 +29,9 @@ Megakernel::Megakernel(const DeviceInfo& device, const DeviceScene& scene, const
     context_ = cl::Context(device.device);
     queue_ = cl::CommandQueue(context_, device.device,
                               profile ? CL_QUEUE_PROFILING_ENABLE : cl_command_queue_properties(0));
-    // The wavefront's options: the same features, settings and path-state layout.
     cl::Program program =
         build_program(context_, device.device, {"megakernel.cl", "accumulate.cl"},
-                      scene.build_options(generic) + settings.build_options(scene, !generic) +
-                          " -DTIDE_PS_GROUPS=" + std::to_string(groups) + "u",
-                      &build_);
+                      program_options(scene, settings, pipeline.kernels, groups), &build_);
     megakernel_ = cl::Kernel(program, stage_name(Stage::Megakernel));
     accumulate_ = cl::Kernel(program, stage_name(Stage::Accumulate));
 

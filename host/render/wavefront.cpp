@@ -103,6 +103,13 @@ uint32_t path_state_groups(const DeviceScene& scene, const IntegratorSettings& s
         scene.lights.count);
 }
 
+std::string program_options(const DeviceScene& scene, const IntegratorSettings& s, KernelMode mode,
+                            uint32_t groups) {
+    const bool generic = mode == KernelMode::Generic;
+    return scene.build_options(generic) + s.build_options(scene, !generic) +
+           " -DTIDE_PS_GROUPS=" + std::to_string(groups) + "u";
+}
+
 size_t Wavefront::bytes_per_path(uint32_t groups, SortMode sort, Precision precision) {
     // Path state plus the slot index in both extension queues and the shadow queue, and in the
     // sorted queue with a sort (its histogram is per block of TIDE_SORT_BLOCK paths: ignored).
@@ -138,9 +145,7 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     for (Stage s : stages) files.push_back(std::string(stage_name(s)) + ".cl");
     cl::Program program =
         build_program(context_, device.device, files,
-                      scene.build_options(generic) + settings.build_options(scene, !generic) +
-                          " -DTIDE_PS_GROUPS=" + std::to_string(groups) + "u",
-                      &build_);
+                      program_options(scene, settings, kernel_mode_, groups), &build_);
     for (Stage s : stages) kernel(s) = cl::Kernel(program, stage_name(s));
     brdf_types_ = scene.brdf_types;
 

@@ -63,6 +63,10 @@ uint32_t path_state_groups(const SceneFeatures& f, const IntegratorSettings& s,
                            uint32_t light_count);
 // The same for a scene's kernels in a kernel mode (generic kernels have every feature).
 uint32_t path_state_groups(const DeviceScene& scene, const IntegratorSettings& s, KernelMode mode);
+// Every -D option of a pipeline's program (both pipelines build with the same): the scene's
+// features, the settings and the path-state layout of `groups`.
+std::string program_options(const DeviceScene& scene, const IntegratorSettings& s, KernelMode mode,
+                            uint32_t groups);
 
 // Picking by contribution loops over every light per shading point (as the lecture shows) up
 // to this many lights; above, it descends the light BVH (host/scene/light_bvh.h).
