@@ -366,19 +366,21 @@ TEST(LightPick, ContributionFrequenciesMatchTheirProbability) {
     DeviceScene d = prepare_scene(mixed_lights_scene());
     const uint32_t lc = d.lights.count;
     ASSERT_GE(lc, 5u);
+    ASSERT_LE(lc, TIDE_MAX_CONTRIBUTION_LIGHTS);  // the weights array
     std::mt19937 rng(3);
     std::uniform_real_distribution<float> u(0.0f, 1.0f);
     int tested = 0;
     for (int point = 0; point < 20; ++point) {
         Vec3 x = vec3(8 * u(rng) - 4, 3 * u(rng), 6 * u(rng) - 4);
         Vec3 n = v_normalize(vec3(u(rng) - 0.5f, u(rng), u(rng) - 0.5f));
-        float sum = light_weight_sum(d.light_table.data(), lc, x, n);
+        float weights[TIDE_MAX_CONTRIBUTION_LIGHTS];
+        float sum = light_weights(d.light_table.data(), lc, x, n, weights);
         if (!(sum > 0.0f)) continue;
         const int draws = 20000;
         std::vector<double> observed(lc, 0.0);
         for (int k = 0; k < draws; ++k) {
             float w = 0.0f;
-            uint32_t l = light_pick_weighted(d.light_table.data(), lc, x, n, sum, u(rng), &w);
+            uint32_t l = light_pick_weighted(weights, lc, sum, u(rng), &w);
             ASSERT_EQ(w, light_weight(d.light_table.data(), lc, l, x, n));
             observed[l] += 1;
         }

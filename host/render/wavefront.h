@@ -69,8 +69,9 @@ std::string program_options(const DeviceScene& scene, const IntegratorSettings& 
                             uint32_t groups);
 
 // Picking by contribution loops over every light per shading point (as the lecture shows) up
-// to this many lights; above, it descends the light BVH (host/scene/light_bvh.h).
-constexpr uint32_t kMaxContributionLights = 64;
+// to this many lights (kernels/shared/lights.h); above, it descends the light BVH
+// (host/scene/light_bvh.h).
+constexpr uint32_t kMaxContributionLights = TIDE_MAX_CONTRIBUTION_LIGHTS;
 
 // Per-stage totals, by bounce. Seconds come from OpenCL profiling events (only when
 // profiling is on); items are the queue lengths launched (rays, paths).

@@ -49,7 +49,8 @@ TIDE_FN real light_kind(TIDE_GLOBAL const float* table, uint count, uint li) {
 // Uniform direction on the sphere, the environment's sampling density 1 / 4 pi.
 TIDE_FN Vec3 sample_uniform_sphere(real u1, real u2) {
     real z = RL(1.0) - RL(2.0) * u1;
-    return direction_around(vec3(RL(0.0), RL(0.0), RL(1.0)), RL(1.0) - z * z, z, RL(2.0) * TIDE_PI * u2);
+    return direction_around(vec3(RL(0.0), RL(0.0), RL(1.0)), RL(1.0) - z * z, z,
+                            RL(2.0) * TIDE_PI * u2);
 }
 
 // Radiance of the environment (row info.env_light) along world direction d.
@@ -156,7 +157,7 @@ typedef struct {
     Vec3 wi;      // unit direction from the shading point to the light
     Vec3 target;  // end of the shadow ray
     Vec3 le;      // radiance arriving along wi (point lights: intensity / distance^2)
-    real pdf;    // solid-angle density of wi given the light (pick not included); delta: 1
+    real pdf;     // solid-angle density of wi given the light (pick not included); delta: 1
     int delta;    // a point light: not reachable by BRDF sampling, so no MIS
     int valid;    // the light can illuminate the shading point along wi
 } LightSample;
@@ -253,15 +254,15 @@ TIDE_FN real env_pdf(TIDE_TEX_PARAMS, LightInfo info, Vec3 d) {
 // Solid-angle density with which next-event estimation from x, having picked light li,
 // reaches its point at distance^2 dist2 and cosine cos_light (area lights).
 TIDE_FN real light_pdf_hit(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3 x, real dist2,
-                            real cos_light) {
+                           real cos_light) {
     real kind = light_kind(table, lc, li);
     real inv_area = TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
     real pdf = cos_light > RL(0.0) ? inv_area * dist2 / cos_light : RL(0.0);
 #ifdef TIDE_SPHERICAL_TRIANGLES
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_TRIANGLE)) {
         real omega = triangle_solid_angle(x, soa_vec3(table, lc, TIDE_LIGHT_P, li),
-                                           soa_vec3(table, lc, TIDE_LIGHT_E1, li),
-                                           soa_vec3(table, lc, TIDE_LIGHT_E2, li));
+                                          soa_vec3(table, lc, TIDE_LIGHT_E1, li),
+                                          soa_vec3(table, lc, TIDE_LIGHT_E2, li));
         pdf = use_spherical(omega) && cos_light > RL(0.0) ? RL(1.0) / omega : pdf;
     }
 #endif
@@ -307,7 +308,8 @@ TIDE_FN real light_weight(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3
     // cos of max(0, angle to the centre - angular radius): a bound over the light's directions.
     real cos_c = v_dot(n, d) * fast_rsqrt(d2);
     real sin_c = sqrt(fmax(RL(0.0), RL(1.0) - cos_c * cos_c));
-    real sin_r = fmin(RL(1.0), r * fast_rsqrt(d2)), cos_r = sqrt(fmax(RL(0.0), RL(1.0) - sin_r * sin_r));
+    real sin_r = fmin(RL(1.0), r * fast_rsqrt(d2)),
+         cos_r = sqrt(fmax(RL(0.0), RL(1.0) - sin_r * sin_r));
     real cos_bound = cos_sub_clamped(sin_c, cos_c, sin_r, cos_r);
     real w = front ? level * size * fmax(cos_bound, RL(0.0)) / d2 : RL(0.0);
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_ENV)) w = TIDE_PI * level;
@@ -317,26 +319,28 @@ TIDE_FN real light_weight(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3
 #ifndef TIDE_LIGHT_COUNT
 #define TIDE_LIGHT_COUNT lc
 #endif
-// Sum of the weights of all lights at (x, n).
-TIDE_FN real light_weight_sum(TIDE_GLOBAL const float* table, uint lc, Vec3 x, Vec3 n) {
+// The weights of all lights at (x, n) into w[0, lc), and their sum.
+TIDE_FN real light_weights(TIDE_GLOBAL const float* table, uint lc, Vec3 x, Vec3 n, real* w) {
     real sum = RL(0.0);
-    for (uint k = 0; k < TIDE_LIGHT_COUNT; ++k) sum += light_weight(table, lc, k, x, n);
+    for (uint k = 0; k < TIDE_LIGHT_COUNT; ++k) {
+        w[k] = light_weight(table, lc, k, x, n);
+        sum += w[k];
+    }
     return sum;
 }
-// The light whose prefix sum of weights first exceeds u x sum (the last one with a weight).
-// *weight gets the picked light's weight (its probability times sum).
-TIDE_FN uint light_pick_weighted(TIDE_GLOBAL const float* table, uint lc, Vec3 x, Vec3 n, real sum,
-                                 real u, real* weight) {
+// The light whose prefix sum of the weights w first exceeds u x sum (the last one with a
+// weight). *weight gets the picked light's weight (its probability times sum).
+TIDE_FN uint light_pick_weighted(const real* w, uint lc, real sum, real u, real* weight) {
+    (void)lc;
     real target = u * sum, acc = RL(0.0), picked_w = RL(0.0);
     uint pick = 0u;
     int found = 0;
     for (uint k = 0; k < TIDE_LIGHT_COUNT; ++k) {
-        real w = light_weight(table, lc, k, x, n);
-        acc += w;
-        int take = !found && w > RL(0.0);
+        acc += w[k];
+        int take = !found && w[k] > RL(0.0);
         pick = take ? k : pick;
-        picked_w = take ? w : picked_w;
-        found = found || (w > RL(0.0) && acc > target);
+        picked_w = take ? w[k] : picked_w;
+        found = found || (w[k] > RL(0.0) && acc > target);
     }
     *weight = picked_w;
     return pick;

@@ -44,6 +44,9 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_LIGHT_POINT 2u     // a point light (a delta light: next-event estimation only)
 #define TIDE_LIGHT_ENV 3u       // the environment: constant (uniform directions) or map (by texel)
 #define TIDE_LIGHT_KINDS_ALL 15u
+// Contribution picking (lights.h) loops over every light at each shading point up to this
+// many lights; above, the light BVH is used (host/render/wavefront.cpp chooses).
+#define TIDE_MAX_CONTRIBUTION_LIGHTS 64u
 #define TIDE_LIGHT_P 0u          // triangle v0, sphere centre, point light position
 #define TIDE_LIGHT_E1 3u         // triangle v1 - v0; sphere: radius at E1, normal sign at E1 + 1
 #define TIDE_LIGHT_E2 6u         // triangle v2 - v0

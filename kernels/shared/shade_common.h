@@ -92,9 +92,10 @@ TIDE_FN uint pick_light(TIDE_LIGHT_PARAMS, Vec3 x, Vec3 n, real u, real* sum, re
     (void)light_trail;
     *sum = RL(0.0);
 #if defined(TIDE_PICK_CONTRIBUTION)
-    *sum = light_weight_sum(light_table, lights.count, x, n);
+    real weights[TIDE_MAX_CONTRIBUTION_LIGHTS];  // each light's, computed once
+    *sum = light_weights(light_table, lights.count, x, n, weights);
     real w = RL(0.0);
-    uint li = light_pick_weighted(light_table, lights.count, x, n, *sum, u, &w);
+    uint li = light_pick_weighted(weights, lights.count, *sum, u, &w);
     *prob = *sum > RL(0.0) ? w / *sum : RL(0.0);
     return li;
 #elif defined(TIDE_PICK_BVH)
