@@ -204,10 +204,30 @@ TEST(HardShading, BackFacingShadingNormalsShadeAsTheirFrontFace) {
 
 // BRDF extremes -------------------------------------------------------------------------------
 
+// Gold's Schlick F0 is 1 in red: as the exponent grows the Blinn-Phong lobe becomes a mirror
+// that reflects all the red of the sky, in pixels well inside the sphere's outline (G and the
+// normal vary little there).
+void expect_red_mirror(const RenderResult& r, const char* file) {
+    Scene s = load_scene(hard(file));
+    const int w = r.film.width, h = r.film.height;
+    int tested = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            Ray c = pixel_probes(s, w, h, x, y)[0];
+            float b = glm::dot(c.o, c.d), q = b * b - (glm::dot(c.o, c.o) - 1.0f);
+            if (q < 0.5f) continue;
+            ++tested;
+            double red = r.film.mean(size_t(y) * w + x).r;
+            EXPECT_NEAR(red, 1.0, 0.02) << "pixel (" << x << ", " << y << ")";
+        }
+    EXPECT_GT(tested, 100);
+}
+
 // Spheres of extreme lobes in a white furnace (sky 1): nothing passive reflects more than it
 // receives, and the sky around them is 1. Modified Phong (kd 0.2, ks 0.8) also reflects at
-// least its diffuse part, 0.2, of the furnace (one render per file serves both bounds).
-TEST(HardBrdf, ExtremeLobesConserveEnergyAndPhongKeepsItsDiffusePart) {
+// least its diffuse part, 0.2, of the furnace, and huge Blinn-Phong exponents approach the
+// mirror (one render per file serves every check).
+TEST(HardBrdf, ExtremeLobesConserveEnergyPhongKeepsItsDiffusePartBlinnApproachesTheMirror) {
     Settings st;
     st.spp = 32;
     for (const char* f :
@@ -215,32 +235,9 @@ TEST(HardBrdf, ExtremeLobesConserveEnergyAndPhongKeepsItsDiffusePart) {
           "rough-beckmann-1e-4.xml", "roughplastic-1e-4.xml"}) {
         SCOPED_TRACE(f);
         const bool phong = std::strncmp(f, "phong-", 6) == 0;
-        expect_bounded(render_file(f, st), phong ? 0.2 : 0.0, 1.0, f);
-    }
-}
-
-// Gold's Schlick F0 is 1 in red: as the exponent grows the Blinn-Phong lobe becomes a mirror
-// that reflects all the red of the sky.
-TEST(HardBrdf, HugeBlinnPhongExponentsApproachTheMirror) {
-    Settings st;
-    st.spp = 32;
-    for (const char* f : {"blinn-5e4.xml", "blinn-1e6.xml"}) {
-        SCOPED_TRACE(f);
         RenderResult r = render_file(f, st);
-        Scene s = load_scene(hard(f));
-        const int w = r.film.width, h = r.film.height;
-        int tested = 0;
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                // Pixels well inside the sphere's outline (G and the normal vary little).
-                Ray c = pixel_probes(s, w, h, x, y)[0];
-                float b = glm::dot(c.o, c.d), q = b * b - (glm::dot(c.o, c.o) - 1.0f);
-                if (q < 0.5f) continue;
-                ++tested;
-                double red = r.film.mean(size_t(y) * w + x).r;
-                EXPECT_NEAR(red, 1.0, 0.02) << "pixel (" << x << ", " << y << ")";
-            }
-        EXPECT_GT(tested, 100);
+        expect_bounded(r, phong ? 0.2 : 0.0, 1.0, f);
+        if (std::strncmp(f, "blinn-", 6) == 0) expect_red_mirror(r, f);
     }
 }
 
