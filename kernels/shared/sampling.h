@@ -11,9 +11,6 @@ TIDE_FN Vec3 sample_cosine_hemisphere(real u1, real u2) {
     real z = fast_sqrt(fmax(RL(0.0), RL(1.0) - u1));
     return vec3(r * fast_cos(phi), r * fast_sin(phi), z);
 }
-TIDE_FN real pdf_cosine_hemisphere(real cos_theta) {
-    return fmax(cos_theta, RL(0.0)) * TIDE_INV_PI;
-}
 
 // Uniform hemisphere; pdf = 1 / (2 pi).
 TIDE_FN Vec3 sample_uniform_hemisphere(real u1, real u2) {
