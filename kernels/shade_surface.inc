@@ -1,4 +1,5 @@
-// The shade stage, instantiated once per BRDF type by the shade_<type>.cl files, which define
+// The shade stage, instantiated once per BRDF type of the registry (shared/brdf_list.h) as the
+// generated source shade_<name>.cl (host/cl/program.cpp, shade_kernel_source), which defines
 // TIDE_SHADE_KERNEL (the kernel name) and TIDE_SHADE_TYPE (a TIDE_BRDF_* constant), so every
 // kernel is specialised to one model and its switches fold away.
 //

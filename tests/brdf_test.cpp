@@ -17,6 +17,7 @@
 
 #include "cl/program.h"
 #include "kernels/shared/brdf.h"
+#include "scene/device_scene.h"
 #include "scene/materials.h"
 #include "test_util.h"
 
@@ -52,21 +53,6 @@ struct Device {
 
 // BrdfParams is a kernel argument here: its layout must match OpenCL's (Vec3 is 5 floats).
 static_assert(sizeof(BrdfParams) == 2 * 4 + 4 * 20 + 4 * 4, "BrdfParams layout");
-
-BrdfParams params_of(const SceneMaterial& s) {
-    BrdfParams m{};
-    m.type = s.type;
-    m.flags = s.flags;
-    m.kd = vec3(s.albedo.x, s.albedo.y, s.albedo.z);
-    m.ks = vec3(s.specular.x, s.specular.y, s.specular.z);
-    m.eta = vec3(s.eta.x, s.eta.y, s.eta.z);
-    m.k = vec3(s.k.x, s.k.y, s.k.z);
-    m.exponent = s.exponent;
-    m.ax = s.alpha_x;
-    m.ay = s.alpha_y;
-    m.ior = s.ior;
-    return m;
-}
 
 Vec3 incidence(float degrees) {
     float t = degrees * TIDE_PI / 180.0f;
@@ -404,7 +390,7 @@ TEST(BrdfChiSquare, SamplesFollowPdf) {
     std::string min_label;
     std::map<std::string, std::pair<double, double>> per_model;  // smallest p, cases
     for (size_t i = 0; i < cases.size(); ++i) {
-        BrdfParams m = params_of(cases[i].material);
+        BrdfParams m = brdf_params(cases[i].material);
         Vec3 wo = incidence(cases[i].degrees);
         Samples s = draw(Device::get().program, m, wo, kSamples, 1000 + i);
         std::string why;
@@ -439,7 +425,7 @@ TEST(BrdfChiSquare, EqualSolidAngleBinsForWideLobes) {
     const double alpha = 1.0 - std::pow(1.0 - kAlpha, 1.0 / cases.size());
     double min_p = 1.0;
     for (size_t i = 0; i < cases.size(); ++i) {
-        BrdfParams m = params_of(cases[i].material);
+        BrdfParams m = brdf_params(cases[i].material);
         Vec3 wo = incidence(cases[i].degrees);
         Samples s = draw(Device::get().program, m, wo, kSamples, 5000 + i);
         std::string why;
@@ -457,7 +443,7 @@ TEST(BrdfChiSquare, RejectsTheLecturesPhongDensity) {
     const double alpha = 1.0 - std::pow(1.0 - kAlpha, 1.0 / 2.0);
     for (float a : {1.0f, 10.0f}) {
         const cl::Program& wrong = Device::get().wrong_phong;
-        BrdfParams m = params_of(phong("p", glm::vec3(0.3f), glm::vec3(0.7f), a));
+        BrdfParams m = brdf_params(phong("p", glm::vec3(0.3f), glm::vec3(0.7f), a));
         Vec3 wo = incidence(30.0f);
         Samples s = draw(wrong, m, wo, kSamples, 7);
         double p = chi_square(wrong, m, wo, lobe_axis(m, wo), false, s, nullptr);
@@ -483,7 +469,7 @@ std::vector<Case> all_cases() {
 // relative, over 1e5 samples per case (non-delta lobes).
 TEST(BrdfConsistency, SampleWeightIsEvalOverPdf) {
     for (const Case& c : smooth_cases()) {
-        BrdfParams m = params_of(c.material);
+        BrdfParams m = brdf_params(c.material);
         Samples s = draw(Device::get().program, m, incidence(c.degrees), 100000, 77);
         int bad = 0;
         for (size_t i = 0; i < s.pdf.size(); ++i) {
@@ -519,7 +505,7 @@ TEST(BrdfReciprocity, EvalIsSymmetric) {
     }
     for (const Case& c : smooth_cases()) {
         if (c.degrees != 0.0f) continue;  // directions are random: one case per material
-        BrdfParams m = params_of(c.material);
+        BrdfParams m = brdf_params(c.material);
         std::vector<float> fab, fba, pab, pba;
         eval_device(Device::get().program, m, a, b, fab, pab);
         eval_device(Device::get().program, m, b, a, fba, pba);
@@ -544,7 +530,7 @@ TEST(BrdfEnergy, AlbedoNeverExceedsOne) {
     double lo = 1e9, hi = 0.0;
     std::map<std::string, std::pair<double, double>> range;  // per model: min, max albedo
     for (const Case& c : all_cases()) {
-        BrdfParams m = params_of(c.material);
+        BrdfParams m = brdf_params(c.material);
         Samples s = draw(Device::get().program, m, incidence(c.degrees), kSamples, 99);
         for (int k = 0; k < 3; ++k) {
             double sum = 0.0, sq = 0.0;

@@ -47,13 +47,11 @@ int run_info(const std::string& spec, const std::vector<std::string>& defines) {
             std::printf("texture %zu: checkerboard %s\n", i, t.name.c_str());
     }
     std::printf("features: %s\n", d.feature_list().c_str());
-    // BRDF type names from the shade stage names ("shade_<type>").
-    auto type_name = [](uint32_t t) { return stage_name(shade_stage(t)) + 6; };
     std::vector<int> count(TIDE_BRDF_TYPES, 0);
     for (const SceneMaterial& m : scene.materials) count[m.type]++;
     std::printf("materials by type:");
     for (uint32_t t = 0; t < TIDE_BRDF_TYPES; ++t)
-        if (count[t]) std::printf(" %s %d", type_name(t), count[t]);
+        if (count[t]) std::printf(" %s %d", brdf_name(t), count[t]);
     std::printf("\nshade kernels:");
     for (uint32_t t : d.brdf_types) std::printf(" %s", stage_name(shade_stage(t)));
     std::printf("\nbuild options: %s\n", d.build_options().c_str());

@@ -3,12 +3,18 @@
 // #line directives so compiler messages name the right file, and builds that fail with the log.
 #pragma once
 #include <CL/opencl.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace tide {
-// Text of a file under kernels/ (e.g. "shared/bvh.h"). Throws tide::Error if missing.
+// Text of a file under kernels/ (e.g. "shared/bvh.h"), or of a generated shade kernel
+// "shade_<name>.cl" (shade_kernel_source). Throws tide::Error if missing.
 std::string kernel_file(const std::string& path);
+
+// The source of the shade kernel of BRDF type t, shade_<name>: kernels/shade_surface.inc
+// instantiated for that type of the registry (kernels/shared/brdf_list.h).
+std::string shade_kernel_source(uint32_t brdf_type);
 
 // The given stage files, each with its #include "..." lines replaced by the included text
 // (each header once), and #line directives naming the original file and line. The expansion

@@ -119,27 +119,9 @@ void pack_materials(const Scene& scene, DeviceScene& d) {
     d.materials.assign(TIDE_MAT_FIELDS * d.material_count, 0.0f);
     for (uint32_t i = 0; i < d.material_count; ++i) {
         const SceneMaterial& m = scene.materials[i];
-        if (m.type >= TIDE_BRDF_TYPES)
-            throw Error("material '" + m.name + "': unknown BRDF type " + std::to_string(m.type));
         check_texture(scene, m.albedo_tex, "material '" + m.name + "'");
         check_texture(scene, m.specular_tex, "material '" + m.name + "'");
-        auto set = [&](uint32_t field, float v) {
-            TIDE_SOA(d.materials, d.material_count, field, i) = v;
-        };
-        for (uint32_t c = 0; c < 3; ++c) {
-            set(TIDE_MAT_ALBEDO + c, m.albedo[c]);
-            set(TIDE_MAT_EMIT + c, m.emission[c]);
-            set(TIDE_MAT_SPEC + c, m.specular[c]);
-            set(TIDE_MAT_ETA + c, m.eta[c]);
-            set(TIDE_MAT_K + c, m.k[c]);
-        }
-        set(TIDE_MAT_EXPONENT, m.exponent);
-        set(TIDE_MAT_ALPHA, m.alpha_x);
-        set(TIDE_MAT_ALPHA + 1, m.alpha_y);
-        set(TIDE_MAT_IOR, m.ior);
-        set(TIDE_MAT_ALBEDO_TEX, static_cast<float>(m.albedo_tex));
-        set(TIDE_MAT_SPEC_TEX, static_cast<float>(m.specular_tex));
-        d.material_type.push_back(m.type | (m.flags << 8));
+        d.material_type.push_back(pack_material(m, d.materials, d.material_count, i));
         if (m.albedo_tex >= 0 || m.specular_tex >= 0) d.features.textures = true;
         if (m.type == TIDE_BRDF_ROUGH_CONDUCTOR && (m.flags & TIDE_BRDF_F_BECKMANN))
             d.features.beckmann = true;
@@ -481,5 +463,32 @@ SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s) {
     b.texels = make_buffer(context, s.texels);
     b.env_dist = make_buffer(context, s.env_dist);
     return b;
+}
+
+uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32_t count,
+                       uint32_t i) {
+    if (m.type >= TIDE_BRDF_TYPES)
+        throw Error("material '" + m.name + "': unknown BRDF type " + std::to_string(m.type));
+    auto set = [&](uint32_t field, float v) { TIDE_SOA(table, count, field, i) = v; };
+    for (uint32_t c = 0; c < 3; ++c) {
+        set(TIDE_MAT_ALBEDO + c, m.albedo[c]);
+        set(TIDE_MAT_EMIT + c, m.emission[c]);
+        set(TIDE_MAT_SPEC + c, m.specular[c]);
+        set(TIDE_MAT_ETA + c, m.eta[c]);
+        set(TIDE_MAT_K + c, m.k[c]);
+    }
+    set(TIDE_MAT_EXPONENT, m.exponent);
+    set(TIDE_MAT_ALPHA, m.alpha_x);
+    set(TIDE_MAT_ALPHA + 1, m.alpha_y);
+    set(TIDE_MAT_IOR, m.ior);
+    set(TIDE_MAT_ALBEDO_TEX, static_cast<float>(m.albedo_tex));
+    set(TIDE_MAT_SPEC_TEX, static_cast<float>(m.specular_tex));
+    return m.type | (m.flags << 8);
+}
+
+BrdfParams brdf_params(const SceneMaterial& m) {
+    std::vector<float> table(TIDE_MAT_FIELDS, 0.0f);
+    const uint32_t word = pack_material(m, table, 1, 0);
+    return material_params(table.data(), 1, word, 0);
 }
 }  // namespace tide

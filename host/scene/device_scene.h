@@ -8,6 +8,7 @@
 
 #include "bvh/bvh.h"
 #include "scene/light_bvh.h"
+#include "kernels/shared/material.h"
 #include "kernels/shared/scene_types.h"
 #include "scene/scene.h"
 
@@ -67,6 +68,13 @@ struct DeviceScene {
 // Throws tide::Error for scenes the device cannot render (no primitives, bad indices).
 // The static light-pick distribution is by power, or uniform with `uniform_pick`.
 DeviceScene prepare_scene(const Scene& scene, bool uniform_pick = false);
+
+// Packs material m into row i of a field-major material table of `count` rows (the layout of
+// kernels/shared/scene_types.h) and returns its type word (type | flags << 8).
+uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32_t count,
+                       uint32_t i);
+// The BRDF parameters a kernel reads for material m: its packed row through material_params.
+BrdfParams brdf_params(const SceneMaterial& m);
 
 struct SceneBuffers {
     cl::Buffer nodes, tris, prim_info, prim_light, tri_normals, tri_uvs, material_type, materials,

@@ -14,7 +14,8 @@ TIDE_FN real lambert_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
     if (wo.z <= RL(0.0) || wi.z <= RL(0.0)) return RL(0.0);
     return (m.flags & TIDE_BRDF_F_UNIFORM) ? RL(0.5) * TIDE_INV_PI : wi.z * TIDE_INV_PI;
 }
-TIDE_FN BrdfSample lambert_sample(BrdfParams m, Vec3 wo, real u1, real u2) {
+TIDE_FN BrdfSample lambert_sample(BrdfParams m, Vec3 wo, real u1, real u2, real u3) {
+    (void)u3;
     int uniform = (m.flags & TIDE_BRDF_F_UNIFORM) != 0u;
     Vec3 wi =
         v_select(uniform, sample_uniform_hemisphere(u1, u2), sample_cosine_hemisphere(u1, u2));
@@ -22,7 +23,8 @@ TIDE_FN BrdfSample lambert_sample(BrdfParams m, Vec3 wo, real u1, real u2) {
 }
 
 // Mirror: a delta lobe reflecting wo about the normal, tinted by ks.
-TIDE_FN BrdfSample mirror_sample(BrdfParams m, Vec3 wo) {
+TIDE_FN BrdfSample mirror_sample(BrdfParams m, Vec3 wo, real u1, real u2, real u3) {
+    (void)u1, (void)u2, (void)u3;
     BrdfSample s = brdf_sample_none();
     if (wo.z <= RL(0.0)) return s;
     s.wi = reflect_z(wo);
@@ -34,8 +36,10 @@ TIDE_FN BrdfSample mirror_sample(BrdfParams m, Vec3 wo) {
 
 // Smooth dielectric with relative index ior (inside / outside); wo.z < 0 means inside.
 // Reflection is chosen with probability F. Radiance carried through a refraction scales by
-// 1 / eta^2 (eta: index ratio of the side entered over the side left).
-TIDE_FN BrdfSample dielectric_sample(BrdfParams m, Vec3 wo, real u) {
+// 1 / eta^2 (eta: index ratio of the side entered over the side left). u3 picks the lobe.
+TIDE_FN BrdfSample dielectric_sample(BrdfParams m, Vec3 wo, real u1, real u2, real u3) {
+    (void)u1, (void)u2;
+    real u = u3;
     BrdfSample s = brdf_sample_none();
     real cos_o = wo.z;
     if (cos_o == RL(0.0)) return s;

@@ -3,18 +3,8 @@
 // the viewer, wi to the light, both unit vectors.
 #ifndef TIDE_SHARED_BRDF_COMMON_H
 #define TIDE_SHARED_BRDF_COMMON_H
+#include "brdf_list.h"  // the models: TIDE_BRDF_<ID>, TIDE_BRDF_TYPES
 #include "vec.h"
-
-// Models (BRDF types). Each type present in a scene gets its own shade kernel.
-#define TIDE_BRDF_LAMBERT 0u
-#define TIDE_BRDF_MIRROR 1u
-#define TIDE_BRDF_DIELECTRIC 2u       // smooth glass: exact Fresnel, total internal reflection
-#define TIDE_BRDF_PHONG 3u            // modified Phong (Lafortune and Willems 1994)
-#define TIDE_BRDF_BLINN_PHONG 4u      // microfacet: Blinn-Phong D, Cook-Torrance G, Fresnel F
-#define TIDE_BRDF_ROUGH_CONDUCTOR 5u  // microfacet: GGX or Beckmann D, Smith G
-#define TIDE_BRDF_PLASTIC 6u          // diffuse base under a smooth dielectric coat
-#define TIDE_BRDF_ROUGH_PLASTIC 7u    // diffuse base under a GGX dielectric coat
-#define TIDE_BRDF_TYPES 8u
 
 // Flags (the bits above the type in a material's type word).
 #define TIDE_BRDF_F_UNIFORM 1u   // Lambert: uniform instead of cosine-weighted sampling

@@ -48,7 +48,8 @@ TIDE_FN real blinn_phong_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
     return vh > RL(0.0) ? blinn_d(h, m.exponent) * h.z / (RL(4.0) * vh) : RL(0.0);
 }
 
-TIDE_FN BrdfSample blinn_phong_sample(BrdfParams m, Vec3 wo, real u1, real u2) {
+TIDE_FN BrdfSample blinn_phong_sample(BrdfParams m, Vec3 wo, real u1, real u2, real u3) {
+    (void)u3;
     BrdfSample s = brdf_sample_none();
     if (wo.z <= RL(0.0)) return s;
     // cos(theta_h) = u^(1 / (a + 2)), in log form for huge exponents.
@@ -188,7 +189,8 @@ TIDE_FN real rough_conductor_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
     if (wo.z <= RL(0.0) || wi.z <= RL(0.0)) return RL(0.0);
     return mf_reflection_pdf(microfacet_of(m), wo, wi);
 }
-TIDE_FN BrdfSample rough_conductor_sample(BrdfParams m, Vec3 wo, real u1, real u2) {
+TIDE_FN BrdfSample rough_conductor_sample(BrdfParams m, Vec3 wo, real u1, real u2, real u3) {
+    (void)u3;
     BrdfSample s = brdf_sample_none();
     if (wo.z <= RL(0.0)) return s;
     s.wi = reflect_about(wo, mf_sample_h(microfacet_of(m), wo, u1, u2));

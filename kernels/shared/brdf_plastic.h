@@ -73,4 +73,15 @@ TIDE_FN BrdfSample plastic_sample(BrdfParams m, Vec3 wo, real u1, real u2, real 
     }
     return reflection_sample(s.wi, plastic_eval(m, wo, s.wi), plastic_pdf(m, wo, s.wi));
 }
+
+// Rough plastic is plastic's code with the GGX coat (it reads m.type).
+TIDE_FN Vec3 rough_plastic_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
+    return plastic_eval(m, wo, wi);
+}
+TIDE_FN real rough_plastic_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
+    return plastic_pdf(m, wo, wi);
+}
+TIDE_FN BrdfSample rough_plastic_sample(BrdfParams m, Vec3 wo, real u1, real u2, real u3) {
+    return plastic_sample(m, wo, u1, u2, u3);
+}
 #endif
