@@ -2,14 +2,19 @@
 // (kernels/shade_surface.inc, `type` a compile-time constant there, so the switches on it fold
 // away) and of every megakernel bounce (kernels/megakernel.cl, `type` read from the material).
 //
-// For the path in `slot`, whose material has BRDF type `type` (shade_type_of): adds the
-// MIS-weighted emission when the ray hit an emitter, prepares a next-event shadow ray to a
-// light point (flag TIDE_PATH_SHADOW; not for delta-only models), samples the BRDF for the
-// continuation and applies Russian roulette (flag TIDE_PATH_ALIVE).
+// For the path in `slot`, whose material has BRDF type `type` (shade_type_of), in named parts:
+//   add_emission          the MIS-weighted emission when the ray hit an emitter (or escaped)
+//   shading_point         the normals, frame and ray origin of the hit
+//   direct_light          a next-event shadow ray to a light point (flag TIDE_PATH_SHADOW;
+//                         not for delta-only models)
+//   bsdf_bounce           the BRDF sample for the continuation, with Russian roulette
+//                         (survival_probability; flag TIDE_PATH_ALIVE)
+// and the path's flags at the end of shade_path.
 // Inputs: the hit record of `slot`. Outputs: flags, rad, org/dir, tp, sh_*.
 //
-// Straight-line code with masked stores and no return, so PoCL can vectorize a shade kernel's
-// loop over work-items (early returns become a switch the vectorizer rejects).
+// Every part is force-inlined (TIDE_FN) straight-line code with masked stores and no early
+// return, so PoCL can vectorize a shade kernel's loop over work-items (early returns become a
+// switch the vectorizer rejects).
 // OpenCL only: the path state is kernel parameters.
 #ifndef TIDE_SHARED_SHADE_PATH_H
 #define TIDE_SHARED_SHADE_PATH_H
@@ -35,28 +40,16 @@ TIDE_FN uint shade_type_of(uint prim, uint word) {
     return prim != TIDE_NO_HIT ? TIDE_MAT_TYPE_OF(word) : TIDE_MISS_TYPE;
 }
 
-TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
-                        __global const uint* restrict prim_light,
-                        __global const float* restrict materials, uint mat_count, TIDE_LIGHT_PARAMS,
-                        TIDE_TEX_PARAMS, uint max_depth, uint rr_depth, uint seed) {
-    uint prim = ps_hit_prim[slot];
+// Emission reached by the ray that found this hit (one-sided along the winding normal), and
+// the environment for escaped rays, added to the path's radiance. BRDF-sampled hits are
+// weighted against the chance that next-event estimation at the previous vertex (the ray
+// origin x) picked the same light and point or direction. Returns whether the contribution
+// was NaN or Inf (it is then not added).
+TIDE_FN int add_emission(TIDE_PS_PARAMS uint slot, uint prim, uint mi, uint depth, uint prev_flags,
+                         Vec3 dir, Vec3 ng, Vec3 tp, __global const uint* restrict prim_light,
+                         __global const float* restrict materials, uint mat_count,
+                         TIDE_LIGHT_PARAMS, TIDE_TEX_PARAMS) {
     int hit = prim != TIDE_NO_HIT;
-    uint mi = ps_hit_mat[slot];
-    BrdfParams m = material_params(materials, mat_count, word, mi);
-    m.type = type;
-#ifdef TIDE_TEXTURES
-    apply_textures(&m, materials, mat_count, mi, TIDE_TEX_ARGS, ps_hit_u[slot], ps_hit_v[slot]);
-#endif
-    uint depth = ps_depth[slot], pixel = ps_pixel[slot], sample = ps_sample[slot];
-    uint prev_flags = ps_flags[slot];
-    Vec3 dir = vec3(ps_dir_x[slot], ps_dir_y[slot], ps_dir_z[slot]);
-    Vec3 ng = vec3(ps_hit_nx[slot], ps_hit_ny[slot], ps_hit_nz[slot]);
-    Vec3 p = vec3(ps_hit_px[slot], ps_hit_py[slot], ps_hit_pz[slot]);
-    Vec3 tp = vec3(ps_tp_r[slot], ps_tp_g[slot], ps_tp_b[slot]);
-
-    // Emission, one-sided along the winding normal, and the environment for escaped rays.
-    // BRDF-sampled hits are weighted against the chance that next-event estimation at the
-    // previous vertex (ray origin x) picked the same light and point or direction.
     Vec3 le = soa_vec3(materials, mat_count, TIDE_MAT_EMIT, mi);
     real cos_emit = -v_dot(ng, dir);
     real t = ps_hit_t[slot];
@@ -75,7 +68,8 @@ TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
     }
 #endif
     int no_mis = depth == 0u || (prev_flags & TIDE_PATH_SPECULAR) != 0u;
-    Vec3 prev_n = vec3(RL(0.0), RL(0.0), RL(1.0));  // the pick at x depends on these only by contribution
+    Vec3 prev_n =
+        vec3(RL(0.0), RL(0.0), RL(1.0));  // the pick at x depends on these only by contribution
     real prev_sum = RL(0.0), pdf_prev = RL(0.0);
 #if TIDE_PS_HAS(PICK)
     prev_n = vec3(ps_prev_nx[slot], ps_prev_ny[slot], ps_prev_nz[slot]);
@@ -87,8 +81,6 @@ TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
     if (!no_mis && li_hit != TIDE_NO_LIGHT)
         pdf_light *= pick_probability(TIDE_LIGHT_ARGS, li_hit, x, prev_n, prev_sum);
     real w_emit = bsdf_mis_weight(no_mis, pdf_prev, pdf_light);
-    // A NaN or Inf in a contribution, the throughput or the direction ends the path here: what
-    // it carried so far is kept, the bad value never leaves this kernel (flag TIDE_PATH_NAN).
     int nan = 0;
     if (emits) {
         Vec3 c = v_scale(v_mul(tp, le), w_emit);
@@ -108,48 +100,67 @@ TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
         ps_clamped[slot] += removed;
 #endif
     }
-    int bounce = hit && depth + 2u <= max_depth;  // a longer path may still reach the film
+    return nan;
+}
 
-    // Frame: opaque models are two-sided (normal turned towards the viewer); transmissive
-    // ones keep the winding normal, so wo.z < 0 means inside. nf is the geometric normal of
-    // that side, which places ray origins; the BRDF frame uses the shading normal
-    // (shade_common.h has the rule).
-    Vec3 nf = brdf_is_transmissive(type) ? ng : facing_normal(ng, dir);
-    Vec3 ns = nf;
+// Where a hit is shaded. Opaque models are two-sided (normal turned towards the viewer);
+// transmissive ones keep the winding normal, so wo.z < 0 means inside. nf is the geometric
+// normal of that side, which places ray origins (org); the BRDF frame uses the shading normal
+// ns (shade_common.h has the rule).
+typedef struct {
+    Vec3 nf, ns;
+    Frame frame;
+    Vec3 wo;   // towards the viewer, in the frame
+    Vec3 org;  // ray origin on nf's side
+} ShadingPoint;
+
+TIDE_FN ShadingPoint shading_point(TIDE_PS_PARAMS uint slot, uint type, Vec3 dir, Vec3 ng, Vec3 p) {
+    ShadingPoint sp;
+    sp.nf = brdf_is_transmissive(type) ? ng : facing_normal(ng, dir);
+    sp.ns = sp.nf;
 #ifdef TIDE_SHADING_NORMALS
-    ns = shading_normal(vec3(ps_hit_snx[slot], ps_hit_sny[slot], ps_hit_snz[slot]), nf, v_neg(dir));
+    sp.ns = shading_normal(vec3(ps_hit_snx[slot], ps_hit_sny[slot], ps_hit_snz[slot]), sp.nf,
+                           v_neg(dir));
 #endif
-    Frame frame = frame_from_normal(ns);
-    Vec3 wo = frame_to_local(frame, v_neg(dir));
-    Vec3 org = offset_ray_origin(p, nf);
+    sp.frame = frame_from_normal(sp.ns);
+    sp.wo = frame_to_local(sp.frame, v_neg(dir));
+    sp.org = offset_ray_origin(p, sp.nf);
+    return sp;
+}
 
-    // Next-event estimation: a light picked by potential contribution (or by the static
-    // distribution light_cdf), a point or direction on it.
+// Direct light by next-event estimation: a light picked by potential contribution (or by the
+// static distribution light_cdf), a point or direction on it, the MIS-weighted contribution
+// stored with the shadow ray in sh_* for connect. Returns whether there is a shadow ray; sets
+// *pick_sum (the pick's normalisation, for the MIS weight of a light the continuation hits)
+// and raises *nan on a NaN or Inf.
+TIDE_FN int direct_light(TIDE_PS_PARAMS uint slot, BrdfParams m, uint type, ShadingPoint sp,
+                         Vec3 tp, int bounce, uint pixel, uint sample, uint depth, uint seed,
+                         TIDE_LIGHT_PARAMS, TIDE_TEX_PARAMS, real* pick_sum, int* nan) {
     int shadow = 0;
-    real pick_sum = RL(0.0);
 #if TIDE_PS_HAS(NEE)
     int nee = TIDE_ESTIMATOR != TIDE_ESTIMATOR_BSDF;
     if (brdf_has_smooth_lobe(type) && nee) {
         Rand4 rl = sample_rand4(seed, pixel, sample, depth, TIDE_RNG_LIGHT);
         real pick = RL(0.0);
-        uint li = pick_light(TIDE_LIGHT_ARGS, org, ns, rl.a, &pick_sum, &pick);
+        uint li = pick_light(TIDE_LIGHT_ARGS, sp.org, sp.ns, rl.a, pick_sum, &pick);
         int picked = li != TIDE_NO_LIGHT;  // none can contribute (light BVH)
         li = picked ? li : 0u;
         pick = picked ? pick : RL(0.0);
-        LightSample ls = light_sample(light_table, lights, TIDE_TEX_ARGS, li, org, rl.b, rl.c);
-        Vec3 wl = frame_to_local(frame, ls.wi);
-        Vec3 f = brdf_eval(m, wo, wl);  // includes the cosine at the shading point
-        real pdf_b = brdf_pdf(m, wo, wl);
+        LightSample ls = light_sample(light_table, lights, TIDE_TEX_ARGS, li, sp.org, rl.b, rl.c);
+        Vec3 wl = frame_to_local(sp.frame, ls.wi);
+        Vec3 f = brdf_eval(m, sp.wo, wl);  // includes the cosine at the shading point
+        real pdf_b = brdf_pdf(m, sp.wo, wl);
         shadow = bounce && lights.count > 0u && ls.valid && pick > RL(0.0) && wl.z > RL(0.0) &&
-                 v_max_component(f) > RL(0.0) && same_side(ls.wi, nf, wl.z);
+                 v_max_component(f) > RL(0.0) && same_side(ls.wi, sp.nf, wl.z);
         if (shadow) {
             real pdf_l = pick * ls.pdf;
             real k = nee_mis_weight(ls.delta, pdf_l, pdf_b) / pdf_l;
             real removed = RL(0.0);
             Vec3 c = clamp_contribution(v_scale(v_mul(v_mul(tp, f), ls.le), k), &removed);
             int ok = v_is_finite(c) & is_finite_bits(removed) & v_is_finite(ls.target);
-            nan |= !ok;
+            *nan |= !ok;
             shadow = ok;
+            Vec3 org = sp.org;
             ps_sh_org_x[slot] = org.x;
             ps_sh_org_y[slot] = org.y;
             ps_sh_org_z[slot] = org.z;
@@ -165,23 +176,37 @@ TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
         }
     }
 #endif
+    return shadow;
+}
 
-    // Continuation: sample the BRDF. Russian roulette from rr_depth on survives with the
-    // largest component of the sample weight (the albedo for Lambert, as in the lecture),
-    // counting refraction's 1 / eta^2 out so glass does not end paths.
+// Russian roulette: from rr_depth on, a path survives a bounce with the largest component of
+// the sample weight (the albedo for Lambert, as in the lecture: Bikker, "BRDFs",
+// docs/brdfs.md), counting refraction's 1 / eta^2 out so glass does not end paths.
+TIDE_FN real survival_probability(BrdfSample s, uint depth, uint rr_depth) {
+    return depth + 1u >= rr_depth ? fmin(RL(1.0), v_max_component(s.weight) * s.eta * s.eta)
+                                  : RL(1.0);
+}
+
+// The BRDF bounce: samples the BRDF for the continuation ray and applies Russian roulette; a
+// surviving path's ray, throughput and MIS state are stored. Returns its flags
+// (TIDE_PATH_ALIVE, TIDE_PATH_SPECULAR after a delta lobe), 0 where the path ends; raises
+// *nan on a NaN or Inf (which ends it).
+TIDE_FN uint bsdf_bounce(TIDE_PS_PARAMS uint slot, BrdfParams m, ShadingPoint sp, Vec3 p, Vec3 tp,
+                         int bounce, uint pixel, uint sample, uint depth, uint rr_depth, uint seed,
+                         real pick_sum, int* nan) {
     Rand4 rb = sample_rand4(seed, pixel, sample, depth, TIDE_RNG_BSDF);
-    BrdfSample s = brdf_sample(m, wo, rb.a, rb.b, rb.c);
-    Vec3 wi = frame_to_world(frame, s.wi);
-    real q = depth + 1u >= rr_depth ? fmin(RL(1.0), v_max_component(s.weight) * s.eta * s.eta) : RL(1.0);
+    BrdfSample s = brdf_sample(m, sp.wo, rb.a, rb.b, rb.c);
+    Vec3 wi = frame_to_world(sp.frame, s.wi);
+    real q = survival_probability(s, depth, rr_depth);
     Vec3 tp_next = v_scale(v_mul(tp, s.weight), RL(1.0) / q);
     int cont = bounce && s.lobe != 0u && rb.d < q;
     int cont_ok = v_is_finite(tp_next) & v_is_finite(wi) & is_finite_bits(s.pdf);
-    nan |= cont && !cont_ok;
-    int alive =
-        cont && cont_ok && v_max_component(tp_next) > RL(0.0) && same_side(wi, nf, s.wi.z) && !nan;
+    *nan |= cont && !cont_ok;
+    int alive = cont && cont_ok && v_max_component(tp_next) > RL(0.0) &&
+                same_side(wi, sp.nf, s.wi.z) && !*nan;
     if (alive) {
         // Leave on wi's side; a component-wise select (a whole-struct one stops the vectorizer).
-        Vec3 o = v_select(v_dot(wi, nf) < RL(0.0), offset_ray_origin(p, v_neg(nf)), org);
+        Vec3 o = v_select(v_dot(wi, sp.nf) < RL(0.0), offset_ray_origin(p, v_neg(sp.nf)), sp.org);
         ps_org_x[slot] = o.x;
         ps_org_y[slot] = o.y;
         ps_org_z[slot] = o.z;
@@ -195,17 +220,50 @@ TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
         ps_pdf_prev[slot] = s.pdf;
 #endif
 #if TIDE_PS_HAS(PICK)
-        ps_prev_nx[slot] = ns.x;  // for the pick probability of a light this ray hits
-        ps_prev_ny[slot] = ns.y;
-        ps_prev_nz[slot] = ns.z;
+        ps_prev_nx[slot] = sp.ns.x;  // for the pick probability of a light this ray hits
+        ps_prev_ny[slot] = sp.ns.y;
+        ps_prev_nz[slot] = sp.ns.z;
         ps_pick_sum[slot] = pick_sum;
 #endif
         ps_depth[slot] = depth + 1u;
     }
     uint specular = (s.lobe & TIDE_LOBE_DELTA) != 0u ? TIDE_PATH_SPECULAR : 0u;
+    return alive ? TIDE_PATH_ALIVE | specular : 0u;
+}
+
+// The shade stage for one path: emission, direct light, the BRDF bounce, then the path's
+// flags. A NaN or Inf in a contribution, the throughput or the direction ends the path here:
+// what it carried so far is kept, the bad value never leaves this kernel (flag TIDE_PATH_NAN).
+TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
+                        __global const uint* restrict prim_light,
+                        __global const float* restrict materials, uint mat_count, TIDE_LIGHT_PARAMS,
+                        TIDE_TEX_PARAMS, uint max_depth, uint rr_depth, uint seed) {
+    uint prim = ps_hit_prim[slot];
+    int hit = prim != TIDE_NO_HIT;
+    uint mi = ps_hit_mat[slot];
+    BrdfParams m = material_params(materials, mat_count, word, mi);
+    m.type = type;
+#ifdef TIDE_TEXTURES
+    apply_textures(&m, materials, mat_count, mi, TIDE_TEX_ARGS, ps_hit_u[slot], ps_hit_v[slot]);
+#endif
+    uint depth = ps_depth[slot], pixel = ps_pixel[slot], sample = ps_sample[slot];
+    uint prev_flags = ps_flags[slot];
+    Vec3 dir = vec3(ps_dir_x[slot], ps_dir_y[slot], ps_dir_z[slot]);
+    Vec3 ng = vec3(ps_hit_nx[slot], ps_hit_ny[slot], ps_hit_nz[slot]);
+    Vec3 p = vec3(ps_hit_px[slot], ps_hit_py[slot], ps_hit_pz[slot]);
+    Vec3 tp = vec3(ps_tp_r[slot], ps_tp_g[slot], ps_tp_b[slot]);
+
+    int nan = add_emission(TIDE_PS_ARGS slot, prim, mi, depth, prev_flags, dir, ng, tp, prim_light,
+                           materials, mat_count, TIDE_LIGHT_ARGS, TIDE_TEX_ARGS);
+    int bounce = hit && depth + 2u <= max_depth;  // a longer path may still reach the film
+    ShadingPoint sp = shading_point(TIDE_PS_ARGS slot, type, dir, ng, p);
+    real pick_sum = RL(0.0);
+    int shadow = direct_light(TIDE_PS_ARGS slot, m, type, sp, tp, bounce, pixel, sample, depth,
+                              seed, TIDE_LIGHT_ARGS, TIDE_TEX_ARGS, &pick_sum, &nan);
+    uint alive = bsdf_bounce(TIDE_PS_ARGS slot, m, sp, p, tp, bounce, pixel, sample, depth,
+                             rr_depth, seed, pick_sum, &nan);
     uint nan_flag = nan ? TIDE_PATH_NAN : (prev_flags & TIDE_PATH_NAN);
-    ps_flags[slot] = (alive ? TIDE_PATH_ALIVE | specular : 0u) |
-                     (shadow && !nan ? TIDE_PATH_SHADOW : 0u) | nan_flag;
+    ps_flags[slot] = alive | (shadow && !nan ? TIDE_PATH_SHADOW : 0u) | nan_flag;
 }
 #endif
 #endif
