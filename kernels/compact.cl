@@ -1,6 +1,6 @@
 // compact: turns the flags shade wrote into the next extension queue and the shadow queue.
 // Pushes are aggregated per work-group: a serial scan in local memory, then one global atomic
-// per queue and group (one atomic per work-item is serialized on CPUs, POCL_NOTES.md).
+// per queue and group (one atomic per work-item is serialized on CPUs: docs/pocl.md, Atomics).
 // Inputs: queue[0, n) of slots, their flags. Outputs: next_queue, shadow_queue, counters.
 #include "shared/path_state.h"
 #include "shared/scene_types.h"

@@ -14,8 +14,8 @@ namespace {
 constexpr size_t kLocalSize = 64;  // every stage; compact requires exactly this
 
 // The stages to build: every stage but shade and sort, the sort's with a sort, and the shade
-// kernels of the BRDF types present (DESIGN.md: model only what a scene needs), or of every
-// type for generic kernels.
+// kernels of the BRDF types present (docs/architecture.md: model only what a scene needs), or
+// of every type for generic kernels.
 std::vector<Stage> build_stages(const DeviceScene& scene, SortMode sort, KernelMode mode) {
     std::vector<Stage> stages;
     for (int i = 0; i < kStageCount; ++i) {

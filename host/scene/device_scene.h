@@ -20,7 +20,7 @@ static_assert(sizeof(LightInfo) == 64, "LightInfo layout differs between C++ and
 static_assert(sizeof(FilmPixel) == 64, "FilmPixel layout differs between C++ and OpenCL");
 static_assert(sizeof(Counters) == 32, "Counters layout differs between C++ and OpenCL");
 
-// What the kernels are built for (DESIGN.md: model only what a scene needs).
+// What the kernels are built for (docs/architecture.md: model only what a scene needs).
 struct SceneFeatures {
     bool spheres = false;          // TIDE_SPHERES: analytic spheres among the primitives
     bool shading_normals = false;  // TIDE_SHADING_NORMALS: some triangle has vertex normals

@@ -1,7 +1,7 @@
 // Microfacet reflection, f cos = F D G / (4 cos_o):
-//  - Blinn-Phong microfacet (the lecture): D = (a + 2) / (2 pi) cos^a(theta_h), Cook-Torrance
-//    G, Fresnel per RGB channel (Schlick with F0 = ks, or exact for a conductor); half vectors
-//    sampled with density D cos(theta_h).
+//  - Blinn-Phong microfacet (the lecture: Bikker, "BRDFs", docs/brdfs.md):
+//    D = (a + 2) / (2 pi) cos^a(theta_h), Cook-Torrance G, Fresnel per RGB channel (Schlick
+//    with F0 = ks, or exact for a conductor); half vectors sampled with density D cos(theta_h).
 //  - Rough conductor: GGX (Trowbridge-Reitz) or Beckmann D, anisotropic (ax, ay), Smith G
 //    (height-correlated), both sampling visible normals: GGX by Heitz 2018 ("Sampling the GGX
 //    Distribution of Visible Normals"), Beckmann by Heitz and d'Eon 2014 with Jakob's
@@ -36,7 +36,8 @@ TIDE_FN Vec3 blinn_phong_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
     if (wo.z <= RL(0.0) || wi.z <= RL(0.0)) return vec3(RL(0.0), RL(0.0), RL(0.0));
     Vec3 h = v_normalize(v_add(wo, wi));
     real nh = h.z, vh = fmax(v_dot(wo, h), RL(1e-7)), nv = wo.z, nl = wi.z;
-    // G / (4 nv) written so that it stays finite as nv and nl go to 0 (BRDF_NOTES.md).
+    // G / (4 nv) written so that it stays finite as nv and nl go to 0 (docs/brdfs.md,
+    // Blinn-Phong microfacet).
     real g4 = fmin(RL(0.25) / nv, fmin(nh / (RL(2.0) * vh), nh * nl / (RL(2.0) * nv * vh)));
     return v_scale(fresnel_metal(m, vh), blinn_d(h, m.exponent) * g4);
 }

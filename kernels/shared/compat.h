@@ -4,7 +4,7 @@
 // both compilers accept: structs of scalars (never float3 in a shared layout), `TIDE_FN` functions.
 //
 // Math protocol: `fast_*` are the functions where OpenCL's native_* accuracy is enough (directions,
-// sampling, shading); they keep PoCL's work-item loops vectorizable (see POCL_NOTES.md).
+// sampling, shading); they keep PoCL's work-item loops vectorizable (see docs/pocl.md).
 // fast_exp and fast_log are Tide's own (fastmath.h), the same code in both languages: PoCL's
 // exp and log, native or not, are calls its vectorizer cannot widen. Plain
 // sqrt/fmin/fmax/fabs/copysign/floor are used where exact IEEE results matter (intersection).

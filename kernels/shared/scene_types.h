@@ -112,7 +112,7 @@ typedef struct {
 } LightInfo;
 
 // One film pixel, 64 bytes: exact 64-bit fixed-point sums, so adding samples in any order or
-// split over any number of runs gives the same bits (DESIGN.md, Determinism).
+// split over any number of runs gives the same bits (docs/architecture.md, The film).
 #define TIDE_FILM_SUM_SCALE RL(16777216.0)  // 2^24: value units per radiance unit
 #define TIDE_FILM_SQ_SCALE RL(1048576.0)    // 2^20: value units per squared radiance unit
 #define TIDE_FILM_MAX_VALUE RL(262144.0)    // 2^18: per-sample clamp keeping squares in range

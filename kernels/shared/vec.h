@@ -1,6 +1,6 @@
 // Vec3: three scalars, not float3. float3 arithmetic becomes vector-typed IR that PoCL's
 // work-item loop vectorizer rejects ("instruction return type cannot be vectorized"); a struct
-// of scalars is split into registers and the loop over work-items vectorizes (POCL_NOTES.md).
+// of scalars is split into registers and the loop over work-items vectorizes (docs/pocl.md).
 // Vec3 also carries two unused floats: the x86-64 ABI (PoCL's target) passes and returns
 // structs of at most 16 bytes in SSE registers, which clang writes as <2 x float> values, and
 // where control flow merges such values the vector phis and selects survive inlining and stop

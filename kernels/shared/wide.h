@@ -1,13 +1,14 @@
 // W-wide vectors of `real` inside one work-item, in both languages, for the wide BVH's box
 // tests (bvh.h). PoCL never vectorizes traversal across work-items ("loop control flow is not
-// understood by vectorizer", POCL_NOTES.md), so the SIMD has to be in the code: OpenCL C's
+// understood by vectorizer", docs/pocl.md), so the SIMD has to be in the code: OpenCL C's
 // float8 (float4 for W = 4), GCC/Clang vector extensions in C++ (the native bench baseline and
 // the tests). Both lower to the same AVX compares, mins and maxes.
 #ifndef TIDE_SHARED_WIDE_H
 #define TIDE_SHARED_WIDE_H
 #include "compat.h"
 
-// Children per BVH node and lanes per vector: 8 or 4 (8 measured faster, bench/README.md).
+// Children per BVH node and lanes per vector: 8 or 4 (8 measured faster: docs/pocl.md,
+// Traversal).
 #ifndef TIDE_BVH_WIDTH
 #define TIDE_BVH_WIDTH 8
 #endif
