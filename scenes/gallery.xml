@@ -1,9 +1,10 @@
 <?xml version="1.0" encoding="utf-8"?>
-<!-- Material gallery (the built-in scene "gallery"): the back row is the lecture's Blinn-Phong
-     microfacet BRDF on gold at exponents 1, 10, 50, 500, 50000; the front row one sphere per
-     model (Lambert, mirror, glass, modified Phong, GGX copper, anisotropic Beckmann aluminium,
-     plastic, rough plastic), under one area light. Geometry: analytic spheres and Mitsuba's
-     rectangle, written by hand to match host/scene/builtin.cpp. -->
+<!-- Material gallery (the built-in scene "gallery"): the back row is the Blinn-Phong
+     microfacet BRDF of the lecture (Bikker, "BRDFs", docs/brdfs.md) on gold at exponents 1,
+     10, 50, 500, 50000; the front row one sphere per model (Lambert, mirror, glass, modified
+     Phong, GGX copper, anisotropic Beckmann aluminium, plastic, rough plastic), under one area
+     light. Geometry: analytic spheres and Mitsuba's rectangle, written by hand to match
+     host/scene/builtin.cpp. -->
 <scene version="3.0.0">
     <default name="spp" value="64"/>
     <integrator type="path">

@@ -451,8 +451,9 @@ TEST(BrdfChiSquare, EqualSolidAngleBinsForWideLobes) {
                 cases.size(), alpha, min_p);
 }
 
-// The lecture's density (a + 2) / (2 pi) for the modified-Phong lobe is not the density its
-// sampler follows ((a + 1) / (2 pi)): built with that pdf, the same test must reject it.
+// The density (a + 2) / (2 pi) that the lecture (Bikker, "BRDFs", docs/brdfs.md) gives for
+// the modified-Phong lobe is not the density its sampler follows ((a + 1) / (2 pi)): built
+// with that pdf, the same test must reject it.
 TEST(BrdfChiSquare, RejectsTheLecturesPhongDensity) {
     const double alpha = 1.0 - std::pow(1.0 - kAlpha, 1.0 / 2.0);
     for (float a : {1.0f, 10.0f}) {

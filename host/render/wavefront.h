@@ -68,9 +68,9 @@ uint32_t path_state_groups(const DeviceScene& scene, const IntegratorSettings& s
 std::string program_options(const DeviceScene& scene, const IntegratorSettings& s, KernelMode mode,
                             uint32_t groups);
 
-// Picking by contribution loops over every light per shading point (as the lecture shows) up
-// to this many lights (kernels/shared/lights.h); above, it descends the light BVH
-// (host/scene/light_bvh.h).
+// Picking by contribution loops over every light per shading point (as the lecture shows:
+// Bikker, "BRDFs", docs/brdfs.md) up to this many lights (kernels/shared/lights.h); above, it
+// descends the light BVH (host/scene/light_bvh.h).
 constexpr uint32_t kMaxContributionLights = TIDE_MAX_CONTRIBUTION_LIGHTS;
 
 // Per-stage totals, by bounce. Seconds come from OpenCL profiling events (only when

@@ -103,7 +103,8 @@ Scene make_gallery() {
     s.add_quad(vec3(-12, 0, 4), vec3(-12, 10, 4), vec3(12, 10, 4), vec3(12, 0, 4), wall);
     // One area light above the spheres, facing down.
     s.add_quad(vec3(-4, 7, -3), vec3(4, 7, -3), vec3(4, 7, 2), vec3(-4, 7, 2), light);
-    // Back row: the lecture's Blinn-Phong series on gold, exponents 1 .. 50000.
+    // Back row: the Blinn-Phong series of the lecture (Bikker, "BRDFs", docs/brdfs.md) on
+    // gold, exponents 1 .. 50000.
     const float exps[] = {1, 10, 50, 500, 50000};
     for (int i = 0; i < 5; ++i) {
         uint32_t m = s.add_material(

@@ -14,8 +14,9 @@ Scene make_cornell_box();
 // Lambertian albedo `albedo`. Every pixel converges to le / (1 - albedo).
 Scene make_furnace(float albedo, float le);
 
-// Material gallery: one sphere per BRDF model, and the lecture's Blinn-Phong series (exponents
-// 1, 10, 50, 500, 50000 on gold) under one area light.
+// Material gallery: one sphere per BRDF model, and the Blinn-Phong series of the lecture
+// (Bikker, "BRDFs", docs/brdfs.md; exponents 1, 10, 50, 500, 50000 on gold) under one area
+// light.
 Scene make_gallery();
 
 std::vector<std::string> builtin_scene_names();

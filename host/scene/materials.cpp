@@ -40,9 +40,9 @@ SceneMaterial phong(const std::string& name, glm::vec3 kd, glm::vec3 ks, float e
 }
 
 Metal metal(const std::string& name) {
-    // F0: the lecture's Schlick reflectances. eta, k: RGB (about 650, 550, 450 nm) complex
-    // indices of refraction, the values Mitsuba's named conductors reduce to (Fe from
-    // refractiveindex.info tables at the same wavelengths).
+    // F0: the Schlick reflectances of the lecture (Bikker, "BRDFs", docs/brdfs.md). eta, k:
+    // RGB (about 650, 550, 450 nm) complex indices of refraction, the values Mitsuba's named
+    // conductors reduce to (Fe from refractiveindex.info tables at the same wavelengths).
     if (name == "iron")
         return {{0.56f, 0.57f, 0.58f}, {2.87f, 2.92f, 2.54f}, {3.09f, 2.93f, 2.74f}};
     if (name == "copper")

@@ -12,7 +12,8 @@ SceneMaterial dielectric(const std::string& name, float ior);
 // Modified Phong; kd + ks <= 1 per channel for energy conservation.
 SceneMaterial phong(const std::string& name, glm::vec3 kd, glm::vec3 ks, float exponent);
 
-// A metal's Fresnel data: the lecture's Schlick F0 and an RGB complex index (eta, k).
+// A metal's Fresnel data: the Schlick F0 of the lecture (Bikker, "BRDFs", docs/brdfs.md) and
+// an RGB complex index (eta, k).
 struct Metal {
     glm::vec3 f0, eta, k;
 };

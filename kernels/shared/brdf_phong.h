@@ -9,9 +9,9 @@
 #include "brdf_common.h"
 #include "sampling.h"
 
-// The lecture's slip, kept only to prove that the chi-square test catches it: with
-// TIDE_TEST_WRONG_PHONG_PDF the sampler claims the BRDF's normalisation (a + 2) / (2 pi) as
-// its density. Never defined outside the tests.
+// The slip of the lecture (Bikker, "BRDFs", docs/brdfs.md), kept only to prove that the
+// chi-square test catches it: with TIDE_TEST_WRONG_PHONG_PDF the sampler claims the BRDF's
+// normalisation (a + 2) / (2 pi) as its density. Never defined outside the tests.
 #ifdef TIDE_TEST_WRONG_PHONG_PDF
 #define TIDE_PHONG_PDF_NORM(a) ((a) + RL(2.0))
 #else

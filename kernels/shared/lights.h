@@ -274,11 +274,12 @@ TIDE_FN real light_pdf_hit(TIDE_GLOBAL const float* table, uint lc, uint li, Vec
     return pdf;
 }
 
-// Light picking by potential contribution (TIDE_PICK_CONTRIBUTION), as in the lecture: each
-// light's weight is a bound-like estimate of the irradiance it can bring to point x with
-// normal n (mean emission x projected size x a cosine bound / distance^2). It is zero only
-// where the light cannot contribute at all: x behind a one-sided emitter, or the light's
-// bounding sphere wholly below the surface. Distances are clamped to the bounding radius.
+// Light picking by potential contribution (TIDE_PICK_CONTRIBUTION), as in the lecture
+// (Bikker, "BRDFs", docs/brdfs.md): each light's weight is a bound-like estimate of the
+// irradiance it can bring to point x with normal n (mean emission x projected size x a cosine
+// bound / distance^2). It is zero only where the light cannot contribute at all: x behind a
+// one-sided emitter, or the light's bounding sphere wholly below the surface. Distances are
+// clamped to the bounding radius.
 TIDE_FN real light_weight(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3 x, Vec3 n) {
     real kind = light_kind(table, lc, li);
     Vec3 lp = soa_vec3(table, lc, TIDE_LIGHT_P, li);

@@ -167,8 +167,9 @@ TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
 #endif
 
     // Continuation: sample the BRDF. Russian roulette from rr_depth on survives with the
-    // largest component of the sample weight (the albedo for Lambert, as in the lecture),
-    // counting refraction's 1 / eta^2 out so glass does not end paths.
+    // largest component of the sample weight (the albedo for Lambert, as in the lecture:
+    // Bikker, "BRDFs", docs/brdfs.md), counting refraction's 1 / eta^2 out so glass does not
+    // end paths.
     Rand4 rb = sample_rand4(seed, pixel, sample, depth, TIDE_RNG_BSDF);
     BrdfSample s = brdf_sample(m, wo, rb.a, rb.b, rb.c);
     Vec3 wi = frame_to_world(frame, s.wi);
