@@ -1,20 +1,27 @@
 #!/usr/bin/env bash
-# Installs Tide's build and test dependencies from Debian 12 packages. Idempotent: packages
-# already present are skipped by apt; safe to run again. Needs root (or sudo).
+# Installs Tide's dependencies from Debian 12 packages: what building and rendering need, and
+# with --test also what the test suite needs. Idempotent: packages already present are
+# skipped; safe to run again. Needs root (or sudo).
 set -euo pipefail
 
+# What building Tide and rendering need (the README's render command).
 packages=(
   build-essential cmake pkg-config git
-  ocl-icd-opencl-dev opencl-c-headers opencl-clhpp-headers pocl-opencl-icd clinfo
-  libglm-dev libopenimageio-dev openimageio-tools
-  libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libtinyobjloader-dev libpugixml-dev
-  libassimp-dev
-  libembree-dev nlohmann-json3-dev  # tide bench throughput: the Embree baseline, its JSON
+  ocl-icd-opencl-dev opencl-c-headers opencl-clhpp-headers pocl-opencl-icd
+  libglm-dev libopenimageio-dev
+  libcli11-dev libtinyobjloader-dev libpugixml-dev libassimp-dev
+  nlohmann-json3-dev  # tide batch: the jobs file; the benches' JSON
+  libembree-dev       # tide bench throughput: the Embree baseline (linked into tide)
+)
+
+# --test: also what only the test suite needs (scripts/test.sh).
+test_packages=(
+  libgtest-dev libgmock-dev
   clang-14 libclang-rt-14-dev  # tests/fuzz: clang++ and libFuzzer (libclang_rt.fuzzer-x86_64.a)
-  oclgrind
-  nlohmann-json3-dev  # tide batch: the jobs file
-  slurm-wlm munge parallel  # tests/cli_slurm.sh, tests/cli_parallel.sh: split renders for real
-  python3-matplotlib  # tide bench convergence: the PNG plots (bench/convergence/plot.py)
+  oclgrind                     # tests/oclgrind_check.sh
+  openimageio-tools clinfo     # oiiotool in tests/cli_partial.sh; clinfo to list devices
+  slurm-wlm munge parallel     # tests/cli_slurm.sh, tests/cli_parallel.sh: split renders for real
+  python3-matplotlib           # tide bench convergence's PNG plots (its smoke test)
 )
 
 # --peers: also what `tide bench peers` needs beside `pip install mitsuba` in a venv (not part
@@ -22,9 +29,13 @@ packages=(
 # LLVM backend (Mitsuba's llvm_ad_rgb): Dr.Jit emits llvm.minimum/maximum, which x86 code
 # generation learned in LLVM 17, so Debian 12's default libLLVM 14 and 15 abort on its first
 # kernel; libllvm19 is Debian 12's (bookworm updates).
-if [[ "${1:-}" == "--peers" ]]; then
-  packages+=(python3-venv libllvm19)
-fi
+for arg in "$@"; do
+  case "$arg" in
+    --test) packages+=("${test_packages[@]}") ;;
+    --peers) packages+=(python3-venv libllvm19) ;;
+    *) echo "install-deps: unknown option $arg (--test, --peers)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -3,7 +3,7 @@
 # build, run every test through CTest. Exits non-zero if any step or test fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/install-deps.sh
-scripts/build.sh
+scripts/install-deps.sh --test
+scripts/build.sh --tests
 cd build
 ctest --output-on-failure -j "$(nproc)"

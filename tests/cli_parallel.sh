@@ -7,7 +7,7 @@ set -u
 tide=$(realpath "$1")
 src=$(realpath "$2")
 command -v parallel >/dev/null || {
-    echo "SKIP: GNU parallel not found (scripts/install-deps.sh installs it)"
+    echo "SKIP: GNU parallel not found (scripts/install-deps.sh --test installs it)"
     exit 77
 }
 tmp=$(mktemp -d)

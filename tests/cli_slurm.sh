@@ -10,7 +10,7 @@ tide=$(realpath "$1")
 src=$(realpath "$2")
 for p in munged slurmctld slurmd sbatch scontrol sinfo; do
     command -v "$p" >/dev/null || PATH=$PATH:/usr/sbin command -v "$p" >/dev/null || {
-        echo "SKIP: $p not found (install slurm-wlm and munge: scripts/install-deps.sh)"
+        echo "SKIP: $p not found (install slurm-wlm and munge: scripts/install-deps.sh --test)"
         exit 77
     }
 done

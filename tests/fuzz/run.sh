@@ -9,7 +9,7 @@ build=$2
 seconds=${3:-20}
 cxx=${TIDE_FUZZ_CXX:-$(command -v clang++-14 || command -v clang++ || true)}
 if [[ -z $cxx ]]; then
-    echo "fuzz: no clang++ (scripts/install-deps.sh installs clang-14 and libclang-rt-14-dev)"
+    echo "fuzz: no clang++ (scripts/install-deps.sh --test installs clang-14 and libclang-rt-14-dev)"
     exit 1
 fi
 mkdir -p "$build"
