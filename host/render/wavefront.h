@@ -13,13 +13,19 @@
 #include "error.h"
 #include "cl/program.h"
 #include "cl/stage.h"
+#include "kernels/shared/options.h"
 #include "render/film.h"
 #include "render/path_state.h"
 #include "render/sort_keys.h"
 #include "scene/device_scene.h"
 
 namespace tide {
+// The estimator goes to the kernels as a number (-DTIDE_ESTIMATOR), kernels/shared/options.h.
 enum class Estimator { Mis, Nee, Bsdf };
+static_assert(static_cast<int>(Estimator::Mis) == TIDE_ESTIMATOR_MIS &&
+                  static_cast<int>(Estimator::Nee) == TIDE_ESTIMATOR_NEE &&
+                  static_cast<int>(Estimator::Bsdf) == TIDE_ESTIMATOR_BSDF,
+              "Estimator's values are the kernels' TIDE_ESTIMATOR_*");
 enum class LightPick { Contribution, Power, Uniform };
 // The kernels' arithmetic (kernels/shared/compat.h, `real`): float, or double (-DTIDE_DOUBLE),
 // the reference the float build's error is measured against; needs cl_khr_fp64.

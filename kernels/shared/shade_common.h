@@ -6,6 +6,7 @@
 #include "light_bvh.h"
 #include "lights.h"
 #include "material.h"
+#include "options.h"  // TIDE_ESTIMATOR_*
 #include "path_state.h"
 #include "sampler.h"
 #include "sampling.h"
@@ -35,13 +36,7 @@ TIDE_FN int same_side(Vec3 w, Vec3 nf, real local_z) {
 #endif
 }
 
-// Estimators (TIDE_ESTIMATOR, --estimator): MIS of next-event estimation and BRDF sampling
-// (power heuristic), next-event estimation only (emission found by BRDF sampling counts only
-// at the camera and after delta lobes), or BRDF sampling only (no shadow rays; point lights
-// then contribute nothing).
-#define TIDE_ESTIMATOR_MIS 0
-#define TIDE_ESTIMATOR_NEE 1
-#define TIDE_ESTIMATOR_BSDF 2
+// Estimators: TIDE_ESTIMATOR_MIS, _NEE, _BSDF (options.h).
 #ifndef TIDE_ESTIMATOR
 #define TIDE_ESTIMATOR TIDE_ESTIMATOR_MIS
 #endif
