@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
             Scene scene = bench_scene(count);
             DeviceScene ds = prepare_scene(scene);
             std::printf("\nscene: %u materials, %zu BRDF types; default sort: %s\n", count,
-                        ds.brdf_types.size(), sort_mode_name(default_sort(ds)));
+                        ds.brdf_types.size(), enum_name(default_sort(ds)));
             std::printf("%-22s %9s %9s %11s | ms/bounce %7s %7s %7s %7s %7s\n", "config", "cold s",
                         "cached s", "samples/s", "extend", "sort", "shade", "compact", "connect");
             // Builds first, then the timed renders in rounds over all configurations, so
@@ -146,8 +146,7 @@ int main(int argc, char** argv) {
                     o.spp = 1;
                     o.pipeline = {m, k};
                     Row r;
-                    r.config = std::string(k == KernelMode::Generic ? "generic" : "specialized") +
-                               " " + sort_mode_name(m);
+                    r.config = std::string(enum_name(k)) + " " + enum_name(m);
                     // --sort type and material build the same program (only the key table
                     // differs), and PoCL keeps programs it built in memory: one cold build.
                     clear_caches(pocl_cache, tide_cache);

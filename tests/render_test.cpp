@@ -115,7 +115,7 @@ TEST(Determinism, SortModesGiveTheSameBits) {
             RenderResult r = render(s, dev, o);
             EXPECT_EQ(r.sort, m);
             EXPECT_TRUE(test::bitwise_equal(none.film, r.film))
-                << s.name << ", --sort " << sort_mode_name(m);
+                << s.name << ", --sort " << enum_name(m);
         }
     }
 }

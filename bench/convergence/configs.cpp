@@ -23,15 +23,21 @@ std::vector<Config> all_configs() {
         set(c);
         out.push_back(c);
     };
-    vary("estimator", "nee", [](Config& c) { c.integrator.estimator = Estimator::Nee; });
-    vary("estimator", "bsdf", [](Config& c) { c.integrator.estimator = Estimator::Bsdf; });
-    vary("hemisphere", "uniform", [](Config& c) { c.integrator.uniform_hemisphere = true; });
-    vary("light-pick", "contribution",
+    vary("estimator", enum_name(Estimator::Nee),
+         [](Config& c) { c.integrator.estimator = Estimator::Nee; });
+    vary("estimator", enum_name(Estimator::Bsdf),
+         [](Config& c) { c.integrator.estimator = Estimator::Bsdf; });
+    vary("hemisphere", name_of(kHemisphereNames, true),
+         [](Config& c) { c.integrator.uniform_hemisphere = true; });
+    vary("light-pick", enum_name(LightPick::Contribution),
          [](Config& c) { c.integrator.light_pick = LightPick::Contribution; });
-    vary("light-pick", "uniform", [](Config& c) { c.integrator.light_pick = LightPick::Uniform; });
-    vary("sampler", "sobol", [](Config& c) { c.integrator.sampler = Sampler::Sobol; });
-    vary("sort", "type", [](Config& c) { c.pipeline.sort = SortMode::Type; });
-    vary("sort", "material", [](Config& c) { c.pipeline.sort = SortMode::Material; });
+    vary("light-pick", enum_name(LightPick::Uniform),
+         [](Config& c) { c.integrator.light_pick = LightPick::Uniform; });
+    vary("sampler", enum_name(Sampler::Sobol),
+         [](Config& c) { c.integrator.sampler = Sampler::Sobol; });
+    vary("sort", enum_name(SortMode::Type), [](Config& c) { c.pipeline.sort = SortMode::Type; });
+    vary("sort", enum_name(SortMode::Material),
+         [](Config& c) { c.pipeline.sort = SortMode::Material; });
     vary("clamp", "on", [](Config& c) { c.integrator.clamp = kClampOn; });
     return out;
 }

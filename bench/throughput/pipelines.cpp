@@ -11,7 +11,7 @@
 
 namespace tide::bench {
 namespace {
-const char* const kNames[2] = {"wavefront", "megakernel"};
+const char* const kNames[2] = {enum_name(Pipeline::Wavefront), enum_name(Pipeline::Megakernel)};
 
 // One pass: every sample of the image, wave after wave, then wait for the device.
 template <typename Pipe>

@@ -4,10 +4,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
-#include <map>
 
 #include "app/commands.h"
 #include "error.h"
+#include "render/enum_names.h"
 
 namespace tide::app {
 namespace {
@@ -39,15 +39,6 @@ void parse_samples(const std::string& s, uint32_t& first, uint32_t& count) {
     if (!ok) throw Error("--samples " + s + ": expected A:B with 0 <= A < B (sample indices)");
     first = static_cast<uint32_t>(a);
     count = static_cast<uint32_t>(b - a);
-}
-
-const char* estimator_name(Estimator e) {
-    return e == Estimator::Mis ? "mis" : e == Estimator::Nee ? "nee" : "bsdf";
-}
-const char* light_pick_name(LightPick p) {
-    return p == LightPick::Power          ? "power"
-           : p == LightPick::Contribution ? "contribution"
-                                          : "uniform";
 }
 }  // namespace
 
@@ -96,33 +87,28 @@ void add_render_options(CLI::App* render, RenderArgs& a) {
     render
         ->add_option("--estimator", a.estimator,
                      "mis: next-event estimation and BRDF sampling by MIS; nee or bsdf alone")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, Estimator>{
-            {"mis", Estimator::Mis}, {"nee", Estimator::Nee}, {"bsdf", Estimator::Bsdf}}))
-        ->default_str("mis");
+        ->transform(CLI::CheckedTransformer(name_map(kEstimatorNames)))
+        ->default_str(enum_name(a.estimator));
     render
         ->add_option("--light-pick", a.light_pick,
                      "next-event light choice: by potential contribution at the shading point "
                      "(every light up to 64, else through a light BVH), by power, or uniform")
-        ->transform(CLI::CheckedTransformer(
-            std::map<std::string, LightPick>{{"contribution", LightPick::Contribution},
-                                             {"power", LightPick::Power},
-                                             {"uniform", LightPick::Uniform}}))
-        ->default_str("power");
+        ->transform(CLI::CheckedTransformer(name_map(kLightPickNames)))
+        ->default_str(enum_name(a.light_pick));
     render
         ->add_option("--triangle-sampling", a.triangle_sampling,
                      "triangle lights: area (uniform by area) or spherical (uniform in solid "
                      "angle, Arvo 1995, where it is between 3e-4 and 6.22 sr, else by area)")
-        ->check(CLI::IsMember({"spherical", "area"}))
+        ->check(CLI::IsMember(names_of(kTriangleSamplingNames)))
         ->capture_default_str();
     render
         ->add_option("--sampler", a.sampler,
                      "independent: a hash per sample and dimension; sobol: Owen-scrambled "
                      "Sobol points per dimension group (Burley 2020)")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, Sampler>{
-            {"independent", Sampler::Independent}, {"sobol", Sampler::Sobol}}))
-        ->default_str("independent");
+        ->transform(CLI::CheckedTransformer(name_map(kSamplerNames)))
+        ->default_str(enum_name(a.sampler));
     render->add_option("--hemisphere", a.hemisphere, "Lambert sampling: cosine or uniform")
-        ->check(CLI::IsMember({"cosine", "uniform"}))
+        ->check(CLI::IsMember(names_of(kHemisphereNames)))
         ->capture_default_str();
     render
         ->add_option("--clamp", a.clamp,
@@ -133,34 +119,28 @@ void add_render_options(CLI::App* render, RenderArgs& a) {
         ->add_option("--precision", a.precision,
                      "the kernels' arithmetic: float, or double (the reference to measure the "
                      "float build's error against; needs a device with cl_khr_fp64)")
-        ->check(CLI::IsMember({"float", "double"}))
+        ->check(CLI::IsMember(names_of(kPrecisionNames)))
         ->capture_default_str();
     render
         ->add_option("--sort", a.pipeline.sort,
                      "shade order: type or material (counting sort after extend, each shade "
                      "kernel over its range), none (each over the whole queue), auto (type when "
                      "the scene has 2 or more BRDF types, else none); never changes the image")
-        ->transform(CLI::CheckedTransformer(
-            std::map<std::string, SortMode>{{"auto", SortMode::Auto},
-                                            {"none", SortMode::None},
-                                            {"type", SortMode::Type},
-                                            {"material", SortMode::Material}}))
-        ->default_str("auto");
+        ->transform(CLI::CheckedTransformer(name_map(kSortModeNames)))
+        ->default_str(enum_name(a.pipeline.sort));
     render
         ->add_option("--kernels", a.pipeline.kernels,
                      "specialized: built for the scene's features; generic: every feature on "
                      "(for comparison); never changes the image")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, KernelMode>{
-            {"specialized", KernelMode::Specialized}, {"generic", KernelMode::Generic}}))
-        ->default_str("specialized");
+        ->transform(CLI::CheckedTransformer(name_map(kKernelModeNames)))
+        ->default_str(enum_name(a.pipeline.kernels));
     render
         ->add_option("--pipeline", a.pipeline.pipeline,
                      "wavefront: one kernel per stage with queues between them; megakernel: the "
                      "same code as one kernel per path, for comparison (no --sort); never "
                      "changes the image")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, Pipeline>{
-            {"wavefront", Pipeline::Wavefront}, {"megakernel", Pipeline::Megakernel}}))
-        ->default_str("wavefront");
+        ->transform(CLI::CheckedTransformer(name_map(kPipelineNames)))
+        ->default_str(enum_name(a.pipeline.pipeline));
     render->add_option("-D", a.defines, "name=value for a Mitsuba scene's $name (repeatable)");
 }
 
@@ -195,15 +175,15 @@ RenderOptions make_render_options(const RenderArgs& a, const Scene& scene) {
     o.pipeline = a.pipeline;
     o.integrator.estimator = a.estimator;
     o.integrator.light_pick = a.light_pick;
-    o.integrator.uniform_hemisphere = a.hemisphere == "uniform";
+    o.integrator.uniform_hemisphere = *value_of(kHemisphereNames, a.hemisphere);
     o.integrator.sampler = a.sampler;
-    o.integrator.spherical_triangles = a.triangle_sampling == "spherical";
+    o.integrator.spherical_triangles = *value_of(kTriangleSamplingNames, a.triangle_sampling);
     char* end = nullptr;
     float c = std::strtof(a.clamp.c_str(), &end);
     if (end == a.clamp.c_str() || *end || std::isnan(c) || !(c > 0.0f))
         throw Error("--clamp " + a.clamp + ": a positive number or inf expected");
     o.integrator.clamp = c;
-    o.integrator.precision = a.precision == "double" ? Precision::Double : Precision::Float;
+    o.integrator.precision = *value_of(kPrecisionNames, a.precision);  // IsMember checked it
     return o;
 }
 
@@ -216,13 +196,13 @@ Metadata render_identity(const RenderArgs& a, const RenderOptions& o, int width,
             {"tide:seed", std::to_string(s.seed)},
             {"tide:max_depth", s.max_depth == UINT32_MAX ? "-1" : std::to_string(s.max_depth)},
             {"tide:rr_depth", std::to_string(s.rr_depth)},
-            {"tide:estimator", estimator_name(s.estimator)},
-            {"tide:light_pick", light_pick_name(s.light_pick)},
-            {"tide:hemisphere", s.uniform_hemisphere ? "uniform" : "cosine"},
-            {"tide:sampler", s.sampler == Sampler::Sobol ? "sobol" : "independent"},
-            {"tide:triangle_sampling", s.spherical_triangles ? "spherical" : "area"},
+            {"tide:estimator", enum_name(s.estimator)},
+            {"tide:light_pick", enum_name(s.light_pick)},
+            {"tide:hemisphere", name_of(kHemisphereNames, s.uniform_hemisphere)},
+            {"tide:sampler", enum_name(s.sampler)},
+            {"tide:triangle_sampling", name_of(kTriangleSamplingNames, s.spherical_triangles)},
             {"tide:clamp", a.clamp},
-            {"tide:precision", precision_name(s.precision)},
+            {"tide:precision", enum_name(s.precision)},
             {"tide:defines", defines.empty() ? "none" : defines}};
 }
 }  // namespace tide::app

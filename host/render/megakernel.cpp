@@ -18,7 +18,7 @@ Megakernel::Megakernel(const DeviceInfo& device, const DeviceScene& scene, const
                        size_t paths, bool profile, uint64_t max_paths)
     : camera_(camera), profile_(profile) {
     if (pipeline.sort != SortMode::Auto)
-        throw Error(std::string("--sort ") + sort_mode_name(pipeline.sort) +
+        throw Error(std::string("--sort ") + enum_name(pipeline.sort) +
                     ": the megakernel shades every path where it is (give --sort with "
                     "--pipeline wavefront only)");
     const bool generic = pipeline.kernels == KernelMode::Generic;

@@ -6,24 +6,6 @@
 #include "scene/device_scene.h"
 
 namespace tide {
-const char* pipeline_name(Pipeline p) {
-    return p == Pipeline::Megakernel ? "megakernel" : "wavefront";
-}
-
-const char* sort_mode_name(SortMode m) {
-    switch (m) {
-        case SortMode::Auto:
-            return "auto";
-        case SortMode::None:
-            return "none";
-        case SortMode::Type:
-            return "type";
-        case SortMode::Material:
-            return "material";
-    }
-    return "?";
-}
-
 // Measured by tide_sort_bench on PoCL (2 CPU threads, 256x256, 4 spp; bench/README.md has the
 // table), with the shade kernels vectorized: a vectorized kernel computes every lane of the
 // queue it walks, so without a sort each of k shade kernels costs about a whole queue's shading.

@@ -8,6 +8,7 @@
 
 #include "kernels/shared/brdf_common.h"
 #include "kernels/shared/scene_types.h"
+#include "render/enum_names.h"
 
 namespace tide {
 struct DeviceScene;
@@ -16,23 +17,36 @@ struct DeviceScene;
 // types. type: the queue is sorted by BRDF type and each shade kernel runs over its type's
 // range. material: as type, and within a type by material. Auto: default_sort(scene).
 enum class SortMode { Auto, None, Type, Material };
+constexpr EnumName<SortMode> kSortModeNames[] = {{SortMode::Auto, "auto"},
+                                                 {SortMode::None, "none"},
+                                                 {SortMode::Type, "type"},
+                                                 {SortMode::Material, "material"}};
+constexpr const auto& enum_names(SortMode) {
+    return kSortModeNames;
+}
 // specialized: the kernels are built for the scene's features (DeviceScene::build_options);
 // generic: for every feature, one build for any scene (DeviceScene::generic_features).
 enum class KernelMode { Specialized, Generic };
+constexpr EnumName<KernelMode> kKernelModeNames[] = {{KernelMode::Specialized, "specialized"},
+                                                     {KernelMode::Generic, "generic"}};
+constexpr const auto& enum_names(KernelMode) {
+    return kKernelModeNames;
+}
 // wavefront: one kernel per stage, queues between them (host/render/wavefront.h). megakernel:
 // the same code as one kernel that traces a path from the camera to its end
 // (host/render/megakernel.h), for comparison.
 enum class Pipeline { Wavefront, Megakernel };
+constexpr EnumName<Pipeline> kPipelineNames[] = {{Pipeline::Wavefront, "wavefront"},
+                                                 {Pipeline::Megakernel, "megakernel"}};
+constexpr const auto& enum_names(Pipeline) {
+    return kPipelineNames;
+}
 
 struct PipelineSettings {
     SortMode sort = SortMode::Auto;  // wavefront only
     KernelMode kernels = KernelMode::Specialized;
     Pipeline pipeline = Pipeline::Wavefront;
 };
-
-const char* pipeline_name(Pipeline p);
-
-const char* sort_mode_name(SortMode m);
 
 // The default sort for a scene (--sort auto): by type when the scene has 2 or more BRDF
 // types, else none; the measurements behind the rule are in sort_keys.cpp and bench/README.md.

@@ -46,10 +46,6 @@ void require_fp64(const DeviceInfo& device) {
                     ") has no double precision (cl_khr_fp64)");
 }
 
-const char* precision_name(Precision p) {
-    return p == Precision::Double ? "double" : "float";
-}
-
 std::string IntegratorSettings::build_options(const DeviceScene& scene,
                                               bool fixed_light_count) const {
     const uint32_t light_count = scene.lights.count;

@@ -14,23 +14,43 @@
 #include "cl/program.h"
 #include "cl/stage.h"
 #include "kernels/shared/options.h"
+#include "render/enum_names.h"
 #include "render/film.h"
 #include "render/path_state.h"
 #include "render/sort_keys.h"
 #include "scene/device_scene.h"
 
 namespace tide {
+// The names of the options' values (--estimator and the others, the printed summary and the
+// EXR metadata): one table per enum, found by enum_name (render/enum_names.h).
 // The estimator goes to the kernels as a number (-DTIDE_ESTIMATOR), kernels/shared/options.h.
 enum class Estimator { Mis, Nee, Bsdf };
 static_assert(static_cast<int>(Estimator::Mis) == TIDE_ESTIMATOR_MIS &&
                   static_cast<int>(Estimator::Nee) == TIDE_ESTIMATOR_NEE &&
                   static_cast<int>(Estimator::Bsdf) == TIDE_ESTIMATOR_BSDF,
               "Estimator's values are the kernels' TIDE_ESTIMATOR_*");
+constexpr EnumName<Estimator> kEstimatorNames[] = {
+    {Estimator::Mis, "mis"}, {Estimator::Nee, "nee"}, {Estimator::Bsdf, "bsdf"}};
+constexpr const auto& enum_names(Estimator) {
+    return kEstimatorNames;
+}
+
 enum class LightPick { Contribution, Power, Uniform };
+constexpr EnumName<LightPick> kLightPickNames[] = {{LightPick::Contribution, "contribution"},
+                                                   {LightPick::Power, "power"},
+                                                   {LightPick::Uniform, "uniform"}};
+constexpr const auto& enum_names(LightPick) {
+    return kLightPickNames;
+}
+
 // The kernels' arithmetic (kernels/shared/compat.h, `real`): float, or double (-DTIDE_DOUBLE),
 // the reference the float build's error is measured against; needs cl_khr_fp64.
 enum class Precision { Float, Double };
-const char* precision_name(Precision p);
+constexpr EnumName<Precision> kPrecisionNames[] = {{Precision::Float, "float"},
+                                                   {Precision::Double, "double"}};
+constexpr const auto& enum_names(Precision) {
+    return kPrecisionNames;
+}
 // Bytes of a `real` path-state field.
 inline size_t real_bytes(Precision p) {
     return p == Precision::Double ? sizeof(double) : sizeof(float);
@@ -40,6 +60,15 @@ void require_fp64(const DeviceInfo& device);
 // Where the uniforms come from (kernels/shared/sampler.h): a hash per (sample, dimension), or
 // Owen-scrambled Sobol points (Burley 2020) per dimension group.
 enum class Sampler { Independent, Sobol };
+constexpr EnumName<Sampler> kSamplerNames[] = {{Sampler::Independent, "independent"},
+                                               {Sampler::Sobol, "sobol"}};
+constexpr const auto& enum_names(Sampler) {
+    return kSamplerNames;
+}
+// The names of IntegratorSettings' uniform_hemisphere (--hemisphere) and spherical_triangles
+// (--triangle-sampling), in the order --help lists them.
+constexpr EnumName<bool> kHemisphereNames[] = {{false, "cosine"}, {true, "uniform"}};
+constexpr EnumName<bool> kTriangleSamplingNames[] = {{true, "spherical"}, {false, "area"}};
 
 struct IntegratorSettings {
     uint32_t max_depth = 16;  // Mitsuba's max_depth: 1 = emitters only, 2 = direct light
