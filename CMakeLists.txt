@@ -70,14 +70,19 @@ target_link_libraries(tide_core PUBLIC OpenCL::OpenCL glm::glm PkgConfig::OIIO
                       assimp::assimp)
 target_compile_options(tide_core PRIVATE -Wall -Wextra)
 
-add_executable(tide host/app/main.cpp host/app/app_util.cpp host/app/render_args.cpp
-                    host/app/partial.cpp host/app/render_job.cpp host/app/cmd_render.cpp
+# The render options' table (host/app/render_args.h), for tide and for the tests of the table.
+add_library(tide_render_args STATIC host/app/render_args.cpp host/app/app_util.cpp
+                                    host/app/partial.cpp)
+target_link_libraries(tide_render_args PUBLIC tide_core CLI11::CLI11)
+target_compile_options(tide_render_args PRIVATE -Wall -Wextra)
+
+add_executable(tide host/app/main.cpp host/app/render_job.cpp host/app/cmd_render.cpp
                     host/app/cmd_info.cpp host/app/cmd_merge.cpp host/app/cmd_compare.cpp
                     host/app/cmd_batch.cpp host/app/cmd_bench.cpp)
 find_package(nlohmann_json REQUIRED)
 # tide_throughput: bench/throughput (bench/CMakeLists.txt), behind `tide bench throughput`.
 # tide_peers: bench/peers, behind `tide bench peers`.
-target_link_libraries(tide PRIVATE tide_core tide_throughput tide_peers tide_convergence CLI11::CLI11
+target_link_libraries(tide PRIVATE tide_core tide_render_args tide_throughput tide_peers tide_convergence CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 
 include(CTest)

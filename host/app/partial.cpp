@@ -54,7 +54,7 @@ Ranges merge_ranges(const Ranges& a, const std::string& file_a, const Ranges& b,
 
 void check_same_render(const Metadata& a, const std::string& file_a, const Metadata& b,
                        const std::string& file_b) {
-    for (const auto& [key, unused] : render_identity(RenderArgs{}, RenderOptions{}, 0, 0)) {
+    for (const std::string& key : render_identity_keys()) {
         auto has = [&](const Metadata& md) {
             return std::any_of(md.begin(), md.end(),
                                [&](const auto& kv) { return kv.first == key; });

@@ -1,5 +1,6 @@
 #include "app/render_args.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -40,108 +41,275 @@ void parse_samples(const std::string& s, uint32_t& first, uint32_t& count) {
     first = static_cast<uint32_t>(a);
     count = static_cast<uint32_t>(b - a);
 }
+
+// A positive number or inf.
+float parse_clamp(const std::string& s) {
+    char* end = nullptr;
+    float c = std::strtof(s.c_str(), &end);
+    if (end == s.c_str() || *end || std::isnan(c) || !(c > 0.0f))
+        throw Error("--clamp " + s + ": a positive number or inf expected");
+    return c;
+}
+
+// The kinds of option definition the table uses. plain: parsed by CLI11 into `v`.
+// enumerated: one of an enum's names (its table), parsed into the enum.
+// named: one of the names of a table, kept as given (make_render_options converts it).
+template <class T>
+CLI::Option* plain(CLI::App* c, const RenderOption& self, T& v) {
+    return c->add_option(self.flag, v, self.help);
+}
+template <class E, size_t N>
+CLI::Option* enumerated(CLI::App* c, const RenderOption& self, E& v,
+                        const EnumName<E> (&names)[N]) {
+    return c->add_option(self.flag, v, self.help)
+        ->transform(CLI::CheckedTransformer(name_map(names)))
+        ->default_str(name_of(names, v));
+}
+template <class T, size_t N>
+CLI::Option* named(CLI::App* c, const RenderOption& self, std::string& v,
+                   const EnumName<T> (&names)[N]) {
+    return c->add_option(self.flag, v, self.help)
+        ->check(CLI::IsMember(names_of(names)))
+        ->capture_default_str();
+}
+// The value of a name that IsMember has accepted.
+template <class T, size_t N>
+T named_value(const EnumName<T> (&names)[N], const std::string& name) {
+    std::optional<T> v = value_of(names, name);
+    if (!v) throw Error("unknown value " + name);  // not reached: IsMember checked it
+    return *v;
+}
+
+std::string image_size(const ResolvedRender& r) {
+    return std::to_string(r.width) + "x" + std::to_string(r.height);
+}
+
+using Args = RenderArgs;
+using Opts = RenderOptions;
+using Self = RenderOption;
+using R = ResolvedRender;
+constexpr auto kImage = Effect::Image, kSamples = Effect::Samples, kNever = Effect::Never;
+
+// Each entry: flag, help, effect, attribute, example; add, apply, value.
+const std::vector<RenderOption> kTable = {
+    {"scene", "scene file or built-in name (cornell, furnace)", kImage, "scene_hash", "furnace",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return plain(c, s, a.scene)->capture_default_str();
+     },
+     nullptr,  // loaded by the caller (load_scene)
+     [](const R& r) { return scene_hash(r.args.scene); }},
+    {"--spp", "samples per pixel", kSamples, nullptr, "4",
+     [](CLI::App* c, Args& a, const Self& s) { return plain(c, s, a.spp)->capture_default_str(); },
+     [](const Args& a, const Scene& scene, Opts& o) {
+         o.spp = !a.spp_given && scene.spp ? scene.spp : a.spp;
+     },
+     nullptr},
+    {"--samples",
+     "A:B renders exactly sample indices [A, B) of every pixel (for merging partial renders "
+     "with tide merge); instead of --spp",
+     kSamples, nullptr, "0:4",
+     [](CLI::App* c, Args& a, const Self& s) { return plain(c, s, a.samples); },
+     [](const Args& a, const Scene&, Opts& o) {  // after --spp
+         if (a.samples.empty()) return;
+         if (a.spp_given) throw Error("--samples and --spp: give one of them");
+         parse_samples(a.samples, o.first_sample, o.spp);
+     },
+     nullptr},
+    {"--width", "image width (default: the scene's)", kImage, "size", "64",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return plain(c, s, a.width)->check(CLI::PositiveNumber);
+     },
+     [](const Args& a, const Scene&, Opts& o) { o.width = a.width; }, image_size},
+    {"--height", "image height (default: the scene's)", kImage, "size", "48",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return plain(c, s, a.height)->check(CLI::PositiveNumber);
+     },
+     [](const Args& a, const Scene&, Opts& o) { o.height = a.height; }, image_size},
+    {"--max-depth",
+     "longest path in vertices after the camera, as Mitsuba's max_depth (1: emitters only, 2: "
+     "direct light, -1: unlimited)",
+     kImage, "max_depth", "4",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return plain(c, s, a.max_depth)->capture_default_str();
+     },
+     [](const Args& a, const Scene& scene, Opts& o) {
+         if (a.max_depth == 0 || a.max_depth < -1)
+             throw Error("--max-depth must be -1 (unlimited) or >= 1");
+         o.integrator.max_depth = a.max_depth < 0 ? UINT32_MAX : static_cast<uint32_t>(a.max_depth);
+         if (!a.depth_given && scene.max_depth) o.integrator.max_depth = scene.max_depth;
+     },
+     [](const R& r) {
+         uint32_t d = r.options.integrator.max_depth;
+         return d == UINT32_MAX ? std::string("-1") : std::to_string(d);
+     }},
+    {"--seed", "random seed", kImage, "seed", "7",
+     [](CLI::App* c, Args& a, const Self& s) { return plain(c, s, a.seed)->capture_default_str(); },
+     [](const Args& a, const Scene& scene, Opts& o) {
+         o.integrator.seed =
+             !a.seed_given && scene.seed >= 0 ? static_cast<uint32_t>(scene.seed) : a.seed;
+     },
+     [](const R& r) { return std::to_string(r.options.integrator.seed); }},
+    {"--rr-depth", "depth from which Russian roulette applies (default: the scene's, else 5)",
+     kImage, "rr_depth", "3",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return plain(c, s, a.rr_depth)->check(CLI::NonNegativeNumber);
+     },
+     [](const Args& a, const Scene& scene, Opts& o) {
+         if (scene.rr_depth) o.integrator.rr_depth = scene.rr_depth;
+         if (a.rr_depth >= 0) o.integrator.rr_depth = static_cast<uint32_t>(a.rr_depth);
+     },
+     [](const R& r) { return std::to_string(r.options.integrator.rr_depth); }},
+    {"--out",
+     "output image, format from the extension (.exr keeps float radiance, the exact film sums "
+     "and metadata); repeatable",
+     kNever, nullptr, "x.exr",
+     [](CLI::App* c, Args& a, const Self& s) { return plain(c, s, a.outputs); }, nullptr, nullptr},
+    {"--time-limit", "stop after this many seconds", kSamples, nullptr, "1",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return plain(c, s, a.time_limit)->check(CLI::NonNegativeNumber);
+     },
+     [](const Args& a, const Scene&, Opts& o) { o.time_limit = a.time_limit; }, nullptr},
+    {"--paths", "paths in flight (default: sized from device memory)", kNever, nullptr, "1000",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return plain(c, s, a.paths)->check(CLI::PositiveNumber);
+     },
+     [](const Args& a, const Scene&, Opts& o) { o.paths = a.paths; }, nullptr},
+    {"--memory",
+     "device memory budget in MiB for the scene, film, path pool and queues (default: from the "
+     "device)",
+     kNever, nullptr, "100",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return plain(c, s, a.memory_mb)->check(CLI::PositiveNumber);
+     },
+     [](const Args& a, const Scene&, Opts& o) {
+         o.memory_budget = static_cast<size_t>(a.memory_mb * 1048576.0);
+     },
+     nullptr},
+    {"--checkpoint",
+     "every this many seconds, write the outputs so far (marked partial; an .exr output can be "
+     "resumed)",
+     kNever, nullptr, "5",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return plain(c, s, a.checkpoint)->check(CLI::PositiveNumber);
+     },
+     [](const Args& a, const Scene&, Opts& o) { o.checkpoint_seconds = a.checkpoint; }, nullptr},
+    {"--resume",
+     "continue the render of this partial .exr (a checkpoint or an interrupted render) to the "
+     "requested samples",
+     kSamples, nullptr, "part.exr",
+     [](CLI::App* c, Args& a, const Self& s) { return plain(c, s, a.resume); },
+     nullptr,  // read by render_to_files, which checks the file's identity
+     nullptr},
+    {"--quiet,-q", "print nothing but errors", kNever, nullptr, "",
+     [](CLI::App* c, Args& a, const Self& s) { return c->add_flag(s.flag, a.quiet, s.help); },
+     nullptr, nullptr},
+    {"--estimator", "mis: next-event estimation and BRDF sampling by MIS; nee or bsdf alone",
+     kImage, "estimator", "nee",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return enumerated(c, s, a.estimator, kEstimatorNames);
+     },
+     [](const Args& a, const Scene&, Opts& o) { o.integrator.estimator = a.estimator; },
+     [](const R& r) -> std::string { return enum_name(r.options.integrator.estimator); }},
+    {"--light-pick",
+     "next-event light choice: by potential contribution at the shading point (every light up "
+     "to 64, else through a light BVH), by power, or uniform",
+     kImage, "light_pick", "uniform",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return enumerated(c, s, a.light_pick, kLightPickNames);
+     },
+     [](const Args& a, const Scene&, Opts& o) { o.integrator.light_pick = a.light_pick; },
+     [](const R& r) -> std::string { return enum_name(r.options.integrator.light_pick); }},
+    {"--triangle-sampling",
+     "triangle lights: area (uniform by area) or spherical (uniform in solid angle, Arvo 1995, "
+     "where it is between 3e-4 and 6.22 sr, else by area)",
+     kImage, "triangle_sampling", "spherical",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return named(c, s, a.triangle_sampling, kTriangleSamplingNames);
+     },
+     [](const Args& a, const Scene&, Opts& o) {
+         o.integrator.spherical_triangles =
+             named_value(kTriangleSamplingNames, a.triangle_sampling);
+     },
+     [](const R& r) -> std::string {
+         return name_of(kTriangleSamplingNames, r.options.integrator.spherical_triangles);
+     }},
+    {"--sampler",
+     "independent: a hash per sample and dimension; sobol: Owen-scrambled Sobol points per "
+     "dimension group (Burley 2020)",
+     kImage, "sampler", "sobol",
+     [](CLI::App* c, Args& a, const Self& s) { return enumerated(c, s, a.sampler, kSamplerNames); },
+     [](const Args& a, const Scene&, Opts& o) { o.integrator.sampler = a.sampler; },
+     [](const R& r) -> std::string { return enum_name(r.options.integrator.sampler); }},
+    {"--hemisphere", "Lambert sampling: cosine or uniform", kImage, "hemisphere", "uniform",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return named(c, s, a.hemisphere, kHemisphereNames);
+     },
+     [](const Args& a, const Scene&, Opts& o) {
+         o.integrator.uniform_hemisphere = named_value(kHemisphereNames, a.hemisphere);
+     },
+     [](const R& r) -> std::string {
+         return name_of(kHemisphereNames, r.options.integrator.uniform_hemisphere);
+     }},
+    {"--clamp", "firefly clamp: the longest contribution (RGB length) a light path adds; inf: none",
+     kImage, "clamp", "10",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return plain(c, s, a.clamp)->capture_default_str();
+     },
+     [](const Args& a, const Scene&, Opts& o) { o.integrator.clamp = parse_clamp(a.clamp); },
+     [](const R& r) { return r.args.clamp; }},  // as given: "10" and "1e1" do not merge
+    {"--precision",
+     "the kernels' arithmetic: float, or double (the reference to measure the float build's "
+     "error against; needs a device with cl_khr_fp64)",
+     kImage, "precision", "double",
+     [](CLI::App* c, Args& a, const Self& s) { return named(c, s, a.precision, kPrecisionNames); },
+     [](const Args& a, const Scene&, Opts& o) {
+         o.integrator.precision = named_value(kPrecisionNames, a.precision);
+     },
+     [](const R& r) -> std::string { return enum_name(r.options.integrator.precision); }},
+    {"--sort",
+     "shade order: type or material (counting sort after extend, each shade kernel over its "
+     "range), none (each over the whole queue), auto (type when the scene has 2 or more BRDF "
+     "types, else none); never changes the image",
+     kNever, nullptr, "type",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return enumerated(c, s, a.pipeline.sort, kSortModeNames);
+     },
+     [](const Args& a, const Scene&, Opts& o) { o.pipeline.sort = a.pipeline.sort; }, nullptr},
+    {"--kernels",
+     "specialized: built for the scene's features; generic: every feature on (for comparison); "
+     "never changes the image",
+     kNever, nullptr, "generic",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return enumerated(c, s, a.pipeline.kernels, kKernelModeNames);
+     },
+     [](const Args& a, const Scene&, Opts& o) { o.pipeline.kernels = a.pipeline.kernels; },
+     nullptr},
+    {"--pipeline",
+     "wavefront: one kernel per stage with queues between them; megakernel: the same code as "
+     "one kernel per path, for comparison (no --sort); never changes the image",
+     kNever, nullptr, "megakernel",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return enumerated(c, s, a.pipeline.pipeline, kPipelineNames);
+     },
+     [](const Args& a, const Scene&, Opts& o) { o.pipeline.pipeline = a.pipeline.pipeline; },
+     nullptr},
+    {"-D", "name=value for a Mitsuba scene's $name (repeatable)", kImage, "defines", "k=v",
+     [](CLI::App* c, Args& a, const Self& s) { return plain(c, s, a.defines); },
+     nullptr,  // given to load_scene by the caller
+     [](const R& r) {
+         std::string defines;
+         for (const auto& [k, v] : parse_defines(r.args.defines)) defines += k + "=" + v + ";";
+         return defines.empty() ? std::string("none") : defines;
+     }},
+};
 }  // namespace
 
-void add_render_options(CLI::App* render, RenderArgs& a) {
-    render->add_option("scene", a.scene, "scene file or built-in name (cornell, furnace)")
-        ->capture_default_str();
-    render->add_option("--spp", a.spp, "samples per pixel")->capture_default_str();
-    render->add_option("--samples", a.samples,
-                       "A:B renders exactly sample indices [A, B) of every pixel (for merging "
-                       "partial renders with tide merge); instead of --spp");
-    render->add_option("--width", a.width, "image width (default: the scene's)")
-        ->check(CLI::PositiveNumber);
-    render->add_option("--height", a.height, "image height (default: the scene's)")
-        ->check(CLI::PositiveNumber);
-    render
-        ->add_option("--max-depth", a.max_depth,
-                     "longest path in vertices after the camera, as Mitsuba's max_depth "
-                     "(1: emitters only, 2: direct light, -1: unlimited)")
-        ->capture_default_str();
-    render->add_option("--seed", a.seed, "random seed")->capture_default_str();
-    render
-        ->add_option("--rr-depth", a.rr_depth,
-                     "depth from which Russian roulette applies (default: the scene's, else 5)")
-        ->check(CLI::NonNegativeNumber);
-    render->add_option("--out", a.outputs,
-                       "output image, format from the extension "
-                       "(.exr keeps float radiance, the exact film sums and metadata); repeatable");
-    render->add_option("--time-limit", a.time_limit, "stop after this many seconds")
-        ->check(CLI::NonNegativeNumber);
-    render->add_option("--paths", a.paths, "paths in flight (default: sized from device memory)")
-        ->check(CLI::PositiveNumber);
-    render
-        ->add_option("--memory", a.memory_mb,
-                     "device memory budget in MiB for the scene, film, path pool and queues "
-                     "(default: from the device)")
-        ->check(CLI::PositiveNumber);
-    render
-        ->add_option("--checkpoint", a.checkpoint,
-                     "every this many seconds, write the outputs so far (marked partial; an "
-                     ".exr output can be resumed)")
-        ->check(CLI::PositiveNumber);
-    render->add_option("--resume", a.resume,
-                       "continue the render of this partial .exr (a checkpoint or an "
-                       "interrupted render) to the requested samples");
-    render->add_flag("--quiet,-q", a.quiet, "print nothing but errors");
-    render
-        ->add_option("--estimator", a.estimator,
-                     "mis: next-event estimation and BRDF sampling by MIS; nee or bsdf alone")
-        ->transform(CLI::CheckedTransformer(name_map(kEstimatorNames)))
-        ->default_str(enum_name(a.estimator));
-    render
-        ->add_option("--light-pick", a.light_pick,
-                     "next-event light choice: by potential contribution at the shading point "
-                     "(every light up to 64, else through a light BVH), by power, or uniform")
-        ->transform(CLI::CheckedTransformer(name_map(kLightPickNames)))
-        ->default_str(enum_name(a.light_pick));
-    render
-        ->add_option("--triangle-sampling", a.triangle_sampling,
-                     "triangle lights: area (uniform by area) or spherical (uniform in solid "
-                     "angle, Arvo 1995, where it is between 3e-4 and 6.22 sr, else by area)")
-        ->check(CLI::IsMember(names_of(kTriangleSamplingNames)))
-        ->capture_default_str();
-    render
-        ->add_option("--sampler", a.sampler,
-                     "independent: a hash per sample and dimension; sobol: Owen-scrambled "
-                     "Sobol points per dimension group (Burley 2020)")
-        ->transform(CLI::CheckedTransformer(name_map(kSamplerNames)))
-        ->default_str(enum_name(a.sampler));
-    render->add_option("--hemisphere", a.hemisphere, "Lambert sampling: cosine or uniform")
-        ->check(CLI::IsMember(names_of(kHemisphereNames)))
-        ->capture_default_str();
-    render
-        ->add_option("--clamp", a.clamp,
-                     "firefly clamp: the longest contribution (RGB length) a light path adds; "
-                     "inf: none")
-        ->capture_default_str();
-    render
-        ->add_option("--precision", a.precision,
-                     "the kernels' arithmetic: float, or double (the reference to measure the "
-                     "float build's error against; needs a device with cl_khr_fp64)")
-        ->check(CLI::IsMember(names_of(kPrecisionNames)))
-        ->capture_default_str();
-    render
-        ->add_option("--sort", a.pipeline.sort,
-                     "shade order: type or material (counting sort after extend, each shade "
-                     "kernel over its range), none (each over the whole queue), auto (type when "
-                     "the scene has 2 or more BRDF types, else none); never changes the image")
-        ->transform(CLI::CheckedTransformer(name_map(kSortModeNames)))
-        ->default_str(enum_name(a.pipeline.sort));
-    render
-        ->add_option("--kernels", a.pipeline.kernels,
-                     "specialized: built for the scene's features; generic: every feature on "
-                     "(for comparison); never changes the image")
-        ->transform(CLI::CheckedTransformer(name_map(kKernelModeNames)))
-        ->default_str(enum_name(a.pipeline.kernels));
-    render
-        ->add_option("--pipeline", a.pipeline.pipeline,
-                     "wavefront: one kernel per stage with queues between them; megakernel: the "
-                     "same code as one kernel per path, for comparison (no --sort); never "
-                     "changes the image")
-        ->transform(CLI::CheckedTransformer(name_map(kPipelineNames)))
-        ->default_str(enum_name(a.pipeline.pipeline));
-    render->add_option("-D", a.defines, "name=value for a Mitsuba scene's $name (repeatable)");
+const std::vector<RenderOption>& render_option_table() {
+    return kTable;
+}
+
+void add_render_options(CLI::App* cmd, RenderArgs& a) {
+    for (const RenderOption& o : kTable) o.add(cmd, a, o);
 }
 
 void note_given_options(const CLI::App* cmd, RenderArgs& a) {
@@ -151,58 +319,31 @@ void note_given_options(const CLI::App* cmd, RenderArgs& a) {
 }
 
 RenderOptions make_render_options(const RenderArgs& a, const Scene& scene) {
-    if (a.max_depth == 0 || a.max_depth < -1)
-        throw Error("--max-depth must be -1 (unlimited) or >= 1");
     RenderOptions o;
-    o.width = a.width;
-    o.height = a.height;
-    // The scene file's settings (Mitsuba's sampler and integrator) unless given here.
-    o.spp = !a.spp_given && scene.spp ? scene.spp : a.spp;
-    if (!a.samples.empty()) {
-        if (a.spp_given) throw Error("--samples and --spp: give one of them");
-        parse_samples(a.samples, o.first_sample, o.spp);
-    }
-    o.integrator.max_depth = a.max_depth < 0 ? UINT32_MAX : static_cast<uint32_t>(a.max_depth);
-    if (!a.depth_given && scene.max_depth) o.integrator.max_depth = scene.max_depth;
-    if (scene.rr_depth) o.integrator.rr_depth = scene.rr_depth;
-    if (a.rr_depth >= 0) o.integrator.rr_depth = static_cast<uint32_t>(a.rr_depth);
-    o.integrator.seed =
-        !a.seed_given && scene.seed >= 0 ? static_cast<uint32_t>(scene.seed) : a.seed;
-    o.paths = a.paths;
-    o.memory_budget = static_cast<size_t>(a.memory_mb * 1048576.0);
-    o.time_limit = a.time_limit;
-    o.checkpoint_seconds = a.checkpoint;
-    o.pipeline = a.pipeline;
-    o.integrator.estimator = a.estimator;
-    o.integrator.light_pick = a.light_pick;
-    o.integrator.uniform_hemisphere = *value_of(kHemisphereNames, a.hemisphere);
-    o.integrator.sampler = a.sampler;
-    o.integrator.spherical_triangles = *value_of(kTriangleSamplingNames, a.triangle_sampling);
-    char* end = nullptr;
-    float c = std::strtof(a.clamp.c_str(), &end);
-    if (end == a.clamp.c_str() || *end || std::isnan(c) || !(c > 0.0f))
-        throw Error("--clamp " + a.clamp + ": a positive number or inf expected");
-    o.integrator.clamp = c;
-    o.integrator.precision = *value_of(kPrecisionNames, a.precision);  // IsMember checked it
+    for (const RenderOption& opt : kTable)
+        if (opt.apply) opt.apply(a, scene, o);
     return o;
 }
 
 Metadata render_identity(const RenderArgs& a, const RenderOptions& o, int width, int height) {
-    std::string defines;
-    for (const auto& [k, v] : parse_defines(a.defines)) defines += k + "=" + v + ";";
-    const IntegratorSettings& s = o.integrator;
-    return {{"tide:scene_hash", scene_hash(a.scene)},
-            {"tide:size", std::to_string(width) + "x" + std::to_string(height)},
-            {"tide:seed", std::to_string(s.seed)},
-            {"tide:max_depth", s.max_depth == UINT32_MAX ? "-1" : std::to_string(s.max_depth)},
-            {"tide:rr_depth", std::to_string(s.rr_depth)},
-            {"tide:estimator", enum_name(s.estimator)},
-            {"tide:light_pick", enum_name(s.light_pick)},
-            {"tide:hemisphere", name_of(kHemisphereNames, s.uniform_hemisphere)},
-            {"tide:sampler", enum_name(s.sampler)},
-            {"tide:triangle_sampling", name_of(kTriangleSamplingNames, s.spherical_triangles)},
-            {"tide:clamp", a.clamp},
-            {"tide:precision", enum_name(s.precision)},
-            {"tide:defines", defines.empty() ? "none" : defines}};
+    const ResolvedRender r{a, o, width, height};
+    Metadata md;
+    for (const RenderOption& opt : kTable) {
+        if (!opt.attribute) continue;
+        const std::string key = std::string("tide:") + opt.attribute;
+        if (std::none_of(md.begin(), md.end(), [&](const auto& kv) { return kv.first == key; }))
+            md.emplace_back(key, opt.value(r));
+    }
+    return md;
+}
+
+std::vector<std::string> render_identity_keys() {
+    std::vector<std::string> keys;
+    for (const RenderOption& opt : kTable)
+        if (opt.attribute) {
+            const std::string key = std::string("tide:") + opt.attribute;
+            if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+        }
+    return keys;
 }
 }  // namespace tide::app
