@@ -6,11 +6,11 @@ add_executable(tide_tests test_util.cpp shared_test.cpp program_test.cpp bvh_tes
                           obj_test.cpp mitsuba_test.cpp ply_test.cpp scenes_test.cpp
                           reference_test.cpp image_io_test.cpp hard_test.cpp
                           megakernel_test.cpp
-                          sobol_test.cpp)
+                          sobol_test.cpp options_test.cpp)
 target_compile_definitions(tide_tests PRIVATE TIDE_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels"
                                              TIDE_SCENE_DIR="${CMAKE_SOURCE_DIR}/scenes"
                                              TIDE_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/references")
-target_link_libraries(tide_tests PRIVATE tide_core GTest::gtest_main)
+target_link_libraries(tide_tests PRIVATE tide_core tide_render_args GTest::gtest_main)
 
 # PoCL's and Tide's kernel caches inside the build tree, so test runs never share state with a
 # user's caches.
