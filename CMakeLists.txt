@@ -70,9 +70,10 @@ target_link_libraries(tide_core PUBLIC OpenCL::OpenCL glm::glm PkgConfig::OIIO
                       assimp::assimp)
 target_compile_options(tide_core PRIVATE -Wall -Wextra)
 
-# The render options' table (host/app/render_args.h), for tide and for the tests of the table.
-add_library(tide_render_args STATIC host/app/render_args.cpp host/app/app_util.cpp
-                                    host/app/partial.cpp)
+# The render options' table (host/app/render_args.h) and the checks of numeric options
+# (host/app/option_values.h), for tide and for the tests of the table.
+add_library(tide_render_args STATIC host/app/render_args.cpp host/app/option_values.cpp
+                                    host/app/app_util.cpp host/app/partial.cpp)
 target_link_libraries(tide_render_args PUBLIC tide_core CLI11::CLI11)
 target_compile_options(tide_render_args PRIVATE -Wall -Wextra)
 

@@ -1,7 +1,8 @@
 // The render options' table (app/render_args.h): every option declared as changing the image
 // is in the render identity, the identity changes (and tide merge's and --resume's check
 // refuses) when any of them changes, and the other options leave it as it is (the control).
-// Also the enums' name tables (render/enum_names.h).
+// Also the enums' name tables (render/enum_names.h) and what the numeric options accept
+// (app/option_values.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/option_values.h"
 #include "app/partial.h"
 #include "app/render_args.h"
 #include "error.h"
@@ -179,6 +181,65 @@ TEST(EnumNames, EveryTableNamesEachValueOnce) {
     EXPECT_STREQ(enum_name(SortMode::Material), "material");
     EXPECT_STREQ(enum_name(KernelMode::Generic), "generic");
     EXPECT_STREQ(enum_name(Pipeline::Megakernel), "megakernel");
+}
+
+// The message of the error that parsing `args` gives ("" when none).
+std::string parse_error(const Args& args) {
+    RenderArgs a;
+    CLI::App cli("render");
+    try {
+        parse(args, cli, a);
+    } catch (const OptionValueError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+Args with(const std::string& flag, const std::string& value) {
+    Args args = kBase;
+    args[flag] = value;
+    return args;
+}
+
+TEST(NumericOptions, SayWhatTheyAcceptAndWhatTheyGot) {
+    EXPECT_EQ(parse_error(with("--width", "0")),
+              "--width must be a whole number from 1 to 16384, got 0");
+    EXPECT_EQ(parse_error(with("--height", "99999")),
+              "--height must be a whole number from 1 to 16384, got 99999");
+    EXPECT_EQ(parse_error(with("--spp", "-3")),
+              "--spp must be a whole number from 1 to 4294967295, got -3");
+    EXPECT_EQ(parse_error(with("--spp", "4294967296")),
+              "--spp must be a whole number from 1 to 4294967295, got 4294967296");
+    EXPECT_EQ(parse_error(with("--time-limit", "abc")),
+              "--time-limit must be a number of seconds >= 0, got abc");
+    EXPECT_EQ(parse_error(with("--max-depth", "0")),
+              "--max-depth must be a whole number from 1 to 2147483647 or -1 (unlimited), got 0");
+    EXPECT_EQ(parse_error(with("--memory", "0")),
+              "--memory must be a number of MiB > 0 and <= 1073741824, got 0");
+    EXPECT_EQ(parse_error(with("--clamp", "-1")),
+              "--clamp must be a number > 0 or inf (no clamp), got -1");
+    EXPECT_EQ(parse_error(with("--max-depth", "-1")), "");
+    EXPECT_EQ(parse_error(with("--clamp", "inf")), "");
+    EXPECT_EQ(parse_error(with("--time-limit", "0")), "");
+}
+
+TEST(NumericOptions, WholeNumbersAreDecimalAndNumbersFinite) {
+    const Accepted whole = Accepted::whole(0, 100);
+    EXPECT_EQ(whole.read("010"), "10");  // CLI11 alone would read octal 8
+    EXPECT_EQ(whole.read("+7"), "7");
+    EXPECT_EQ(whole.read("-0"), "0");
+    for (const char* bad :
+         {"0x10", "1e1", "1.0", "", "-", " 5", "5 ", "101", "99999999999999999999"})
+        EXPECT_FALSE(whole.read(bad).has_value()) << bad;
+    const Accepted number = Accepted::number(0.0, 1.0, nullptr, true);
+    EXPECT_EQ(number.read("1e-1"), "1e-1");  // as given: --clamp's identity keeps its text
+    for (const char* bad : {"0", "1.5", "nan", "inf", "-inf", "", "0.5x"})
+        EXPECT_FALSE(number.read(bad).has_value()) << bad;
+    EXPECT_EQ(number.describe(), "a number > 0 and <= 1");
+    EXPECT_EQ(Accepted::number(0.0, 100.0).describe(), "a number from 0 to 100");
+    EXPECT_EQ(Accepted::at_least(0.5, "seconds").brief(), ">= 0.5");
+    EXPECT_EQ(Accepted::whole(1, 8).or_word("-1", "all").brief(), "1..8 or -1");
+    EXPECT_EQ(value_error("--samples", "A:B", ""), "--samples must be A:B, got \"\"");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "app/commands.h"
+#include "app/option_values.h"
 #include "error.h"
 #include "render/enum_names.h"
 
@@ -37,26 +38,45 @@ void parse_samples(const std::string& s, uint32_t& first, uint32_t& count) {
         b = std::strtoul(s.c_str() + colon + 1, &end, 10);
         ok = end != s.c_str() + colon + 1 && *end == '\0' && b > a && b <= UINT32_MAX;
     }
-    if (!ok) throw Error("--samples " + s + ": expected A:B with 0 <= A < B (sample indices)");
+    if (!ok)
+        throw Error(
+            value_error("--samples", "A:B, sample indices with 0 <= A < B <= 4294967295", s));
     first = static_cast<uint32_t>(a);
     count = static_cast<uint32_t>(b - a);
 }
 
-// A positive number or inf.
+// What the numeric options accept. Image sizes: render() takes up to 2^28 pixels, 16384^2.
+const Accepted kImageSize = Accepted::whole(1, 16384);
+const Accepted kSpp = Accepted::whole(1, UINT32_MAX);
+const Accepted kSeed = Accepted::whole(0, UINT32_MAX);
+const Accepted kDepth = Accepted::whole(1, INT32_MAX).or_word("-1", "unlimited");
+const Accepted kRrDepth = Accepted::whole(0, INT32_MAX);
+const Accepted kSeconds = Accepted::at_least(0.0, "seconds");
+const Accepted kPositiveSeconds = Accepted::above(0.0, "seconds");
+const Accepted kPaths = Accepted::whole(1, UINT32_MAX);  // pool_paths' limit
+const Accepted kMemory = Accepted::number(0.0, 1048576.0 * 1024.0, "MiB", true);  // to 1 PiB
+const Accepted kClamp = Accepted::above(0.0).or_word("inf", "no clamp");
+
+// A positive number or inf (checked while parsing: kClamp).
 float parse_clamp(const std::string& s) {
     char* end = nullptr;
     float c = std::strtof(s.c_str(), &end);
     if (end == s.c_str() || *end || std::isnan(c) || !(c > 0.0f))
-        throw Error("--clamp " + s + ": a positive number or inf expected");
+        throw Error(kClamp.error("--clamp", s));
     return c;
 }
 
 // The kinds of option definition the table uses. plain: parsed by CLI11 into `v`.
+// numeric: parsed into `v` when `accepted` takes it (option_values.h says how it refuses).
 // enumerated: one of an enum's names (its table), parsed into the enum.
 // named: one of the names of a table, kept as given (make_render_options converts it).
 template <class T>
 CLI::Option* plain(CLI::App* c, const RenderOption& self, T& v) {
     return c->add_option(self.flag, v, self.help);
+}
+template <class T>
+CLI::Option* numeric(CLI::App* c, const RenderOption& self, T& v, const Accepted& accepted) {
+    return accept(plain(c, self, v), accepted);
 }
 template <class E, size_t N>
 CLI::Option* enumerated(CLI::App* c, const RenderOption& self, E& v,
@@ -99,7 +119,9 @@ const std::vector<RenderOption> kTable = {
      nullptr,  // loaded by the caller (load_scene)
      [](const R& r) { return scene_hash(r.args.scene); }},
     {"--spp", "samples per pixel", kSamples, nullptr, "4",
-     [](CLI::App* c, Args& a, const Self& s) { return plain(c, s, a.spp)->capture_default_str(); },
+     [](CLI::App* c, Args& a, const Self& s) {
+         return numeric(c, s, a.spp, kSpp)->capture_default_str();
+     },
      [](const Args& a, const Scene& scene, Opts& o) {
          o.spp = !a.spp_given && scene.spp ? scene.spp : a.spp;
      },
@@ -116,25 +138,19 @@ const std::vector<RenderOption> kTable = {
      },
      nullptr},
     {"--width", "image width (default: the scene's)", kImage, "size", "64",
-     [](CLI::App* c, Args& a, const Self& s) {
-         return plain(c, s, a.width)->check(CLI::PositiveNumber);
-     },
+     [](CLI::App* c, Args& a, const Self& s) { return numeric(c, s, a.width, kImageSize); },
      [](const Args& a, const Scene&, Opts& o) { o.width = a.width; }, image_size},
     {"--height", "image height (default: the scene's)", kImage, "size", "48",
-     [](CLI::App* c, Args& a, const Self& s) {
-         return plain(c, s, a.height)->check(CLI::PositiveNumber);
-     },
+     [](CLI::App* c, Args& a, const Self& s) { return numeric(c, s, a.height, kImageSize); },
      [](const Args& a, const Scene&, Opts& o) { o.height = a.height; }, image_size},
     {"--max-depth",
      "longest path in vertices after the camera, as Mitsuba's max_depth (1: emitters only, 2: "
      "direct light, -1: unlimited)",
      kImage, "max_depth", "4",
      [](CLI::App* c, Args& a, const Self& s) {
-         return plain(c, s, a.max_depth)->capture_default_str();
+         return numeric(c, s, a.max_depth, kDepth)->capture_default_str();
      },
      [](const Args& a, const Scene& scene, Opts& o) {
-         if (a.max_depth == 0 || a.max_depth < -1)
-             throw Error("--max-depth must be -1 (unlimited) or >= 1");
          o.integrator.max_depth = a.max_depth < 0 ? UINT32_MAX : static_cast<uint32_t>(a.max_depth);
          if (!a.depth_given && scene.max_depth) o.integrator.max_depth = scene.max_depth;
      },
@@ -143,7 +159,9 @@ const std::vector<RenderOption> kTable = {
          return d == UINT32_MAX ? std::string("-1") : std::to_string(d);
      }},
     {"--seed", "random seed", kImage, "seed", "7",
-     [](CLI::App* c, Args& a, const Self& s) { return plain(c, s, a.seed)->capture_default_str(); },
+     [](CLI::App* c, Args& a, const Self& s) {
+         return numeric(c, s, a.seed, kSeed)->capture_default_str();
+     },
      [](const Args& a, const Scene& scene, Opts& o) {
          o.integrator.seed =
              !a.seed_given && scene.seed >= 0 ? static_cast<uint32_t>(scene.seed) : a.seed;
@@ -151,9 +169,7 @@ const std::vector<RenderOption> kTable = {
      [](const R& r) { return std::to_string(r.options.integrator.seed); }},
     {"--rr-depth", "depth from which Russian roulette applies (default: the scene's, else 5)",
      kImage, "rr_depth", "3",
-     [](CLI::App* c, Args& a, const Self& s) {
-         return plain(c, s, a.rr_depth)->check(CLI::NonNegativeNumber);
-     },
+     [](CLI::App* c, Args& a, const Self& s) { return numeric(c, s, a.rr_depth, kRrDepth); },
      [](const Args& a, const Scene& scene, Opts& o) {
          if (scene.rr_depth) o.integrator.rr_depth = scene.rr_depth;
          if (a.rr_depth >= 0) o.integrator.rr_depth = static_cast<uint32_t>(a.rr_depth);
@@ -164,23 +180,17 @@ const std::vector<RenderOption> kTable = {
      "and metadata); repeatable",
      kNever, nullptr, "x.exr",
      [](CLI::App* c, Args& a, const Self& s) { return plain(c, s, a.outputs); }, nullptr, nullptr},
-    {"--time-limit", "stop after this many seconds", kSamples, nullptr, "1",
-     [](CLI::App* c, Args& a, const Self& s) {
-         return plain(c, s, a.time_limit)->check(CLI::NonNegativeNumber);
-     },
+    {"--time-limit", "stop after this many seconds (0: no limit)", kSamples, nullptr, "1",
+     [](CLI::App* c, Args& a, const Self& s) { return numeric(c, s, a.time_limit, kSeconds); },
      [](const Args& a, const Scene&, Opts& o) { o.time_limit = a.time_limit; }, nullptr},
     {"--paths", "paths in flight (default: sized from device memory)", kNever, nullptr, "1000",
-     [](CLI::App* c, Args& a, const Self& s) {
-         return plain(c, s, a.paths)->check(CLI::PositiveNumber);
-     },
+     [](CLI::App* c, Args& a, const Self& s) { return numeric(c, s, a.paths, kPaths); },
      [](const Args& a, const Scene&, Opts& o) { o.paths = a.paths; }, nullptr},
     {"--memory",
      "device memory budget in MiB for the scene, film, path pool and queues (default: from the "
      "device)",
      kNever, nullptr, "100",
-     [](CLI::App* c, Args& a, const Self& s) {
-         return plain(c, s, a.memory_mb)->check(CLI::PositiveNumber);
-     },
+     [](CLI::App* c, Args& a, const Self& s) { return numeric(c, s, a.memory_mb, kMemory); },
      [](const Args& a, const Scene&, Opts& o) {
          o.memory_budget = static_cast<size_t>(a.memory_mb * 1048576.0);
      },
@@ -190,7 +200,7 @@ const std::vector<RenderOption> kTable = {
      "resumed)",
      kNever, nullptr, "5",
      [](CLI::App* c, Args& a, const Self& s) {
-         return plain(c, s, a.checkpoint)->check(CLI::PositiveNumber);
+         return numeric(c, s, a.checkpoint, kPositiveSeconds);
      },
      [](const Args& a, const Scene&, Opts& o) { o.checkpoint_seconds = a.checkpoint; }, nullptr},
     {"--resume",
@@ -253,7 +263,7 @@ const std::vector<RenderOption> kTable = {
     {"--clamp", "firefly clamp: the longest contribution (RGB length) a light path adds; inf: none",
      kImage, "clamp", "10",
      [](CLI::App* c, Args& a, const Self& s) {
-         return plain(c, s, a.clamp)->capture_default_str();
+         return numeric(c, s, a.clamp, kClamp)->capture_default_str();
      },
      [](const Args& a, const Scene&, Opts& o) { o.integrator.clamp = parse_clamp(a.clamp); },
      [](const R& r) { return r.args.clamp; }},  // as given: "10" and "1e1" do not merge

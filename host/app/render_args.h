@@ -71,7 +71,8 @@ struct RenderOption {
     const char* attribute;
     // A valid value other than the default ("": a flag without a value), for the tests.
     const char* example;
-    // Adds the option to `cmd`, parsed into `a`, with its check and the default --help shows.
+    // Adds the option to `cmd`, parsed into `a`, with its check (a number's range: an
+    // Accepted, app/option_values.h) and the default --help shows.
     CLI::Option* (*add)(CLI::App* cmd, RenderArgs& a, const RenderOption& self);
     // Sets what the option decides in `o` from `a` and the scene's own settings (Mitsuba's
     // sampler and integrator); throws tide::Error on a bad value. Null: nothing to set.
