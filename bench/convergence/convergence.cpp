@@ -186,11 +186,10 @@ void make_plots(const ConvergenceOptions& o) {
 }  // namespace
 
 int run_convergence(const ConvergenceOptions& o) {
-    if (o.min_spp == 0 || o.max_spp < o.min_spp)
-        throw Error("--min-spp and --max-spp: 1 <= min-spp <= max-spp expected");
-    if (o.reference_factor < 16) throw Error("--reference-factor: at least 16");
-    if (o.rounds < 1) throw Error("--rounds: at least 1");
-    if (o.width <= 0 || o.height < 0) throw Error("--width, --height: positive sizes expected");
+    // Each number's range is checked by the command line (host/app/cmd_bench.cpp).
+    if (o.max_spp < o.min_spp)
+        throw Error("--max-spp must be at least --min-spp (" + std::to_string(o.min_spp) +
+                    "), got " + std::to_string(o.max_spp));
     const std::vector<std::string> names =
         o.scenes.empty() ? std::vector<std::string>{"cornell", "veach-mis", "gallery", "env-lit"}
                          : o.scenes;

@@ -228,16 +228,8 @@ void timed_renders(SceneRun& sr, const Scene& scene, double load_seconds, double
     }
 }
 
+// The numbers' ranges are checked by the command line (host/app/cmd_bench.cpp).
 void check_options(const PeersOptions& o) {
-    if (o.width < 1 || o.width > 8192) throw Error("--width must be between 1 and 8192");
-    if (o.spp < 1 || o.spp > (1u << 20)) throw Error("--spp must be between 1 and 1048576");
-    if (o.max_depth < 1 || o.max_depth > 1024) throw Error("--max-depth must be 1 .. 1024");
-    if (o.repeats < 1 || o.repeats > 100) throw Error("--repeats must be between 1 and 100");
-    if (o.threads < 1 || o.threads > 1024) throw Error("--threads must be between 1 and 1024");
-    if (o.ref_spp < 2 || o.ref_spp > (1u << 20))
-        throw Error("--ref-spp must be between 2 and 1048576");
-    if (o.tide_ref_spp < 2 || o.tide_ref_spp > (1u << 20))
-        throw Error("--tide-ref-spp must be between 2 and 1048576");
     for (const std::string& v : o.variants)
         if (v != "llvm_ad_rgb" && v != "scalar_rgb")
             throw Error("unknown variant '" + v + "' (llvm_ad_rgb, scalar_rgb)");

@@ -27,6 +27,7 @@ struct PeersOptions {
 };
 
 // Prints the table (and writes the JSON); returns the exit status: 0 also when Mitsuba is
-// not importable (the bench is skipped with a message). Throws tide::Error on bad options.
+// not importable (the bench is skipped with a message). Throws tide::Error on bad options (a
+// variant, a scene file); the numbers' ranges are checked by the command line (cmd_bench.cpp).
 int run_peers(const PeersOptions& options);
 }  // namespace tide::bench

@@ -102,12 +102,7 @@ SceneResult run_scene(const std::string& name, const DeviceInfo& dev, const Thro
 }  // namespace
 
 int run_throughput(const ThroughputOptions& o) {
-    if (o.rays == 0 || o.rays > (1u << 26)) throw Error("--rays must be between 1 and 67108864");
-    if (o.repeats < 1) throw Error("--repeats must be at least 1");
-    if (o.render_size < 1 || o.render_size > 8192)
-        throw Error("--render-size must be between 1 and 8192");
-    if (o.threads < 1) throw Error("--threads must be at least 1");
-    if (!(o.min_seconds >= 0.0)) throw Error("--min-time must be >= 0");
+    // The numbers' ranges are checked by the command line (host/app/cmd_bench.cpp).
     std::vector<std::string> names = o.scenes.empty() ? throughput_scene_names() : o.scenes;
     const std::vector<std::string> known = throughput_scene_names();
     for (const std::string& n : names)

@@ -25,6 +25,7 @@ struct ThroughputOptions {
 };
 
 // Prints the tables (and writes the JSON); returns the exit status. Throws tide::Error on bad
-// options.
+// options (an unknown scene); the numbers' ranges are checked by the command line
+// (host/app/cmd_bench.cpp).
 int run_throughput(const ThroughputOptions& options);
 }  // namespace tide::bench

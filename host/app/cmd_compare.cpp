@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/option_values.h"
 #include "error.h"
 #include "render/image_io.h"
 
@@ -122,24 +123,34 @@ Command add_compare_command(CLI::App& app) {
         "compare", "compare two images with idiff's thresholds (exit 0 pass, 1 fail, 2 error)");
     c->add_option("a", a->a, "first image")->required();
     c->add_option("b", a->b, "second image")->required();
-    c->add_option("--fail", a->fail, "failure threshold of |A - B| per value")
+    const Accepted threshold = Accepted::at_least(0.0), percent = Accepted::number(0.0, 100.0),
+                   hard = Accepted::at_least(0.0).or_word("inf", "never");
+    accept(c->add_option("--fail", a->fail, "failure threshold of |A - B| per value"), threshold)
         ->capture_default_str();
-    c->add_option("--failrelative", a->fail_relative,
-                  "also required for failure: |A - B| / mean(|A|, |B|) above this (0: off)")
+    accept(c->add_option("--failrelative", a->fail_relative,
+                         "also required for failure: |A - B| / mean(|A|, |B|) above this (0: off)"),
+           threshold)
         ->capture_default_str();
-    c->add_option("--failpercent", a->fail_percent,
-                  "fail only when more than this percentage of pixels fail")
+    accept(c->add_option("--failpercent", a->fail_percent,
+                         "fail only when more than this percentage of pixels fail"),
+           percent)
         ->capture_default_str();
-    c->add_option("--hardfail", a->hard_fail, "fail when any difference exceeds this");
-    c->add_option("--warn", a->warn, "warning threshold of |A - B| per value")
+    accept(c->add_option("--hardfail", a->hard_fail, "fail when any difference exceeds this"),
+           hard);
+    accept(c->add_option("--warn", a->warn, "warning threshold of |A - B| per value"), threshold)
         ->capture_default_str();
-    c->add_option("--warnrelative", a->warn_relative, "relative warning threshold (0: off)")
+    accept(c->add_option("--warnrelative", a->warn_relative, "relative warning threshold (0: off)"),
+           threshold)
         ->capture_default_str();
-    c->add_option("--warnpercent", a->warn_percent, "warn above this percentage of pixels")
+    accept(c->add_option("--warnpercent", a->warn_percent, "warn above this percentage of pixels"),
+           percent)
         ->capture_default_str();
-    c->add_option("--hardwarn", a->hard_warn, "warn when any difference exceeds this");
+    accept(c->add_option("--hardwarn", a->hard_warn, "warn when any difference exceeds this"),
+           hard);
     c->add_option("--diff", a->diff, "write |A - B| (scaled by --scale) here when they differ");
-    c->add_option("--scale", a->scale, "scale of the difference image")->capture_default_str();
+    accept(c->add_option("--scale", a->scale, "scale of the difference image"),
+           Accepted::above(0.0))
+        ->capture_default_str();
     c->add_flag("--exact", a->exact, "also fail unless both carry identical exact film sums");
     c->add_flag("--quiet,-q", a->quiet, "print nothing but errors");
     // Errors exit 2, as idiff's do (not 1, which means the images differ).
