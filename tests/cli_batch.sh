@@ -31,7 +31,8 @@ assert r["failed"] == 2 and r["total"] == 4, r
 missing = next(j for j in r["jobs"] if j["name"] == "missing")
 assert "no-such-scene.xml" in missing["error"], missing["error"]
 depth0 = next(j for j in r["jobs"] if j["name"] == "depth0")
-assert "--max-depth" in depth0["error"], depth0["error"]
+assert depth0["error"] == ("--max-depth must be a whole number from 1 to 2147483647 or -1 "
+                           "(unlimited), got 0"), depth0["error"]
 box = next(j for j in r["jobs"] if j["name"] == "box")
 assert abs(box["spp"] - 8) < 1e-9 and box["mean"] > 0, box
 print("ok   report:", status)
