@@ -73,7 +73,7 @@ target_compile_options(tide_core PRIVATE -Wall -Wextra)
 add_executable(tide host/app/main.cpp host/app/app_util.cpp host/app/render_args.cpp
                     host/app/partial.cpp host/app/render_job.cpp host/app/cmd_render.cpp
                     host/app/cmd_info.cpp host/app/cmd_merge.cpp host/app/cmd_compare.cpp
-                    host/app/cmd_batch.cpp host/app/cmd_bench.cpp)
+                    host/app/cmd_batch.cpp host/app/cmd_bench.cpp host/app/output_check.cpp)
 find_package(nlohmann_json REQUIRED)
 # tide_throughput: bench/throughput (bench/CMakeLists.txt), behind `tide bench throughput`.
 # tide_peers: bench/peers, behind `tide bench peers`.

@@ -46,6 +46,11 @@ add_test(NAME cli_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:tide>)
 set_tests_properties(cli_bad_input PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
 
+# Outputs that cannot be written (missing or read-only directory, no OpenImageIO writer) fail
+# before any kernel build: tide render (--out, --checkpoint), merge -o, compare --diff and every
+# job of tide batch before the first starts. The script uses kernel caches of its own.
+add_test(NAME cli_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs.sh $<TARGET_FILE:tide>)
+
 # libFuzzer targets for the XML, OBJ and PLY readers (tests/fuzz, built with clang++ by run.sh),
 # 20 s each from a seed corpus of scenes/: any crash, sanitizer report, leak or hang fails.
 find_program(TIDE_FUZZ_CXX NAMES clang++-14 clang++)

@@ -6,6 +6,8 @@
 // the same code, so a bad option fails as it would on the command line); "spp", "samples",
 // "time-limit" and "out" may also stand beside them. The file is a list of jobs or
 // {"jobs": [...]}. Relative scene and output paths are taken from the jobs file's directory.
+// Every job's outputs are checked before the first job starts (app/output_check.h): a job with
+// an output that cannot be written fails at once, named on stderr, and is not run.
 // A failing job (bad scene, bad option, device error) does not stop the others; a summary table
 // follows, --report writes it as JSON, and the exit status is 1 when any job failed.
 #include <nlohmann/json.hpp>
@@ -21,6 +23,7 @@
 #include <unistd.h>
 
 #include "app/commands.h"
+#include "app/output_check.h"
 #include "app/render_args.h"
 #include "app/render_job.h"
 #include "error.h"
@@ -121,22 +124,46 @@ std::vector<Job> read_jobs(const std::string& path) {
     return jobs;
 }
 
-// One job on one device: its arguments through tide render's own option parser.
+// A job's arguments through tide render's own option parser. Throws tide::Error.
+RenderArgs job_args(const Job& job) {
+    if (!job.parse_error.empty()) throw Error(job.parse_error);
+    RenderArgs a;
+    CLI::App cli("job " + job.name);
+    add_render_options(&cli, a);
+    std::vector<const char*> argv = {"render"};
+    for (const std::string& s : job.argv) argv.push_back(s.c_str());
+    try {
+        cli.parse(static_cast<int>(argv.size()), argv.data());
+    } catch (const CLI::ParseError& e) {
+        throw Error(e.what());
+    }
+    note_given_options(&cli, a);
+    return a;
+}
+
+// Before the first job starts: every job's outputs (app/output_check.h). A job with a bad one
+// fails now, named on stderr, and is not run; the others run. Jobs whose options do not parse
+// are left to run_job, which fails them with the parser's message.
+void check_job_outputs(std::vector<Job>& jobs) {
+    for (Job& job : jobs) {
+        std::string problems;
+        try {
+            problems = output_problems(job_args(job).outputs, "--out");
+        } catch (const Error&) {
+            continue;
+        }
+        if (problems.empty()) continue;
+        job.status = "failed";
+        job.error = problems;
+        std::fprintf(stderr, "tide: error: job %s: %s\n", job.name.c_str(), problems.c_str());
+    }
+}
+
+// One job on one device.
 void run_job(Job& job, const DeviceInfo& device, const std::atomic<bool>* stop) {
     job.device = device.name;
     try {
-        if (!job.parse_error.empty()) throw Error(job.parse_error);
-        RenderArgs a;
-        CLI::App cli("job " + job.name);
-        add_render_options(&cli, a);
-        std::vector<const char*> argv = {"render"};
-        for (const std::string& s : job.argv) argv.push_back(s.c_str());
-        try {
-            cli.parse(static_cast<int>(argv.size()), argv.data());
-        } catch (const CLI::ParseError& e) {
-            throw Error(e.what());
-        }
-        note_given_options(&cli, a);
+        RenderArgs a = job_args(job);
         a.quiet = true;
         job.result = render_to_files(a, device, stop);
         job.status = job.result.complete ? "ok" : "partial";
@@ -198,6 +225,7 @@ void write_report(const std::string& path, const std::vector<Job>& jobs) {
 
 int run_batch(const BatchArgs& a) {
     std::vector<Job> jobs = read_jobs(a.jobs);
+    check_job_outputs(jobs);
     std::vector<DeviceInfo> devices;
     if (a.devices == "all") {
         devices = list_devices();
@@ -213,7 +241,7 @@ int run_batch(const BatchArgs& a) {
     std::mutex print;
     auto worker = [&](const DeviceInfo& device) {
         for (size_t i; (i = next++) < jobs.size() && !signals.stopped();) {
-            run_job(jobs[i], device, signals.flag());
+            if (jobs[i].status != "failed") run_job(jobs[i], device, signals.flag());
             if (a.quiet) continue;
             std::lock_guard<std::mutex> lock(print);
             std::printf("[%zu/%zu] %s: %s%s%s\n", i + 1, jobs.size(), jobs[i].name.c_str(),

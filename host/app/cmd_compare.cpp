@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/output_check.h"
 #include "error.h"
 #include "render/image_io.h"
 
@@ -70,6 +71,7 @@ int sums_identical(const std::string& a, const std::string& b) {
 }
 
 int run_compare(const CompareArgs& a) {
+    if (!a.diff.empty()) check_outputs({a.diff}, "--diff");
     OIIO::ImageBuf A = read(a.a), B = read(a.b);
     OIIO::ROI ra = colour_roi(A, a.a), rb = colour_roi(B, a.b);
     if (ra.width() != rb.width() || ra.height() != rb.height() || ra.nchannels() != rb.nchannels())

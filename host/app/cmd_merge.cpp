@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/output_check.h"
 #include "app/partial.h"
 #include "error.h"
 #include "render/image_io.h"
@@ -27,6 +28,7 @@ void set_value(Metadata& md, const std::string& key, const std::string& value) {
 }
 
 int run_merge(const MergeArgs& a) {
+    check_outputs(a.outputs, "-o");
     FilmFile first = read_film_file(a.parts[0]);
     Film film = first.film;
     Ranges ranges = parse_ranges(metadata_value(first.metadata, "tide:sample_ranges"), a.parts[0]);

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/output_check.h"
 #include "app/partial.h"
 #include "app/render_args.h"
 #include "app/render_job.h"
@@ -18,6 +19,7 @@
 namespace tide::app {
 namespace {
 int run_render(const RenderArgs& a) {
+    check_outputs(a.outputs, "--out");  // before the device, the scene and the kernels
     DeviceInfo device = select_device(a.device);
     StopOnSignals signals;
     JobResult r = render_to_files(a, device, signals.flag());

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <unistd.h>
 
@@ -69,12 +71,48 @@ std::string metadata_value(const Metadata& md, const std::string& key) {
     return "";
 }
 
+std::string temporary_image_path(const std::string& path) {
+    std::filesystem::path target(path);
+    // Same extension for the temporary file, so OpenImageIO picks the same format.
+    return (target.parent_path() / ("." + target.stem().string() + ".tmp" +
+                                    std::to_string(getpid()) + target.extension().string()))
+        .string();
+}
+
+std::string image_output_problem(const std::string& path) {
+    namespace fs = std::filesystem;
+    if (path.empty()) return "an empty file name";
+    const fs::path target(path);
+    const std::string tmp = temporary_image_path(path);
+    std::error_code ec;
+    if (fs::is_directory(target, ec)) return "it is a directory";
+    const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    if (!fs::exists(dir, ec)) return "no such directory " + dir.string();
+    if (!fs::is_directory(dir, ec)) return dir.string() + " is not a directory";
+    // The writer write_image would ask for; create() only looks it up (no file is opened).
+    if (!OIIO::ImageOutput::create(tmp)) {
+        OIIO::geterror();  // clear OpenImageIO's message: the one below says it plainly
+        std::string ext = target.extension().string();
+        return ext.empty() ? "no extension to choose an image format by"
+                           : "OpenImageIO has no writer for '" + ext + "' files";
+    }
+    // The temporary file of the atomic write, created and removed again.
+    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+    if (fd < 0) {
+        int err = errno;
+        // Left by an earlier process of the same id: write_image replaces it, if it may.
+        if (err == EEXIST && ::access(dir.c_str(), W_OK) == 0) return "";
+        return "cannot create a file in " + dir.string() + ": " + std::strerror(err);
+    }
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    return "";
+}
+
 void write_image(const std::string& path, const Film& film, const Metadata& metadata) {
     namespace fs = std::filesystem;
     fs::path target(path);
-    // Same extension for the temporary file, so OpenImageIO picks the same format.
-    fs::path tmp = target.parent_path() / ("." + target.stem().string() + ".tmp" +
-                                           std::to_string(getpid()) + target.extension().string());
+    fs::path tmp = temporary_image_path(path);
     auto out = OIIO::ImageOutput::create(tmp.string());
     if (!out) throw Error(path + ": no image format for this extension (" + OIIO::geterror() + ")");
     std::string ext = target.extension().string();

@@ -22,6 +22,15 @@ std::string metadata_value(const Metadata& md, const std::string& key);
 // Throws tide::Error on an unknown extension or a failed write.
 void write_image(const std::string& path, const Film& film, const Metadata& metadata);
 
+// The temporary file write_image writes first, beside `path` and with its extension, then
+// renames to `path`: .STEM.tmpPID.EXT.
+std::string temporary_image_path(const std::string& path);
+
+// Why write_image(path, ...) would fail for a reason known before any rendering, or "": an
+// extension OpenImageIO has no writer for, a path that is a directory, a directory that does
+// not exist, or one where the temporary file cannot be created (it is created and removed).
+std::string image_output_problem(const std::string& path);
+
 // An EXR written by Tide: its exact film and its string attributes (those named tide:*).
 struct FilmFile {
     Film film;
