@@ -37,6 +37,7 @@ add_library(tide_core STATIC
   host/cl/kernel_cache.cpp
   host/bvh/bvh.cpp
   host/scene/scene.cpp
+  host/scene/preview.cpp
   host/scene/builtin.cpp
   host/scene/materials.cpp
   host/scene/obj_loader.cpp

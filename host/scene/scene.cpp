@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <glm/gtc/type_ptr.hpp>
-#include <limits>
 
 #include "error.h"
 #include "scene/builtin.h"
@@ -35,16 +34,21 @@ void Scene::add_quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
     add_triangle(a, c, d, mat);
 }
 
-CameraDesc camera_for_mesh(const std::vector<Triangle>& triangles) {
-    glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-lo);
+Bounds mesh_bounds(const std::vector<Triangle>& triangles) {
+    Bounds b;
     for (const Triangle& t : triangles)
         for (int k = 0; k < 3; ++k) {
             glm::vec3 v = glm::make_vec3(&t.v0x + 3 * k);
-            lo = glm::min(lo, v);
-            hi = glm::max(hi, v);
+            b.lo = glm::min(b.lo, v);
+            b.hi = glm::max(b.hi, v);
         }
-    glm::vec3 c = 0.5f * (lo + hi);
-    float r = 0.5f * glm::length(hi - lo);
+    return b;
+}
+
+CameraDesc camera_for_mesh(const std::vector<Triangle>& triangles) {
+    const Bounds b = mesh_bounds(triangles);
+    glm::vec3 c = 0.5f * (b.lo + b.hi);
+    float r = 0.5f * glm::length(b.hi - b.lo);
     CameraDesc cam;
     cam.vfov_deg = 40.0f;
     cam.target = c;
@@ -131,8 +135,11 @@ Scene load_scene(const std::string& spec, const std::map<std::string, std::strin
                     (errno ? std::string(": ") + std::strerror(errno) : std::string(" (empty)")));
     std::string ext = std::filesystem::path(spec).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".obj") return load_obj(spec);
-    if (ext == ".ply") return mesh_scene(spec, load_ply(spec));
+    if (ext == ".obj" || ext == ".ply") {
+        s = ext == ".obj" ? load_obj(spec) : mesh_scene(spec, load_ply(spec));
+        s.bare_mesh = true;
+        return s;
+    }
     if (ext == ".xml") return load_mitsuba(spec, defines);
     throw Error(spec + ": unsupported scene file format '" + ext + "' (this build reads .obj, " +
                 ".ply and Mitsuba .xml files and the built-in scenes: " + names + ")");

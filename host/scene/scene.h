@@ -112,6 +112,9 @@ struct Scene {
     // Render settings a scene file may carry (0 or -1: not given); command-line options win.
     uint32_t spp = 0, max_depth = 0, rr_depth = 0;
     int64_t seed = -1;
+    // An OBJ or PLY file given as the whole scene: its camera is camera_for_mesh's, and with no
+    // emitter of its own it may get a preview light (scene/preview.h).
+    bool bare_mesh = false;
 
     uint32_t add_material(const SceneMaterial& m);
     void add_triangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, uint32_t mat,
@@ -121,8 +124,15 @@ struct Scene {
                   uint32_t mat);
 };
 
+// The axis-aligned bounding box of the triangles' vertices.
+struct Bounds {
+    glm::vec3 lo{INFINITY}, hi{-INFINITY};
+};
+Bounds mesh_bounds(const std::vector<Triangle>& triangles);
+
 // A camera for formats without one (OBJ, PLY): in front of the triangles' bounding box (+z
-// side, y up), looking at its centre.
+// side, y up), looking at its centre, from 3 times the box's half diagonal (the box's bounding
+// sphere fits the 40-degree vertical field of view).
 CameraDesc camera_for_mesh(const std::vector<Triangle>& triangles);
 
 // Pinhole camera for a width x height film, in the device layout; its image is desc's crop window.
