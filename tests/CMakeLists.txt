@@ -51,6 +51,13 @@ set_tests_properties(cli_bad_input PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
 # job of tide batch before the first starts. The script uses kernel caches of its own.
 add_test(NAME cli_outputs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs.sh $<TARGET_FILE:tide>)
 
+# A bare mesh (scenes/ply-demo.ply alone) in the preview light (in the EXR: lit parts merge,
+# lit and unlit ones do not), black with --no-preview-light and a warning; the warning for an
+# XML scene without an emitter; no light and no warning for obj-demo.obj (emissive MTL).
+add_test(NAME cli_preview
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_preview.sh $<TARGET_FILE:tide> ${CMAKE_SOURCE_DIR})
+set_tests_properties(cli_preview PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
+
 # libFuzzer targets for the XML, OBJ and PLY readers (tests/fuzz, built with clang++ by run.sh),
 # 20 s each from a seed corpus of scenes/: any crash, sanitizer report, leak or hang fails.
 find_program(TIDE_FUZZ_CXX NAMES clang++-14 clang++)

@@ -67,5 +67,14 @@ void check_same_render(const Metadata& a, const std::string& file_a, const Metad
             throw Error("incompatible renders: " + key + " is \"" + va + "\" in " + file_a +
                         " but \"" + vb + "\" in " + file_b);
     }
+    // Written only when the preview light was on; absent means none.
+    auto preview = [](const Metadata& md) {
+        std::string v = metadata_value(md, kPreviewLightKey);
+        return v.empty() ? std::string("none") : v;
+    };
+    if (preview(a) != preview(b))
+        throw Error(std::string("incompatible renders: ") + kPreviewLightKey + " is \"" +
+                    preview(a) + "\" in " + file_a + " but \"" + preview(b) + "\" in " + file_b +
+                    " (--no-preview-light)");
 }
 }  // namespace tide::app

@@ -20,7 +20,13 @@ Ranges parse_ranges(const std::string& s, const std::string& file);  // throws t
 Ranges merge_ranges(const Ranges& a, const std::string& file_a, const Ranges& b,
                     const std::string& file_b);
 
-// Throws tide::Error naming the first identity key (render_identity) whose values differ.
+// The preview light of a bare mesh (scene/preview.h) in a render's identity: this key with
+// this value when it lit the render, absent (as in files from before it) when it did not.
+inline constexpr const char* kPreviewLightKey = "tide:preview_light";
+inline constexpr const char* kPreviewLightValue = "constant 1";
+
+// Throws tide::Error naming the first identity key (render_identity, then kPreviewLightKey)
+// whose values differ.
 void check_same_render(const Metadata& a, const std::string& file_a, const Metadata& b,
                        const std::string& file_b);
 }  // namespace tide::app

@@ -162,6 +162,7 @@ void add_render_options(CLI::App* render, RenderArgs& a) {
             {"wavefront", Pipeline::Wavefront}, {"megakernel", Pipeline::Megakernel}}))
         ->default_str("wavefront");
     render->add_option("-D", a.defines, "name=value for a Mitsuba scene's $name (repeatable)");
+    render->add_flag("--no-preview-light", a.no_preview_light, "no preview light for bare meshes");
 }
 
 void note_given_options(const CLI::App* cmd, RenderArgs& a) {

@@ -37,6 +37,10 @@ struct RenderArgs {
     double checkpoint = 0.0;  // --checkpoint SECONDS
     std::string resume;       // --resume FILE
     bool spp_given = false, depth_given = false, seed_given = false;
+
+    // --no-preview-light: a bare OBJ/PLY mesh without an emitter renders black instead of in
+    // the preview light (scene/preview.h; issue 19).
+    bool no_preview_light = false;
 };
 
 // Adds the render options to `cmd` (the scene positional and everything but --device).

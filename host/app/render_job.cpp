@@ -11,6 +11,7 @@
 #include "render/image_io.h"
 #include "render/memory_budget.h"
 #include "render/render.h"
+#include "scene/preview.h"
 #include "scene/scene.h"
 
 namespace tide::app {
@@ -103,11 +104,14 @@ void print_summary(const RenderOptions& o, const RenderResult& r, const DeviceIn
 JobResult render_to_files(const RenderArgs& a, const DeviceInfo& device,
                           const std::atomic<bool>* stop) {
     Scene scene = load_scene(a.scene, parse_defines(a.defines));
+    const bool preview_light = !a.no_preview_light && add_preview_light(scene);
     RenderOptions o = make_render_options(a, scene);
     Camera cam = make_camera(scene.camera, o.width > 0 ? o.width : scene.width,
                              o.height > 0 ? o.height : scene.height);
     const uint64_t npix = static_cast<uint64_t>(cam.width) * cam.height;
-    const Metadata identity = render_identity(a, o, cam.width, cam.height);
+    Metadata identity = render_identity(a, o, cam.width, cam.height);
+    // The preview light changes the image: a part lit by it never merges with one that is not.
+    if (preview_light) identity.emplace_back(kPreviewLightKey, kPreviewLightValue);
     bool has_exr = false;
     for (const std::string& p : a.outputs)
         has_exr |= p.size() > 4 && p.substr(p.size() - 4) == ".exr";
@@ -158,6 +162,17 @@ JobResult render_to_files(const RenderArgs& a, const DeviceInfo& device,
     if (!a.quiet)
         std::printf("tide %s: %s on %s (%s)\n", TIDE_VERSION, a.scene.c_str(), device.name.c_str(),
                     device.platform_name.c_str());
+    if (!a.quiet && scene.bare_mesh)
+        std::printf("mesh %s: %s\n", scene.name.c_str(), describe_mesh_framing(scene).c_str());
+    if (!a.quiet && preview_light)
+        std::printf(
+            "preview light: a uniform white environment (constant, radiance %g), as the mesh "
+            "has no emitter; --no-preview-light turns it off\n",
+            kPreviewRadiance);
+    // On stderr even when quiet, as the loaders' warnings.
+    if (count_emitters(scene) == 0)
+        std::fprintf(stderr, "tide: warning: %s has no emitter%s: the image will be black\n",
+                     a.scene.c_str(), scene.bare_mesh ? " (--no-preview-light)" : "");
     if (!a.quiet && o.skip)
         std::printf("resuming %s: %llu of %llu samples done\n", a.resume.c_str(),
                     static_cast<unsigned long long>(o.skip),
