@@ -37,6 +37,7 @@ add_library(tide_core STATIC
   host/cl/kernel_cache.cpp
   host/bvh/bvh.cpp
   host/scene/scene.cpp
+  host/scene/preview.cpp
   host/scene/builtin.cpp
   host/scene/materials.cpp
   host/scene/obj_loader.cpp
@@ -79,7 +80,7 @@ target_compile_options(tide_render_args PRIVATE -Wall -Wextra)
 
 add_executable(tide host/app/main.cpp host/app/render_job.cpp host/app/cmd_render.cpp
                     host/app/cmd_info.cpp host/app/cmd_merge.cpp host/app/cmd_compare.cpp
-                    host/app/cmd_batch.cpp host/app/cmd_bench.cpp)
+                    host/app/cmd_batch.cpp host/app/cmd_bench.cpp host/app/output_check.cpp)
 find_package(nlohmann_json REQUIRED)
 # tide_throughput: bench/throughput (bench/CMakeLists.txt), behind `tide bench throughput`.
 # tide_peers: bench/peers, behind `tide bench peers`.

@@ -311,6 +311,15 @@ const std::vector<RenderOption> kTable = {
          for (const auto& [k, v] : parse_defines(r.args.defines)) defines += k + "=" + v + ";";
          return defines.empty() ? std::string("none") : defines;
      }},
+    {"--no-preview-light",
+     "a bare OBJ/PLY mesh without an emitter renders black instead of in the preview light (a "
+     "uniform white environment, scene/preview.h)",
+     kImage, "preview_light", "",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return c->add_flag(s.flag, a.no_preview_light, s.help);
+     },
+     nullptr,  // render_to_files adds the light to the scene (add_preview_light)
+     [](const R& r) { return std::string(r.args.no_preview_light ? "off" : "auto"); }},
 };
 }  // namespace
 
