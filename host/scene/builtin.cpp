@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <glm/gtc/constants.hpp>
 
 namespace tide {
 namespace {
@@ -74,7 +75,7 @@ Scene make_cornell_box() {
     s.camera.position = vec3(278, 273, -800);
     s.camera.target = vec3(278, 273, -799);
     s.camera.up = vec3(0, 1, 0);
-    s.camera.vfov_deg = 2.0f * std::atan(0.0125f / 0.035f) * 180.0f / 3.14159265f;
+    s.camera.vfov_deg = 2.0f * std::atan(0.0125f / 0.035f) * 180.0f / glm::pi<float>();
     // Mitsuba's default clip distances, which scenes/cornell-box.xml gets, so both render alike.
     s.camera.near_clip = 1e-2f;
     s.camera.far_clip = 1e4f;

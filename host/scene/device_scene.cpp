@@ -5,12 +5,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <glm/gtc/constants.hpp>
 
 #include "error.h"
 
 namespace tide {
 namespace {
 using Row = std::array<float, TIDE_LIGHT_FIELDS>;
+constexpr double kPi = glm::pi<double>();
 
 float mean(const glm::vec3& c) {
     return (c.r + c.g + c.b) / 3.0f;
@@ -143,7 +145,7 @@ std::vector<float> env_distribution(const SceneTexture& t) {
     std::vector<double> weight(size_t(w) * h);
     double total = 0.0;
     for (int y = 0; y < h; ++y) {
-        double st = std::sin(3.14159265358979 * (y + 0.5) / h);
+        double st = std::sin(kPi * (y + 0.5) / h);
         for (int x = 0; x < w; ++x) {
             float m = 0.0f;
             for (int dy = -1; dy <= 1; ++dy)
@@ -210,7 +212,7 @@ void add_environment(const Scene& scene, DeviceScene& d, LightRows& lights, floa
     }
     if (!positive(level) && env.texture < 0) return;  // a black environment is no light
     d.features.environment = true;
-    double p = 3.14159265358979 * 3.14159265358979 * radius * radius * mean(level);
+    double p = kPi * kPi * radius * radius * mean(level);
     d.lights.env_light = lights.add(TIDE_LIGHT_ENV, row, p);
 }
 }  // namespace
@@ -274,38 +276,36 @@ std::string DeviceScene::feature_list() const {
     return s.empty() ? "none beyond triangles" : s;
 }
 
-DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
+namespace {
+void check_scene(const Scene& scene) {
     if (scene.triangles.empty() && scene.spheres.empty())
         throw Error("scene '" + scene.name + "' has no shapes");
     if (scene.material_of.size() != scene.triangles.size() ||
         (!scene.shading.empty() && scene.shading.size() != scene.triangles.size()))
         throw Error("scene '" + scene.name + "': per-triangle lists do not match the triangles");
-    DeviceScene d;
-    d.features.gaussian_filter = scene.camera.filter_stddev > 0.0f;
-    d.features.spheres = !scene.spheres.empty();
-    pack_materials(scene, d);
-    if (scene.environment.present && scene.environment.texture >= 0) d.features.textures = true;
-
-    // Primitive records: the triangles, then the spheres with their boxes.
-    const size_t ntri = scene.triangles.size();
-    std::vector<Triangle> prims = scene.triangles;
-    std::vector<PrimBounds> bounds(ntri);
-    std::vector<uint32_t> material_of = scene.material_of;
-    for (const SceneSphere& s : scene.spheres) {
+    for (const SceneSphere& s : scene.spheres)
         if (!(s.radius > 0.0f) || !std::isfinite(s.radius))
             throw Error("scene '" + scene.name + "': sphere with radius " +
                         std::to_string(s.radius));
+}
+
+// The primitive records (the triangles, then the spheres) in leaf order of the BVH built over
+// them, with the build time.
+void build_primitives(const Scene& scene, DeviceScene& d) {
+    std::vector<Triangle> prims = scene.triangles;
+    std::vector<PrimBounds> bounds(scene.triangles.size());
+    for (const SceneSphere& s : scene.spheres) {
         prims.push_back(sphere_record(s));
         bounds.push_back({s.center - glm::vec3(s.radius), s.center + glm::vec3(s.radius)});
-        material_of.push_back(s.material);
     }
-    for (const TriangleShading& sh : scene.shading)
-        for (const glm::vec3& n : sh.n)
-            if (n != glm::vec3(0.0f)) d.features.shading_normals = true;
     auto t0 = std::chrono::steady_clock::now();
     d.bvh = build_bvh(prims, BvhOptions{}, d.features.spheres ? &bounds : nullptr);
     d.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
+// The scene's extent from the BVH root: the lights' scene diameter, and whether the camera's
+// far clip cuts the scene. Returns the diameter of the bounds.
+float scene_extent(const Scene& scene, DeviceScene& d) {
     glm::vec3 lo(INFINITY), hi(-INFINITY);  // the root's children (empty slots are inside out)
     for (int i = 0; i < TIDE_BVH_WIDTH; ++i)
         for (int a = 0; a < 3; ++a) {
@@ -322,16 +322,51 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     }
     d.features.far_clip = scene.camera.far_clip < 1.001f * farthest + 1e-6f;
     d.lights.scene_diameter = 2.0f * diameter;  // from any point inside, past the bounds
+    return diameter;
+}
 
-    LightRows lights;
+// The light row of an emitting sphere.
+uint32_t add_sphere_light(const SceneSphere& s, const glm::vec3& le, LightRows& lights) {
+    Row row{};
+    put(row, TIDE_LIGHT_EMIT, le);
+    double area = 4.0 * kPi * double(s.radius) * s.radius;
+    put(row, TIDE_LIGHT_P, s.center);
+    row[TIDE_LIGHT_E1] = s.radius;
+    row[TIDE_LIGHT_E1 + 1] = s.flip_normals ? -1.0f : 1.0f;
+    row[TIDE_LIGHT_INV_AREA] = static_cast<float>(1.0 / area);
+    return lights.add(TIDE_LIGHT_SPHERE, row, area * 3.14159265 * mean(le));
+}
+
+// The light row of an emitting triangle; TIDE_NO_LIGHT for a degenerate one, which is never
+// hit (sampling it would divide by zero).
+uint32_t add_triangle_light(const Triangle& t, const glm::vec3& le, LightRows& lights) {
+    glm::vec3 v0(t.v0x, t.v0y, t.v0z), e1 = glm::vec3(t.v1x, t.v1y, t.v1z) - v0,
+                                       e2 = glm::vec3(t.v2x, t.v2y, t.v2z) - v0,
+                                       n = glm::cross(e1, e2);
+    double area = 0.5 * glm::length(glm::dvec3(n));
+    if (!(area > 0.0 && std::isfinite(static_cast<float>(1.0 / area)))) return TIDE_NO_LIGHT;
+    Row row{};
+    put(row, TIDE_LIGHT_EMIT, le);
+    put(row, TIDE_LIGHT_P, v0);
+    put(row, TIDE_LIGHT_E1, e1);
+    put(row, TIDE_LIGHT_E2, e2);
+    put(row, TIDE_LIGHT_N, glm::normalize(n));
+    row[TIDE_LIGHT_INV_AREA] = static_cast<float>(1.0 / area);
+    return lights.add(TIDE_LIGHT_TRIANGLE, row, area * 3.14159265 * mean(le));
+}
+
+// Per primitive in leaf order: its material and kind, its shading attributes where the
+// kernels read them, and its light row where it emits.
+void primitive_attributes(const Scene& scene, DeviceScene& d, LightRows& lights) {
+    const size_t ntri = scene.triangles.size();
     size_t zero_area_emitters = 0;
     for (uint32_t i = 0; i < d.bvh.order.size(); ++i) {
         uint32_t src = d.bvh.order[i];
-        uint32_t mi = material_of[src];
+        bool sphere = src >= ntri;
+        uint32_t mi = sphere ? scene.spheres[src - ntri].material : scene.material_of[src];
         if (mi >= scene.materials.size())
             throw Error("scene '" + scene.name + "': primitive with material index " +
                         std::to_string(mi) + " of " + std::to_string(scene.materials.size()));
-        bool sphere = src >= ntri;
         d.prim_info.push_back(mi | (sphere ? TIDE_PRIM_SPHERE : 0u));
         d.brdf_types.push_back(scene.materials[mi].type);
         if (d.features.shading_normals) {
@@ -349,34 +384,10 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
         }
         uint32_t light = TIDE_NO_LIGHT;
         const glm::vec3& le = scene.materials[mi].emission;
-        if (positive(le)) {
-            Row row{};
-            put(row, TIDE_LIGHT_EMIT, le);
-            if (sphere) {
-                const SceneSphere& s = scene.spheres[src - ntri];
-                double area = 4.0 * 3.14159265358979 * double(s.radius) * s.radius;
-                put(row, TIDE_LIGHT_P, s.center);
-                row[TIDE_LIGHT_E1] = s.radius;
-                row[TIDE_LIGHT_E1 + 1] = s.flip_normals ? -1.0f : 1.0f;
-                row[TIDE_LIGHT_INV_AREA] = static_cast<float>(1.0 / area);
-                light = lights.add(TIDE_LIGHT_SPHERE, row, area * 3.14159265 * mean(le));
-            } else {
-                const Triangle& t = d.bvh.tris[i];
-                glm::vec3 v0(t.v0x, t.v0y, t.v0z), e1 = glm::vec3(t.v1x, t.v1y, t.v1z) - v0,
-                                                   e2 = glm::vec3(t.v2x, t.v2y, t.v2z) - v0,
-                                                   n = glm::cross(e1, e2);
-                double area = 0.5 * glm::length(glm::dvec3(n));
-                // Degenerate emitters are never hit; sampling them would divide by zero.
-                if (!(area > 0.0) || !std::isfinite(1.0 / area)) ++zero_area_emitters;
-                if (area > 0.0 && std::isfinite(static_cast<float>(1.0 / area))) {
-                    put(row, TIDE_LIGHT_P, v0);
-                    put(row, TIDE_LIGHT_E1, e1);
-                    put(row, TIDE_LIGHT_E2, e2);
-                    put(row, TIDE_LIGHT_N, glm::normalize(n));
-                    row[TIDE_LIGHT_INV_AREA] = static_cast<float>(1.0 / area);
-                    light = lights.add(TIDE_LIGHT_TRIANGLE, row, area * 3.14159265 * mean(le));
-                }
-            }
+        if (positive(le) && sphere) light = add_sphere_light(scene.spheres[src - ntri], le, lights);
+        if (positive(le) && !sphere) {
+            light = add_triangle_light(d.bvh.tris[i], le, lights);
+            zero_area_emitters += light == TIDE_NO_LIGHT;
         }
         d.prim_light.push_back(light);
     }
@@ -385,6 +396,9 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
                      "tide: warning: %s: %zu emitting triangle(s) of zero area ignored: they "
                      "cannot emit\n",
                      scene.name.c_str(), zero_area_emitters);
+}
+
+void add_point_lights(const Scene& scene, LightRows& lights) {
     for (const PointLight& pl : scene.point_lights) {
         if (!positive(pl.intensity)) continue;
         Row row{};
@@ -392,12 +406,11 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
         put(row, TIDE_LIGHT_EMIT, pl.intensity);
         lights.add(TIDE_LIGHT_POINT, row, 4.0 * 3.14159265 * mean(pl.intensity));
     }
-    add_environment(scene, d, lights, 0.5f * diameter);
-    pack_textures(scene, d);
-    std::sort(d.brdf_types.begin(), d.brdf_types.end());
-    d.brdf_types.erase(std::unique(d.brdf_types.begin(), d.brdf_types.end()), d.brdf_types.end());
+}
 
-    // Picking probabilities and their cumulative distribution.
+// The light table with each light's picking probability (by power, or uniform with
+// `uniform_pick`), their cumulative distribution and the light BVH.
+void light_tables(LightRows& lights, bool uniform_pick, DeviceScene& d) {
     uint32_t count = static_cast<uint32_t>(lights.rows.size());
     if (uniform_pick) lights.power.assign(count, 1.0);
     double total = 0.0;
@@ -419,6 +432,30 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
         d.lights_of_kind[k] = lights.of_kind[k];
         if (lights.of_kind[k]) d.features.light_kinds |= 1u << k;
     }
+}
+}  // namespace
+
+DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
+    check_scene(scene);
+    DeviceScene d;
+    d.features.gaussian_filter = scene.camera.filter_stddev > 0.0f;
+    d.features.spheres = !scene.spheres.empty();
+    pack_materials(scene, d);
+    if (scene.environment.present && scene.environment.texture >= 0) d.features.textures = true;
+    for (const TriangleShading& sh : scene.shading)
+        for (const glm::vec3& n : sh.n)
+            if (n != glm::vec3(0.0f)) d.features.shading_normals = true;
+    build_primitives(scene, d);
+    const float diameter = scene_extent(scene, d);
+
+    LightRows lights;
+    primitive_attributes(scene, d, lights);
+    add_point_lights(scene, lights);
+    add_environment(scene, d, lights, 0.5f * diameter);
+    pack_textures(scene, d);
+    std::sort(d.brdf_types.begin(), d.brdf_types.end());
+    d.brdf_types.erase(std::unique(d.brdf_types.begin(), d.brdf_types.end()), d.brdf_types.end());
+    light_tables(lights, uniform_pick, d);
     return d;
 }
 

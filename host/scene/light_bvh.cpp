@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <glm/gtc/constants.hpp>
 
 #include "kernels/shared/light_bvh.h"
 
@@ -22,7 +23,7 @@ float angle_between(glm::vec3 a, glm::vec3 b) {
 Cone cone_union(const Cone& a, const Cone& b) {
     if (a.empty) return b;
     if (b.empty) return a;
-    const float pi = 3.14159265358979f;
+    const float pi = glm::pi<float>();
     float ta = std::acos(std::clamp(a.cos_o, -1.0f, 1.0f));
     float tb = std::acos(std::clamp(b.cos_o, -1.0f, 1.0f));
     float td = angle_between(a.axis, b.axis);

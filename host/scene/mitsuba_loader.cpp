@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <set>
+#include <glm/gtc/constants.hpp>
 
 #include "error.h"
 #include "scene/materials.h"
@@ -325,7 +326,8 @@ class Parser : public XmlReader {
             // Mitsuba's uv = (r, phi / 2 pi); the centre takes the middle phi of its triangle.
             const int k = 64;
             for (int i = 0; i < k; ++i) {
-                float a0 = 2.0f * 3.14159265f * i / k, a1 = 2.0f * 3.14159265f * (i + 1) / k;
+                float a0 = 2.0f * glm::pi<float>() * i / k,
+                      a1 = 2.0f * glm::pi<float>() * (i + 1) / k;
                 tri({0, 0, 0}, {std::cos(a0), std::sin(a0), 0}, {std::cos(a1), std::sin(a1), 0},
                     {0, (i + 0.5f) / k}, {1, float(i) / k}, {1, float(i + 1) / k});
             }
