@@ -1,6 +1,7 @@
 // The BRDF models on the device (tests/kernels/brdf_test.cl calls the shade kernels' functions):
-// chi-square goodness of fit of sample() against pdf(), consistency of the sample record,
-// reciprocity, energy (directional albedo), stability on hard inputs, and a negative control.
+// chi-square goodness of fit of sample() against pdf(), the sample record against the test's
+// own formulas of f cos and pdf (ref::reference), reciprocity, energy (directional albedo),
+// stability on hard inputs, and negative controls.
 // To see why a chi-square case fails: TIDE_CHI2_DEBUG=1 prints expected and observed totals and
 // the pooled counts, TIDE_CHI2_BINS=1 (with it) the bins contributing more than 9, and
 // TIDE_CHI2_POOL=1 the pooled bins holding more samples than expected.
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -479,27 +481,256 @@ std::vector<Case> all_cases() {
     return c;
 }
 
-// The sample record agrees with eval and pdf: weight = eval / pdf and pdf = pdf(wo, wi), 1e-3
-// relative, over 1e5 samples per case (non-delta lobes).
-TEST(BrdfConsistency, SampleWeightIsEvalOverPdf) {
+// ---- Reference f cos and pdf, for the weight test below -----------------------------------
+// Each model's f cos(theta_i) and sampling density, written out here in double from the
+// formulas of the models' header comments (kernels/shared/brdf_*.h) and the papers they cite;
+// nothing of kernels/shared is called, so a slip in the device's arithmetic (of eval, of pdf,
+// or of the sample record built from them) shows as a difference.
+namespace ref {
+using glm::dvec3;
+constexpr double kPi = 3.14159265358979323846;
+
+dvec3 rgb(Vec3 v) {
+    return dvec3(v.x, v.y, v.z);
+}
+double lum(dvec3 c) {
+    return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z;
+}
+// Unpolarised Fresnel reflectance from outside (index 1) into a medium of complex index n at
+// cos_i > 0, from the amplitude coefficients: with n cos_t = sqrt(n^2 - sin_i^2),
+// r_s = (cos_i - n cos_t) / (cos_i + n cos_t), r_p = (n^2 cos_i - n cos_t) / (n^2 cos_i + n cos_t).
+double fresnel(double cos_i, std::complex<double> n) {
+    std::complex<double> nct = std::sqrt(n * n - (1.0 - cos_i * cos_i));
+    std::complex<double> rs = (cos_i - nct) / (cos_i + nct);
+    std::complex<double> rp = (n * n * cos_i - nct) / (n * n * cos_i + nct);
+    return 0.5 * (std::norm(rs) + std::norm(rp));
+}
+dvec3 fresnel_metal(const BrdfParams& m, double c) {
+    if (m.flags & TIDE_BRDF_F_CONDUCTOR)
+        return dvec3(fresnel(c, {m.eta.x, m.k.x}), fresnel(c, {m.eta.y, m.k.y}),
+                     fresnel(c, {m.eta.z, m.k.z}));
+    dvec3 f0 = rgb(m.ks);
+    return f0 + (1.0 - f0) * std::pow(1.0 - c, 5.0);  // Schlick
+}
+// Anisotropic GGX or Beckmann: D(h) and Smith's Lambda(w) (Heitz 2014, "Understanding the
+// masking-shadowing function"), alpha^2 tan^2 = (ax^2 x^2 + ay^2 y^2) / z^2 for w, and
+// (x^2 / ax^2 + y^2 / ay^2) / z^2 = tan^2 / alpha^2 for h.
+double mf_d(double ax, double ay, bool beckmann, dvec3 h) {
+    double e = (h.x * h.x / (ax * ax) + h.y * h.y / (ay * ay)) / (h.z * h.z);
+    double z4 = h.z * h.z * h.z * h.z;
+    return beckmann ? std::exp(-e) / (kPi * ax * ay * z4)
+                    : 1.0 / (kPi * ax * ay * z4 * (1.0 + e) * (1.0 + e));
+}
+double mf_lambda(double ax, double ay, bool beckmann, dvec3 w) {
+    double t2 = (ax * ax * w.x * w.x + ay * ay * w.y * w.y) / (w.z * w.z);
+    if (t2 == 0.0) return 0.0;
+    if (!beckmann) return 0.5 * t2 / (std::sqrt(1.0 + t2) + 1.0);  // (sqrt(1 + t2) - 1) / 2
+    double a = 1.0 / std::sqrt(t2);
+    return 0.5 * (std::erf(a) - 1.0) + std::exp(-a * a) / (2.0 * a * std::sqrt(kPi));
+}
+
+struct FcosPdf {
+    dvec3 f_cos{0.0};
+    double pdf = 0.0;
+    // What float rounding alone may change them by, where that exceeds the check's relative
+    // tolerance (the Phong lobe far from its axis, below).
+    dvec3 f_cos_err{0.0};
+    double pdf_err = 0.0;
+};
+
+// Microfacet reflection with visible-normal sampling: f cos = F D G2 / (4 cos_o), pdf =
+// G1(wo) D / (4 cos_o) (the half-vector density G1 (wo.h) D / cos_o over 4 wo.h).
+void add_visible_normal_lobe(FcosPdf& r, dvec3 fresnel, double ax, double ay, bool beckmann,
+                             dvec3 wo, dvec3 wi, double lobe_prob) {
+    dvec3 h = glm::normalize(wo + wi);
+    double d = mf_d(ax, ay, beckmann, h);
+    double lo = mf_lambda(ax, ay, beckmann, wo), li = mf_lambda(ax, ay, beckmann, wi);
+    r.f_cos += fresnel * d / (1.0 + lo + li) / (4.0 * wo.z);
+    r.pdf += lobe_prob * d / (1.0 + lo) / (4.0 * wo.z);
+}
+
+FcosPdf reference(const BrdfParams& m, Vec3 wo_f, Vec3 wi_f) {
+    // The directions as given (unit to float rounding): h = normalize(wo + wi) of them, as the
+    // device has it; near grazing, where wo + wi cancels, normalising wi first would move h by
+    // far more than the device's rounding does.
+    FcosPdf r;
+    dvec3 wo = rgb(wo_f), wi = rgb(wi_f);
+    if (wo.z <= 0.0 || wi.z <= 0.0) return r;
+    const dvec3 kd = rgb(m.kd), ks = rgb(m.ks);
+    const double a = m.exponent;
+    switch (m.type) {
+        case TIDE_BRDF_LAMBERT:  // f = kd / pi; cosine or uniform hemisphere
+            r.f_cos = kd / kPi * wi.z;
+            r.pdf = (m.flags & TIDE_BRDF_F_UNIFORM) ? 1.0 / (2.0 * kPi) : wi.z / kPi;
+            break;
+        case TIDE_BRDF_PHONG: {
+            // f = kd / pi + ks (a + 2) / (2 pi) cos^a(alpha); the lobe is sampled with density
+            // (a + 1) / (2 pi) cos^a(alpha) with probability lum(ks) / (lum(ks) + lum(kd)),
+            // else cosine-weighted.
+            // cos(alpha) of the normalised directions: cos^50000 would amplify their float
+            // lengths' rounding 50000-fold.
+            double c = glm::dot(glm::normalize(wi), glm::normalize(dvec3(-wo.x, -wo.y, wo.z)));
+            double lobe = c > 0.0 && a < 1e7 ? std::pow(c, a) : 0.0;  // 1e7: a delta lobe
+            double ps = lum(ks) / (lum(ks) + lum(kd));
+            r.f_cos = (kd / kPi + ks * (a + 2.0) / (2.0 * kPi) * lobe) * wi.z;
+            r.pdf = ps * (a + 1.0) / (2.0 * kPi) * lobe + (1.0 - ps) * wi.z / kPi;
+            // cos^2(alpha) in float is uncertain by some ulps of 1 (the device has it as
+            // 1 - sin^2): 2.4e-7 in cos^2 changes cos^a by (a / 2) 2.4e-7 / cos^2 relative,
+            // which near alpha = 90 degrees (a = 1, 10) is more than 1e-3.
+            double lobe_err = c > 0.0 ? lobe * 0.5 * a * 2.4e-7 / (c * c) : 0.0;
+            r.f_cos_err = ks * (a + 2.0) / (2.0 * kPi) * lobe_err * wi.z;
+            r.pdf_err = ps * (a + 1.0) / (2.0 * kPi) * lobe_err;
+            break;
+        }
+        case TIDE_BRDF_BLINN_PHONG: {
+            // f cos = F D G / (4 cos_o), D = (a + 2) / (2 pi) cos^a(theta_h), Cook-Torrance
+            // G = min(1, 2 nh nv / vh, 2 nh nl / vh); half vectors with density D cos(theta_h).
+            dvec3 h = glm::normalize(wo + wi);
+            double vh = glm::dot(wo, h);
+            double d = (a + 2.0) / (2.0 * kPi) * std::pow(h.z, a);
+            double g = std::min({1.0, 2.0 * h.z * wo.z / vh, 2.0 * h.z * wi.z / vh});
+            r.f_cos = fresnel_metal(m, vh) * d * g / (4.0 * wo.z);
+            r.pdf = d * h.z / (4.0 * vh);
+            break;
+        }
+        case TIDE_BRDF_ROUGH_CONDUCTOR: {
+            dvec3 h = glm::normalize(wo + wi);
+            add_visible_normal_lobe(r, fresnel_metal(m, glm::dot(wo, h)), m.ax, m.ay,
+                                    (m.flags & TIDE_BRDF_F_BECKMANN) != 0, wo, wi, 1.0);
+            break;
+        }
+        case TIDE_BRDF_PLASTIC:
+        case TIDE_BRDF_ROUGH_PLASTIC: {
+            // Base kd / pi (1 - F(cos_i)) (1 - F(cos_o)), cosine-weighted; the coat (GGX,
+            // dielectric F(wo.h)) picked with probability F(cos_o) / (F(cos_o) + (1 - F(cos_o))
+            // lum(kd)), a delta reflection for the smooth coat (not part of f).
+            double fo = fresnel(wo.z, m.ior), fi = fresnel(wi.z, m.ior);
+            double pc = fo / (fo + (1.0 - fo) * lum(kd));
+            r.f_cos = kd / kPi * (1.0 - fi) * (1.0 - fo) * wi.z;
+            r.pdf = (1.0 - pc) * wi.z / kPi;
+            if (m.type == TIDE_BRDF_ROUGH_PLASTIC) {
+                double fh = fresnel(glm::dot(wo, glm::normalize(wo + wi)), m.ior);
+                add_visible_normal_lobe(r, dvec3(fh), m.ax, m.ay, false, wo, wi, pc);
+            }
+            break;
+        }
+        default:
+            break;  // mirror, dielectric: delta lobes only
+    }
+    return r;
+}
+}  // namespace ref
+
+// The non-delta samples of `s` (drawn at wo) against the reference: the weight against its
+// f cos / pdf, the record's pdf and pdf(wo, wi) against its pdf, eval(wo, wi) against its
+// f cos, each within `tol` relative (per channel, plus 1e-6 of the largest channel, plus the
+// reference's float-rounding allowance where it has one). A sample the reference gives no
+// density fails.
+struct WeightCheck {
+    size_t checked = 0, bad = 0;
+    double worst_weight = 0.0, worst_pdf = 0.0, worst_eval = 0.0;  // relative errors
+    std::string first_bad;
+    bool passed() const { return checked > 0 && bad == 0; }
+};
+constexpr double kWeightTol = 1e-3;
+
+WeightCheck check_weights(const BrdfParams& m, Vec3 wo, const Samples& s, double tol = kWeightTol) {
+    WeightCheck c;
+    // Error relative to want (allowance `err` taken off first), per channel, largest.
+    auto rel3 = [](const float* got, glm::dvec3 want, glm::dvec3 err) {
+        double e = 0.0, big = std::max({std::fabs(want.x), std::fabs(want.y), std::fabs(want.z)});
+        for (int k = 0; k < 3; ++k)
+            e = std::max(e, std::max(0.0, std::fabs(got[k] - want[k]) - err[k]) /
+                                (std::fabs(want[k]) + 1e-6 * big));
+        return big > 0.0 ? e : (got[0] == 0.0f && got[1] == 0.0f && got[2] == 0.0f ? 0.0 : 1e30);
+    };
+    for (size_t i = 0; i < s.pdf.size(); ++i) {
+        if (s.lobe[i] == 0 || (s.lobe[i] & TIDE_LOBE_DELTA)) continue;
+        ++c.checked;
+        Vec3 wi = vec3(s.wi[3 * i], s.wi[3 * i + 1], s.wi[3 * i + 2]);
+        ref::FcosPdf r = ref::reference(m, wo, wi);
+        // weight = f cos / pdf: relative allowances add.
+        glm::dvec3 w = r.f_cos / r.pdf,
+                   w_err = w * (r.f_cos_err / glm::max(r.f_cos, 1e-300) + r.pdf_err / r.pdf);
+        double ew = r.pdf > 0.0 ? rel3(&s.weight[3 * i], w, w_err) : 1e30;
+        auto relp = [&](float got) {
+            return r.pdf > 0.0 ? std::max(0.0, std::fabs(got - r.pdf) - r.pdf_err) / r.pdf : 1e30;
+        };
+        double ep = std::max(relp(s.pdf[i]), relp(s.pdf_again[i]));  // the record's, brdf_pdf's
+        double ee = rel3(&s.eval[3 * i], r.f_cos, r.f_cos_err);
+        c.worst_weight = std::max(c.worst_weight, ew);
+        c.worst_pdf = std::max(c.worst_pdf, ep);
+        c.worst_eval = std::max(c.worst_eval, ee);
+        if (ew > tol || ep > tol || ee > tol) {
+            if (c.bad++ == 0) {
+                std::ostringstream o;
+                o << "sample " << i << " wi (" << wi.x << ", " << wi.y << ", " << wi.z
+                  << "): weight " << s.weight[3 * i] << " reference "
+                  << (r.pdf > 0.0 ? r.f_cos.x / r.pdf : 0.0) << ", pdf " << s.pdf[i]
+                  << " reference " << r.pdf << ", eval " << s.eval[3 * i] << " reference "
+                  << r.f_cos.x;
+                c.first_bad = o.str();
+            }
+        }
+    }
+    return c;
+}
+
+// The sample record against the reference: weight = f cos / pdf, the record's pdf, and
+// pdf(wo, wi) and eval(wo, wi) at the sampled direction within 1e-3 relative, over 1e5
+// samples per case (non-delta lobes), f and pdf from the test's own formulas
+// (ref::reference above), not from brdf_eval and brdf_pdf. Measured here: at most 3e-5.
+TEST(BrdfConsistency, SampleWeightIsReferenceFCosOverPdf) {
+    std::map<std::string, std::pair<double, double>> worst;  // per model: weight, pdf+eval
     for (const Case& c : smooth_cases()) {
         BrdfParams m = params_of(c.material);
-        Samples s = draw(Device::get().program, m, incidence(c.degrees), 100000, 77);
-        int bad = 0;
+        Vec3 wo = incidence(c.degrees);
+        Samples s = draw(Device::get().program, m, wo, 100000, 77);
+        WeightCheck w = check_weights(m, wo, s);
+        EXPECT_TRUE(w.passed()) << c.label << ": " << w.bad << " of " << w.checked
+                                << " samples differ from the reference; first: " << w.first_bad;
+        EXPECT_GT(w.checked, 100u) << c.label;
+        auto it = worst.emplace(c.model(), std::make_pair(0.0, 0.0)).first;
+        it->second.first = std::max(it->second.first, w.worst_weight);
+        it->second.second = std::max({it->second.second, w.worst_pdf, w.worst_eval});
+    }
+    print_table("largest relative error against the reference, per model (weight, pdf/eval):",
+                worst);
+}
+
+// Controls: the same check rejects a weight 2% off (every case at 45 degrees, nearly every
+// sample), and the lecture's Phong density (a + 2) / (2 pi) (built with
+// -DTIDE_TEST_WRONG_PHONG_PDF), whose records are self-consistent: weight = eval / pdf, all
+// that the test this one replaced compared, so that test could not fail on them.
+TEST(BrdfConsistency, ReferenceCheckRejectsWrongWeights) {
+    for (const Case& c : smooth_cases()) {
+        if (c.degrees != 45.0f) continue;
+        BrdfParams m = params_of(c.material);
+        Vec3 wo = incidence(c.degrees);
+        Samples s = draw(Device::get().program, m, wo, 20000, 78);
+        ASSERT_TRUE(check_weights(m, wo, s).passed()) << c.label;
+        for (float& w : s.weight) w *= 1.02f;
+        WeightCheck w = check_weights(m, wo, s);
+        EXPECT_FALSE(w.passed()) << c.label << ": weight x 1.02 not rejected";
+        EXPECT_GE(w.bad, w.checked * 99 / 100) << c.label;  // nearly all of its samples
+    }
+    for (float a : {1.0f, 10.0f}) {
+        BrdfParams m = params_of(phong("p", glm::vec3(0.3f), glm::vec3(0.7f), a));
+        Vec3 wo = incidence(30.0f);
+        Samples s = draw(Device::get().wrong_phong, m, wo, 20000, 79);
+        int inconsistent = 0;
         for (size_t i = 0; i < s.pdf.size(); ++i) {
-            if (s.lobe[i] == 0 || (s.lobe[i] & TIDE_LOBE_DELTA)) continue;
-            bool ok = std::fabs(s.pdf[i] - s.pdf_again[i]) <= 1e-3f * s.pdf_again[i];
-            for (int k = 0; k < 3; ++k) {
-                float expect = s.eval[3 * i + k] / s.pdf[i];
-                ok = ok &&
-                     std::fabs(s.weight[3 * i + k] - expect) <= 1e-3f * std::fabs(expect) + 1e-30f;
-            }
-            if (!ok && ++bad <= 3)
-                ADD_FAILURE() << c.label << " sample " << i << ": pdf " << s.pdf[i] << " vs "
-                              << s.pdf_again[i] << ", weight " << s.weight[3 * i] << " vs "
-                              << s.eval[3 * i] / s.pdf[i];
+            if (s.lobe[i] == 0) continue;
+            float expect = s.eval[3 * i] / s.pdf[i];
+            inconsistent += std::fabs(s.weight[3 * i] - expect) > 1e-3f * expect;
         }
-        EXPECT_EQ(bad, 0) << c.label;
+        EXPECT_EQ(inconsistent, 0) << "exponent " << a << ": the wrong records are consistent";
+        WeightCheck w = check_weights(m, wo, s);
+        EXPECT_FALSE(w.passed()) << "exponent " << a << ": the lecture's density not rejected";
+        std::printf(
+            "lecture's Phong density, a = %g: %zu of %zu samples rejected, largest "
+            "weight error %.3g\n",
+            a, w.bad, w.checked, w.worst_weight);
     }
 }
 
