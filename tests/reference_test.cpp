@@ -11,13 +11,21 @@
 // are not independent of the pixel tests). A negative control scales the Cornell box's albedos
 // by 1.05 and must fail.
 //
+// The cases are listed from scenes/ and tests/references/ (a scene without a reference, or a
+// reference without a scene, fails), and ReferencesList checks the two directories against
+// each other at run time.
+//
 // TIDE_UPDATE_REFERENCES=1 re-renders the references into tests/references/ (commit them).
 #include <gtest/gtest.h>
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -144,11 +152,55 @@ ZTest z_test(const Estimate& t, const Estimate& r) {
     return z;
 }
 
-std::vector<fs::path> scene_files() {
-    std::vector<fs::path> out;
-    for (const auto& e : fs::directory_iterator(TIDE_SCENE_DIR))
-        if (e.path().extension() == ".xml") out.push_back(e.path());
-    std::sort(out.begin(), out.end());
+// The library's scenes (scenes/*.xml; scenes/hard/ has its own expected answers in
+// tests/hard_test.cpp) and the references (tests/references/*.exr), by stem.
+std::set<std::string> stems(const fs::path& dir, const std::string& extension) {
+    std::set<std::string> out;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.is_regular_file() && e.path().extension() == extension)
+            out.insert(e.path().stem().string());
+    return out;
+}
+
+// scenes/*.xml that have no reference, each with the reason (none at present). A scene listed
+// here must exist and have no reference (ReferencesList checks both).
+using Exclusions = std::map<std::string, std::string>;
+const Exclusions kNoReference = {};
+
+// The cases: every scene and every reference, listed at run time (a scene without a reference
+// and a reference without a scene each get a case, which fails), less kNoReference.
+std::vector<std::string> reference_cases() {
+    std::set<std::string> all = stems(TIDE_SCENE_DIR, ".xml");
+    for (const std::string& r : stems(TIDE_REFERENCE_DIR, ".exr")) all.insert(r);
+    for (const auto& [stem, why] : kNoReference) all.erase(stem);
+    return {all.begin(), all.end()};
+}
+
+// What does not match between a scene and a reference directory, one line each: a scene with
+// neither a reference nor an exclusion, a reference without its scene or naming another
+// (tide:scene), an exclusion without a reason, of no scene, or of a scene that has a reference.
+std::vector<std::string> list_problems(const fs::path& scene_dir, const fs::path& ref_dir,
+                                       const Exclusions& no_reference) {
+    std::vector<std::string> out;
+    std::set<std::string> scenes = stems(scene_dir, ".xml"), refs = stems(ref_dir, ".exr");
+    for (const std::string& s : scenes)
+        if (!refs.count(s) && !no_reference.count(s))
+            out.push_back(s +
+                          ".xml has no reference: run TIDE_UPDATE_REFERENCES=1 "
+                          "build/tests/tide_tests --gtest_filter='*References*' (or list "
+                          "it in kNoReference with the reason)");
+    for (const std::string& r : refs) {
+        if (!scenes.count(r)) out.push_back(r + ".exr has no scene " + r + ".xml");
+        auto in = OIIO::ImageInput::open((ref_dir / (r + ".exr")).string());
+        std::string named = in ? in->spec().get_string_attribute("tide:scene") : "";
+        if (named != r + ".xml")
+            out.push_back(r + ".exr was rendered from \"" + named + "\", not " + r + ".xml");
+    }
+    for (const auto& [s, why] : no_reference) {
+        if (why.empty()) out.push_back(s + ": its exclusion gives no reason");
+        if (!scenes.count(s)) out.push_back(s + " is excluded but is not a scene");
+        if (refs.count(s)) out.push_back(s + " is excluded but has a reference");
+    }
     return out;
 }
 
@@ -160,17 +212,21 @@ bool updating() {
 class References : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(References, RenderMatchesTheReference) {
-    fs::path file = fs::path(TIDE_SCENE_DIR) / GetParam();
+    fs::path file = fs::path(TIDE_SCENE_DIR) / (GetParam() + ".xml");
+    fs::path ref_path = reference_path(file);
+    ASSERT_TRUE(fs::is_regular_file(file))
+        << ref_path << " is a reference without a scene: " << file
+        << " does not exist (delete the reference, or restore the scene)";
     Scene s = load_scene(file.string());
     DeviceInfo dev = test::device();
-    fs::path ref_path = reference_path(file);
     if (updating()) {
         RenderResult ref = render(s, dev, options(s, 0, kReferenceSpp));
         write_reference(ref_path, estimate(ref.film, kReferenceSpp), file.filename().string());
     }
     Estimate ref;
     ASSERT_TRUE(read_reference(ref_path, ref))
-        << ref_path << " is missing or unreadable: run the test with TIDE_UPDATE_REFERENCES=1";
+        << ref_path << " is missing or unreadable: run the test with TIDE_UPDATE_REFERENCES=1, "
+        << "or list the scene in kNoReference with the reason";
     RenderResult r = render(s, dev, options(s, static_cast<uint32_t>(ref.n), kTestSpp));
     ZTest z = z_test(estimate(r.film, kTestSpp), ref);
     EXPECT_FALSE(z.failed()) << "largest |z| " << z.worst_z << " at " << z.worst << " exceeds "
@@ -179,20 +235,53 @@ TEST_P(References, RenderMatchesTheReference) {
                 z.threshold);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, References,
-                         ::testing::Values("cornell-box.xml", "env-lit.xml", "furnace.xml",
-                                           "gallery.xml", "many-lights.xml", "ply-demo.xml",
-                                           "textured.xml", "veach-mis.xml"),
+INSTANTIATE_TEST_SUITE_P(Scenes, References, ::testing::ValuesIn(reference_cases()),
                          [](const auto& info) {
-                             std::string n = fs::path(info.param).stem().string();
+                             std::string n = info.param;
                              for (char& c : n)
                                  if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              return n;
                          });
 
-// Every scene of the library has its reference test above.
-TEST(ReferencesList, CoversEveryXmlScene) {
-    EXPECT_EQ(scene_files().size(), 8u) << "add the new scene to INSTANTIATE_TEST_SUITE_P";
+// Both ways, at run time (the cases above are listed when the test binary is, so a scene or a
+// reference added since then is seen here first).
+TEST(ReferencesList, EveryXmlSceneHasAReferenceAndEveryReferenceAScene) {
+    EXPECT_GE(stems(TIDE_SCENE_DIR, ".xml").size(), 8u) << TIDE_SCENE_DIR << " lost its scenes";
+    for (const std::string& p : list_problems(TIDE_SCENE_DIR, TIDE_REFERENCE_DIR, kNoReference))
+        ADD_FAILURE() << p;
+}
+
+// Control: three scenes with their references (copies), then a scene added, a reference
+// renamed (an orphan naming another scene) and two bad exclusions: the same check reports
+// each of them.
+TEST(ReferencesList, ReportsOrphansAndMissingReferences) {
+    fs::path dir = fs::path(::testing::TempDir()) / "tide-references-list";
+    fs::remove_all(dir);
+    fs::create_directories(dir / "scenes");
+    fs::create_directories(dir / "references");
+    for (const std::string s : {"cornell-box", "furnace", "gallery"}) {
+        std::ofstream(dir / "scenes" / (s + ".xml")) << "<scene/>";
+        fs::copy_file(fs::path(TIDE_REFERENCE_DIR) / (s + ".exr"),
+                      dir / "references" / (s + ".exr"));
+    }
+    EXPECT_TRUE(list_problems(dir / "scenes", dir / "references", {}).empty());
+    std::ofstream(dir / "scenes" / "new-scene.xml") << "<scene/>";
+    fs::rename(dir / "references" / "furnace.exr", dir / "references" / "old-scene.exr");
+    std::vector<std::string> p =
+        list_problems(dir / "scenes", dir / "references", {{"gone", "a reason"}, {"gallery", ""}});
+    auto reported = [&](const std::string& start) {
+        return std::count_if(p.begin(), p.end(),
+                             [&](const std::string& l) { return l.rfind(start, 0) == 0; });
+    };
+    EXPECT_EQ(reported("new-scene.xml has no reference"), 1);
+    EXPECT_EQ(reported("furnace.xml has no reference"), 1);
+    EXPECT_EQ(reported("old-scene.exr has no scene"), 1);
+    EXPECT_EQ(reported("old-scene.exr was rendered from \"furnace.xml\""), 1);
+    EXPECT_EQ(reported("gone is excluded but is not a scene"), 1);
+    EXPECT_EQ(reported("gallery: its exclusion gives no reason"), 1);
+    EXPECT_EQ(reported("gallery is excluded but has a reference"), 1);
+    EXPECT_EQ(p.size(), 7u) << ::testing::PrintToString(p);
+    fs::remove_all(dir);
 }
 
 // Negative controls: the Cornell box with one material's albedo scaled by 1.05 (each diffuse
