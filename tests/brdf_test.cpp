@@ -14,7 +14,9 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <optional>
 #include <random>
+#include <set>
 #include <sstream>
 
 #include "cl/program.h"
@@ -31,13 +33,23 @@ struct Device {
     DeviceInfo info;
     cl::Context ctx;
     cl::CommandQueue q;
-    cl::Program program, wrong_phong;
+    cl::Program program;
     static Device& get() {
         static Device d;
         return d;
     }
+    // Built on first use: only the negative controls need it (one build fewer for every other
+    // test when the kernel cache is empty).
+    const cl::Program& wrong_phong() {
+        if (!wrong_phong_)
+            wrong_phong_ = build_program_source(ctx, info.device, src_,
+                                                "-DTIDE_BECKMANN -DTIDE_TEST_WRONG_PHONG_PDF");
+        return *wrong_phong_;
+    }
 
   private:
+    std::string src_;
+    std::optional<cl::Program> wrong_phong_;
     Device() {
         info = test::device();
         ctx = cl::Context(info.device);
@@ -45,10 +57,8 @@ struct Device {
         std::ifstream f(TIDE_TEST_KERNEL_DIR "/brdf_test.cl");
         std::stringstream ss;
         ss << f.rdbuf();
-        std::string src = assemble_source_text("tests/kernels/brdf_test.cl", ss.str());
-        program = build_program_source(ctx, info.device, src, "-DTIDE_BECKMANN");
-        wrong_phong = build_program_source(ctx, info.device, src,
-                                           "-DTIDE_BECKMANN -DTIDE_TEST_WRONG_PHONG_PDF");
+        src_ = assemble_source_text("tests/kernels/brdf_test.cl", ss.str());
+        program = build_program_source(ctx, info.device, src_, "-DTIDE_BECKMANN");
     }
 };
 
@@ -426,6 +436,30 @@ TEST(BrdfChiSquare, SamplesFollowPdf) {
                 alpha, min_p, min_label.c_str());
 }
 
+// The quick subset's chi-square (ctest -L quick): one case per model (BRDF type, and GGX and
+// Beckmann apart), the first of its table at 45 degrees, with seeds of its own
+// (SamplesFollowPdf above runs them all).
+TEST(BrdfChiSquare, SamplesFollowPdfOneCasePerModel) {
+    std::vector<Case> cases;
+    std::set<uint32_t> models;
+    for (const Case& c : smooth_cases()) {
+        uint32_t model = c.material.type | (c.material.flags & TIDE_BRDF_F_BECKMANN) << 8;
+        if (c.degrees == 45.0f && models.insert(model).second) cases.push_back(c);
+    }
+    const double alpha = 1.0 - std::pow(1.0 - kAlpha, 1.0 / cases.size());
+    for (size_t i = 0; i < cases.size(); ++i) {
+        BrdfParams m = params_of(cases[i].material);
+        Vec3 wo = incidence(cases[i].degrees);
+        Samples s = draw(Device::get().program, m, wo, kSamples, 9000 + i);
+        std::string why;
+        double p =
+            chi_square(Device::get().program, m, wo, lobe_axis(m, wo), half_space(m), s, &why);
+        EXPECT_GE(p, alpha) << cases[i].label << ": p " << p << " (" << why << ")";
+        std::printf("%-36s p %.3g\n", cases[i].label.c_str(), p);
+    }
+    EXPECT_EQ(cases.size(), 7u);
+}
+
 // The same goodness-of-fit test with Mitsuba 3's binning (equal solid angle in (cos theta,
 // phi)), for the cases whose lobes are wide enough to integrate over such bins.
 TEST(BrdfChiSquare, EqualSolidAngleBinsForWideLobes) {
@@ -458,7 +492,7 @@ TEST(BrdfChiSquare, EqualSolidAngleBinsForWideLobes) {
 TEST(BrdfChiSquare, RejectsTheLecturesPhongDensity) {
     const double alpha = 1.0 - std::pow(1.0 - kAlpha, 1.0 / 2.0);
     for (float a : {1.0f, 10.0f}) {
-        const cl::Program& wrong = Device::get().wrong_phong;
+        const cl::Program& wrong = Device::get().wrong_phong();
         BrdfParams m = params_of(phong("p", glm::vec3(0.3f), glm::vec3(0.7f), a));
         Vec3 wo = incidence(30.0f);
         Samples s = draw(wrong, m, wo, kSamples, 7);
@@ -717,7 +751,7 @@ TEST(BrdfConsistency, ReferenceCheckRejectsWrongWeights) {
     for (float a : {1.0f, 10.0f}) {
         BrdfParams m = params_of(phong("p", glm::vec3(0.3f), glm::vec3(0.7f), a));
         Vec3 wo = incidence(30.0f);
-        Samples s = draw(Device::get().wrong_phong, m, wo, 20000, 79);
+        Samples s = draw(Device::get().wrong_phong(), m, wo, 20000, 79);
         int inconsistent = 0;
         for (size_t i = 0; i < s.pdf.size(); ++i) {
             if (s.lobe[i] == 0) continue;
