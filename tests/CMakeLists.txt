@@ -16,7 +16,17 @@ target_link_libraries(tide_tests PRIVATE tide_core GTest::gtest_main)
 # user's caches.
 set(TIDE_TEST_ENV "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache"
                   "TIDE_CACHE_DIR=${CMAKE_BINARY_DIR}/tide-cache")
-gtest_discover_tests(tide_tests PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(tide_tests TEST_LIST tide_gtests DISCOVERY_TIMEOUT 60)
+# Their properties are set by a file that CTest reads after the discovered list: through
+# gtest_discover_tests' PROPERTIES, a list value loses all but its first element (ENVIRONMENT
+# kept POCL_CACHE_DIR and dropped TIDE_CACHE_DIR, so the gtests used the user's kernel cache).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/tide_tests_properties.cmake
+     "if(tide_gtests)
+  set_tests_properties(\${tide_gtests} PROPERTIES ENVIRONMENT \"${TIDE_TEST_ENV}\")
+endif()
+")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+             ${CMAKE_CURRENT_BINARY_DIR}/tide_tests_properties.cmake)
 
 # tide info and tide render on the OBJ demo scene in scenes/.
 add_test(NAME cli_info_obj COMMAND tide info ${CMAKE_SOURCE_DIR}/scenes/obj-demo.obj)
