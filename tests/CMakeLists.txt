@@ -16,17 +16,65 @@ target_link_libraries(tide_tests PRIVATE tide_core GTest::gtest_main)
 # user's caches.
 set(TIDE_TEST_ENV "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache"
                   "TIDE_CACHE_DIR=${CMAKE_BINARY_DIR}/tide-cache")
-gtest_discover_tests(tide_tests TEST_LIST tide_gtests DISCOVERY_TIMEOUT 60)
-# Their properties are set by a file that CTest reads after the discovered list: through
+
+# A quick subset, label `quick` (`ctest -L quick`): the unit tests of the shared headers, the
+# loaders and image I/O, a device BVH test, the BRDF weight test and its controls, a BRDF
+# chi-square of one case per model and its control (the lecture's Phong density), determinism,
+# a few small analytic renders, one reference scene (the Cornell box), the scene/reference
+# list, and below the CLI's cheap tests and its bad-input test. Plain `ctest` runs everything.
+# The binary is listed twice, with the patterns and without them, so every test is registered
+# once.
+set(TIDE_QUICK_TESTS
+    # shared headers, program building, the BVH
+    "Frame.*" "Watertight.*" "OffsetRayOrigin.*" "Rng.*" "Sampling.*" "Sphere.*"
+    "SphericalTriangle.*" "Program.*" "KernelCache.CorruptEntriesAreRebuilt" "BvhBuild.*"
+    "BvhDevice.ClosedMeshesLetNoRayEscapeFromInside"
+    # BRDFs
+    "FastMath.*" "BrdfChiSquare.SamplesFollowPdfOneCasePerModel"
+    "BrdfChiSquare.RejectsTheLecturesPhongDensity" "BrdfConsistency.*" "BrdfReciprocity.*"
+    # renders: determinism, analytic answers, one reference scene
+    "Determinism.SameSeedSameBitsWhateverThePoolSize"
+    "Determinism.SplitSampleRangesMergeToTheSameBits" "Cornell.*" "Albedo/Furnace.*"
+    "Camera.NearClipCutsAwayAnOccluder" "Camera.CropWindowMustFitTheFilm"
+    "Estimators.CosineAndUniformHemisphereAgree" "EnvironmentMap.*"
+    "LightPick.ContributionFrequenciesMatchTheirProbability" "Megakernel.RefusesASortMode"
+    "Sobol.DimensionsZeroAndOneAreSobols" "Sobol.PointIsTheScrambledSobolPoint"
+    "Sobol.OpenCLGivesTheCppValues" "ReferencesList.*"
+    "Scenes/References.RenderMatchesTheReference/cornell_box"
+    # loaders and image files
+    "ObjLoader.*" "Mitsuba*" "PlyLoader.*" "ImageIo.*"
+    "HardGeometry.NanVertexIsRejectedAtLoadNamingFileAndLine")
+list(JOIN TIDE_QUICK_TESTS ":" TIDE_QUICK_FILTER)
+gtest_discover_tests(tide_tests TEST_FILTER "${TIDE_QUICK_FILTER}" TEST_LIST tide_quick_tests
+                     DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(tide_tests TEST_FILTER "-${TIDE_QUICK_FILTER}" TEST_LIST tide_other_tests
+                     DISCOVERY_TIMEOUT 60)
+# Their properties are set by a file that CTest reads after the discovered lists: through
 # gtest_discover_tests' PROPERTIES, a list value loses all but its first element (ENVIRONMENT
-# kept POCL_CACHE_DIR and dropped TIDE_CACHE_DIR, so the gtests used the user's kernel cache).
+# kept POCL_CACHE_DIR and dropped TIDE_CACHE_DIR, and a LABELS after it was lost too).
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/tide_tests_properties.cmake
-     "if(tide_gtests)
-  set_tests_properties(\${tide_gtests} PROPERTIES ENVIRONMENT \"${TIDE_TEST_ENV}\")
+     "if(tide_quick_tests OR tide_other_tests)
+  set_tests_properties(\${tide_quick_tests} \${tide_other_tests}
+                       PROPERTIES ENVIRONMENT \"${TIDE_TEST_ENV}\")
 endif()
+if(tide_quick_tests)
+  set_tests_properties(\${tide_quick_tests} PROPERTIES LABELS quick)
+endif()
+# The BRDF tests build the same programs: one test at a time, so that with empty kernel caches
+# the first compiles them and the others load them, rather than all compiling at once.
+foreach(t IN LISTS tide_quick_tests tide_other_tests)
+  if(t MATCHES \"^(Brdf|FastMath)\")
+    set_tests_properties(\${t} PROPERTIES RESOURCE_LOCK tide_brdf_programs)
+  endif()
+endforeach()
 ")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
              ${CMAKE_CURRENT_BINARY_DIR}/tide_tests_properties.cmake)
+# Each pattern above still matches a test (a renamed test must not leave the subset silently).
+add_test(NAME quick_subset_patterns
+         COMMAND ${CMAKE_COMMAND} -DTESTS=$<TARGET_FILE:tide_tests> -DPATTERNS=${TIDE_QUICK_FILTER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_quick_patterns.cmake)
+set_tests_properties(quick_subset_patterns PROPERTIES LABELS quick)
 
 # tide info and tide render on the OBJ demo scene in scenes/.
 add_test(NAME cli_info_obj COMMAND tide info ${CMAKE_SOURCE_DIR}/scenes/obj-demo.obj)
@@ -55,6 +103,7 @@ set_tests_properties(cli_info_obj cli_render_obj cli_info_ply cli_render_ply cli
 add_test(NAME cli_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.sh $<TARGET_FILE:tide>)
 set_tests_properties(cli_bad_input PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}")
+set_tests_properties(cli_info_obj cli_info_ply cli_render_xml cli_bad_input PROPERTIES LABELS quick)
 
 # libFuzzer targets for the XML, OBJ and PLY readers (tests/fuzz, built with clang++ by run.sh),
 # 20 s each from a seed corpus of scenes/: any crash, sanitizer report, leak or hang fails.
