@@ -18,6 +18,7 @@
 // TIDE_UPDATE_REFERENCES=1 re-renders the references into tests/references/ (commit them).
 #include <gtest/gtest.h>
 #include <OpenImageIO/imageio.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -243,8 +244,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, References, ::testing::ValuesIn(reference_cases
                              return n;
                          });
 
-// Both ways, at run time (the cases above are listed when the test binary is, so a scene or a
-// reference added since then is seen here first).
+// Both ways, at run time (CTest registers the cases above when tide_tests is built, so a scene
+// or a reference added since is seen here first).
 TEST(ReferencesList, EveryXmlSceneHasAReferenceAndEveryReferenceAScene) {
     EXPECT_GE(stems(TIDE_SCENE_DIR, ".xml").size(), 8u) << TIDE_SCENE_DIR << " lost its scenes";
     for (const std::string& p : list_problems(TIDE_SCENE_DIR, TIDE_REFERENCE_DIR, kNoReference))
@@ -255,7 +256,9 @@ TEST(ReferencesList, EveryXmlSceneHasAReferenceAndEveryReferenceAScene) {
 // renamed (an orphan naming another scene) and two bad exclusions: the same check reports
 // each of them.
 TEST(ReferencesList, ReportsOrphansAndMissingReferences) {
-    fs::path dir = fs::path(::testing::TempDir()) / "tide-references-list";
+    // Per process: other checkouts may run this test at the same time.
+    fs::path dir = fs::path(::testing::TempDir()) /
+                   ("tide-references-list-" + std::to_string(static_cast<long>(getpid())));
     fs::remove_all(dir);
     fs::create_directories(dir / "scenes");
     fs::create_directories(dir / "references");
