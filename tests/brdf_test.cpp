@@ -395,6 +395,14 @@ Vec3 lobe_axis(const BrdfParams& m, Vec3 wo) {
     return m.type == TIDE_BRDF_PHONG ? reflect_z(wo) : vec3(0, 0, 1);
 }
 
+// The chi-square p-value of kSamples samples of case c drawn with `seed`.
+double case_chi_square(const Case& c, uint32_t seed, std::string* why) {
+    BrdfParams m = brdf_params(c.material);
+    Vec3 wo = incidence(c.degrees);
+    Samples s = draw(Device::get().program, m, wo, kSamples, seed);
+    return chi_square(Device::get().program, m, wo, lobe_axis(m, wo), half_space(m), s, why);
+}
+
 TEST(BrdfChiSquare, SamplesFollowPdf) {
     std::vector<Case> cases = smooth_cases();
     const double alpha = 1.0 - std::pow(1.0 - kAlpha, 1.0 / cases.size());
@@ -402,12 +410,8 @@ TEST(BrdfChiSquare, SamplesFollowPdf) {
     std::string min_label;
     std::map<std::string, std::pair<double, double>> per_model;  // smallest p, cases
     for (size_t i = 0; i < cases.size(); ++i) {
-        BrdfParams m = brdf_params(cases[i].material);
-        Vec3 wo = incidence(cases[i].degrees);
-        Samples s = draw(Device::get().program, m, wo, kSamples, 1000 + i);
         std::string why;
-        double p =
-            chi_square(Device::get().program, m, wo, lobe_axis(m, wo), half_space(m), s, &why);
+        double p = case_chi_square(cases[i], 1000 + i, &why);
         EXPECT_GE(p, alpha) << cases[i].label << ": p " << p << " (" << why << ")";
         if (p < min_p) {
             min_p = p;
@@ -434,12 +438,8 @@ TEST(BrdfChiSquare, SamplesFollowPdfOneCasePerModel) {
     }
     const double alpha = 1.0 - std::pow(1.0 - kAlpha, 1.0 / cases.size());
     for (size_t i = 0; i < cases.size(); ++i) {
-        BrdfParams m = brdf_params(cases[i].material);
-        Vec3 wo = incidence(cases[i].degrees);
-        Samples s = draw(Device::get().program, m, wo, kSamples, 9000 + i);
         std::string why;
-        double p =
-            chi_square(Device::get().program, m, wo, lobe_axis(m, wo), half_space(m), s, &why);
+        double p = case_chi_square(cases[i], 9000 + i, &why);
         EXPECT_GE(p, alpha) << cases[i].label << ": p " << p << " (" << why << ")";
         std::printf("%-36s p %.3g\n", cases[i].label.c_str(), p);
     }

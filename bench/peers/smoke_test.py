@@ -34,10 +34,10 @@ def skip_message(py):
     return f"skipped: Mitsuba 3 not importable by {py} (pip install mitsuba)"
 
 
-for bad, message in ((["--width", "0"], "--width must be between 1 and 8192"),
+for bad, message in ((["--width", "0"], "--width must be a whole number from 1 to 8192, got 0"),
                      (["--scenes", os.path.join(work, "none.xml")], "no scene file"),
                      (["--variants", "cuda_ad_rgb"], "unknown variant 'cuda_ad_rgb'"),
-                     (["--ref-spp", "1"], "--ref-spp must be between 2")):
+                     (["--ref-spp", "1"], "--ref-spp must be a whole number from 2 to 1048576, got 1")):
     run = subprocess.run([tide, "bench", "peers"] + bad, capture_output=True, text=True, timeout=60)
     assert run.returncode != 0 and message in run.stderr, (bad, run.returncode, run.stderr)
 

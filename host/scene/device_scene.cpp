@@ -343,8 +343,8 @@ uint32_t add_triangle_light(const Triangle& t, const glm::vec3& le, LightRows& l
     glm::vec3 v0(t.v0x, t.v0y, t.v0z), e1 = glm::vec3(t.v1x, t.v1y, t.v1z) - v0,
                                        e2 = glm::vec3(t.v2x, t.v2y, t.v2z) - v0,
                                        n = glm::cross(e1, e2);
+    if (!triangle_can_emit(t)) return TIDE_NO_LIGHT;
     double area = 0.5 * glm::length(glm::dvec3(n));
-    if (!(area > 0.0 && std::isfinite(static_cast<float>(1.0 / area)))) return TIDE_NO_LIGHT;
     Row row{};
     put(row, TIDE_LIGHT_EMIT, le);
     put(row, TIDE_LIGHT_P, v0);
@@ -527,5 +527,12 @@ BrdfParams brdf_params(const SceneMaterial& m) {
     std::vector<float> table(TIDE_MAT_FIELDS, 0.0f);
     const uint32_t word = pack_material(m, table, 1, 0);
     return material_params(table.data(), 1, word, 0);
+}
+
+bool triangle_can_emit(const Triangle& t) {
+    glm::vec3 v0(t.v0x, t.v0y, t.v0z), e1 = glm::vec3(t.v1x, t.v1y, t.v1z) - v0,
+                                       e2 = glm::vec3(t.v2x, t.v2y, t.v2z) - v0;
+    double area = 0.5 * glm::length(glm::dvec3(glm::cross(e1, e2)));
+    return area > 0.0 && std::isfinite(static_cast<float>(1.0 / area));
 }
 }  // namespace tide

@@ -69,6 +69,10 @@ struct DeviceScene {
 // The static light-pick distribution is by power, or uniform with `uniform_pick`.
 DeviceScene prepare_scene(const Scene& scene, bool uniform_pick = false);
 
+// Whether an emitting triangle becomes a light: its area is positive and its inverse a finite
+// float. A degenerate one is never hit, and sampling it would divide by zero.
+bool triangle_can_emit(const Triangle& t);
+
 // Packs material m into row i of a field-major material table of `count` rows (the layout of
 // kernels/shared/scene_types.h) and returns its type word (type | flags << 8).
 uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32_t count,

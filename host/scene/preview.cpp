@@ -1,7 +1,8 @@
 #include "scene/preview.h"
 
-#include <cmath>
 #include <cstdio>
+
+#include "scene/device_scene.h"
 
 namespace tide {
 namespace {
@@ -22,16 +23,7 @@ size_t count_emitters(const Scene& scene) {
     for (size_t i = 0; i < ntri + scene.spheres.size(); ++i) {
         uint32_t mi = i < ntri ? scene.material_of[i] : scene.spheres[i - ntri].material;
         if (mi >= scene.materials.size() || !positive(scene.materials[mi].emission)) continue;
-        if (i >= ntri) {
-            ++n;
-            continue;
-        }
-        // As prepare_scene: a triangle of zero area cannot emit (it is dropped with a warning).
-        const Triangle& t = scene.triangles[i];
-        glm::vec3 v0(t.v0x, t.v0y, t.v0z), e1 = glm::vec3(t.v1x, t.v1y, t.v1z) - v0,
-                                           e2 = glm::vec3(t.v2x, t.v2y, t.v2z) - v0;
-        double area = 0.5 * glm::length(glm::dvec3(glm::cross(e1, e2)));
-        n += area > 0.0 && std::isfinite(static_cast<float>(1.0 / area));
+        n += i >= ntri || triangle_can_emit(scene.triangles[i]);  // as prepare_scene
     }
     for (const PointLight& l : scene.point_lights) n += positive(l.intensity);
     const SceneEnvironment& env = scene.environment;
