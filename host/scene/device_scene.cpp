@@ -13,6 +13,10 @@ namespace tide {
 namespace {
 using Row = std::array<float, TIDE_LIGHT_FIELDS>;
 constexpr double kPi = glm::pi<double>();
+// The pi of the light powers (picking weights only, so any positive scale is unbiased): pi to
+// nine digits, as they have always used it; with kPi a light BVH's float powers round apart and
+// `many-lights.xml --light-pick contribution` changes bit for bit.
+constexpr double kPowerPi = 3.14159265;
 
 float mean(const glm::vec3& c) {
     return (c.r + c.g + c.b) / 3.0f;
@@ -334,7 +338,7 @@ uint32_t add_sphere_light(const SceneSphere& s, const glm::vec3& le, LightRows& 
     row[TIDE_LIGHT_E1] = s.radius;
     row[TIDE_LIGHT_E1 + 1] = s.flip_normals ? -1.0f : 1.0f;
     row[TIDE_LIGHT_INV_AREA] = static_cast<float>(1.0 / area);
-    return lights.add(TIDE_LIGHT_SPHERE, row, area * 3.14159265 * mean(le));
+    return lights.add(TIDE_LIGHT_SPHERE, row, area * kPowerPi * mean(le));
 }
 
 // The light row of an emitting triangle; TIDE_NO_LIGHT for a degenerate one, which is never
@@ -352,7 +356,7 @@ uint32_t add_triangle_light(const Triangle& t, const glm::vec3& le, LightRows& l
     put(row, TIDE_LIGHT_E2, e2);
     put(row, TIDE_LIGHT_N, glm::normalize(n));
     row[TIDE_LIGHT_INV_AREA] = static_cast<float>(1.0 / area);
-    return lights.add(TIDE_LIGHT_TRIANGLE, row, area * 3.14159265 * mean(le));
+    return lights.add(TIDE_LIGHT_TRIANGLE, row, area * kPowerPi * mean(le));
 }
 
 // Per primitive in leaf order: its material and kind, its shading attributes where the
@@ -404,7 +408,7 @@ void add_point_lights(const Scene& scene, LightRows& lights) {
         Row row{};
         put(row, TIDE_LIGHT_P, pl.position);
         put(row, TIDE_LIGHT_EMIT, pl.intensity);
-        lights.add(TIDE_LIGHT_POINT, row, 4.0 * 3.14159265 * mean(pl.intensity));
+        lights.add(TIDE_LIGHT_POINT, row, 4.0 * kPowerPi * mean(pl.intensity));
     }
 }
 
