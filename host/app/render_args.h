@@ -41,7 +41,7 @@ struct RenderArgs {
     bool spp_given = false, depth_given = false, seed_given = false;
 
     // --no-preview-light: a bare OBJ/PLY mesh without an emitter renders black instead of in
-    // the preview light (scene/preview.h; issue 19).
+    // the preview light (scene/preview.h).
     bool no_preview_light = false;
 };
 
