@@ -61,6 +61,7 @@ add_library(tide_core STATIC
   host/render/render.cpp
   host/render/memory_budget.cpp
   host/render/image_error.cpp
+  host/render/z_test.cpp
   ${TIDE_EMBEDDED})
 target_include_directories(tide_core PUBLIC ${CMAKE_SOURCE_DIR}/host ${CMAKE_SOURCE_DIR})
 target_compile_definitions(tide_core PUBLIC

@@ -97,7 +97,7 @@ if(BUILD_TESTING)
     add_test(NAME bench_convergence_smoke
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/convergence/smoke_test.py
                      $<TARGET_FILE:tide> ${CMAKE_CURRENT_BINARY_DIR}/convergence-smoke
-                     ${CMAKE_SOURCE_DIR}/scenes/veach-mis.xml)
+                     ${CMAKE_SOURCE_DIR}/scenes/furnace.xml)
     set_tests_properties(bench_convergence_smoke PROPERTIES TIMEOUT 300 ENVIRONMENT
                          "POCL_CACHE_DIR=${CMAKE_BINARY_DIR}/pocl-cache;TIDE_CACHE_DIR=${CMAKE_BINARY_DIR}/tide-cache")
   endif()

@@ -178,3 +178,26 @@ add_test(NAME cli_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_slurm.sh $<TARGE
                                 ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli_parallel cli_slurm PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}"
                      SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# Mitsuba's render test (tests/mitsuba/README.md): one test per line of tests/mitsuba/cases.txt,
+# label `mitsuba`, and mitsuba_refs_list: a reference for every case and no orphan reference.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/mitsuba/cases.txt tide_mitsuba_lines)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/mitsuba/cases.txt)
+set(tide_mitsuba_tests mitsuba_refs_list)
+foreach(line IN LISTS tide_mitsuba_lines)
+  string(REGEX REPLACE "#.*" "" line "${line}")
+  string(STRIP "${line}" line)
+  if(line STREQUAL "")
+    continue()
+  endif()
+  separate_arguments(words UNIX_COMMAND "${line}")
+  list(GET words 0 name)
+  add_test(NAME mitsuba_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mitsuba/run_case.sh $<TARGET_FILE:tide>
+                   ${CMAKE_SOURCE_DIR} ${words})
+  list(APPEND tide_mitsuba_tests mitsuba_${name})
+endforeach()
+add_test(NAME mitsuba_refs_list COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mitsuba/check_refs.sh)
+set_tests_properties(${tide_mitsuba_tests} PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}"
+                     LABELS mitsuba TIMEOUT 600)

@@ -171,6 +171,19 @@ TEST(FastMath, ExpAndLogMatchTheLibrary) {
     EXPECT_LT(worst_angle, 3e-7);
     EXPECT_EQ(fast_atan2(0.0f, 0.0f), 0.0f);
     EXPECT_FLOAT_EQ(fast_acos(-1.0f), TIDE_PI);
+    // erf (the Gaussian pixel filter's CDF), C++ build: absolute error below 3e-7, odd, and
+    // its inverse (erf_inv, special.h) recovers x to 1e-5 where erf is not flat (|x| < 2).
+    double worst_erf = 0.0, worst_inverse = 0.0;
+    for (int i = 0; i <= 100000; ++i) {
+        float v = -6.0f + 12.0f * i / 100000.0f;
+        worst_erf = std::max(worst_erf, std::abs(fast_erf(v) - std::erf(double(v))));
+        if (std::abs(v) < 2.0f)
+            worst_inverse = std::max(worst_inverse, double(std::abs(erf_inv(fast_erf(v)) - v)));
+    }
+    EXPECT_LT(worst_erf, 3e-7);
+    EXPECT_LT(worst_inverse, 1e-5);
+    EXPECT_EQ(fast_erf(0.0f), 0.0f);
+    EXPECT_EQ(fast_erf(-1.5f), -fast_erf(1.5f));
 }
 
 // eval and pdf on the device at given direction pairs.
@@ -382,6 +395,9 @@ std::vector<Case> smooth_cases() {
     add(with_angles("beckmann aniso 0.5x0.05",
                     rough_conductor("k", metal("iron"), 0.5f, 0.05f, true)));
     add(with_angles("plastic", plastic("s", glm::vec3(0.6f), 1.5f)));
+    SceneMaterial nonlinear = plastic("n", glm::vec3(0.9f, 0.5f, 0.1f), 1.33f);
+    nonlinear.flags |= TIDE_BRDF_F_NONLINEAR;
+    add(with_angles("nonlinear plastic", nonlinear));
     return c;
 }
 
@@ -570,6 +586,15 @@ void add_visible_normal_lobe(FcosPdf& r, dvec3 fresnel, double ax, double ay, bo
     r.pdf += lobe_prob * d / (1.0 + lo) / (4.0 * wo.z);
 }
 
+// Mitsuba's fits of the diffuse Fresnel reflectance (Egan and Hilgeman for eta < 1, d'Eon and
+// Irving above), which its plastics use; PlasticFit checks them against the integral.
+double mitsuba_fdr(double eta) {
+    if (eta < 1.0) return -1.4399 * eta * eta + 0.7099 * eta + 0.6681 + 0.0636 / eta;
+    double i = 1.0 / eta;
+    return 0.919317 - 3.4793 * i + 6.75335 * i * i - 7.80989 * std::pow(i, 3) +
+           4.98554 * std::pow(i, 4) - 1.36881 * std::pow(i, 5);
+}
+
 FcosPdf reference(const BrdfParams& m, Vec3 wo_f, Vec3 wi_f) {
     // The directions as given (unit to float rounding): h = normalize(wo + wi) of them, as the
     // device has it; near grazing, where wo + wi cancels, normalising wi first would move h by
@@ -622,12 +647,16 @@ FcosPdf reference(const BrdfParams& m, Vec3 wo_f, Vec3 wi_f) {
         }
         case TIDE_BRDF_PLASTIC:
         case TIDE_BRDF_ROUGH_PLASTIC: {
-            // Base kd / pi (1 - F(cos_i)) (1 - F(cos_o)), cosine-weighted; the coat (GGX,
-            // dielectric F(wo.h)) picked with probability F(cos_o) / (F(cos_o) + (1 - F(cos_o))
-            // lum(kd)), a delta reflection for the smooth coat (not part of f).
+            // Base kd' / pi (1 - F(cos_i)) (1 - F(cos_o)) / ior^2, kd' = kd / (1 - Fdr) (or
+            // kd / (1 - kd Fdr), nonlinear), cosine-weighted; the coat (GGX, dielectric
+            // F(wo.h)) picked with probability F(cos_o) / (F(cos_o) + (1 - F(cos_o)) lum(kd)),
+            // a delta reflection for the smooth coat (not part of f).
             double fo = fresnel(wo.z, m.ior), fi = fresnel(wi.z, m.ior);
             double pc = fo / (fo + (1.0 - fo) * lum(kd));
-            r.f_cos = kd / kPi * (1.0 - fi) * (1.0 - fo) * wi.z;
+            double fdr = mitsuba_fdr(1.0 / m.ior);
+            dvec3 kd_in =
+                (m.flags & TIDE_BRDF_F_NONLINEAR) ? kd / (1.0 - kd * fdr) : kd / (1.0 - fdr);
+            r.f_cos = kd_in / kPi * (1.0 - fi) * (1.0 - fo) / (double(m.ior) * m.ior) * wi.z;
             r.pdf = (1.0 - pc) * wi.z / kPi;
             if (m.type == TIDE_BRDF_ROUGH_PLASTIC) {
                 double fh = fresnel(glm::dot(wo, glm::normalize(wo + wi)), m.ior);
@@ -844,6 +873,27 @@ TEST(BrdfStability, NoNanInfOrNegativeOnHardInputs) {
         EXPECT_EQ(bad[0], 0) << "type " << type << ": eval";
         EXPECT_EQ(bad[1], 0) << "type " << type << ": pdf";
         EXPECT_EQ(bad[2], 0) << "type " << type << ": sample";
+    }
+}
+// The plastics' internal scattering uses Mitsuba's fits of the diffuse Fresnel reflectance
+// Fdr(eta) = 2 int_0^1 F(mu) mu dmu; they stay within 0.6% of the integral (midpoint rule,
+// 1e5 steps) from eta 1/2 to 2. The control: a fit with one coefficient 1% off misses it.
+TEST(PlasticFit, DiffuseFresnelFitsTheIntegral) {
+    auto integral = [](double eta) {
+        const int n = 100000;
+        double sum = 0.0;
+        for (int i = 0; i < n; ++i) {
+            double mu = (i + 0.5) / n;
+            sum += 2.0 * mu * ref::fresnel(mu, eta);
+        }
+        return sum / n;
+    };
+    for (double eta : {0.5, 0.67, 0.75, 0.9, 1.1, 1.33, 1.5, 1.7, 2.0}) {
+        double exact = integral(eta);
+        EXPECT_NEAR(ref::mitsuba_fdr(eta), exact, 6e-3 * exact) << "eta " << eta;
+        double off = eta < 1.0 ? ref::mitsuba_fdr(eta) + 0.01 * 0.6681
+                               : ref::mitsuba_fdr(eta) + 0.01 * 0.919317;
+        EXPECT_GT(std::abs(off - exact), 6e-3 * exact) << "control, eta " << eta;
     }
 }
 }  // namespace

@@ -16,6 +16,7 @@
 #include "error.h"
 #include "render/render.h"
 #include "scene/cie_data.h"
+#include "scene/materials.h"
 #include "scene/scene.h"
 #include "scene/spectrum.h"
 #include "test_util.h"
@@ -229,6 +230,47 @@ namespace tide {
 namespace {
 // <rfilter type="gaussian"> is parsed, and renders deterministically (filter importance
 // sampling: each sample still belongs to one pixel), differing from the box filter's image.
+// Mitsuba's defaults where the file says nothing: a Gaussian filter of sigma 0.5 (box only when
+// written), unlimited depth with or without an <integrator>, and a 50 mm lens on the 36 x 24 mm
+// diagonal (34.02 degrees along x on a square film), also from focal_length and fov_axis.
+TEST(MitsubaLoader, MitsubasDefaults) {
+    auto load = [](const std::string& integrator, const std::string& sensor,
+                   const std::string& film) {
+        std::string path = write_xml("defaults.xml", "<scene version=\"3.0.0\">" + integrator +
+                                                         "<sensor type=\"perspective\">" + sensor +
+                                                         "<film type=\"hdrfilm\"><integer "
+                                                         "name=\"width\" value=\"64\"/><integer "
+                                                         "name=\"height\" value=\"64\"/>" +
+                                                         film +
+                                                         "</film></sensor><shape "
+                                                         "type=\"rectangle\"/></scene>");
+        Scene s = load_scene(path);
+        fs::remove(path);
+        return s;
+    };
+    Scene plain = load("", "", "");
+    EXPECT_FLOAT_EQ(plain.camera.filter_stddev, 0.5f);
+    EXPECT_EQ(plain.max_depth, UINT32_MAX);
+    EXPECT_NEAR(plain.camera.vfov_deg, 34.0221, 1e-3);  // square: x and y alike
+    EXPECT_EQ(load("<integrator type=\"path\"/>", "", "").max_depth, UINT32_MAX);
+    EXPECT_EQ(load("", "", "<rfilter type=\"box\"/>").camera.filter_stddev, 0.0f);
+    Scene lens = load("", "<string name=\"focal_length\" value=\"35mm\"/>", "");
+    EXPECT_NEAR(lens.camera.vfov_deg,
+                2.0 * std::atan(std::hypot(36.0, 24.0) / 70.0 / std::sqrt(2.0)) * 180.0 / M_PI,
+                1e-3);
+    EXPECT_NEAR(load("",
+                     "<float name=\"fov\" value=\"60\"/><string name=\"fov_axis\" "
+                     "value=\"diagonal\"/>",
+                     "")
+                    .camera.vfov_deg,
+                2.0 * std::atan(std::tan(M_PI / 6.0) / std::sqrt(2.0)) * 180.0 / M_PI, 1e-3);
+    EXPECT_THROW(load("",
+                      "<float name=\"fov\" value=\"60\"/><float name=\"focal_length\" "
+                      "value=\"50\"/>",
+                      ""),
+                 Error);
+}
+
 TEST(MitsubaLoader, GaussianPixelFilter) {
     std::string path = write_xml("filter.xml", R"(<scene version="3.0.0">
     <sensor type="perspective"><film type="hdrfilm"><rfilter type="gaussian">
@@ -240,6 +282,7 @@ TEST(MitsubaLoader, GaussianPixelFilter) {
     EXPECT_FLOAT_EQ(parsed.camera.filter_stddev, 0.75f);
 
     Scene box = load_scene("cornell"), gauss = box;
+    box.camera.filter_stddev = 0.0f;
     gauss.camera.filter_stddev = 0.5f;
     RenderOptions o;
     o.width = o.height = 24;
@@ -305,6 +348,73 @@ std::string body_warnings(const std::string& body) {
 }
 const std::string kShape = "<shape type=\"rectangle\"/>\n";
 #define EXPECT_HAS(text, part) EXPECT_NE((text).find(part), std::string::npos) << (text)
+
+// Mitsuba's file resolver: <path> directories (relative to the file that names them) are
+// searched first, the latest first; a directory that does not exist is an error.
+TEST(MitsubaResolver, PathElementsAreSearchedFirst) {
+    write_file("res/a/mesh.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    write_file("res/b/mesh.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");
+    auto shape = std::string(
+        "<shape type=\"obj\"><string name=\"filename\" value=\"mesh.obj\"/>"
+        "</shape>\n");
+    EXPECT_EQ(load_body("<path value=\"a\"/>\n" + shape, "res/s.xml").triangles.size(), 1u);
+    EXPECT_EQ(
+        load_body("<path value=\"a\"/><path value=\"b\"/>\n" + shape, "res/s.xml").triangles.size(),
+        2u);
+    EXPECT_HAS(body_error("<path value=\"nowhere\"/>\n" + kShape),
+               "err.xml:2: <path>: no such directory");
+    EXPECT_HAS(body_error("<path/>\n" + kShape), "the value attribute is missing");
+}
+
+// Named indices of refraction are Mitsuba's; another name lists them.
+TEST(MitsubaValues, NamedIndicesOfRefraction) {
+    Scene s = load_body(
+        "<shape type=\"sphere\"><bsdf type=\"dielectric\"><string name=\"int_ior\" "
+        "value=\"diamond\"/><string name=\"ext_ior\" value=\"water\"/></bsdf>"
+        "</shape>\n");
+    EXPECT_FLOAT_EQ(s.materials.back().ior, 2.419f / 1.333f);
+    Scene p = load_body("<shape type=\"sphere\"><bsdf type=\"plastic\"/></shape>\n");
+    EXPECT_FLOAT_EQ(p.materials.back().ior, 1.49f / 1.000277f);  // polypropylene in air
+    std::string e = body_error(
+        "<shape type=\"sphere\"><bsdf type=\"dielectric\"><string "
+        "name=\"int_ior\" value=\"glass\"/></bsdf></shape>\n");
+    EXPECT_HAS(e, "unknown index of refraction 'glass' (a number, or one of: vacuum, helium");
+    EXPECT_HAS(e, "bk7, sodium chloride, amber, pet, diamond)");
+}
+
+// Conductors as Mitsuba reads them: the exact Fresnel term of a named material or of eta and k;
+// "none" (the default of both) reflects everything; hide_emitters reaches the scene.
+TEST(MitsubaValues, ConductorsAndHideEmitters) {
+    auto bsdf = [](const std::string& b) {
+        return load_body("<shape type=\"sphere\">" + b + "</shape>\n").materials.back();
+    };
+    SceneMaterial cu =
+        bsdf("<bsdf type=\"conductor\"><string name=\"material\" value=\"Cu\"/></bsdf>");
+    EXPECT_EQ(cu.type, TIDE_BRDF_MIRROR);
+    EXPECT_EQ(cu.flags, TIDE_BRDF_F_CONDUCTOR);
+    EXPECT_FLOAT_EQ(cu.k.x, metal("copper").k.x);
+    SceneMaterial ek = bsdf(
+        "<bsdf type=\"conductor\"><rgb name=\"eta\" value=\"1, 2, 3\"/>"
+        "<float name=\"k\" value=\"4\"/></bsdf>");
+    EXPECT_EQ(ek.eta, glm::vec3(1, 2, 3));
+    EXPECT_EQ(ek.k, glm::vec3(4));
+    SceneMaterial none = bsdf("<bsdf type=\"conductor\"/>");
+    EXPECT_EQ(none.flags, 0u);  // a plain mirror
+    EXPECT_EQ(none.specular, glm::vec3(1.0f));
+    SceneMaterial rough = bsdf("<bsdf type=\"roughconductor\"/>");
+    EXPECT_EQ(rough.eta, glm::vec3(0.0f));
+    EXPECT_EQ(rough.k, glm::vec3(1.0f));
+    EXPECT_HAS(
+        body_error("<shape type=\"sphere\"><bsdf type=\"conductor\"><string name=\"material\" "
+                   "value=\"Cu\"/><float name=\"k\" value=\"4\"/></bsdf></shape>\n"),
+        "give material or eta and k, not both");
+    EXPECT_TRUE(load_body("<integrator type=\"path\"><boolean name=\"hide_emitters\" "
+                          "value=\"true\"/></integrator>\n" +
+                          kShape)
+                    .hide_emitters);
+    EXPECT_HAS(body_error("<integrator type=\"volpath\"/>\n" + kShape),
+               "unsupported integrator 'volpath' (Tide renders: path)");
+}
 
 TEST(MitsubaInclude, InsertsTheIncludedScenesChildren) {
     // main.xml includes parts/a.xml (relative to main.xml), which includes b.xml relative to
@@ -925,10 +1035,10 @@ TEST(MitsubaValidation, UnreadPropertiesAreErrorsOrWarnings) {
     EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"diffuse\">\n<float name=\"roughness\" "
                           "value=\"0.3\"/></bsdf></shape>"),
                "err.xml:3: <bsdf type=\"diffuse\">: unsupported property 'roughness' (<float>)");
-    EXPECT_HAS(body_error("<integrator type=\"path\">\n<boolean name=\"hide_emitters\" "
+    EXPECT_HAS(body_error("<integrator type=\"path\">\n<boolean name=\"hide_lights\" "
                           "value=\"true\"/></integrator>" +
                           kShape),
-               "err.xml:3: <integrator type=\"path\">: unsupported property 'hide_emitters'");
+               "err.xml:3: <integrator type=\"path\">: unsupported property 'hide_lights'");
     EXPECT_HAS(body_error(std::string(kSensorHead) +
                           "<film type=\"hdrfilm\">\n<float "
                           "name=\"exposure\" value=\"1\"/></film>"

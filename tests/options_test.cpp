@@ -26,9 +26,10 @@ std::string first_name(const char* flag) {
 }
 
 // Arguments of tide render: flag -> value ("" for a flag without one), "scene" the positional.
-// The size is given, so that the other built-in scene changes the scene alone.
+// The size is given, and neither built-in has a depth or filter of its own (the Cornell box has
+// Mitsuba's), so that the other built-in scene changes the scene alone.
 using Args = std::map<std::string, std::string>;
-const Args kBase = {{"scene", "cornell"}, {"--width", "32"}, {"--height", "24"}};
+const Args kBase = {{"scene", "furnace"}, {"--width", "32"}, {"--height", "24"}};
 
 // kBase with `opt` at its example value.
 Args with_example(const RenderOption& opt) {

@@ -37,8 +37,11 @@ namespace tide {
 namespace {
 namespace fs = std::filesystem;
 constexpr int kSize = 32;
-constexpr uint32_t kReferenceSpp = 2048, kTestSpp = 256;
+// 1024 test samples: at 256 a caustic pixel of the gallery (a few large samples in a pixel of
+// small ones) fell outside the normal approximation (|z| 4.99 against 4.67) from one seed.
+constexpr uint32_t kReferenceSpp = 2048, kTestSpp = 1024;
 constexpr double kAlpha = 0.01;  // family-wise significance of one scene's comparison
+constexpr double kSquareQuantum = 1.0 / TIDE_FILM_SQ_SCALE;  // of a sample's squared radiance
 
 // Per pixel: the mean and the sample variance (n - 1) per channel, and the sample count.
 struct Estimate {
@@ -131,8 +134,11 @@ ZTest z_test(const Estimate& t, const Estimate& r) {
                     for (int y = by; y < by + b; ++y)
                         for (int x = bx; x < bx + b; ++x) {
                             size_t i = 3 * (static_cast<size_t>(y) * kSize + x) + c;
+                            // The film's squares are fixed point: a variance below one quantum
+                            // of them is not resolved (a near-constant sky pixel can read 0).
                             double pooled = ((t.n - 1.0) * t.var[i] + (r.n - 1.0) * r.var[i]) /
                                             (t.n + r.n - 2.0);
+                            pooled = std::max(pooled, kSquareQuantum);
                             d += (t.mean[i] - r.mean[i]) / k;
                             var += pooled * (1.0 / t.n + 1.0 / r.n) / (k * k);
                         }

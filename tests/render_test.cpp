@@ -243,8 +243,10 @@ TEST(Camera, FarClipRemovesAWall) {
     EXPECT_EQ(fraction_lit(clip_scene(false, 0.0f, INFINITY)), 1.0);
 }
 
-// A crop window renders the same samples as the full film in that window: bitwise equal pixels,
-// with the box and the Gaussian pixel filter.
+// A crop window renders the same samples as the full film in that window: bitwise equal pixels
+// with the box filter, and with the Gaussian everywhere but within its radius (2 pixels) of the
+// window's edge, where Mitsuba's filter is cut to the window (docs/numerics.md, Pixel filter):
+// those pixels differ.
 TEST(Camera, CropIsBitwiseAWindowOfTheFullRender) {
     for (float sigma : {0.0f, 0.5f}) {
         Scene full = make_cornell_box(), crop = full;
@@ -264,11 +266,17 @@ TEST(Camera, CropIsBitwiseAWindowOfTheFullRender) {
         ASSERT_EQ(c.film.width, 10);
         ASSERT_EQ(c.film.height, 7);
         EXPECT_EQ(c.samples, 10u * 7u * 3u);
+        const int edge = sigma > 0.0f ? 2 : 0;
+        int edge_differs = 0;
         for (int y = 0; y < 7; ++y)
-            EXPECT_EQ(std::memcmp(&c.film.pixels[y * 10], &f.pixels[(y + 3) * 24 + 5],
-                                  10 * sizeof(FilmPixel)),
-                      0)
-                << "row " << y << ", sigma " << sigma;
+            for (int x = 0; x < 10; ++x) {
+                bool same = std::memcmp(&c.film.pixels[y * 10 + x], &f.pixels[(y + 3) * 24 + 5 + x],
+                                        sizeof(FilmPixel)) == 0;
+                bool inner = x >= edge && x < 10 - edge && y >= edge && y < 7 - edge;
+                if (inner) EXPECT_TRUE(same) << "pixel " << x << ", " << y << ", sigma " << sigma;
+                edge_differs += !inner && !same;
+            }
+        if (sigma > 0.0f) EXPECT_GT(edge_differs, 0);
     }
 }
 

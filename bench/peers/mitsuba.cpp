@@ -135,7 +135,8 @@ std::vector<std::string> MitsubaDriver::argv(const std::string& scene,
             "--threads",
             std::to_string(s.threads),
             "--seed",
-            std::to_string(s.seed)};
+            std::to_string(s.seed),
+            s.box_filter ? "--box-filter" : "--file-filter"};
 }
 
 MitsubaRun MitsubaDriver::render(const std::string& scene, const MitsubaSettings& s,

@@ -18,7 +18,8 @@ struct MitsubaProbe {
 struct MitsubaSettings {
     std::string variant;
     int width = 0, height = 0;
-    uint32_t spp = 0, max_depth = 0, seed = 0;
+    uint32_t spp = 0, max_depth = 0, seed = 0;  // max_depth 0: the file's own
+    bool box_filter = false;                    // replace the file's rfilter by a box
     int threads = 2;
     int repeats = 1;  // timed renders, seeds seed, seed + 1, ...: OUT<r>.exr
     int passes = 0;   // > 0: a reference, the mean of `passes` renders written to OUT

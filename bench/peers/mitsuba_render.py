@@ -19,12 +19,13 @@
         variance of that mean per pixel, averaged over pixels and channels, in the JSON
         (the sample variance across passes over P).
 
-The overrides make Mitsuba render what Tide renders for the same file and options:
-- film: width x height, RGB float32, a box reconstruction filter (Tide's default: it takes a
-  Gaussian only where the file asks for one; Mitsuba's default is Gaussian);
+The overrides make Mitsuba render what Tide renders for the same file and options, and
+nothing else of the file changes:
+- film: width x height, RGB float32; its reconstruction filter as the file says (Mitsuba's
+  default, a Gaussian, where it says none, as Tide's), or a box with --box-filter;
 - sampler: independent, N samples per pixel;
-- integrator: `path` with max_depth D (added where the file has none: Mitsuba 3.9 refuses to
-  render without one, Tide renders a path tracer whatever the file says).
+- integrator: the file's `path` (one with Mitsuba's defaults where it has none), with
+  max_depth D where --max-depth is given (> 0).
 Dr.Jit's thread pool (the llvm variants' kernels and the scalar variants' image blocks) is set
 to T threads before anything runs.
 """
@@ -90,9 +91,10 @@ def overridden_xml(path, a):
         set_child(film, "integer", name, value)
     for name, value in (("pixel_format", "rgb"), ("component_format", "float32")):
         set_child(film, "string", name, value)
-    for rf in film.findall("rfilter"):
-        film.remove(rf)
-    ET.SubElement(film, "rfilter", {"type": "box"})
+    if a.box_filter:
+        for rf in film.findall("rfilter"):
+            film.remove(rf)
+        ET.SubElement(film, "rfilter", {"type": "box"})
 
     for s in sensor.findall("sampler"):
         sensor.remove(s)
@@ -107,7 +109,8 @@ def overridden_xml(path, a):
     integrator = integrators[0] if integrators else ET.Element("integrator", {"type": "path"})
     if not integrators:
         root.insert(0, integrator)
-    set_child(integrator, "integer", "max_depth", a.max_depth)
+    if a.max_depth > 0:
+        set_child(integrator, "integer", "max_depth", a.max_depth)
     return ET.tostring(root, encoding="unicode")
 
 
@@ -119,7 +122,10 @@ def main():
     p.add_argument("--width", type=int, default=64)
     p.add_argument("--height", type=int, default=64)
     p.add_argument("--spp", type=int, default=16)
-    p.add_argument("--max-depth", type=int, default=8)
+    p.add_argument("--max-depth", type=int, default=0, help="> 0: forced; 0: the file's")
+    p.add_argument("--box-filter", action="store_true", help="replace the file's rfilter by a box")
+    p.add_argument("--file-filter", dest="box_filter", action="store_false",
+                   help="the file's rfilter (the default)")
     p.add_argument("--threads", type=int, default=2)
     p.add_argument("--repeats", type=int, default=1)
     p.add_argument("--passes", type=int, default=0, help="reference: passes averaged")

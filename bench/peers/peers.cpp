@@ -28,7 +28,11 @@ constexpr uint32_t kSppPerPass = 64;  // the reference's passes (their spread: i
 // What every renderer is given for one scene.
 struct Settings {
     int width = 0, height = 0;
-    uint32_t spp = 0, max_depth = 0, rr_depth = 5;
+    uint32_t spp = 0;
+    uint32_t max_depth = 0;   // > 0: forced (Tide's UINT32_MAX: unlimited); 0: the file's
+    uint32_t tide_depth = 0;  // what Tide renders with: the forced depth, else the scene's
+    bool box_filter = false;  // forced on both renderers
+    uint32_t rr_depth = 5;
     int threads = 2, repeats = 1;
 };
 
@@ -65,7 +69,7 @@ RenderOptions tide_options(const Settings& s, uint32_t spp, uint32_t seed) {
     o.width = s.width;
     o.height = s.height;
     o.spp = spp;
-    o.integrator.max_depth = s.max_depth;
+    o.integrator.max_depth = s.tide_depth;
     o.integrator.rr_depth = s.rr_depth;
     o.integrator.seed = seed;
     return o;
@@ -98,8 +102,8 @@ RgbImage tide_high(const Scene& scene, const std::string& path, const DeviceInfo
     add_scene_files(key, path)
         .add("tide-high-v1")
         .add(std::to_string(s.width) + "x" + std::to_string(s.height))
-        .add(std::to_string(spp) + " " + std::to_string(s.max_depth) + " " +
-             std::to_string(s.rr_depth))
+        .add(std::to_string(spp) + " " + std::to_string(s.tide_depth) + " " +
+             std::to_string(s.rr_depth) + (s.box_filter ? " box" : ""))
         .add(tide_build_id())
         .add(dev.name + dev.driver);
     h = {"tide", spp, 0.0, 0.0, 0.0, false, key.hex()};
@@ -126,8 +130,8 @@ RgbImage tide_high(const Scene& scene, const std::string& path, const DeviceInfo
 bool mitsuba_reference(const MitsubaDriver& drv, const MitsubaProbe& probe, const std::string& path,
                        const Settings& s, uint32_t spp, const ImageCache& cache,
                        const std::string& work, RgbImage& img, HighSpp& h, std::string& why) {
-    MitsubaSettings m{"llvm_ad_rgb",  s.width,   s.height, 0, s.max_depth,
-                      kReferenceSeed, s.threads, 1,        0};
+    MitsubaSettings m{"llvm_ad_rgb",  s.width,      s.height,  0, s.max_depth,
+                      kReferenceSeed, s.box_filter, s.threads, 1, 0};
     m.passes = static_cast<int>(std::max<uint32_t>(2, spp / kSppPerPass));
     m.spp = spp / static_cast<uint32_t>(m.passes);
     KeyHash key;
@@ -135,7 +139,7 @@ bool mitsuba_reference(const MitsubaDriver& drv, const MitsubaProbe& probe, cons
         .add("mitsuba-reference-v1")
         .add(std::to_string(s.width) + "x" + std::to_string(s.height))
         .add(std::to_string(m.passes) + "x" + std::to_string(m.spp) + " " +
-             std::to_string(s.max_depth))
+             std::to_string(s.max_depth) + (s.box_filter ? " box" : ""))
         .add(probe.mitsuba + " " + probe.drjit + " " + probe.libllvm)
         .add(MitsubaDriver::text());
     h = {"llvm_ad_rgb", m.spp * static_cast<uint32_t>(m.passes), 0.0, 0.0, 0.0, false, key.hex()};
@@ -178,7 +182,8 @@ void timed_renders(SceneRun& sr, const Scene& scene, double load_seconds, double
     std::vector<PeerRow> rows(variants.size());
     std::vector<std::unique_ptr<MitsubaSession>> sessions;
     for (size_t v = 0; v < variants.size(); ++v) {
-        MitsubaSettings m{variants[v], s.width, s.height, s.spp, s.max_depth, 0, s.threads, 1, 0};
+        MitsubaSettings m{variants[v], s.width,      s.height,  s.spp, s.max_depth,
+                          0,           s.box_filter, s.threads, 1,     0};
         sessions.push_back(std::make_unique<MitsubaSession>(drv, sr.path, m));
         rows[v].renderer = variants[v];
         rows[v].load_seconds = sessions[v]->info().value("load_seconds", 0.0);
@@ -289,7 +294,8 @@ int run_peers(const PeersOptions& o) {
     PeersRun run;
     run.settings = {{"width", o.width},
                     {"spp", o.spp},
-                    {"max_depth", o.max_depth},
+                    {"max_depth", o.max_depth ? std::to_string(o.max_depth) : "the file's"},
+                    {"box_filter", o.box_filter},
                     {"rr_depth", 5},
                     {"repeats", o.repeats},
                     {"threads", o.threads},
@@ -306,10 +312,15 @@ int run_peers(const PeersOptions& o) {
                     {"load_average_before", load_average()}};
     std::printf(
         "tide bench peers: Tide %s on %s (%u compute units) against Mitsuba %s (Dr.Jit %s, %s; "
-        "%d threads), by %s; width %d, spp %u, max_depth %u, %d repeats; load average %s\n",
+        "%d threads), by %s; width %d, spp %u, max_depth %s, %d repeats; load average %s\n",
         TIDE_VERSION, dev.name.c_str(), dev.compute_units, probe.mitsuba.c_str(),
         probe.drjit.c_str(), probe.libllvm.empty() ? "no libLLVM" : probe.libllvm.c_str(),
-        o.threads, python.c_str(), o.width, o.spp, o.max_depth, o.repeats, load_average().c_str());
+        o.threads, python.c_str(), o.width, o.spp,
+        o.max_depth ? (std::to_string(o.max_depth) + " (forced)").c_str() : "each file's",
+        o.repeats, load_average().c_str());
+    std::printf("the files as they are%s\n",
+                o.box_filter ? ", except the pixel filter: a box forced on both (--box-filter)"
+                             : " (pixel filter, depth and integrator as each file says)");
     std::printf("%-12s %-12s %7s %8s %9s %11s %11s %11s %11s\n", "scene", "renderer", "load s",
                 "first s", "render s", "samples/s", "MSE", "relMSE", "1/(MSE s)");
     std::fflush(stdout);
@@ -335,6 +346,9 @@ int run_peers(const PeersOptions& o) {
                                                               scene.height / scene.width)));
         set.spp = o.spp;
         set.max_depth = o.max_depth;
+        set.tide_depth = o.max_depth ? o.max_depth : scene.max_depth ? scene.max_depth : 16;
+        set.box_filter = o.box_filter;
+        if (o.box_filter) scene.camera.filter_stddev = 0.0f;
         set.rr_depth = scene.rr_depth ? scene.rr_depth : 5;
         set.threads = o.threads;
         set.repeats = o.repeats;

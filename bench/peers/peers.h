@@ -16,7 +16,8 @@ struct PeersOptions {
     std::vector<std::string> variants = {"llvm_ad_rgb", "scalar_rgb"};
     int width = 96;               // image width; the height keeps the scene's aspect ratio
     uint32_t spp = 16;            // timed renders
-    uint32_t max_depth = 8;       // every renderer
+    uint32_t max_depth = 0;       // > 0: forced on every renderer; 0: each file's own
+    bool box_filter = false;      // force a box pixel filter on every renderer
     int repeats = 3;              // timed renders per renderer (seeds 0, 1, ...)
     int threads = 2;              // Dr.Jit's pool; PoCL's compute units (POCL_CPU_MAX_CU_NUM)
     uint32_t ref_spp = 1024;      // the common reference (Mitsuba llvm_ad_rgb)

@@ -122,9 +122,12 @@ Command add_bench_command(CLI::App& app) {
     accept(c->add_option("--spp", p->spp, "samples per pixel of the timed renders"), kSpp)
         ->capture_default_str();
     accept(c->add_option("--max-depth", p->max_depth,
-                         "path depth (Mitsuba's max_depth), every renderer"),
-           Accepted::whole(1, 1024))
-        ->capture_default_str();
+                         "force this path depth (Mitsuba's max_depth) on every renderer "
+                         "(default: each file's own)"),
+           Accepted::whole(1, 1024));
+    c->add_flag("--box-filter", p->box_filter,
+                "force a box pixel filter on every renderer (default: each file's own; "
+                "Mitsuba's default is a Gaussian)");
     accept(c->add_option("--repeats", p->repeats, "timed renders per renderer (seeds 0, 1, ...)"),
            Accepted::whole(1, 100))
         ->capture_default_str();

@@ -2,8 +2,10 @@
 // fails when |A - B| > --fail and |A - B| / mean(|A|, |B|) > --failrelative; the images fail
 // when more than --failpercent of the pixels fail or any difference exceeds --hardfail
 // (warnings alike). The colour channels (R, G, B) are compared; for two Tide EXRs the exact
-// film sums are compared too (--exact: they must be identical). Exit status: 0 pass (or
-// warn), 1 fail, 2 error (unreadable files, different sizes).
+// film sums are compared too (--exact: they must be identical). With --variance VAR, B is a
+// reference mean and VAR its per-sample variance, and the test is Mitsuba's render test
+// instead (render/z_test.h). Exit status: 0 pass (or warn), 1 fail, 2 error (unreadable
+// files, different sizes).
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
@@ -18,11 +20,13 @@
 #include "app/output_check.h"
 #include "error.h"
 #include "render/image_io.h"
+#include "render/z_test.h"
 
 namespace tide::app {
 namespace {
 struct CompareArgs {
-    std::string a, b, diff;
+    std::string a, b, diff, variance;
+    double spp = 0.0;  // --spp; 0: the samples of A's film
     float fail = 1e-6f, fail_relative = 0.0f, fail_percent = 0.0f;
     float hard_fail = std::numeric_limits<float>::infinity();
     float warn = 1e-6f, warn_relative = 0.0f, warn_percent = 0.0f;
@@ -71,15 +75,74 @@ int sums_identical(const std::string& a, const std::string& b) {
     }
 }
 
+void check_same_size(const OIIO::ROI& ra, const std::string& a, const OIIO::ROI& rb,
+                     const std::string& b) {
+    if (ra.width() != rb.width() || ra.height() != rb.height() || ra.nchannels() != rb.nchannels())
+        throw Error("images differ in size: " + a + " is " + std::to_string(ra.width()) + "x" +
+                    std::to_string(ra.height()) + "x" + std::to_string(ra.nchannels()) + ", " + b +
+                    " is " + std::to_string(rb.width()) + "x" + std::to_string(rb.height()) + "x" +
+                    std::to_string(rb.nchannels()));
+}
+
+// The colour channels of an image file as RGB floats, row by row; `like` is the ROI of the
+// first image, whose size this one must have.
+std::vector<float> rgb_of(const std::string& path, const OIIO::ROI* like) {
+    OIIO::ImageBuf buf = read(path);
+    OIIO::ROI roi = colour_roi(buf, path);
+    if (like) check_same_size(*like, "the image", roi, path);
+    if (roi.nchannels() != 3)
+        throw Error(path + ": " + std::to_string(roi.nchannels()) +
+                    " colour channels (Mitsuba's test needs RGB)");
+    std::vector<float> v(static_cast<size_t>(roi.npixels()) * 3);
+    if (!buf.get_pixels(roi, OIIO::TypeDesc::FLOAT, v.data()))
+        throw Error(path + ": " + buf.geterror());
+    return v;
+}
+
+// Mitsuba's render test of A (rendered at --spp, else at its film's samples per pixel)
+// against the reference mean B and per-sample variance --variance.
+int run_z_test(const CompareArgs& a) {
+    if (!a.diff.empty()) check_outputs({a.diff}, "--diff");
+    OIIO::ImageBuf A = read(a.a);
+    OIIO::ROI ra = colour_roi(A, a.a);
+    double spp = a.spp;
+    if (spp <= 0.0) {
+        Film f;
+        try {
+            f = read_film_file(a.a).film;
+        } catch (const Error&) {
+            throw Error(a.a + " is not a Tide EXR: give its samples per pixel with --spp");
+        }
+        spp = static_cast<double>(f.samples()) / static_cast<double>(f.size());
+    }
+    ZTest t = z_test(rgb_of(a.a, nullptr), spp, rgb_of(a.b, &ra), rgb_of(a.variance, &ra));
+    if (!a.quiet) {
+        std::printf(
+            "Mitsuba's render test of \"%s\" at %.6g spp against \"%s\" (variance \"%s\")\n",
+            a.a.c_str(), spp, a.b.c_str(), a.variance.c_str());
+        std::printf("  pixel channels passing: %.2f%% (%.2f%% needed; alpha %.3g, min p %.3g)\n",
+                    100.0 * t.fraction(), 100.0 * kZTestPassFraction, t.alpha, t.min_p);
+        double rel = t.ref_mean_y != 0.0 ? t.mean_y / t.ref_mean_y - 1.0 : 0.0;
+        double se = t.mean_y_se > 0.0 ? (t.mean_y - t.ref_mean_y) / t.mean_y_se : 0.0;
+        std::printf("  mean Y %.6g against %.6g (%+.2f%%, %+.1f standard errors)\n", t.mean_y,
+                    t.ref_mean_y, 100.0 * rel, se);
+        std::printf("%s\n", t.pass() ? "PASS" : "FAILURE");
+    }
+    if (!a.diff.empty()) {
+        OIIO::ImageBuf d(OIIO::ImageSpec(ra.width(), ra.height(), 3, OIIO::TypeDesc::FLOAT));
+        d.set_pixels(d.roi(), OIIO::TypeDesc::FLOAT, t.z.data());
+        if (!d.write(a.diff)) throw Error(a.diff + ": cannot write (" + d.geterror() + ")");
+        if (!a.quiet) std::printf("wrote %s (z of X, Y, Z per pixel)\n", a.diff.c_str());
+    }
+    return t.pass() ? 0 : 1;
+}
+
 int run_compare(const CompareArgs& a) {
+    if (!a.variance.empty()) return run_z_test(a);
     if (!a.diff.empty()) check_outputs({a.diff}, "--diff");
     OIIO::ImageBuf A = read(a.a), B = read(a.b);
     OIIO::ROI ra = colour_roi(A, a.a), rb = colour_roi(B, a.b);
-    if (ra.width() != rb.width() || ra.height() != rb.height() || ra.nchannels() != rb.nchannels())
-        throw Error("images differ in size: " + a.a + " is " + std::to_string(ra.width()) + "x" +
-                    std::to_string(ra.height()) + "x" + std::to_string(ra.nchannels()) + ", " +
-                    a.b + " is " + std::to_string(rb.width()) + "x" + std::to_string(rb.height()) +
-                    "x" + std::to_string(rb.nchannels()));
+    check_same_size(ra, a.a, rb, a.b);
     // Colour channels of both in buffers of their own, so that the channel ranges line up.
     OIIO::ImageBuf ca = colour_channels(A, ra), cb = colour_channels(B, rb);
     OIIO::ImageBufAlgo::CompareResults cr =
@@ -154,6 +217,13 @@ Command add_compare_command(CLI::App& app) {
            Accepted::above(0.0))
         ->capture_default_str();
     c->add_flag("--exact", a->exact, "also fail unless both carry identical exact film sums");
+    c->add_option("--variance", a->variance,
+                  "B is a reference mean and this its per-sample variance: Mitsuba's render test "
+                  "(per pixel channel z-test in XYZ, Sidak-corrected at 0.01, 99.75% must pass; "
+                  "--diff writes the z values)");
+    accept(c->add_option("--spp", a->spp,
+                         "with --variance: A's samples per pixel (default: its film's)"),
+           Accepted::above(0.0));
     c->add_flag("--quiet,-q", a->quiet, "print nothing but errors");
     // Errors exit 2, as idiff's do (not 1, which means the images differ).
     return {c, [a] {

@@ -112,7 +112,7 @@ constexpr auto kImage = Effect::Image, kSamples = Effect::Samples, kNever = Effe
 
 // Each entry: flag, help, effect, attribute, example; add, apply, value.
 const std::vector<RenderOption> kTable = {
-    {"scene", "scene file or built-in name (cornell, furnace)", kImage, "scene_hash", "furnace",
+    {"scene", "scene file or built-in name (cornell, furnace, gallery)", kImage, "scene_hash", "gallery",
      [](CLI::App* c, Args& a, const Self& s) {
          return plain(c, s, a.scene)->capture_default_str();
      },

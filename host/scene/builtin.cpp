@@ -76,9 +76,12 @@ Scene make_cornell_box() {
     s.camera.target = vec3(278, 273, -799);
     s.camera.up = vec3(0, 1, 0);
     s.camera.vfov_deg = 2.0f * std::atan(0.0125f / 0.035f) * 180.0f / glm::pi<float>();
-    // Mitsuba's default clip distances, which scenes/cornell-box.xml gets, so both render alike.
+    // Mitsuba's defaults, which scenes/cornell-box.xml gets, so both render alike: the clip
+    // distances, the Gaussian pixel filter and unlimited depth.
     s.camera.near_clip = 1e-2f;
     s.camera.far_clip = 1e4f;
+    s.camera.filter_stddev = kMitsubaFilterStddev;
+    s.max_depth = UINT32_MAX;
     return s;
 }
 

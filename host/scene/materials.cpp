@@ -20,6 +20,19 @@ SceneMaterial mirror(const std::string& name, glm::vec3 tint) {
     return m;
 }
 
+glm::vec3 conductor_f0(glm::vec3 eta, glm::vec3 k) {
+    glm::vec3 a = (eta - 1.0f) * (eta - 1.0f) + k * k, b = (eta + 1.0f) * (eta + 1.0f) + k * k;
+    return a / b;
+}
+
+SceneMaterial conductor_mirror(const std::string& name, const Metal& metal, glm::vec3 tint) {
+    SceneMaterial m = mirror(name, tint);
+    m.flags = TIDE_BRDF_F_CONDUCTOR;
+    m.eta = metal.eta;
+    m.k = metal.k;
+    return m;
+}
+
 SceneMaterial dielectric(const std::string& name, float ior) {
     SceneMaterial m;
     m.name = name;

@@ -19,6 +19,11 @@ struct Metal {
 };
 // "iron", "copper", "gold", "aluminium", "silver"; throws tide::Error for other names.
 Metal metal(const std::string& name);
+// The normal-incidence reflectance of a conductor of index eta + i k, per channel.
+glm::vec3 conductor_f0(glm::vec3 eta, glm::vec3 k);
+// A smooth conductor (Mitsuba's conductor): a mirror whose reflectance is the exact conductor
+// Fresnel term of `metal` at the angle, times `tint` (specular_reflectance).
+SceneMaterial conductor_mirror(const std::string& name, const Metal& metal, glm::vec3 tint);
 
 // Blinn-Phong microfacet with Cook-Torrance G; Schlick F with the metal's F0, or the exact
 // conductor Fresnel when `exact_fresnel`.

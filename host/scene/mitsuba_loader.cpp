@@ -32,6 +32,7 @@ class Parser : public XmlReader {
         if (!root.attribute("version")) throw fail(root, "the version attribute is missing");
         std::error_code ec;
         including_.push_back(fs::weakly_canonical(path_, ec).string());
+        scene_.max_depth = UINT32_MAX;  // Mitsuba's path integrator, with or without <integrator>
         for (pugi::xml_node c : root.children()) scene_child(c);
         if (scene_.triangles.empty() && scene_.spheres.empty())
             throw Error(path_ + ": the scene has no shapes");
@@ -46,6 +47,8 @@ class Parser : public XmlReader {
         if (tag == "default") return;  // collected by load()
         if (tag == "include") {
             include(n);
+        } else if (tag == "path") {
+            add_search_path(n);
         } else if (tag == "integrator") {
             integrator(n);
         } else if (tag == "sensor") {
@@ -98,8 +101,10 @@ class Parser : public XmlReader {
 
     void integrator(pugi::xml_node n) {
         std::string type = attr(n, "type");
-        if (type != "path") throw fail(n, "unsupported integrator (Tide's is the path tracer)");
-        int md = get_int(n, "max_depth", 0), rr = get_int(n, "rr_depth", 0);
+        if (type != "path")
+            throw fail(n, "unsupported integrator '" + type + "' (Tide renders: path)");
+        scene_.hide_emitters = get_bool(n, "hide_emitters", false);
+        int md = get_int(n, "max_depth", -1), rr = get_int(n, "rr_depth", 0);
         if (md < -1 || rr < 0) throw fail(n, "max_depth must be >= -1 and rr_depth >= 0");
         scene_.max_depth = md == -1 ? UINT32_MAX : static_cast<uint32_t>(md);
         scene_.rr_depth = static_cast<uint32_t>(rr);
@@ -169,12 +174,9 @@ class Parser : public XmlReader {
         } else if (type == "conductor") {
             int32_t tex = -1;
             glm::vec3 ks = texturable(n, "specular_reflectance", glm::vec3(1.0f), tex);
-            if (prop(n, "material")) {  // a mirror tinted by the metal's normal reflectance
-                if (tex >= 0) throw fail(n, "a texture cannot scale a named material yet");
-                m = mirror(name, metal_named(n).f0 * ks);
-            } else {
-                m = mirror(name, ks);
-            }
+            bool perfect =
+                !prop(n, "eta") && !prop(n, "k") && get_string(n, "material", "none") == "none";
+            m = perfect ? mirror(name, ks) : conductor_mirror(name, conductor_index(n), ks);
             m.specular_tex = tex;
         } else if (type == "roughconductor") {
             std::string dist = get_string(n, "distribution", "beckmann");
@@ -183,20 +185,21 @@ class Parser : public XmlReader {
             float a = get_float(n, "alpha", 0.1f);
             float au = get_float(n, "alpha_u", a), av = get_float(n, "alpha_v", a);
             if (!(au > 0.0f) || !(av > 0.0f)) throw fail(n, "alpha must be positive");
-            m = rough_conductor(name, metal_named(n), au, av, dist == "beckmann");
+            m = rough_conductor(name, conductor_index(n), au, av, dist == "beckmann");
         } else if (type == "dielectric") {
-            float ii = get_float(n, "int_ior", 1.5046f), ei = get_float(n, "ext_ior", 1.000277f);
+            float ii = get_ior(n, "int_ior", 1.5046f), ei = get_ior(n, "ext_ior", 1.000277f);
             if (!(ii > 0.0f && ei > 0.0f)) throw fail(n, "indices of refraction must be positive");
             m = dielectric(name, ii / ei);
         } else if (type == "plastic" || type == "roughplastic") {
             int32_t tex = -1;
             glm::vec3 kd = texturable(n, "diffuse_reflectance", glm::vec3(0.5f), tex);
-            float ii = get_float(n, "int_ior", 1.49f), ei = get_float(n, "ext_ior", 1.000277f);
+            float ii = get_ior(n, "int_ior", 1.49f), ei = get_ior(n, "ext_ior", 1.000277f);
             if (!(ii > 0.0f && ei > 0.0f)) throw fail(n, "indices of refraction must be positive");
             float alpha = type == "plastic" ? 0.1f : get_float(n, "alpha", 0.1f);
             if (!(alpha > 0.0f)) throw fail(n, "alpha must be positive");
             m = type == "plastic" ? plastic(name, kd, ii / ei)
                                   : rough_plastic(name, kd, ii / ei, alpha);
+            if (get_bool(n, "nonlinear", false)) m.flags |= TIDE_BRDF_F_NONLINEAR;
             m.albedo_tex = tex;
         } else if (type == "phong") {
             int32_t kd_tex = -1, ks_tex = -1;
@@ -223,6 +226,27 @@ class Parser : public XmlReader {
         if (n.attribute("id")) bsdfs_[attr(n, "id")] = m;
         return m;
     }
+    // A conductor's complex index of refraction as Mitsuba's conductor and roughconductor read
+    // it: eta and k (rgb or float), else the named `material` (default "none": eta 0, k 1,
+    // which reflects everything at every angle).
+    Metal conductor_index(pugi::xml_node n) const {
+        if (prop(n, "eta") || prop(n, "k")) {
+            if (prop(n, "material")) throw fail(n, "give material or eta and k, not both");
+            Metal m;
+            m.eta = get_rgb(n, "eta", glm::vec3(0.0f), ColorUse::Emission);
+            m.k = get_rgb(n, "k", glm::vec3(1.0f), ColorUse::Emission);
+            m.f0 = conductor_f0(m.eta, m.k);
+            return m;
+        }
+        if (get_string(n, "material", "none") == "none") {
+            Metal m;
+            m.eta = glm::vec3(0.0f);
+            m.k = glm::vec3(1.0f);
+            m.f0 = glm::vec3(1.0f);
+            return m;
+        }
+        return metal_named(n);
+    }
     Metal metal_named(pugi::xml_node n) const {
         std::string name = get_string(n, "material", "Al");
         static const std::map<std::string, std::string> mitsuba = {{"Au", "gold"},
@@ -239,7 +263,8 @@ class Parser : public XmlReader {
     }
 
     // The material of a shape: its one nested or referenced bsdf (else Mitsuba's default, a
-    // diffuse 0.5) with the radiance of its nested area emitter, if any.
+    // diffuse 0.5, black on an emitter: Mitsuba's area lights reflect nothing unless given a
+    // bsdf) with the radiance of its nested area emitter, if any.
     SceneMaterial shape_material(pugi::xml_node n) {
         SceneMaterial mat = lambert("default", glm::vec3(0.5f));
         bool have_bsdf = false, have_emitter = false;
@@ -269,6 +294,7 @@ class Parser : public XmlReader {
                 check_read(c);
             }
         }
+        if (have_emitter && !have_bsdf) mat.albedo = glm::vec3(0.0f);
         return mat;
     }
 
@@ -314,8 +340,10 @@ class Parser : public XmlReader {
         if (type == "obj" || type == "ply") {
             std::string file = get_string(n, "filename", "");
             if (file.empty()) throw fail(n, "filename is missing");
-            fs::path p = fs::path(path_).parent_path() / file;
-            if (!fs::exists(p)) throw fail(n, "mesh file " + p.string() + " not found");
+            fs::path p = resolve(n, file);
+            if (p.empty())
+                throw fail_in(prop(n, "filename"), n,
+                              "mesh file " + file + " not found (looked in " + searched(n) + ")");
             mesh = type == "obj" ? load_obj_mesh(p.string(), get_bool(n, "flip_tex_coords", true))
                                  : load_ply(p.string());
         } else if (type == "rectangle") {  // uv = (x, y) / 2 + 1/2, as Mitsuba's

@@ -1,5 +1,6 @@
 // The sensor: <sensor type="perspective"> and its film, reconstruction filter and sampler.
 #include <cmath>
+#include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "scene/mitsuba_objects.h"
@@ -19,6 +20,7 @@ pugi::xml_node only_child(const XmlReader& x, pugi::xml_node n, const char* tag)
 
 void read_rfilter(const XmlReader& x, pugi::xml_node f, Scene& s) {
     std::string type = x.attr(f, "type");
+    s.camera.filter_stddev = 0.0f;
     if (type == "gaussian") {
         float sd = x.get_float(f, "stddev", 0.5f);
         if (!(sd > 0.0f && sd <= 16.0f)) throw x.fail(f, "stddev must be in (0, 16]");
@@ -77,6 +79,43 @@ void read_sampler(const XmlReader& x, pugi::xml_node c, Scene& s) {
     }
     x.check_read(c);
 }
+
+// Mitsuba's perspective field of view, returned as the vertical angle: `fov` along `fov_axis` (x,
+// y, diagonal, smaller or larger), or else `focal_length` (a length in mm, default 50 mm, the
+// default of both) on a 36 x 24 mm film, which gives the angle along the diagonal.
+float vfov_degrees(const XmlReader& x, pugi::xml_node n, float aspect) {
+    if (x.prop(n, "fov") && x.prop(n, "focal_length"))
+        throw x.fail(n, "give fov or focal_length, not both");
+    float fov;
+    std::string axis;
+    if (x.prop(n, "fov")) {
+        fov = x.get_float(n, "fov", 0.0f);
+        axis = x.get_string(n, "fov_axis", "x");
+        if (!(fov > 0.0f && fov < 180.0f)) throw x.fail(n, "fov must be in (0, 180) degrees");
+    } else {
+        pugi::xml_node p = x.prop(n, "focal_length");
+        std::string text = x.get_string(n, "focal_length", "50mm");
+        if (text.size() > 2 && text.compare(text.size() - 2, 2, "mm") == 0)
+            text.resize(text.size() - 2);
+        char* end = nullptr;
+        double mm = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !(mm > 0.0 && std::isfinite(mm)))
+            throw x.fail(p, "focal_length must be a positive length in mm (as \"50mm\")");
+        fov =
+            static_cast<float>(glm::degrees(2.0 * std::atan(std::hypot(36.0, 24.0) / (2.0 * mm))));
+        axis = "diagonal";
+    }
+    if (axis == "smaller") axis = aspect > 1.0f ? "y" : "x";
+    if (axis == "larger") axis = aspect < 1.0f ? "y" : "x";
+    if (axis == "y") return fov;
+    if (axis == "x")
+        return glm::degrees(2.0f * std::atan(std::tan(glm::radians(fov) * 0.5f) / aspect));
+    if (axis != "diagonal")
+        throw x.fail(x.prop(n, "fov_axis"), "fov_axis must be x, y, diagonal, smaller or larger");
+    double t = std::tan(glm::radians(static_cast<double>(fov)) * 0.5) /
+               std::sqrt(1.0 + static_cast<double>(aspect) * aspect);
+    return static_cast<float>(glm::degrees(2.0 * std::atan(t)));
+}
 }  // namespace
 
 void read_sensor(const XmlReader& x, pugi::xml_node n, Scene& s) {
@@ -84,16 +123,11 @@ void read_sensor(const XmlReader& x, pugi::xml_node n, Scene& s) {
         throw x.fail(n, "unsupported sensor (perspective only)");
     s.width = 768;  // Mitsuba's film without a <film>
     s.height = 576;
+    s.camera.filter_stddev = kMitsubaFilterStddev;  // without an <rfilter>
     if (pugi::xml_node film = only_child(x, n, "film")) read_film(x, film, s);
     if (pugi::xml_node sampler = only_child(x, n, "sampler")) read_sampler(x, sampler, s);
-    float fov = x.get_float(n, "fov", 39.3077f);
-    std::string axis = x.get_string(n, "fov_axis", "x");
-    if (!(fov > 0.0f && fov < 180.0f)) throw x.fail(n, "fov must be in (0, 180) degrees");
-    if (axis != "x" && axis != "y") throw x.fail(x.prop(n, "fov_axis"), "fov_axis must be x or y");
     float aspect = float(s.width) / float(s.height);  // of the full film, not the crop
-    s.camera.vfov_deg =
-        axis == "y" ? fov
-                    : glm::degrees(2.0f * std::atan(std::tan(glm::radians(fov) * 0.5f) / aspect));
+    s.camera.vfov_deg = vfov_degrees(x, n, aspect);
     float near = x.get_float(n, "near_clip", 1e-2f), far = x.get_float(n, "far_clip", 1e4f);
     if (!(near > 0.0f && far > near))
         throw x.fail(n, "near_clip must be positive and smaller than far_clip");

@@ -1,5 +1,6 @@
 #include "scene/mitsuba_xml.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -147,14 +148,73 @@ std::string XmlReader::attr(pugi::xml_node n, const char* name) const {
     return out;
 }
 
+namespace {
+std::vector<fs::path> search_dirs(const std::vector<std::string>& paths, const std::string& doc,
+                                  const std::string& scene) {
+    std::vector<fs::path> dirs(paths.begin(), paths.end());
+    for (const std::string& f : {doc, scene}) {
+        fs::path d = fs::path(f).parent_path();
+        if (std::find(dirs.begin(), dirs.end(), d) == dirs.end()) dirs.push_back(d);
+    }
+    return dirs;
+}
+}  // namespace
+
+std::string XmlReader::searched(pugi::xml_node n) const {
+    const Source* s = source_of(n);
+    std::string out;
+    for (const fs::path& d : search_dirs(search_, s ? s->path : path_, path_))
+        out += (out.empty() ? "" : ", ") + (d.empty() ? std::string(".") : d.string());
+    return out;
+}
+
 std::string XmlReader::resolve(pugi::xml_node n, const std::string& file) const {
     const Source* s = source_of(n);
     std::error_code ec;
-    for (const std::string& base : {s ? s->path : path_, path_}) {
-        fs::path p = fs::path(base).parent_path() / file;
+    if (fs::path(file).is_absolute()) return fs::exists(file, ec) ? file : "";
+    for (const fs::path& d : search_dirs(search_, s ? s->path : path_, path_)) {
+        fs::path p = d / file;
         if (fs::exists(p, ec)) return p.string();
     }
     return "";
+}
+
+void XmlReader::add_search_path(pugi::xml_node n) {
+    for (pugi::xml_attribute a : n.attributes())
+        if (std::string(a.name()) != "value")
+            throw fail(n, std::string("unknown attribute '") + a.name() + "'");
+    std::string value = attr(n, "value");
+    if (value.empty()) throw fail(n, "the value attribute is missing");
+    const Source* s = source_of(n);
+    fs::path dir = fs::path(value).is_absolute()
+                       ? fs::path(value)
+                       : fs::path(s ? s->path : path_).parent_path() / value;
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw fail(n, "no such directory " + dir.string());
+    search_.insert(search_.begin(), dir.string());
+}
+
+float XmlReader::get_ior(pugi::xml_node n, const char* name, float def) const {
+    // Mitsuba 3's table (its dielectric plugins' named indices), checked against
+    // mi.traverse of a dielectric with each name.
+    static const std::vector<std::pair<const char*, float>> kNamed = {
+        {"vacuum", 1.0f},      {"helium", 1.000036f},        {"hydrogen", 1.000132f},
+        {"air", 1.000277f},    {"carbon dioxide", 1.00045f}, {"water", 1.333f},
+        {"acetone", 1.36f},    {"ethanol", 1.361f},          {"carbon tetrachloride", 1.461f},
+        {"glycerol", 1.4729f}, {"benzene", 1.501f},          {"silicone oil", 1.52045f},
+        {"bromine", 1.661f},   {"water ice", 1.31f},         {"fused quartz", 1.458f},
+        {"pyrex", 1.47f},      {"acrylic glass", 1.49f},     {"polypropylene", 1.49f},
+        {"bk7", 1.5046f},      {"sodium chloride", 1.544f},  {"amber", 1.55f},
+        {"pet", 1.575f},       {"diamond", 2.419f}};
+    pugi::xml_node p = prop(n, name);
+    if (!p) return def;
+    if (!is(p, "string")) return get_float(n, name, def);
+    std::string v = attr(p, "value"), all;
+    for (const auto& [key, ior] : kNamed) {
+        if (v == key) return ior;
+        all += std::string(all.empty() ? "" : ", ") + key;
+    }
+    throw fail(p, "unknown index of refraction '" + v + "' (a number, or one of: " + all + ")");
 }
 
 pugi::xml_node XmlReader::prop(pugi::xml_node n, const char* name) const {

@@ -37,9 +37,18 @@ class XmlReader {
     Error fail_in(pugi::xml_node at, pugi::xml_node element, const std::string& what) const;
     void warn(pugi::xml_node at, pugi::xml_node element, const std::string& what) const;
     std::string attr(pugi::xml_node n, const char* name) const;  // with $name substituted
-    // A file named inside n's document: relative to that document's directory, else to the
-    // scene file's (where Mitsuba's file resolver looks); "" when it is in neither.
+    // A file named inside n's document, found as Mitsuba's file resolver finds it: an absolute
+    // path as it is; else in the directories of the <path> elements read so far (the latest
+    // first), then that document's directory, then the scene file's; "" when in none.
     std::string resolve(pugi::xml_node n, const std::string& file) const;
+    // The directories resolve(n, ...) searches, in order, for messages.
+    std::string searched(pugi::xml_node n) const;
+    // <path value="DIR">: DIR (relative to its document's directory, as in Mitsuba) joins the
+    // resolver's directories, searched first. A directory that does not exist is an error.
+    void add_search_path(pugi::xml_node n);
+    // An index of refraction: a <float>, or a <string> naming one of Mitsuba's materials
+    // ("bk7", "water", "air", ...; the list is in the error for another name).
+    float get_ior(pugi::xml_node n, const char* name, float def) const;
 
     // The child property of n named `name` (any tag), or a null node; marks it read.
     pugi::xml_node prop(pugi::xml_node n, const char* name) const;
@@ -74,6 +83,7 @@ class XmlReader {
   protected:
     std::string path_;  // the scene file
     std::map<std::string, std::string> defines_, params_;
+    std::vector<std::string> search_;  // <path> directories, the latest first
 
   private:
     struct Source {

@@ -85,6 +85,9 @@ struct SceneEnvironment {
     glm::mat4 to_world{1.0f};
 };
 
+// Mitsuba's pixel filter when a film names none: a Gaussian of this sigma (pixels).
+constexpr float kMitsubaFilterStddev = 0.5f;
+
 struct CameraDesc {
     glm::vec3 position{0.0f}, target{0.0f, 0.0f, 1.0f}, up{0.0f, 1.0f, 0.0f};
     float vfov_deg = 40.0f;      // vertical field of view
@@ -111,6 +114,7 @@ struct Scene {
     int width = 512, height = 512;  // default resolution
     // Render settings a scene file may carry (0 or -1: not given); command-line options win.
     uint32_t spp = 0, max_depth = 0, rr_depth = 0;
+    bool hide_emitters = false;  // Mitsuba's path integrator: emitters seen directly are black
     int64_t seed = -1;
     // An OBJ or PLY file given as the whole scene: its camera is camera_for_mesh's, and with no
     // emitter of its own it may get a preview light (scene/preview.h).

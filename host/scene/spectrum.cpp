@@ -37,6 +37,12 @@ glm::dvec3 xyz_to_linear_srgb(const glm::dvec3& c) {
             0.055648 * c.x - 0.204043 * c.y + 1.057311 * c.z};
 }
 
+glm::dvec3 linear_srgb_to_xyz(const glm::dvec3& c) {
+    return {0.412453 * c.x + 0.357580 * c.y + 0.180423 * c.z,
+            0.212671 * c.x + 0.715160 * c.y + 0.072169 * c.z,
+            0.019334 * c.x + 0.119193 * c.y + 0.950227 * c.z};
+}
+
 SpectrumRgb spectrum_to_rgb(const std::vector<double>& nm, const std::vector<double>& value,
                             bool reflectance) {
     if (nm.size() != value.size() || nm.size() < 2)

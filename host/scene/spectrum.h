@@ -26,6 +26,7 @@ struct SpectrumRgb {
 SpectrumRgb spectrum_to_rgb(const std::vector<double>& nm, const std::vector<double>& value,
                             bool reflectance);
 
-// Mitsuba's XYZ to linear sRGB matrix.
+// Mitsuba's XYZ to linear sRGB matrix, and its inverse (Mitsuba's sRGB to XYZ).
 glm::dvec3 xyz_to_linear_srgb(const glm::dvec3& xyz);
+glm::dvec3 linear_srgb_to_xyz(const glm::dvec3& rgb);
 }  // namespace tide

@@ -28,7 +28,10 @@ TIDE_FN BrdfSample mirror_sample(BrdfParams m, Vec3 wo, real u1, real u2, real u
     BrdfSample s = brdf_sample_none();
     if (wo.z <= RL(0.0)) return s;
     s.wi = reflect_z(wo);
-    s.weight = m.ks;
+    // TIDE_BRDF_F_CONDUCTOR: Mitsuba's conductor, the exact Fresnel term of eta + i k at the
+    // angle, tinted by ks; else a mirror of reflectance ks.
+    s.weight = v_select((m.flags & TIDE_BRDF_F_CONDUCTOR) != 0u,
+                        v_mul(m.ks, fresnel_conductor(wo.z, m.eta, m.k)), m.ks);
     s.pdf = RL(1.0);
     s.lobe = TIDE_LOBE_REFLECT | TIDE_LOBE_DELTA;
     return s;

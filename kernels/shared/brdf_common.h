@@ -11,6 +11,7 @@
 #define TIDE_BRDF_F_BECKMANN 2u  // rough conductor: Beckmann instead of GGX
 #define TIDE_BRDF_F_CONDUCTOR \
     4u  // microfacet metals: exact conductor Fresnel (eta, k), not Schlick
+#define TIDE_BRDF_F_NONLINEAR 8u  // plastics: Mitsuba's `nonlinear` internal scattering
 
 // Lobes of a sample.
 #define TIDE_LOBE_REFLECT 1u

@@ -1,10 +1,13 @@
-// Layered plastic: a diffuse base kd under a dielectric coat of index ior.
+// Layered plastic: a diffuse base kd under a dielectric coat of index ior, as Mitsuba 3's
+// plastic and roughplastic (docs/brdfs.md, "Plastic"):
 //   smooth coat: a delta reflection with the exact Fresnel F(cos_o), plus
 //   rough coat:  a GGX microfacet reflection with the dielectric Fresnel (ax, ay roughness);
-//   base, both:  kd / pi (1 - F(cos_i)) (1 - F(cos_o)), light entering and leaving the coat.
-// The base term is reciprocal and, with the coat's reflection, never exceeds 1 (interreflection
-// inside the coat is not modelled, which darkens the base slightly). One layer is sampled,
-// the coat with probability F(cos_o) / (F(cos_o) + (1 - F(cos_o)) lum(kd)); pdfs are mixed.
+//   base, both:  kd' / pi (1 - F(cos_i)) (1 - F(cos_o)) / ior^2, light entering and leaving
+//                the coat, with the light reflected back inside the coat summed up:
+//                kd' = kd / (1 - Fdr_int), or kd / (1 - kd Fdr_int) with TIDE_BRDF_F_NONLINEAR,
+//                Fdr_int the coat's diffuse Fresnel reflectance from inside.
+// The base term is reciprocal. One layer is sampled, the coat with probability
+// F(cos_o) / (F(cos_o) + (1 - F(cos_o)) lum(kd)); pdfs are mixed.
 #ifndef TIDE_SHARED_BRDF_PLASTIC_H
 #define TIDE_SHARED_BRDF_PLASTIC_H
 #include "brdf_common.h"
@@ -17,10 +20,31 @@ TIDE_FN real plastic_coat_prob(BrdfParams m, real cos_o) {
     return f + b > RL(0.0) ? f / (f + b) : RL(1.0);
 }
 
+// The hemispherical average of the dielectric Fresnel reflectance for relative index eta,
+// by Mitsuba's fits (Egan and Hilgeman below 1, d'Eon and Irving above; within 0.6% of the
+// integral for eta from 1/2 to 2: tests/brdf_test.cpp, PlasticFit; docs/brdfs.md).
+TIDE_FN real fresnel_diffuse_reflectance(real eta) {
+    real ie = RL(1.0) / eta;
+    real below = RL(0.0636) * ie + eta * (eta * RL(-1.4399) + RL(0.7099)) + RL(0.6681);
+    real above =
+        RL(0.919317) +
+        ie * (RL(-3.4793) +
+              ie * (RL(6.75335) + ie * (RL(-7.80989) + ie * (RL(4.98554) - RL(1.36881) * ie))));
+    return eta < RL(1.0) ? below : above;
+}
+
 TIDE_FN Vec3 plastic_base_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
     real t =
         (RL(1.0) - fresnel_dielectric(wi.z, m.ior)) * (RL(1.0) - fresnel_dielectric(wo.z, m.ior));
-    return v_scale(m.kd, t * TIDE_INV_PI * wi.z);
+    real fdr = fresnel_diffuse_reflectance(RL(1.0) / m.ior);
+    real nl = (m.flags & TIDE_BRDF_F_NONLINEAR) ? RL(1.0) : RL(0.0);
+    // Each channel chained to the previous one (+ 0 x it): three independent copies would be
+    // packed into <3 x float> by LLVM's SLP pass, which stops PoCL's vectorizer (docs/pocl.md).
+    real kx = m.kd.x / (RL(1.0) - fdr * (nl * m.kd.x + RL(1.0) - nl));
+    real ky = m.kd.y / (RL(1.0) - fdr * (nl * m.kd.y + RL(1.0) - nl) + RL(0.0) * kx);
+    real kz = m.kd.z / (RL(1.0) - fdr * (nl * m.kd.z + RL(1.0) - nl) + RL(0.0) * ky);
+    Vec3 kd = vec3(kx, ky, kz);
+    return v_scale(kd, t * TIDE_INV_PI * wi.z / (m.ior * m.ior));
 }
 
 // The rough coat is GGX, whatever the flags say.

@@ -1,11 +1,11 @@
-// fast_exp, fast_log, fast_atan2 and fast_acos in plain float arithmetic, so that PoCL vectorizes
-// the loops that use them: its exp and log (native_ or not) stay calls that "cannot be vectorized"
-// (measured with POCL_VECTORIZER_REMARKS=1 on the Phong shade kernel: vectorized x8 only once they
-// were gone). The polynomials are Cephes' expf, logf and atanf (S. Moshier), relative error about
-// 1e-7 over the whole float range (tests/brdf_test.cpp checks them on the device and in C++ against
-// the C library); branch-free, with selects for the special values. Included by compat.h
-// after the bit helpers.
-// The double build (TIDE_DOUBLE) uses the library's double functions instead.
+// fast_exp, fast_log, fast_atan2, fast_acos and fast_erf in plain float arithmetic, so that PoCL
+// vectorizes the loops that use them: its exp and log (native_ or not) stay calls that "cannot be
+// vectorized" (measured with POCL_VECTORIZER_REMARKS=1 on the Phong shade kernel: vectorized x8
+// only once they were gone). The polynomials are Cephes' expf, logf and atanf (S. Moshier),
+// relative error about 1e-7 over the whole float range (tests/brdf_test.cpp checks them on the
+// device and in C++ against the C library); branch-free, with selects for the special values.
+// Included by compat.h after the bit helpers. The double build (TIDE_DOUBLE) uses the library's
+// double functions instead.
 #ifndef TIDE_SHARED_FASTMATH_H
 #define TIDE_SHARED_FASTMATH_H
 
@@ -14,6 +14,7 @@
 #define fast_log log
 #define fast_atan atan
 #define fast_atan2 atan2
+#define fast_erf erf
 // acos x for x in [-1, 1] (clamped, as the float version).
 TIDE_FN real fast_acos(real x) {
     return acos(fmin(fmax(x, -RL(1.0)), RL(1.0)));
@@ -95,6 +96,25 @@ TIDE_FN float fast_atan2(float y, float x) {
 TIDE_FN float fast_acos(float x) {
     float c = fmin(fmax(x, -1.0f), 1.0f);
     return fast_atan2(sqrt((1.0f - c) * (1.0f + c)), c);
+}
+// erf x from the Chebyshev fit of erfc in Press et al., Numerical Recipes (erfc's fractional
+// error below 1.2e-7, so erf's absolute error is too), on fast_exp; PoCL's erf is a call that
+// kept the Gaussian pixel filter's generate kernel scalar.
+TIDE_FN float fast_erf(float x) {
+    float z = x < 0.0f ? -x : x;
+    float t = 1.0f / (1.0f + 0.5f * z);
+    float p = 0.17087277f;
+    p = -0.82215223f + t * p;
+    p = 1.48851587f + t * p;
+    p = -1.13520398f + t * p;
+    p = 0.27886807f + t * p;
+    p = -0.18628806f + t * p;
+    p = 0.09678418f + t * p;
+    p = 0.37409196f + t * p;
+    p = 1.00002368f + t * p;
+    p = -1.26551223f + t * p;
+    float r = 1.0f - t * fast_exp(p - z * z);
+    return x < 0.0f ? -r : r;
 }
 #endif  // TIDE_DOUBLE
 #endif

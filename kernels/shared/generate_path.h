@@ -11,15 +11,29 @@
 #include "vec.h"
 
 #ifdef __OPENCL_C_VERSION__
-// Offset of a camera sample from its pixel centre, drawn from the pixel filter itself (filter
-// importance sampling): every sample still belongs to exactly one pixel, so accumulation stays
-// a per-pixel average. Box (Mitsuba's default, radius 1/2 pixel) or, with TIDE_FILTER_GAUSSIAN,
-// a Gaussian of cam.filter_stddev truncated at 4 sigma (Mitsuba's gaussian rfilter), sampled by
-// its inverse CDF per axis.
-TIDE_FN real2 filter_offset(Camera cam, real u1, real u2) {
 #ifdef TIDE_FILTER_GAUSSIAN
-    real sq = cam.filter_stddev * RL(1.4142135623730951), e = erf(RL(4.0) / RL(1.4142135623730951));
-    return (real2)(sq * erf_inv((RL(2.0) * u1 - RL(1.0)) * e), sq * erf_inv((RL(2.0) * u2 - RL(1.0)) * e));
+// One axis of the Gaussian filter's offset: the Gaussian of sigma `sd` truncated to [lo, hi]
+// (pixels from the pixel centre), sampled by its inverse CDF.
+TIDE_FN real gaussian_offset(real sd, real lo, real hi, real u) {
+    real sq = sd * RL(1.4142135623730951);
+    real a = fast_erf(lo / sq), b = fast_erf(hi / sq);
+    return sq * erf_inv(a + u * (b - a));
+}
+#endif
+
+// Offset of the camera sample of pixel (px, py) of the crop window from its centre, drawn from
+// the pixel filter itself (filter importance sampling): every sample still belongs to exactly
+// one pixel, so accumulation stays a per-pixel average. Box (radius 1/2 pixel) or, with
+// TIDE_FILTER_GAUSSIAN, Mitsuba's gaussian rfilter (cam.filter_stddev, radius 4 sigma) cut to
+// the crop window as Mitsuba's image block cuts it: Mitsuba draws sample positions inside the
+// window only, so a pixel near its edge is weighted by the part of its filter inside
+// (docs/numerics.md, "Pixel filter").
+TIDE_FN real2 filter_offset(Camera cam, uint px, uint py, real u1, real u2) {
+#ifdef TIDE_FILTER_GAUSSIAN
+    real sd = cam.filter_stddev, r = RL(4.0) * sd;
+    real cx = (real)px + RL(0.5), cy = (real)py + RL(0.5);
+    return (real2)(gaussian_offset(sd, fmax(-r, -cx), fmin(r, (real)cam.width - cx), u1),
+                   gaussian_offset(sd, fmax(-r, -cy), fmin(r, (real)cam.height - cy), u2));
 #else
     return (real2)(u1 - RL(0.5), u2 - RL(0.5));
 #endif
@@ -38,11 +52,12 @@ TIDE_FN void generate_path(TIDE_PS_PARAMS uint slot, ulong wave_begin, Camera ca
     uint fx = cam.crop_x + px, fy = cam.crop_y + py;
     uint film_pixel = fy * cam.film_width + fx;
     Rand4 r = sample_rand4(seed, film_pixel, sample, 0u, TIDE_RNG_CAMERA);
-    real2 off = filter_offset(cam, r.a, r.b);
+    real2 off = filter_offset(cam, px, py, r.a, r.b);
     real s = ((real)fx + RL(0.5) + off.x) / (real)cam.film_width;
     real t = ((real)fy + RL(0.5) + off.y) / (real)cam.film_height;
     Vec3 fwd = vec3(cam.fwd_x, cam.fwd_y, cam.fwd_z);
-    Vec3 d = v_add(fwd, v_scale(vec3(cam.right_x, cam.right_y, cam.right_z), RL(2.0) * s - RL(1.0)));
+    Vec3 d =
+        v_add(fwd, v_scale(vec3(cam.right_x, cam.right_y, cam.right_z), RL(2.0) * s - RL(1.0)));
     d = v_add(d, v_scale(vec3(cam.up_x, cam.up_y, cam.up_z), RL(1.0) - RL(2.0) * t));
     d = v_normalize(d);
     // The clip planes are at fixed depth along the forward axis, so along the ray they are at

@@ -67,6 +67,9 @@ TIDE_FN int add_emission(TIDE_PS_PARAMS uint slot, uint prim, uint mi, uint dept
         emits = 1;
     }
 #endif
+#ifdef TIDE_HIDE_EMITTERS
+    emits = emits && depth != 0u;  // Mitsuba's hide_emitters: the camera sees no emitter
+#endif
     int no_mis = depth == 0u || (prev_flags & TIDE_PATH_SPECULAR) != 0u;
     Vec3 prev_n =
         vec3(RL(0.0), RL(0.0), RL(1.0));  // the pick at x depends on these only by contribution
@@ -180,9 +183,10 @@ TIDE_FN int direct_light(TIDE_PS_PARAMS uint slot, BrdfParams m, uint type, Shad
 
 // Russian roulette: from rr_depth on, a path survives a bounce with the largest component of
 // the sample weight (the albedo for Lambert, as in the lecture: Bikker, "BRDFs",
-// docs/brdfs.md), counting refraction's 1 / eta^2 out so glass does not end paths.
+// docs/brdfs.md), counting refraction's 1 / eta^2 out so glass does not end paths, and at
+// most 0.95 as in Mitsuba, so that every path ends where max_depth is unlimited (its default).
 TIDE_FN real survival_probability(BrdfSample s, uint depth, uint rr_depth) {
-    return depth + 1u >= rr_depth ? fmin(RL(1.0), v_max_component(s.weight) * s.eta * s.eta)
+    return depth + 1u >= rr_depth ? fmin(RL(0.95), v_max_component(s.weight) * s.eta * s.eta)
                                   : RL(1.0);
 }
 

@@ -3,9 +3,10 @@
 #define TIDE_SHARED_SPECIAL_H
 #include "compat.h"
 
-// Inverse error function (Giles 2010, single-precision polynomial).
+// Inverse error function (Giles 2010, single-precision polynomial), on fast_log so that
+// the loops using it can vectorize.
 TIDE_FN real erf_inv(real x) {
-    real w = -log(fmax((RL(1.0) - x) * (RL(1.0) + x), RL(1e-30))), p;
+    real w = -fast_log(fmax((RL(1.0) - x) * (RL(1.0) + x), RL(1e-30))), p;
     if (w < RL(5.0)) {
         w = w - RL(2.5);
         p = RL(2.81022636e-08);
