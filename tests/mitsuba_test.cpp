@@ -366,6 +366,22 @@ TEST(MitsubaResolver, PathElementsAreSearchedFirst) {
     EXPECT_HAS(body_error("<path/>\n" + kShape), "the value attribute is missing");
 }
 
+// thindielectric and the orthographic sensor (its to_world's x scale is the half width).
+TEST(MitsubaValues, ThinDielectricAndOrthographic) {
+    Scene t = load_body(
+        "<shape type=\"rectangle\"><bsdf type=\"thindielectric\"><float "
+        "name=\"int_ior\" value=\"1.33\"/></bsdf></shape>\n");
+    EXPECT_EQ(t.materials.back().type, TIDE_BRDF_THIN_DIELECTRIC);
+    EXPECT_FLOAT_EQ(t.materials.back().ior, 1.33f / 1.000277f);
+    Scene o = load_body(
+        "<sensor type=\"orthographic\"><transform name=\"to_world\"><scale "
+        "x=\"3\" y=\"3\"/></transform></sensor>\n" +
+        kShape);
+    EXPECT_FLOAT_EQ(o.camera.ortho_half_width, 3.0f);
+    EXPECT_HAS(body_error("<sensor type=\"thinlens\"/>\n" + kShape),
+               "unsupported sensor 'thinlens' (Tide renders: perspective, orthographic)");
+}
+
 // Named indices of refraction are Mitsuba's; another name lists them.
 TEST(MitsubaValues, NamedIndicesOfRefraction) {
     Scene s = load_body(

@@ -60,8 +60,12 @@ int run_info(const std::string& spec, const std::vector<std::string>& defines) {
         "%.3f s\n",
         d.bvh.nodes.size(), TIDE_BVH_WIDTH, d.bvh.depth, d.bvh.binary_depth, d.bvh.stack,
         d.build_seconds);
-    std::printf("camera: %dx%d default, vertical fov %.2f degrees\n", scene.width, scene.height,
-                scene.camera.vfov_deg);
+    if (scene.camera.ortho_half_width > 0.0f)
+        std::printf("camera: %dx%d default, orthographic, %.4g units wide\n", scene.width,
+                    scene.height, 2.0 * scene.camera.ortho_half_width);
+    else
+        std::printf("camera: %dx%d default, vertical fov %.2f degrees\n", scene.width, scene.height,
+                    scene.camera.vfov_deg);
     return 0;
 }
 }  // namespace

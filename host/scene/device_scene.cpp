@@ -245,6 +245,7 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.gaussian_filter) o += " -DTIDE_FILTER_GAUSSIAN";
     if (f.beckmann) o += " -DTIDE_BECKMANN";
     if (f.hide_emitters) o += " -DTIDE_HIDE_EMITTERS";
+    if (f.orthographic) o += " -DTIDE_ORTHOGRAPHIC";
     if (f.env_map && !generic) {  // the sampling search's steps (kernels/shared/lights.h)
         uint32_t id = static_cast<uint32_t>(lights.env_tex), n = texture_count, env_pow2 = 1;
         uint32_t size = std::max(TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
@@ -279,6 +280,7 @@ std::string DeviceScene::feature_list() const {
     add(features.beckmann, "Beckmann microfacets");
     add(features.far_clip, "far clip");
     add(features.hide_emitters, "emitters hidden from the camera");
+    add(features.orthographic, "orthographic camera");
     return s.empty() ? "none beyond triangles" : s;
 }
 
@@ -446,6 +448,7 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     DeviceScene d;
     d.features.gaussian_filter = scene.camera.filter_stddev > 0.0f;
     d.features.hide_emitters = scene.hide_emitters;
+    d.features.orthographic = scene.camera.ortho_half_width > 0.0f;
     d.features.spheres = !scene.spheres.empty();
     pack_materials(scene, d);
     if (scene.environment.present && scene.environment.texture >= 0) d.features.textures = true;

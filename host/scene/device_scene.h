@@ -32,6 +32,7 @@ struct SceneFeatures {
     bool beckmann = false;         // TIDE_BECKMANN: a rough conductor has a Beckmann distribution
     bool far_clip = false;         // the camera's far clip cuts the scene (TIDE_PSG_FAR_CLIP)
     bool hide_emitters = false;    // TIDE_HIDE_EMITTERS: no emission seen directly
+    bool orthographic = false;     // TIDE_ORTHOGRAPHIC: parallel camera rays
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
 };
 

@@ -33,6 +33,12 @@ SceneMaterial conductor_mirror(const std::string& name, const Metal& metal, glm:
     return m;
 }
 
+SceneMaterial thin_dielectric(const std::string& name, float ior) {
+    SceneMaterial m = dielectric(name, ior);
+    m.type = TIDE_BRDF_THIN_DIELECTRIC;
+    return m;
+}
+
 SceneMaterial dielectric(const std::string& name, float ior) {
     SceneMaterial m;
     m.name = name;

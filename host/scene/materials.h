@@ -9,6 +9,8 @@ SceneMaterial lambert(const std::string& name, glm::vec3 albedo,
                       glm::vec3 emission = glm::vec3(0.0f));
 SceneMaterial mirror(const std::string& name, glm::vec3 tint = glm::vec3(1.0f));
 SceneMaterial dielectric(const std::string& name, float ior);
+// Mitsuba's thindielectric: a thin slab of relative index ior (brdf_thin.h).
+SceneMaterial thin_dielectric(const std::string& name, float ior);
 // Modified Phong; kd + ks <= 1 per channel for energy conservation.
 SceneMaterial phong(const std::string& name, glm::vec3 kd, glm::vec3 ks, float exponent);
 

@@ -186,10 +186,10 @@ class Parser : public XmlReader {
             float au = get_float(n, "alpha_u", a), av = get_float(n, "alpha_v", a);
             if (!(au > 0.0f) || !(av > 0.0f)) throw fail(n, "alpha must be positive");
             m = rough_conductor(name, conductor_index(n), au, av, dist == "beckmann");
-        } else if (type == "dielectric") {
+        } else if (type == "dielectric" || type == "thindielectric") {
             float ii = get_ior(n, "int_ior", 1.5046f), ei = get_ior(n, "ext_ior", 1.000277f);
             if (!(ii > 0.0f && ei > 0.0f)) throw fail(n, "indices of refraction must be positive");
-            m = dielectric(name, ii / ei);
+            m = type == "dielectric" ? dielectric(name, ii / ei) : thin_dielectric(name, ii / ei);
         } else if (type == "plastic" || type == "roughplastic") {
             int32_t tex = -1;
             glm::vec3 kd = texturable(n, "diffuse_reflectance", glm::vec3(0.5f), tex);

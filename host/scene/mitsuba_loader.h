@@ -14,7 +14,9 @@
 //   <integrator type="path"> max_depth, rr_depth, hide_emitters; Mitsuba's defaults (max_depth
 //   -1: unlimited) with or without an <integrator>; any other integrator is an error naming it.
 //   <sensor type="perspective"> fov and fov_axis (x, y, diagonal, smaller, larger) or
-//   focal_length (default 50mm on a 36 x 24 mm film, as Mitsuba), to_world, near_clip, far_clip; nested
+//   focal_length (default 50mm on a 36 x 24 mm film, as Mitsuba), to_world, near_clip, far_clip;
+//   <sensor type="orthographic"> to_world (its x scale: the image plane's half width), near_clip,
+//   far_clip; both with a nested
 //   <film type="hdrfilm"> width, height, crop_offset_x/y, crop_width/height (the image is the
 //   window, rays those of the full film), <rfilter> box or gaussian (stddev; sampled by filter
 //   importance, truncated at 4 sigma and at the window; a film without one is Gaussian, 0.5,
@@ -28,9 +30,9 @@
 //   <bsdf> diffuse (reflectance), conductor (specular_reflectance times the exact Fresnel term
 //   of the named material, or of eta and k; default "none", a perfect mirror), roughconductor
 //   (distribution beckmann or ggx, alpha or alpha_u/alpha_v, material or eta and k; default
-//   "none"), dielectric (int_ior, ext_ior: numbers or Mitsuba's named indices), plastic
-//   (diffuse_reflectance, int_ior, ext_ior, nonlinear), roughplastic (+ alpha), twosided (Tide's opaque
-//   models are two-sided already), and Tide's own phong (diffuse_reflectance,
+//   "none"), dielectric and thindielectric (int_ior, ext_ior: numbers or Mitsuba's named
+//   indices), plastic (diffuse_reflectance, int_ior, ext_ior, nonlinear), roughplastic
+//   (+ alpha), twosided (Tide's opaque models are two-sided already), and Tide's own phong (diffuse_reflectance,
 //   specular_reflectance, exponent) and blinnphong (material, exponent). Reflectances must lie
 //   in [0, 1] (phong's two together too).
 //   <texture> bitmap (filename, raw, filter_type bilinear or nearest, wrap_mode repeat or clamp,

@@ -119,21 +119,29 @@ float vfov_degrees(const XmlReader& x, pugi::xml_node n, float aspect) {
 }  // namespace
 
 void read_sensor(const XmlReader& x, pugi::xml_node n, Scene& s) {
-    if (x.attr(n, "type") != "perspective")
-        throw x.fail(n, "unsupported sensor (perspective only)");
+    std::string type = x.attr(n, "type");
+    if (type != "perspective" && type != "orthographic")
+        throw x.fail(n,
+                     "unsupported sensor '" + type + "' (Tide renders: perspective, orthographic)");
     s.width = 768;  // Mitsuba's film without a <film>
     s.height = 576;
     s.camera.filter_stddev = kMitsubaFilterStddev;  // without an <rfilter>
     if (pugi::xml_node film = only_child(x, n, "film")) read_film(x, film, s);
     if (pugi::xml_node sampler = only_child(x, n, "sampler")) read_sampler(x, sampler, s);
     float aspect = float(s.width) / float(s.height);  // of the full film, not the crop
-    s.camera.vfov_deg = vfov_degrees(x, n, aspect);
+    glm::mat4 m = x.transform(n);
+    if (type == "perspective") {
+        s.camera.vfov_deg = vfov_degrees(x, n, aspect);
+    } else {
+        // Mitsuba's orthographic: the image plane spans [-1, 1] along the camera's x (and
+        // [-1 / aspect, 1 / aspect] along y) before to_world, whose scale sizes it.
+        s.camera.ortho_half_width = glm::length(glm::vec3(m * glm::vec4(1, 0, 0, 0)));
+    }
     float near = x.get_float(n, "near_clip", 1e-2f), far = x.get_float(n, "far_clip", 1e4f);
     if (!(near > 0.0f && far > near))
         throw x.fail(n, "near_clip must be positive and smaller than far_clip");
     s.camera.near_clip = near;
     s.camera.far_clip = far;
-    glm::mat4 m = x.transform(n);
     glm::vec3 pos(m * glm::vec4(0, 0, 0, 1)), dir(m * glm::vec4(0, 0, 1, 0)),
         up(m * glm::vec4(0, 1, 0, 0));
     if (glm::length(dir) == 0.0f || glm::length(glm::cross(dir, up)) == 0.0f)

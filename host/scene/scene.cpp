@@ -75,8 +75,10 @@ Camera make_camera(const CameraDesc& desc, int width, int height) {
     glm::vec3 fwd = glm::normalize(desc.target - desc.position);
     glm::vec3 right = glm::normalize(glm::cross(fwd, desc.up));
     glm::vec3 up = glm::cross(right, fwd);
-    float half_h = std::tan(glm::radians(desc.vfov_deg) * 0.5f);
-    float half_w = half_h * static_cast<float>(width) / static_cast<float>(height);
+    float aspect = static_cast<float>(width) / static_cast<float>(height);
+    float half_h = desc.ortho_half_width > 0.0f ? desc.ortho_half_width / aspect
+                                                : std::tan(glm::radians(desc.vfov_deg) * 0.5f);
+    float half_w = desc.ortho_half_width > 0.0f ? desc.ortho_half_width : half_h * aspect;
     right *= half_w;
     up *= half_h;
     Camera c{};

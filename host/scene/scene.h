@@ -95,6 +95,9 @@ struct CameraDesc {
     // Clip distances along the view direction (Mitsuba's near_clip, far_clip; its defaults are
     // 1e-2 and 1e4). 0 and infinity: nothing is clipped, the default for built-in and OBJ scenes.
     float near_clip = 0.0f, far_clip = INFINITY;
+    // > 0: an orthographic camera (Mitsuba's orthographic) whose image plane is this many world
+    // units wide on either side of its centre (the height follows the image's aspect ratio).
+    float ortho_half_width = 0.0f;
     // The output image is this window of the film (Mitsuba's crop_offset_x/y, crop_width/height);
     // crop_width 0: the whole film.
     int crop_x = 0, crop_y = 0, crop_width = 0, crop_height = 0;

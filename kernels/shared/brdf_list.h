@@ -25,7 +25,8 @@
     X(BLINN_PHONG, blinn_phong, 1, 0)         /* Blinn-Phong D, Cook-Torrance G, F */      \
     X(ROUGH_CONDUCTOR, rough_conductor, 1, 0) /* GGX or Beckmann D, Smith G */             \
     X(PLASTIC, plastic, 1, 0)                 /* diffuse under a smooth dielectric coat */ \
-    X(ROUGH_PLASTIC, rough_plastic, 1, 0)     /* diffuse under a GGX dielectric coat */
+    X(ROUGH_PLASTIC, rough_plastic, 1, 0)     /* diffuse under a GGX dielectric coat */    \
+    X(THIN_DIELECTRIC, thin_dielectric, 0, 1) /* a thin slab: reflect or pass straight */
 
 #define TIDE_BRDF_ID_(ID, name, smooth, transmissive) TIDE_BRDF_##ID,
 enum { TIDE_BRDF_LIST(TIDE_BRDF_ID_) TIDE_BRDF_TYPES };

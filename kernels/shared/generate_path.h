@@ -56,15 +56,21 @@ TIDE_FN void generate_path(TIDE_PS_PARAMS uint slot, ulong wave_begin, Camera ca
     real s = ((real)fx + RL(0.5) + off.x) / (real)cam.film_width;
     real t = ((real)fy + RL(0.5) + off.y) / (real)cam.film_height;
     Vec3 fwd = vec3(cam.fwd_x, cam.fwd_y, cam.fwd_z);
-    Vec3 d =
-        v_add(fwd, v_scale(vec3(cam.right_x, cam.right_y, cam.right_z), RL(2.0) * s - RL(1.0)));
-    d = v_add(d, v_scale(vec3(cam.up_x, cam.up_y, cam.up_z), RL(1.0) - RL(2.0) * t));
-    d = v_normalize(d);
+    Vec3 right = v_scale(vec3(cam.right_x, cam.right_y, cam.right_z), RL(2.0) * s - RL(1.0));
+    Vec3 up = v_scale(vec3(cam.up_x, cam.up_y, cam.up_z), RL(1.0) - RL(2.0) * t);
+    Vec3 eye = vec3(cam.pos_x, cam.pos_y, cam.pos_z);
+#ifdef TIDE_ORTHOGRAPHIC
+    // Parallel rays along the forward axis from the image plane's point.
+    Vec3 d = fwd;
+    eye = v_add(v_add(eye, right), up);
+#else
+    Vec3 d = v_normalize(v_add(v_add(fwd, right), up));
+#endif
     // The clip planes are at fixed depth along the forward axis, so along the ray they are at
     // depth / cos(angle to the axis). The ray starts on the near plane (with near 0 the origin
     // is the camera's bit for bit) and extend stops it at the far plane.
     real inv_cos = RL(1.0) / v_dot(d, fwd);
-    Vec3 org = v_add(vec3(cam.pos_x, cam.pos_y, cam.pos_z), v_scale(d, cam.near_clip * inv_cos));
+    Vec3 org = v_add(eye, v_scale(d, cam.near_clip * inv_cos));
     ps_pixel[slot] = film_pixel;
     ps_sample[slot] = sample;
     ps_depth[slot] = 0u;

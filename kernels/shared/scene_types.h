@@ -76,7 +76,9 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 
 // Pinhole camera, 96 bytes. The ray through film point (s, t) in [0,1]^2 (s right, t down) has
 // direction forward + (2s - 1) right + (1 - 2t) up; right and up are scaled by the half extents
-// of the image plane at distance 1. The image is the crop window (width x height pixels at
+// of the image plane at distance 1. Built with TIDE_ORTHOGRAPHIC, the rays are parallel to
+// forward and start at pos + (2s - 1) right + (1 - 2t) up: right and up are the half extents of
+// the image plane in world units. The image is the crop window (width x height pixels at
 // crop_x, crop_y) of a film_width x film_height film: rays and random numbers are those of the
 // full film, so a crop is bitwise a window of the full render (Mitsuba's crop_* of hdrfilm).
 // near_clip and far_clip are distances along the forward axis (Mitsuba's near_clip, far_clip).
