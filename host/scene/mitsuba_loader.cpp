@@ -174,9 +174,10 @@ class Parser : public XmlReader {
         } else if (type == "conductor") {
             int32_t tex = -1;
             glm::vec3 ks = texturable(n, "specular_reflectance", glm::vec3(1.0f), tex);
-            bool perfect =
-                !prop(n, "eta") && !prop(n, "k") && get_string(n, "material", "none") == "none";
-            m = perfect ? mirror(name, ks) : conductor_mirror(name, conductor_index(n), ks);
+            // "none" (eta 0, k 1) reflects everything at every angle: a plain mirror.
+            Metal c = conductor_index(n);
+            bool perfect = c.eta == glm::vec3(0.0f) && c.k == glm::vec3(1.0f);
+            m = perfect ? mirror(name, ks) : conductor_mirror(name, c, ks);
             m.specular_tex = tex;
         } else if (type == "roughconductor") {
             std::string dist = get_string(n, "distribution", "beckmann");
@@ -247,6 +248,7 @@ class Parser : public XmlReader {
         }
         return metal_named(n);
     }
+    // Tide's own blinnphong defaults to aluminium; the conductors go through conductor_index.
     Metal metal_named(pugi::xml_node n) const {
         std::string name = get_string(n, "material", "Al");
         static const std::map<std::string, std::string> mitsuba = {{"Au", "gold"},
