@@ -366,7 +366,8 @@ TEST(MitsubaResolver, PathElementsAreSearchedFirst) {
     EXPECT_HAS(body_error("<path/>\n" + kShape), "the value attribute is missing");
 }
 
-// thindielectric and the orthographic sensor (its to_world's x scale is the half width).
+// thindielectric, the orthographic sensor (its to_world's x scale is the half width) and the
+// perspective principal point offset.
 TEST(MitsubaValues, ThinDielectricAndOrthographic) {
     Scene t = load_body(
         "<shape type=\"rectangle\"><bsdf type=\"thindielectric\"><float "
@@ -378,6 +379,13 @@ TEST(MitsubaValues, ThinDielectricAndOrthographic) {
         "x=\"3\" y=\"3\"/></transform></sensor>\n" +
         kShape);
     EXPECT_FLOAT_EQ(o.camera.ortho_half_width, 3.0f);
+    Scene p = load_body(
+        "<sensor type=\"perspective\"><float name=\"principal_point_offset_x\" "
+        "value=\"0.2\"/><float name=\"principal_point_offset_y\" "
+        "value=\"-0.1\"/></sensor>\n" +
+        kShape);
+    EXPECT_FLOAT_EQ(p.camera.ppo_x, 0.2f);
+    EXPECT_FLOAT_EQ(p.camera.ppo_y, -0.1f);
     EXPECT_HAS(body_error("<sensor type=\"thinlens\"/>\n" + kShape),
                "unsupported sensor 'thinlens' (Tide renders: perspective, orthographic)");
 }
@@ -1062,11 +1070,11 @@ TEST(MitsubaValidation, UnreadPropertiesAreErrorsOrWarnings) {
                           kShape),
                "err.xml:4: <film type=\"hdrfilm\">: unsupported property 'exposure' (<float>)");
     EXPECT_HAS(body_error(std::string(kSensorHead) +
-                          "<float name=\"principal_point_offset_x\" "
+                          "<float name=\"aperture_radius\" "
                           "value=\"0.1\"/></sensor>" +
                           kShape),
                "err.xml:3: <sensor type=\"perspective\">: unsupported property "
-               "'principal_point_offset_x'");
+               "'aperture_radius'");
     EXPECT_HAS(body_error("<shape type=\"cube\">\n<medium type=\"homogeneous\"/></shape>"),
                "err.xml:3: <shape type=\"cube\">: unsupported <medium> here");
     EXPECT_HAS(body_error("<shape type=\"rectangle\">\n<float name=\"radius\" value=\"1\"/>"

@@ -14,7 +14,8 @@
 //   <integrator type="path"> max_depth, rr_depth, hide_emitters; Mitsuba's defaults (max_depth
 //   -1: unlimited) with or without an <integrator>; any other integrator is an error naming it.
 //   <sensor type="perspective"> fov and fov_axis (x, y, diagonal, smaller, larger) or
-//   focal_length (default 50mm on a 36 x 24 mm film, as Mitsuba), to_world, near_clip, far_clip;
+//   focal_length (default 50mm on a 36 x 24 mm film, as Mitsuba), principal_point_offset_x/y,
+//   to_world, near_clip, far_clip;
 //   <sensor type="orthographic"> to_world (its x scale: the image plane's half width), near_clip,
 //   far_clip; both with a nested
 //   <film type="hdrfilm"> width, height, crop_offset_x/y, crop_width/height (the image is the

@@ -132,6 +132,8 @@ void read_sensor(const XmlReader& x, pugi::xml_node n, Scene& s) {
     glm::mat4 m = x.transform(n);
     if (type == "perspective") {
         s.camera.vfov_deg = vfov_degrees(x, n, aspect);
+        s.camera.ppo_x = x.get_float(n, "principal_point_offset_x", 0.0f);
+        s.camera.ppo_y = x.get_float(n, "principal_point_offset_y", 0.0f);
     } else {
         // Mitsuba's orthographic: the image plane spans [-1, 1] along the camera's x (and
         // [-1 / aspect, 1 / aspect] along y) before to_world, whose scale sizes it.

@@ -95,6 +95,8 @@ Camera make_camera(const CameraDesc& desc, int width, int height) {
     c.up_y = up.y;
     c.up_z = up.z;
     c.filter_stddev = desc.filter_stddev;
+    c.ppo_x = desc.ppo_x;
+    c.ppo_y = desc.ppo_y;
     c.film_width = static_cast<uint32_t>(width);
     c.film_height = static_cast<uint32_t>(height);
     c.width = c.film_width;

@@ -98,6 +98,9 @@ struct CameraDesc {
     // > 0: an orthographic camera (Mitsuba's orthographic) whose image plane is this many world
     // units wide on either side of its centre (the height follows the image's aspect ratio).
     float ortho_half_width = 0.0f;
+    // Mitsuba's principal_point_offset_x/y (perspective): the principal point's offset from the
+    // film's centre, in units of the film's width and height.
+    float ppo_x = 0.0f, ppo_y = 0.0f;
     // The output image is this window of the film (Mitsuba's crop_offset_x/y, crop_width/height);
     // crop_width 0: the whole film.
     int crop_x = 0, crop_y = 0, crop_width = 0, crop_height = 0;

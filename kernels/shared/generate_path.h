@@ -53,8 +53,8 @@ TIDE_FN void generate_path(TIDE_PS_PARAMS uint slot, ulong wave_begin, Camera ca
     uint film_pixel = fy * cam.film_width + fx;
     Rand4 r = sample_rand4(seed, film_pixel, sample, 0u, TIDE_RNG_CAMERA);
     real2 off = filter_offset(cam, px, py, r.a, r.b);
-    real s = ((real)fx + RL(0.5) + off.x) / (real)cam.film_width;
-    real t = ((real)fy + RL(0.5) + off.y) / (real)cam.film_height;
+    real s = ((real)fx + RL(0.5) + off.x) / (real)cam.film_width + cam.ppo_x;
+    real t = ((real)fy + RL(0.5) + off.y) / (real)cam.film_height + cam.ppo_y;
     Vec3 fwd = vec3(cam.fwd_x, cam.fwd_y, cam.fwd_z);
     Vec3 right = v_scale(vec3(cam.right_x, cam.right_y, cam.right_z), RL(2.0) * s - RL(1.0));
     Vec3 up = v_scale(vec3(cam.up_x, cam.up_y, cam.up_z), RL(1.0) - RL(2.0) * t);

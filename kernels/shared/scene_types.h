@@ -95,7 +95,10 @@ typedef struct {
     uint film_height;
     uint crop_x, crop_y;
     float near_clip, far_clip;  // 0 and TIDE_INF: no clipping
-    uint pad0, pad1, pad2;
+    // Mitsuba's principal_point_offset_x/y, in units of the film's width and height: film point
+    // (s, t) gets the ray of (s + ppo_x, t + ppo_y) (as tested against Mitsuba's renders).
+    float ppo_x, ppo_y;
+    uint pad0;
 } Camera;
 
 // Lights: rows of the light table, picked by the cumulative distribution light_cdf[]
