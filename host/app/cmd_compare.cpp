@@ -84,11 +84,11 @@ void check_same_size(const OIIO::ROI& ra, const std::string& a, const OIIO::ROI&
                     std::to_string(rb.nchannels()));
 }
 
-// The colour channels of an image file as RGB floats, row by row; `like` is the ROI of the
-// first image, whose size this one must have.
-std::vector<float> rgb_of(const std::string& path, const OIIO::ROI* like) {
+// The colour channels of an image file as RGB floats, row by row, and their ROI; `like` is the
+// ROI of the first image, whose size this one must have.
+std::vector<float> rgb_of(const std::string& path, const OIIO::ROI* like, OIIO::ROI& roi) {
     OIIO::ImageBuf buf = read(path);
-    OIIO::ROI roi = colour_roi(buf, path);
+    roi = colour_roi(buf, path);
     if (like) check_same_size(*like, "the image", roi, path);
     if (roi.nchannels() != 3)
         throw Error(path + ": " + std::to_string(roi.nchannels()) +
@@ -103,8 +103,9 @@ std::vector<float> rgb_of(const std::string& path, const OIIO::ROI* like) {
 // against the reference mean B and per-sample variance --variance.
 int run_z_test(const CompareArgs& a) {
     if (!a.diff.empty()) check_outputs({a.diff}, "--diff");
-    OIIO::ImageBuf A = read(a.a);
-    OIIO::ROI ra = colour_roi(A, a.a);
+    OIIO::ROI ra, rb, rv;
+    std::vector<float> image = rgb_of(a.a, nullptr, ra), ref = rgb_of(a.b, &ra, rb),
+                       var = rgb_of(a.variance, &ra, rv);
     double spp = a.spp;
     if (spp <= 0.0) {
         Film f;
@@ -115,7 +116,7 @@ int run_z_test(const CompareArgs& a) {
         }
         spp = static_cast<double>(f.samples()) / static_cast<double>(f.size());
     }
-    ZTest t = z_test(rgb_of(a.a, nullptr), spp, rgb_of(a.b, &ra), rgb_of(a.variance, &ra));
+    ZTest t = z_test(image, spp, ref, var);
     if (!a.quiet) {
         std::printf(
             "Mitsuba's render test of \"%s\" at %.6g spp against \"%s\" (variance \"%s\")\n",
