@@ -18,6 +18,7 @@ find_package(Threads REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(assimp REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # Kernels are embedded at build time (cmake/embed_kernels.cmake); TIDE_KERNEL_DIR loads them
 # from disk instead while developing.
@@ -40,6 +41,9 @@ add_library(tide_core STATIC
   host/scene/preview.cpp
   host/scene/builtin.cpp
   host/scene/materials.cpp
+  host/scene/mesh.cpp
+  host/scene/rough_coat.cpp
+  host/scene/serialized_loader.cpp
   host/scene/obj_loader.cpp
   host/scene/ply_loader.cpp
   host/scene/mitsuba_loader.cpp
@@ -69,7 +73,7 @@ target_compile_definitions(tide_core PUBLIC
   TIDE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tide_core PUBLIC OpenCL::OpenCL glm::glm PkgConfig::OIIO
                       Threads::Threads tinyobjloader::tinyobjloader pugixml::pugixml
-                      assimp::assimp)
+                      assimp::assimp ZLIB::ZLIB)
 target_compile_options(tide_core PRIVATE -Wall -Wextra)
 
 # The render options' table (host/app/render_args.h) and the checks of numeric options

@@ -165,6 +165,7 @@
             <float name="int_ior" value="1.5"/>
             <float name="ext_ior" value="1"/>
             <float name="alpha" value="0.2"/>
+            <string name="distribution" value="ggx"/>
         </bsdf>
     </shape>
 </scene>

@@ -10,7 +10,7 @@ packages=(
   ocl-icd-opencl-dev opencl-c-headers opencl-clhpp-headers pocl-opencl-icd
   libglm-dev libopenimageio-dev
   libcli11-dev libtinyobjloader-dev libpugixml-dev libassimp-dev
-  zlib1g-dev  # libz.so, which assimp's CMake package names
+  zlib1g-dev  # zlib: Mitsuba's serialized meshes (and assimp's CMake package names libz.so)
   nlohmann-json3-dev  # tide batch: the jobs file; the benches' JSON
   libembree-dev       # tide bench throughput: the Embree baseline (linked into tide)
 )

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 add_executable(tide_tests test_util.cpp shared_test.cpp program_test.cpp bvh_test.cpp
                           brdf_test.cpp render_test.cpp light_test.cpp estimator_test.cpp
-                          obj_test.cpp mitsuba_test.cpp ply_test.cpp scenes_test.cpp
+                          obj_test.cpp mitsuba_test.cpp ply_test.cpp scenes_test.cpp serialized_test.cpp
                           reference_test.cpp image_io_test.cpp hard_test.cpp
                           megakernel_test.cpp
                           sobol_test.cpp options_test.cpp)

@@ -23,6 +23,7 @@
 #include "kernels/shared/brdf.h"
 #include "scene/device_scene.h"
 #include "scene/materials.h"
+#include "scene/rough_coat.h"
 #include "test_util.h"
 
 namespace tide {
@@ -43,8 +44,8 @@ struct Device {
     // test when the kernel cache is empty).
     const cl::Program& wrong_phong() {
         if (!wrong_phong_)
-            wrong_phong_ = build_program_source(ctx, info.device, src_,
-                                                "-DTIDE_BECKMANN -DTIDE_TEST_WRONG_PHONG_PDF");
+            wrong_phong_ = build_program_source(
+                ctx, info.device, src_, "-DTIDE_BECKMANN=0xffffffffu -DTIDE_TEST_WRONG_PHONG_PDF");
         return *wrong_phong_;
     }
 
@@ -59,12 +60,37 @@ struct Device {
         std::stringstream ss;
         ss << f.rdbuf();
         src_ = assemble_source_text("tests/kernels/brdf_test.cl", ss.str());
-        program = build_program_source(ctx, info.device, src_, "-DTIDE_BECKMANN");
+        program = build_program_source(ctx, info.device, src_, "-DTIDE_BECKMANN=0xffffffffu");
     }
 };
 
-// BrdfParams is a kernel argument here: its layout must match OpenCL's (Vec3 is 5 floats).
-static_assert(sizeof(BrdfParams) == 2 * 4 + 4 * 20 + 4 * 4, "BrdfParams layout");
+// m as the test kernels read it: a one-row material table (the layout of
+// kernels/shared/scene_types.h), with a rough plastic's coat table after it, and its type word.
+struct MaterialRow {
+    cl::Buffer table;
+    uint32_t word;
+};
+MaterialRow material_row(const cl::Context& ctx, const BrdfParams& m) {
+    std::vector<float> t(TIDE_MAT_FIELDS, 0.0f);
+    const Vec3* v[4] = {&m.kd, &m.ks, &m.eta, &m.k};
+    const uint32_t field[4] = {TIDE_MAT_ALBEDO, TIDE_MAT_SPEC, TIDE_MAT_ETA, TIDE_MAT_K};
+    for (int j = 0; j < 4; ++j) {
+        t[field[j]] = v[j]->x;
+        t[field[j] + 1] = v[j]->y;
+        t[field[j] + 2] = v[j]->z;
+    }
+    t[TIDE_MAT_EXPONENT] = m.exponent;
+    t[TIDE_MAT_ALPHA] = m.ax;
+    t[TIDE_MAT_ALPHA + 1] = m.ay;
+    t[TIDE_MAT_IOR] = m.ior;
+    t[TIDE_MAT_ALBEDO_TEX] = t[TIDE_MAT_SPEC_TEX] = -1.0f;
+    if (m.type == TIDE_BRDF_ROUGH_PLASTIC) {
+        t[TIDE_MAT_COAT] = static_cast<float>(t.size());
+        t.insert(t.end(), m.coat, m.coat + TIDE_COAT_TABLE_SIZE);
+    }
+    return {cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, 4 * t.size(), t.data()),
+            m.type | (m.flags << 8)};
+}
 
 Vec3 incidence(float degrees) {
     float t = degrees * TIDE_PI / 180.0f;
@@ -93,8 +119,10 @@ Samples draw(const cl::Program& prog, const BrdfParams& m, Vec3 wo, uint32_t n, 
         pdf(d.ctx, CL_MEM_WRITE_ONLY, 4 * n), lobe(d.ctx, CL_MEM_WRITE_ONLY, 4 * n),
         pdf2(d.ctx, CL_MEM_WRITE_ONLY, 4 * n), ev(d.ctx, CL_MEM_WRITE_ONLY, 12 * n);
     cl::Kernel k(prog, "sample_brdf");
+    MaterialRow row = material_row(d.ctx, m);
     int a = 0;
-    k.setArg(a++, m);
+    k.setArg(a++, row.table);
+    k.setArg(a++, row.word);
     k.setArg(a++, wo.x);
     k.setArg(a++, wo.y);
     k.setArg(a++, wo.z);
@@ -197,12 +225,12 @@ void eval_device(const cl::Program& prog, const BrdfParams& m, const std::vector
     cl::Buffer bi(d.ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, 12 * n, (void*)wi.data());
     cl::Buffer be(d.ctx, CL_MEM_WRITE_ONLY, 12 * n), bp(d.ctx, CL_MEM_WRITE_ONLY, 4 * n);
     cl::Kernel k(prog, "eval_brdf");
-    k.setArg(0, m);
-    k.setArg(1, n);
-    k.setArg(2, bo);
-    k.setArg(3, bi);
-    k.setArg(4, be);
-    k.setArg(5, bp);
+    MaterialRow row = material_row(d.ctx, m);
+    int a = 0;
+    k.setArg(a++, row.table);
+    k.setArg(a++, row.word);
+    k.setArg(a++, n);
+    for (cl::Buffer* b : {&bo, &bi, &be, &bp}) k.setArg(a++, *b);
     d.q.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(pad(n)), cl::NDRange(64));
     d.q.enqueueReadBuffer(be, CL_FALSE, 0, 12 * n, eval.data());
     d.q.enqueueReadBuffer(bp, CL_TRUE, 0, 4 * n, pdf.data());
@@ -391,6 +419,9 @@ std::vector<Case> smooth_cases() {
         add(with_angles("beckmann a=" + e, rough_conductor("k", metal("aluminium"), r, r, true)));
         add(with_angles("rough plastic a=" + e, rough_plastic("r", glm::vec3(0.5f), 1.5f, r)));
     }
+    for (float r : {0.1f, 0.5f})
+        add(with_angles("beckmann plastic a=" + std::to_string(r).substr(0, 4),
+                        rough_plastic("rb", glm::vec3(0.5f), 1.5f, r, true)));
     add(with_angles("ggx aniso 0.05x0.5", rough_conductor("g", metal("gold"), 0.05f, 0.5f)));
     add(with_angles("beckmann aniso 0.5x0.05",
                     rough_conductor("k", metal("iron"), 0.5f, 0.05f, true)));
@@ -459,7 +490,7 @@ TEST(BrdfChiSquare, SamplesFollowPdfOneCasePerModel) {
         EXPECT_GE(p, alpha) << cases[i].label << ": p " << p << " (" << why << ")";
         std::printf("%-36s p %.3g\n", cases[i].label.c_str(), p);
     }
-    EXPECT_EQ(cases.size(), 7u);
+    EXPECT_EQ(cases.size(), 8u);  // rough plastic: GGX and Beckmann
 }
 
 // The same goodness-of-fit test with Mitsuba 3's binning (equal solid angle in (cos theta,
@@ -578,11 +609,13 @@ struct FcosPdf {
 // Microfacet reflection with visible-normal sampling: f cos = F D G2 / (4 cos_o), pdf =
 // G1(wo) D / (4 cos_o) (the half-vector density G1 (wo.h) D / cos_o over 4 wo.h).
 void add_visible_normal_lobe(FcosPdf& r, dvec3 fresnel, double ax, double ay, bool beckmann,
-                             dvec3 wo, dvec3 wi, double lobe_prob) {
+                             dvec3 wo, dvec3 wi, double lobe_prob, bool separable = false) {
     dvec3 h = glm::normalize(wo + wi);
     double d = mf_d(ax, ay, beckmann, h);
     double lo = mf_lambda(ax, ay, beckmann, wo), li = mf_lambda(ax, ay, beckmann, wi);
-    r.f_cos += fresnel * d / (1.0 + lo + li) / (4.0 * wo.z);
+    // Smith's G2: height-correlated, or separable G1(wo) G1(wi) (Mitsuba's, for the coat).
+    double g = separable ? 1.0 / ((1.0 + lo) * (1.0 + li)) : 1.0 / (1.0 + lo + li);
+    r.f_cos += fresnel * d * g / (4.0 * wo.z);
     r.pdf += lobe_prob * d / (1.0 + lo) / (4.0 * wo.z);
 }
 
@@ -647,20 +680,30 @@ FcosPdf reference(const BrdfParams& m, Vec3 wo_f, Vec3 wi_f) {
         }
         case TIDE_BRDF_PLASTIC:
         case TIDE_BRDF_ROUGH_PLASTIC: {
-            // Base kd' / pi (1 - F(cos_i)) (1 - F(cos_o)) / ior^2, kd' = kd / (1 - Fdr) (or
-            // kd / (1 - kd Fdr), nonlinear), cosine-weighted; the coat (GGX, dielectric
-            // F(wo.h)) picked with probability F(cos_o) / (F(cos_o) + (1 - F(cos_o)) lum(kd)),
-            // a delta reflection for the smooth coat (not part of f).
+            // Base kd' / pi T(cos_i) T(cos_o) / ior^2, kd' = kd / (1 - R) (or kd / (1 - kd R),
+            // nonlinear), cosine-weighted: T = 1 - F and R = Mitsuba's Fdr fit for the smooth
+            // coat, T (linear between nodes) and R from the coat table for the rough one. The
+            // coat (GGX or Beckmann, separable G, dielectric F(wo.h)) picked with probability
+            // F(cos_o) / (F(cos_o) + (1 - F(cos_o)) lum(kd)), a delta reflection for the
+            // smooth coat (not part of f).
+            const bool rough = m.type == TIDE_BRDF_ROUGH_PLASTIC;
             double fo = fresnel(wo.z, m.ior), fi = fresnel(wi.z, m.ior);
             double pc = fo / (fo + (1.0 - fo) * lum(kd));
-            double fdr = mitsuba_fdr(1.0 / m.ior);
+            auto table = [&](double mu) {
+                double x = mu * (TIDE_COAT_RES - 1);
+                uint32_t j = std::min(static_cast<uint32_t>(x), TIDE_COAT_RES - 2);
+                return m.coat[j] + (x - j) * (double(m.coat[j + 1]) - m.coat[j]);
+            };
+            double t = rough ? table(wi.z) * table(wo.z) : (1.0 - fi) * (1.0 - fo);
+            double fdr = rough ? m.coat[TIDE_COAT_RES] : mitsuba_fdr(1.0 / m.ior);
             dvec3 kd_in =
                 (m.flags & TIDE_BRDF_F_NONLINEAR) ? kd / (1.0 - kd * fdr) : kd / (1.0 - fdr);
-            r.f_cos = kd_in / kPi * (1.0 - fi) * (1.0 - fo) / (double(m.ior) * m.ior) * wi.z;
+            r.f_cos = kd_in / kPi * t / (double(m.ior) * m.ior) * wi.z;
             r.pdf = (1.0 - pc) * wi.z / kPi;
-            if (m.type == TIDE_BRDF_ROUGH_PLASTIC) {
+            if (rough) {
                 double fh = fresnel(glm::dot(wo, glm::normalize(wo + wi)), m.ior);
-                add_visible_normal_lobe(r, dvec3(fh), m.ax, m.ay, false, wo, wi, pc);
+                add_visible_normal_lobe(r, dvec3(fh), m.ax, m.ay,
+                                        (m.flags & TIDE_BRDF_F_BECKMANN) != 0, wo, wi, pc, true);
             }
             break;
         }
@@ -859,12 +902,17 @@ TEST(BrdfStability, NoNanInfOrNegativeOnHardInputs) {
     const uint32_t n = 1000000;
     cl::Buffer out(d.ctx, CL_MEM_WRITE_ONLY, 4 * n);
     std::vector<uint32_t> flags(n);
+    // A rough plastic reads its coat from this table (alpha 0.0001, the steepest).
+    const std::vector<float>& t = coat_table(rough_plastic("r", glm::vec3(0.5f), 3.0f, 1e-4f));
+    cl::Buffer coat(d.ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, 4 * t.size(),
+                    const_cast<float*>(t.data()));
     for (uint32_t type = 0; type < TIDE_BRDF_TYPES; ++type) {
         cl::Kernel k(d.program, "stress_brdf");
         k.setArg(0, type);
         k.setArg(1, 31u + type);
         k.setArg(2, n);
-        k.setArg(3, out);
+        k.setArg(3, coat);
+        k.setArg(4, out);
         d.q.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(pad(n)), cl::NDRange(64));
         d.q.enqueueReadBuffer(out, CL_TRUE, 0, 4 * n, flags.data());
         int bad[3] = {0, 0, 0};
@@ -894,6 +942,47 @@ TEST(PlasticFit, DiffuseFresnelFitsTheIntegral) {
         double off = eta < 1.0 ? ref::mitsuba_fdr(eta) + 0.01 * 0.6681
                                : ref::mitsuba_fdr(eta) + 0.01 * 0.919317;
         EXPECT_GT(std::abs(off - exact), 6e-3 * exact) << "control, eta " << eta;
+    }
+}
+// The rough plastic's coat table (host/scene/rough_coat.cpp) against Mitsuba 3.9.1's: T(mu) at
+// nodes 1, 8, 16, 32, 48, 63 of 64 and the inside's diffuse reflectance R, read back from
+// Mitsuba's roughplastic eval (its diffuse part is kd' T(mu_o) T(1) / (pi eta^2) mu_o, with kd'
+// = kd / (1 - R), or kd / (1 - kd R) when nonlinear). Within 1e-3: two quadratures of the same
+// integrals, Mitsuba's rational Beckmann G1 against the exact one. The control: the table of a
+// coat 10% rougher misses by more.
+TEST(RoughCoat, TableMatchesMitsuba) {
+    struct Row {
+        float alpha, eta;
+        bool beckmann;
+        double r, t[6];
+    };
+    const Row rows[] = {
+        {0.1f, 1.5f, false, 0.551894, {0.569286, 0.637014, 0.767430, 0.908957, 0.951172, 0.959559}},
+        {0.3f, 1.5f, true, 0.529971, {0.685562, 0.745755, 0.808126, 0.903617, 0.948863, 0.959772}},
+        {0.05f,
+         1.33f,
+         true,
+         0.463027,
+         {0.266503, 0.557989, 0.783581, 0.942565, 0.975549, 0.979940}},
+        {0.5f,
+         1.7f,
+         false,
+         0.375879,
+         {0.555121, 0.644029, 0.719145, 0.819171, 0.879260, 0.910760}}};
+    const int node[6] = {1, 8, 16, 32, 48, 63};
+    for (const Row& w : rows) {
+        const std::vector<float>& t = rough_coat_table(w.alpha, w.eta, w.beckmann);
+        const std::vector<float>& off = rough_coat_table(1.1f * w.alpha, w.eta, w.beckmann);
+        double worst = std::abs(t[TIDE_COAT_RES] - w.r),
+               worst_off = std::abs(off[TIDE_COAT_RES] - w.r);
+        for (int j = 0; j < 6; ++j) {
+            worst = std::max(worst, std::abs(t[node[j]] - w.t[j]));
+            worst_off = std::max(worst_off, std::abs(off[node[j]] - w.t[j]));
+        }
+        EXPECT_LT(worst, 1e-3) << "alpha " << w.alpha << " eta " << w.eta;
+        EXPECT_GT(worst_off, 1e-3) << "control, alpha " << w.alpha << " eta " << w.eta;
+        std::printf("coat alpha %.2f eta %.2f %s: |Tide - Mitsuba| <= %.1e (10%% rougher: %.1e)\n",
+                    w.alpha, w.eta, w.beckmann ? "beckmann" : "ggx", worst, worst_off);
     }
 }
 }  // namespace

@@ -171,8 +171,9 @@ TEST(MitsubaLoader, ErrorsNameFileLineAndElement) {
         "<scene version=\"3.0.0\">\n<shape type=\"cube\"><transform name=\"to_world\">\n"
         "<translate x=\"\"/></transform></shape></scene>");
     EXPECT_NE(e.find(":3: <translate>: x: one number expected"), std::string::npos) << e;
-    e = error_of("<scene version=\"3.0.0\">\n<emitter type=\"spot\"/></scene>");
-    EXPECT_NE(e.find(":2: <emitter type=\"spot\">: unsupported emitter"), std::string::npos) << e;
+    e = error_of("<scene version=\"3.0.0\">\n<emitter type=\"projector\"/></scene>");
+    EXPECT_NE(e.find(":2: <emitter type=\"projector\">: unsupported emitter"), std::string::npos)
+        << e;
 }
 }  // namespace
 }  // namespace tide
@@ -386,8 +387,23 @@ TEST(MitsubaValues, ThinDielectricAndOrthographic) {
         kShape);
     EXPECT_FLOAT_EQ(p.camera.ppo_x, 0.2f);
     EXPECT_FLOAT_EQ(p.camera.ppo_y, -0.1f);
+    EXPECT_HAS(body_error("<sensor type=\"radiancemeter\"/>\n" + kShape),
+               "unsupported sensor 'radiancemeter' (Tide renders: perspective, orthographic, "
+               "thinlens)");
+    // thinlens: aperture_radius required, focus_distance by default the far clip, no scale.
+    Scene tl = load_body(
+        "<sensor type=\"thinlens\"><float name=\"aperture_radius\" "
+        "value=\"0.2\"/><float name=\"far_clip\" value=\"50\"/></sensor>\n" +
+        kShape);
+    EXPECT_FLOAT_EQ(tl.camera.lens_radius, 0.2f);
+    EXPECT_FLOAT_EQ(tl.camera.focus_distance, 50.0f);
     EXPECT_HAS(body_error("<sensor type=\"thinlens\"/>\n" + kShape),
-               "unsupported sensor 'thinlens' (Tide renders: perspective, orthographic)");
+               "thinlens needs aperture_radius");
+    EXPECT_HAS(body_error("<sensor type=\"thinlens\"><float name=\"aperture_radius\" "
+                          "value=\"0.2\"/>\n<transform name=\"to_world\"><scale value=\"2\"/>"
+                          "</transform></sensor>\n" +
+                          kShape),
+               "scale factors in a thinlens's to_world are not allowed");
 }
 
 // Named indices of refraction are Mitsuba's; another name lists them.
@@ -437,7 +453,46 @@ TEST(MitsubaValues, ConductorsAndHideEmitters) {
                           kShape)
                     .hide_emitters);
     EXPECT_HAS(body_error("<integrator type=\"volpath\"/>\n" + kShape),
-               "unsupported integrator 'volpath' (Tide renders: path)");
+               "unsupported integrator 'volpath' (Tide renders: path, direct)");
+}
+
+// Mitsuba's direct integrator is the path integrator's first two vertices; a zero sample
+// count would drop a technique (delta lights, or emitters seen in mirrors), which Tide refuses.
+TEST(MitsubaValues, DirectIntegratorAndRoughPlastic) {
+    Scene d = load_body(
+        "<integrator type=\"direct\"><integer name=\"emitter_samples\" "
+        "value=\"4\"/><boolean name=\"hide_emitters\" value=\"true\"/>"
+        "</integrator>\n" +
+        kShape);
+    EXPECT_EQ(d.max_depth, 2u);
+    EXPECT_TRUE(d.hide_emitters);
+    EXPECT_HAS(body_error("<integrator type=\"direct\">\n<integer name=\"bsdf_samples\" "
+                          "value=\"0\"/></integrator>\n" +
+                          kShape),
+               "emitter_samples and bsdf_samples of 0 are not supported");
+    EXPECT_HAS(body_error("<integrator type=\"direct\"><integer name=\"max_depth\" "
+                          "value=\"3\"/></integrator>\n" +
+                          kShape),
+               "unsupported property 'max_depth'");
+    // roughplastic: Beckmann by default (Mitsuba's), GGX on request, isotropic only.
+    auto bsdf = [](const std::string& b) {
+        return load_body("<shape type=\"sphere\">" + b + "</shape>\n").materials.back();
+    };
+    SceneMaterial beck = bsdf("<bsdf type=\"roughplastic\"/>");
+    EXPECT_EQ(beck.type, TIDE_BRDF_ROUGH_PLASTIC);
+    EXPECT_EQ(beck.flags & TIDE_BRDF_F_BECKMANN, TIDE_BRDF_F_BECKMANN);
+    EXPECT_FLOAT_EQ(beck.alpha_x, 0.1f);
+    SceneMaterial ggx = bsdf(
+        "<bsdf type=\"roughplastic\"><string name=\"distribution\" "
+        "value=\"ggx\"/><float name=\"alpha\" value=\"0.3\"/></bsdf>");
+    EXPECT_EQ(ggx.flags & TIDE_BRDF_F_BECKMANN, 0u);
+    EXPECT_FLOAT_EQ(ggx.alpha_y, 0.3f);
+    EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"roughplastic\"><float "
+                          "name=\"alpha_u\" value=\"0.3\"/></bsdf></shape>\n"),
+               "roughplastic is isotropic (as in Mitsuba): give alpha");
+    EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"roughplastic\"><string "
+                          "name=\"distribution\" value=\"phong\"/></bsdf></shape>\n"),
+               "distribution must be beckmann or ggx");
 }
 
 TEST(MitsubaInclude, InsertsTheIncludedScenesChildren) {
@@ -778,7 +833,7 @@ float srgb_to_linear(float v) {  // IEC 61966-2-1
     return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
 }
 
-TEST(MitsubaEmitters, PointConstantAndEnvmap) {
+TEST(MitsubaEmitters, PointSpotDirectionalConstantAndEnvmap) {
     // A 4 x 2 float map: texel i has value i / 10 in red, 0.5 in green, 1 in blue.
     std::vector<float> map;
     for (int i = 0; i < 8; ++i) map.insert(map.end(), {i / 10.0f, 0.5f, 1.0f});
@@ -822,6 +877,34 @@ TEST(MitsubaEmitters, PointConstantAndEnvmap) {
     EXPECT_EQ(c.environment.radiance, glm::vec3(0.5f, 1, 2));
     EXPECT_EQ(load_body(kShape + "<emitter type=\"constant\"/>").environment.radiance,
               glm::vec3(1.0f));
+
+    // Spot: at to_world's origin along its +z, Mitsuba's defaults (cutoff 20, beam 3/4 of it).
+    Scene sp = load_body(kShape +
+                         "<emitter type=\"spot\"><transform name=\"to_world\"><lookat "
+                         "origin=\"1, 2, 3\" target=\"1, 0, 3\" up=\"0, 0, 1\"/>"
+                         "</transform><rgb name=\"intensity\" value=\"5\"/></emitter>\n"
+                         "<emitter type=\"spot\"><float name=\"cutoff_angle\" value=\"40\"/>"
+                         "<float name=\"beam_width\" value=\"10\"/></emitter>\n");
+    ASSERT_EQ(sp.point_lights.size(), 2u);
+    const PointLight& a = sp.point_lights[0];
+    EXPECT_TRUE(a.spot);
+    EXPECT_EQ(a.position, glm::vec3(1, 2, 3));
+    EXPECT_NEAR(a.axis.y, -1.0f, 1e-6f);
+    EXPECT_EQ(a.intensity, glm::vec3(5.0f));
+    EXPECT_FLOAT_EQ(a.cutoff_degrees, 20.0f);
+    EXPECT_FLOAT_EQ(a.beam_degrees, 15.0f);
+    EXPECT_EQ(sp.point_lights[1].axis, glm::vec3(0, 0, 1));
+    EXPECT_FLOAT_EQ(sp.point_lights[1].beam_degrees, 10.0f);
+    // Directional: `direction` or to_world's +z; irradiance 1 by default.
+    Scene dl = load_body(kShape +
+                         "<emitter type=\"directional\"><vector name=\"direction\" "
+                         "value=\"0, -2, 0\"/><rgb name=\"irradiance\" value=\"3\"/>"
+                         "</emitter>\n<emitter type=\"directional\"/>\n");
+    ASSERT_EQ(dl.directional_lights.size(), 2u);
+    EXPECT_EQ(dl.directional_lights[0].direction, glm::vec3(0, -1, 0));
+    EXPECT_EQ(dl.directional_lights[0].irradiance, glm::vec3(3.0f));
+    EXPECT_EQ(dl.directional_lights[1].direction, glm::vec3(0, 0, 1));
+    EXPECT_EQ(dl.directional_lights[1].irradiance, glm::vec3(1.0f));
 }
 
 TEST(MitsubaEmitters, BadEmittersAreErrors) {
@@ -871,6 +954,19 @@ TEST(MitsubaEmitters, BadEmittersAreErrors) {
     EXPECT_HAS(body_error(kShape + "<emitter type=\"point\"><point name=\"position\" value=\"0, "
                                    "0, 0\"/><transform name=\"to_world\"/></emitter>"),
                "err.xml:3: <emitter type=\"point\">: give position or to_world, not both");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"spot\"><transform name=\"to_world\"><scale "
+                                   "x=\"2\"/></transform></emitter>"),
+               "a spot's to_world must rotate, translate and scale uniformly");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"spot\"><float name=\"cutoff_angle\" "
+                                   "value=\"10\"/><float name=\"beam_width\" value=\"12\"/>"
+                                   "</emitter>"),
+               "beam_width must lie in [0, cutoff_angle]");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"directional\"><vector name=\"direction\" "
+                                   "value=\"0, 0, 1\"/><transform name=\"to_world\"/></emitter>"),
+               "give direction or to_world, not both");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"directional\"><vector name=\"direction\" "
+                                   "value=\"0, 0, 0\"/></emitter>"),
+               "the direction must not be zero");
     EXPECT_HAS(body_error(kShape + "<emitter type=\"area\"/>"),
                "err.xml:3: <emitter type=\"area\">: an area emitter belongs in a <shape>");
     EXPECT_HAS(body_error(kShape + "<emitter type=\"point\">\n<float name=\"power\" value=\"1\"/>"

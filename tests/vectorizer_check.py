@@ -8,10 +8,15 @@ Veach scene (GGX plates, sphere lights, a constant environment), the textured sc
 and checkerboard, point light), the environment-map scene, the Cornell box with contribution
 picking (a listed exception) and with spherical triangle sampling, and the Cornell box and the
 gallery with --sampler sobol.
+The exceptions hold for the CPU target they were measured on, an AVX-512 one (PoCL's device
+name carries it: pthread-skylake-avx512-...). On another target (a CPU without AVX-512, which
+PoCL 3.1 compiles for as haswell) most shade kernels stay scalar (docs/pocl.md); there the check
+asserts only that `generate` vectorizes, and reports the rest.
 Usage: vectorizer_check.py path/to/tide workdir"""
 import importlib.util
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -58,8 +63,22 @@ EXCEPTIONS = {
 
 
 
+def device_name(tide, work):
+    """PoCL's device as tide render names it: 'tide 0.1.0: cornell on DEVICE (PLATFORM)'."""
+    work.mkdir(parents=True, exist_ok=True)
+    p = subprocess.run([tide, "render", "cornell", "--spp", "1", "--width", "2", "--height", "2",
+                        "--out", str(work / "probe.exr")], stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, text=True)
+    m = re.search(r": cornell on (.*) \(", p.stdout)
+    return m.group(1) if m else ""
+
+
 def main():
     tide, work = sys.argv[1], pathlib.Path(sys.argv[2]) / "vectorizer"
+    device = device_name(tide, work)
+    measured = "avx512" in device
+    print(f"device: {device or '?'}: " + ("the exceptions' target" if measured else
+          "not the exceptions' AVX-512 target: only generate must vectorize"))
     failures = []
     for name, args in RUNS.items():
         cache = work / name
@@ -79,6 +98,9 @@ def main():
         for kernel, remarks in kernels.items():
             runs, why = EXCEPTIONS.get(kernel, (set(), ""))
             ok = vr.vectorized(remarks)
+            if not measured and kernel != "generate":
+                print(f"     {name}: {kernel} {'vectorized' if ok else 'scalar'} (not checked here)")
+                continue
             if ok and name in runs:
                 print(f"note {name}: {kernel} vectorized; its exception may go ({why})")
             elif not ok and name not in runs:

@@ -8,6 +8,7 @@
 #include <glm/gtc/constants.hpp>
 
 #include "error.h"
+#include "scene/rough_coat.h"
 
 namespace tide {
 namespace {
@@ -45,7 +46,7 @@ Triangle sphere_record(const SceneSphere& s) {
 struct LightRows {
     std::vector<Row> rows;
     std::vector<double> power;
-    uint32_t of_kind[4] = {0, 0, 0, 0};
+    uint32_t of_kind[TIDE_LIGHT_KIND_COUNT] = {};
     std::vector<LightBounds> bounds;  // of the finite lights, for the light BVH
     uint32_t add(uint32_t kind, Row row, double p) {
         row[TIDE_LIGHT_KIND] = static_cast<float>(kind);
@@ -75,6 +76,10 @@ struct LightRows {
         } else if (kind == TIDE_LIGHT_SPHERE) {
             b.lo -= glm::vec3(r[TIDE_LIGHT_E1]);
             b.hi += glm::vec3(r[TIDE_LIGHT_E1]);
+        } else if (kind == TIDE_LIGHT_DIRECTIONAL) {  // it reaches the whole scene: its bounds
+            glm::vec3 half(r[TIDE_LIGHT_E1], r[TIDE_LIGHT_E1 + 1], r[TIDE_LIGHT_E1 + 2]);
+            b.lo = pos - half;
+            b.hi = pos + half;
         }
         return b;
     }
@@ -129,8 +134,9 @@ void pack_materials(const Scene& scene, DeviceScene& d) {
         check_texture(scene, m.specular_tex, "material '" + m.name + "'");
         d.material_type.push_back(pack_material(m, d.materials, d.material_count, i));
         if (m.albedo_tex >= 0 || m.specular_tex >= 0) d.features.textures = true;
-        if (m.type == TIDE_BRDF_ROUGH_CONDUCTOR && (m.flags & TIDE_BRDF_F_BECKMANN))
-            d.features.beckmann = true;
+        if ((m.type == TIDE_BRDF_ROUGH_CONDUCTOR || m.type == TIDE_BRDF_ROUGH_PLASTIC) &&
+            (m.flags & TIDE_BRDF_F_BECKMANN))
+            d.features.beckmann |= 1u << m.type;
     }
 }
 
@@ -243,9 +249,10 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.environment) o += " -DTIDE_ENVIRONMENT";
     if (f.env_map) o += " -DTIDE_ENV_MAP";
     if (f.gaussian_filter) o += " -DTIDE_FILTER_GAUSSIAN";
-    if (f.beckmann) o += " -DTIDE_BECKMANN";
+    if (f.beckmann) o += " -DTIDE_BECKMANN=" + std::to_string(f.beckmann) + "u";
     if (f.hide_emitters) o += " -DTIDE_HIDE_EMITTERS";
     if (f.orthographic) o += " -DTIDE_ORTHOGRAPHIC";
+    if (f.thin_lens) o += " -DTIDE_THIN_LENS";
     if (f.env_map && !generic) {  // the sampling search's steps (kernels/shared/lights.h)
         uint32_t id = static_cast<uint32_t>(lights.env_tex), n = texture_count, env_pow2 = 1;
         uint32_t size = std::max(TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
@@ -262,7 +269,8 @@ std::string DeviceScene::build_options(bool generic) const {
 // without them (Wavefront), which give the geometric normal and texture coordinate 0.
 SceneFeatures DeviceScene::generic_features() const {
     SceneFeatures f = features;
-    f.spheres = f.shading_normals = f.textures = f.far_clip = f.beckmann = true;
+    f.spheres = f.shading_normals = f.textures = f.far_clip = true;
+    f.beckmann = (1u << TIDE_BRDF_ROUGH_CONDUCTOR) | (1u << TIDE_BRDF_ROUGH_PLASTIC);
     f.light_kinds = TIDE_LIGHT_KINDS_ALL;
     return f;
 }
@@ -277,10 +285,11 @@ std::string DeviceScene::feature_list() const {
     add(features.textures, "textures");
     add(features.environment, features.env_map ? "environment map" : "constant environment");
     add(features.gaussian_filter, "Gaussian pixel filter");
-    add(features.beckmann, "Beckmann microfacets");
+    add(features.beckmann != 0, "Beckmann microfacets");
     add(features.far_clip, "far clip");
     add(features.hide_emitters, "emitters hidden from the camera");
     add(features.orthographic, "orthographic camera");
+    add(features.thin_lens, "thin-lens camera");
     return s.empty() ? "none beyond triangles" : s;
 }
 
@@ -313,13 +322,20 @@ void build_primitives(const Scene& scene, DeviceScene& d) {
 
 // The scene's extent from the BVH root: the lights' scene diameter, and whether the camera's
 // far clip cuts the scene. Returns the diameter of the bounds.
-float scene_extent(const Scene& scene, DeviceScene& d) {
-    glm::vec3 lo(INFINITY), hi(-INFINITY);  // the root's children (empty slots are inside out)
+// The scene's bounding box: the BVH root's children (empty slots are inside out).
+void scene_box(const DeviceScene& d, glm::vec3& lo, glm::vec3& hi) {
+    lo = glm::vec3(INFINITY);
+    hi = glm::vec3(-INFINITY);
     for (int i = 0; i < TIDE_BVH_WIDTH; ++i)
         for (int a = 0; a < 3; ++a) {
             lo[a] = std::min(lo[a], d.bvh.nodes[0].bounds[a][i]);
             hi[a] = std::max(hi[a], d.bvh.nodes[0].bounds[3 + a][i]);
         }
+}
+
+float scene_extent(const Scene& scene, DeviceScene& d) {
+    glm::vec3 lo, hi;
+    scene_box(d, lo, hi);
     float diameter = std::max(glm::length(hi - lo), 1e-6f);
     // The far clip matters only where it cuts the scene: some corner of its bounds lies farther
     // from the camera (with a margin for rounding).
@@ -406,13 +422,39 @@ void primitive_attributes(const Scene& scene, DeviceScene& d, LightRows& lights)
                      scene.name.c_str(), zero_area_emitters);
 }
 
+// Point and spot lights' rows; a spot's power is that of its cone at full intensity.
 void add_point_lights(const Scene& scene, LightRows& lights) {
     for (const PointLight& pl : scene.point_lights) {
         if (!positive(pl.intensity)) continue;
         Row row{};
         put(row, TIDE_LIGHT_P, pl.position);
         put(row, TIDE_LIGHT_EMIT, pl.intensity);
-        lights.add(TIDE_LIGHT_POINT, row, 4.0 * kPowerPi * mean(pl.intensity));
+        if (!pl.spot) {
+            lights.add(TIDE_LIGHT_POINT, row, 4.0 * kPowerPi * mean(pl.intensity));
+            continue;
+        }
+        const double cutoff = glm::radians(double(pl.cutoff_degrees)),
+                     beam = glm::radians(double(pl.beam_degrees));
+        put(row, TIDE_LIGHT_N, glm::normalize(pl.axis));
+        put(row, TIDE_LIGHT_E1, glm::vec3(std::cos(cutoff), std::cos(beam), cutoff));
+        row[TIDE_LIGHT_E2] = cutoff > beam ? static_cast<float>(1.0 / (cutoff - beam)) : 0.0f;
+        lights.add(TIDE_LIGHT_SPOT, row,
+                   2.0 * kPowerPi * (1.0 - std::cos(cutoff)) * mean(pl.intensity));
+    }
+}
+
+// Directional lights' rows, bounded by the scene's box (lo, hi) for the light BVH; the power
+// is what crosses the scene's bounding sphere, pi R^2 E.
+void add_directional_lights(const Scene& scene, glm::vec3 lo, glm::vec3 hi, LightRows& lights) {
+    for (const DirectionalLight& dl : scene.directional_lights) {
+        if (!positive(dl.irradiance)) continue;
+        Row row{};
+        put(row, TIDE_LIGHT_P, 0.5f * (lo + hi));
+        put(row, TIDE_LIGHT_E1, 0.5f * (hi - lo));
+        put(row, TIDE_LIGHT_N, glm::normalize(dl.direction));
+        put(row, TIDE_LIGHT_EMIT, dl.irradiance);
+        double r = 0.5 * glm::length(hi - lo);
+        lights.add(TIDE_LIGHT_DIRECTIONAL, row, kPowerPi * r * r * mean(dl.irradiance));
     }
 }
 
@@ -436,7 +478,7 @@ void light_tables(LightRows& lights, bool uniform_pick, DeviceScene& d) {
     d.lights.count = count;
     d.light_bvh = build_light_bvh(lights.bounds, count);
     d.lights.lbvh_count = d.light_bvh.node_count;
-    for (int k = 0; k < 4; ++k) {
+    for (uint32_t k = 0; k < TIDE_LIGHT_KIND_COUNT; ++k) {
         d.lights_of_kind[k] = lights.of_kind[k];
         if (lights.of_kind[k]) d.features.light_kinds |= 1u << k;
     }
@@ -449,6 +491,7 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     d.features.gaussian_filter = scene.camera.filter_stddev > 0.0f;
     d.features.hide_emitters = scene.hide_emitters;
     d.features.orthographic = scene.camera.ortho_half_width > 0.0f;
+    d.features.thin_lens = scene.camera.lens_radius > 0.0f;
     d.features.spheres = !scene.spheres.empty();
     pack_materials(scene, d);
     if (scene.environment.present && scene.environment.texture >= 0) d.features.textures = true;
@@ -461,6 +504,9 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     LightRows lights;
     primitive_attributes(scene, d, lights);
     add_point_lights(scene, lights);
+    glm::vec3 lo, hi;
+    scene_box(d, lo, hi);
+    add_directional_lights(scene, lo, hi, lights);
     add_environment(scene, d, lights, 0.5f * diameter);
     pack_textures(scene, d);
     std::sort(d.brdf_types.begin(), d.brdf_types.end());
@@ -530,13 +576,27 @@ uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32
     set(TIDE_MAT_IOR, m.ior);
     set(TIDE_MAT_ALBEDO_TEX, static_cast<float>(m.albedo_tex));
     set(TIDE_MAT_SPEC_TEX, static_cast<float>(m.specular_tex));
+    set(TIDE_MAT_COAT, 0.0f);
+    if (m.type == TIDE_BRDF_ROUGH_PLASTIC) {
+        if (table.size() >= (1u << 24))
+            throw Error("materials: the table outgrows its float offsets (2^24 values)");
+        set(TIDE_MAT_COAT, static_cast<float>(table.size()));
+        const std::vector<float>& coat = coat_table(m);
+        table.insert(table.end(), coat.begin(), coat.end());
+    }
     return m.type | (m.flags << 8);
+}
+
+const std::vector<float>& coat_table(const SceneMaterial& m) {
+    return rough_coat_table(m.alpha_x, m.ior, (m.flags & TIDE_BRDF_F_BECKMANN) != 0);
 }
 
 BrdfParams brdf_params(const SceneMaterial& m) {
     std::vector<float> table(TIDE_MAT_FIELDS, 0.0f);
     const uint32_t word = pack_material(m, table, 1, 0);
-    return material_params(table.data(), 1, word, 0);
+    BrdfParams p = material_params(table.data(), 1, word, 0);
+    p.coat = m.type == TIDE_BRDF_ROUGH_PLASTIC ? coat_table(m).data() : nullptr;
+    return p;
 }
 
 bool triangle_can_emit(const Triangle& t) {

@@ -16,7 +16,7 @@ namespace tide {
 static_assert(sizeof(Triangle) == 36, "Triangle layout differs between C++ and OpenCL");
 static_assert(sizeof(BvhNode) == 32 * TIDE_BVH_WIDTH,
               "BvhNode layout differs between C++ and OpenCL");
-static_assert(sizeof(Camera) == 96, "Camera layout differs between C++ and OpenCL");
+static_assert(sizeof(Camera) == 112, "Camera layout differs between C++ and OpenCL");
 static_assert(sizeof(LightInfo) == 64, "LightInfo layout differs between C++ and OpenCL");
 static_assert(sizeof(FilmPixel) == 64, "FilmPixel layout differs between C++ and OpenCL");
 static_assert(sizeof(Counters) == 32, "Counters layout differs between C++ and OpenCL");
@@ -29,10 +29,11 @@ struct SceneFeatures {
     bool environment = false;      // TIDE_ENVIRONMENT: escaped rays see light
     bool env_map = false;          // TIDE_ENV_MAP: the environment is a map
     bool gaussian_filter = false;  // TIDE_FILTER_GAUSSIAN
-    bool beckmann = false;         // TIDE_BECKMANN: a rough conductor has a Beckmann distribution
+    uint32_t beckmann = 0;         // TIDE_BECKMANN: bit per BRDF type with a Beckmann material
     bool far_clip = false;         // the camera's far clip cuts the scene (TIDE_PSG_FAR_CLIP)
     bool hide_emitters = false;    // TIDE_HIDE_EMITTERS: no emission seen directly
     bool orthographic = false;     // TIDE_ORTHOGRAPHIC: parallel camera rays
+    bool thin_lens = false;        // TIDE_THIN_LENS: camera rays from a lens aperture
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
 };
 
@@ -55,7 +56,7 @@ struct DeviceScene {
     std::vector<float> light_cdf;    // light picking, last entry 1
     LightBvh light_bvh;              // over the finite lights, for picking among many
     LightInfo lights{};
-    uint32_t lights_of_kind[4] = {0, 0, 0, 0};
+    uint32_t lights_of_kind[TIDE_LIGHT_KIND_COUNT] = {};
     SceneFeatures features;
     double build_seconds = 0.0;  // BVH build time
 
@@ -76,11 +77,15 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick = false);
 bool triangle_can_emit(const Triangle& t);
 
 // Packs material m into row i of a field-major material table of `count` rows (the layout of
-// kernels/shared/scene_types.h) and returns its type word (type | flags << 8).
+// kernels/shared/scene_types.h), appends a rough plastic's coat table after the rows, and
+// returns its type word (type | flags << 8).
 uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32_t count,
                        uint32_t i);
 // The BRDF parameters a kernel reads for material m: its packed row through material_params.
+// (Its coat table, for a rough plastic, is the cached one: it outlives the call.)
 BrdfParams brdf_params(const SceneMaterial& m);
+// A rough plastic's coat table (host/scene/rough_coat.h).
+const std::vector<float>& coat_table(const SceneMaterial& m);
 
 struct SceneBuffers {
     cl::Buffer nodes, tris, prim_info, prim_light, tri_normals, tri_uvs, material_type, materials,

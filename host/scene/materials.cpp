@@ -111,9 +111,11 @@ SceneMaterial plastic(const std::string& name, glm::vec3 kd, float ior) {
     return m;
 }
 
-SceneMaterial rough_plastic(const std::string& name, glm::vec3 kd, float ior, float alpha) {
+SceneMaterial rough_plastic(const std::string& name, glm::vec3 kd, float ior, float alpha,
+                            bool beckmann) {
     SceneMaterial m = plastic(name, kd, ior);
     m.type = TIDE_BRDF_ROUGH_PLASTIC;
+    m.flags = beckmann ? TIDE_BRDF_F_BECKMANN : 0u;
     m.alpha_x = m.alpha_y = alpha;
     return m;
 }

@@ -35,5 +35,7 @@ SceneMaterial blinn_phong(const std::string& name, const Metal& m, float exponen
 SceneMaterial rough_conductor(const std::string& name, const Metal& m, float ax, float ay,
                               bool beckmann = false);
 SceneMaterial plastic(const std::string& name, glm::vec3 kd, float ior);
-SceneMaterial rough_plastic(const std::string& name, glm::vec3 kd, float ior, float alpha);
+// Mitsuba's roughplastic: isotropic GGX (or Beckmann) coat, its transmittance tabulated.
+SceneMaterial rough_plastic(const std::string& name, glm::vec3 kd, float ior, float alpha,
+                            bool beckmann = false);
 }  // namespace tide

@@ -1,10 +1,20 @@
 // Helpers shared by the mesh readers (OBJ, PLY) and the Mitsuba shapes that place meshes.
 #pragma once
 #include <cmath>
+#include <vector>
 
 #include "scene/scene.h"
 
 namespace tide {
+// Mitsuba's vertex normals for a mesh that has none (its obj, ply and serialized shapes without
+// face_normals): at each vertex, the unit normals of its faces weighted by each face's angle
+// there (Thuermer and Wuethrich 1998), normalized; the corners of a vertex are those with its
+// id (ids: 3 per triangle, MeshData::vertex_ids). Faces of zero area add nothing; a vertex with
+// no direction gets Mitsuba's (1, 0, 0). A triangle whose three normals are its face normal
+// (within 1e-6) gets none: the geometric normal is the same shading.
+void angle_weighted_normals(const std::vector<Triangle>& tris, const std::vector<uint32_t>& ids,
+                            std::vector<TriangleShading>& shading);
+
 // Makes a triangle's vertex normals unit length, or all zero (shade with the geometric normal)
 // when one of them has no direction: interpolating towards a zero or non-finite normal would
 // give the kernels a shading normal that normalizes to NaN somewhere on the triangle.

@@ -79,6 +79,42 @@ void read_emitter(const XmlReader& x, pugi::xml_node n, Scene& s) {
                                            : glm::vec3(x.transform(n)[3]);
         l.intensity = x.get_rgb(n, "intensity", glm::vec3(1.0f), ColorUse::Emission);
         s.point_lights.push_back(l);
+    } else if (type == "spot") {
+        // Mitsuba: at to_world's origin, shining along its +z (rotation and translation).
+        glm::mat4 m = x.transform(n);
+        glm::vec3 c0(m[0]), c1(m[1]), c2(m[2]);
+        float k = glm::length(c2);
+        if (!(k > 0.0f) || std::fabs(glm::length(c0) - k) > 1e-4f * k ||
+            std::fabs(glm::length(c1) - k) > 1e-4f * k ||
+            std::fabs(glm::dot(c0, c1)) + std::fabs(glm::dot(c1, c2)) +
+                    std::fabs(glm::dot(c0, c2)) >
+                1e-4f * k * k)
+            throw x.fail(n, "a spot's to_world must rotate, translate and scale uniformly");
+        PointLight l;
+        l.spot = true;
+        l.position = glm::vec3(m[3]);
+        l.axis = c2 / k;
+        l.intensity = x.get_rgb(n, "intensity", glm::vec3(1.0f), ColorUse::Emission);
+        l.cutoff_degrees = x.get_float(n, "cutoff_angle", 20.0f);
+        l.beam_degrees = x.get_float(n, "beam_width", 0.75f * l.cutoff_degrees);
+        if (!(l.cutoff_degrees > 0.0f && l.cutoff_degrees <= 180.0f))
+            throw x.fail(n, "cutoff_angle must lie in (0, 180] degrees");
+        if (!(l.beam_degrees >= 0.0f && l.beam_degrees <= l.cutoff_degrees))
+            throw x.fail(n, "beam_width must lie in [0, cutoff_angle]");
+        if (x.prop(n, "texture")) throw x.fail(n, "a spot's projected texture is not supported");
+        s.point_lights.push_back(l);
+    } else if (type == "directional") {
+        // Mitsuba: `direction`, or to_world's +z; not both.
+        if (x.prop(n, "direction") && x.prop(n, "to_world"))
+            throw x.fail(n, "give direction or to_world, not both");
+        DirectionalLight l;
+        glm::vec3 d = x.prop(n, "direction")
+                          ? x.get_point(n, "direction", glm::vec3(0.0f, 0.0f, 1.0f))
+                          : glm::vec3(x.transform(n)[2]);
+        if (!(glm::length(d) > 0.0f)) throw x.fail(n, "the direction must not be zero");
+        l.direction = glm::normalize(d);
+        l.irradiance = x.get_rgb(n, "irradiance", glm::vec3(1.0f), ColorUse::Emission);
+        s.directional_lights.push_back(l);
     } else if (type == "constant") {
         glm::vec3 radiance = x.get_rgb(n, "radiance", glm::vec3(1.0f), ColorUse::Emission);
         set_environment(x, n, s);
@@ -86,7 +122,9 @@ void read_emitter(const XmlReader& x, pugi::xml_node n, Scene& s) {
     } else if (type == "envmap") {
         read_envmap(x, n, s);
     } else {
-        throw x.fail(n, "unsupported emitter (point, constant, envmap; area inside a shape)");
+        throw x.fail(n,
+                     "unsupported emitter (point, spot, directional, constant, envmap; area "
+                     "inside a shape)");
     }
     x.check_read(n);
 }

@@ -13,6 +13,7 @@
 #include "scene/mesh.h"
 #include "scene/obj_loader.h"
 #include "scene/ply_loader.h"
+#include "scene/serialized_loader.h"
 
 namespace tide {
 namespace {
@@ -99,11 +100,26 @@ class Parser : public XmlReader {
         including_.pop_back();
     }
 
+    // path, and direct: Mitsuba's direct illumination (emitters seen directly, one light
+    // sample and one BSDF sample combined by MIS at the first hit) is the expectation of the
+    // path integrator stopped at depth 2; its sample counts change the noise, not the image.
     void integrator(pugi::xml_node n) {
         std::string type = attr(n, "type");
-        if (type != "path")
-            throw fail(n, "unsupported integrator '" + type + "' (Tide renders: path)");
+        if (type != "path" && type != "direct")
+            throw fail(n, "unsupported integrator '" + type + "' (Tide renders: path, direct)");
         scene_.hide_emitters = get_bool(n, "hide_emitters", false);
+        if (type == "direct") {
+            int shading = get_int(n, "shading_samples", 1);
+            int emitter = get_int(n, "emitter_samples", shading);
+            int bsdf = get_int(n, "bsdf_samples", shading);
+            if (emitter < 1 || bsdf < 1)
+                throw fail(n,
+                           "direct: emitter_samples and bsdf_samples of 0 are not supported "
+                           "(Tide combines both kinds of sample)");
+            scene_.max_depth = 2;
+            check_read(n);
+            return;
+        }
         int md = get_int(n, "max_depth", -1), rr = get_int(n, "rr_depth", 0);
         if (md < -1 || rr < 0) throw fail(n, "max_depth must be >= -1 and rr_depth >= 0");
         scene_.max_depth = md == -1 ? UINT32_MAX : static_cast<uint32_t>(md);
@@ -180,13 +196,11 @@ class Parser : public XmlReader {
             m = perfect ? mirror(name, ks) : conductor_mirror(name, c, ks);
             m.specular_tex = tex;
         } else if (type == "roughconductor") {
-            std::string dist = get_string(n, "distribution", "beckmann");
-            if (dist != "beckmann" && dist != "ggx")
-                throw fail(n, "distribution must be beckmann or ggx");
+            bool beckmann = is_beckmann(n);
             float a = get_float(n, "alpha", 0.1f);
             float au = get_float(n, "alpha_u", a), av = get_float(n, "alpha_v", a);
             if (!(au > 0.0f) || !(av > 0.0f)) throw fail(n, "alpha must be positive");
-            m = rough_conductor(name, conductor_index(n), au, av, dist == "beckmann");
+            m = rough_conductor(name, conductor_index(n), au, av, beckmann);
         } else if (type == "dielectric" || type == "thindielectric") {
             float ii = get_ior(n, "int_ior", 1.5046f), ei = get_ior(n, "ext_ior", 1.000277f);
             if (!(ii > 0.0f && ei > 0.0f)) throw fail(n, "indices of refraction must be positive");
@@ -196,10 +210,16 @@ class Parser : public XmlReader {
             glm::vec3 kd = texturable(n, "diffuse_reflectance", glm::vec3(0.5f), tex);
             float ii = get_ior(n, "int_ior", 1.49f), ei = get_ior(n, "ext_ior", 1.000277f);
             if (!(ii > 0.0f && ei > 0.0f)) throw fail(n, "indices of refraction must be positive");
-            float alpha = type == "plastic" ? 0.1f : get_float(n, "alpha", 0.1f);
-            if (!(alpha > 0.0f)) throw fail(n, "alpha must be positive");
-            m = type == "plastic" ? plastic(name, kd, ii / ei)
-                                  : rough_plastic(name, kd, ii / ei, alpha);
+            if (type == "plastic") {
+                m = plastic(name, kd, ii / ei);
+            } else {
+                bool beckmann = is_beckmann(n);
+                if (prop(n, "alpha_u") || prop(n, "alpha_v"))
+                    throw fail(n, "roughplastic is isotropic (as in Mitsuba): give alpha");
+                float alpha = get_float(n, "alpha", 0.1f);
+                if (!(alpha > 0.0f)) throw fail(n, "alpha must be positive");
+                m = rough_plastic(name, kd, ii / ei, alpha, beckmann);
+            }
             if (get_bool(n, "nonlinear", false)) m.flags |= TIDE_BRDF_F_NONLINEAR;
             m.albedo_tex = tex;
         } else if (type == "phong") {
@@ -226,6 +246,13 @@ class Parser : public XmlReader {
         check_read(n);
         if (n.attribute("id")) bsdfs_[attr(n, "id")] = m;
         return m;
+    }
+    // A microfacet distribution as Mitsuba reads it: beckmann (the default) or ggx.
+    bool is_beckmann(pugi::xml_node n) const {
+        std::string dist = get_string(n, "distribution", "beckmann");
+        if (dist != "beckmann" && dist != "ggx")
+            throw fail(n, "distribution must be beckmann or ggx");
+        return dist == "beckmann";
     }
     // A conductor's complex index of refraction as Mitsuba's conductor and roughconductor read
     // it: eta and k (rgb or float), else the named `material` (default "none": eta 0, k 1,
@@ -339,15 +366,20 @@ class Parser : public XmlReader {
             sh.uv[0] = ta, sh.uv[1] = tb, sh.uv[2] = tc;
             mesh.shading.push_back(sh);
         };
-        if (type == "obj" || type == "ply") {
+        const bool mesh_file = type == "obj" || type == "ply" || type == "serialized";
+        if (mesh_file) {
             std::string file = get_string(n, "filename", "");
             if (file.empty()) throw fail(n, "filename is missing");
             fs::path p = resolve(n, file);
             if (p.empty())
                 throw fail_in(prop(n, "filename"), n,
                               "mesh file " + file + " not found (looked in " + searched(n) + ")");
-            mesh = type == "obj" ? load_obj_mesh(p.string(), get_bool(n, "flip_tex_coords", true))
-                                 : load_ply(p.string());
+            if (type == "obj")
+                mesh = load_obj_mesh(p.string(), get_bool(n, "flip_tex_coords", true));
+            else if (type == "ply")
+                mesh = load_ply(p.string());
+            else
+                mesh = load_serialized(p.string(), get_int(n, "shape_index", 0));
         } else if (type == "rectangle") {  // uv = (x, y) / 2 + 1/2, as Mitsuba's
             glm::vec3 a(-1, -1, 0), b(1, -1, 0), c(1, 1, 0), d(-1, 1, 0);
             tri(a, b, c, {0, 0}, {1, 0}, {1, 1});
@@ -388,9 +420,15 @@ class Parser : public XmlReader {
         bool mirror_m = glm::determinant(m) < 0.0f;  // a mirroring transform flips the winding
         // Vertex normals go through the inverse transpose (a singular to_world leaves none);
         // face_normals drops them, as in Mitsuba.
-        bool normals = !get_bool(n, "face_normals", false) && glm::determinant(glm::mat3(m)) != 0;
+        bool face_normals = get_bool(n, "face_normals", false);
+        bool normals = !face_normals && glm::determinant(glm::mat3(m)) != 0;
         glm::mat3 normal_m = normals ? glm::inverseTranspose(glm::mat3(m)) : glm::mat3(0.0f);
         if (flip) normal_m = -normal_m;
+        // A mesh file without normals gets Mitsuba's, from the placed triangles (as Mitsuba
+        // computes them after to_world); the built-in shapes are flat.
+        bool smooth = !face_normals && mesh_file && !has_normals(mesh) &&
+                      mesh.vertex_ids.size() == 3 * mesh.triangles.size();
+        MeshData placed;
         for (size_t i = 0; i < mesh.triangles.size(); ++i) {
             const Triangle& t = mesh.triangles[i];
             TriangleShading sh = mesh.shading[i];
@@ -399,13 +437,31 @@ class Parser : public XmlReader {
             glm::vec3 c = glm::vec3(m * glm::vec4(t.v2x, t.v2y, t.v2z, 1));
             for (glm::vec3& v : sh.n) v = normal_m * v;
             clean_normals(sh);
-            if (flip != mirror_m) {  // the same corners, the other way round
+            const bool swap = flip != mirror_m;
+            if (swap) {  // the same corners, the other way round
                 std::swap(b, c);
                 std::swap(sh.n[1], sh.n[2]);
                 std::swap(sh.uv[1], sh.uv[2]);
             }
-            scene_.add_triangle(a, b, c, mi, sh);
+            placed.triangles.push_back({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z});
+            placed.shading.push_back(sh);
+            if (smooth)
+                for (int k : {0, swap ? 2 : 1, swap ? 1 : 2})
+                    placed.vertex_ids.push_back(mesh.vertex_ids[3 * i + k]);
         }
+        if (smooth) angle_weighted_normals(placed.triangles, placed.vertex_ids, placed.shading);
+        for (size_t i = 0; i < placed.triangles.size(); ++i) {
+            const Triangle& t = placed.triangles[i];
+            scene_.add_triangle(glm::vec3(t.v0x, t.v0y, t.v0z), glm::vec3(t.v1x, t.v1y, t.v1z),
+                                glm::vec3(t.v2x, t.v2y, t.v2z), mi, placed.shading[i]);
+        }
+    }
+
+    static bool has_normals(const MeshData& mesh) {
+        for (const TriangleShading& sh : mesh.shading)
+            for (const glm::vec3& v : sh.n)
+                if (v != glm::vec3(0.0f)) return true;
+        return false;
     }
 
     struct Texture {

@@ -1,4 +1,5 @@
 // The sensor: <sensor type="perspective"> and its film, reconstruction filter and sampler.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
@@ -120,9 +121,9 @@ float vfov_degrees(const XmlReader& x, pugi::xml_node n, float aspect) {
 
 void read_sensor(const XmlReader& x, pugi::xml_node n, Scene& s) {
     std::string type = x.attr(n, "type");
-    if (type != "perspective" && type != "orthographic")
-        throw x.fail(n,
-                     "unsupported sensor '" + type + "' (Tide renders: perspective, orthographic)");
+    if (type != "perspective" && type != "orthographic" && type != "thinlens")
+        throw x.fail(n, "unsupported sensor '" + type +
+                            "' (Tide renders: perspective, orthographic, thinlens)");
     s.width = 768;  // Mitsuba's film without a <film>
     s.height = 576;
     s.camera.filter_stddev = kMitsubaFilterStddev;  // without an <rfilter>
@@ -134,6 +135,21 @@ void read_sensor(const XmlReader& x, pugi::xml_node n, Scene& s) {
         s.camera.vfov_deg = vfov_degrees(x, n, aspect);
         s.camera.ppo_x = x.get_float(n, "principal_point_offset_x", 0.0f);
         s.camera.ppo_y = x.get_float(n, "principal_point_offset_y", 0.0f);
+    } else if (type == "thinlens") {
+        // Mitsuba's thinlens: a perspective's field of view, aperture_radius required (0 is
+        // Mitsuba's epsilon: a pinhole), focus_distance by default the far clip; no scale.
+        s.camera.vfov_deg = vfov_degrees(x, n, aspect);
+        if (!x.prop(n, "aperture_radius")) throw x.fail(n, "thinlens needs aperture_radius");
+        float radius = x.get_float(n, "aperture_radius", 0.0f);
+        if (!(radius >= 0.0f)) throw x.fail(n, "aperture_radius must be >= 0");
+        s.camera.lens_radius = std::max(radius, 1.1920929e-7f);
+        s.camera.focus_distance =
+            x.get_float(n, "focus_distance", x.get_float(n, "far_clip", 1e4f));
+        if (!(s.camera.focus_distance > 0.0f)) throw x.fail(n, "focus_distance must be positive");
+        for (int c = 0; c < 3; ++c)
+            if (std::fabs(glm::length(glm::vec3(m[c])) - 1.0f) > 1e-4f)
+                throw x.fail(x.prop(n, "to_world"),
+                             "scale factors in a thinlens's to_world are not allowed (as Mitsuba)");
     } else {
         // Mitsuba's orthographic: the image plane spans [-1, 1] along the camera's x (and
         // [-1 / aspect, 1 / aspect] along y) before to_world, whose scale sizes it.

@@ -3,12 +3,14 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <glm/gtc/type_ptr.hpp>
+#include <map>
 #include <sstream>
 
 #include "error.h"
@@ -251,6 +253,19 @@ MeshData load_obj_mesh(const std::string& path, bool flip_tex_coords) {
                           mesh.shading.push_back(sh);
                       });
     if (mesh.triangles.empty()) throw Error(path + ": no faces");
+    // Vertices as Mitsuba's obj shape keys them: by position, texture and normal index.
+    std::map<std::array<int, 3>, uint32_t> ids;
+    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+        const auto& idx = shape.mesh.indices;
+        for (size_t k = 0; k + 2 < idx.size(); k += 3)
+            for (size_t j = k; j < k + 3; ++j) {
+                std::array<int, 3> key = {idx[j].vertex_index, idx[j].texcoord_index,
+                                          idx[j].normal_index};
+                auto it = ids.emplace(key, static_cast<uint32_t>(ids.size())).first;
+                mesh.vertex_ids.push_back(it->second);
+            }
+    }
+    if (mesh.vertex_ids.size() != 3 * mesh.triangles.size()) mesh.vertex_ids.clear();
     return mesh;
 }
 

@@ -433,6 +433,7 @@ MeshData load_ply_memory(const std::string& bytes, const std::string& name) {
     if (!scene) throw fail(name, 0, std::string("cannot read PLY: ") + importer.GetErrorString());
 
     MeshData out;
+    uint32_t first_vertex = 0;  // of this mesh, so that the vertex ids of meshes differ
     for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
         const aiMesh& m = *scene->mMeshes[i];
         for (unsigned f = 0; f < m.mNumFaces; ++f) {
@@ -454,7 +455,9 @@ MeshData load_ply_memory(const std::string& bytes, const std::string& name) {
             clean_normals(sh);
             out.triangles.push_back(t);
             out.shading.push_back(sh);
+            for (int k = 0; k < 3; ++k) out.vertex_ids.push_back(first_vertex + face.mIndices[k]);
         }
+        first_vertex += m.mNumVertices;
     }
     if (out.triangles.empty()) throw fail(name, 0, "no faces (no face has three vertices)");
     return out;

@@ -26,6 +26,7 @@ size_t count_emitters(const Scene& scene) {
         n += i >= ntri || triangle_can_emit(scene.triangles[i]);  // as prepare_scene
     }
     for (const PointLight& l : scene.point_lights) n += positive(l.intensity);
+    for (const DirectionalLight& l : scene.directional_lights) n += positive(l.irradiance);
     const SceneEnvironment& env = scene.environment;
     n += env.present && (env.texture >= 0 || positive(env.radiance));
     return n;

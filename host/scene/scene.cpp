@@ -97,6 +97,8 @@ Camera make_camera(const CameraDesc& desc, int width, int height) {
     c.filter_stddev = desc.filter_stddev;
     c.ppo_x = desc.ppo_x;
     c.ppo_y = desc.ppo_y;
+    c.lens_radius = desc.lens_radius;
+    c.focus_distance = desc.focus_distance;
     c.film_width = static_cast<uint32_t>(width);
     c.film_height = static_cast<uint32_t>(height);
     c.width = c.film_width;

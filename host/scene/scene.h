@@ -43,6 +43,9 @@ struct TriangleShading {
 struct MeshData {
     std::vector<Triangle> triangles;
     std::vector<TriangleShading> shading;
+    // The file's vertex of each corner, 3 per triangle (the same id: the same vertex), where
+    // the format indexes its vertices; empty otherwise.
+    std::vector<uint32_t> vertex_ids;
 };
 
 // An analytic sphere, intersected exactly. Its emission (the material's) faces outwards, or
@@ -55,9 +58,20 @@ struct SceneSphere {
     bool flip_normals = false;
 };
 
-// A point light radiating `intensity` (W/sr per channel) uniformly in all directions.
+// A point light radiating `intensity` (W/sr per channel) uniformly in all directions; with
+// `spot`, Mitsuba's spot light: `intensity` along `axis` (unit), falling linearly in angle from
+// the beam width to 0 at the cutoff (degrees).
 struct PointLight {
     glm::vec3 position{0.0f}, intensity{1.0f};
+    bool spot = false;
+    glm::vec3 axis{0.0f, 0.0f, 1.0f};
+    float cutoff_degrees = 20.0f, beam_degrees = 15.0f;
+};
+
+// Mitsuba's directional emitter: `irradiance` (W/m^2 per channel, on a surface facing it)
+// arriving from infinitely far along `direction` (unit: the way the light travels).
+struct DirectionalLight {
+    glm::vec3 direction{0.0f, 0.0f, 1.0f}, irradiance{1.0f};
 };
 
 // A texture: an RGB bitmap (linear values, row 0 at the top, v = 0 at the top as in Mitsuba)
@@ -101,6 +115,9 @@ struct CameraDesc {
     // Mitsuba's principal_point_offset_x/y (perspective): the principal point's offset from the
     // film's centre, in units of the film's width and height.
     float ppo_x = 0.0f, ppo_y = 0.0f;
+    // > 0: Mitsuba's thinlens, rays from a disk of this radius through the point of the pinhole
+    // ray on the focal plane at focus_distance along the view axis.
+    float lens_radius = 0.0f, focus_distance = 0.0f;
     // The output image is this window of the film (Mitsuba's crop_offset_x/y, crop_width/height);
     // crop_width 0: the whole film.
     int crop_x = 0, crop_y = 0, crop_width = 0, crop_height = 0;
@@ -114,6 +131,7 @@ struct Scene {
     std::vector<TriangleShading> shading;  // parallel to triangles
     std::vector<SceneSphere> spheres;
     std::vector<PointLight> point_lights;
+    std::vector<DirectionalLight> directional_lights;
     std::vector<SceneTexture> textures;
     SceneEnvironment environment;
     CameraDesc camera;

@@ -8,7 +8,7 @@
 
 // Flags (the bits above the type in a material's type word).
 #define TIDE_BRDF_F_UNIFORM 1u   // Lambert: uniform instead of cosine-weighted sampling
-#define TIDE_BRDF_F_BECKMANN 2u  // rough conductor: Beckmann instead of GGX
+#define TIDE_BRDF_F_BECKMANN 2u  // rough conductor and plastic: Beckmann instead of GGX
 #define TIDE_BRDF_F_CONDUCTOR \
     4u  // microfacet metals: exact conductor Fresnel (eta, k), not Schlick
 #define TIDE_BRDF_F_NONLINEAR 8u  // plastics: Mitsuba's `nonlinear` internal scattering
@@ -21,6 +21,12 @@
 // Exponents above this make the modified-Phong lobe a mirror (delta).
 #define TIDE_PHONG_DELTA_EXPONENT RL(1e7)
 
+// A rough plastic's coat table (host/scene/rough_coat.cpp): the coat's transmittance T(mu) at
+// mu = 0, 1 / (RES - 1), ..., 1, interpolated linearly, then the diffuse reflectance of its
+// inside.
+#define TIDE_COAT_RES 64u
+#define TIDE_COAT_TABLE_SIZE (TIDE_COAT_RES + 1u)
+
 typedef struct {
     uint type, flags;
     Vec3 kd;        // diffuse albedo (Lambert, Phong, plastic base)
@@ -29,6 +35,8 @@ typedef struct {
     real exponent;  // Phong and Blinn-Phong exponent
     real ax, ay;    // microfacet roughness along the tangent and the bitangent
     real ior;       // dielectric and plastic coat: inside over outside
+    // Rough plastic: its coat table (TIDE_COAT_TABLE_SIZE floats, scene_types.h).
+    TIDE_GLOBAL const float* coat;
 } BrdfParams;
 
 typedef struct {

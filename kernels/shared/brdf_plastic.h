@@ -1,11 +1,13 @@
 // Layered plastic: a diffuse base kd under a dielectric coat of index ior, as Mitsuba 3's
-// plastic and roughplastic (docs/brdfs.md, "Plastic"):
+// plastic and roughplastic (docs/brdfs.md, "Plastic" and "Rough plastic"):
 //   smooth coat: a delta reflection with the exact Fresnel F(cos_o), plus
-//   rough coat:  a GGX microfacet reflection with the dielectric Fresnel (ax, ay roughness);
-//   base, both:  kd' / pi (1 - F(cos_i)) (1 - F(cos_o)) / ior^2, light entering and leaving
-//                the coat, with the light reflected back inside the coat summed up:
-//                kd' = kd / (1 - Fdr_int), or kd / (1 - kd Fdr_int) with TIDE_BRDF_F_NONLINEAR,
-//                Fdr_int the coat's diffuse Fresnel reflectance from inside.
+//   rough coat:  a GGX or Beckmann microfacet reflection with the dielectric Fresnel
+//                (ax, ay roughness) and Mitsuba's separable masking G1(wo) G1(wi);
+//   base, both:  kd' / pi T(cos_i) T(cos_o) / ior^2, light entering and leaving the coat,
+//                with the light reflected back inside the coat summed up: kd' = kd / (1 - R),
+//                or kd / (1 - kd R) with TIDE_BRDF_F_NONLINEAR, R the coat's diffuse
+//                reflectance from inside. Smooth coat: T = 1 - F and R = Fdr_int from
+//                Mitsuba's fits; rough coat: T and R from its table (m.coat).
 // The base term is reciprocal. One layer is sampled, the coat with probability
 // F(cos_o) / (F(cos_o) + (1 - F(cos_o)) lum(kd)); pdfs are mixed.
 #ifndef TIDE_SHARED_BRDF_PLASTIC_H
@@ -33,10 +35,21 @@ TIDE_FN real fresnel_diffuse_reflectance(real eta) {
     return eta < RL(1.0) ? below : above;
 }
 
+// The rough coat's transmittance at cosine mu, as Mitsuba looks it up: linear between nodes.
+TIDE_FN real coat_transmittance(BrdfParams m, real mu) {
+    real x = mu * (real)(TIDE_COAT_RES - 1u);
+    uint i = (uint)x;
+    i = i < TIDE_COAT_RES - 2u ? i : TIDE_COAT_RES - 2u;
+    real v0 = (real)m.coat[i], v1 = (real)m.coat[i + 1u];
+    return v0 + (x - (real)i) * (v1 - v0);
+}
+
 TIDE_FN Vec3 plastic_base_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
-    real t =
-        (RL(1.0) - fresnel_dielectric(wi.z, m.ior)) * (RL(1.0) - fresnel_dielectric(wo.z, m.ior));
-    real fdr = fresnel_diffuse_reflectance(RL(1.0) / m.ior);
+    int rough = m.type == TIDE_BRDF_ROUGH_PLASTIC;
+    real t = rough ? coat_transmittance(m, wi.z) * coat_transmittance(m, wo.z)
+                   : (RL(1.0) - fresnel_dielectric(wi.z, m.ior)) *
+                         (RL(1.0) - fresnel_dielectric(wo.z, m.ior));
+    real fdr = rough ? (real)m.coat[TIDE_COAT_RES] : fresnel_diffuse_reflectance(RL(1.0) / m.ior);
     real nl = (m.flags & TIDE_BRDF_F_NONLINEAR) ? RL(1.0) : RL(0.0);
     // Each channel chained to the previous one (+ 0 x it): three independent copies would be
     // packed into <3 x float> by LLVM's SLP pass, which stops PoCL's vectorizer (docs/pocl.md).
@@ -47,18 +60,11 @@ TIDE_FN Vec3 plastic_base_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
     return v_scale(kd, t * TIDE_INV_PI * wi.z / (m.ior * m.ior));
 }
 
-// The rough coat is GGX, whatever the flags say.
-TIDE_FN Microfacet coat_microfacet(BrdfParams m) {
-    Microfacet d = microfacet_of(m);
-    d.beckmann = 0;
-    return d;
-}
-
 TIDE_FN Vec3 rough_coat_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
-    Microfacet d = coat_microfacet(m);
+    Microfacet d = microfacet_of(m);
     Vec3 h = v_normalize(v_add(wo, wi));
     real f = fresnel_dielectric(v_dot(wo, h), m.ior);
-    real k = f * mf_d(d, h) * mf_g2(d, wo, wi) / (RL(4.0) * wo.z);
+    real k = f * mf_d(d, h) * mf_g1(d, wo) * mf_g1(d, wi) / (RL(4.0) * wo.z);
     return vec3(k, k, k);
 }
 
@@ -71,9 +77,8 @@ TIDE_FN Vec3 plastic_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
 TIDE_FN real plastic_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
     if (wo.z <= RL(0.0) || wi.z <= RL(0.0)) return RL(0.0);
     real pc = plastic_coat_prob(m, wo.z);
-    real coat = m.type == TIDE_BRDF_ROUGH_PLASTIC
-                    ? pc * mf_reflection_pdf(coat_microfacet(m), wo, wi)
-                    : RL(0.0);
+    real coat = m.type == TIDE_BRDF_ROUGH_PLASTIC ? pc * mf_reflection_pdf(microfacet_of(m), wo, wi)
+                                                  : RL(0.0);
     return coat + (RL(1.0) - pc) * wi.z * TIDE_INV_PI;
 }
 
@@ -91,7 +96,7 @@ TIDE_FN BrdfSample plastic_sample(BrdfParams m, Vec3 wo, real u1, real u2, real 
         return s;
     }
     if (u3 < pc) {
-        s.wi = reflect_about(wo, mf_sample_h(coat_microfacet(m), wo, u1, u2));
+        s.wi = reflect_about(wo, mf_sample_h(microfacet_of(m), wo, u1, u2));
     } else {
         s.wi = sample_cosine_hemisphere(u1, u2);
     }

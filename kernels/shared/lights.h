@@ -162,6 +162,17 @@ typedef struct {
     int valid;    // the light can illuminate the shading point along wi
 } LightSample;
 
+// Mitsuba's spot falloff towards -wi (wi: from the lit point to the light): 1 within the beam
+// width, falling linearly in angle to 0 at the cutoff.
+TIDE_FN real spot_falloff(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3 wi) {
+    real c = -v_dot(soa_vec3(table, lc, TIDE_LIGHT_N, li), wi);
+    real cos_cutoff = TIDE_SOA(table, lc, TIDE_LIGHT_E1, li);
+    real cos_beam = TIDE_SOA(table, lc, TIDE_LIGHT_E1 + 1u, li);
+    real cutoff = TIDE_SOA(table, lc, TIDE_LIGHT_E1 + 2u, li);
+    real ramp = (cutoff - fast_acos(c)) * TIDE_SOA(table, lc, TIDE_LIGHT_E2, li);
+    return c > cos_cutoff ? (c >= cos_beam ? RL(1.0) : ramp) : RL(0.0);
+}
+
 // Next-event sample of light li from p: the shading point offset to the side it leaves on,
 // so an emitting sphere through the shading point knows which side it is seen from.
 TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info, TIDE_TEX_PARAMS,
@@ -219,7 +230,7 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
     s.target = offset_ray_origin(y, ny);
     s.pdf = cone ? cone_pdf : (cos_l > RL(0.0) ? pdf_area * dist2 / cos_l : RL(0.0));
     s.valid = area_light && cos_l > RL(0.0) && dist2 > RL(0.0);
-    if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_POINT)) {
+    if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_POINT) || TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPOT)) {
         // The shadow ray stops 1e-4 of the distance short of the light (pbrt's and Mitsuba's
         // ShadowEpsilon), so a point light lying on a surface is not hidden by that surface.
         s.target = v_sub(lp, v_scale(d, RL(1e-4)));
@@ -227,6 +238,14 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
         s.pdf = RL(1.0);
         s.delta = 1;
         s.valid = dist2 > RL(0.0);
+    }
+    if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPOT)) s.le = v_scale(s.le, spot_falloff(table, lc, li, wi));
+    if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_DIRECTIONAL)) {
+        s.wi = v_scale(soa_vec3(table, lc, TIDE_LIGHT_N, li), -RL(1.0));
+        s.target = v_add(p, v_scale(s.wi, info.scene_diameter));
+        s.pdf = RL(1.0);
+        s.delta = 1;
+        s.valid = 1;
     }
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_ENV)) {
         s.wi = sample_uniform_sphere(u1, u2);
@@ -314,6 +333,7 @@ TIDE_FN real light_weight(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3
     real cos_bound = cos_sub_clamped(sin_c, cos_c, sin_r, cos_r);
     real w = front ? level * size * fmax(cos_bound, RL(0.0)) / d2 : RL(0.0);
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_ENV)) w = TIDE_PI * level;
+    if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_DIRECTIONAL)) w = level;  // the most irradiance it gives
     return w;
 }
 

@@ -16,6 +16,7 @@ TIDE_FN BrdfParams material_params(TIDE_GLOBAL const float* table, uint count, u
     m.ax = TIDE_SOA(table, count, TIDE_MAT_ALPHA, i);
     m.ay = TIDE_SOA(table, count, TIDE_MAT_ALPHA + 1u, i);
     m.ior = TIDE_SOA(table, count, TIDE_MAT_IOR, i);
+    m.coat = table + (uint)TIDE_SOA(table, count, TIDE_MAT_COAT, i);
     return m;
 }
 #endif

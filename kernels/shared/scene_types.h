@@ -27,7 +27,10 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_MAT_IOR 18u         // dielectric / coat index, inside over outside
 #define TIDE_MAT_ALBEDO_TEX 19u  // texture replacing kd (an index as a float), -1: none
 #define TIDE_MAT_SPEC_TEX 20u    // texture replacing ks, -1: none
-#define TIDE_MAT_FIELDS 21u
+#define TIDE_MAT_COAT 21u        // rough plastic: offset of its coat table in the material table
+#define TIDE_MAT_FIELDS 22u
+// Rough plastics' coat tables (TIDE_COAT_TABLE_SIZE floats each, brdf_common.h) follow the
+// fields of every material.
 #define TIDE_MAT_TYPE_OF(word) ((word)&0xffu)
 #define TIDE_MAT_FLAGS_OF(word) ((word) >> 8)
 
@@ -43,15 +46,24 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_LIGHT_SPHERE 1u    // an emissive sphere, sampled by solid angle from outside
 #define TIDE_LIGHT_POINT 2u     // a point light (a delta light: next-event estimation only)
 #define TIDE_LIGHT_ENV 3u       // the environment: constant (uniform directions) or map (by texel)
-#define TIDE_LIGHT_KINDS_ALL 15u
+#define TIDE_LIGHT_SPOT 4u      // a spot light: a point light with Mitsuba's cone falloff (delta)
+#define TIDE_LIGHT_DIRECTIONAL 5u  // light from one direction at infinity, Mitsuba's (delta)
+#define TIDE_LIGHT_KIND_COUNT 6u
+#define TIDE_LIGHT_KINDS_ALL 63u
 // Contribution picking (lights.h) loops over every light at each shading point up to this
 // many lights; above, the light BVH is used (host/render/wavefront.cpp chooses).
 #define TIDE_MAX_CONTRIBUTION_LIGHTS 64u
-#define TIDE_LIGHT_P 0u          // triangle v0, sphere centre, point light position
-#define TIDE_LIGHT_E1 3u         // triangle v1 - v0; sphere: radius at E1, normal sign at E1 + 1
-#define TIDE_LIGHT_E2 6u         // triangle v2 - v0
-#define TIDE_LIGHT_N 9u          // triangle unit normal, the side it emits to
-#define TIDE_LIGHT_EMIT 12u      // radiance r, g, b (point: intensity; map: scale)
+#define TIDE_LIGHT_P 0u  // triangle v0, sphere centre, point and spot light position
+#define TIDE_LIGHT_E1 \
+    3u                    // triangle v1 - v0; sphere: radius at E1, normal sign at E1 + 1;
+                          // spot: cos(cutoff), cos(beam width), cutoff in radians
+#define TIDE_LIGHT_E2 6u  // triangle v2 - v0; spot: 1 / (cutoff - beam width) at E2
+#define TIDE_LIGHT_N \
+    9u  // triangle unit normal, the side it emits to; spot: its axis;
+        // directional: the direction light travels
+#define TIDE_LIGHT_EMIT \
+    12u                          // radiance r, g, b (point, spot: intensity; map: scale;
+                                 // directional: irradiance)
 #define TIDE_LIGHT_KIND 15u      // TIDE_LIGHT_* kind, as a float
 #define TIDE_LIGHT_PICK 16u      // probability that light picking chooses this light
 #define TIDE_LIGHT_INV_AREA 17u  // 1 / area (triangles, spheres)
@@ -98,7 +110,10 @@ typedef struct {
     // Mitsuba's principal_point_offset_x/y, in units of the film's width and height: film point
     // (s, t) gets the ray of (s + ppo_x, t + ppo_y) (as tested against Mitsuba's renders).
     float ppo_x, ppo_y;
-    uint pad0;
+    // Mitsuba's thinlens (built with TIDE_THIN_LENS): the aperture's radius and the focal
+    // plane's distance along the view axis.
+    float lens_radius, focus_distance;
+    uint pad0, pad1, pad2;
 } Camera;
 
 // Lights: rows of the light table, picked by the cumulative distribution light_cdf[]

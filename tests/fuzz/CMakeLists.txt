@@ -13,6 +13,7 @@ endif()
 find_package(glm REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(assimp REQUIRED)
+find_package(ZLIB REQUIRED)
 # The Mitsuba reader loads bitmaps and environment maps through OpenImageIO (texture_io.cpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
@@ -28,6 +29,8 @@ add_library(tide_readers STATIC
   ${ROOT}/host/scene/materials.cpp
   ${ROOT}/host/scene/obj_loader.cpp
   ${ROOT}/host/scene/ply_loader.cpp
+  ${ROOT}/host/scene/serialized_loader.cpp
+  ${ROOT}/host/scene/mesh.cpp
   ${ROOT}/host/scene/mitsuba_loader.cpp
   ${ROOT}/host/scene/mitsuba_xml.cpp
   ${ROOT}/host/scene/mitsuba_ignored.cpp
@@ -41,9 +44,10 @@ add_library(tide_readers STATIC
 target_include_directories(tide_readers PUBLIC ${ROOT}/host ${ROOT})
 target_compile_options(tide_readers PUBLIC -g -O1 ${SANITIZE} -fsanitize=fuzzer-no-link)
 target_link_options(tide_readers PUBLIC ${SANITIZE})
-target_link_libraries(tide_readers PUBLIC glm::glm pugixml::pugixml assimp::assimp PkgConfig::OIIO)
+target_link_libraries(tide_readers PUBLIC glm::glm pugixml::pugixml assimp::assimp PkgConfig::OIIO
+                      ZLIB::ZLIB)
 
-foreach(reader xml obj ply)
+foreach(reader xml obj ply serialized)
   add_executable(fuzz_${reader} fuzz_${reader}.cpp)
   target_link_libraries(fuzz_${reader} PRIVATE tide_readers)
   target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)

@@ -21,7 +21,7 @@ cmake --build "$build" -j 2 >"$build/build.log" 2>&1 || { tail -50 "$build/build
 # A fresh corpus each run, so that every run starts from the same seeds (with -seed=1).
 work=$build/run
 rm -rf "$work"
-mkdir -p "$work/xml" "$work/obj" "$work/ply" "$work/artifacts"
+mkdir -p "$work/xml" "$work/obj" "$work/ply" "$work/serialized" "$work/artifacts"
 cp "$src"/scenes/*.xml "$src"/tests/fuzz/seeds/*.xml "$work/xml/"
 cp "$src"/scenes/*.obj "$src"/scenes/*/*.obj "$work/obj/"
 {   # obj-demo with its MTL file after the "#fuzz-mtl" line (see fuzz_obj.cpp)
@@ -31,6 +31,7 @@ cp "$src"/scenes/*.obj "$src"/scenes/*/*.obj "$work/obj/"
     cat "$src/scenes/obj-demo.mtl"
 } >"$work/obj/obj-demo-with-mtl.obj"
 cp "$src"/scenes/*.ply "$src"/tests/fuzz/seeds/*.ply "$work/ply/"
+cp "$src"/tests/mitsuba/scenes/assets/*.serialized "$work/serialized/"
 
 # The targets' scratch files (fuzz_util.h) stay in the build tree, even after a crash.
 mkdir -p "$work/tmp"
@@ -39,7 +40,7 @@ export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$src/tests/fuzz/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 fail=0
-for reader in xml obj ply; do
+for reader in xml obj ply serialized; do
     log=$work/$reader.log
     set +e
     # The readers' warnings on stderr are dropped from the log; sanitizer reports are kept.

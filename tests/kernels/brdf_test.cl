@@ -1,16 +1,22 @@
 // Test kernels for the BRDF models: they call exactly the functions the shade kernels call.
 // Built by tests/brdf_test.cpp (with -DTIDE_TEST_WRONG_PHONG_PDF for the negative control).
 #include "shared/brdf.h"
+#include "shared/material.h"
 #include "shared/rng.h"
+
+// Each test kernel reads its material as the shade kernels do (material_params): a one-row
+// material table `mat` (a rough plastic's coat table after it) and its type word.
 
 // n samples of one (material, wo): wi, weight, pdf and lobe from brdf_sample, and pdf(wo, wi)
 // and eval(wo, wi) recomputed for the consistency check.
-__kernel void sample_brdf(BrdfParams m, float wox, float woy, float woz, uint seed, uint n,
-                          __global float* restrict wi, __global float* restrict weight,
-                          __global float* restrict pdf, __global uint* restrict lobe,
-                          __global float* restrict pdf_again, __global float* restrict eval) {
+__kernel void sample_brdf(__global const float* restrict mat, uint word, float wox, float woy,
+                          float woz, uint seed, uint n, __global float* restrict wi,
+                          __global float* restrict weight, __global float* restrict pdf,
+                          __global uint* restrict lobe, __global float* restrict pdf_again,
+                          __global float* restrict eval) {
     uint i = get_global_id(0);
     if (i >= n) return;
+    BrdfParams m = material_params(mat, 1u, word, 0u);
     Vec3 wo = vec3(wox, woy, woz);
     Rand4 r = rand4(seed, i, 0u, 0u, TIDE_RNG_BSDF);
     BrdfSample s = brdf_sample(m, wo, r.a, r.b, r.c);
@@ -30,11 +36,12 @@ __kernel void sample_brdf(BrdfParams m, float wox, float woy, float woz, uint se
 }
 
 // eval and pdf at given directions (pdf integration, reciprocity).
-__kernel void eval_brdf(BrdfParams m, uint n, __global const float* restrict wo,
-                        __global const float* restrict wi, __global float* restrict eval,
-                        __global float* restrict pdf) {
+__kernel void eval_brdf(__global const float* restrict mat, uint word, uint n,
+                        __global const float* restrict wo, __global const float* restrict wi,
+                        __global float* restrict eval, __global float* restrict pdf) {
     uint i = get_global_id(0);
     if (i >= n) return;
+    BrdfParams m = material_params(mat, 1u, word, 0u);
     Vec3 o = vec3(wo[3 * i], wo[3 * i + 1], wo[3 * i + 2]);
     Vec3 d = vec3(wi[3 * i], wi[3 * i + 1], wi[3 * i + 2]);
     Vec3 f = brdf_eval(m, o, d);
@@ -56,8 +63,9 @@ TIDE_FN int bad3(Vec3 v) {
 }
 
 // Random (wo, wi, parameters) of one model, many near-grazing; out[i] != 0 flags a NaN, Inf
-// or negative value from eval, pdf or sample.
-__kernel void stress_brdf(uint type, uint seed, uint n, __global uint* restrict out) {
+// or negative value from eval, pdf or sample. `coat`: a rough plastic's coat table.
+__kernel void stress_brdf(uint type, uint seed, uint n, __global const float* restrict coat,
+                          __global uint* restrict out) {
     uint i = get_global_id(0);
     if (i >= n) return;
     Rand4 a = rand4(seed, i, 0u, 0u, 0u), b = rand4(seed, i, 0u, 1u, 0u);
@@ -74,6 +82,7 @@ __kernel void stress_brdf(uint type, uint seed, uint n, __global uint* restrict 
     m.ax = exp(log(1e-4f) * (1.0f - b.a));  // 1e-4 .. 1
     m.ay = exp(log(1e-4f) * (1.0f - b.b));
     m.ior = 1.0f + 2.0f * c.a;
+    m.coat = coat;
     Vec3 wo = random_direction(b.c, c.b), wi = random_direction(c.c, a.d);
     // A third of the pairs within 1e-3 of the horizon.
     if (b.d < 0.33f) wo.z *= 1e-3f;
