@@ -105,6 +105,15 @@ TEST(Serialized, BadFilesAreErrorsNamingTheFile) {
         EXPECT_NE(e.find(c.message), std::string::npos) << e;
         fs::remove(path);
     }
+    // A table entry far past the end (where offset + 4 wraps: found by fuzz_serialized).
+    std::string wrap = good;
+    put<uint64_t>(wrap, 0);
+    put<uint64_t>(wrap, ~0ull);
+    put<uint32_t>(wrap, 2);
+    std::string wrap_path = write("wrap.serialized", wrap);
+    EXPECT_NE(error_of(wrap_path, 1).find("a mesh offset lies past the end"), std::string::npos)
+        << error_of(wrap_path, 1);
+    fs::remove(wrap_path);
     // Counts that the file cannot hold are refused before anything is allocated.
     std::string raw;
     put<uint32_t>(raw, 0x1000u);

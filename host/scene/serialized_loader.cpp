@@ -116,7 +116,8 @@ size_t mesh_offset(const std::string& path, const std::string& bytes, uint16_t v
     size_t at = bytes.size() - back;
     uint64_t offset =
         version == 4 ? load_le<uint64_t>(bytes, at) : uint64_t(load_le<uint32_t>(bytes, at));
-    if (offset + 4 > bytes.size()) throw fail(path, "a mesh offset lies past the end");
+    if (offset > bytes.size() || bytes.size() - offset < 4)  // (offset + 4 could wrap)
+        throw fail(path, "a mesh offset lies past the end");
     if (load_le<uint16_t>(bytes, offset) != kHeader)
         throw fail(path, "mesh " + std::to_string(index) + " has no header at its offset");
     return static_cast<size_t>(offset);
