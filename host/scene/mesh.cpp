@@ -1,8 +1,31 @@
 #include "scene/mesh.h"
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <unordered_map>
 
+#include "error.h"
+
 namespace tide {
+std::string read_mesh_file(const std::string& path, const std::string& format) {
+    const std::string why = path + ": cannot read " + format + ": ";
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw Error(why + "no such file");
+    if (!std::filesystem::is_regular_file(path, ec)) throw Error(why + "not a regular file");
+    std::ifstream f(path, std::ios::binary);
+    std::string bytes;
+    if (f) {
+        f.seekg(0, std::ios::end);
+        bytes.resize(static_cast<size_t>(f.tellg()));
+        f.seekg(0);
+        f.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    }
+    if (!f) throw Error(why + std::strerror(errno));
+    return bytes;
+}
+
 void angle_weighted_normals(const std::vector<Triangle>& tris, const std::vector<uint32_t>& ids,
                             std::vector<TriangleShading>& shading) {
     std::unordered_map<uint32_t, glm::dvec3> sums;

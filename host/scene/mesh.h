@@ -1,11 +1,16 @@
 // Helpers shared by the mesh readers (OBJ, PLY) and the Mitsuba shapes that place meshes.
 #pragma once
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "scene/scene.h"
 
 namespace tide {
+// The bytes of mesh file `path`; throws tide::Error "PATH: cannot read FORMAT: why" when it is
+// missing, not a regular file (a device or a pipe could be endless) or unreadable.
+std::string read_mesh_file(const std::string& path, const std::string& format);
+
 // Mitsuba's vertex normals for a mesh that has none (its obj, ply and serialized shapes without
 // face_normals): at each vertex, the unit normals of its faces weighted by each face's angle
 // there (Thuermer and Wuethrich 1998), normalized; the corners of a vertex are those with its

@@ -8,8 +8,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <vector>
 
@@ -464,20 +462,6 @@ MeshData load_ply_memory(const std::string& bytes, const std::string& name) {
 }
 
 MeshData load_ply(const std::string& path) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw fail(path, 0, "cannot read PLY: no such file");
-    // A device or a pipe could be endless.
-    if (!std::filesystem::is_regular_file(path, ec))
-        throw fail(path, 0, "cannot read PLY: not a regular file");
-    std::ifstream f(path, std::ios::binary);
-    std::string bytes;
-    if (f) {
-        f.seekg(0, std::ios::end);
-        bytes.resize(static_cast<size_t>(f.tellg()));
-        f.seekg(0);
-        f.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    }
-    if (!f) throw fail(path, 0, std::string("cannot read PLY: ") + std::strerror(errno));
-    return load_ply_memory(bytes, path);
+    return load_ply_memory(read_mesh_file(path, "PLY"), path);
 }
 }  // namespace tide

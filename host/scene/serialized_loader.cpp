@@ -4,8 +4,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 
 #include "error.h"
 #include "scene/mesh.h"
@@ -88,21 +86,6 @@ class ZReader {
     z_stream z_;
 };
 
-std::string read_file(const std::string& path) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) throw fail(path, "not a regular file");
-    std::ifstream f(path, std::ios::binary);
-    std::string bytes;
-    if (f) {
-        f.seekg(0, std::ios::end);
-        bytes.resize(static_cast<size_t>(f.tellg()));
-        f.seekg(0);
-        f.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    }
-    if (!f) throw fail(path, std::string("cannot read: ") + std::strerror(errno));
-    return bytes;
-}
-
 // Where mesh `index`'s header starts: 0, or its entry of the end-of-file table.
 size_t mesh_offset(const std::string& path, const std::string& bytes, uint16_t version, int index) {
     if (index == 0) return 0;
@@ -125,7 +108,7 @@ size_t mesh_offset(const std::string& path, const std::string& bytes, uint16_t v
 }  // namespace
 
 MeshData load_serialized(const std::string& path, int shape_index) {
-    return load_serialized_memory(read_file(path), path, shape_index);
+    return load_serialized_memory(read_mesh_file(path, "serialized mesh"), path, shape_index);
 }
 
 MeshData load_serialized_memory(const std::string& bytes, const std::string& path,

@@ -70,10 +70,10 @@ TIDE_FN void generate_path(TIDE_PS_PARAMS uint slot, ulong wave_begin, Camera ca
     // Mitsuba's thinlens: from a point uniform on the aperture disk through the pinhole ray's
     // point on the focal plane (at focus_distance along the view axis).
     Vec3 focus = v_add(eye, v_scale(d, cam.focus_distance / v_dot(d, fwd)));
-    real lr = cam.lens_radius * sqrt(r.c), phi = RL(2.0) * TIDE_PI * r.d;
+    real lr = cam.lens_radius * fast_sqrt(r.c), phi = RL(2.0) * TIDE_PI * r.d;
     Vec3 ru = v_normalize(vec3(cam.right_x, cam.right_y, cam.right_z)),
          uu = v_normalize(vec3(cam.up_x, cam.up_y, cam.up_z));
-    eye = v_add(eye, v_add(v_scale(ru, lr * cos(phi)), v_scale(uu, lr * sin(phi))));
+    eye = v_add(eye, v_add(v_scale(ru, lr * fast_cos(phi)), v_scale(uu, lr * fast_sin(phi))));
     d = v_normalize(v_sub(focus, eye));
 #endif
     // The clip planes are at fixed depth along the forward axis, so along the ray they are at
