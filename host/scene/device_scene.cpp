@@ -320,8 +320,6 @@ void build_primitives(const Scene& scene, DeviceScene& d) {
     d.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The scene's extent from the BVH root: the lights' scene diameter, and whether the camera's
-// far clip cuts the scene. Returns the diameter of the bounds.
 // The scene's bounding box: the BVH root's children (empty slots are inside out).
 void scene_box(const DeviceScene& d, glm::vec3& lo, glm::vec3& hi) {
     lo = glm::vec3(INFINITY);
@@ -333,9 +331,9 @@ void scene_box(const DeviceScene& d, glm::vec3& lo, glm::vec3& hi) {
         }
 }
 
-float scene_extent(const Scene& scene, DeviceScene& d) {
-    glm::vec3 lo, hi;
-    scene_box(d, lo, hi);
+// The scene's extent from its box (lo, hi): the lights' scene diameter, and whether the
+// camera's far clip cuts the scene. Returns the diameter of the box.
+float scene_extent(const Scene& scene, glm::vec3 lo, glm::vec3 hi, DeviceScene& d) {
     float diameter = std::max(glm::length(hi - lo), 1e-6f);
     // The far clip matters only where it cuts the scene: some corner of its bounds lies farther
     // from the camera (with a margin for rounding).
@@ -499,13 +497,13 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
         for (const glm::vec3& n : sh.n)
             if (n != glm::vec3(0.0f)) d.features.shading_normals = true;
     build_primitives(scene, d);
-    const float diameter = scene_extent(scene, d);
+    glm::vec3 lo, hi;
+    scene_box(d, lo, hi);
+    const float diameter = scene_extent(scene, lo, hi, d);
 
     LightRows lights;
     primitive_attributes(scene, d, lights);
     add_point_lights(scene, lights);
-    glm::vec3 lo, hi;
-    scene_box(d, lo, hi);
     add_directional_lights(scene, lo, hi, lights);
     add_environment(scene, d, lights, 0.5f * diameter);
     pack_textures(scene, d);

@@ -56,7 +56,9 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_LIGHT_P 0u  // triangle v0, sphere centre, point and spot light position
 #define TIDE_LIGHT_E1 \
     3u                    // triangle v1 - v0; sphere: radius at E1, normal sign at E1 + 1;
-                          // spot: cos(cutoff), cos(beam width), cutoff in radians
+                          // spot: cos(cutoff), cos(beam width), cutoff in radians;
+                          // directional: the scene box's half size, P its centre (read
+                          // only for the light BVH's bounds)
 #define TIDE_LIGHT_E2 6u  // triangle v2 - v0; spot: 1 / (cutoff - beam width) at E2
 #define TIDE_LIGHT_N \
     9u  // triangle unit normal, the side it emits to; spot: its axis;
