@@ -201,3 +201,12 @@ endforeach()
 add_test(NAME mitsuba_refs_list COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mitsuba/check_refs.sh)
 set_tests_properties(${tide_mitsuba_tests} PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}"
                      LABELS mitsuba TIMEOUT 600)
+
+# scripts/bundle.sh and scripts/device-check.sh (docs/gpu.md), label `bundle`: a bundle with
+# small references, run from a copy outside the build tree with an empty environment, and
+# device-check on it (here without a GPU: on PoCL, exit 3). Skipped (77) without gcc, binutils,
+# xz or oiiotool.
+add_test(NAME bundle_device_check
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bundle_check.sh $<TARGET_FILE:tide> ${CMAKE_SOURCE_DIR})
+set_tests_properties(bundle_device_check PROPERTIES ENVIRONMENT "${TIDE_TEST_ENV}" LABELS bundle
+                     SKIP_RETURN_CODE 77 TIMEOUT 300)
