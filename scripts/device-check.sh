@@ -5,14 +5,16 @@
 # on the GPU, and compares the image with the bundle's PoCL render of the same command.
 #
 # Usage: scripts/device-check.sh [BUNDLE] [--bench-args "ARGS"] [--bench-timeout S]
-#                                [--render-timeout S] [--out DIR]
+#                                [--render-timeout S] [--time-limit S] [--out DIR]
 #   BUNDLE              the bundle (default: the folder this script is in, if it is one)
 #   --bench-args ARGS   options of `tide bench throughput` (default: "--scenes
 #                       cornell,spheres100k,mixed100k --rays 1048576 --repeats 3 --render-spp 2
 #                       --pipeline-spp 4"; --device, --threads and --json are added); "none"
 #                       skips the bench
 #   --bench-timeout S   the bench is stopped after S seconds (240)
-#   --render-timeout S  each render is stopped after S seconds (90)
+#   --render-timeout S  the render is stopped after S seconds (90)
+#   --time-limit S      the whole check's limit (480): each step's timeout is cut to what is
+#                       left, the bench's so as to leave the render its time
 #   --out DIR           keep the logs, images and bench JSON there (default: a temporary folder,
 #                       removed at the end)
 # Kernel caches: TIDE_CACHE_DIR and POCL_CACHE_DIR if set, else new ones in the work folder (so
@@ -25,22 +27,24 @@
 set -euo pipefail
 
 die() { echo "device-check: error: $*" >&2; exit 2; }
-usage() { sed -n '7,18p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '7,20p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 
-bundle="" out="" bench_timeout=240 render_timeout=90
+bundle="" out="" bench_timeout=240 render_timeout=90 time_limit=480
 bench_args="--scenes cornell,spheres100k,mixed100k --rays 1048576 --repeats 3 --render-spp 2 --pipeline-spp 4"
 while (($#)); do
     case $1 in
         --bench-args) bench_args=${2?--bench-args needs a value}; shift 2 ;;
         --bench-timeout) bench_timeout=${2:?}; shift 2 ;;
         --render-timeout) render_timeout=${2:?}; shift 2 ;;
+        --time-limit) time_limit=${2:?}; shift 2 ;;
         --out) out=${2:?}; shift 2 ;;
         -h|--help) usage ;;
         -*) echo "device-check: error: unknown option $1" >&2; usage ;;
         *) [[ -z $bundle ]] || die "more than one BUNDLE ($bundle, $1)"; bundle=$1; shift ;;
     esac
 done
-[[ $bench_timeout =~ ^[0-9]+$ && $render_timeout =~ ^[0-9]+$ ]] || die "timeouts are whole seconds"
+[[ $bench_timeout =~ ^[0-9]+$ && $render_timeout =~ ^[0-9]+$ && $time_limit =~ ^[0-9]+$ ]] ||
+    die "--bench-timeout, --render-timeout and --time-limit are whole seconds"
 if [[ -z $bundle ]]; then
     self=$(cd "$(dirname "$(readlink -f "$0")")" && pwd)
     [[ -f $self/MANIFEST ]] || die "give the bundle's folder (made by scripts/bundle.sh)"
@@ -66,11 +70,21 @@ export TIDE_CACHE_DIR=${TIDE_CACHE_DIR:-$work/tide-cache} POCL_CACHE_DIR=${POCL_
 
 t_start=$(date +%s.%N)
 now() { awk -v a="$t_start" -v b="$(date +%s.%N)" 'BEGIN {printf "%.1f", b - a}'; }
+cap() {  # seconds: at most that, and at most what is left of --time-limit (0: none left)
+    awk -v a="$t_start" -v b="$(date +%s.%N)" -v t="$time_limit" -v s="$1" \
+        'BEGIN {l = int(t - (b - a)); if (l < 0) l = 0; print (s < l ? s : l)}'
+}
 section() { echo; echo "== $* ($(now) s)"; }
 declare -A took=()
 timed() {  # name, log file, timeout, command...: runs it, shows its output, records seconds
-    local name=$1 log=$2 limit=$3 t0 rc=0
+    local name=$1 log=$2 limit t0 rc=0
+    limit=$(cap "$3")
     shift 3
+    if ((limit <= 0)); then
+        echo "  $name: not run: no time left for it within --time-limit $time_limit s"
+        : >"$log"
+        return 124
+    fi
     t0=$(date +%s.%N)
     timeout "$limit" "$@" >"$log" 2>&1 || rc=$?
     took[$name]=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN {printf "%.1f", b - a}')
@@ -106,7 +120,10 @@ done
 
 # Devices from `tide devices`: "INDEX<TAB>GPU|CPU<TAB>PLATFORM<TAB>NAME" per device.
 list_devices() {  # log file
-    timeout 60 "$tide" devices >"$1" 2>&1 || return 1
+    local t
+    t=$(cap 30)
+    ((t > 0)) || t=1  # (timeout 0 would mean no limit)
+    timeout "$t" "$tide" devices >"$1" 2>&1 || return 1
     awk '/^platform: / { p = substr($0, 11); next }
          /^  [0-9]+: / { i = $1; sub(/:$/, "", i); name = $0; sub(/^  [0-9]+: /, "", name)
                          kind = (name ~ /\(GPU, /) ? "GPU" : "CPU"; sub(/ \((not a )?GPU, .*/, "", name)
@@ -162,7 +179,7 @@ if [[ -z $(vendor_gpu) ]]; then
         sed 's/^/  | /' "$work/devices2.log"
         if [[ -z $(vendor_gpu) ]]; then
             echo "  the ICD loader still finds no vendor GPU; its debug output:"
-            OCL_ICD_DEBUG=15 timeout 60 "$tide" devices 2>&1 | tail -20 | sed 's/^/  | /' || true
+            OCL_ICD_DEBUG=15 timeout 30 "$tide" devices 2>&1 | tail -20 | sed 's/^/  | /' || true
             missing+=("a working vendor OpenCL platform: ${found[*]} registered through OCL_ICD_VENDORS, but the ICD loader found no GPU device on it (see its debug output above)")
         fi
     fi
@@ -193,7 +210,10 @@ if [[ $bench_args == none ]]; then
     echo "  skipped (--bench-args none)"
 else
     read -r -a bargs <<<"$bench_args"
-    timed bench "$work/bench.log" "$bench_timeout" "$tide" bench throughput "${bargs[@]}" \
+    # What is left, less the render's timeout and a minute for the comparisons.
+    bench_limit=$(( $(cap "$time_limit") - render_timeout - 60 ))
+    ((bench_limit < bench_timeout)) || bench_limit=$bench_timeout
+    timed bench "$work/bench.log" "$bench_limit" "$tide" bench throughput "${bargs[@]}" \
         --device "$dev" --threads "$(nproc)" --json "$work/bench.json" || fail=1
 fi
 
@@ -241,7 +261,7 @@ fi
 section "summary"
 line_of() { grep -m1 "$1" "$2" 2>/dev/null | sed 's/^ *//' || echo "-"; }
 echo "  device: $dev: $name ($platform)$registered"
-[[ -f $work/bench.log ]] && echo "  bench throughput: ${took[bench]:-?} s"
+[[ -f $work/bench.log ]] && echo "  bench throughput: ${took[bench]:+${took[bench]} s}${took[bench]:-not run}"
 echo "  render: ${took[render]:-?} s; $(line_of '^rendered' "$work/render.log"); $(line_of '^kernels' "$work/render.log")"
 echo "  the same on PoCL: $(grep -m1 '^  rendered' "$bundle/MANIFEST" | sed 's/^ *//')"
 echo "  bitwise against PoCL: $bitwise"
