@@ -22,7 +22,7 @@
 #
 # Exit status: 0 every check passed on a vendor's GPU; 1 a check failed (a render, the bench,
 # the statistical comparison: the per-pixel z-test or the image means); 2 a wrong command line
-# or bundle; 3 every check passed, but no vendor GPU platform was found and they ran on another
+# or bundle, or a bundle that does not start here; 3 every check passed, but no vendor GPU platform was found and they ran on another
 # OpenCL device (PoCL); 4 no OpenCL platform at all (nothing ran).
 set -euo pipefail
 
@@ -105,6 +105,12 @@ if command -v nvidia-smi >/dev/null; then
         sed 's/^/  nvidia-smi: /' || echo "  nvidia-smi failed"
 else
     echo "  nvidia-smi: not installed"
+fi
+
+if ! "$tide" --help >"$work/help.log" 2>&1; then
+    echo "device-check: error: the bundle's tide does not run on this host:" >&2
+    sed 's/^/  /' "$work/help.log" >&2
+    exit 2
 fi
 
 section "OpenCL platforms"
