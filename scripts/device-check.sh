@@ -22,8 +22,9 @@
 #
 # Exit status: 0 every check passed on a vendor's GPU; 1 a check failed (a render, the bench,
 # the statistical comparison: the per-pixel z-test or the image means); 2 a wrong command line
-# or bundle, or a bundle that does not start here; 3 every check passed, but no vendor GPU platform was found and they ran on another
-# OpenCL device (PoCL); 4 no OpenCL platform at all (nothing ran).
+# or bundle, or a bundle that does not start here; 3 every check passed, but no vendor GPU
+# platform was found and they ran on another OpenCL device (PoCL); 4 no OpenCL platform at all
+# (nothing ran).
 set -euo pipefail
 
 die() { echo "device-check: error: $*" >&2; exit 2; }
