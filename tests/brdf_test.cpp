@@ -4,7 +4,8 @@
 // stability on hard inputs, and negative controls.
 // To see why a chi-square case fails: TIDE_CHI2_DEBUG=1 prints expected and observed totals and
 // the pooled counts, TIDE_CHI2_BINS=1 (with it) the bins contributing more than 9, and
-// TIDE_CHI2_POOL=1 the pooled bins holding more samples than expected.
+// TIDE_CHI2_POOL=1 the pooled bins holding more samples than expected; TIDE_CHI2_ONLY=PREFIX
+// runs SamplesFollowPdf's cases whose label starts with PREFIX alone.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -248,8 +249,20 @@ void eval_device(const cl::Program& prog, const BrdfParams& m, const std::vector
 // With `equal_area`, the bins are Mitsuba 3's instead: equal solid angle in (cos theta, phi)
 // around the normal of wi-space, 20 x 40 over the sphere, each integrated 16 x 64; usable for
 // the wider lobes only (a sharp lobe inside one coarse bin cannot be integrated this way).
-double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 axis, bool half,
+//
+// Binning kGlass (the rough dielectric, whose samples cover the whole sphere): two sets of
+// such bins over the microfacet normal d, turned to wo's side (wo.d > 0) around
+// axis = (0, 0, sign(wo.z)): reflected directions wi = reflect(wo, d) on wo's side of the
+// surface (dwi / dd = 4 wo.d), and refracted ones wi = refract(wo, d) on the other side, with
+// eta the index of wi's side over wo's and dwi / dd = (wo.d + eta wi.d)^2 / (eta^2 |wi.d|)
+// (docs/brdfs.md, "Rough dielectric"). A sample is binned by the normal its wi gives: normalize(wo
+// + wi), or normalize(wo + eta wi) turned to wo.
+enum Binning { kDirection = 0, kHalf = 1, kGlass = 2 };
+double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 axis, int binning,
                   const Samples& s, std::string* why, bool equal_area = false) {
+    const bool half = binning == kHalf, glass = binning == kGlass;
+    const int G = glass ? 2 : 1;  // bin sets: glass reflects (0) and refracts (1)
+    const double eta = wo.z > 0.0f ? m.ior : 1.0 / m.ior;
     const int R = equal_area ? 20 : 24, P = equal_area ? 40 : 16, S = equal_area ? 16 : 8, SF = 256;
     std::vector<double> edge(R + 1);
     edge[0] = 0.0;
@@ -276,8 +289,23 @@ double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 ax
         d = frame_to_world(fr,
                            vec3(float(st * std::cos(phi)), float(st * std::sin(phi)), float(c)));
     };
-    // From a binned direction to wi and the Jacobian dwi / d(binned).
-    auto to_wi = [&](Vec3 d, Vec3& wi) {
+    // From a binned direction to wi and the Jacobian dwi / d(binned); 0 where d gives no wi.
+    auto to_wi = [&](Vec3 d, Vec3& wi, int g) {
+        if (glass) {
+            double c = v_dot(wo, d);
+            if (!(c > 0.0)) return 0.0;
+            if (g == 0) {
+                wi = v_sub(v_scale(d, 2.0f * float(c)), wo);
+                return wi.z * wo.z > 0.0f ? 4.0 * c : 0.0;
+            }
+            double sin2_t = (1.0 - c * c) / (eta * eta);
+            if (sin2_t >= 1.0) return 0.0;  // total internal reflection
+            double cos_t = std::sqrt(1.0 - sin2_t), k = c / eta - cos_t;
+            wi = vec3(float(-wo.x / eta + d.x * k), float(-wo.y / eta + d.y * k),
+                      float(-wo.z / eta + d.z * k));
+            if (!(wi.z * wo.z < 0.0f)) return 0.0;
+            return (c - eta * cos_t) * (c - eta * cos_t) / (eta * eta * cos_t);
+        }
         if (!half) {
             wi = d;
             return 1.0;
@@ -289,35 +317,37 @@ double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 ax
     std::vector<float> wos, wis;
     std::vector<double> dw;
     std::vector<int> bin_of;
-    for (int k = 0; k < R; ++k)
-        for (int jp = 0; jp < P; ++jp) {
-            // The horizon (where the density jumps to 0) is looked for on a fine grid; bins it
-            // crosses get the fine rule, the others a coarse one.
-            int above = 0, below = 0;
-            for (int a = 0; a < 32; ++a)
-                for (int b = 0; b < 256; ++b) {
-                    Vec3 d, wi;
-                    double w;
-                    point(k, jp, a, b, 32, 256, d, w);
-                    (to_wi(d, wi) > 0.0 && wi.z > 0.0f ? above : below)++;
-                }
-            int na = above && below ? SF : S, nb = above && below ? SF : 4 * S;
-            for (int a = 0; a < na; ++a)
-                for (int b = 0; b < nb; ++b) {
-                    Vec3 d, wi;
-                    double w;
-                    point(k, jp, a, b, na, nb, d, w);
-                    w *= to_wi(d, wi);
-                    wos.insert(wos.end(), {wo.x, wo.y, wo.z});
-                    wis.insert(wis.end(), {wi.x, wi.y, wi.z});
-                    dw.push_back(w);
-                    bin_of.push_back(k * P + jp);
-                }
-        }
+    for (int g = 0; g < G; ++g)
+        for (int k = 0; k < R; ++k)
+            for (int jp = 0; jp < P; ++jp) {
+                // The horizon (where the density jumps to 0) is looked for on a fine grid;
+                // bins it crosses get the fine rule, the others a coarse one.
+                int above = 0, below = 0;
+                for (int a = 0; a < 32; ++a)
+                    for (int b = 0; b < 256; ++b) {
+                        Vec3 d, wi;
+                        double w;
+                        point(k, jp, a, b, 32, 256, d, w);
+                        bool in = to_wi(d, wi, g) > 0.0 && (glass || wi.z > 0.0f);
+                        (in ? above : below)++;
+                    }
+                int na = above && below ? SF : S, nb = above && below ? SF : 4 * S;
+                for (int a = 0; a < na; ++a)
+                    for (int b = 0; b < nb; ++b) {
+                        Vec3 d, wi = vec3(0.0f, 0.0f, 1.0f);
+                        double w;
+                        point(k, jp, a, b, na, nb, d, w);
+                        w *= to_wi(d, wi, g);
+                        wos.insert(wos.end(), {wo.x, wo.y, wo.z});
+                        wis.insert(wis.end(), {wi.x, wi.y, wi.z});
+                        dw.push_back(w);
+                        bin_of.push_back((g * R + k) * P + jp);
+                    }
+            }
     std::vector<float> ev, pdf;
     eval_device(prog, m, wos, wis, ev, pdf);
     const size_t n = s.pdf.size();
-    std::vector<double> expected(R * P, 0.0), observed(R * P, 0.0);
+    std::vector<double> expected(G * R * P, 0.0), observed(G * R * P, 0.0);
     for (size_t i = 0; i < pdf.size(); ++i) expected[bin_of[i]] += n * pdf[i] * dw[i];
     for (size_t i = 0; i < n; ++i) {
         if (s.lobe[i] == 0 || (s.lobe[i] & TIDE_LOBE_DELTA)) continue;
@@ -330,7 +360,12 @@ double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 ax
             return -1.0;
         }
         Vec3 w = vec3(s.wi[3 * i], s.wi[3 * i + 1], s.wi[3 * i + 2]);
-        if (half) w = v_normalize(v_add(w, wo));
+        int g = glass && w.z * wo.z < 0.0f;
+        if (half || (glass && !g)) w = v_normalize(v_add(w, wo));
+        if (g) {  // the refraction's normal, turned to wo
+            w = v_normalize(v_add(wo, v_scale(w, float(eta))));
+            if (v_dot(w, wo) < 0.0f) w = v_scale(w, -1.0f);
+        }
         // 1 - cos: from the difference near the axis (exact there), from cos itself in the
         // equal-area bins, whose edge at the horizon must see cos > 0 as above it.
         double r = equal_area ? 1.0 - double(v_dot(w, axis)) : 0.5 * v_length2(v_sub(w, axis));
@@ -340,16 +375,16 @@ double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 ax
         int k = int(std::upper_bound(edge.begin(), edge.end(), r) - edge.begin()) - 1;
         k = std::clamp(k, 0, R - 1);
         int j = std::clamp(int(phi / (2.0 * M_PI) * P), 0, P - 1);
-        observed[k * P + j] += 1.0;
+        observed[(g * R + k) * P + j] += 1.0;
     }
     if (std::getenv("TIDE_CHI2_DEBUG")) {
         double te = 0, to = 0;
-        for (int b = 0; b < R * P; ++b) te += expected[b], to += observed[b];
+        for (int b = 0; b < G * R * P; ++b) te += expected[b], to += observed[b];
         std::printf("  totals: expected %.1f observed %.0f\n", te, to);
     }
     double chi2 = 0.0, pool_e = 0.0, pool_o = 0.0;
     int dof = -1;
-    for (int b = 0; b < R * P; ++b) {
+    for (int b = 0; b < G * R * P; ++b) {
         if (expected[b] < 5.0) {
             if (std::getenv("TIDE_CHI2_POOL") && observed[b] > expected[b] + 3)
                 std::printf("  pool bin k=%d j=%d E=%.2f O=%.0f\n", b / P, b % P, expected[b],
@@ -398,6 +433,29 @@ std::vector<Case> with_angles(const std::string& label, const SceneMaterial& m) 
     return out;
 }
 
+// Rough glass, seen from outside (0 to 89.9 degrees) and from inside (wo.z < 0: 180 degrees is
+// normal incidence from inside, 135 and 95 beyond the critical angle of 1.5, where most light
+// is totally reflected): GGX and Beckmann, isotropic and anisotropic, index 1.5 in air, and a
+// tinted one (reflection ks, transmission kd) of index 1.33.
+std::vector<Case> rough_glass_cases() {
+    std::vector<Case> c;
+    auto add = [&](const std::string& label, const SceneMaterial& m) {
+        for (float deg : {0.0f, 45.0f, 80.0f, 89.9f, 180.0f, 160.0f, 135.0f, 95.0f})
+            c.push_back({label + " @" + std::to_string(deg).substr(0, 4), m, deg});
+    };
+    for (float r : {0.01f, 0.1f, 0.5f}) {
+        std::string e = std::to_string(r).substr(0, 4);
+        add("rough glass ggx a=" + e, rough_dielectric("g", 1.5f, r, r));
+        add("rough glass beckmann a=" + e, rough_dielectric("b", 1.5f, r, r, true));
+    }
+    add("rough glass ggx aniso 0.05x0.4", rough_dielectric("ga", 1.5f, 0.05f, 0.4f));
+    add("rough glass beckmann aniso 0.4x0.1", rough_dielectric("ba", 1.5f, 0.4f, 0.1f, true));
+    add("rough glass tinted ggx a=0.3",
+        rough_dielectric("gt", 1.33f, 0.3f, 0.3f, false, glm::vec3(0.9f, 0.6f, 0.3f),
+                         glm::vec3(0.2f, 0.5f, 0.8f)));
+    return c;
+}
+
 // Every case of every model with a non-delta lobe.
 std::vector<Case> smooth_cases() {
     std::vector<Case> c, t;
@@ -429,16 +487,22 @@ std::vector<Case> smooth_cases() {
     SceneMaterial nonlinear = plastic("n", glm::vec3(0.9f, 0.5f, 0.1f), 1.33f);
     nonlinear.flags |= TIDE_BRDF_F_NONLINEAR;
     add(with_angles("nonlinear plastic", nonlinear));
+    for (const Case& g : rough_glass_cases()) c.push_back(g);
     return c;
 }
 
-// Binning: microfacet models by half vector around the normal, Phong around the mirror
-// direction, the rest around the normal.
-bool half_space(const BrdfParams& m) {
+// Binning: microfacet models by half vector around the normal (rough glass by the microfacet
+// normals of its reflection and refraction, around the normal on wo's side), Phong around the
+// mirror direction, the rest around the normal.
+int binning(const BrdfParams& m) {
+    if (m.type == TIDE_BRDF_ROUGH_DIELECTRIC) return kGlass;
     return m.type == TIDE_BRDF_BLINN_PHONG || m.type == TIDE_BRDF_ROUGH_CONDUCTOR ||
-           m.type == TIDE_BRDF_ROUGH_PLASTIC;
+                   m.type == TIDE_BRDF_ROUGH_PLASTIC
+               ? kHalf
+               : kDirection;
 }
 Vec3 lobe_axis(const BrdfParams& m, Vec3 wo) {
+    if (m.type == TIDE_BRDF_ROUGH_DIELECTRIC) return vec3(0, 0, wo.z < 0.0f ? -1.0f : 1.0f);
     return m.type == TIDE_BRDF_PHONG ? reflect_z(wo) : vec3(0, 0, 1);
 }
 
@@ -447,7 +511,7 @@ double case_chi_square(const Case& c, uint32_t seed, std::string* why) {
     BrdfParams m = brdf_params(c.material);
     Vec3 wo = incidence(c.degrees);
     Samples s = draw(Device::get().program, m, wo, kSamples, seed);
-    return chi_square(Device::get().program, m, wo, lobe_axis(m, wo), half_space(m), s, why);
+    return chi_square(Device::get().program, m, wo, lobe_axis(m, wo), binning(m), s, why);
 }
 
 TEST(BrdfChiSquare, SamplesFollowPdf) {
@@ -456,7 +520,9 @@ TEST(BrdfChiSquare, SamplesFollowPdf) {
     double min_p = 1.0;
     std::string min_label;
     std::map<std::string, std::pair<double, double>> per_model;  // smallest p, cases
+    const char* only = std::getenv("TIDE_CHI2_ONLY");  // a label's prefix: only those cases
     for (size_t i = 0; i < cases.size(); ++i) {
+        if (only && cases[i].label.rfind(only, 0) != 0) continue;
         std::string why;
         double p = case_chi_square(cases[i], 1000 + i, &why);
         EXPECT_GE(p, alpha) << cases[i].label << ": p " << p << " (" << why << ")";
@@ -490,7 +556,7 @@ TEST(BrdfChiSquare, SamplesFollowPdfOneCasePerModel) {
         EXPECT_GE(p, alpha) << cases[i].label << ": p " << p << " (" << why << ")";
         std::printf("%-36s p %.3g\n", cases[i].label.c_str(), p);
     }
-    EXPECT_EQ(cases.size(), 8u);  // rough plastic: GGX and Beckmann
+    EXPECT_EQ(cases.size(), 10u);  // rough plastic and rough glass: GGX and Beckmann
 }
 
 // The same goodness-of-fit test with Mitsuba 3's binning (equal solid angle in (cos theta,
@@ -503,7 +569,10 @@ TEST(BrdfChiSquare, EqualSolidAngleBinsForWideLobes) {
                       m.exponent > 10.0f) ||
                      ((m.type == TIDE_BRDF_ROUGH_CONDUCTOR || m.type == TIDE_BRDF_ROUGH_PLASTIC) &&
                       std::min(m.alpha_x, m.alpha_y) < 0.1f);
-        if (!sharp) cases.push_back(c);
+        // Rough glass: refraction into glass narrows the lobe (to a third of its normals' width
+        // at normal incidence), too sharp for these coarse bins at any roughness tested here;
+        // its chi-square is SamplesFollowPdf's, binned by microfacet normal.
+        if (!sharp && m.type != TIDE_BRDF_ROUGH_DIELECTRIC) cases.push_back(c);
     }
     const double alpha = 1.0 - std::pow(1.0 - kAlpha, 1.0 / cases.size());
     double min_p = 1.0;
@@ -628,12 +697,75 @@ double mitsuba_fdr(double eta) {
            4.98554 * std::pow(i, 4) - 1.36881 * std::pow(i, 5);
 }
 
+// Unpolarised Fresnel reflectance of a dielectric interface, from the side of index n1 at
+// cos_i > 0 into index n2 (1 at total internal reflection).
+double fresnel_dielectric(double cos_i, double n1, double n2) {
+    double s2 = (n1 / n2) * (n1 / n2) * (1.0 - cos_i * cos_i);
+    if (s2 >= 1.0) return 1.0;
+    double ct = std::sqrt(1.0 - s2);
+    double rs = (n1 * cos_i - n2 * ct) / (n1 * cos_i + n2 * ct);
+    double rp = (n2 * cos_i - n1 * ct) / (n2 * cos_i + n1 * ct);
+    return 0.5 * (rs * rs + rp * rp);
+}
+
+// Rough glass (docs/brdfs.md, "Rough dielectric": Mitsuba 3's separable G and its radiance
+// scaling), written from the indices: n_o and n_i on the
+// sides of wo and wi (1 outside, ior inside: wo.z < 0 is inside). The microfacet normal is
+// the generalised half vector -(n_o wo + n_i wi), or wo + wi for reflection, turned to +z;
+// each direction must lie on the side of it that its macro cosine gives.
+//   reflection  f cos = ks F D G1(wo) G1(wi) / (4 |cos_o|)
+//   refraction  f cos = kd (n_o / n_i)^2 (1 - F) D G1 G1 n_i^2 |wo.h| |wi.h|
+//                       / (|cos_o| (n_o wo.h + n_i wi.h)^2)
+//   pdf         D_wo(h) F / (4 |wo.h|), D_wo(h) (1 - F) n_i^2 |wi.h| / (n_o wo.h + n_i wi.h)^2
+// with D_wo(h) = G1(wo) |wo.h| D(h) / |cos_o| (visible normals) and F the Fresnel term at
+// wo.h from wo's side.
+FcosPdf rough_glass(const BrdfParams& m, dvec3 wo, dvec3 wi) {
+    FcosPdf r;
+    if (wo.z == 0.0 || wi.z == 0.0) return r;
+    const bool beckmann = (m.flags & TIDE_BRDF_F_BECKMANN) != 0;
+    const double ax = std::max(double(m.ax), 1e-4), ay = std::max(double(m.ay), 1e-4);
+    const double no = wo.z > 0.0 ? 1.0 : m.ior, ni = wi.z > 0.0 ? 1.0 : m.ior;
+    const bool reflect = wo.z * wi.z > 0.0;
+    dvec3 h = reflect ? wo + wi : -(no * wo + ni * wi);
+    if (glm::length(h) == 0.0) return r;
+    h = glm::normalize(h);
+    if (h.z < 0.0) h = -h;
+    const double vh = glm::dot(wo, h), lh = glm::dot(wi, h);
+    if (!(vh * wo.z > 0.0 && lh * wi.z > 0.0)) return r;  // a facet seen from behind
+    const double d = mf_d(ax, ay, beckmann, h);
+    const double g1o = 1.0 / (1.0 + mf_lambda(ax, ay, beckmann, wo)),
+                 g1i = 1.0 / (1.0 + mf_lambda(ax, ay, beckmann, wi));
+    const double n_far = wo.z > 0.0 ? m.ior : 1.0;
+    const double f = fresnel_dielectric(std::fabs(vh), no, n_far);
+    // Near the critical angle F has a square-root edge, so the device's float wo.h (good to a
+    // few ulps, 3e-7) moves F, and 1 - F, by far more than 1e-3 relative: that is allowed.
+    double df = 0.0;
+    for (double e : {-3e-7, 3e-7})
+        df = std::max(
+            df, std::fabs(fresnel_dielectric(std::min(1.0, std::fabs(vh) + e), no, n_far) - f));
+    const double d_wo = g1o * std::fabs(vh) * d / std::fabs(wo.z);
+    if (reflect) {
+        r.f_cos = rgb(m.ks) * (f * d * g1o * g1i / (4.0 * std::fabs(wo.z)));
+        r.pdf = d_wo * f / (4.0 * std::fabs(vh));
+    } else {
+        const double den = no * vh + ni * lh;
+        r.f_cos = rgb(m.kd) * ((no / ni) * (no / ni) * (1.0 - f) * d * g1o * g1i * ni * ni *
+                               std::fabs(vh * lh) / (std::fabs(wo.z) * den * den));
+        r.pdf = d_wo * (1.0 - f) * ni * ni * std::fabs(lh) / (den * den);
+    }
+    const double rel = df / std::max(reflect ? f : 1.0 - f, 1e-300);
+    r.f_cos_err = r.f_cos * rel;
+    r.pdf_err = r.pdf * rel;
+    return r;
+}
+
 FcosPdf reference(const BrdfParams& m, Vec3 wo_f, Vec3 wi_f) {
     // The directions as given (unit to float rounding): h = normalize(wo + wi) of them, as the
     // device has it; near grazing, where wo + wi cancels, normalising wi first would move h by
     // far more than the device's rounding does.
     FcosPdf r;
     dvec3 wo = rgb(wo_f), wi = rgb(wi_f);
+    if (m.type == TIDE_BRDF_ROUGH_DIELECTRIC) return rough_glass(m, wo, wi);
     if (wo.z <= 0.0 || wi.z <= 0.0) return r;
     const dvec3 kd = rgb(m.kd), ks = rgb(m.ks);
     const double a = m.exponent;
@@ -745,6 +877,11 @@ WeightCheck check_weights(const BrdfParams& m, Vec3 wo, const Samples& s, double
         // weight = f cos / pdf: relative allowances add.
         glm::dvec3 w = r.f_cos / r.pdf,
                    w_err = w * (r.f_cos_err / glm::max(r.f_cos, 1e-300) + r.pdf_err / r.pdf);
+        if (wi.z * wo.z < 0.0f) {  // a refraction: the test kernel takes its 1 / eta^2 out
+            double e = wo.z > 0.0f ? m.ior : 1.0 / m.ior;
+            w *= e * e;
+            w_err *= e * e;
+        }
         double ew = r.pdf > 0.0 ? rel3(&s.weight[3 * i], w, w_err) : 1e30;
         auto relp = [&](float got) {
             return r.pdf > 0.0 ? std::max(0.0, std::fabs(got - r.pdf) - r.pdf_err) / r.pdf : 1e30;
@@ -858,6 +995,172 @@ TEST(BrdfReciprocity, EvalIsSymmetric) {
             }
         EXPECT_EQ(bad, 0) << c.label;
     }
+}
+
+// Rough glass is reciprocal in the adjoint-correct form (docs/brdfs.md): refraction carries
+// radiance's 1 / eta^2, so it is f(wo, wi) / n_o^2 that is symmetric, n_o the index on wo's
+// side (ior inside, 1 outside); for reflection that is f itself. Random pairs over the whole
+// sphere (|z| >= 0.02), 1e-4 relative, every rough glass material. The control: the plain
+// symmetry f(wo, wi) = f(wi, wo) fails on most refracted pairs.
+TEST(BrdfReciprocity, RoughGlassIsReciprocalOverIndexSquared) {
+    std::mt19937 rng(6);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    const int n = 20000;
+    std::vector<float> a, b;
+    for (int i = 0; i < n; ++i)
+        for (std::vector<float>* v : {&a, &b}) {
+            float z = 0.02f + 0.98f * u(rng), r = std::sqrt(1.0f - z * z),
+                  phi = 2.0f * TIDE_PI * u(rng);
+            v->insert(v->end(), {r * std::cos(phi), r * std::sin(phi), u(rng) < 0.5f ? z : -z});
+        }
+    for (const Case& c : rough_glass_cases()) {
+        if (c.degrees != 0.0f) continue;  // directions are random: one case per material
+        BrdfParams m = brdf_params(c.material);
+        std::vector<float> fab, fba, pab, pba;
+        eval_device(Device::get().program, m, a, b, fab, pab);
+        eval_device(Device::get().program, m, b, a, fba, pba);
+        int bad = 0, plain_bad = 0, refracted = 0, nonzero = 0;
+        float peak = 0.0f;
+        for (float v : fab) peak = std::max(peak, v);
+        for (int i = 0; i < n; ++i) {
+            Vec3 wa = vec3(a[3 * i], a[3 * i + 1], a[3 * i + 2]),
+                 wb = vec3(b[3 * i], b[3 * i + 1], b[3 * i + 2]);
+            float na2 = wa.z > 0.0f ? 1.0f : m.ior * m.ior,
+                  nb2 = wb.z > 0.0f ? 1.0f : m.ior * m.ior;
+            // Near the critical angle float F is uncertain (ref::rough_glass): allowed.
+            ref::FcosPdf rab = ref::reference(m, wa, wb), rba = ref::reference(m, wb, wa);
+            double allow = 1e-4 + rab.f_cos_err.x / std::max(rab.f_cos.x, 1e-300) +
+                           rba.f_cos_err.x / std::max(rba.f_cos.x, 1e-300);
+            bool pair_nonzero = false, pair_plain_bad = false;
+            for (int k = 0; k < 3; ++k) {
+                float f1 = fab[3 * i + k] / std::fabs(wb.z), f2 = fba[3 * i + k] / std::fabs(wa.z);
+                pair_nonzero = pair_nonzero || fab[3 * i + k] > 1e-5f * peak;
+                float g1 = f1 / na2, g2 = f2 / nb2;  // f / n_o^2, n_o the viewer's side
+                if (std::fabs(g1 - g2) > allow * std::max(g1, g2) + 1e-7f * peak && ++bad <= 3)
+                    ADD_FAILURE() << c.label << ": f(wo, wi) / n_o^2 " << g1
+                                  << ", f(wi, wo) / n_i^2 " << g2 << " (wo.z " << wa.z << ", wi.z "
+                                  << wb.z << ")";
+                pair_plain_bad = pair_plain_bad || std::fabs(f1 - f2) > 1e-4f * std::max(f1, f2);
+            }
+            nonzero += pair_nonzero;
+            refracted += pair_nonzero && wa.z * wb.z < 0.0f;
+            plain_bad += pair_nonzero && wa.z * wb.z < 0.0f && pair_plain_bad;
+        }
+        EXPECT_EQ(bad, 0) << c.label;
+        // Pairs carrying light (f cos above 1e-5 of the peak): random pairs rarely meet a sharp
+        // lobe, so the checks below need a rough one.
+        if (m.ax < 0.1f || m.ay < 0.1f) continue;
+        EXPECT_GT(nonzero, n / 50) << c.label;
+        EXPECT_GT(refracted, n / 200) << c.label;
+        // The control: every such refracted pair fails the plain symmetry (by eta^2).
+        EXPECT_EQ(plain_bad, refracted) << c.label << ": the plain symmetry was not rejected";
+    }
+}
+
+// The visible-normal integral of rough glass's albedo, in double (the test's own formulas): a
+// ray from wo meets a visible normal h (density D_wo(h)), reflects with F(wo.h) or refracts,
+// and leaves unless the facets mask it, with probability G1(w) of its direction w. Midpoint rule
+// over h in (theta, phi), theta = atan(alpha tan(pi x / 2)) so that the lobe gets the nodes;
+// *norm gets the integral of D_wo itself (1 but for the rule's error).
+double glass_albedo_integral(const BrdfParams& m, glm::dvec3 wo, double* norm) {
+    using glm::dvec3;
+    using namespace ref;
+    const bool beckmann = (m.flags & TIDE_BRDF_F_BECKMANN) != 0;
+    const double ax = m.ax, ay = m.ay, side = wo.z > 0.0 ? 1.0 : -1.0;
+    const double ng = std::sqrt(ax * ay), n1 = wo.z > 0.0 ? 1.0 : m.ior,
+                 n2 = wo.z > 0.0 ? m.ior : 1.0, eta = n2 / n1;
+    auto g1 = [&](dvec3 w, dvec3 h) {
+        if (glm::dot(w, h) * w.z <= 0.0) return 0.0;
+        return 1.0 / (1.0 + mf_lambda(ax, ay, beckmann, w));
+    };
+    const int NT = 3000, NP = 720;
+    double sum = 0.0, total = 0.0;
+    for (int i = 0; i < NT; ++i) {
+        double x = (i + 0.5) / NT, t = std::tan(0.5 * kPi * x);
+        double theta = std::atan(ng * t);
+        double dtheta = ng * 0.5 * kPi * (1.0 + t * t) / (1.0 + ng * ng * t * t) / NT;
+        for (int j = 0; j < NP; ++j) {
+            double phi = 2.0 * kPi * (j + 0.5) / NP;
+            dvec3 h(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                    std::cos(theta));
+            double c = glm::dot(wo, h) * side;  // wo.h on wo's side
+            if (c <= 0.0) continue;
+            double dw = std::sin(theta) * dtheta * 2.0 * kPi / NP;
+            double p = g1(wo, h) * c * mf_d(ax, ay, beckmann, h) / std::fabs(wo.z) * dw;
+            total += p;
+            double f = fresnel_dielectric(c, n1, n2);
+            dvec3 hv = h * side, wr = 2.0 * c * hv - wo;
+            double e = wr.z * wo.z > 0.0 ? f * g1(wr, h) : 0.0;
+            double s2 = (1.0 - c * c) / (eta * eta);
+            if (s2 < 1.0) {
+                dvec3 wt = -wo / eta + hv * (c / eta - std::sqrt(1.0 - s2));
+                if (wt.z * wo.z < 0.0) e += (1.0 - f) * g1(wt, h);
+            }
+            sum += p * e;
+        }
+    }
+    *norm = total;
+    return sum;
+}
+
+// Energy of rough glass with specular_reflectance and specular_transmittance 1: the sampled
+// albedo (1M samples, the refraction's 1 / eta^2 taken out) is what the microfacet model keeps,
+// the visible-normal integral above, within z standard errors (family-wise 0.01 over the
+// cases) plus the rule's error; the single-scattering model loses only what masking removes.
+// At alpha 1e-4 (the smooth limit) it is lossless to 1e-3 from outside and inside, total
+// internal reflection included. The control: a lossless albedo of 1 is rejected for the rough
+// cases at grazing incidence, where masking removes the most.
+TEST(BrdfEnergy, RoughGlassLosesOnlyWhatMaskingRemoves) {
+    struct G {
+        float ax, ay;
+        bool beckmann;
+    };
+    const G gs[] = {{0.1f, 0.1f, false}, {0.5f, 0.5f, false}, {1.0f, 1.0f, false},
+                    {0.3f, 0.3f, true},  {0.8f, 0.8f, true},  {0.2f, 0.6f, false}};
+    const float degs[] = {0.0f, 60.0f, 85.0f, 180.0f, 150.0f, 120.0f, 95.0f};
+    const int cases = int(std::size(gs) * std::size(degs));
+    const double z = test::sidak_z(0.01, cases);
+    int rejected_lossless = 0, grazing_rough = 0;
+    for (const G& g : gs)
+        for (float deg : degs) {
+            BrdfParams m = brdf_params(rough_dielectric("e", 1.5f, g.ax, g.ay, g.beckmann));
+            Vec3 wo = incidence(deg);
+            Samples s = draw(Device::get().program, m, wo, kSamples, 300 + int(deg));
+            double sum = 0.0, sq = 0.0;
+            for (size_t i = 0; i < s.pdf.size(); ++i) {
+                double w = s.weight[3 * i];
+                sum += w;
+                sq += w * w;
+            }
+            double N = s.pdf.size(), mean = sum / N;
+            double se = std::sqrt(std::max(0.0, sq / N - mean * mean) / (N - 1.0));
+            double norm = 0.0, want = glass_albedo_integral(m, ref::rgb(wo), &norm);
+            std::string what = "alpha " + std::to_string(g.ax) + "x" + std::to_string(g.ay) +
+                               (g.beckmann ? " beckmann" : " ggx") + " @" + std::to_string(deg);
+            EXPECT_NEAR(norm, 1.0, 2e-3) << what << ": the rule's error";
+            EXPECT_NEAR(mean, want, z * se + 2e-3) << what;
+            EXPECT_LE(mean, 1.0 + z * se) << what;
+            if (deg == 85.0f || deg == 95.0f) {
+                ++grazing_rough;
+                rejected_lossless += std::fabs(mean - 1.0) > z * se + 2e-3;
+            }
+            std::printf("%-34s albedo %.5f +- %.5f, integral %.5f\n", what.c_str(), mean, se, want);
+        }
+    EXPECT_GE(rejected_lossless, grazing_rough - 1) << "control: lossless not rejected";
+    for (bool beckmann : {false, true})
+        for (float deg : {0.0f, 45.0f, 80.0f, 180.0f, 150.0f, 120.0f}) {
+            BrdfParams m = brdf_params(rough_dielectric("s", 1.5f, 1e-4f, 1e-4f, beckmann));
+            Samples s = draw(Device::get().program, m, incidence(deg), kSamples, 400 + int(deg));
+            double sum = 0.0;
+            size_t failed = 0;
+            for (size_t i = 0; i < s.pdf.size(); ++i) {
+                sum += s.weight[3 * i];
+                failed += s.lobe[i] == 0;
+            }
+            EXPECT_NEAR(sum / s.pdf.size(), 1.0, 1e-3)
+                << (beckmann ? "beckmann" : "ggx") << " alpha 1e-4 @" << deg << ", " << failed
+                << " failed samples";
+        }
 }
 
 // Energy: the directional albedo E[weight] (1M samples) is at most 1 + 3 standard errors for

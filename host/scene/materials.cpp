@@ -102,6 +102,20 @@ SceneMaterial rough_conductor(const std::string& name, const Metal& metal, float
     return m;
 }
 
+SceneMaterial rough_dielectric(const std::string& name, float ior, float ax, float ay,
+                               bool beckmann, glm::vec3 reflectance, glm::vec3 transmittance) {
+    SceneMaterial m;
+    m.name = name;
+    m.type = TIDE_BRDF_ROUGH_DIELECTRIC;
+    m.flags = beckmann ? TIDE_BRDF_F_BECKMANN : 0u;
+    m.specular = reflectance;  // ks
+    m.albedo = transmittance;  // kd
+    m.ior = ior;
+    m.alpha_x = ax;
+    m.alpha_y = ay;
+    return m;
+}
+
 SceneMaterial plastic(const std::string& name, glm::vec3 kd, float ior) {
     SceneMaterial m;
     m.name = name;

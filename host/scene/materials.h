@@ -34,6 +34,12 @@ SceneMaterial blinn_phong(const std::string& name, const Metal& m, float exponen
 // GGX (or Beckmann) conductor with exact Fresnel, roughness (ax, ay).
 SceneMaterial rough_conductor(const std::string& name, const Metal& m, float ax, float ay,
                               bool beckmann = false);
+// Mitsuba's roughdielectric: GGX (or Beckmann) reflection and refraction of relative index ior
+// (inside over outside), roughness (ax, ay), reflection tinted by `reflectance` and refraction
+// by `transmittance` (brdf_rough_dielectric.h).
+SceneMaterial rough_dielectric(const std::string& name, float ior, float ax, float ay,
+                               bool beckmann = false, glm::vec3 reflectance = glm::vec3(1.0f),
+                               glm::vec3 transmittance = glm::vec3(1.0f));
 SceneMaterial plastic(const std::string& name, glm::vec3 kd, float ior);
 // Mitsuba's roughplastic: isotropic GGX (or Beckmann) coat, its transmittance tabulated.
 SceneMaterial rough_plastic(const std::string& name, glm::vec3 kd, float ior, float alpha,

@@ -17,16 +17,17 @@
 #ifndef TIDE_SHARED_BRDF_LIST_H
 #define TIDE_SHARED_BRDF_LIST_H
 
-#define TIDE_BRDF_LIST(X)                                                                  \
-    X(LAMBERT, lambert, 1, 0)                 /* f = kd / pi */                            \
-    X(MIRROR, mirror, 0, 0)                   /* delta reflection tinted by ks */          \
-    X(DIELECTRIC, dielectric, 0, 1)           /* smooth glass: exact Fresnel, TIR */       \
-    X(PHONG, phong, 1, 0)                     /* modified Phong (Lafortune, Willems) */    \
-    X(BLINN_PHONG, blinn_phong, 1, 0)         /* Blinn-Phong D, Cook-Torrance G, F */      \
-    X(ROUGH_CONDUCTOR, rough_conductor, 1, 0) /* GGX or Beckmann D, Smith G */             \
-    X(PLASTIC, plastic, 1, 0)                 /* diffuse under a smooth dielectric coat */ \
-    X(ROUGH_PLASTIC, rough_plastic, 1, 0)     /* diffuse under a GGX dielectric coat */    \
-    X(THIN_DIELECTRIC, thin_dielectric, 0, 1) /* a thin slab: reflect or pass straight */
+#define TIDE_BRDF_LIST(X)                                                                    \
+    X(LAMBERT, lambert, 1, 0)                   /* f = kd / pi */                            \
+    X(MIRROR, mirror, 0, 0)                     /* delta reflection tinted by ks */          \
+    X(DIELECTRIC, dielectric, 0, 1)             /* smooth glass: exact Fresnel, TIR */       \
+    X(PHONG, phong, 1, 0)                       /* modified Phong (Lafortune, Willems) */    \
+    X(BLINN_PHONG, blinn_phong, 1, 0)           /* Blinn-Phong D, Cook-Torrance G, F */      \
+    X(ROUGH_CONDUCTOR, rough_conductor, 1, 0)   /* GGX or Beckmann D, Smith G */             \
+    X(PLASTIC, plastic, 1, 0)                   /* diffuse under a smooth dielectric coat */ \
+    X(ROUGH_PLASTIC, rough_plastic, 1, 0)       /* diffuse under a GGX dielectric coat */    \
+    X(THIN_DIELECTRIC, thin_dielectric, 0, 1)   /* a thin slab: reflect or pass straight */  \
+    X(ROUGH_DIELECTRIC, rough_dielectric, 1, 1) /* rough glass: GGX or Beckmann, Walter */
 
 #define TIDE_BRDF_ID_(ID, name, smooth, transmissive) TIDE_BRDF_##ID,
 enum { TIDE_BRDF_LIST(TIDE_BRDF_ID_) TIDE_BRDF_TYPES };

@@ -121,7 +121,11 @@ TIDE_FN real mf_reflection_pdf(Microfacet d, Vec3 wo, Vec3 wi) {
 // Visible slopes of the unit-roughness Beckmann distribution for a direction at cos_t to the
 // normal, in the plane of incidence (x) and across it (y): Jakob's inversion of the CDF.
 TIDE_FN Vec3 beckmann_visible_slopes(real cos_t, real u1, real u2) {
-    if (cos_t > RL(0.9999)) {  // normal incidence: the slope distribution itself
+    // Normal incidence (within 5e-4 rad): the slope distribution itself. The general form below
+    // holds down to there; above it the visible slopes are skewed by tan(theta) x slope, which a
+    // threshold of 1 - 1e-4 ignored: alpha 0.01 at 45 degrees (0.6 degrees once stretched)
+    // failed the chi-square test by that 1% skew (docs/brdfs.md, "Rough dielectric").
+    if (cos_t > RL(0.9999999)) {
         real r = sqrt(-log(fmax(RL(1.0) - u1, RL(1e-30)))), phi = RL(2.0) * TIDE_PI * u2;
         return vec3(r * cos(phi), r * sin(phi), RL(0.0));
     }
