@@ -49,6 +49,7 @@ add_library(tide_core STATIC
   host/scene/mitsuba_loader.cpp
   host/scene/mitsuba_xml.cpp
   host/scene/mitsuba_ignored.cpp
+  host/scene/mitsuba_plugins.cpp
   host/scene/mitsuba_sensor.cpp
   host/scene/mitsuba_emitters.cpp
   host/scene/mitsuba_textures.cpp

@@ -23,6 +23,7 @@ test_packages=(
   openimageio-tools clinfo     # oiiotool in tests/cli_partial.sh; clinfo to list devices
   slurm-wlm munge parallel     # tests/cli_slurm.sh, tests/cli_parallel.sh: split renders for real
   python3-matplotlib           # tide bench convergence's PNG plots (its smoke test)
+  xz-utils                     # scripts/bundle.sh (tests/bundle_check.sh): the largest libraries
 )
 
 # --peers: also what `tide bench peers` needs beside `pip install mitsuba` in a venv (not part

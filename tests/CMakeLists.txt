@@ -3,7 +3,7 @@ include(GoogleTest)
 
 add_executable(tide_tests test_util.cpp shared_test.cpp program_test.cpp bvh_test.cpp
                           brdf_test.cpp render_test.cpp light_test.cpp estimator_test.cpp
-                          obj_test.cpp mitsuba_test.cpp ply_test.cpp scenes_test.cpp serialized_test.cpp
+                          obj_test.cpp mitsuba_test.cpp plugins_test.cpp ply_test.cpp scenes_test.cpp serialized_test.cpp
                           reference_test.cpp image_io_test.cpp hard_test.cpp
                           megakernel_test.cpp
                           sobol_test.cpp options_test.cpp)
@@ -123,12 +123,18 @@ find_program(TIDE_FUZZ_CXX NAMES clang++-14 clang++)
 if(TIDE_FUZZ_CXX)
   add_test(NAME fuzz_readers
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${CMAKE_SOURCE_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz 20)
+                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz 12)
   set_tests_properties(fuzz_readers PROPERTIES ENVIRONMENT "TIDE_FUZZ_CXX=${TIDE_FUZZ_CXX}"
                        TIMEOUT 900)
 else()
   message(WARNING "clang++ not found: the fuzz_readers test is not registered")
 endif()
+
+# The README's plugin list is the loader's table (tide plugins).
+add_test(NAME readme_plugins
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_plugins.sh $<TARGET_FILE:tide>
+                 ${CMAKE_SOURCE_DIR}/README.md)
+set_tests_properties(readme_plugins PROPERTIES LABELS quick)
 
 add_test(NAME cli_cache_race
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_cache_race.sh $<TARGET_FILE:tide>

@@ -28,6 +28,11 @@ expect_error "--paths too large" "^tide: error: --paths 4000000000 needs .* of d
     render cornell --spp 1 --width 8 --height 8 --paths 4000000000
 expect_error "unknown output format" "" render cornell --spp 1 --width 8 --height 8 --out "$tmp/x.nosuchformat"
 expect_error "unwritable output" "" render cornell --spp 1 --width 8 --height 8 --out /nonexistent-dir/x.exr
+# A rough dielectric takes light through its back, which picking by contribution never picks.
+expect_error "--light-pick contribution with rough glass" \
+    "^tide: error: --light-pick contribution does not support a rough dielectric" \
+    render "$(dirname "$0")/../scenes/hard/roughglass-furnace.xml" --spp 1 --width 8 --height 8 \
+    --light-pick contribution
 expect_error "--sort with the megakernel" "" render cornell --spp 1 --width 8 --height 8 --pipeline megakernel --sort type
 expect_error "megakernel --paths too large" "^tide: error: --paths 4000000000 needs " \
     render cornell --spp 1 --width 8 --height 8 --pipeline megakernel --paths 4000000000

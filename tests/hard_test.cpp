@@ -281,6 +281,19 @@ TEST(HardBrdf, GlassAndTotalInternalReflectionConserveEnergy) {
     }
 }
 
+// Rough glass in a white furnace (max_depth unlimited): at alpha 1e-4 the smooth limit, as
+// lossless as smooth glass (every pixel 1 within 2e-3 and its noise: Russian roulette makes
+// some); at GGX alpha 0.6 never above 1 (the facets' masking loses light at every meeting of
+// the surface, many inside the sphere: its pixels fall to about 0.3). Both are in
+// HardPrecision's cases too (float against double).
+TEST(HardBrdf, RoughGlassInAWhiteFurnaceLosesOnlyWhatMaskingRemoves) {
+    Settings st;
+    st.spp = 16;
+    expect_bounded(render_file("roughglass-1e-4.xml", st), 1.0 - 2e-3, 1.0 + 1e-4,
+                   "roughglass-1e-4");
+    expect_bounded(render_file("roughglass-furnace.xml", st), 0.0, 1.0, "roughglass-furnace");
+}
+
 TEST(HardBrdf, GrazingCameraOverAGlossyPlane) {
     Settings st;
     st.spp = 32;

@@ -16,6 +16,7 @@
 #include "error.h"
 #include "render/render.h"
 #include "scene/cie_data.h"
+#include "scene/device_scene.h"
 #include "scene/materials.h"
 #include "scene/scene.h"
 #include "scene/spectrum.h"
@@ -422,6 +423,30 @@ TEST(MitsubaValues, NamedIndicesOfRefraction) {
     EXPECT_HAS(e, "bk7, sodium chloride, amber, pet, diamond)");
 }
 
+// Sides (docs/numerics.md): Mitsuba's opaque BSDFs and a shape's default are one-sided, twosided
+// makes them two-sided, and wraps opaque BSDFs only; Tide's own models stay two-sided.
+TEST(MitsubaValues, OneSidedUnlessTwosided) {
+    auto flags = [](const std::string& shape_body) {
+        return load_body("<shape type=\"sphere\">" + shape_body + "</shape>\n")
+            .materials.back()
+            .flags;
+    };
+    for (const char* t : {"diffuse", "conductor", "roughconductor", "plastic", "roughplastic"}) {
+        std::string b = std::string("<bsdf type=\"") + t + "\"/>";
+        EXPECT_NE(flags(b) & TIDE_BRDF_F_ONE_SIDED, 0u) << t;
+        EXPECT_EQ(flags("<bsdf type=\"twosided\">" + b + "</bsdf>") & TIDE_BRDF_F_ONE_SIDED, 0u)
+            << t;
+    }
+    EXPECT_NE(flags("") & TIDE_BRDF_F_ONE_SIDED, 0u);  // Mitsuba's default diffuse
+    EXPECT_EQ(flags("<bsdf type=\"phong\"/>") & TIDE_BRDF_F_ONE_SIDED, 0u);
+    EXPECT_EQ(flags("<bsdf type=\"dielectric\"/>") & TIDE_BRDF_F_ONE_SIDED, 0u);
+    EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"twosided\">\n<bsdf "
+                          "type=\"dielectric\"/></bsdf></shape>"),
+               "err.xml:3: <bsdf type=\"dielectric\">: twosided wraps opaque BSDFs only");
+    Scene s = load_body("<shape type=\"sphere\"><bsdf type=\"diffuse\"/></shape>\n");
+    EXPECT_TRUE(prepare_scene(s).features.one_sided);
+}
+
 // Conductors as Mitsuba reads them: the exact Fresnel term of a named material or of eta and k;
 // "none" (the default of both) reflects everything; hide_emitters reaches the scene.
 TEST(MitsubaValues, ConductorsAndHideEmitters) {
@@ -431,7 +456,7 @@ TEST(MitsubaValues, ConductorsAndHideEmitters) {
     SceneMaterial cu =
         bsdf("<bsdf type=\"conductor\"><string name=\"material\" value=\"Cu\"/></bsdf>");
     EXPECT_EQ(cu.type, TIDE_BRDF_MIRROR);
-    EXPECT_EQ(cu.flags, TIDE_BRDF_F_CONDUCTOR);
+    EXPECT_EQ(cu.flags, TIDE_BRDF_F_CONDUCTOR | TIDE_BRDF_F_ONE_SIDED);
     EXPECT_FLOAT_EQ(cu.k.x, metal("copper").k.x);
     SceneMaterial ek = bsdf(
         "<bsdf type=\"conductor\"><rgb name=\"eta\" value=\"1, 2, 3\"/>"
@@ -439,7 +464,7 @@ TEST(MitsubaValues, ConductorsAndHideEmitters) {
     EXPECT_EQ(ek.eta, glm::vec3(1, 2, 3));
     EXPECT_EQ(ek.k, glm::vec3(4));
     SceneMaterial none = bsdf("<bsdf type=\"conductor\"/>");
-    EXPECT_EQ(none.flags, 0u);  // a plain mirror
+    EXPECT_EQ(none.flags, TIDE_BRDF_F_ONE_SIDED);  // a plain mirror, black from behind
     EXPECT_EQ(none.specular, glm::vec3(1.0f));
     SceneMaterial rough = bsdf("<bsdf type=\"roughconductor\"/>");
     EXPECT_EQ(rough.eta, glm::vec3(0.0f));
@@ -493,6 +518,55 @@ TEST(MitsubaValues, DirectIntegratorAndRoughPlastic) {
     EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"roughplastic\"><string "
                           "name=\"distribution\" value=\"phong\"/></bsdf></shape>\n"),
                "distribution must be beckmann or ggx");
+}
+
+// roughdielectric: Mitsuba's defaults (bk7 in air, Beckmann, alpha 0.1, reflectance and
+// transmittance 1), GGX and anisotropic alpha_u/alpha_v, sample_visible accepted, the
+// transmittance in kd and the reflectance in ks (either may be a texture), and the errors:
+// equal indices (as Mitsuba), a reflectance or transmittance above 1 (Tide's rule).
+TEST(MitsubaValues, RoughDielectric) {
+    auto bsdf = [](const std::string& b) {
+        return load_body("<shape type=\"sphere\">" + b + "</shape>\n").materials.back();
+    };
+    SceneMaterial d = bsdf("<bsdf type=\"roughdielectric\"/>");
+    EXPECT_EQ(d.type, TIDE_BRDF_ROUGH_DIELECTRIC);
+    EXPECT_EQ(d.flags & TIDE_BRDF_F_BECKMANN, TIDE_BRDF_F_BECKMANN);
+    EXPECT_FLOAT_EQ(d.ior, 1.5046f / 1.000277f);
+    EXPECT_FLOAT_EQ(d.alpha_x, 0.1f);
+    EXPECT_FLOAT_EQ(d.alpha_y, 0.1f);
+    EXPECT_EQ(d.specular, glm::vec3(1.0f));
+    EXPECT_EQ(d.albedo, glm::vec3(1.0f));
+    SceneMaterial g = bsdf(
+        "<bsdf type=\"roughdielectric\"><string name=\"distribution\" value=\"ggx\"/>"
+        "<float name=\"alpha_u\" value=\"0.05\"/><float name=\"alpha_v\" value=\"0.3\"/>"
+        "<string name=\"int_ior\" value=\"water\"/><float name=\"ext_ior\" value=\"1\"/>"
+        "<boolean name=\"sample_visible\" value=\"false\"/>"
+        "<rgb name=\"specular_reflectance\" value=\"0.9, 0.8, 0.7\"/>"
+        "<rgb name=\"specular_transmittance\" value=\"0.2, 0.4, 0.6\"/></bsdf>");
+    EXPECT_EQ(g.flags & TIDE_BRDF_F_BECKMANN, 0u);
+    EXPECT_FLOAT_EQ(g.alpha_x, 0.05f);
+    EXPECT_FLOAT_EQ(g.alpha_y, 0.3f);
+    EXPECT_FLOAT_EQ(g.ior, 1.333f);
+    EXPECT_FLOAT_EQ(g.specular.g, 0.8f);
+    EXPECT_FLOAT_EQ(g.albedo.b, 0.6f);
+    SceneMaterial t = bsdf(
+        "<bsdf type=\"roughdielectric\"><texture type=\"checkerboard\" "
+        "name=\"specular_transmittance\"/></bsdf>");
+    EXPECT_GE(t.albedo_tex, 0);
+    EXPECT_LT(t.specular_tex, 0);
+    EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"roughdielectric\"><float "
+                          "name=\"int_ior\" value=\"1.2\"/><float name=\"ext_ior\" "
+                          "value=\"1.2\"/></bsdf></shape>\n"),
+               "indices of refraction must be positive and differ");
+    EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"roughdielectric\"><rgb "
+                          "name=\"specular_reflectance\" value=\"1.2\"/></bsdf></shape>\n"),
+               "specular_reflectance must lie in [0, 1]");
+    EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"roughdielectric\"><rgb "
+                          "name=\"specular_transmittance\" value=\"1.2\"/></bsdf></shape>\n"),
+               "specular_transmittance must lie in [0, 1]");
+    EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"roughdielectric\"><float "
+                          "name=\"alpha\" value=\"0\"/></bsdf></shape>\n"),
+               "alpha must be positive");
 }
 
 TEST(MitsubaInclude, InsertsTheIncludedScenesChildren) {
@@ -632,6 +706,34 @@ TEST(MitsubaSpectrum, WavelengthValuePairsConvertAsMitsubaRgb) {
     EXPECT_EQ(s.materials[4].albedo, glm::vec3(0.3f));  // a constant reflectance is grey
 }
 
+// Spectrum files: the values Mitsuba 3.9.1's scalar_rgb gives for the same files (read back with
+// mi.traverse), as a reflectance, a conductor's eta and a point light's intensity.
+TEST(MitsubaSpectrum, SpectrumFilesConvertAsMitsuba) {
+    write_file("r.spd", "# a reflectance\n360 0.1\n450 0.3\n  550   0.8 \n650 0.5\n830 0.2\n");
+    write_file("e.spd", "360 0.2\n500 1.5\n830 2.5\n");
+    Scene s = load_body(
+        "<shape type=\"sphere\"><bsdf type=\"diffuse\"><spectrum name=\"reflectance\" "
+        "filename=\"r.spd\"/></bsdf></shape>\n"
+        "<shape type=\"sphere\"><bsdf type=\"conductor\"><spectrum name=\"eta\" "
+        "filename=\"e.spd\"/></bsdf></shape>\n"
+        "<emitter type=\"point\"><spectrum name=\"intensity\" filename=\"e.spd\"/></emitter>\n");
+    const glm::vec3 albedo(0.604917f, 0.732413f, 0.291454f), eta(1.91141f, 1.65295f, 0.994143f),
+        intensity(2.28107f, 1.57292f, 0.882203f);
+    // eta and k (not emitted) convert as a reflectance does, D65-weighted, without its bound;
+    // a constant is flat.
+    Scene k = load_body(
+        "<shape type=\"sphere\"><bsdf type=\"conductor\"><spectrum name=\"eta\" value=\"1.5\"/>"
+        "<spectrum name=\"k\" value=\"400:2.0, 600:3.0\"/></bsdf></shape>\n");
+    const glm::vec3 k_ref(0.568636f, 2.8346f, 2.23199f);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_FLOAT_EQ(k.materials[0].eta[c], 1.5f);
+        EXPECT_NEAR(k.materials[0].k[c], k_ref[c], 3e-3f) << c;
+        EXPECT_NEAR(s.materials[0].albedo[c], albedo[c], 2e-3f) << c;
+        EXPECT_NEAR(s.materials[1].eta[c], eta[c], 3e-3f) << c;
+        EXPECT_NEAR(s.point_lights[0].intensity[c], intensity[c], 3e-3f) << c;
+    }
+}
+
 TEST(MitsubaSpectrum, BadSpectraAreErrors) {
     auto refl = [](const std::string& v) {
         return body_error(
@@ -650,8 +752,17 @@ TEST(MitsubaSpectrum, BadSpectraAreErrors) {
     EXPECT_HAS(refl("400-0.5, 500:0.5"), "'400-0.5' is not a wavelength:value pair");
     EXPECT_HAS(refl("-5:0.5, 500:0.5"), "wavelength -5 is not a positive number");
     EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"diffuse\">\n<spectrum "
-                          "name=\"reflectance\" filename=\"a.spd\"/></bsdf></shape>\n"),
-               "err.xml:3: <spectrum>: spectrum files are not supported");
+                          "name=\"reflectance\" filename=\"none.spd\"/></bsdf></shape>\n"),
+               "err.xml:3: <spectrum>: spectrum file none.spd not found (looked in");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><emitter type=\"area\">\n<spectrum "
+                          "type=\"blackbody\" name=\"radiance\"><float name=\"temperature\" "
+                          "value=\"3000\"/></spectrum></emitter></shape>\n"),
+               "err.xml:3: <spectrum type=\"blackbody\">: a blackbody spectrum: Mitsuba renders "
+               "it in its spectral");
+    write_file("bad.spd", "# wavelength value\n400 0.5\n500 0.5 0.6\n");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"diffuse\">\n<spectrum "
+                          "name=\"reflectance\" filename=\"bad.spd\"/></bsdf></shape>\n"),
+               "bad.spd:3: expected a wavelength and a value, got '500 0.5 0.6'");
     // A saturated green reflectance lies outside sRGB: clamped to [0, 1] with a warning.
     testing::internal::CaptureStderr();
     Scene s = load_body(
@@ -784,6 +895,10 @@ TEST(MitsubaShapes, Spheres) {
     EXPECT_NEAR(b.center.z, 2.0f * std::sin(a), 1e-5f);
     EXPECT_NEAR(b.radius, 3.0f, 1e-5f);
     EXPECT_TRUE(b.flip_normals);
+    // Its texture frame turned with it: the quaternion of 40 degrees about x.
+    EXPECT_NEAR(b.rotation.w, std::cos(a / 2), 1e-5f);
+    EXPECT_NEAR(b.rotation.x, std::sin(a / 2), 1e-5f);
+    EXPECT_EQ(s.spheres[0].rotation, glm::quat(1, 0, 0, 0));
     EXPECT_EQ(s.materials[b.material].emission, glm::vec3(4, 5, 6));
     EXPECT_EQ(s.materials[b.material].type, TIDE_BRDF_LAMBERT);  // the default bsdf
     EXPECT_EQ(s.spheres[2].center, glm::vec3(0.0f));             // the defaults
@@ -1097,8 +1212,8 @@ TEST(MitsubaTextures, BadTexturesAreErrors) {
     EXPECT_HAS(in_diffuse("<string name=\"filename\" value=\"bright.exr\"/>"),
                "a reflectance must lie in [0, 1]");
     EXPECT_HAS(in_diffuse("<string name=\"filename\" value=\"tex8.png\"/><string "
-                          "name=\"wrap_mode\" value=\"mirror\"/>"),
-               "err.xml:4: <string>: wrap_mode mirror is not supported yet");
+                          "name=\"wrap_mode\" value=\"wrapped\"/>"),
+               "err.xml:4: <string>: wrap_mode must be repeat, mirror or clamp");
     EXPECT_HAS(in_diffuse("<string name=\"filename\" value=\"tex8.png\"/><string "
                           "name=\"filter_type\" value=\"cubic\"/>"),
                "filter_type must be bilinear or nearest");
@@ -1139,10 +1254,6 @@ TEST(MitsubaTextures, BadTexturesAreErrors) {
                    "name=\"diffuse_reflectance\"><rgb name=\"color0\" value=\"0.9\"/></texture>"
                    "<rgb name=\"specular_reflectance\" value=\"0.2\"/></bsdf></shape>"),
         "diffuse_reflectance + specular_reflectance above 1 creates energy");
-    EXPECT_HAS(body_error("<shape type=\"sphere\"><transform name=\"to_world\"><rotate x=\"1\" "
-                          "angle=\"30\"/></transform><bsdf type=\"diffuse\"><texture "
-                          "name=\"reflectance\" type=\"checkerboard\"/></bsdf></shape>"),
-               "a rotated sphere with a texture");
 }
 }  // namespace
 }  // namespace tide
@@ -1178,7 +1289,8 @@ TEST(MitsubaValidation, UnreadPropertiesAreErrorsOrWarnings) {
                "err.xml:3: <shape type=\"rectangle\">: unsupported property 'radius'");
     EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"twosided\"><bsdf type=\"diffuse\"/>\n"
                           "<bsdf type=\"conductor\"/></bsdf></shape>"),
-               "err.xml:3: <bsdf type=\"twosided\">: unsupported <bsdf> here");
+               "err.xml:3: <bsdf type=\"conductor\">: twosided with a second bsdf (one per side) "
+               "is not supported");
     EXPECT_HAS(body_error("<shape type=\"cube\"><emitter type=\"area\">\n<rgb name=\"radiance\" "
                           "value=\"1\"/><rgb name=\"radiance\" value=\"2\"/></emitter></shape>"),
                "err.xml:3: <emitter type=\"area\">: property 'radiance' is given twice");

@@ -11,7 +11,8 @@ gallery with --sampler sobol.
 The exceptions hold for the CPU target they were measured on, an AVX-512 one (PoCL's device
 name carries it: pthread-skylake-avx512-...). On another target (a CPU without AVX-512, which
 PoCL 3.1 compiles for as haswell) most shade kernels stay scalar (docs/pocl.md); there the check
-asserts only that `generate` vectorizes, and reports the rest.
+asserts only that `generate` vectorizes, in the runs of GENERATE_RUNS (independent and Sobol
+samples: the two samplers of generate), and reports the other kernels of those runs.
 Usage: vectorizer_check.py path/to/tide workdir"""
 import importlib.util
 import os
@@ -38,6 +39,7 @@ RUNS = {
     "gallery-sobol": ["gallery", "--sort", "material", "--sampler", "sobol"],
 }
 ALL = set(RUNS)
+GENERATE_RUNS = ("cornell", "cornell-sobol")
 TRAVERSAL = "BVH traversal, a data-dependent while loop: 'loop control flow is not understood'"
 CONTRIBUTION = ("--light-pick contribution loops over the lights (light_weight_sum, "
                 "light_pick_weighted): 'call instruction cannot be vectorized', 'instruction "
@@ -81,6 +83,8 @@ def main():
           "not the exceptions' AVX-512 target: only generate must vectorize"))
     failures = []
     for name, args in RUNS.items():
+        if not measured and name not in GENERATE_RUNS:
+            continue
         cache = work / name
         shutil.rmtree(cache, ignore_errors=True)
         env = dict(os.environ, POCL_VECTORIZER_REMARKS="1", POCL_CACHE_DIR=str(cache / "pocl"),

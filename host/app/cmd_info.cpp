@@ -1,4 +1,5 @@
-// `tide info SCENE`: what a scene holds and what its kernels are built with; `tide devices`.
+// `tide info SCENE`: what a scene holds and what its kernels are built with; `tide devices`;
+// `tide plugins`: the Mitsuba plugins and parameters the scene reader takes.
 #include <cstdio>
 
 #include "app/commands.h"
@@ -6,6 +7,7 @@
 #include "cl/stage.h"
 #include "error.h"
 #include "scene/device_scene.h"
+#include "scene/mitsuba_plugins.h"
 #include "scene/scene.h"
 
 namespace tide::app {
@@ -75,6 +77,15 @@ int run_info(const std::string& spec, const std::vector<std::string>& defines) {
 Command add_devices_command(CLI::App& app) {
     CLI::App* devices = app.add_subcommand("devices", "list OpenCL platforms and devices");
     return {devices, run_devices};
+}
+
+Command add_plugins_command(CLI::App& app) {
+    CLI::App* plugins = app.add_subcommand(
+        "plugins", "the Mitsuba 3 plugins and parameters Tide reads (the README's list)");
+    return {plugins, [] {
+                std::fputs(plugins_markdown().c_str(), stdout);
+                return 0;
+            }};
 }
 
 Command add_info_command(CLI::App& app) {

@@ -15,6 +15,7 @@ struct Command {
 Command add_render_command(CLI::App& app);   // cmd_render.cpp
 Command add_info_command(CLI::App& app);     // cmd_info.cpp
 Command add_devices_command(CLI::App& app);  // cmd_info.cpp
+Command add_plugins_command(CLI::App& app);  // cmd_info.cpp
 Command add_merge_command(CLI::App& app);    // cmd_merge.cpp
 Command add_compare_command(CLI::App& app);  // cmd_compare.cpp
 Command add_batch_command(CLI::App& app);    // cmd_batch.cpp

@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
     std::vector<Command> commands = {add_render_command(app),  add_devices_command(app),
                                      add_info_command(app),    add_merge_command(app),
                                      add_compare_command(app), add_batch_command(app),
-                                     add_bench_command(app)};
+                                     add_bench_command(app),   add_plugins_command(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

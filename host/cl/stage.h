@@ -54,6 +54,13 @@ constexpr const char* brdf_name(uint32_t brdf_type) {
 #undef TIDE_BRDF_NAME_
     return names[brdf_type];
 }
+// The registry's transmissive column: whether light passes through type t.
+constexpr bool brdf_transmissive(uint32_t brdf_type) {
+#define TIDE_BRDF_TRANSMISSIVE_(ID, name, smooth, transmissive) transmissive != 0,
+    constexpr bool column[] = {TIDE_BRDF_LIST(TIDE_BRDF_TRANSMISSIVE_)};
+#undef TIDE_BRDF_TRANSMISSIVE_
+    return column[brdf_type];
+}
 constexpr const char* brdf_id_name(uint32_t brdf_type) {
 #define TIDE_BRDF_ID_NAME_(ID, name, smooth, transmissive) #ID,
     constexpr const char* names[] = {TIDE_BRDF_LIST(TIDE_BRDF_ID_NAME_)};

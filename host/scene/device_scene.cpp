@@ -29,7 +29,8 @@ void put(Row& row, uint32_t field, const glm::vec3& v) {
     for (int c = 0; c < 3; ++c) row[field + c] = v[c];
 }
 
-// Sphere record in a Triangle (scene_types.h): centre, radius, normal sign.
+// Sphere record in a Triangle (scene_types.h): centre, radius, normal sign, the rotation of its
+// texture frame.
 Triangle sphere_record(const SceneSphere& s) {
     Triangle t{};
     t.v0x = s.center.x;
@@ -37,6 +38,10 @@ Triangle sphere_record(const SceneSphere& s) {
     t.v0z = s.center.z;
     t.v1x = s.radius;
     t.v1y = s.flip_normals ? -1.0f : 1.0f;
+    t.v1z = s.rotation.x;
+    t.v2x = s.rotation.y;
+    t.v2y = s.rotation.z;
+    t.v2z = s.rotation.w;
     return t;
 }
 
@@ -101,12 +106,13 @@ void pack_textures(const Scene& scene, DeviceScene& d) {
         bool env = static_cast<int32_t>(i) == scene.environment.texture;
         uint32_t flags = (t.nearest ? TIDE_TEX_F_NEAREST : 0u) |
                          (t.clamp ? TIDE_TEX_F_CLAMP_U | TIDE_TEX_F_CLAMP_V : 0u) |
-                         (env ? TIDE_TEX_F_CLAMP_V : 0u);
+                         (t.mirror ? TIDE_TEX_F_MIRROR : 0u) | (env ? TIDE_TEX_F_CLAMP_V : 0u);
         uint32_t kind = t.kind == SceneTexture::Bitmap ? TIDE_TEX_BITMAP : TIDE_TEX_CHECKERBOARD;
         if (kind == TIDE_TEX_BITMAP &&
             (t.width <= 0 || t.height <= 0 || t.rgb.size() != size_t(t.width) * t.height * 3))
             throw Error("texture '" + t.name + "': pixel data does not match its size");
         TIDE_SOA(d.tex_info, n, TIDE_TEXI_KIND, i) = kind;
+        if (t.mirror) d.features.tex_mirror = true;
         TIDE_SOA(d.tex_info, n, TIDE_TEXI_OFFSET, i) = static_cast<uint32_t>(d.texels.size());
         TIDE_SOA(d.tex_info, n, TIDE_TEXI_WIDTH, i) = static_cast<uint32_t>(t.width);
         TIDE_SOA(d.tex_info, n, TIDE_TEXI_HEIGHT, i) = static_cast<uint32_t>(t.height);
@@ -134,7 +140,8 @@ void pack_materials(const Scene& scene, DeviceScene& d) {
         check_texture(scene, m.specular_tex, "material '" + m.name + "'");
         d.material_type.push_back(pack_material(m, d.materials, d.material_count, i));
         if (m.albedo_tex >= 0 || m.specular_tex >= 0) d.features.textures = true;
-        if ((m.type == TIDE_BRDF_ROUGH_CONDUCTOR || m.type == TIDE_BRDF_ROUGH_PLASTIC) &&
+        if ((m.type == TIDE_BRDF_ROUGH_CONDUCTOR || m.type == TIDE_BRDF_ROUGH_PLASTIC ||
+             m.type == TIDE_BRDF_ROUGH_DIELECTRIC) &&
             (m.flags & TIDE_BRDF_F_BECKMANN))
             d.features.beckmann |= 1u << m.type;
     }
@@ -253,6 +260,9 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.hide_emitters) o += " -DTIDE_HIDE_EMITTERS";
     if (f.orthographic) o += " -DTIDE_ORTHOGRAPHIC";
     if (f.thin_lens) o += " -DTIDE_THIN_LENS";
+    if (f.one_sided) o += " -DTIDE_ONE_SIDED";
+    if (f.tex_mirror) o += " -DTIDE_TEX_MIRROR";
+    if (f.sphere_frames) o += " -DTIDE_SPHERE_FRAMES";
     if (f.env_map && !generic) {  // the sampling search's steps (kernels/shared/lights.h)
         uint32_t id = static_cast<uint32_t>(lights.env_tex), n = texture_count, env_pow2 = 1;
         uint32_t size = std::max(TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
@@ -269,8 +279,10 @@ std::string DeviceScene::build_options(bool generic) const {
 // without them (Wavefront), which give the geometric normal and texture coordinate 0.
 SceneFeatures DeviceScene::generic_features() const {
     SceneFeatures f = features;
-    f.spheres = f.shading_normals = f.textures = f.far_clip = true;
-    f.beckmann = (1u << TIDE_BRDF_ROUGH_CONDUCTOR) | (1u << TIDE_BRDF_ROUGH_PLASTIC);
+    f.spheres = f.shading_normals = f.textures = f.far_clip = f.one_sided = f.tex_mirror = true;
+    f.sphere_frames = true;
+    f.beckmann = (1u << TIDE_BRDF_ROUGH_CONDUCTOR) | (1u << TIDE_BRDF_ROUGH_PLASTIC) |
+                 (1u << TIDE_BRDF_ROUGH_DIELECTRIC);
     f.light_kinds = TIDE_LIGHT_KINDS_ALL;
     return f;
 }
@@ -290,6 +302,9 @@ std::string DeviceScene::feature_list() const {
     add(features.hide_emitters, "emitters hidden from the camera");
     add(features.orthographic, "orthographic camera");
     add(features.thin_lens, "thin-lens camera");
+    add(features.one_sided, "one-sided materials");
+    add(features.tex_mirror, "mirrored textures");
+    add(features.sphere_frames, "rotated sphere textures");
     return s.empty() ? "none beyond triangles" : s;
 }
 
@@ -492,7 +507,12 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     d.features.thin_lens = scene.camera.lens_radius > 0.0f;
     d.features.spheres = !scene.spheres.empty();
     pack_materials(scene, d);
+    for (const SceneMaterial& m : scene.materials)
+        if (m.flags & TIDE_BRDF_F_ONE_SIDED) d.features.one_sided = true;
     if (scene.environment.present && scene.environment.texture >= 0) d.features.textures = true;
+    for (const SceneSphere& s : scene.spheres)
+        if (d.features.textures && s.rotation != glm::quat(1.0f, 0.0f, 0.0f, 0.0f))
+            d.features.sphere_frames = true;
     for (const TriangleShading& sh : scene.shading)
         for (const glm::vec3& n : sh.n)
             if (n != glm::vec3(0.0f)) d.features.shading_normals = true;

@@ -34,6 +34,9 @@ struct SceneFeatures {
     bool hide_emitters = false;    // TIDE_HIDE_EMITTERS: no emission seen directly
     bool orthographic = false;     // TIDE_ORTHOGRAPHIC: parallel camera rays
     bool thin_lens = false;        // TIDE_THIN_LENS: camera rays from a lens aperture
+    bool one_sided = false;        // TIDE_ONE_SIDED: some material is black from behind
+    bool tex_mirror = false;       // TIDE_TEX_MIRROR: some bitmap has wrap_mode mirror
+    bool sphere_frames = false;    // TIDE_SPHERE_FRAMES: a rotated sphere in a textured scene
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
 };
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "scene/mitsuba_objects.h"
+#include "scene/mitsuba_plugins.h"
 #include "scene/texture_io.h"
 
 namespace tide {
@@ -101,7 +102,7 @@ void read_emitter(const XmlReader& x, pugi::xml_node n, Scene& s) {
             throw x.fail(n, "cutoff_angle must lie in (0, 180] degrees");
         if (!(l.beam_degrees >= 0.0f && l.beam_degrees <= l.cutoff_degrees))
             throw x.fail(n, "beam_width must lie in [0, cutoff_angle]");
-        if (x.prop(n, "texture")) throw x.fail(n, "a spot's projected texture is not supported");
+        if (x.given(n, "texture")) throw x.fail(n, "a spot's projected texture is not supported");
         s.point_lights.push_back(l);
     } else if (type == "directional") {
         // Mitsuba: `direction`, or to_world's +z; not both.
@@ -122,9 +123,8 @@ void read_emitter(const XmlReader& x, pugi::xml_node n, Scene& s) {
     } else if (type == "envmap") {
         read_envmap(x, n, s);
     } else {
-        throw x.fail(n,
-                     "unsupported emitter (point, spot, directional, constant, envmap; area "
-                     "inside a shape)");
+        throw x.fail(n, "unsupported emitter '" + type +
+                            "' (Tide reads: " + plugin_types("emitter") + "; area inside a shape)");
     }
     x.check_read(n);
 }

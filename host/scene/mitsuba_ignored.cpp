@@ -5,7 +5,7 @@
 namespace tide {
 namespace {
 // The one list. An entry belongs here only if the image cannot depend on the property.
-const IgnoredProperty kIgnored[] = {
+const std::vector<IgnoredProperty> kIgnored = {
     {"film", "pixel_format", "Tide writes RGB (the output file's channels, not the radiance)"},
     {"film", "component_format", "output precision: .exr output is 32-bit float"},
     {"film", "file_format", "the output format comes from the --out extension"},
@@ -28,6 +28,10 @@ const IgnoredProperty kIgnored[] = {
     {"texture", "accel", "CUDA texture hardware in Mitsuba; Tide interpolates in float"},
 };
 }  // namespace
+
+const std::vector<IgnoredProperty>& ignored_properties() {
+    return kIgnored;
+}
 
 const IgnoredProperty* ignored_property(const char* element, const char* property) {
     for (const IgnoredProperty& p : kIgnored)

@@ -2,6 +2,7 @@
 // omission cannot change the rendered image (output encodings, sampling strategies, names).
 // Every other property an element does not read is an error (XmlReader::check_read).
 #pragma once
+#include <vector>
 
 namespace tide {
 struct IgnoredProperty {
@@ -12,4 +13,6 @@ struct IgnoredProperty {
 
 // The entry for property `property` of an element with tag `element`, or nullptr.
 const IgnoredProperty* ignored_property(const char* element, const char* property);
+// The whole list (for `tide plugins`).
+const std::vector<IgnoredProperty>& ignored_properties();
 }  // namespace tide

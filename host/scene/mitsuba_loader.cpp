@@ -5,10 +5,13 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <set>
 #include <glm/gtc/constants.hpp>
+#include <glm/gtc/quaternion.hpp>
 
+#include "cl/stage.h"  // brdf_transmissive
 #include "error.h"
 #include "scene/materials.h"
 #include "scene/mitsuba_objects.h"
+#include "scene/mitsuba_plugins.h"
 #include "scene/mitsuba_xml.h"
 #include "scene/mesh.h"
 #include "scene/obj_loader.h"
@@ -106,7 +109,8 @@ class Parser : public XmlReader {
     void integrator(pugi::xml_node n) {
         std::string type = attr(n, "type");
         if (type != "path" && type != "direct")
-            throw fail(n, "unsupported integrator '" + type + "' (Tide renders: path, direct)");
+            throw fail(n, "unsupported integrator '" + type +
+                              "' (Tide renders: " + plugin_types("integrator") + ")");
         scene_.hide_emitters = get_bool(n, "hide_emitters", false);
         if (type == "direct") {
             int shading = get_int(n, "shading_samples", 1);
@@ -179,10 +183,18 @@ class Parser : public XmlReader {
         std::string name = n.attribute("id") ? attr(n, "id") : type;
         if (n.attribute("id")) define_id(n);
         if (type == "twosided") {
+            // Mitsuba's twosided: the nested opaque BSDF on both sides (two different BSDFs,
+            // one per side, are not supported yet).
             pugi::xml_node inner = n.child("bsdf");
             if (!inner) throw fail(n, "twosided needs a nested <bsdf>");
+            if (inner.next_sibling("bsdf"))
+                throw fail(inner.next_sibling("bsdf"),
+                           "twosided with a second bsdf (one per side) is not supported");
             mark_read(inner);
             m = bsdf(inner);
+            if (brdf_transmissive(m.type))
+                throw fail(inner, "twosided wraps opaque BSDFs only (as in Mitsuba)");
+            m.flags &= ~TIDE_BRDF_F_ONE_SIDED;
         } else if (type == "diffuse") {
             int32_t tex = -1;
             m = lambert(name, texturable(n, "reflectance", glm::vec3(0.5f), tex));
@@ -205,6 +217,23 @@ class Parser : public XmlReader {
             float ii = get_ior(n, "int_ior", 1.5046f), ei = get_ior(n, "ext_ior", 1.000277f);
             if (!(ii > 0.0f && ei > 0.0f)) throw fail(n, "indices of refraction must be positive");
             m = type == "dielectric" ? dielectric(name, ii / ei) : thin_dielectric(name, ii / ei);
+        } else if (type == "roughdielectric") {
+            // Mitsuba's defaults: bk7 in air, Beckmann, alpha 0.1; sample_visible changes the
+            // noise only (Tide always samples visible normals).
+            float ii = get_ior(n, "int_ior", 1.5046f), ei = get_ior(n, "ext_ior", 1.000277f);
+            if (!(ii > 0.0f && ei > 0.0f) || ii == ei)
+                throw fail(n, "indices of refraction must be positive and differ (as in Mitsuba)");
+            bool beckmann = is_beckmann(n);
+            get_bool(n, "sample_visible", true);
+            float a = get_float(n, "alpha", 0.1f);
+            float au = get_float(n, "alpha_u", a), av = get_float(n, "alpha_v", a);
+            if (!(au > 0.0f) || !(av > 0.0f)) throw fail(n, "alpha must be positive");
+            int32_t ks_tex = -1, kt_tex = -1;
+            glm::vec3 ks = texturable(n, "specular_reflectance", glm::vec3(1.0f), ks_tex);
+            glm::vec3 kt = texturable(n, "specular_transmittance", glm::vec3(1.0f), kt_tex);
+            m = rough_dielectric(name, ii / ei, au, av, beckmann, ks, kt);
+            m.specular_tex = ks_tex;
+            m.albedo_tex = kt_tex;  // the transmittance is the model's kd
         } else if (type == "plastic" || type == "roughplastic") {
             int32_t tex = -1;
             glm::vec3 kd = texturable(n, "diffuse_reflectance", glm::vec3(0.5f), tex);
@@ -214,7 +243,7 @@ class Parser : public XmlReader {
                 m = plastic(name, kd, ii / ei);
             } else {
                 bool beckmann = is_beckmann(n);
-                if (prop(n, "alpha_u") || prop(n, "alpha_v"))
+                if (given(n, "alpha_u") || given(n, "alpha_v"))
                     throw fail(n, "roughplastic is isotropic (as in Mitsuba): give alpha");
                 float alpha = get_float(n, "alpha", 0.1f);
                 if (!(alpha > 0.0f)) throw fail(n, "alpha must be positive");
@@ -239,13 +268,21 @@ class Parser : public XmlReader {
             if (!(e > 0.0f)) throw fail(n, "exponent must be positive");
             m = blinn_phong(name, metal_named(n), e);
         } else {
-            throw fail(n, "unsupported bsdf");
+            throw fail(
+                n, "unsupported bsdf '" + type + "' (Tide reads: " + plugin_types("bsdf") + ")");
         }
         if (glm::max(m.albedo.r, glm::max(m.albedo.g, m.albedo.b)) > 1.0f)
             throw fail(n, "reflectance above 1 creates energy");
+        if (one_sided(type)) m.flags |= TIDE_BRDF_F_ONE_SIDED;
         check_read(n);
         if (n.attribute("id")) bsdfs_[attr(n, "id")] = m;
         return m;
+    }
+    // Mitsuba's opaque BSDFs reflect on the side of the winding normal only, unless wrapped in
+    // twosided (Tide's own phong and blinnphong are two-sided, as Tide's other scenes).
+    static bool one_sided(const std::string& type) {
+        return type == "diffuse" || type == "conductor" || type == "roughconductor" ||
+               type == "plastic" || type == "roughplastic";
     }
     // A microfacet distribution as Mitsuba reads it: beckmann (the default) or ggx.
     bool is_beckmann(pugi::xml_node n) const {
@@ -261,8 +298,8 @@ class Parser : public XmlReader {
         if (prop(n, "eta") || prop(n, "k")) {
             if (prop(n, "material")) throw fail(n, "give material or eta and k, not both");
             Metal m;
-            m.eta = get_rgb(n, "eta", glm::vec3(0.0f), ColorUse::Emission);
-            m.k = get_rgb(n, "k", glm::vec3(1.0f), ColorUse::Emission);
+            m.eta = get_rgb(n, "eta", glm::vec3(0.0f), ColorUse::Unbounded);
+            m.k = get_rgb(n, "k", glm::vec3(1.0f), ColorUse::Unbounded);
             m.f0 = conductor_f0(m.eta, m.k);
             return m;
         }
@@ -296,6 +333,7 @@ class Parser : public XmlReader {
     // bsdf) with the radiance of its nested area emitter, if any.
     SceneMaterial shape_material(pugi::xml_node n) {
         SceneMaterial mat = lambert("default", glm::vec3(0.5f));
+        mat.flags |= TIDE_BRDF_F_ONE_SIDED;  // Mitsuba's default: a one-sided diffuse
         bool have_bsdf = false, have_emitter = false;
         for (pugi::xml_node c : n.children()) {
             std::string tag = c.name();
@@ -328,8 +366,8 @@ class Parser : public XmlReader {
     }
 
     // <shape type="sphere">: center, radius, then to_world, which may translate, rotate and
-    // scale uniformly (as in Mitsuba). Tide's spheres have no frame of their own, so a rotation
-    // is only allowed while nothing shows it (no texture).
+    // scale uniformly (as in Mitsuba); its rotation turns the texture frame (Mitsuba's uv about
+    // the sphere's own z).
     void sphere(pugi::xml_node n) {
         glm::vec3 center = get_point(n, "center", glm::vec3(0.0f));
         float radius = get_float(n, "radius", 1.0f);
@@ -344,15 +382,53 @@ class Parser : public XmlReader {
         if (s < 0.0f) throw fail(prop(n, "to_world"), "a sphere's to_world must not mirror");
         bool flip = get_bool(n, "flip_normals", false);
         SceneMaterial mat = shape_material(n);
-        if ((mat.albedo_tex >= 0 || mat.specular_tex >= 0) && !is_identity(linear / s))
-            throw fail(prop(n, "to_world"),
-                       "a rotated sphere with a texture (Tide's sphere texture frame is fixed)");
         SceneSphere sp;
+        if (!is_identity(linear / s)) sp.rotation = glm::quat_cast(linear / s);
         sp.center = glm::vec3(m * glm::vec4(center, 1.0f));
         sp.radius = radius * s;
         sp.flip_normals = flip;
         sp.material = scene_.add_material(mat);
         scene_.spheres.push_back(sp);
+    }
+
+    // <shape type="cylinder">: Mitsuba's open tube from p0 to p1 (default (0, 0, 0) to (0, 0, 1))
+    // of the given radius (1), as 256 quads with the analytic (radial) vertex normals and
+    // Mitsuba's uv, (phi / 2 pi, distance along the axis / length), phi measured in the frame
+    // Mitsuba builds around the axis (its coordinate_system: frame_from_normal's basis, vec.h).
+    // Fills `mesh` with the unit tube (radius 1, z in [0, 1]) and returns its placement.
+    glm::mat4 cylinder(pugi::xml_node n, MeshData& mesh) {
+        glm::vec3 p0 = get_point(n, "p0", glm::vec3(0.0f)), p1 = get_point(n, "p1", {0, 0, 1});
+        float r = get_float(n, "radius", 1.0f), len = glm::length(p1 - p0);
+        if (!(r > 0.0f)) throw fail(prop(n, "radius"), "radius must be positive");
+        if (!(len > 0.0f)) throw fail(n, "p0 and p1 must differ");
+        float s = similarity_scale(glm::mat3(transform(n)));
+        if (s <= 0.0f)
+            throw fail(prop(n, "to_world"),
+                       "a cylinder's to_world may translate, rotate and scale uniformly");
+        glm::vec3 d = (p1 - p0) / len;
+        // Mitsuba's coordinate_system(d) (Duff et al. 2017).
+        float sign = std::copysign(1.0f, d.z), a = -1.0f / (sign + d.z), b = d.x * d.y * a;
+        glm::vec3 t0(1.0f + sign * d.x * d.x * a, sign * b, -sign * d.x);
+        glm::vec3 t1(b, sign + d.y * d.y * a, -d.y);
+        const int k = 256;
+        const glm::vec2 quad[2][3] = {{{0, 0}, {1, 0}, {1, 1}}, {{0, 0}, {1, 1}, {0, 1}}};
+        for (int i = 0; i < k; ++i)
+            for (const auto& tri : quad) {  // (step, z) per corner, outward winding
+                glm::vec3 c[3];
+                TriangleShading sh;
+                for (int v = 0; v < 3; ++v) {
+                    float u = (i + tri[v].x) / k, phi = 2.0f * glm::pi<float>() * u;
+                    sh.n[v] = glm::vec3(std::cos(phi), std::sin(phi), 0.0f);
+                    c[v] = sh.n[v] + glm::vec3(0.0f, 0.0f, tri[v].y);
+                    sh.uv[v] = glm::vec2(u, tri[v].y);
+                }
+                mesh.triangles.push_back(
+                    {c[0].x, c[0].y, c[0].z, c[1].x, c[1].y, c[1].z, c[2].x, c[2].y, c[2].z});
+                mesh.shading.push_back(sh);
+            }
+        glm::mat4 frame(glm::vec4(t0 * r, 0), glm::vec4(t1 * r, 0), glm::vec4(d * len, 0),
+                        glm::vec4(p0, 1));
+        return frame;
     }
 
     void shape(pugi::xml_node n) {
@@ -367,6 +443,7 @@ class Parser : public XmlReader {
             mesh.shading.push_back(sh);
         };
         const bool mesh_file = type == "obj" || type == "ply" || type == "serialized";
+        glm::mat4 object(1.0f);  // the shape's own placement before to_world (cylinder)
         if (mesh_file) {
             std::string file = get_string(n, "filename", "");
             if (file.empty()) throw fail(n, "filename is missing");
@@ -393,6 +470,8 @@ class Parser : public XmlReader {
                 tri({0, 0, 0}, {std::cos(a0), std::sin(a0), 0}, {std::cos(a1), std::sin(a1), 0},
                     {0, (i + 0.5f) / k}, {1, float(i) / k}, {1, float(i + 1) / k});
             }
+        } else if (type == "cylinder") {
+            object = cylinder(n, mesh);
         } else if (type == "cube") {
             // Mitsuba's cube: per face, corners c0..c3 with uv (0,1), (1,1), (1,0), (0,0) and
             // triangles c0 c1 c2, c3 c0 c2 (outward winding).
@@ -411,16 +490,17 @@ class Parser : public XmlReader {
                 tri(c[3], c[0], c[2], uv[3], uv[0], uv[2]);
             }
         } else {
-            throw fail(n, "unsupported shape");
+            throw fail(
+                n, "unsupported shape '" + type + "' (Tide reads: " + plugin_types("shape") + ")");
         }
-        glm::mat4 m = transform(n);
+        glm::mat4 m = transform(n) * object;
         bool flip = get_bool(n, "flip_normals", false);
         SceneMaterial mat = shape_material(n);
         uint32_t mi = scene_.add_material(mat);
         bool mirror_m = glm::determinant(m) < 0.0f;  // a mirroring transform flips the winding
         // Vertex normals go through the inverse transpose (a singular to_world leaves none);
         // face_normals drops them, as in Mitsuba.
-        bool face_normals = get_bool(n, "face_normals", false);
+        bool face_normals = type != "cylinder" && get_bool(n, "face_normals", false);
         bool normals = !face_normals && glm::determinant(glm::mat3(m)) != 0;
         glm::mat3 normal_m = normals ? glm::inverseTranspose(glm::mat3(m)) : glm::mat3(0.0f);
         if (flip) normal_m = -normal_m;

@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "scene/mitsuba_objects.h"
+#include "scene/mitsuba_plugins.h"
 
 namespace tide {
 namespace {
@@ -27,7 +28,8 @@ void read_rfilter(const XmlReader& x, pugi::xml_node f, Scene& s) {
         if (!(sd > 0.0f && sd <= 16.0f)) throw x.fail(f, "stddev must be in (0, 16]");
         s.camera.filter_stddev = sd;
     } else if (type != "box") {
-        throw x.fail(f, "unsupported rfilter (box, gaussian)");
+        throw x.fail(
+            f, "unsupported rfilter '" + type + "' (Tide reads: " + plugin_types("rfilter") + ")");
     }
     x.check_read(f);
 }
@@ -67,7 +69,8 @@ void read_sampler(const XmlReader& x, pugi::xml_node c, Scene& s) {
     if (type != "independent") {
         if (type != "stratified" && type != "multijitter" && type != "orthogonal" &&
             type != "ldsampler")
-            throw x.fail(c, "unsupported sampler");
+            throw x.fail(c, "unsupported sampler '" + type +
+                                "' (Tide reads: " + plugin_types("sampler") + ")");
         x.warn(c, c, "Tide draws independent samples (the noise differs, not the image)");
     }
     int spp = x.get_int(c, "sample_count", 4);
@@ -122,8 +125,8 @@ float vfov_degrees(const XmlReader& x, pugi::xml_node n, float aspect) {
 void read_sensor(const XmlReader& x, pugi::xml_node n, Scene& s) {
     std::string type = x.attr(n, "type");
     if (type != "perspective" && type != "orthographic" && type != "thinlens")
-        throw x.fail(n, "unsupported sensor '" + type +
-                            "' (Tide renders: perspective, orthographic, thinlens)");
+        throw x.fail(
+            n, "unsupported sensor '" + type + "' (Tide renders: " + plugin_types("sensor") + ")");
     s.width = 768;  // Mitsuba's film without a <film>
     s.height = 576;
     s.camera.filter_stddev = kMitsubaFilterStddev;  // without an <rfilter>

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "scene/mitsuba_objects.h"
+#include "scene/mitsuba_plugins.h"
 #include "scene/texture_io.h"
 
 namespace tide {
@@ -18,10 +19,8 @@ void read_bitmap(const XmlReader& x, pugi::xml_node n, SceneTexture& t) {
     if (filter != "bilinear" && filter != "nearest")
         throw x.fail(x.prop(n, "filter_type"), "filter_type must be bilinear or nearest");
     std::string wrap = x.get_string(n, "wrap_mode", "repeat");
-    if (wrap == "mirror")
-        throw x.fail(x.prop(n, "wrap_mode"), "wrap_mode mirror is not supported yet");
-    if (wrap != "repeat" && wrap != "clamp")
-        throw x.fail(x.prop(n, "wrap_mode"), "wrap_mode must be repeat or clamp");
+    if (wrap != "repeat" && wrap != "clamp" && wrap != "mirror")
+        throw x.fail(x.prop(n, "wrap_mode"), "wrap_mode must be repeat, mirror or clamp");
     LinearImage img;
     try {
         img = read_linear_image(file, raw);
@@ -40,6 +39,7 @@ void read_bitmap(const XmlReader& x, pugi::xml_node n, SceneTexture& t) {
     t.rgb = std::move(img.rgb);
     t.nearest = filter == "nearest";
     t.clamp = wrap == "clamp";
+    t.mirror = wrap == "mirror";
 }
 }  // namespace
 
@@ -54,7 +54,8 @@ SceneTexture read_texture(const XmlReader& x, pugi::xml_node n) {
         t.color0 = x.get_rgb(n, "color0", glm::vec3(0.4f));
         t.color1 = x.get_rgb(n, "color1", glm::vec3(0.2f));
     } else {
-        throw x.fail(n, "unsupported texture (bitmap, checkerboard)");
+        throw x.fail(
+            n, "unsupported texture '" + type + "' (Tide reads: " + plugin_types("texture") + ")");
     }
     t.to_uv = x.uv_transform(n);
     x.check_read(n);

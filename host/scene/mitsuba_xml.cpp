@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "scene/mitsuba_ignored.h"
+#include "scene/mitsuba_plugins.h"
 #include "scene/spectrum.h"
 
 namespace tide {
@@ -218,12 +219,36 @@ float XmlReader::get_ior(pugi::xml_node n, const char* name, float def) const {
 }
 
 pugi::xml_node XmlReader::prop(pugi::xml_node n, const char* name) const {
+    check_listed(n, name);
     for (pugi::xml_node c : n.children())
         if (c.type() == pugi::node_element && std::string(c.attribute("name").value()) == name) {
             mark_read(c);
             return c;
         }
     return pugi::xml_node();
+}
+
+// The loader reads only what the plugin table lists (mitsuba_plugins.h): reading anything else
+// is a bug in Tide, not in the scene.
+void XmlReader::check_listed(pugi::xml_node n, const char* name) const {
+    if (!is_plugin_element(n.name())) return;
+    std::string type = attr(n, "type");
+    const Plugin* p = find_plugin(n.name(), type);
+    bool listed = false;
+    if (p)
+        for (const PluginParam& q : p->params) listed = listed || std::string(q.name) == name;
+    if (!listed)
+        throw fail(n, std::string("internal error: the loader reads '") + name +
+                          "', which the plugin table (host/scene/mitsuba_plugins.cpp) does not "
+                          "list for <" +
+                          n.name() + " type=\"" + type + "\">");
+}
+
+bool XmlReader::given(pugi::xml_node n, const char* name) const {
+    for (pugi::xml_node c : n.children())
+        if (c.type() == pugi::node_element && std::string(c.attribute("name").value()) == name)
+            return true;
+    return false;
 }
 
 void XmlReader::mark_read(pugi::xml_node child) const {
@@ -330,11 +355,17 @@ glm::vec3 XmlReader::get_rgb(pugi::xml_node n, const char* name, glm::vec3 def,
     no_texture(p, name);
     if (!is(p, "rgb") && !is(p, "spectrum") && !is(p, "float"))
         throw fail(p, std::string(name) + " must be rgb, spectrum or float");
-    if (is(p, "spectrum") && p.attribute("filename"))
-        throw fail(p, "spectrum files are not supported (give wavelength:value pairs)");
     std::string value = attr(p, "value");
     glm::vec3 c;
-    if (is(p, "spectrum")) {
+    if (is(p, "spectrum") && p.attribute("type"))
+        throw fail(p, attr(p, "type") == "blackbody"
+                          ? "a blackbody spectrum: Mitsuba renders it in its spectral variants "
+                            "only (its RGB variants refuse it), and Tide renders RGB"
+                          : "unsupported spectrum type '" + attr(p, "type") + "'");
+    if (is(p, "spectrum") && p.attribute("filename")) {
+        if (p.attribute("value")) throw fail(p, "give a value or a filename, not both");
+        c = spectrum_file(p, use);
+    } else if (is(p, "spectrum")) {
         c = spectrum(p, value, use);
     } else {
         std::vector<float> v = numbers(p, value);
@@ -352,10 +383,12 @@ glm::vec3 XmlReader::get_rgb(pugi::xml_node n, const char* name, glm::vec3 def,
                           "creates energy)");
     if (use == ColorUse::Emission && lo < 0.0f)
         throw fail(p, std::string(name) + ": negative radiance");
+    if (use == ColorUse::Unbounded && lo < 0.0f) throw fail(p, std::string(name) + " must be >= 0");
     return c;
 }
 
-// A constant spectrum is that value in every channel for a reflectance; for an emitter, Mitsuba
+// A constant spectrum is that value in every channel for what is not emitted (a reflectance, a
+// conductor's eta and k); for an emitter, Mitsuba
 // 3's RGB variants take it as an equal-energy light, which is xyz_to_srgb(1, 1, 1) (slightly
 // pink) times the value. Pairs are integrated (spectrum.h); clamping them warns, as in Mitsuba.
 glm::vec3 XmlReader::spectrum(pugi::xml_node p, const std::string& value, ColorUse use) const {
@@ -377,8 +410,43 @@ glm::vec3 XmlReader::spectrum(pugi::xml_node p, const std::string& value, ColorU
         nm.push_back(one_number(p, tok.substr(0, colon), "wavelength"));
         val.push_back(one_number(p, tok.substr(colon + 1), "spectrum value"));
     }
+    return spectrum_pairs(p, nm, val, use);
+}
+
+// <spectrum filename="...">: Mitsuba's spectrum file, found by the resolver, a "wavelength value"
+// pair per line ('#' starts a comment), converted as the same pairs given inline.
+glm::vec3 XmlReader::spectrum_file(pugi::xml_node p, ColorUse use) const {
+    std::string name = attr(p, "filename"), file = resolve(p, name);
+    if (file.empty())
+        throw fail(p, "spectrum file " + name + " not found (looked in " + searched(p) + ")");
+    std::ifstream in(file);
+    if (!in) throw fail(p, "cannot read spectrum file " + file);
+    std::vector<double> nm, val;
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        line = line.substr(0, line.find('#'));
+        std::istringstream words(line);
+        std::string a, b, extra;
+        if (!(words >> a)) continue;
+        char* end_a = nullptr;
+        char* end_b = nullptr;
+        double w = std::strtod(a.c_str(), &end_a);
+        double v = (words >> b) ? std::strtod(b.c_str(), &end_b) : NAN;
+        if (*end_a != '\0' || !end_b || *end_b != '\0' || (words >> extra) || !std::isfinite(w) ||
+            !std::isfinite(v))
+            throw fail(p, file + ":" + std::to_string(number) +
+                              ": expected a wavelength and a value, got '" + line + "'");
+        nm.push_back(w);
+        val.push_back(v);
+    }
+    return spectrum_pairs(p, nm, val, use);
+}
+
+glm::vec3 XmlReader::spectrum_pairs(pugi::xml_node p, const std::vector<double>& nm,
+                                    const std::vector<double>& val, ColorUse use) const {
     try {
-        SpectrumRgb s = spectrum_to_rgb(nm, val, !emission);
+        SpectrumRgb s =
+            spectrum_to_rgb(nm, val, use != ColorUse::Emission, use == ColorUse::Reflectance);
         if (s.clamped)
             warn(p, p, "the spectrum's colour is outside the sRGB gamut; clamped, as Mitsuba does");
         return s.rgb;

@@ -18,7 +18,9 @@
 namespace tide {
 // What a colour property is. A reflectance must lie in [0, 1], an emitted radiance or intensity
 // must be >= 0; and wavelength:value spectra convert differently (spectrum.h).
-enum class ColorUse { Reflectance, Emission };
+// Unbounded: a quantity neither bounded nor emitted (a conductor's eta and k), which Mitsuba's
+// RGB variants convert as a reflectance (D65-weighted) without the bound.
+enum class ColorUse { Reflectance, Emission, Unbounded };
 
 class XmlReader {
   public:
@@ -53,6 +55,8 @@ class XmlReader {
     // The child property of n named `name` (any tag), or a null node; marks it read.
     pugi::xml_node prop(pugi::xml_node n, const char* name) const;
     void mark_read(pugi::xml_node child) const;
+    // Whether n has a child property `name`, without reading it (for refusing one).
+    bool given(pugi::xml_node n, const char* name) const;
     // Every child element of n not read is an error naming it (a nested object or property
     // Tide does not support, or one given twice), except properties in the ignore list
     // (mitsuba_ignored.h), which get a warning. Call once an element is fully read.
@@ -64,7 +68,8 @@ class XmlReader {
     int get_int(pugi::xml_node n, const char* name, int def) const;
     std::string get_string(pugi::xml_node n, const char* name, const std::string& def) const;
     bool get_bool(pugi::xml_node n, const char* name, bool def) const;
-    // <rgb>, <spectrum> (a constant or wavelength:value pairs) or <float>, checked for `use`.
+    // <rgb>, <spectrum> (a constant, wavelength:value pairs or a file of them) or <float>,
+    // checked for `use`.
     glm::vec3 get_rgb(pugi::xml_node n, const char* name, glm::vec3 def,
                       ColorUse use = ColorUse::Reflectance) const;
     // <point> or <vector>: x, y, z attributes (0 where missing) or value="x, y, z".
@@ -92,9 +97,13 @@ class XmlReader {
         bool old = false;  // upgraded from before Mitsuba 2
     };
     const Source* source_of(pugi::xml_node n) const;
+    void check_listed(pugi::xml_node n, const char* name) const;
     glm::vec3 vec_attr(pugi::xml_node n, const char* name) const;
     glm::vec3 xyz(pugi::xml_node n, float def) const;
     glm::vec3 spectrum(pugi::xml_node p, const std::string& value, ColorUse use) const;
+    glm::vec3 spectrum_file(pugi::xml_node p, ColorUse use) const;
+    glm::vec3 spectrum_pairs(pugi::xml_node p, const std::vector<double>& nm,
+                             const std::vector<double>& val, ColorUse use) const;
     void no_texture(pugi::xml_node p, const char* name) const;
     static void upgrade(pugi::xml_node n);
 

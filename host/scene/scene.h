@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <map>
 #include <string>
 #include <vector>
@@ -56,6 +57,7 @@ struct SceneSphere {
     float radius = 1.0f;
     uint32_t material = 0;
     bool flip_normals = false;
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};  // of its texture frame (TIDE_SPHERE_FRAMES)
 };
 
 // A point light radiating `intensity` (W/sr per channel) uniformly in all directions; with
@@ -84,6 +86,7 @@ struct SceneTexture {
     std::vector<float> rgb;                // bitmap: width x height x 3, linear
     bool nearest = false;                  // bitmap filter: nearest, else bilinear
     bool clamp = false;                    // wrap mode: clamp, else repeat
+    bool mirror = false;                   // wrap mode: mirror (TIDE_TEX_MIRROR)
     glm::vec3 color0{0.4f}, color1{0.2f};  // checkerboard
     glm::mat3 to_uv{1.0f};
 };

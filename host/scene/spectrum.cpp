@@ -44,7 +44,7 @@ glm::dvec3 linear_srgb_to_xyz(const glm::dvec3& c) {
 }
 
 SpectrumRgb spectrum_to_rgb(const std::vector<double>& nm, const std::vector<double>& value,
-                            bool reflectance) {
+                            bool d65, bool bounded) {
     if (nm.size() != value.size() || nm.size() < 2)
         throw Error("a spectrum needs at least two wavelength:value pairs");
     for (size_t i = 0; i < nm.size(); ++i) {
@@ -55,7 +55,7 @@ SpectrumRgb spectrum_to_rgb(const std::vector<double>& nm, const std::vector<dou
         if (!std::isfinite(value[i]) || value[i] < 0.0)
             throw Error("spectrum value " + num(value[i]) + " at " + num(nm[i]) +
                         " nm is not a finite number >= 0");
-        if (reflectance && value[i] > 1.0)
+        if (bounded && value[i] > 1.0)
             throw Error("reflectance " + num(value[i]) + " at " + num(nm[i]) +
                         " nm is above 1 (creates energy)");
     }
@@ -74,12 +74,12 @@ SpectrumRgb spectrum_to_rgb(const std::vector<double>& nm, const std::vector<dou
         double w = (lambda - nm[k]) / (nm[k + 1] - nm[k]);
         double v = ((1.0 - w) * value[k] + w * value[k + 1]) * kYNormalization;
         CieRow c = cie_at(lambda);
-        if (reflectance) v *= c.d65 * kD65Normalization;
+        if (d65) v *= c.d65 * kD65Normalization;
         xyz += glm::dvec3(c.x, c.y, c.z) * v;
     }
     xyz *= (kCieLastNm - kCieFirstNm) / steps;
     glm::dvec3 rgb = xyz_to_linear_srgb(xyz);
-    glm::dvec3 lo(0.0), hi = reflectance ? glm::dvec3(1.0) : glm::dvec3(INFINITY);
+    glm::dvec3 lo(0.0), hi = bounded ? glm::dvec3(1.0) : glm::dvec3(INFINITY);
     glm::dvec3 clamped = glm::clamp(rgb, lo, hi);
     return {glm::vec3(clamped), clamped != rgb};
 }

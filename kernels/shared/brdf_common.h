@@ -8,10 +8,11 @@
 
 // Flags (the bits above the type in a material's type word).
 #define TIDE_BRDF_F_UNIFORM 1u   // Lambert: uniform instead of cosine-weighted sampling
-#define TIDE_BRDF_F_BECKMANN 2u  // rough conductor and plastic: Beckmann instead of GGX
+#define TIDE_BRDF_F_BECKMANN 2u  // rough conductor, plastic, dielectric: Beckmann, not GGX
 #define TIDE_BRDF_F_CONDUCTOR \
     4u  // microfacet metals: exact conductor Fresnel (eta, k), not Schlick
-#define TIDE_BRDF_F_NONLINEAR 8u  // plastics: Mitsuba's `nonlinear` internal scattering
+#define TIDE_BRDF_F_NONLINEAR 8u   // plastics: Mitsuba's `nonlinear` internal scattering
+#define TIDE_BRDF_F_ONE_SIDED 16u  // black from behind, as Mitsuba's opaque BSDFs (TIDE_ONE_SIDED)
 
 // Lobes of a sample.
 #define TIDE_LOBE_REFLECT 1u

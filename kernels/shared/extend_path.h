@@ -60,8 +60,12 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
             Vec3 out = v_scale(v_sub(p, c), RL(1.0) / tri.v1x);
             ng = v_scale(out, tri.v1y);
             ns = ng;
-            u = sphere_u(out);
-            v = sphere_v(out);
+            Vec3 in_frame = out;
+#ifdef TIDE_SPHERE_FRAMES  // the rotation of its texture frame, a unit quaternion
+            in_frame = quat_rotate_inverse(tri.v1z, tri.v2x, tri.v2y, tri.v2z, out);
+#endif
+            u = sphere_u(in_frame);
+            v = sphere_v(in_frame);
         }
 #endif
     }

@@ -35,7 +35,8 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_MAT_FLAGS_OF(word) ((word) >> 8)
 
 // Primitives: BVH leaves hold Triangle records; with TIDE_SPHERES some records are analytic
-// spheres (centre in v0, radius in v1x, normal sign in v1y: -1 for flip_normals). prim_info[i]
+// spheres (centre in v0, radius in v1x, normal sign in v1y: -1 for flip_normals, the unit
+// quaternion x, y, z, w of its texture frame's rotation in v1z, v2x, v2y, v2z). prim_info[i]
 // of leaf-order primitive i is its material index, with TIDE_PRIM_SPHERE set for a sphere.
 #define TIDE_PRIM_SPHERE 0x80000000u
 #define TIDE_PRIM_MATERIAL(info) ((info)&0x7fffffffu)
@@ -83,7 +84,8 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_TEX_F_NEAREST 1u
 #define TIDE_TEX_F_CLAMP_U 2u  // clamp in u, else repeat (an environment map repeats in u only)
 #define TIDE_TEX_F_CLAMP_V 4u
-#define TIDE_TEXF_COLOR0 0u  // checkerboard colours
+#define TIDE_TEX_F_MIRROR 8u  // mirror in u and v (Mitsuba's wrap_mode mirror; TIDE_TEX_MIRROR)
+#define TIDE_TEXF_COLOR0 0u   // checkerboard colours
 #define TIDE_TEXF_COLOR1 3u
 #define TIDE_TEXF_UV 6u  // to_uv: u' = m0 u + m1 v + m2, v' = m3 u + m4 v + m5
 #define TIDE_TEXF_FIELDS 12u

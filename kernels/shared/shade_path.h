@@ -136,7 +136,7 @@ TIDE_FN ShadingPoint shading_point(TIDE_PS_PARAMS uint slot, uint type, Vec3 dir
 // stored with the shadow ray in sh_* for connect. Returns whether there is a shadow ray; sets
 // *pick_sum (the pick's normalisation, for the MIS weight of a light the continuation hits)
 // and raises *nan on a NaN or Inf.
-TIDE_FN int direct_light(TIDE_PS_PARAMS uint slot, BrdfParams m, uint type, ShadingPoint sp,
+TIDE_FN int direct_light(TIDE_PS_PARAMS uint slot, BrdfParams m, uint type, ShadingPoint sp, Vec3 p,
                          Vec3 tp, int bounce, uint pixel, uint sample, uint depth, uint seed,
                          TIDE_LIGHT_PARAMS, TIDE_TEX_PARAMS, real* pick_sum, int* nan) {
     int shadow = 0;
@@ -153,9 +153,15 @@ TIDE_FN int direct_light(TIDE_PS_PARAMS uint slot, BrdfParams m, uint type, Shad
         Vec3 wl = frame_to_local(sp.frame, ls.wi);
         Vec3 f = brdf_eval(m, sp.wo, wl);  // includes the cosine at the shading point
         real pdf_b = brdf_pdf(m, sp.wo, wl);
-        shadow = bounce && lights.count > 0u && ls.valid && pick > RL(0.0) && wl.z > RL(0.0) &&
-                 v_max_component(f) > RL(0.0) && same_side(ls.wi, sp.nf, wl.z);
+        // A transmissive model (rough glass) takes light from either side; an opaque one from
+        // its front only.
+        int through = brdf_is_transmissive(type) && wl.z < RL(0.0);
+        shadow = bounce && lights.count > 0u && ls.valid && pick > RL(0.0) &&
+                 (wl.z > RL(0.0) || through) && v_max_component(f) > RL(0.0) &&
+                 same_side(ls.wi, sp.nf, wl.z);
         if (shadow) {
+            // A shadow ray through the surface leaves from its other side (as bsdf_bounce's).
+            Vec3 o = v_select(through, offset_ray_origin(p, v_neg(sp.nf)), sp.org);
             real pdf_l = pick * ls.pdf;
             real k = nee_mis_weight(ls.delta, pdf_l, pdf_b) / pdf_l;
             real removed = RL(0.0);
@@ -163,12 +169,12 @@ TIDE_FN int direct_light(TIDE_PS_PARAMS uint slot, BrdfParams m, uint type, Shad
             int ok = v_is_finite(c) & is_finite_bits(removed) & v_is_finite(ls.target);
             *nan |= !ok;
             shadow = ok;
-            ps_sh_org_x[slot] = sp.org.x;
-            ps_sh_org_y[slot] = sp.org.y;
-            ps_sh_org_z[slot] = sp.org.z;
-            ps_sh_dir_x[slot] = ls.target.x - sp.org.x;
-            ps_sh_dir_y[slot] = ls.target.y - sp.org.y;
-            ps_sh_dir_z[slot] = ls.target.z - sp.org.z;
+            ps_sh_org_x[slot] = o.x;
+            ps_sh_org_y[slot] = o.y;
+            ps_sh_org_z[slot] = o.z;
+            ps_sh_dir_x[slot] = ls.target.x - o.x;
+            ps_sh_dir_y[slot] = ls.target.y - o.y;
+            ps_sh_dir_z[slot] = ls.target.z - o.z;
             ps_sh_r[slot] = c.x;
             ps_sh_g[slot] = c.y;
             ps_sh_b[slot] = c.z;
@@ -259,9 +265,14 @@ TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
     int nan = add_emission(TIDE_PS_ARGS slot, prim, mi, depth, prev_flags, dir, ng, tp, prim_light,
                            materials, mat_count, TIDE_LIGHT_ARGS, TIDE_TEX_ARGS);
     int bounce = hit && depth + 2u <= max_depth;  // a longer path may still reach the film
+#ifdef TIDE_ONE_SIDED
+    // A one-sided material (Mitsuba's opaque BSDFs outside a twosided) seen from behind its
+    // winding normal reflects nothing: the path ends there (docs/numerics.md, "Sides").
+    bounce = bounce && !((m.flags & TIDE_BRDF_F_ONE_SIDED) != 0u && v_dot(ng, dir) > RL(0.0));
+#endif
     ShadingPoint sp = shading_point(TIDE_PS_ARGS slot, type, dir, ng, p);
     real pick_sum = RL(0.0);
-    int shadow = direct_light(TIDE_PS_ARGS slot, m, type, sp, tp, bounce, pixel, sample, depth,
+    int shadow = direct_light(TIDE_PS_ARGS slot, m, type, sp, p, tp, bounce, pixel, sample, depth,
                               seed, TIDE_LIGHT_ARGS, TIDE_TEX_ARGS, &pick_sum, &nan);
     uint alive = bsdf_bounce(TIDE_PS_ARGS slot, m, sp, p, tp, bounce, pixel, sample, depth,
                              rr_depth, seed, pick_sum, &nan);

@@ -1,4 +1,5 @@
-// Textures (built with TIDE_TEXTURES): RGB bitmaps, bilinear or nearest, repeat or clamp, and
+// Textures (built with TIDE_TEXTURES): RGB bitmaps, bilinear or nearest, repeat, clamp or mirror
+// (TIDE_TEX_MIRROR: texel i of the doubled period 2n reads texel 2n - 1 - i from n on), and
 // checkerboards, as Mitsuba 3 evaluates them. Texel (x, y) of a bitmap has its centre at
 // uv ((x + 0.5) / width, (y + 0.5) / height); v = 0 is the top row.
 #ifndef TIDE_SHARED_TEXTURE_H
@@ -14,9 +15,11 @@
         TIDE_GLOBAL const float *texels, uint tex_count, TIDE_GLOBAL const float *env_dist
 #define TIDE_TEX_ARGS tex_info, tex_params, texels, tex_count, env_dist
 
-TIDE_FN int tex_wrap(int i, int n, int clamp) {
-    int r = i % n;
-    int rep = r < 0 ? r + n : r;
+TIDE_FN int tex_wrap(int i, int n, int clamp, int mirror) {
+    int period = mirror ? 2 * n : n;
+    int r = i % period;
+    int rep = r < 0 ? r + period : r;
+    rep = rep >= n ? period - 1 - rep : rep;
     int clamped = i < 0 ? 0 : (i >= n ? n - 1 : i);
     return clamp ? clamped : rep;
 }
@@ -51,14 +54,20 @@ TIDE_FN Vec3 tex_eval(TIDE_TEX_PARAMS, uint id, real u0, real v0) {
     uint flags = TIDE_SOA(tex_info, n, TIDE_TEXI_FLAGS, id);
     // Wrap before scaling, so huge coordinates do not lose the fraction in the int conversion.
     int cu = (flags & TIDE_TEX_F_CLAMP_U) != 0u, cv = (flags & TIDE_TEX_F_CLAMP_V) != 0u;
+    int mirror = 0;
+#ifdef TIDE_TEX_MIRROR
+    mirror = (flags & TIDE_TEX_F_MIRROR) != 0u;  // wrapped by the doubled period
+    fu = mirror ? u - RL(2.0) * floor(RL(0.5) * u) : fu;
+    fv = mirror ? v - RL(2.0) * floor(RL(0.5) * v) : fv;
+#endif
     real su = cu ? fmin(fmax(u, RL(0.0)), RL(1.0)) : fu;
     real sv = cv ? fmin(fmax(v, RL(0.0)), RL(1.0)) : fv;
     real x = su * (real)w - RL(0.5), y = sv * (real)h - RL(0.5);
     int nearest = (flags & TIDE_TEX_F_NEAREST) != 0u;
     real fx = floor(nearest ? x + RL(0.5) : x), fy = floor(nearest ? y + RL(0.5) : y);
     real ax = nearest ? RL(0.0) : x - fx, ay = nearest ? RL(0.0) : y - fy;
-    int x0 = tex_wrap((int)fx, w, cu), x1 = tex_wrap((int)fx + 1, w, cu);
-    int y0 = tex_wrap((int)fy, h, cv), y1 = tex_wrap((int)fy + 1, h, cv);
+    int x0 = tex_wrap((int)fx, w, cu, mirror), x1 = tex_wrap((int)fx + 1, w, cu, mirror);
+    int y0 = tex_wrap((int)fy, h, cv, mirror), y1 = tex_wrap((int)fy + 1, h, cv, mirror);
     Vec3 top = v_add(v_scale(tex_texel(texels, offset, w, x0, y0), RL(1.0) - ax),
                      v_scale(tex_texel(texels, offset, w, x1, y0), ax));
     Vec3 bottom = v_add(v_scale(tex_texel(texels, offset, w, x0, y1), RL(1.0) - ax),

@@ -85,6 +85,14 @@ TIDE_FN real v_get(Vec3 a, int k) {
 typedef struct {
     Vec3 t, b, n;
 } Frame;
+// v turned by the inverse of the unit quaternion (x, y, z, w): v + 2 w (q x v) + 2 q x (q x v)
+// with q = -(x, y, z).
+TIDE_FN Vec3 quat_rotate_inverse(real x, real y, real z, real w, Vec3 v) {
+    Vec3 q = vec3(-x, -y, -z);
+    Vec3 t = v_scale(v_cross(q, v), RL(2.0));
+    return v_add(v, v_add(v_scale(t, w), v_cross(q, t)));
+}
+
 TIDE_FN Frame frame_from_normal(Vec3 n) {
     real s = copysign(RL(1.0), n.z);
     real a = -RL(1.0) / (s + n.z);

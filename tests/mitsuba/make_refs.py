@@ -37,7 +37,12 @@ def read_cases():
             if not words:
                 continue
             name, scene, width, height, expect = words[:5]
-            defines = dict(d.split("=", 1) for d in words[5:] if d != "-D")
+            # -D NAME=VALUE pairs reach Mitsuba; Tide's sampling options (--light-pick uniform)
+            # change Tide's noise only, so Mitsuba's reference ignores them.
+            rest, defines = words[5:], {}
+            for i, w in enumerate(rest):
+                if i > 0 and rest[i - 1] == "-D":
+                    defines.update([w.split("=", 1)])
             cases.append(dict(name=name, scene=os.path.join(ROOT, scene), width=int(width),
                               height=int(height), expect=expect, defines=defines))
     return cases
