@@ -34,6 +34,7 @@ add_library(tide_readers STATIC
   ${ROOT}/host/scene/mitsuba_loader.cpp
   ${ROOT}/host/scene/mitsuba_xml.cpp
   ${ROOT}/host/scene/mitsuba_ignored.cpp
+  ${ROOT}/host/scene/mitsuba_plugins.cpp
   ${ROOT}/host/scene/mitsuba_sensor.cpp
   ${ROOT}/host/scene/mitsuba_emitters.cpp
   ${ROOT}/host/scene/mitsuba_textures.cpp
