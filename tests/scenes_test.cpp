@@ -58,7 +58,9 @@ TEST(Scenes, GalleryXmlMatchesTheBuiltIn) {
         const SceneMaterial &mx = x.materials[x.spheres[i].material],
                             &mb = b.materials[b.spheres[i].material];
         EXPECT_EQ(mx.type, mb.type) << i;
-        EXPECT_EQ(mx.flags, mb.flags) << i;
+        // The XML's opaque BSDFs are Mitsuba's, one-sided (docs/numerics.md, "Sides"): the same
+        // image for spheres seen from outside.
+        EXPECT_EQ(mx.flags & ~TIDE_BRDF_F_ONE_SIDED, mb.flags) << i;
         EXPECT_NEAR(glm::length(mx.albedo - mb.albedo), 0.0f, 1e-6f) << i;
         EXPECT_NEAR(glm::length(mx.specular - mb.specular), 0.0f, 1e-6f) << i;
         EXPECT_FLOAT_EQ(mx.exponent, mb.exponent) << i;
