@@ -514,14 +514,36 @@ double case_chi_square(const Case& c, uint32_t seed, std::string* why) {
     return chi_square(Device::get().program, m, wo, lobe_axis(m, wo), binning(m), s, why);
 }
 
-TEST(BrdfChiSquare, SamplesFollowPdf) {
+// The cases of smooth_cases() in groups, one test each so that CTest runs them side by side
+// (BrdfChiSquare/Group.SamplesFollowPdf/<group>): the opaque models, and rough glass (the
+// costliest, binned over the whole sphere) in three parts. Each group is Sidak-corrected to
+// family-wise significance kAlpha over its own cases; a case keeps its seed, 1000 + its index.
+struct ChiGroup {
+    std::string name;
+    size_t first, count;
+};
+std::vector<ChiGroup> chi_groups() {
+    size_t all = smooth_cases().size(), glass = rough_glass_cases().size();
+    size_t opaque = all - glass, third = (glass + 2) / 3;
+    std::vector<ChiGroup> g = {{"opaque", 0, opaque}};
+    for (size_t k = 0; k < 3; ++k) {
+        size_t first = opaque + k * third;
+        g.push_back({"rough_glass_" + std::to_string(k + 1), first,
+                     std::min(third, all - std::min(all, first))});
+    }
+    return g;
+}
+class Group : public ::testing::TestWithParam<ChiGroup> {};
+TEST_P(Group, SamplesFollowPdf) {
     std::vector<Case> cases = smooth_cases();
-    const double alpha = 1.0 - std::pow(1.0 - kAlpha, 1.0 / cases.size());
+    const ChiGroup& group = GetParam();
+    ASSERT_GT(group.count, 0u);
+    const double alpha = 1.0 - std::pow(1.0 - kAlpha, 1.0 / group.count);
     double min_p = 1.0;
     std::string min_label;
     std::map<std::string, std::pair<double, double>> per_model;  // smallest p, cases
     const char* only = std::getenv("TIDE_CHI2_ONLY");  // a label's prefix: only those cases
-    for (size_t i = 0; i < cases.size(); ++i) {
+    for (size_t i = group.first; i < group.first + group.count; ++i) {
         if (only && cases[i].label.rfind(only, 0) != 0) continue;
         std::string why;
         double p = case_chi_square(cases[i], 1000 + i, &why);
@@ -535,8 +557,21 @@ TEST(BrdfChiSquare, SamplesFollowPdf) {
         it->second.second += 1.0;
     }
     print_table("smallest chi-square p-value, cases, per model:", per_model);
-    std::printf("chi-square: %zu cases, per-case alpha %.2e, smallest p %.3g (%s)\n", cases.size(),
+    std::printf("chi-square: %zu cases, per-case alpha %.2e, smallest p %.3g (%s)\n", group.count,
                 alpha, min_p, min_label.c_str());
+}
+INSTANTIATE_TEST_SUITE_P(BrdfChiSquare, Group, ::testing::ValuesIn(chi_groups()),
+                         [](const ::testing::TestParamInfo<ChiGroup>& info) {
+                             return info.param.name;
+                         });
+// Control of the grouping: every case is in exactly one group.
+TEST(BrdfChiSquare, GroupsCoverEveryCaseOnce) {
+    size_t next = 0;
+    for (const ChiGroup& g : chi_groups()) {
+        EXPECT_EQ(g.first, next) << g.name;
+        next = g.first + g.count;
+    }
+    EXPECT_EQ(next, smooth_cases().size());
 }
 
 // The quick subset's chi-square (ctest -L quick): one case per model (BRDF type, and GGX and

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -467,22 +468,32 @@ std::vector<HardCase> hard_cases() {
 // most paths are the same and their difference is far below the noise; treating the two
 // renders as independent (variance of the difference = sum of the variances) only widens the
 // test where they are positively correlated, so the test is conservative. 16 x 16 pixels, 4 spp.
-TEST(HardPrecision, DoubleRendersEveryCaseCleanAndFloatAgreesWithIt) {
-    std::vector<HardCase> cases = hard_cases();
-    ASSERT_GE(cases.size(), 28u);  // 27 scenes and the clamp (when written)
-    for (const HardCase& c : cases) {
-        SCOPED_TRACE(c.name);
-        Settings st;
-        st.spp = 4;
-        st.size = 16;
-        st.clamp = c.clamp;
-        Scene s = load_scene(hard(c.file));
-        RenderResult f = render_scene(s, st);  // expect_clean on both
-        st.precision = Precision::Double;
-        RenderResult d = render_scene(s, st);
-        EXPECT_EQ(d.samples, f.samples);
-        expect_same_image(f, d, c.name.c_str());
-    }
+// One test per case (HardPrecision/HardPrecisionCase.DoubleRendersCleanAndFloatAgreesWithIt/
+// <case>), so that
+// CTest spreads their kernel builds over its jobs.
+class HardPrecisionCase : public ::testing::TestWithParam<HardCase> {};
+TEST_P(HardPrecisionCase, DoubleRendersCleanAndFloatAgreesWithIt) {
+    const HardCase& c = GetParam();
+    Settings st;
+    st.spp = 4;
+    st.size = 16;
+    st.clamp = c.clamp;
+    Scene s = load_scene(hard(c.file));
+    RenderResult f = render_scene(s, st);  // expect_clean on both
+    st.precision = Precision::Double;
+    RenderResult d = render_scene(s, st);
+    EXPECT_EQ(d.samples, f.samples);
+    expect_same_image(f, d, c.name.c_str());
+}
+INSTANTIATE_TEST_SUITE_P(HardPrecision, HardPrecisionCase, ::testing::ValuesIn(hard_cases()),
+                         [](const ::testing::TestParamInfo<HardCase>& info) {
+                             std::string n = info.param.name;
+                             for (char& ch : n)
+                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                             return n;
+                         });
+TEST(HardPrecision, EveryCaseIsTested) {
+    EXPECT_GE(hard_cases().size(), 28u);  // 27 scenes and the clamp (when written)
 }
 
 // The double kernels' path state takes 8 bytes per real field: more bytes per path than float.
