@@ -61,10 +61,12 @@ if(tide_quick_tests)
   set_tests_properties(\${tide_quick_tests} PROPERTIES LABELS quick)
 endif()
 # The BRDF tests build the same programs: one test at a time, so that with empty kernel caches
-# the first compiles them and the others load them, rather than all compiling at once.
+# the first compiles them and the others load them, rather than all compiling at once. Their
+# chain (about 10 minutes cold) is the suite's longest: a COST starts it first where CTest has
+# no timings of its own yet (a fresh build, CI).
 foreach(t IN LISTS tide_quick_tests tide_other_tests)
   if(t MATCHES \"^(Brdf|FastMath)\")
-    set_tests_properties(\${t} PROPERTIES RESOURCE_LOCK tide_brdf_programs)
+    set_tests_properties(\${t} PROPERTIES RESOURCE_LOCK tide_brdf_programs COST 1000)
   endif()
 endforeach()
 ")

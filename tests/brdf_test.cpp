@@ -533,6 +533,9 @@ std::vector<ChiGroup> chi_groups() {
     }
     return g;
 }
+void PrintTo(const ChiGroup& g, std::ostream* os) {
+    *os << g.name << ": cases " << g.first << " to " << g.first + g.count - 1;
+}
 class Group : public ::testing::TestWithParam<ChiGroup> {};
 TEST_P(Group, SamplesFollowPdf) {
     std::vector<Case> cases = smooth_cases();

@@ -471,6 +471,9 @@ std::vector<HardCase> hard_cases() {
 // One test per case (HardPrecision/HardPrecisionCase.DoubleRendersCleanAndFloatAgreesWithIt/
 // <case>), so that
 // CTest spreads their kernel builds over its jobs.
+void PrintTo(const HardCase& c, std::ostream* os) {
+    *os << c.name;
+}
 class HardPrecisionCase : public ::testing::TestWithParam<HardCase> {};
 TEST_P(HardPrecisionCase, DoubleRendersCleanAndFloatAgreesWithIt) {
     const HardCase& c = GetParam();
