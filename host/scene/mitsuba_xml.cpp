@@ -220,11 +220,15 @@ float XmlReader::get_ior(pugi::xml_node n, const char* name, float def) const {
 
 pugi::xml_node XmlReader::prop(pugi::xml_node n, const char* name) const {
     check_listed(n, name);
+    pugi::xml_node c = child_named(n, name);
+    if (c) mark_read(c);
+    return c;
+}
+
+pugi::xml_node XmlReader::child_named(pugi::xml_node n, const char* name) {
     for (pugi::xml_node c : n.children())
-        if (c.type() == pugi::node_element && std::string(c.attribute("name").value()) == name) {
-            mark_read(c);
+        if (c.type() == pugi::node_element && std::string(c.attribute("name").value()) == name)
             return c;
-        }
     return pugi::xml_node();
 }
 
@@ -245,10 +249,7 @@ void XmlReader::check_listed(pugi::xml_node n, const char* name) const {
 }
 
 bool XmlReader::given(pugi::xml_node n, const char* name) const {
-    for (pugi::xml_node c : n.children())
-        if (c.type() == pugi::node_element && std::string(c.attribute("name").value()) == name)
-            return true;
-    return false;
+    return child_named(n, name);
 }
 
 void XmlReader::mark_read(pugi::xml_node child) const {

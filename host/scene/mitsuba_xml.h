@@ -98,6 +98,7 @@ class XmlReader {
     };
     const Source* source_of(pugi::xml_node n) const;
     void check_listed(pugi::xml_node n, const char* name) const;
+    static pugi::xml_node child_named(pugi::xml_node n, const char* name);
     glm::vec3 vec_attr(pugi::xml_node n, const char* name) const;
     glm::vec3 xyz(pugi::xml_node n, float def) const;
     glm::vec3 spectrum(pugi::xml_node p, const std::string& value, ColorUse use) const;
