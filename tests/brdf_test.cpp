@@ -1002,20 +1002,27 @@ TEST(BrdfConsistency, ReferenceCheckRejectsWrongWeights) {
     }
 }
 
+// n random direction pairs (a[i], b[i]) as xyz triples, |z| >= 0.02: above the surface, or
+// with both_sides on either side (a sign drawn after each direction's z and phi).
+void random_pairs(std::mt19937& rng, int n, bool both_sides, std::vector<float>& a,
+                  std::vector<float>& b) {
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    for (int i = 0; i < n; ++i)
+        for (std::vector<float>* v : {&a, &b}) {
+            float z = 0.02f + 0.98f * u(rng), r = std::sqrt(1.0f - z * z),
+                  phi = 2.0f * TIDE_PI * u(rng);
+            if (both_sides && u(rng) < 0.5f) z = -z;
+            v->insert(v->end(), {r * std::cos(phi), r * std::sin(phi), z});
+        }
+}
+
 // Helmholtz reciprocity: f(wo, wi) = f(wi, wo) (f = eval / cos_i), 1e-4 relative, on random
 // pairs of directions above the horizon.
 TEST(BrdfReciprocity, EvalIsSymmetric) {
     std::mt19937 rng(5);
-    std::uniform_real_distribution<float> u(0.0f, 1.0f);
     const int n = 20000;
     std::vector<float> a, b;
-    for (int i = 0; i < n; ++i) {
-        for (std::vector<float>* v : {&a, &b}) {
-            float z = 0.02f + 0.98f * u(rng), r = std::sqrt(1.0f - z * z),
-                  phi = 2.0f * TIDE_PI * u(rng);
-            v->insert(v->end(), {r * std::cos(phi), r * std::sin(phi), z});
-        }
-    }
+    random_pairs(rng, n, false, a, b);
     for (const Case& c : smooth_cases()) {
         if (c.degrees != 0.0f) continue;  // directions are random: one case per material
         BrdfParams m = brdf_params(c.material);
@@ -1042,15 +1049,9 @@ TEST(BrdfReciprocity, EvalIsSymmetric) {
 // symmetry f(wo, wi) = f(wi, wo) fails on most refracted pairs.
 TEST(BrdfReciprocity, RoughGlassIsReciprocalOverIndexSquared) {
     std::mt19937 rng(6);
-    std::uniform_real_distribution<float> u(0.0f, 1.0f);
     const int n = 20000;
     std::vector<float> a, b;
-    for (int i = 0; i < n; ++i)
-        for (std::vector<float>* v : {&a, &b}) {
-            float z = 0.02f + 0.98f * u(rng), r = std::sqrt(1.0f - z * z),
-                  phi = 2.0f * TIDE_PI * u(rng);
-            v->insert(v->end(), {r * std::cos(phi), r * std::sin(phi), u(rng) < 0.5f ? z : -z});
-        }
+    random_pairs(rng, n, true, a, b);
     for (const Case& c : rough_glass_cases()) {
         if (c.degrees != 0.0f) continue;  // directions are random: one case per material
         BrdfParams m = brdf_params(c.material);

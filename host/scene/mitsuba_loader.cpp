@@ -108,7 +108,7 @@ class Parser : public XmlReader {
     // path integrator stopped at depth 2; its sample counts change the noise, not the image.
     void integrator(pugi::xml_node n) {
         std::string type = attr(n, "type");
-        if (type != "path" && type != "direct")
+        if (!find_plugin("integrator", type))
             throw fail(n, "unsupported integrator '" + type +
                               "' (Tide renders: " + plugin_types("integrator") + ")");
         scene_.hide_emitters = get_bool(n, "hide_emitters", false);

@@ -67,8 +67,7 @@ void read_film(const XmlReader& x, pugi::xml_node f, Scene& s) {
 void read_sampler(const XmlReader& x, pugi::xml_node c, Scene& s) {
     std::string type = x.attr(c, "type");
     if (type != "independent") {
-        if (type != "stratified" && type != "multijitter" && type != "orthogonal" &&
-            type != "ldsampler")
+        if (!find_plugin("sampler", type))
             throw x.fail(c, "unsupported sampler '" + type +
                                 "' (Tide reads: " + plugin_types("sampler") + ")");
         x.warn(c, c, "Tide draws independent samples (the noise differs, not the image)");
@@ -124,7 +123,7 @@ float vfov_degrees(const XmlReader& x, pugi::xml_node n, float aspect) {
 
 void read_sensor(const XmlReader& x, pugi::xml_node n, Scene& s) {
     std::string type = x.attr(n, "type");
-    if (type != "perspective" && type != "orthographic" && type != "thinlens")
+    if (!find_plugin("sensor", type))
         throw x.fail(
             n, "unsupported sensor '" + type + "' (Tide renders: " + plugin_types("sensor") + ")");
     s.width = 768;  // Mitsuba's film without a <film>
