@@ -5,6 +5,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -67,6 +68,41 @@ TEST(ImageIo, FloatMeanBesideTheSums) {
     fs::remove(path);
     EXPECT_FLOAT_EQ(px[3][0], 1.5f);
     EXPECT_FLOAT_EQ(px[0][0], 0.0f);
+}
+
+// Mitsuba's moment integrator (tide:moment): the layers NAME (the mean) and m2_NAME (the mean
+// squared radiance) beside the root image, made from the same sums; no layers without it.
+TEST(ImageIo, MomentLayersHoldTheFirstAndSecondMoments) {
+    Film f;
+    f.width = f.height = 2;
+    f.pixels.resize(4);
+    // Pixel 1: samples 1 and 3 in blue: mean 2, second moment (1 + 9) / 2 = 5.
+    f.pixels[1].sum_b = static_cast<long>(4 * TIDE_FILM_SUM_SCALE);
+    f.pixels[1].sq_b = static_cast<long>(10 * TIDE_FILM_SQ_SCALE);
+    f.pixels[1].count = 2;
+    auto read = [](const fs::path& path, const std::string& channel, int pixel) {
+        auto in = OIIO::ImageInput::open(path.string());
+        EXPECT_TRUE(in);
+        int c = in->spec().channelindex(channel);
+        if (c < 0) return std::numeric_limits<float>::quiet_NaN();
+        float px[4];
+        EXPECT_TRUE(in->read_image(0, 0, c, c + 1, OIIO::TypeDesc::FLOAT, px));
+        return px[pixel];
+    };
+    fs::path path = temp_file("moment.exr");
+    write_image(path.string(), f, {{"tide:moment", "nested"}});
+    EXPECT_FLOAT_EQ(read(path, "B", 1), 2.0f);
+    EXPECT_FLOAT_EQ(read(path, "nested.B", 1), 2.0f);
+    EXPECT_FLOAT_EQ(read(path, "m2_nested.B", 1), 5.0f);
+    EXPECT_FLOAT_EQ(read(path, "m2_nested.R", 1), 0.0f);
+    EXPECT_FLOAT_EQ(read(path, "m2_nested.B", 0), 0.0f);  // no samples
+    // The sums are still there: the file merges and resumes as any other.
+    FilmFile g = read_film_file(path.string());
+    EXPECT_EQ(std::memcmp(g.film.pixels.data(), f.pixels.data(), f.size() * sizeof(FilmPixel)), 0);
+    EXPECT_EQ(metadata_value(g.metadata, "tide:moment"), "nested");
+    write_image(path.string(), f, {});
+    EXPECT_TRUE(std::isnan(read(path, "m2_nested.B", 1)));
+    fs::remove(path);
 }
 
 TEST(ImageIo, FilesWithoutSumsAreRefused) {

@@ -478,7 +478,7 @@ TEST(MitsubaValues, ConductorsAndHideEmitters) {
                           kShape)
                     .hide_emitters);
     EXPECT_HAS(body_error("<integrator type=\"volpath\"/>\n" + kShape),
-               "unsupported integrator 'volpath' (Tide renders: path, direct)");
+               "unsupported integrator 'volpath' (Tide renders: path, direct, moment)");
 }
 
 // Mitsuba's direct integrator is the path integrator's first two vertices; a zero sample
@@ -518,6 +518,32 @@ TEST(MitsubaValues, DirectIntegratorAndRoughPlastic) {
     EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"roughplastic\"><string "
                           "name=\"distribution\" value=\"phong\"/></bsdf></shape>\n"),
                "distribution must be beckmann or ggx");
+}
+
+// moment: the nested integrator renders (its depth read), and its name, or Mitsuba's name for
+// an unnamed argument, names the layers; one nested integrator, not a moment.
+TEST(MitsubaValues, MomentIntegrator) {
+    Scene named = load_body(
+        "<integrator type=\"moment\"><integrator type=\"path\" name=\"pt\"><integer "
+        "name=\"max_depth\" value=\"3\"/></integrator></integrator>\n" +
+        kShape);
+    EXPECT_EQ(named.moment, "pt");
+    EXPECT_EQ(named.max_depth, 3u);
+    Scene direct = load_body(
+        "<integrator type=\"moment\"><integrator type=\"direct\"/></integrator>\n" + kShape);
+    EXPECT_EQ(direct.moment, "_arg_0");
+    EXPECT_EQ(direct.max_depth, 2u);
+    EXPECT_EQ(load_body(kShape).moment, "");
+    EXPECT_HAS(body_error("<integrator type=\"moment\"/>\n" + kShape),
+               "moment needs a nested <integrator>");
+    EXPECT_HAS(body_error("<integrator type=\"moment\"><integrator type=\"path\"/>\n"
+                          "<integrator type=\"direct\"/></integrator>\n" +
+                          kShape),
+               ":3: <integrator type=\"direct\">: moment with a second nested integrator");
+    EXPECT_HAS(body_error("<integrator type=\"moment\"><integrator type=\"moment\"><integrator "
+                          "type=\"path\"/></integrator></integrator>\n" +
+                          kShape),
+               "a moment inside a moment");
 }
 
 // roughdielectric: Mitsuba's defaults (bk7 in air, Beckmann, alpha 0.1, reflectance and

@@ -123,6 +123,7 @@ JobResult render_to_files(const RenderArgs& a, const DeviceInfo& device,
         Metadata md = identity;
         if (preview_light)
             md.emplace_back("tide:preview_radiance", std::to_string(kPreviewRadiance));
+        if (!scene.moment.empty()) md.emplace_back("tide:moment", scene.moment);
         md.insert(md.end(),
                   {{"tide:scene", a.scene},
                    {"tide:samples",

@@ -17,13 +17,18 @@ glm::dvec3 Film::mean(size_t i) const {
     return glm::dvec3(p.sum_r, p.sum_g, p.sum_b) * k;
 }
 
+glm::dvec3 Film::second_moment(size_t i) const {
+    const FilmPixel& p = pixels[i];
+    if (p.count == 0) return glm::dvec3(0.0);
+    return glm::dvec3(p.sq_r, p.sq_g, p.sq_b) / (TIDE_FILM_SQ_SCALE * static_cast<double>(p.count));
+}
+
 glm::dvec3 Film::variance(size_t i) const {
     const FilmPixel& p = pixels[i];
     if (p.count < 2) return glm::dvec3(0.0);
     double n = static_cast<double>(p.count);
     glm::dvec3 m = mean(i);
-    glm::dvec3 sq = glm::dvec3(p.sq_r, p.sq_g, p.sq_b) / (TIDE_FILM_SQ_SCALE * n);
-    return glm::max(glm::dvec3(0.0), (sq - m * m) * (n / (n - 1.0)));
+    return glm::max(glm::dvec3(0.0), (second_moment(i) - m * m) * (n / (n - 1.0)));
 }
 
 glm::dvec3 Film::std_error(size_t i) const {

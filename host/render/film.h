@@ -14,11 +14,12 @@ struct Film {
     std::vector<FilmPixel> pixels;
 
     size_t size() const { return pixels.size(); }
-    uint64_t samples() const;              // total over all pixels
-    glm::dvec3 mean(size_t i) const;       // mean radiance of pixel i
-    glm::dvec3 variance(size_t i) const;   // sample variance of pixel i (n - 1 denominator)
-    glm::dvec3 std_error(size_t i) const;  // standard error of mean(i)
-    std::vector<float> rgb() const;        // mean radiance, 3 floats per pixel, row by row
+    uint64_t samples() const;                  // total over all pixels
+    glm::dvec3 mean(size_t i) const;           // mean radiance of pixel i
+    glm::dvec3 second_moment(size_t i) const;  // mean squared radiance of pixel i
+    glm::dvec3 variance(size_t i) const;       // sample variance of pixel i (n - 1 denominator)
+    glm::dvec3 std_error(size_t i) const;      // standard error of mean(i)
+    std::vector<float> rgb() const;            // mean radiance, 3 floats per pixel, row by row
 
     // Whole-image error estimate: the mean over pixels of the channel-averaged radiance, its
     // standard error (pixels are independent), and the root mean square over pixels and

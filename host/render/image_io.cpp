@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <functional>
 #include <unistd.h>
 
 #include "error.h"
@@ -36,32 +37,59 @@ std::string channel_name(size_t f, bool hi) {
     return std::string("film.") + kFilmFields[f] + (hi ? ".hi" : ".lo");
 }
 
-// R, G, B as FLOAT, then the lossless film channels as UINT, one pixel after another.
-struct ExrPixel {
-    float rgb[3];
-    uint32_t halves[2 * kFilmFields.size()];
+// One EXR channel: its name, its format (FLOAT or UINT32) and its 4-byte word at each pixel.
+struct ExrChannel {
+    std::string name;
+    OIIO::TypeDesc format;
+    std::function<uint32_t(size_t)> word;
 };
-static_assert(sizeof(ExrPixel) == 3 * 4 + 16 * 4, "no padding in an EXR pixel");
 
-std::vector<ExrPixel> exr_pixels(const Film& film, OIIO::ImageSpec& spec) {
-    spec.channelformats.assign(3, OIIO::TypeDesc::FLOAT);
+uint32_t float_word(double v) {
+    float f = static_cast<float>(v);
+    uint32_t w;
+    std::memcpy(&w, &f, sizeof w);
+    return w;
+}
+
+// R, G, B (the mean) as FLOAT, the lossless film channels as UINT32, and the layers the scene's
+// integrator adds: with Mitsuba's moment integrator (tide:moment, the nested integrator's name)
+// NAME.R, G, B (the mean) and m2_NAME.R, G, B (the mean squared radiance).
+std::vector<ExrChannel> exr_channels(const Film& film, const Metadata& md) {
+    std::vector<ExrChannel> ch;
+    auto rgb_layer = [&](const std::string& prefix, glm::dvec3 (Film::*value)(size_t) const) {
+        for (int c = 0; c < 3; ++c)
+            ch.push_back({prefix + "RGB"[c], OIIO::TypeDesc::FLOAT,
+                          [&film, value, c](size_t i) { return float_word((film.*value)(i)[c]); }});
+    };
+    rgb_layer("", &Film::mean);
     for (size_t f = 0; f < kFilmFields.size(); ++f)
-        for (bool hi : {false, true}) {
-            spec.channelnames.push_back(channel_name(f, hi));
-            spec.channelformats.push_back(OIIO::TypeDesc::UINT32);
-        }
-    spec.nchannels = static_cast<int>(spec.channelnames.size());
-    std::vector<float> rgb = film.rgb();
-    std::vector<ExrPixel> px(film.size());
-    for (size_t i = 0; i < px.size(); ++i) {
-        std::copy_n(&rgb[3 * i], 3, px[i].rgb);
-        for (size_t f = 0; f < kFilmFields.size(); ++f) {
-            uint64_t v = static_cast<uint64_t>(field(film.pixels[i], f));
-            px[i].halves[2 * f] = static_cast<uint32_t>(v);
-            px[i].halves[2 * f + 1] = static_cast<uint32_t>(v >> 32);
-        }
+        for (bool hi : {false, true})
+            ch.push_back({channel_name(f, hi), OIIO::TypeDesc::UINT32, [&film, f, hi](size_t i) {
+                              uint64_t v = static_cast<uint64_t>(field(film.pixels[i], f));
+                              return static_cast<uint32_t>(hi ? v >> 32 : v);
+                          }});
+    const std::string moment = metadata_value(md, "tide:moment");
+    if (!moment.empty()) {
+        rgb_layer(moment + ".", &Film::mean);
+        rgb_layer("m2_" + moment + ".", &Film::second_moment);
     }
-    return px;
+    return ch;
+}
+
+// The channels' words pixel after pixel, their names and formats set in spec.
+std::vector<uint32_t> exr_pixels(const Film& film, const Metadata& md, OIIO::ImageSpec& spec) {
+    const std::vector<ExrChannel> ch = exr_channels(film, md);
+    spec.channelnames.clear();
+    spec.channelformats.clear();
+    for (const ExrChannel& c : ch) {
+        spec.channelnames.push_back(c.name);
+        spec.channelformats.push_back(c.format);
+    }
+    spec.nchannels = static_cast<int>(ch.size());
+    std::vector<uint32_t> words(film.size() * ch.size());
+    for (size_t i = 0; i < film.size(); ++i)
+        for (size_t c = 0; c < ch.size(); ++c) words[i * ch.size() + c] = ch[c].word(i);
+    return words;
 }
 }  // namespace
 
@@ -122,13 +150,13 @@ void write_image(const std::string& path, const Film& film, const Metadata& meta
                          is_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
     for (const auto& [k, v] : metadata) spec.attribute(k, v);
     std::vector<float> rgb;
-    std::vector<ExrPixel> exr;
+    std::vector<uint32_t> exr;
     const void* data = nullptr;
     OIIO::TypeDesc format = OIIO::TypeDesc::FLOAT;
     if (lossless) {
         spec.attribute("oiio:ColorSpace", "Linear");
         spec.attribute("compression", "zip");
-        exr = exr_pixels(film, spec);
+        exr = exr_pixels(film, metadata, spec);
         data = exr.data();
         format = OIIO::TypeDesc::UNKNOWN;  // the per-channel formats of spec.channelformats
     } else {

@@ -6,6 +6,8 @@
 // can be merged and resumed bit for bit: beside the float R, G, B mean, 16 UINT channels
 // film.<field>.lo / film.<field>.hi hold the low and high 32 bits of each 64-bit FilmPixel
 // field (sum_r, sum_g, sum_b, sq_r, sq_g, sq_b, count, clamped; kernels/shared/scene_types.h).
+// A scene in Mitsuba's moment integrator (metadata tide:moment = the nested integrator's name)
+// adds its layers, made from those sums: NAME.R, G, B and m2_NAME.R, G, B.
 #pragma once
 #include <string>
 #include <utility>

@@ -111,6 +111,7 @@ class Parser : public XmlReader {
         if (!find_plugin("integrator", type))
             throw fail(n, "unsupported integrator '" + type +
                               "' (Tide renders: " + plugin_types("integrator") + ")");
+        if (type == "moment") return moment(n);
         scene_.hide_emitters = get_bool(n, "hide_emitters", false);
         if (type == "direct") {
             int shading = get_int(n, "shading_samples", 1);
@@ -128,6 +129,22 @@ class Parser : public XmlReader {
         if (md < -1 || rr < 0) throw fail(n, "max_depth must be >= -1 and rr_depth >= 0");
         scene_.max_depth = md == -1 ? UINT32_MAX : static_cast<uint32_t>(md);
         scene_.rr_depth = static_cast<uint32_t>(rr);
+        check_read(n);
+    }
+
+    // moment: the nested integrator renders the image, and the EXR gets its first and second
+    // moments as layers named as Mitsuba names them (docs/numerics.md, "The moment integrator").
+    void moment(pugi::xml_node n) {
+        pugi::xml_node inner = n.child("integrator");
+        if (!inner) throw fail(n, "moment needs a nested <integrator>");
+        if (inner.next_sibling("integrator"))
+            throw fail(inner.next_sibling("integrator"),
+                       "moment with a second nested integrator (Tide renders one)");
+        if (attr(inner, "type") == "moment") throw fail(inner, "a moment inside a moment");
+        mark_read(inner);
+        integrator(inner);
+        // Mitsuba names an unnamed nested object by its position among the arguments.
+        scene_.moment = inner.attribute("name") ? attr(inner, "name") : "_arg_0";
         check_read(n);
     }
 

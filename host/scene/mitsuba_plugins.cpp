@@ -41,6 +41,13 @@ const std::vector<Plugin> kPlugins = {
       {"emitter_samples", "integer:2"},
       {"bsdf_samples", "integer:2"}}},
 
+    {"integrator",
+     "moment",
+     "around one nested integrator: its image, and in an EXR its first and second moments per "
+     "pixel (layers NAME and m2_NAME, RGB where Mitsuba writes XYZ)",
+     {},
+     "<integrator type=\"path\"/>"},
+
     {"sensor",
      "perspective",
      "without fov or focal_length: 50 mm on a 36 x 24 mm film",

@@ -5,7 +5,7 @@
 
 For every `pass` case (or the named ones): SCENE as it is, with the case's defines, its film's
 width and height set to the case's and its integrator wrapped in Mitsuba's `moment` integrator
-(a scene without one gets Mitsuba's default, a `path` integrator with its defaults). N samples
+(unless it is one; a scene without one gets Mitsuba's default, a `path` integrator). N samples
 per pixel in passes of --pass-spp with seeds 0, 1, ...; the passes' first and second moments
 (XYZ, as the moment integrator writes them) are averaged, and refs/NAME.exr (the mean) and
 refs/NAME_var.exr (the per-sample variance, second moment less the squared mean) are written
@@ -62,6 +62,8 @@ def moment_xml(case):
     integrators = root.findall("integrator")
     if len(integrators) > 1:
         raise SystemExit(f"{case['scene']}: {len(integrators)} integrators")
+    if integrators and integrators[0].get("type") == "moment":
+        return ET.tostring(root, encoding="unicode")  # the file's own moment integrator
     inner = integrators[0] if integrators else ET.Element("integrator", {"type": "path"})
     # Where the integrator was, else after the <default>s (which must precede their uses).
     at = list(root).index(inner) if integrators else sum(1 for c in root if c.tag == "default")
