@@ -269,25 +269,41 @@ double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 ax
     for (int k = 1; k <= R; ++k)
         edge[k] = equal_area ? 2.0 * k / R : 2.0 * std::pow(1e-9 / 2.0, double(R - k) / (R - 1));
     Frame fr = frame_from_normal(axis);
-    // Sub-point j of n in bin (k, jp): binned direction, its solid-angle weight.
-    // Sub-point (a, b) of an na x nb midpoint rule in bin (k, jp): direction, solid angle.
-    auto point = [&](int k, int jp, int a, int b, int na, int nb, Vec3& d, double& w) {
-        double phi = 2.0 * M_PI * (jp + (b + 0.5) / nb) / P, r;
-        if (equal_area) {
-            r = edge[k] + (edge[k + 1] - edge[k]) * (a + 0.5) / na;
-            w = (edge[k + 1] - edge[k]) / na;
-        } else if (k == 0) {
-            r = edge[1] * (a + 0.5) / na;
-            w = edge[1] / na;
-        } else {
-            double l0 = std::log(edge[k]), l1 = std::log(edge[k + 1]);
-            r = std::exp(l0 + (l1 - l0) * (a + 0.5) / na);
-            w = r * (l1 - l0) / na;
+    // The na x nb midpoint rule in bin (k, jp): fn(direction, solid angle) per sub-point.
+    // The radii and azimuths are computed once per row and column (the grid is separable).
+    std::vector<double> rs, ws, cphi, sphi;
+    auto grid = [&](int k, int jp, int na, int nb, auto&& fn) {
+        rs.resize(na);
+        ws.resize(na);
+        for (int a = 0; a < na; ++a) {
+            double r, w;
+            if (equal_area) {
+                r = edge[k] + (edge[k + 1] - edge[k]) * (a + 0.5) / na;
+                w = (edge[k + 1] - edge[k]) / na;
+            } else if (k == 0) {
+                r = edge[1] * (a + 0.5) / na;
+                w = edge[1] / na;
+            } else {
+                double l0 = std::log(edge[k]), l1 = std::log(edge[k + 1]);
+                r = std::exp(l0 + (l1 - l0) * (a + 0.5) / na);
+                w = r * (l1 - l0) / na;
+            }
+            rs[a] = r;
+            ws[a] = w * (2.0 * M_PI / (P * nb));
         }
-        w *= 2.0 * M_PI / (P * nb);
-        double c = 1.0 - r, st = std::sqrt(std::max(0.0, r * (2.0 - r)));
-        d = frame_to_world(fr,
-                           vec3(float(st * std::cos(phi)), float(st * std::sin(phi)), float(c)));
+        cphi.resize(nb);
+        sphi.resize(nb);
+        for (int b = 0; b < nb; ++b) {
+            double phi = 2.0 * M_PI * (jp + (b + 0.5) / nb) / P;
+            cphi[b] = std::cos(phi);
+            sphi[b] = std::sin(phi);
+        }
+        for (int a = 0; a < na; ++a) {
+            double c = 1.0 - rs[a], st = std::sqrt(std::max(0.0, rs[a] * (2.0 - rs[a])));
+            for (int b = 0; b < nb; ++b)
+                fn(frame_to_world(fr, vec3(float(st * cphi[b]), float(st * sphi[b]), float(c))),
+                   ws[a]);
+        }
     };
     // From a binned direction to wi and the Jacobian dwi / d(binned); 0 where d gives no wi.
     auto to_wi = [&](Vec3 d, Vec3& wi, int g) {
@@ -323,26 +339,20 @@ double chi_square(const cl::Program& prog, const BrdfParams& m, Vec3 wo, Vec3 ax
                 // The horizon (where the density jumps to 0) is looked for on a fine grid;
                 // bins it crosses get the fine rule, the others a coarse one.
                 int above = 0, below = 0;
-                for (int a = 0; a < 32; ++a)
-                    for (int b = 0; b < 256; ++b) {
-                        Vec3 d, wi;
-                        double w;
-                        point(k, jp, a, b, 32, 256, d, w);
-                        bool in = to_wi(d, wi, g) > 0.0 && (glass || wi.z > 0.0f);
-                        (in ? above : below)++;
-                    }
+                grid(k, jp, 32, 256, [&](Vec3 d, double) {
+                    Vec3 wi;
+                    bool in = to_wi(d, wi, g) > 0.0 && (glass || wi.z > 0.0f);
+                    (in ? above : below)++;
+                });
                 int na = above && below ? SF : S, nb = above && below ? SF : 4 * S;
-                for (int a = 0; a < na; ++a)
-                    for (int b = 0; b < nb; ++b) {
-                        Vec3 d, wi = vec3(0.0f, 0.0f, 1.0f);
-                        double w;
-                        point(k, jp, a, b, na, nb, d, w);
-                        w *= to_wi(d, wi, g);
-                        wos.insert(wos.end(), {wo.x, wo.y, wo.z});
-                        wis.insert(wis.end(), {wi.x, wi.y, wi.z});
-                        dw.push_back(w);
-                        bin_of.push_back((g * R + k) * P + jp);
-                    }
+                grid(k, jp, na, nb, [&](Vec3 d, double w) {
+                    Vec3 wi = vec3(0.0f, 0.0f, 1.0f);
+                    w *= to_wi(d, wi, g);
+                    wos.insert(wos.end(), {wo.x, wo.y, wo.z});
+                    wis.insert(wis.end(), {wi.x, wi.y, wi.z});
+                    dw.push_back(w);
+                    bin_of.push_back((g * R + k) * P + jp);
+                });
             }
     std::vector<float> ev, pdf;
     eval_device(prog, m, wos, wis, ev, pdf);
