@@ -953,6 +953,54 @@ TEST(MitsubaShapes, Spheres) {
                             "value=\"2\"/>"),
                "err.xml:3: <shape type=\"sphere\">: property 'radius' is given twice");
 }
+
+// shapegroup and instance: a group is not rendered by itself; each instance places a copy of
+// its shapes by the instance's to_world after their own, sharing the group's materials; the
+// errors Mitsuba gives (no emitters, no nesting, a ref to a group) name file and line.
+TEST(MitsubaShapes, InstancesPlaceCopiesOfTheirGroup) {
+    const std::string group =
+        "<shape type=\"shapegroup\" id=\"g\">\n"
+        "<shape type=\"rectangle\"><transform name=\"to_world\"><translate x=\"1\"/></transform>"
+        "</shape>\n"
+        "<shape type=\"sphere\"><float name=\"radius\" value=\"0.5\"/>"
+        "<bsdf type=\"conductor\"/></shape>\n</shape>\n";
+    auto instance = [](const std::string& transform) {
+        return "<shape type=\"instance\"><ref id=\"g\"/><transform name=\"to_world\">" + transform +
+               "</transform></shape>\n";
+    };
+    Scene s = load_body(group + instance("<scale value=\"2\"/>") +
+                        instance("<rotate z=\"1\" angle=\"90\"/><translate y=\"5\"/>"));
+    ASSERT_EQ(s.triangles.size(), 4u);
+    ASSERT_EQ(s.spheres.size(), 2u);
+    EXPECT_EQ(s.materials.size(), 2u);  // the group's two, shared by both copies
+    EXPECT_EQ(s.material_of[0], s.material_of[2]);
+    EXPECT_EQ(s.spheres[0].material, s.spheres[1].material);
+    // The rectangle's corner (-1, -1, 0), moved to (0, -1, 0), then scaled by 2 ...
+    EXPECT_EQ(glm::vec3(s.triangles[0].v0x, s.triangles[0].v0y, s.triangles[0].v0z),
+              glm::vec3(0, -2, 0));
+    // ... or turned to (1, 0, 0) and moved up.
+    EXPECT_NEAR(s.triangles[2].v0x, 1.0f, 1e-6f);
+    EXPECT_NEAR(s.triangles[2].v0y, 5.0f, 1e-6f);
+    EXPECT_FLOAT_EQ(s.spheres[0].radius, 1.0f);
+    EXPECT_NEAR(s.spheres[1].center.y, 5.0f, 1e-6f);
+    EXPECT_EQ(load_body(group + kShape).triangles.size(), 2u);  // a group alone adds nothing
+    EXPECT_HAS(body_error("<shape type=\"shapegroup\"><shape type=\"sphere\"/></shape>\n" + kShape),
+               "err.xml:2: <shape type=\"shapegroup\">: a shapegroup needs an id");
+    EXPECT_HAS(body_error("<shape type=\"shapegroup\" id=\"g\">\n<shape type=\"sphere\"><emitter "
+                          "type=\"area\"/></shape></shape>\n" +
+                          kShape),
+               "err.xml:3: <emitter type=\"area\">: an emitter in a shapegroup");
+    EXPECT_HAS(body_error(group + "<shape type=\"shapegroup\" id=\"h\">\n" + instance("") +
+                          "</shape>\n" + kShape),
+               "nested instancing is not supported");
+    EXPECT_HAS(body_error("<shape type=\"instance\"/>\n" + kShape),
+               "err.xml:2: <shape type=\"instance\">: an instance needs a <ref");
+    EXPECT_HAS(body_error(instance("") + group),
+               "err.xml:2: <ref>: no shapegroup with id 'g' before it");
+    EXPECT_HAS(body_error(group + "<shape type=\"instance\"><ref id=\"g\"/><float name=\"radius\" "
+                                  "value=\"1\"/></shape>\n"),
+               "unsupported property 'radius'");
+}
 }  // namespace
 }  // namespace tide
 

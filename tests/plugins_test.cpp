@@ -25,6 +25,11 @@ std::string scene_with(const Plugin& p, const std::string& inner) {
     const std::string sky = "<emitter type=\"constant\"/>", ball = "<shape type=\"sphere\"/>";
     std::string body;
     if (e == "shape") body = self + sky;
+    // A shapegroup is seen through an instance of it; an instance refers to a group before it.
+    const std::string group = "<shape type=\"shapegroup\" id=\"group\">";
+    if (t == "shapegroup")
+        body = group + inner + "</shape><shape type=\"instance\"><ref id=\"group\"/></shape>" + sky;
+    if (t == "instance") body = group + "<shape type=\"sphere\"/></shape>" + self + sky;
     if (e == "bsdf") body = "<shape type=\"sphere\">" + self + "</shape>" + sky;
     if (e == "texture")
         body = "<shape type=\"rectangle\"><bsdf type=\"diffuse\"><texture type=\"" + t +

@@ -389,7 +389,7 @@ class Parser : public XmlReader {
         glm::vec3 center = get_point(n, "center", glm::vec3(0.0f));
         float radius = get_float(n, "radius", 1.0f);
         if (!(radius > 0.0f)) throw fail(prop(n, "radius"), "radius must be positive");
-        glm::mat4 m = transform(n);
+        glm::mat4 m = placement_ * transform(n);
         glm::mat3 linear(m);
         float s = similarity_scale(linear);
         if (s == 0.0f)
@@ -398,13 +398,12 @@ class Parser : public XmlReader {
                        "non-uniform scale and shear are not allowed");
         if (s < 0.0f) throw fail(prop(n, "to_world"), "a sphere's to_world must not mirror");
         bool flip = get_bool(n, "flip_normals", false);
-        SceneMaterial mat = shape_material(n);
         SceneSphere sp;
         if (!is_identity(linear / s)) sp.rotation = glm::quat_cast(linear / s);
         sp.center = glm::vec3(m * glm::vec4(center, 1.0f));
         sp.radius = radius * s;
         sp.flip_normals = flip;
-        sp.material = scene_.add_material(mat);
+        sp.material = material_index(n);
         scene_.spheres.push_back(sp);
     }
 
@@ -418,7 +417,7 @@ class Parser : public XmlReader {
         float r = get_float(n, "radius", 1.0f), len = glm::length(p1 - p0);
         if (!(r > 0.0f)) throw fail(prop(n, "radius"), "radius must be positive");
         if (!(len > 0.0f)) throw fail(n, "p0 and p1 must differ");
-        float s = similarity_scale(glm::mat3(transform(n)));
+        float s = similarity_scale(glm::mat3(placement_ * transform(n)));
         if (s <= 0.0f)
             throw fail(prop(n, "to_world"),
                        "a cylinder's to_world may translate, rotate and scale uniformly");
@@ -448,9 +447,58 @@ class Parser : public XmlReader {
         return frame;
     }
 
+    // <shape type="shapegroup" id>: shapes kept for instances, not rendered themselves; as in
+    // Mitsuba, without emitters and without instancing inside.
+    void shapegroup(pugi::xml_node n) {
+        if (!n.attribute("id")) throw fail(n, "a shapegroup needs an id");
+        define_id(n);
+        std::vector<pugi::xml_node> shapes;
+        for (pugi::xml_node c : n.children("shape")) {
+            std::string t = attr(c, "type");
+            if (t == "shapegroup" || t == "instance")
+                throw fail(c, "nested instancing is not supported (as in Mitsuba)");
+            if (c.child("emitter"))
+                throw fail(c.child("emitter"),
+                           "an emitter in a shapegroup (Mitsuba instances none)");
+            mark_read(c);
+            shapes.push_back(c);
+        }
+        if (shapes.empty()) throw fail(n, "a shapegroup without shapes");
+        groups_[attr(n, "id")] = shapes;
+    }
+
+    // <shape type="instance">: the referenced shapegroup's shapes placed by the instance's
+    // to_world after their own. Each instance is a copy of the group's triangles and spheres
+    // (docs/architecture.md, "Instances"); its materials are the group's.
+    void instance(pugi::xml_node n) {
+        pugi::xml_node ref = n.child("ref");
+        if (!ref) throw fail(n, "an instance needs a <ref id=\"...\"/> to a shapegroup");
+        mark_read(ref);
+        auto group = groups_.find(attr(ref, "id"));
+        if (group == groups_.end())
+            throw fail(ref, "no shapegroup with id '" + attr(ref, "id") + "' before it");
+        placement_ = transform(n);
+        for (pugi::xml_node c : group->second) {
+            shape(c);
+            check_read(c);
+        }
+        placement_ = glm::mat4(1.0f);
+    }
+
+    // A shape's material, added once per shape element (an instanced shape's copies share it).
+    uint32_t material_index(pugi::xml_node n) {
+        auto it = material_of_node_.find(n.internal_object());
+        if (it != material_of_node_.end()) return it->second;
+        uint32_t i = scene_.add_material(shape_material(n));
+        material_of_node_[n.internal_object()] = i;
+        return i;
+    }
+
     void shape(pugi::xml_node n) {
         std::string type = attr(n, "type");
         if (type == "sphere") return sphere(n);  // analytic, not triangles
+        if (type == "shapegroup") return shapegroup(n);
+        if (type == "instance") return instance(n);
         MeshData mesh;
         auto tri = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec2 ta, glm::vec2 tb,
                        glm::vec2 tc) {
@@ -510,10 +558,9 @@ class Parser : public XmlReader {
             throw fail(
                 n, "unsupported shape '" + type + "' (Tide reads: " + plugin_types("shape") + ")");
         }
-        glm::mat4 m = transform(n) * object;
+        glm::mat4 m = placement_ * transform(n) * object;
         bool flip = get_bool(n, "flip_normals", false);
-        SceneMaterial mat = shape_material(n);
-        uint32_t mi = scene_.add_material(mat);
+        uint32_t mi = material_index(n);
         bool mirror_m = glm::determinant(m) < 0.0f;  // a mirroring transform flips the winding
         // Vertex normals go through the inverse transpose (a singular to_world leaves none);
         // face_normals drops them, as in Mitsuba.
@@ -565,6 +612,9 @@ class Parser : public XmlReader {
         SceneTexture tex;
         int32_t index = -1;  // in Scene::textures, once used
     };
+    std::map<std::string, std::vector<pugi::xml_node>> groups_;  // shapegroups by id
+    glm::mat4 placement_{1.0f};  // the instance being placed: its to_world, else the identity
+    std::map<const void*, uint32_t> material_of_node_;
     std::map<std::string, SceneMaterial> bsdfs_;
     std::map<std::string, Texture> textures_;
     std::set<std::string> ids_;

@@ -138,6 +138,18 @@ const std::vector<Plugin> kPlugins = {
      "sphere",
      "analytic; to_world translates, rotates (the texture frame too) and scales uniformly",
      {{"center", "point:0, 0, 1"}, {"radius", "float:0.5"}, kToWorld, kFlip}},
+    {"shape",
+     "shapegroup",
+     "shapes (with an id) for instances, not rendered themselves; no emitters and no nesting, "
+     "as in Mitsuba",
+     {},
+     "<shape type=\"sphere\"/>"},
+    {"shape",
+     "instance",
+     "a ref to a shapegroup, placed by to_world after the group's own; a copy of the group's "
+     "triangles and spheres per instance (no two-level BVH yet)",
+     {kToWorld},
+     "<ref id=\"group\"/>"},
 
     {"bsdf", "diffuse", "", {{"reflectance", "texture:checkerboard"}}},
     {"bsdf",
