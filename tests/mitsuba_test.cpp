@@ -1096,6 +1096,44 @@ TEST(MitsubaEmitters, PointSpotDirectionalConstantAndEnvmap) {
     EXPECT_EQ(dl.directional_lights[1].irradiance, glm::vec3(1.0f));
 }
 
+// projector: Mitsuba's defaults (irradiance 1, a 50 mm lens, aspect 1), the pinhole frame of
+// to_world (its uniform scale scales the light), the field of view on the image's aspect ratio,
+// and the errors.
+TEST(MitsubaEmitters, Projector) {
+    std::vector<float> img(6 * 4 * 3, 0.5f);
+    write_image_file("slide.exr", 6, 4, 3, OIIO::TypeDesc::FLOAT, img);
+    Scene s = load_body(kShape +
+                        "<emitter type=\"projector\"/>\n"
+                        "<emitter type=\"projector\"><texture type=\"bitmap\" name=\"irradiance\">"
+                        "<string name=\"filename\" value=\"slide.exr\"/></texture>"
+                        "<float name=\"fov\" value=\"60\"/><float name=\"scale\" value=\"3\"/>"
+                        "<transform name=\"to_world\"><scale value=\"2\"/><rotate y=\"1\" "
+                        "angle=\"90\"/><translate x=\"1\"/></transform></emitter>\n");
+    ASSERT_EQ(s.projectors.size(), 2u);
+    const ProjectorLight& d = s.projectors[0];
+    EXPECT_EQ(d.texture, -1);
+    EXPECT_EQ(d.irradiance, glm::vec3(1.0f));
+    // 50 mm on the 36 x 24 mm diagonal, square: tan(half the fov) = 43.27 / 100 / sqrt 2 each way.
+    EXPECT_NEAR(d.tan_x, std::hypot(36.0, 24.0) / 100.0 / std::sqrt(2.0), 1e-5);
+    EXPECT_FLOAT_EQ(d.tan_x, d.tan_y);
+    const ProjectorLight& t = s.projectors[1];
+    ASSERT_GE(t.texture, 0);
+    EXPECT_EQ(s.textures[t.texture].width, 6);
+    EXPECT_NEAR(t.tan_x, std::tan(glm::radians(30.0)), 1e-5);  // fov along x (the default)
+    EXPECT_NEAR(t.tan_y, t.tan_x / 1.5f, 1e-6);                // the image's aspect, 6 / 4
+    EXPECT_NEAR(t.scale, 6.0f, 1e-5f);                         // 3 x to_world's scale 2
+    EXPECT_NEAR(t.position.x, 1.0f, 1e-6f);
+    EXPECT_NEAR(t.frame[2].x, 1.0f, 1e-6f);  // +z turned 90 degrees about y: +x
+    auto error = [](const std::string& inner) {
+        return body_error(kShape + "<emitter type=\"projector\">\n" + inner + "</emitter>\n");
+    };
+    EXPECT_HAS(error("<transform name=\"to_world\"><scale x=\"2\"/></transform>"),
+               "err.xml:4: <transform>: a projector's to_world may rotate, translate and scale "
+               "uniformly");
+    EXPECT_HAS(error("<float name=\"scale\" value=\"-1\"/>"), "scale must be >= 0");
+    EXPECT_HAS(error("<float name=\"fov\" value=\"190\"/>"), "fov must be in (0, 180)");
+}
+
 TEST(MitsubaEmitters, BadEmittersAreErrors) {
     write_image_file("sky.exr", 1, 1, 3, OIIO::TypeDesc::FLOAT, std::vector<float>(3, 1.0f));
     EXPECT_HAS(body_error(kShape + "<emitter type=\"constant\"/>\n<emitter type=\"envmap\">"

@@ -39,10 +39,11 @@ int run_info(const std::string& spec, const std::vector<std::string>& defines) {
                 scene.textures.size());
     std::printf(
         "lights: %u (%u emissive triangles, %u emissive spheres, %u point, %u spot, %u "
-        "directional, %u environment)\n",
+        "directional, %u projector, %u environment)\n",
         d.lights.count, d.lights_of_kind[TIDE_LIGHT_TRIANGLE], d.lights_of_kind[TIDE_LIGHT_SPHERE],
         d.lights_of_kind[TIDE_LIGHT_POINT], d.lights_of_kind[TIDE_LIGHT_SPOT],
-        d.lights_of_kind[TIDE_LIGHT_DIRECTIONAL], d.lights_of_kind[TIDE_LIGHT_ENV]);
+        d.lights_of_kind[TIDE_LIGHT_DIRECTIONAL], d.lights_of_kind[TIDE_LIGHT_PROJECTOR],
+        d.lights_of_kind[TIDE_LIGHT_ENV]);
     for (size_t i = 0; i < scene.textures.size(); ++i) {
         const SceneTexture& t = scene.textures[i];
         if (t.kind == SceneTexture::Bitmap)

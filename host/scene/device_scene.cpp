@@ -456,6 +456,34 @@ void add_point_lights(const Scene& scene, LightRows& lights) {
     }
 }
 
+// Projectors' rows (scene_types.h, TIDE_LIGHT_PROJECTOR); the power is pi scale times the
+// irradiance integrated over the image plane one unit in front of the pinhole.
+// The mean texel of a texture (a checkerboard's two colours cover it equally).
+glm::vec3 texture_mean(const SceneTexture& t) {
+    if (t.kind == SceneTexture::Checkerboard) return 0.5f * (t.color0 + t.color1);
+    glm::dvec3 sum(0.0);
+    for (size_t i = 0; i + 2 < t.rgb.size(); i += 3)
+        sum += glm::dvec3(t.rgb[i], t.rgb[i + 1], t.rgb[i + 2]);
+    return glm::vec3(sum / std::max<double>(1.0, t.rgb.size() / 3));
+}
+
+void add_projectors(const Scene& scene, LightRows& lights) {
+    for (const ProjectorLight& pl : scene.projectors) {
+        glm::vec3 e = pl.irradiance * pl.scale * glm::pi<float>();
+        double image_mean = 1.0;
+        if (pl.texture >= 0) image_mean = mean(texture_mean(scene.textures[pl.texture]));
+        if (!positive(e) || !(image_mean > 0.0)) continue;
+        Row row{};
+        put(row, TIDE_LIGHT_P, pl.position);
+        put(row, TIDE_LIGHT_E1, pl.frame[0] * (0.5f / pl.tan_x));
+        put(row, TIDE_LIGHT_E2, pl.frame[1] * (0.5f / pl.tan_y));
+        put(row, TIDE_LIGHT_N, pl.frame[2]);
+        put(row, TIDE_LIGHT_EMIT, e);
+        row[TIDE_LIGHT_INV_AREA] = static_cast<float>(pl.texture);
+        lights.add(TIDE_LIGHT_PROJECTOR, row, mean(e) * image_mean * 4.0 * pl.tan_x * pl.tan_y);
+    }
+}
+
 // Directional lights' rows, bounded by the scene's box (lo, hi) for the light BVH; the power
 // is what crosses the scene's bounding sphere, pi R^2 E.
 void add_directional_lights(const Scene& scene, glm::vec3 lo, glm::vec3 hi, LightRows& lights) {
@@ -524,6 +552,7 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     LightRows lights;
     primitive_attributes(scene, d, lights);
     add_point_lights(scene, lights);
+    add_projectors(scene, lights);
     add_directional_lights(scene, lo, hi, lights);
     add_environment(scene, d, lights, 0.5f * diameter);
     pack_textures(scene, d);

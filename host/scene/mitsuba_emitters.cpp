@@ -69,6 +69,37 @@ void read_envmap(const XmlReader& x, pugi::xml_node n, Scene& s) {
 }
 }  // namespace
 
+namespace {
+// Mitsuba's projector: a pinhole at to_world's origin looking along its +z (rotation,
+// translation and a uniform scale, which scales the light as in Mitsuba), its field of view
+// as a perspective sensor's on the image's aspect ratio (1 for a constant irradiance).
+void read_projector(const XmlReader& x, pugi::xml_node n, Scene& s) {
+    ProjectorLight l;
+    pugi::xml_node image = x.prop(n, "irradiance");
+    float aspect = 1.0f;
+    if (image && std::string(image.name()) == "texture") {
+        SceneTexture t = read_texture(x, image);
+        if (t.kind == SceneTexture::Bitmap) aspect = float(t.width) / float(t.height);
+        l.texture = static_cast<int32_t>(s.textures.size());
+        s.textures.push_back(std::move(t));
+    } else {
+        l.irradiance = x.get_rgb(n, "irradiance", glm::vec3(1.0f), ColorUse::Emission);
+    }
+    glm::mat4 m = x.transform(n);
+    float k = similarity_scale(glm::mat3(m));
+    if (!(k > 0.0f))
+        throw x.fail(x.prop(n, "to_world"),
+                     "a projector's to_world may rotate, translate and scale uniformly");
+    l.position = glm::vec3(m[3]);
+    l.frame = glm::mat3(m) / k;
+    l.scale = x.get_float(n, "scale", 1.0f) * k;
+    if (!(l.scale >= 0.0f)) throw x.fail(x.prop(n, "scale"), "scale must be >= 0");
+    l.tan_y = std::tan(glm::radians(vfov_degrees(x, n, aspect)) * 0.5f);
+    l.tan_x = l.tan_y * aspect;
+    s.projectors.push_back(l);
+}
+}  // namespace
+
 void read_emitter(const XmlReader& x, pugi::xml_node n, Scene& s) {
     std::string type = x.attr(n, "type");
     if (type == "point") {
@@ -116,6 +147,8 @@ void read_emitter(const XmlReader& x, pugi::xml_node n, Scene& s) {
         l.direction = glm::normalize(d);
         l.irradiance = x.get_rgb(n, "irradiance", glm::vec3(1.0f), ColorUse::Emission);
         s.directional_lights.push_back(l);
+    } else if (type == "projector") {
+        read_projector(x, n, s);
     } else if (type == "constant") {
         glm::vec3 radiance = x.get_rgb(n, "radiance", glm::vec3(1.0f), ColorUse::Emission);
         set_environment(x, n, s);

@@ -12,9 +12,16 @@ namespace tide {
 // resolution, crop window, clip distances, sample count and seed.
 void read_sensor(const XmlReader& xml, pugi::xml_node n, Scene& scene);
 
-// A scene-level <emitter>: point (Scene::point_lights), constant or envmap (Scene::environment;
-// one at most; an envmap's image goes to Scene::textures).
+// A scene-level <emitter>: point and spot (Scene::point_lights), directional, projector (its
+// image goes to Scene::textures), constant or envmap (Scene::environment; one at most; an
+// envmap's image goes to Scene::textures).
 void read_emitter(const XmlReader& xml, pugi::xml_node n, Scene& scene);
+
+// Mitsuba's perspective field of view of element n (a perspective sensor, a projector),
+// returned as the vertical angle for width / height `aspect`: `fov` along `fov_axis` (x, y,
+// diagonal, smaller or larger), or else `focal_length` (a length in mm, default 50 mm, the
+// default of both) on a 36 x 24 mm film, which gives the angle along the diagonal.
+float vfov_degrees(const XmlReader& xml, pugi::xml_node n, float aspect);
 
 // <texture type="bitmap"> or <texture type="checkerboard">, as a reflectance.
 SceneTexture read_texture(const XmlReader& xml, pugi::xml_node n);

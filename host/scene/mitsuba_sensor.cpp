@@ -83,9 +83,8 @@ void read_sampler(const XmlReader& x, pugi::xml_node c, Scene& s) {
     x.check_read(c);
 }
 
-// Mitsuba's perspective field of view, returned as the vertical angle: `fov` along `fov_axis` (x,
-// y, diagonal, smaller or larger), or else `focal_length` (a length in mm, default 50 mm, the
-// default of both) on a 36 x 24 mm film, which gives the angle along the diagonal.
+}  // namespace
+
 float vfov_degrees(const XmlReader& x, pugi::xml_node n, float aspect) {
     if (x.prop(n, "fov") && x.prop(n, "focal_length"))
         throw x.fail(n, "give fov or focal_length, not both");
@@ -119,7 +118,6 @@ float vfov_degrees(const XmlReader& x, pugi::xml_node n, float aspect) {
                std::sqrt(1.0 + static_cast<double>(aspect) * aspect);
     return static_cast<float>(glm::degrees(2.0 * std::atan(t)));
 }
-}  // namespace
 
 void read_sensor(const XmlReader& x, pugi::xml_node n, Scene& s) {
     std::string type = x.attr(n, "type");

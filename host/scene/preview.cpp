@@ -27,6 +27,7 @@ size_t count_emitters(const Scene& scene) {
     }
     for (const PointLight& l : scene.point_lights) n += positive(l.intensity);
     for (const DirectionalLight& l : scene.directional_lights) n += positive(l.irradiance);
+    for (const ProjectorLight& l : scene.projectors) n += positive(l.irradiance * l.scale);
     const SceneEnvironment& env = scene.environment;
     n += env.present && (env.texture >= 0 || positive(env.radiance));
     return n;

@@ -70,6 +70,16 @@ struct PointLight {
     float cutoff_degrees = 20.0f, beam_degrees = 15.0f;
 };
 
+// Mitsuba's projector: a pinhole at `position` looking along frame[2] (frame: unit x, y, z
+// axes) that casts `irradiance` (a constant, or times texture `texture` when >= 0) onto the
+// plane one unit in front of it, which spans 2 tan_x by 2 tan_y; `scale` multiplies it.
+struct ProjectorLight {
+    glm::vec3 position{0.0f}, irradiance{1.0f};
+    glm::mat3 frame{1.0f};
+    float tan_x = 1.0f, tan_y = 1.0f, scale = 1.0f;
+    int32_t texture = -1;
+};
+
 // Mitsuba's directional emitter: `irradiance` (W/m^2 per channel, on a surface facing it)
 // arriving from infinitely far along `direction` (unit: the way the light travels).
 struct DirectionalLight {
@@ -135,6 +145,7 @@ struct Scene {
     std::vector<SceneSphere> spheres;
     std::vector<PointLight> point_lights;
     std::vector<DirectionalLight> directional_lights;
+    std::vector<ProjectorLight> projectors;
     std::vector<SceneTexture> textures;
     SceneEnvironment environment;
     CameraDesc camera;

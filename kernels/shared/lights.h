@@ -173,6 +173,24 @@ TIDE_FN real spot_falloff(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3
     return c > cos_cutoff ? (c >= cos_beam ? RL(1.0) : ramp) : RL(0.0);
 }
 
+// What projector li casts on a point at q from it (q = p - its position), as Mitsuba's: the
+// image (or the constant) at the point's pinhole uv, times scale pi / (z^2 cos theta) with z the
+// depth along the axis (irradiance `E` on the plane z = 1), already over the squared distance:
+// E pi scale |q| / z^3. Zero outside the image and behind the pinhole (docs/numerics.md,
+// "Projector").
+TIDE_FN Vec3 projector_radiance(TIDE_GLOBAL const float* table, uint lc, uint li, TIDE_TEX_PARAMS,
+                                Vec3 q) {
+    real z = v_dot(q, soa_vec3(table, lc, TIDE_LIGHT_N, li));
+    real iz = z > RL(0.0) ? RL(1.0) / z : RL(0.0);
+    real u = RL(0.5) - v_dot(q, soa_vec3(table, lc, TIDE_LIGHT_E1, li)) * iz;
+    real v = RL(0.5) - v_dot(q, soa_vec3(table, lc, TIDE_LIGHT_E2, li)) * iz;
+    int inside = z > RL(0.0) && u >= RL(0.0) && u <= RL(1.0) && v >= RL(0.0) && v <= RL(1.0);
+    Vec3 le = soa_vec3(table, lc, TIDE_LIGHT_EMIT, li);
+    real tex = TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
+    if (tex >= RL(0.0)) le = v_mul(le, tex_eval(TIDE_TEX_ARGS, (uint)tex, u, v));
+    return v_scale(le, inside ? sqrt(v_length2(q)) * iz * iz * iz : RL(0.0));
+}
+
 // Next-event sample of light li from p: the shading point offset to the side it leaves on,
 // so an emitting sphere through the shading point knows which side it is seen from.
 TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info, TIDE_TEX_PARAMS,
@@ -230,7 +248,8 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
     s.target = offset_ray_origin(y, ny);
     s.pdf = cone ? cone_pdf : (cos_l > RL(0.0) ? pdf_area * dist2 / cos_l : RL(0.0));
     s.valid = area_light && cos_l > RL(0.0) && dist2 > RL(0.0);
-    if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_POINT) || TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPOT)) {
+    if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_POINT) || TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPOT) ||
+        TIDE_LIGHT_IS(kind, TIDE_LIGHT_PROJECTOR)) {
         // The shadow ray stops 1e-4 of the distance short of the light (pbrt's and Mitsuba's
         // ShadowEpsilon), so a point light lying on a surface is not hidden by that surface.
         s.target = v_sub(lp, v_scale(d, RL(1e-4)));
@@ -240,6 +259,10 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
         s.valid = dist2 > RL(0.0);
     }
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPOT)) s.le = v_scale(s.le, spot_falloff(table, lc, li, wi));
+    if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_PROJECTOR)) {
+        s.le = projector_radiance(table, lc, li, TIDE_TEX_ARGS, v_scale(d, -RL(1.0)));
+        s.valid = s.valid && v_length2(s.le) > RL(0.0);
+    }
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_DIRECTIONAL)) {
         s.wi = v_scale(soa_vec3(table, lc, TIDE_LIGHT_N, li), -RL(1.0));
         s.target = v_add(p, v_scale(s.wi, info.scene_diameter));

@@ -49,27 +49,31 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_LIGHT_ENV 3u       // the environment: constant (uniform directions) or map (by texel)
 #define TIDE_LIGHT_SPOT 4u      // a spot light: a point light with Mitsuba's cone falloff (delta)
 #define TIDE_LIGHT_DIRECTIONAL 5u  // light from one direction at infinity, Mitsuba's (delta)
-#define TIDE_LIGHT_KIND_COUNT 6u
-#define TIDE_LIGHT_KINDS_ALL 63u
+#define TIDE_LIGHT_PROJECTOR 6u    // Mitsuba's projector: a pinhole casting an image (delta)
+#define TIDE_LIGHT_KIND_COUNT 7u
+#define TIDE_LIGHT_KINDS_ALL 127u
 // Contribution picking (lights.h) loops over every light at each shading point up to this
 // many lights; above, the light BVH is used (host/render/wavefront.cpp chooses).
 #define TIDE_MAX_CONTRIBUTION_LIGHTS 64u
-#define TIDE_LIGHT_P 0u  // triangle v0, sphere centre, point and spot light position
+#define TIDE_LIGHT_P 0u  // triangle v0, sphere centre, point, spot and projector position
 #define TIDE_LIGHT_E1 \
-    3u                    // triangle v1 - v0; sphere: radius at E1, normal sign at E1 + 1;
-                          // spot: cos(cutoff), cos(beam width), cutoff in radians;
-                          // directional: the scene box's half size, P its centre (read
-                          // only for the light BVH's bounds)
-#define TIDE_LIGHT_E2 6u  // triangle v2 - v0; spot: 1 / (cutoff - beam width) at E2
+    3u  // triangle v1 - v0; sphere: radius at E1, normal sign at E1 + 1;
+        // spot: cos(cutoff), cos(beam width), cutoff in radians;
+        // directional: the scene box's half size, P its centre (read
+        // only for the light BVH's bounds); projector: its x axis over
+        // 2 tan(half the x field of view)
+#define TIDE_LIGHT_E2 \
+    6u  // triangle v2 - v0; spot: 1 / (cutoff - beam width) at E2;
+        // projector: its y axis over 2 tan(half the y field of view)
 #define TIDE_LIGHT_N \
-    9u  // triangle unit normal, the side it emits to; spot: its axis;
+    9u  // triangle unit normal, the side it emits to; spot, projector: its axis;
         // directional: the direction light travels
 #define TIDE_LIGHT_EMIT \
     12u                          // radiance r, g, b (point, spot: intensity; map: scale;
                                  // directional: irradiance)
 #define TIDE_LIGHT_KIND 15u      // TIDE_LIGHT_* kind, as a float
 #define TIDE_LIGHT_PICK 16u      // probability that light picking chooses this light
-#define TIDE_LIGHT_INV_AREA 17u  // 1 / area (triangles, spheres)
+#define TIDE_LIGHT_INV_AREA 17u  // 1 / area (triangles, spheres); projector: its texture or -1
 #define TIDE_LIGHT_FIELDS 18u
 
 // Textures: int fields in one field-major uint table, float fields in another.
