@@ -33,6 +33,10 @@ __kernel void accumulate(TIDE_PS_PARAMS uint n, ulong wave_begin, uint npix,
             r = g = b = RL(0.0);
         }
         nan_shade += (ps_flags[s] & TIDE_PATH_NAN) != 0u;
+#ifdef TIDE_MASK_SEEN
+        // A path that only crossed masks and null surfaces adds nothing (shared/mask.h).
+        if ((ps_flags[s] & TIDE_PATH_SEEN) == 0u) r = g = b = RL(0.0);
+#endif
 #ifdef TIDE_CLAMP
         clamped += ps_clamped[s] > RL(0.0);
 #endif

@@ -447,6 +447,54 @@ TEST(MitsubaValues, OneSidedUnlessTwosided) {
     EXPECT_TRUE(prepare_scene(s).features.one_sided);
 }
 
+// null and mask (docs/brdfs.md, "Null and mask"): the opacity (Mitsuba's default 0.5, an rgb's
+// channel mean, a texture as a grey copy: a checkerboard's mean), the nested material as it
+// is, the features; nested masks and a twosided around one are errors.
+TEST(MitsubaValues, NullAndMask) {
+    auto mat = [](const std::string& bsdf) {
+        return load_body("<shape type=\"sphere\">" + bsdf + "</shape>\n").materials.back();
+    };
+    SceneMaterial n = mat("<bsdf type=\"null\"/>");
+    EXPECT_EQ(n.opacity, 0.0f);
+    EXPECT_EQ(n.flags & TIDE_BRDF_F_ONE_SIDED, 0u);
+    SceneMaterial m = mat("<bsdf type=\"mask\"><bsdf type=\"conductor\"/></bsdf>");
+    EXPECT_EQ(m.opacity, 0.5f);
+    EXPECT_EQ(m.type, TIDE_BRDF_MIRROR);
+    EXPECT_NE(m.flags & TIDE_BRDF_F_ONE_SIDED, 0u);  // the bare conductor's, from behind
+    EXPECT_FLOAT_EQ(mat("<bsdf type=\"mask\"><rgb name=\"opacity\" value=\"0.1, 0.2, 0.6\"/>"
+                        "<bsdf type=\"diffuse\"/></bsdf>")
+                        .opacity,
+                    0.3f);
+    Scene s = load_body(
+        "<shape type=\"sphere\"><bsdf type=\"mask\"><texture type=\"checkerboard\" "
+        "name=\"opacity\"><rgb name=\"color0\" value=\"1, 0, 0\"/></texture><bsdf "
+        "type=\"diffuse\"/></bsdf></shape>\n");
+    const SceneMaterial& t = s.materials.back();
+    ASSERT_GE(t.opacity_tex, 0);
+    EXPECT_FLOAT_EQ(s.textures[t.opacity_tex].color0.g, 1.0f / 3.0f);
+    EXPECT_FLOAT_EQ(s.textures[t.opacity_tex].color1.r, 0.2f);
+    EXPECT_TRUE(prepare_scene(s).features.mask);
+    EXPECT_TRUE(prepare_scene(s).features.mask_seen);  // no environment
+    Scene plain = load_body("<shape type=\"sphere\"><bsdf type=\"diffuse\"/></shape>\n");
+    EXPECT_FALSE(prepare_scene(plain).features.mask);
+    Scene sky = load_body(
+        "<emitter type=\"constant\"/><shape type=\"sphere\"><bsdf type=\"null\"/></shape>\n");
+    EXPECT_TRUE(prepare_scene(sky).features.mask);
+    EXPECT_FALSE(prepare_scene(sky).features.mask_seen);
+    EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"mask\">\n<bsdf "
+                          "type=\"null\"/></bsdf></shape>"),
+               "err.xml:3: <bsdf type=\"null\">: a null or mask inside a mask is not supported");
+    EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"twosided\">\n<bsdf "
+                          "type=\"mask\"><bsdf type=\"diffuse\"/></bsdf></bsdf></shape>"),
+               "err.xml:3: <bsdf type=\"mask\">: twosided around a null or mask");
+    EXPECT_HAS(body_error("<shape type=\"sphere\">\n<bsdf type=\"mask\"/></shape>"),
+               "err.xml:3: <bsdf type=\"mask\">: mask needs a nested <bsdf>");
+    EXPECT_HAS(
+        body_error("<shape type=\"sphere\"><bsdf type=\"mask\">\n<float "
+                   "name=\"opacity\" value=\"1.5\"/><bsdf type=\"diffuse\"/></bsdf></shape>"),
+        "err.xml:3: <float>");
+}
+
 // Conductors as Mitsuba reads them: the exact Fresnel term of a named material or of eta and k;
 // "none" (the default of both) reflects everything; hide_emitters reaches the scene.
 TEST(MitsubaValues, ConductorsAndHideEmitters) {

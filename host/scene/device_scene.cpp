@@ -138,8 +138,11 @@ void pack_materials(const Scene& scene, DeviceScene& d) {
         const SceneMaterial& m = scene.materials[i];
         check_texture(scene, m.albedo_tex, "material '" + m.name + "'");
         check_texture(scene, m.specular_tex, "material '" + m.name + "'");
+        check_texture(scene, m.opacity_tex, "material '" + m.name + "'");
         d.material_type.push_back(pack_material(m, d.materials, d.material_count, i));
-        if (m.albedo_tex >= 0 || m.specular_tex >= 0) d.features.textures = true;
+        if (m.albedo_tex >= 0 || m.specular_tex >= 0 || m.opacity_tex >= 0)
+            d.features.textures = true;
+        if (m.opacity < 1.0f || m.opacity_tex >= 0) d.features.mask = true;
         if ((m.type == TIDE_BRDF_ROUGH_CONDUCTOR || m.type == TIDE_BRDF_ROUGH_PLASTIC ||
              m.type == TIDE_BRDF_ROUGH_DIELECTRIC) &&
             (m.flags & TIDE_BRDF_F_BECKMANN))
@@ -263,6 +266,8 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.one_sided) o += " -DTIDE_ONE_SIDED";
     if (f.tex_mirror) o += " -DTIDE_TEX_MIRROR";
     if (f.sphere_frames) o += " -DTIDE_SPHERE_FRAMES";
+    if (f.mask) o += " -DTIDE_MASK";
+    if (f.mask_seen) o += " -DTIDE_MASK_SEEN";
     if (f.env_map && !generic) {  // the sampling search's steps (kernels/shared/lights.h)
         uint32_t id = static_cast<uint32_t>(lights.env_tex), n = texture_count, env_pow2 = 1;
         uint32_t size = std::max(TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
@@ -305,6 +310,7 @@ std::string DeviceScene::feature_list() const {
     add(features.one_sided, "one-sided materials");
     add(features.tex_mirror, "mirrored textures");
     add(features.sphere_frames, "rotated sphere textures");
+    add(features.mask, "null or masked materials");
     return s.empty() ? "none beyond triangles" : s;
 }
 
@@ -507,6 +513,9 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     d.features.thin_lens = scene.camera.lens_radius > 0.0f;
     d.features.spheres = !scene.spheres.empty();
     pack_materials(scene, d);
+    // Mitsuba counts every sample where an environment is seen (even a black one), else only
+    // those whose path scattered (kernels/shared/mask.h).
+    d.features.mask_seen = d.features.mask && !(scene.environment.present && !scene.hide_emitters);
     for (const SceneMaterial& m : scene.materials)
         if (m.flags & TIDE_BRDF_F_ONE_SIDED) d.features.one_sided = true;
     if (scene.environment.present && scene.environment.texture >= 0) d.features.textures = true;
@@ -595,6 +604,8 @@ uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32
     set(TIDE_MAT_ALBEDO_TEX, static_cast<float>(m.albedo_tex));
     set(TIDE_MAT_SPEC_TEX, static_cast<float>(m.specular_tex));
     set(TIDE_MAT_COAT, 0.0f);
+    set(TIDE_MAT_OPACITY, m.opacity);
+    set(TIDE_MAT_MASK_TEX, static_cast<float>(m.opacity_tex));
     if (m.type == TIDE_BRDF_ROUGH_PLASTIC) {
         if (table.size() >= (1u << 24))
             throw Error("materials: the table outgrows its float offsets (2^24 values)");

@@ -185,16 +185,30 @@ class Parser : public XmlReader {
         if (type == "twosided") {
             // Mitsuba's twosided: the nested opaque BSDF on both sides (two different BSDFs,
             // one per side, are not supported yet).
-            pugi::xml_node inner = n.child("bsdf");
-            if (!inner) throw fail(n, "twosided needs a nested <bsdf>");
-            if (inner.next_sibling("bsdf"))
-                throw fail(inner.next_sibling("bsdf"),
-                           "twosided with a second bsdf (one per side) is not supported");
-            mark_read(inner);
-            m = bsdf(inner);
+            pugi::xml_node inner;
+            m = nested_bsdf(n, inner);
             if (brdf_transmissive(m.type))
                 throw fail(inner, "twosided wraps opaque BSDFs only (as in Mitsuba)");
+            if (masked(m))
+                throw fail(inner,
+                           "twosided around a null or mask is not supported (put the "
+                           "twosided inside the mask)");
             m.flags &= ~TIDE_BRDF_F_ONE_SIDED;
+        } else if (type == "null") {
+            // Never scatters: every hit is crossed (kernels/shared/mask.h).
+            m = lambert(name, glm::vec3(0.0f));
+            m.opacity = 0.0f;
+        } else if (type == "mask") {
+            pugi::xml_node inner;
+            m = nested_bsdf(n, inner);
+            if (masked(m)) throw fail(inner, "a null or mask inside a mask is not supported");
+            int32_t tex = -1;
+            glm::vec3 a = texturable(n, "opacity", glm::vec3(0.5f), tex);
+            m.opacity = (a.r + a.g + a.b) / 3.0f;  // Mitsuba's scalar of an rgb opacity
+            if (tex >= 0) {
+                m.opacity_tex = static_cast<int32_t>(scene_.textures.size());
+                scene_.textures.push_back(scalar_texture(scene_.textures[tex]));
+            }
         } else if (type == "diffuse") {
             int32_t tex = -1;
             m = lambert(name, texturable(n, "reflectance", glm::vec3(0.5f), tex));
@@ -278,6 +292,20 @@ class Parser : public XmlReader {
         if (n.attribute("id")) bsdfs_[attr(n, "id")] = m;
         return m;
     }
+    // The one nested <bsdf> of a twosided or mask (`inner` gets its node).
+    SceneMaterial nested_bsdf(pugi::xml_node n, pugi::xml_node& inner) {
+        inner = n.child("bsdf");
+        const std::string type = attr(n, "type");
+        if (!inner) throw fail(n, type + " needs a nested <bsdf>");
+        if (inner.next_sibling("bsdf"))
+            throw fail(inner.next_sibling("bsdf"),
+                       type == "twosided"
+                           ? "twosided with a second bsdf (one per side) is not supported"
+                           : type + " takes one nested bsdf");
+        mark_read(inner);
+        return bsdf(inner);
+    }
+    static bool masked(const SceneMaterial& m) { return m.opacity < 1.0f || m.opacity_tex >= 0; }
     // Mitsuba's opaque BSDFs reflect on the side of the winding normal only, unless wrapped in
     // twosided (Tide's own phong and blinnphong are two-sided, as Tide's other scenes).
     static bool one_sided(const std::string& type) {

@@ -183,6 +183,16 @@ const std::vector<Plugin> kPlugins = {
      {},
      "<bsdf type=\"diffuse\"/>"},
     {"bsdf",
+     "null",
+     "never scatters: rays go through it, shadow rays do not (as in Mitsuba); a crossing counts "
+     "toward max_depth",
+     {}},
+    {"bsdf",
+     "mask",
+     "one nested bsdf (not null or mask); opacity a float or a texture (bitmap: luminance)",
+     {{"opacity", "texture:checkerboard"}},
+     "<bsdf type=\"diffuse\"/>"},
+    {"bsdf",
      "phong",
      "Tide's own (not Mitsuba's): the modified Phong model",
      {{"diffuse_reflectance", "texture:checkerboard"},
@@ -195,8 +205,8 @@ const std::vector<Plugin> kPlugins = {
 
     {"texture",
      "bitmap",
-     "in reflectance slots: diffuse and plastic kd, phong and conductor ks; wrap_mode repeat, "
-     "mirror or clamp",
+     "in reflectance slots: diffuse and plastic kd, phong and conductor ks, and as a mask's "
+     "opacity; wrap_mode repeat, mirror or clamp",
      {{"filename", "string:$scenes/textures/tiles.png"},
       {"raw", "boolean:true"},
       {"filter_type", "string:nearest"},

@@ -62,6 +62,19 @@ SceneTexture read_texture(const XmlReader& x, pugi::xml_node n) {
     return t;
 }
 
+SceneTexture scalar_texture(const SceneTexture& t) {
+    SceneTexture s = t;
+    s.name += " (opacity)";
+    auto mean = [](glm::vec3 c) { return glm::vec3((c.r + c.g + c.b) / 3.0f); };
+    s.color0 = mean(t.color0);
+    s.color1 = mean(t.color1);
+    for (size_t i = 0; i + 2 < s.rgb.size(); i += 3) {
+        float y = 0.2126f * t.rgb[i] + 0.7152f * t.rgb[i + 1] + 0.0722f * t.rgb[i + 2];
+        s.rgb[i] = s.rgb[i + 1] = s.rgb[i + 2] = y;
+    }
+    return s;
+}
+
 glm::vec3 texture_max(const SceneTexture& t) {
     if (t.kind == SceneTexture::Checkerboard) return glm::max(t.color0, t.color1);
     glm::vec3 m(0.0f);

@@ -30,6 +30,10 @@ struct SceneMaterial {
     // Textures (indices into Scene::textures, -1: none) that replace albedo or specular,
     // looked up at the hit point's texture coordinates.
     int32_t albedo_tex = -1, specular_tex = -1;
+    // Mitsuba's null and mask (kernels/shared/mask.h): the chance that a hit scatters, else
+    // the path crosses the surface; a texture (its r channel) replaces it where >= 0.
+    float opacity = 1.0f;
+    int32_t opacity_tex = -1;
 };
 
 // Shading attributes of one triangle, parallel to Scene::triangles: vertex normals (all zero:

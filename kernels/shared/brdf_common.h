@@ -38,6 +38,10 @@ typedef struct {
     real ior;       // dielectric and plastic coat: inside over outside
     // Rough plastic: its coat table (TIDE_COAT_TABLE_SIZE floats, scene_types.h).
     TIDE_GLOBAL const float* coat;
+#ifdef TIDE_MASK
+    real opacity;  // null and mask (mask.h): the chance that a hit scatters, else it is crossed
+    int cross;     // the choice of this hit: 1 crosses it
+#endif
 } BrdfParams;
 
 typedef struct {

@@ -151,5 +151,9 @@ TIDE_FN void apply_textures(BrdfParams* m, TIDE_GLOBAL const float* materials, u
     int ts = (int)TIDE_SOA(materials, mat_count, TIDE_MAT_SPEC_TEX, mi);
     if (ta >= 0) m->kd = tex_eval(TIDE_TEX_ARGS, (uint)ta, u, v);
     if (ts >= 0) m->ks = tex_eval(TIDE_TEX_ARGS, (uint)ts, u, v);
+#ifdef TIDE_MASK
+    int to = (int)TIDE_SOA(materials, mat_count, TIDE_MAT_MASK_TEX, mi);
+    if (to >= 0) m->opacity = clamp01(tex_eval(TIDE_TEX_ARGS, (uint)to, u, v).x);
+#endif
 }
 #endif

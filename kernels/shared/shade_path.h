@@ -18,6 +18,7 @@
 // OpenCL only: the path state is kernel parameters.
 #ifndef TIDE_SHARED_SHADE_PATH_H
 #define TIDE_SHARED_SHADE_PATH_H
+#include "mask.h"
 #include "shade_common.h"
 
 #ifdef __OPENCL_C_VERSION__
@@ -153,6 +154,10 @@ TIDE_FN int direct_light(TIDE_PS_PARAMS uint slot, BrdfParams m, uint type, Shad
         Vec3 wl = frame_to_local(sp.frame, ls.wi);
         Vec3 f = brdf_eval(m, sp.wo, wl);  // includes the cosine at the shading point
         real pdf_b = brdf_pdf(m, sp.wo, wl);
+#ifdef TIDE_MASK
+        f = v_scale(f, m.opacity);  // the mask's eval and pdf (mask.h)
+        pdf_b *= m.opacity;
+#endif
         // A transmissive model (rough glass) takes light from either side; an opaque one from
         // its front only.
         int through = brdf_is_transmissive(type) && wl.z < RL(0.0);
@@ -205,6 +210,9 @@ TIDE_FN uint bsdf_bounce(TIDE_PS_PARAMS uint slot, BrdfParams m, ShadingPoint sp
                          real pick_sum, int* nan) {
     Rand4 rb = sample_rand4(seed, pixel, sample, depth, TIDE_RNG_BSDF);
     BrdfSample s = brdf_sample(m, sp.wo, rb.a, rb.b, rb.c);
+#ifdef TIDE_MASK
+    s = mask_sample(s, sp.wo, m.opacity, m.cross);
+#endif
     Vec3 wi = frame_to_world(sp.frame, s.wi);
     real q = survival_probability(s, depth, rr_depth);
     Vec3 tp_next = v_scale(v_mul(tp, s.weight), RL(1.0) / q);
@@ -265,6 +273,12 @@ TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
     int nan = add_emission(TIDE_PS_ARGS slot, prim, mi, depth, prev_flags, dir, ng, tp, prim_light,
                            materials, mat_count, TIDE_LIGHT_ARGS, TIDE_TEX_ARGS);
     int bounce = hit && depth + 2u <= max_depth;  // a longer path may still reach the film
+#ifdef TIDE_MASK
+    m.cross = mask_crosses(m.opacity, bounce, seed, pixel, sample, depth);  // mask.h
+#endif
+#ifdef TIDE_MASK_SEEN
+    uint seen = mask_seen(hit, bounce, m.cross, soa_vec3(materials, mat_count, TIDE_MAT_EMIT, mi));
+#endif
 #ifdef TIDE_ONE_SIDED
     // A one-sided material (Mitsuba's opaque BSDFs outside a twosided) seen from behind its
     // winding normal reflects nothing: the path ends there (docs/numerics.md, "Sides").
@@ -274,9 +288,15 @@ TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
     real pick_sum = RL(0.0);
     int shadow = direct_light(TIDE_PS_ARGS slot, m, type, sp, p, tp, bounce, pixel, sample, depth,
                               seed, TIDE_LIGHT_ARGS, TIDE_TEX_ARGS, &pick_sum, &nan);
+#ifdef TIDE_MASK
+    bounce = bounce || m.cross;  // a crossing goes on from either side, one-sided or not
+#endif
     uint alive = bsdf_bounce(TIDE_PS_ARGS slot, m, sp, p, tp, bounce, pixel, sample, depth,
                              rr_depth, seed, pick_sum, &nan);
     uint nan_flag = nan ? TIDE_PATH_NAN : (prev_flags & TIDE_PATH_NAN);
+#ifdef TIDE_MASK_SEEN
+    nan_flag |= seen | (prev_flags & TIDE_PATH_SEEN);  // kept to the end as TIDE_PATH_NAN
+#endif
     ps_flags[slot] = alive | (shadow && !nan ? TIDE_PATH_SHADOW : 0u) | nan_flag;
 }
 #endif
