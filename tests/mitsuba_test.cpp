@@ -448,8 +448,8 @@ TEST(MitsubaValues, OneSidedUnlessTwosided) {
 }
 
 // null and mask (docs/brdfs.md, "Null and mask"): the opacity (Mitsuba's default 0.5, an rgb's
-// channel mean, a texture as a grey copy: a checkerboard's mean), the nested material as it
-// is, the features; nested masks and a twosided around one are errors.
+// channel mean, a texture as a grey copy: a checkerboard's means, exchanged), the nested material
+// as it is, the features; nested masks and a twosided around one are errors.
 TEST(MitsubaValues, NullAndMask) {
     auto mat = [](const std::string& bsdf) {
         return load_body("<shape type=\"sphere\">" + bsdf + "</shape>\n").materials.back();
@@ -471,8 +471,8 @@ TEST(MitsubaValues, NullAndMask) {
         "type=\"diffuse\"/></bsdf></shape>\n");
     const SceneMaterial& t = s.materials.back();
     ASSERT_GE(t.opacity_tex, 0);
-    EXPECT_FLOAT_EQ(s.textures[t.opacity_tex].color0.g, 1.0f / 3.0f);
-    EXPECT_FLOAT_EQ(s.textures[t.opacity_tex].color1.r, 0.2f);
+    EXPECT_FLOAT_EQ(s.textures[t.opacity_tex].color1.g, 1.0f / 3.0f);  // exchanged
+    EXPECT_FLOAT_EQ(s.textures[t.opacity_tex].color0.r, 0.2f);
     EXPECT_TRUE(prepare_scene(s).features.mask);
     EXPECT_TRUE(prepare_scene(s).features.mask_seen);  // no environment
     Scene plain = load_body("<shape type=\"sphere\"><bsdf type=\"diffuse\"/></shape>\n");

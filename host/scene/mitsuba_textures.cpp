@@ -66,8 +66,10 @@ SceneTexture scalar_texture(const SceneTexture& t) {
     SceneTexture s = t;
     s.name += " (opacity)";
     auto mean = [](glm::vec3 c) { return glm::vec3((c.r + c.g + c.b) / 3.0f); };
-    s.color0 = mean(t.color0);
-    s.color1 = mean(t.color1);
+    // Mitsuba's scalar lookup of a checkerboard takes colour1 where its colour lookup takes
+    // colour0 and the other way round (measured: docs/brdfs.md, "Null and mask").
+    s.color0 = mean(t.color1);
+    s.color1 = mean(t.color0);
     for (size_t i = 0; i + 2 < s.rgb.size(); i += 3) {
         float y = 0.2126f * t.rgb[i] + 0.7152f * t.rgb[i + 1] + 0.0722f * t.rgb[i + 2];
         s.rgb[i] = s.rgb[i + 1] = s.rgb[i + 2] = y;

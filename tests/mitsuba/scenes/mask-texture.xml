@@ -1,9 +1,9 @@
 <!-- Mask, textured opacity: the left panel a mask whose opacity is a checkerboard (0.9 and $c1,
      default 0.15, 3 x 3 squares), the right one a mask whose opacity is the tile bitmap
      (scenes/textures/tiles.png: Mitsuba takes its luminance), both around a twosided diffuse,
-     in front of a back wall, under a ceiling light. No environment: where a path only crosses
-     the panels and escapes past the wall, Mitsuba drops the sample. Control: the checkerboard's
-     dark squares 0.15 -> 0.2. -->
+     in front of a back wall, lit by a ceiling light out of view. No environment: where a path
+     only crosses the panels and escapes past the wall, Mitsuba drops the sample. Control: the
+     checkerboard's dark squares 0.15 -> 0.2. -->
 <scene version="3.0.0">
     <default name="c1" value="0.15"/>
     <path value="../../../scenes/textures"/>
@@ -27,7 +27,7 @@
     </shape>
     <shape type="rectangle">  <!-- the light, facing down -->
         <transform name="to_world">
-            <scale x="0.8" y="0.5"/><rotate x="1" angle="90"/><translate y="1.5" z="0.3"/>
+            <scale x="0.8" y="0.5"/><rotate x="1" angle="90"/><translate y="1.5" z="1.2"/>
         </transform>
         <emitter type="area"><rgb name="radiance" value="6"/></emitter>
     </shape>

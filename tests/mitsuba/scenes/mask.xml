@@ -3,7 +3,7 @@
      of its crossings sees the inside of its back: black, as the bare conductor from behind),
      and the ceiling light a mask 0.5 around a white diffuse: the light emits through and is
      seen whole, and the floor lit through the panel. A dim constant sky (every sample counts,
-     as in Mitsuba). Control: the panel's opacity 0.4 -> 0.44. -->
+     as in Mitsuba). Control: the panel's opacity 0.4 -> 0.5. -->
 <scene version="3.0.0">
     <default name="op" value="0.4"/>
     <sensor type="perspective">

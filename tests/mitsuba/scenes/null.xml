@@ -1,12 +1,13 @@
 <!-- Null: Mitsuba's null BSDF, at which no ray scatters. The ceiling light is a rectangle with a
      null bsdf: the camera sees its radiance where the back wall lies behind it, and where nothing
      does (no environment) Mitsuba drops the sample: black. A null panel hangs between the light
-     and the left sphere: shadow rays are blocked by it, BSDF-sampled paths cross it (each
-     crossing a bounce toward max_depth $md), so its "shadow" is filled, with more noise. The
-     camera sees the floor through it. Controls: the light 5 -> 5.25, max_depth 4 -> 5. -->
+     and the left sphere: shadow rays are blocked by it, BSDF-sampled paths cross it, so its
+     "shadow" is filled, with more noise. Each crossing is a bounce toward max_depth $md (3): the
+     floor in the panel's shadow seen through the panel needs a path of two crossings, one
+     bounce too many, and stays black. Controls: the light 5 -> 5.4, max_depth 3 -> 4. -->
 <scene version="3.0.0">
     <default name="le" value="5"/>
-    <default name="md" value="4"/>
+    <default name="md" value="3"/>
     <integrator type="path"><integer name="max_depth" value="$md"/></integrator>
     <sensor type="perspective">
         <float name="fov" value="45"/>
