@@ -481,6 +481,9 @@ TEST(MitsubaValues, NullAndMask) {
         "<emitter type=\"constant\"/><shape type=\"sphere\"><bsdf type=\"null\"/></shape>\n");
     EXPECT_TRUE(prepare_scene(sky).features.mask);
     EXPECT_FALSE(prepare_scene(sky).features.mask_seen);
+    Scene direct = load_body(
+        "<integrator type=\"direct\"/><shape type=\"sphere\"><bsdf type=\"null\"/></shape>\n");
+    EXPECT_FALSE(prepare_scene(direct).features.mask_seen);  // every sample counts
     EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"mask\">\n<bsdf "
                           "type=\"null\"/></bsdf></shape>"),
                "err.xml:3: <bsdf type=\"null\">: a null or mask inside a mask is not supported");

@@ -513,9 +513,10 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     d.features.thin_lens = scene.camera.lens_radius > 0.0f;
     d.features.spheres = !scene.spheres.empty();
     pack_materials(scene, d);
-    // Mitsuba counts every sample where an environment is seen (even a black one), else only
-    // those whose path scattered (kernels/shared/mask.h).
-    d.features.mask_seen = d.features.mask && !(scene.environment.present && !scene.hide_emitters);
+    // Mitsuba's path integrator counts every sample where an environment is seen (even a black
+    // one), else only those whose path scattered (kernels/shared/mask.h); its direct one all.
+    d.features.mask_seen = d.features.mask && !scene.direct_integrator &&
+                           !(scene.environment.present && !scene.hide_emitters);
     for (const SceneMaterial& m : scene.materials)
         if (m.flags & TIDE_BRDF_F_ONE_SIDED) d.features.one_sided = true;
     if (scene.environment.present && scene.environment.texture >= 0) d.features.textures = true;

@@ -121,6 +121,7 @@ class Parser : public XmlReader {
                            "direct: emitter_samples and bsdf_samples of 0 are not supported "
                            "(Tide combines both kinds of sample)");
             scene_.max_depth = 2;
+            scene_.direct_integrator = true;
             check_read(n);
             return;
         }

@@ -146,6 +146,9 @@ struct Scene {
     // Render settings a scene file may carry (0 or -1: not given); command-line options win.
     uint32_t spp = 0, max_depth = 0, rr_depth = 0;
     bool hide_emitters = false;  // Mitsuba's path integrator: emitters seen directly are black
+    // Mitsuba's direct integrator: every sample counts, also where null and masked surfaces are
+    // only crossed (its path integrator drops those: kernels/shared/mask.h).
+    bool direct_integrator = false;
     int64_t seed = -1;
     // An OBJ or PLY file given as the whole scene: its camera is camera_for_mesh's, and with no
     // emitter of its own it may get a preview light (scene/preview.h).
