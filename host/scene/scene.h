@@ -30,6 +30,10 @@ struct SceneMaterial {
     // Textures (indices into Scene::textures, -1: none) that replace albedo or specular,
     // looked up at the hit point's texture coordinates.
     int32_t albedo_tex = -1, specular_tex = -1;
+    // Mitsuba's null and mask (kernels/shared/mask.h): the chance that a hit scatters, else
+    // the path crosses the surface; a texture (its r channel) replaces it where >= 0.
+    float opacity = 1.0f;
+    int32_t opacity_tex = -1;
 };
 
 // Shading attributes of one triangle, parallel to Scene::triangles: vertex normals (all zero:
@@ -156,6 +160,9 @@ struct Scene {
     // Mitsuba's moment integrator around the scene's: the nested integrator's name, which names
     // the EXR layers of the first and second moments (render/image_io.h); "" without one.
     std::string moment;
+    // Mitsuba's direct integrator: every sample counts, also where null and masked surfaces are
+    // only crossed (its path integrator drops those: kernels/shared/mask.h).
+    bool direct_integrator = false;
     int64_t seed = -1;
     // An OBJ or PLY file given as the whole scene: its camera is camera_for_mesh's, and with no
     // emitter of its own it may get a preview light (scene/preview.h).
