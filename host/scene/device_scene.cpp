@@ -138,8 +138,12 @@ void pack_materials(const Scene& scene, DeviceScene& d) {
         const SceneMaterial& m = scene.materials[i];
         check_texture(scene, m.albedo_tex, "material '" + m.name + "'");
         check_texture(scene, m.specular_tex, "material '" + m.name + "'");
+        check_texture(scene, m.perturb_tex, "material '" + m.name + "'");
         d.material_type.push_back(pack_material(m, d.materials, d.material_count, i));
-        if (m.albedo_tex >= 0 || m.specular_tex >= 0) d.features.textures = true;
+        if (m.albedo_tex >= 0 || m.specular_tex >= 0 || m.perturb_tex >= 0)
+            d.features.textures = true;
+        if (m.flags & TIDE_BRDF_F_NORMAL_MAP) d.features.normal_map = true;
+        if (m.flags & TIDE_BRDF_F_BUMP_MAP) d.features.bump_map = true;
         if ((m.type == TIDE_BRDF_ROUGH_CONDUCTOR || m.type == TIDE_BRDF_ROUGH_PLASTIC ||
              m.type == TIDE_BRDF_ROUGH_DIELECTRIC) &&
             (m.flags & TIDE_BRDF_F_BECKMANN))
@@ -263,6 +267,8 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.one_sided) o += " -DTIDE_ONE_SIDED";
     if (f.tex_mirror) o += " -DTIDE_TEX_MIRROR";
     if (f.sphere_frames) o += " -DTIDE_SPHERE_FRAMES";
+    if (f.normal_map) o += " -DTIDE_NORMAL_MAP";
+    if (f.bump_map) o += " -DTIDE_BUMP_MAP";
     if (f.env_map && !generic) {  // the sampling search's steps (kernels/shared/lights.h)
         uint32_t id = static_cast<uint32_t>(lights.env_tex), n = texture_count, env_pow2 = 1;
         uint32_t size = std::max(TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
@@ -280,7 +286,7 @@ std::string DeviceScene::build_options(bool generic) const {
 SceneFeatures DeviceScene::generic_features() const {
     SceneFeatures f = features;
     f.spheres = f.shading_normals = f.textures = f.far_clip = f.one_sided = f.tex_mirror = true;
-    f.sphere_frames = true;
+    f.sphere_frames = f.normal_map = f.bump_map = true;
     f.beckmann = (1u << TIDE_BRDF_ROUGH_CONDUCTOR) | (1u << TIDE_BRDF_ROUGH_PLASTIC) |
                  (1u << TIDE_BRDF_ROUGH_DIELECTRIC);
     f.light_kinds = TIDE_LIGHT_KINDS_ALL;
@@ -305,6 +311,8 @@ std::string DeviceScene::feature_list() const {
     add(features.one_sided, "one-sided materials");
     add(features.tex_mirror, "mirrored textures");
     add(features.sphere_frames, "rotated sphere textures");
+    add(features.normal_map, "normal maps");
+    add(features.bump_map, "bump maps");
     return s.empty() ? "none beyond triangles" : s;
 }
 
@@ -594,6 +602,8 @@ uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32
     set(TIDE_MAT_IOR, m.ior);
     set(TIDE_MAT_ALBEDO_TEX, static_cast<float>(m.albedo_tex));
     set(TIDE_MAT_SPEC_TEX, static_cast<float>(m.specular_tex));
+    set(TIDE_MAT_MAP_TEX, static_cast<float>(m.perturb_tex));
+    set(TIDE_MAT_BUMP_SCALE, m.bump_scale);
     set(TIDE_MAT_COAT, 0.0f);
     if (m.type == TIDE_BRDF_ROUGH_PLASTIC) {
         if (table.size() >= (1u << 24))

@@ -37,6 +37,8 @@ struct SceneFeatures {
     bool one_sided = false;        // TIDE_ONE_SIDED: some material is black from behind
     bool tex_mirror = false;       // TIDE_TEX_MIRROR: some bitmap has wrap_mode mirror
     bool sphere_frames = false;    // TIDE_SPHERE_FRAMES: a rotated sphere in a textured scene
+    bool normal_map = false;       // TIDE_NORMAL_MAP: Mitsuba's normalmap (TIDE_PSG_DPDU)
+    bool bump_map = false;         // TIDE_BUMP_MAP: Mitsuba's bumpmap (TIDE_PSG_DPDU, _DPDV)
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
 };
 

@@ -152,6 +152,27 @@ class Parser : public XmlReader {
         return t.index;
     }
 
+    // A texture property p (a nested <texture> or a <ref> to one) as an index into
+    // Scene::textures; *t gets the texture.
+    int32_t texture_of(pugi::xml_node p, const SceneTexture** t) {
+        std::string id = attr(p, "id");
+        if (std::string(p.name()) == "ref") {
+            if (!textures_.count(id)) throw fail(p, "no texture with id '" + id + "'");
+            *t = &textures_[id].tex;
+            return use_texture(id);
+        }
+        SceneTexture tex = read_texture(*this, p);
+        if (p.attribute("id")) {  // nested, and named for later references too
+            define_id(p);
+            textures_[id] = {tex, -1};
+            *t = &textures_[id].tex;
+            return use_texture(id);
+        }
+        scene_.textures.push_back(tex);
+        *t = &scene_.textures.back();
+        return static_cast<int32_t>(scene_.textures.size() - 1);
+    }
+
     // A BSDF colour that may be textured: a nested <texture name=...>, a <ref name=... id=...>
     // to a texture, or a colour. For a texture, `tex` is its index and the colour returned is
     // the texture's maximum per channel (which the energy checks use).
@@ -159,22 +180,10 @@ class Parser : public XmlReader {
         pugi::xml_node p = prop(n, name);
         std::string tag = p ? p.name() : "";
         if (tag != "texture" && tag != "ref") return get_rgb(n, name, def);
-        std::string id = attr(p, "id");
-        if (tag == "ref") {
-            if (!textures_.count(id)) throw fail(p, "no texture with id '" + id + "'");
-            tex = use_texture(id);
-            return texture_max(textures_[id].tex);
-        }
-        SceneTexture t = read_texture(*this, p);
-        if (p.attribute("id")) {  // nested, and named for later references too
-            define_id(p);
-            textures_[id] = {t, -1};
-            tex = use_texture(id);
-        } else {
-            tex = static_cast<int32_t>(scene_.textures.size());
-            scene_.textures.push_back(t);
-        }
-        return texture_max(t);
+        const SceneTexture* t = nullptr;
+        tex = texture_of(p, &t);
+        check_reflectance(*this, p, *t);
+        return texture_max(*t);
     }
 
     SceneMaterial bsdf(pugi::xml_node n) {
@@ -194,7 +203,12 @@ class Parser : public XmlReader {
             m = bsdf(inner);
             if (brdf_transmissive(m.type))
                 throw fail(inner, "twosided wraps opaque BSDFs only (as in Mitsuba)");
+            if (m.flags & TIDE_BRDF_F_TWOSIDED_INSIDE)
+                throw fail(inner, "twosided around a map around a twosided is not supported");
             m.flags &= ~TIDE_BRDF_F_ONE_SIDED;
+        } else if (type == "normalmap" || type == "bumpmap") {
+            m = perturbed(n, type);
+            m.name = name;
         } else if (type == "diffuse") {
             int32_t tex = -1;
             m = lambert(name, texturable(n, "reflectance", glm::vec3(0.5f), tex));
@@ -277,6 +291,56 @@ class Parser : public XmlReader {
         check_read(n);
         if (n.attribute("id")) bsdfs_[attr(n, "id")] = m;
         return m;
+    }
+    // Mitsuba's normalmap and bumpmap: the one nested opaque BSDF, its frame turned by a normal
+    // from a texture (kernels/shared/perturb.h; docs/numerics.md, "Normal and bump maps"): the
+    // normalmap's texture `normalmap`, or the bumpmap's one nested texture (of any name, or a
+    // <ref> to one) and its scale.
+    SceneMaterial perturbed(pugi::xml_node n, const std::string& type) {
+        pugi::xml_node inner = n.child("bsdf");
+        if (!inner) throw fail(n, type + " needs a nested <bsdf>");
+        if (inner.next_sibling("bsdf"))
+            throw fail(inner.next_sibling("bsdf"), type + " takes one nested bsdf");
+        mark_read(inner);
+        SceneMaterial m = bsdf(inner);
+        if (m.flags & (TIDE_BRDF_F_NORMAL_MAP | TIDE_BRDF_F_BUMP_MAP))
+            throw fail(inner, "a normalmap or bumpmap inside another is not supported");
+        if (brdf_transmissive(m.type))
+            throw fail(inner, type + " around a transmissive BSDF is not supported");
+        if (attr(inner, "type") == "twosided") m.flags |= TIDE_BRDF_F_TWOSIDED_INSIDE;
+        pugi::xml_node tex = type == "normalmap" ? prop(n, "normalmap") : bump_texture(n);
+        std::string tag = tex ? tex.name() : "";
+        if (tag != "texture" && tag != "ref")
+            throw fail(tex ? tex : n, type == "normalmap"
+                                          ? "normalmap needs the texture 'normalmap'"
+                                          : "bumpmap needs a nested texture");
+        const SceneTexture* t = nullptr;
+        m.perturb_tex = texture_of(tex, &t);
+        if (type == "bumpmap") {
+            if (t->kind != SceneTexture::Bitmap)
+                throw fail(tex,
+                           "bumpmap needs a bitmap (Mitsuba has no gradient of a " + t->name + ")");
+            m.bump_scale = get_float(n, "scale", 1.0f);
+        }
+        m.flags |= type == "normalmap" ? TIDE_BRDF_F_NORMAL_MAP : TIDE_BRDF_F_BUMP_MAP;
+        if (!get_bool(n, "flip_invalid_normals", true)) m.flags |= TIDE_BRDF_F_NO_FLIP;
+        if (!get_bool(n, "use_shadowing_function", true)) m.flags |= TIDE_BRDF_F_NO_SHADOWING;
+        return m;
+    }
+    // The bumpmap's texture: its one <texture> child or <ref> to a texture (marked read).
+    pugi::xml_node bump_texture(pugi::xml_node n) {
+        pugi::xml_node found;
+        for (pugi::xml_node c : n.children()) {
+            std::string tag = c.name();
+            if (tag != "texture" && tag != "ref") continue;
+            if (tag == "ref" && !textures_.count(attr(c, "id")))
+                throw fail(c, "no texture with id '" + attr(c, "id") +
+                                  "' (a nested bsdf must be nested, not referenced)");
+            if (found) throw fail(c, "bumpmap takes one texture");
+            found = c;
+            mark_read(c);
+        }
+        return found;
     }
     // Mitsuba's opaque BSDFs reflect on the side of the winding normal only, unless wrapped in
     // twosided (Tide's own phong and blinnphong are two-sided, as Tide's other scenes).

@@ -16,8 +16,11 @@ void read_sensor(const XmlReader& xml, pugi::xml_node n, Scene& scene);
 // one at most; an envmap's image goes to Scene::textures).
 void read_emitter(const XmlReader& xml, pugi::xml_node n, Scene& scene);
 
-// <texture type="bitmap"> or <texture type="checkerboard">, as a reflectance.
+// <texture type="bitmap"> or <texture type="checkerboard">: a reflectance, or a normal or bump
+// map's texture, whose values are unbounded.
 SceneTexture read_texture(const XmlReader& xml, pugi::xml_node n);
+// A reflectance's texture must lie in [0, 1]: else an error at node `at` (where it is used).
+void check_reflectance(const XmlReader& xml, pugi::xml_node at, const SceneTexture& t);
 // The largest value of each channel a texture takes.
 glm::vec3 texture_max(const SceneTexture& t);
 

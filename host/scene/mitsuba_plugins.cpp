@@ -25,6 +25,8 @@ const PluginParam kK = {"k", "rgb:3.9, 2.4, 2.2"};
 const PluginParam kHide = {"hide_emitters", "boolean:true"};
 const PluginParam kSampleCount = {"sample_count", "integer:8"};
 const PluginParam kSeed = {"seed", "integer:3"};
+const PluginParam kFlipInvalid = {"flip_invalid_normals", "boolean:false"};
+const PluginParam kShadowing = {"use_shadowing_function", "boolean:false"};
 
 const std::vector<Plugin> kPlugins = {
     {"integrator",
@@ -182,6 +184,21 @@ const std::vector<Plugin> kPlugins = {
      "one nested opaque bsdf on both sides (bare, Mitsuba's opaque BSDFs are black from behind)",
      {},
      "<bsdf type=\"diffuse\"/>"},
+    {"bsdf",
+     "normalmap",
+     "one nested opaque bsdf (inside or around twosided); the texture's 2 rgb - 1 is the "
+     "normal in the shading frame (say raw for an 8-bit image)",
+     {{"normalmap", "xml:<texture type=\"bitmap\" name=\"normalmap\"/>"}, kFlipInvalid, kShadowing},
+     "<bsdf type=\"diffuse\"/><texture type=\"bitmap\" name=\"normalmap\"><string "
+     "name=\"filename\" value=\"$scenes/textures/tiles.png\"/><boolean name=\"raw\" "
+     "value=\"true\"/></texture>"},
+    {"bsdf",
+     "bumpmap",
+     "one nested opaque bsdf and one nested bitmap of heights (any name): the gradient of its "
+     "bilinear interpolation, as Mitsuba's",
+     {{"scale", "float:0.5"}, kFlipInvalid, kShadowing},
+     "<bsdf type=\"diffuse\"/><texture type=\"bitmap\" name=\"height\"><string "
+     "name=\"filename\" value=\"$scenes/textures/tiles.png\"/></texture>"},
     {"bsdf",
      "phong",
      "Tide's own (not Mitsuba's): the modified Phong model",

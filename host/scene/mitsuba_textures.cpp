@@ -1,5 +1,5 @@
-// Textures: bitmap (an image file) and checkerboard. Tide uses them as reflectances only, so
-// their values must lie in [0, 1].
+// Textures: bitmap (an image file) and checkerboard. As reflectances their values must lie in
+// [0, 1] (check_reflectance); a normal or bump map's are unbounded.
 #include <algorithm>
 
 #include "scene/mitsuba_objects.h"
@@ -27,11 +27,6 @@ void read_bitmap(const XmlReader& x, pugi::xml_node n, SceneTexture& t) {
     } catch (const Error& e) {
         throw x.fail(at, e.what());
     }
-    auto [lo, hi] = std::minmax_element(img.rgb.begin(), img.rgb.end());
-    if (*lo < 0.0f || *hi > 1.0f)
-        throw x.fail(at, file + ": texel values from " + std::to_string(*lo) + " to " +
-                             std::to_string(*hi) +
-                             "; a reflectance must lie in [0, 1] (above 1 creates energy)");
     t.kind = SceneTexture::Bitmap;
     t.name = name;
     t.width = img.width;
@@ -60,6 +55,15 @@ SceneTexture read_texture(const XmlReader& x, pugi::xml_node n) {
     t.to_uv = x.uv_transform(n);
     x.check_read(n);
     return t;
+}
+
+void check_reflectance(const XmlReader& x, pugi::xml_node at, const SceneTexture& t) {
+    if (t.kind != SceneTexture::Bitmap || t.rgb.empty()) return;  // checkerboard: get_rgb's
+    auto [lo, hi] = std::minmax_element(t.rgb.begin(), t.rgb.end());
+    if (*lo < 0.0f || *hi > 1.0f)
+        throw x.fail(at, t.name + ": texel values from " + std::to_string(*lo) + " to " +
+                             std::to_string(*hi) +
+                             "; a reflectance must lie in [0, 1] (above 1 creates energy)");
 }
 
 glm::vec3 texture_max(const SceneTexture& t) {

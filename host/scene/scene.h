@@ -30,6 +30,10 @@ struct SceneMaterial {
     // Textures (indices into Scene::textures, -1: none) that replace albedo or specular,
     // looked up at the hit point's texture coordinates.
     int32_t albedo_tex = -1, specular_tex = -1;
+    // Mitsuba's normalmap or bumpmap around the BRDF (flags TIDE_BRDF_F_NORMAL_MAP, _BUMP_MAP):
+    // the texture of tangent-space normals or of heights, and the bump map's scale.
+    int32_t perturb_tex = -1;
+    float bump_scale = 1.0f;
 };
 
 // Shading attributes of one triangle, parallel to Scene::triangles: vertex normals (all zero:

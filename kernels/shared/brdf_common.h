@@ -13,6 +13,12 @@
     4u  // microfacet metals: exact conductor Fresnel (eta, k), not Schlick
 #define TIDE_BRDF_F_NONLINEAR 8u   // plastics: Mitsuba's `nonlinear` internal scattering
 #define TIDE_BRDF_F_ONE_SIDED 16u  // black from behind, as Mitsuba's opaque BSDFs (TIDE_ONE_SIDED)
+// Mitsuba's normalmap and bumpmap around the BRDF (kernels/shared/perturb.h), and their options.
+#define TIDE_BRDF_F_NORMAL_MAP 32u
+#define TIDE_BRDF_F_BUMP_MAP 64u
+#define TIDE_BRDF_F_NO_FLIP 128u          // flip_invalid_normals false
+#define TIDE_BRDF_F_NO_SHADOWING 256u     // use_shadowing_function false
+#define TIDE_BRDF_F_TWOSIDED_INSIDE 512u  // the map wraps a twosided (not the other way round)
 
 // Lobes of a sample.
 #define TIDE_LOBE_REFLECT 1u

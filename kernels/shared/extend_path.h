@@ -3,7 +3,8 @@
 // Reads the org/dir of `slot`; writes its hit_t, hit_prim, hit_mat, and for hits the point,
 // the unit geometric normal (winding order; outwards for spheres, inwards with flip_normals),
 // the unit shading normal (interpolated vertex normals with TIDE_SHADING_NORMALS, else the
-// geometric one) and the texture coordinates (with TIDE_TEXTURES). Traversal never vectorizes
+// geometric one), the texture coordinates (with TIDE_TEXTURES) and, for normal and bump maps
+// (TIDE_PERTURB), Mitsuba's dp/du and dp/dv (geometry.h, sphere.h). Traversal never vectorizes
 // across work-items, so the primitive's data is read here, keeping the shade kernels free of
 // vertex loads. OpenCL only: the path state is kernel parameters.
 #ifndef TIDE_SHARED_EXTEND_PATH_H
@@ -31,6 +32,9 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
     // Misses get defined values too: shade computes on every lane and masks the results.
     Vec3 p = org, ng = vec3(RL(0.0), RL(0.0), RL(1.0)), ns = ng;
     real u = RL(0.0), v = RL(0.0);
+#if TIDE_PS_HAS(DPDU)
+    Vec3 dpdu = vec3(RL(1.0), RL(0.0), RL(0.0)), dpdv = vec3(RL(0.0), RL(1.0), RL(0.0));
+#endif
     uint info = 0u;
     if (h.prim != TIDE_NO_HIT) {
         info = prim_info[h.prim];
@@ -53,6 +57,10 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
         u = b0 * tri_uvs[j] + h.b1 * tri_uvs[j + 2u] + h.b2 * tri_uvs[j + 4u];
         v = b0 * tri_uvs[j + 1u] + h.b1 * tri_uvs[j + 3u] + h.b2 * tri_uvs[j + 5u];
 #endif
+#ifdef TIDE_PERTURB
+        tri_dp_duv(tri, tri_uvs[j], tri_uvs[j + 1u], tri_uvs[j + 2u], tri_uvs[j + 3u],
+                   tri_uvs[j + 4u], tri_uvs[j + 5u], &dpdu, &dpdv);
+#endif
 #ifdef TIDE_SPHERES
         if ((info & TIDE_PRIM_SPHERE) != 0u) {
             Vec3 c = sphere_center(tri);
@@ -66,6 +74,13 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
 #endif
             u = sphere_u(in_frame);
             v = sphere_v(in_frame);
+#ifdef TIDE_PERTURB
+            sphere_dp_duv(in_frame, tri.v1x, &dpdu, &dpdv);
+#ifdef TIDE_SPHERE_FRAMES  // from the sphere's frame: the inverse of the inverse rotation
+            dpdu = quat_rotate_inverse(-tri.v1z, -tri.v2x, -tri.v2y, tri.v2z, dpdu);
+            dpdv = quat_rotate_inverse(-tri.v1z, -tri.v2x, -tri.v2y, tri.v2z, dpdv);
+#endif
+#endif
         }
 #endif
     }
@@ -84,6 +99,16 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
 #if TIDE_PS_HAS(UV)
     ps_hit_u[slot] = u;
     ps_hit_v[slot] = v;
+#endif
+#if TIDE_PS_HAS(DPDU)
+    ps_hit_dpdu_x[slot] = dpdu.x;
+    ps_hit_dpdu_y[slot] = dpdu.y;
+    ps_hit_dpdu_z[slot] = dpdu.z;
+#endif
+#if TIDE_PS_HAS(DPDV)
+    ps_hit_dpdv_x[slot] = dpdv.x;
+    ps_hit_dpdv_y[slot] = dpdv.y;
+    ps_hit_dpdv_z[slot] = dpdv.z;
 #endif
 }
 #endif

@@ -41,6 +41,24 @@ TIDE_FN Vec3 tri_normal(Triangle t) {
     return v_cross(v_sub(tri_v1(t), tri_v0(t)), v_sub(tri_v2(t), tri_v0(t)));
 }
 // Point from barycentrics (b1 weights v1, b2 weights v2): more precise than o + t d.
+// The surface derivatives dp/du and dp/dv of a triangle with texture coordinates (u_k, v_k) at
+// its corners, as Mitsuba's meshes: e1 = v1 - v0, e2 = v2 - v0 solved against the uv edges;
+// where the uvs span no area, the barycentric parameterization (dp/du = e1, dp/dv = e2).
+TIDE_FN void tri_dp_duv(Triangle t, real u0, real v0, real u1, real v1, real u2, real v2,
+                        Vec3* dpdu, Vec3* dpdv) {
+    Vec3 e1 = v_sub(tri_v1(t), tri_v0(t)), e2 = v_sub(tri_v2(t), tri_v0(t));
+    real du0 = u1 - u0, dv0 = v1 - v0, du1 = u2 - u0, dv1 = v2 - v0;
+    real det = du0 * dv1 - dv0 * du1;
+    int flat = det == RL(0.0);
+    du0 = flat ? RL(1.0) : du0;
+    dv0 = flat ? RL(0.0) : dv0;
+    du1 = flat ? RL(0.0) : du1;
+    dv1 = flat ? RL(1.0) : dv1;
+    real inv = RL(1.0) / (flat ? RL(1.0) : det);
+    *dpdu = v_scale(v_sub(v_scale(e1, dv1), v_scale(e2, dv0)), inv);
+    *dpdv = v_scale(v_sub(v_scale(e2, du0), v_scale(e1, du1)), inv);
+}
+
 TIDE_FN Vec3 tri_point(Triangle t, real b1, real b2) {
     Vec3 p = v_scale(tri_v0(t), RL(1.0) - b1 - b2);
     return v_add(p, v_add(v_scale(tri_v1(t), b1), v_scale(tri_v2(t), b2)));

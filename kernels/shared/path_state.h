@@ -22,7 +22,9 @@
 #define TIDE_PSG_CLAMP 16u           // TIDE_CLAMP: the energy the clamp removed
 #define TIDE_PSG_NEE 32u             // next-event estimation: the shadow ray
 #define TIDE_PSG_FAR_CLIP 64u        // camera rays end at the far clip, which cuts the scene
-#define TIDE_PSG_ALL 127u
+#define TIDE_PSG_DPDU 128u           // normal or bump maps: the surface's dp/du at a hit
+#define TIDE_PSG_DPDV 256u           // bump maps: the surface's dp/dv at a hit
+#define TIDE_PSG_ALL 511u
 
 #define TIDE_PATH_STATE(X)                                                                         \
     X(uint, pixel, ALWAYS, "full-film pixel (y * film_width + x), the key of its randoms")         \
@@ -62,6 +64,12 @@
     X(real, hit_snz, SHADING_NORMALS, "")                                                          \
     X(real, hit_u, UV, "extend: texture coordinates of the hit point")                             \
     X(real, hit_v, UV, "")                                                                         \
+    X(real, hit_dpdu_x, DPDU, "extend: dp/du of the hit (Mitsuba's, for normal and bump maps)")    \
+    X(real, hit_dpdu_y, DPDU, "")                                                                  \
+    X(real, hit_dpdu_z, DPDU, "")                                                                  \
+    X(real, hit_dpdv_x, DPDV, "extend: dp/dv of the hit (bump maps)")                              \
+    X(real, hit_dpdv_y, DPDV, "")                                                                  \
+    X(real, hit_dpdv_z, DPDV, "")                                                                  \
     X(real, sh_org_x, NEE, "shadow ray origin (offset off the surface)")                           \
     X(real, sh_org_y, NEE, "")                                                                     \
     X(real, sh_org_z, NEE, "")                                                                     \
@@ -122,6 +130,16 @@
 #else
 #define TIDE_PS_KEEP_FAR_CLIP TIDE_PS_DROP
 #endif
+#if TIDE_PS_GROUPS & TIDE_PSG_DPDU
+#define TIDE_PS_KEEP_DPDU TIDE_PS_KEEP
+#else
+#define TIDE_PS_KEEP_DPDU TIDE_PS_DROP
+#endif
+#if TIDE_PS_GROUPS & TIDE_PSG_DPDV
+#define TIDE_PS_KEEP_DPDV TIDE_PS_KEEP
+#else
+#define TIDE_PS_KEEP_DPDV TIDE_PS_DROP
+#endif
 #define TIDE_PS_PARAM(type, name, group, doc) \
     TIDE_PS_KEEP_##group(__global type* restrict ps_##name, )
 // First parameters of every stage kernel: `__kernel void k(TIDE_PS_PARAMS int other, ...)`,
@@ -140,6 +158,16 @@
 #endif
 #if defined(TIDE_CLAMP) && !TIDE_PS_HAS(CLAMP)
 #error "TIDE_CLAMP needs TIDE_PSG_CLAMP in TIDE_PS_GROUPS"
+#endif
+// Mitsuba's normalmap and bumpmap (kernels/shared/perturb.h): TIDE_PERTURB is either.
+#if defined(TIDE_NORMAL_MAP) || defined(TIDE_BUMP_MAP)
+#define TIDE_PERTURB
+#if !defined(TIDE_TEXTURES) || !TIDE_PS_HAS(DPDU)
+#error "normal and bump maps need TIDE_TEXTURES and TIDE_PSG_DPDU in TIDE_PS_GROUPS"
+#endif
+#endif
+#if defined(TIDE_BUMP_MAP) && !TIDE_PS_HAS(DPDV)
+#error "TIDE_BUMP_MAP needs TIDE_PSG_DPDV in TIDE_PS_GROUPS"
 #endif
 #endif
 #endif

@@ -28,7 +28,9 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_MAT_ALBEDO_TEX 19u  // texture replacing kd (an index as a float), -1: none
 #define TIDE_MAT_SPEC_TEX 20u    // texture replacing ks, -1: none
 #define TIDE_MAT_COAT 21u        // rough plastic: offset of its coat table in the material table
-#define TIDE_MAT_FIELDS 22u
+#define TIDE_MAT_MAP_TEX 22u     // normal or bump map: its texture (an index as a float), -1: none
+#define TIDE_MAT_BUMP_SCALE 23u  // bump map: Mitsuba's scale of the height's gradient
+#define TIDE_MAT_FIELDS 24u
 // Rough plastics' coat tables (TIDE_COAT_TABLE_SIZE floats each, brdf_common.h) follow the
 // fields of every material.
 #define TIDE_MAT_TYPE_OF(word) ((word)&0xffu)

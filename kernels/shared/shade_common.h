@@ -8,6 +8,7 @@
 #include "material.h"
 #include "options.h"  // TIDE_ESTIMATOR_*
 #include "path_state.h"
+#include "perturb.h"
 #include "sampler.h"
 #include "sampling.h"
 #include "texture.h"

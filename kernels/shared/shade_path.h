@@ -115,6 +115,9 @@ typedef struct {
     Frame frame;
     Vec3 wo;   // towards the viewer, in the frame
     Vec3 org;  // ray origin on nf's side
+#ifdef TIDE_PERTURB
+    Perturb pert;  // a normal or bump map's checks and weight (perturb_weight)
+#endif
 } ShadingPoint;
 
 TIDE_FN ShadingPoint shading_point(TIDE_PS_PARAMS uint slot, uint type, Vec3 dir, Vec3 ng, Vec3 p) {
@@ -130,6 +133,36 @@ TIDE_FN ShadingPoint shading_point(TIDE_PS_PARAMS uint slot, uint type, Vec3 dir
     sp.org = offset_ray_origin(p, sp.nf);
     return sp;
 }
+
+#ifdef TIDE_PERTURB
+// A normal or bump map (Mitsuba's normalmap, bumpmap: kernels/shared/perturb.h) turns the
+// BRDF frame of material mi at the hit in `slot`; other materials keep theirs.
+TIDE_FN void perturb_shading_point(TIDE_PS_PARAMS uint slot, ShadingPoint* sp, uint flags,
+                                   __global const float* restrict materials, uint mat_count,
+                                   uint mi, TIDE_TEX_PARAMS, Vec3 dir, Vec3 ng) {
+    sp->pert.nb = sp->pert.np = sp->frame.n;
+    sp->pert.a2 = RL(0.0);
+    sp->pert.on = 0;
+    if ((flags & (TIDE_BRDF_F_NORMAL_MAP | TIDE_BRDF_F_BUMP_MAP)) != 0u) {
+        Vec3 n0 = ng, dpdu = vec3(ps_hit_dpdu_x[slot], ps_hit_dpdu_y[slot], ps_hit_dpdu_z[slot]);
+        Vec3 dpdv = dpdu;
+#ifdef TIDE_SHADING_NORMALS
+        n0 = vec3(ps_hit_snx[slot], ps_hit_sny[slot], ps_hit_snz[slot]);
+#endif
+#if TIDE_PS_HAS(DPDV)
+        dpdv = vec3(ps_hit_dpdv_x[slot], ps_hit_dpdv_y[slot], ps_hit_dpdv_z[slot]);
+#endif
+        Vec3 s0 = base_tangent(n0, dpdu), t0 = v_cross(n0, s0);
+        Vec3 nl = perturbation(flags, materials, mat_count, mi, TIDE_TEX_ARGS, ps_hit_u[slot],
+                               ps_hit_v[slot], dpdu, dpdv, s0, t0, n0, ng);
+        Frame f = perturbed_frame(flags, nl, s0, t0, n0, dpdu, v_neg(dir), &sp->pert);
+        sp->frame.t = f.t;
+        sp->frame.b = f.b;
+        sp->frame.n = f.n;
+        sp->wo = frame_to_local(f, v_neg(dir));
+    }
+}
+#endif
 
 // Direct light by next-event estimation: a light picked by potential contribution (or by the
 // static distribution light_cdf), a point or direction on it, the MIS-weighted contribution
@@ -152,6 +185,9 @@ TIDE_FN int direct_light(TIDE_PS_PARAMS uint slot, BrdfParams m, uint type, Shad
         LightSample ls = light_sample(light_table, lights, TIDE_TEX_ARGS, li, sp.org, rl.b, rl.c);
         Vec3 wl = frame_to_local(sp.frame, ls.wi);
         Vec3 f = brdf_eval(m, sp.wo, wl);  // includes the cosine at the shading point
+#ifdef TIDE_PERTURB
+        f = v_scale(f, perturb_weight(sp.pert, ls.wi));
+#endif
         real pdf_b = brdf_pdf(m, sp.wo, wl);
         // A transmissive model (rough glass) takes light from either side; an opaque one from
         // its front only.
@@ -206,6 +242,9 @@ TIDE_FN uint bsdf_bounce(TIDE_PS_PARAMS uint slot, BrdfParams m, ShadingPoint sp
     Rand4 rb = sample_rand4(seed, pixel, sample, depth, TIDE_RNG_BSDF);
     BrdfSample s = brdf_sample(m, sp.wo, rb.a, rb.b, rb.c);
     Vec3 wi = frame_to_world(sp.frame, s.wi);
+#ifdef TIDE_PERTURB
+    s.weight = v_scale(s.weight, perturb_weight(sp.pert, wi));
+#endif
     real q = survival_probability(s, depth, rr_depth);
     Vec3 tp_next = v_scale(v_mul(tp, s.weight), RL(1.0) / q);
     int cont = bounce && s.lobe != 0u && rb.d < q;
@@ -271,6 +310,10 @@ TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
     bounce = bounce && !((m.flags & TIDE_BRDF_F_ONE_SIDED) != 0u && v_dot(ng, dir) > RL(0.0));
 #endif
     ShadingPoint sp = shading_point(TIDE_PS_ARGS slot, type, dir, ng, p);
+#ifdef TIDE_PERTURB
+    perturb_shading_point(TIDE_PS_ARGS slot, &sp, m.flags, materials, mat_count, mi, TIDE_TEX_ARGS,
+                          dir, ng);
+#endif
     real pick_sum = RL(0.0);
     int shadow = direct_light(TIDE_PS_ARGS slot, m, type, sp, p, tp, bounce, pixel, sample, depth,
                               seed, TIDE_LIGHT_ARGS, TIDE_TEX_ARGS, &pick_sum, &nan);

@@ -87,4 +87,17 @@ TIDE_FN real sphere_u(Vec3 n) {
 TIDE_FN real sphere_v(Vec3 n) {
     return acos(fmin(RL(1.0), fmax(-RL(1.0), n.z))) * TIDE_INV_PI;
 }
+
+// Mitsuba's surface derivatives of a sphere of radius r at l, the unit direction of the point
+// in the sphere's own frame: dp/du = 2 pi r (-l.y, l.x, 0), dp/dv = pi r (l.z cos phi, l.z sin
+// phi, -sin theta), and dp/dv = pi r (1, 0, 0) at the poles. Both in that frame.
+TIDE_FN void sphere_dp_duv(Vec3 l, real r, Vec3* dpdu, Vec3* dpdv) {
+    real rd = sqrt(l.x * l.x + l.y * l.y);
+    int pole = rd == RL(0.0);
+    real inv = pole ? RL(0.0) : RL(1.0) / rd;
+    *dpdu = v_scale(vec3(-l.y, l.x, RL(0.0)), RL(2.0) * TIDE_PI * r);
+    Vec3 v = v_select(pole, vec3(RL(1.0), RL(0.0), RL(0.0)),
+                      vec3(l.z * l.x * inv, l.z * l.y * inv, -rd));
+    *dpdv = v_scale(v, TIDE_PI * r);
+}
 #endif

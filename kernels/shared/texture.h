@@ -29,28 +29,28 @@ TIDE_FN Vec3 tex_texel(TIDE_GLOBAL const float* texels, uint offset, int w, int 
     return vec3(texels[k], texels[k + 1u], texels[k + 2u]);
 }
 
-TIDE_FN Vec3 tex_eval(TIDE_TEX_PARAMS, uint id, real u0, real v0) {
+// Entry k of texture id's to_uv map (u' = m0 u + m1 v + m2, v' = m3 u + m4 v + m5).
+TIDE_FN real tex_uv_map(TIDE_GLOBAL const float* tex_params, uint tex_count, uint id, uint k) {
+    return TIDE_SOA(tex_params, tex_count, TIDE_TEXF_UV + k, id);
+}
+
+// The four texels a bitmap lookup reads and their bilinear weights (nearest filtering: the
+// nearest texel with weight 0 for the others).
+typedef struct {
+    uint offset;  // the bitmap's first float in texels
+    int w, h, x0, x1, y0, y1;
+    real ax, ay;  // weights of column x1 and row y1
+    int nearest;
+} TexTaps;
+
+// The taps of bitmap id at mapped coordinates (u, v), whose fractions are (fu, fv); `bitmap` 0
+// (a checkerboard) reads texel 0 of a 1 x 1 image.
+TIDE_FN TexTaps tex_taps(TIDE_TEX_PARAMS, uint id, real u, real v, real fu, real fv, int bitmap) {
     uint n = tex_count;
-    real m0 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV, id);
-    real m1 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 1u, id);
-    real m2 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 2u, id);
-    real m3 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 3u, id);
-    real m4 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 4u, id);
-    real m5 = TIDE_SOA(tex_params, n, TIDE_TEXF_UV + 5u, id);
-    real u = m0 * u0 + m1 * v0 + m2, v = m3 * u0 + m4 * v0 + m5;
-    uint kind = TIDE_SOA(tex_info, n, TIDE_TEXI_KIND, id);
-    // Straight-line code for every kind (a return per kind becomes a switch, which stops PoCL's
-    // vectorizer): a checkerboard reads a clamped texel it then ignores (texels has at least
-    // one RGB value, device_scene.cpp), nearest filtering is bilinear with zero weights.
-    // Checkerboard: colour0 where both fractional coordinates are above 1/2 or both are not.
-    real fu = u - floor(u), fv = v - floor(v);
-    int even = (fu > RL(0.5)) == (fv > RL(0.5));
-    Vec3 checker = v_select(even, soa_vec3(tex_params, n, TIDE_TEXF_COLOR0, id),
-                            soa_vec3(tex_params, n, TIDE_TEXF_COLOR1, id));
-    int bitmap = kind != TIDE_TEX_CHECKERBOARD;
-    uint offset = bitmap ? TIDE_SOA(tex_info, n, TIDE_TEXI_OFFSET, id) : 0u;
-    int w = bitmap ? (int)TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id) : 1;
-    int h = bitmap ? (int)TIDE_SOA(tex_info, n, TIDE_TEXI_HEIGHT, id) : 1;
+    TexTaps t;
+    t.offset = bitmap ? TIDE_SOA(tex_info, n, TIDE_TEXI_OFFSET, id) : 0u;
+    t.w = bitmap ? (int)TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id) : 1;
+    t.h = bitmap ? (int)TIDE_SOA(tex_info, n, TIDE_TEXI_HEIGHT, id) : 1;
     uint flags = TIDE_SOA(tex_info, n, TIDE_TEXI_FLAGS, id);
     // Wrap before scaling, so huge coordinates do not lose the fraction in the int conversion.
     int cu = (flags & TIDE_TEX_F_CLAMP_U) != 0u, cv = (flags & TIDE_TEX_F_CLAMP_V) != 0u;
@@ -62,17 +62,68 @@ TIDE_FN Vec3 tex_eval(TIDE_TEX_PARAMS, uint id, real u0, real v0) {
 #endif
     real su = cu ? fmin(fmax(u, RL(0.0)), RL(1.0)) : fu;
     real sv = cv ? fmin(fmax(v, RL(0.0)), RL(1.0)) : fv;
-    real x = su * (real)w - RL(0.5), y = sv * (real)h - RL(0.5);
-    int nearest = (flags & TIDE_TEX_F_NEAREST) != 0u;
-    real fx = floor(nearest ? x + RL(0.5) : x), fy = floor(nearest ? y + RL(0.5) : y);
-    real ax = nearest ? RL(0.0) : x - fx, ay = nearest ? RL(0.0) : y - fy;
-    int x0 = tex_wrap((int)fx, w, cu, mirror), x1 = tex_wrap((int)fx + 1, w, cu, mirror);
-    int y0 = tex_wrap((int)fy, h, cv, mirror), y1 = tex_wrap((int)fy + 1, h, cv, mirror);
-    Vec3 top = v_add(v_scale(tex_texel(texels, offset, w, x0, y0), RL(1.0) - ax),
-                     v_scale(tex_texel(texels, offset, w, x1, y0), ax));
-    Vec3 bottom = v_add(v_scale(tex_texel(texels, offset, w, x0, y1), RL(1.0) - ax),
-                        v_scale(tex_texel(texels, offset, w, x1, y1), ax));
-    return v_select(bitmap, v_add(v_scale(top, RL(1.0) - ay), v_scale(bottom, ay)), checker);
+    real x = su * (real)t.w - RL(0.5), y = sv * (real)t.h - RL(0.5);
+    t.nearest = (flags & TIDE_TEX_F_NEAREST) != 0u;
+    real fx = floor(t.nearest ? x + RL(0.5) : x), fy = floor(t.nearest ? y + RL(0.5) : y);
+    t.ax = t.nearest ? RL(0.0) : x - fx;
+    t.ay = t.nearest ? RL(0.0) : y - fy;
+    t.x0 = tex_wrap((int)fx, t.w, cu, mirror);
+    t.x1 = tex_wrap((int)fx + 1, t.w, cu, mirror);
+    t.y0 = tex_wrap((int)fy, t.h, cv, mirror);
+    t.y1 = tex_wrap((int)fy + 1, t.h, cv, mirror);
+    return t;
+}
+
+TIDE_FN Vec3 tex_eval(TIDE_TEX_PARAMS, uint id, real u0, real v0) {
+    uint n = tex_count;
+    real m0 = tex_uv_map(tex_params, n, id, 0u), m1 = tex_uv_map(tex_params, n, id, 1u);
+    real m2 = tex_uv_map(tex_params, n, id, 2u), m3 = tex_uv_map(tex_params, n, id, 3u);
+    real m4 = tex_uv_map(tex_params, n, id, 4u), m5 = tex_uv_map(tex_params, n, id, 5u);
+    real u = m0 * u0 + m1 * v0 + m2, v = m3 * u0 + m4 * v0 + m5;
+    uint kind = TIDE_SOA(tex_info, n, TIDE_TEXI_KIND, id);
+    // Straight-line code for every kind (a return per kind becomes a switch, which stops PoCL's
+    // vectorizer): a checkerboard reads a clamped texel it then ignores (texels has at least
+    // one RGB value, device_scene.cpp), nearest filtering is bilinear with zero weights.
+    // Checkerboard: colour0 where both fractional coordinates are above 1/2 or both are not.
+    real fu = u - floor(u), fv = v - floor(v);
+    int even = (fu > RL(0.5)) == (fv > RL(0.5));
+    Vec3 checker = v_select(even, soa_vec3(tex_params, n, TIDE_TEXF_COLOR0, id),
+                            soa_vec3(tex_params, n, TIDE_TEXF_COLOR1, id));
+    int bitmap = kind != TIDE_TEX_CHECKERBOARD;
+    TexTaps t = tex_taps(TIDE_TEX_ARGS, id, u, v, fu, fv, bitmap);
+    Vec3 top = v_add(v_scale(tex_texel(texels, t.offset, t.w, t.x0, t.y0), RL(1.0) - t.ax),
+                     v_scale(tex_texel(texels, t.offset, t.w, t.x1, t.y0), t.ax));
+    Vec3 bottom = v_add(v_scale(tex_texel(texels, t.offset, t.w, t.x0, t.y1), RL(1.0) - t.ax),
+                        v_scale(tex_texel(texels, t.offset, t.w, t.x1, t.y1), t.ax));
+    return v_select(bitmap, v_add(v_scale(top, RL(1.0) - t.ay), v_scale(bottom, t.ay)), checker);
+}
+
+// Luminance of an RGB texel, Mitsuba's (the weights of linear sRGB's Y).
+TIDE_FN real tex_luminance(Vec3 c) {
+    return RL(0.212671) * c.x + RL(0.715160) * c.y + RL(0.072169) * c.z;
+}
+
+// The gradient (d/du, d/dv, in x and y) of bitmap id's luminance at surface coordinates (u0,
+// v0), as Mitsuba's eval_1_grad: the derivative of the bilinear patch between the four texels
+// the lookup reads (so constant in u across a texel cell, docs/numerics.md "Normal and bump
+// maps"), through the to_uv map by the chain rule; zero with nearest filtering.
+TIDE_FN Vec3 tex_grad(TIDE_TEX_PARAMS, uint id, real u0, real v0) {
+    uint n = tex_count;
+    real m0 = tex_uv_map(tex_params, n, id, 0u), m1 = tex_uv_map(tex_params, n, id, 1u);
+    real m3 = tex_uv_map(tex_params, n, id, 3u), m4 = tex_uv_map(tex_params, n, id, 4u);
+    real u = m0 * u0 + m1 * v0 + tex_uv_map(tex_params, n, id, 2u);
+    real v = m3 * u0 + m4 * v0 + tex_uv_map(tex_params, n, id, 5u);
+    TexTaps t = tex_taps(TIDE_TEX_ARGS, id, u, v, u - floor(u), v - floor(v), 1);
+    real f00 = tex_luminance(tex_texel(texels, t.offset, t.w, t.x0, t.y0));
+    real f10 = tex_luminance(tex_texel(texels, t.offset, t.w, t.x1, t.y0));
+    real f01 = tex_luminance(tex_texel(texels, t.offset, t.w, t.x0, t.y1));
+    real f11 = tex_luminance(tex_texel(texels, t.offset, t.w, t.x1, t.y1));
+    real dx = (RL(1.0) - t.ay) * (f10 - f00) + t.ay * (f11 - f01);
+    real dy = (RL(1.0) - t.ax) * (f01 - f00) + t.ax * (f11 - f10);
+    real scale = t.nearest ? RL(0.0) : RL(1.0);
+    dx *= scale * (real)t.w;
+    dy *= scale * (real)t.h;
+    return vec3(dx * m0 + dy * m3, dx * m1 + dy * m4, RL(0.0));
 }
 
 // Environment map coordinates of world direction d (Mitsuba's envmap: u from atan2(x, -z), v
