@@ -4,14 +4,22 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <unistd.h>
 #include <vector>
 
+#include "error.h"
 #include "kernels/shared/brdf_basic.h"
 #include "kernels/shared/geometry.h"
 #include "kernels/shared/perturb.h"
 #include "kernels/shared/sphere.h"
 #include "kernels/shared/texture.h"
+#include "render/render.h"
+#include "scene/mitsuba_loader.h"
+#include "test_util.h"
 
 namespace tide {
 namespace {
@@ -223,6 +231,120 @@ TEST(BumpMap, LinearHeightTiltsTheNormalAlongU) {
     // Turned to the geometric side whatever the orientation of dp/dv.
     nl = bump_normal(vec3(scale * a, 0, 0), vec3(L, 0, 0), vec3(0, -M, 0), s, t, n0, n0);
     EXPECT_GT(nl.z, 0.0f);
+}
+
+const std::string kCases = TIDE_REFERENCE_DIR "/../mitsuba/scenes";
+
+// Writes `body` into a scene file (a camera, a sky, a point light around it); TEX stands for the
+// case's normal map in a <texture name="normalmap">, HEIGHT for its height map.
+std::string scene_file(const std::string& body) {
+    namespace fs = std::filesystem;
+    std::string b = body;
+    const std::pair<const char*, std::string> subs[] = {
+        {"TEX", "<texture type=\"bitmap\" name=\"normalmap\"><string name=\"filename\" value=\"" +
+                    kCases +
+                    "/textures/domes.png\"/><boolean name=\"raw\" value=\"true\"/></texture>"},
+        {"HEIGHT", "<texture type=\"bitmap\" name=\"h\"><string name=\"filename\" value=\"" +
+                       kCases + "/textures/ridges.png\"/></texture>"}};
+    for (const auto& [key, text] : subs)
+        for (size_t at; (at = b.find(key)) != std::string::npos;) b.replace(at, strlen(key), text);
+    fs::path path = fs::temp_directory_path() / ("tide_perturb_" + std::to_string(::getpid()));
+    std::ofstream(path)
+        << "<scene version=\"3.0.0\"><sensor type=\"perspective\"><transform name=\"to_world\">"
+           "<lookat origin=\"0, 0, 4\" target=\"0, 0, 0\" up=\"0, 1, 0\"/></transform></sensor>"
+           "<emitter type=\"constant\"><rgb name=\"radiance\" value=\"0.2\"/></emitter>"
+           "<emitter type=\"point\"><point name=\"position\" x=\"-2\" y=\"2\" z=\"2\"/></emitter>\n"
+        << b << "</scene>";
+    return path.string();
+}
+
+// A normal-mapped diffuse panel and a bump-mapped rough conductor sphere: the megakernel and
+// the generic kernels give the specialized wavefront's bits.
+TEST(Determinism, NormalAndBumpMapsGiveTheSameBitsInEveryPipeline) {
+    std::string file = scene_file(
+        "<shape type=\"rectangle\"><transform name=\"to_world\"><translate x=\"-1\"/></transform>"
+        "<bsdf type=\"normalmap\">TEX<bsdf type=\"diffuse\"/></bsdf></shape>"
+        "<shape type=\"sphere\"><point name=\"center\" x=\"1\" y=\"0\" z=\"0\"/><bsdf "
+        "type=\"bumpmap\">HEIGHT<bsdf type=\"roughconductor\"/></bsdf></shape>");
+    Scene s = load_mitsuba(file, {});
+    std::filesystem::remove(file);
+    DeviceInfo dev = test::device();
+    RenderOptions o;
+    o.width = 24;
+    o.height = 16;
+    o.spp = 2;
+    o.paths = 500;  // several waves
+    o.integrator.seed = 4;
+    RenderResult wf = render(s, dev, o);
+    EXPECT_GT(wf.film.summary().mean, 0.0);
+    o.pipeline.pipeline = Pipeline::Megakernel;
+    EXPECT_TRUE(test::bitwise_equal(wf.film, render(s, dev, o).film)) << "megakernel";
+    o.pipeline.pipeline = Pipeline::Wavefront;
+    o.pipeline.kernels = KernelMode::Generic;
+    EXPECT_TRUE(test::bitwise_equal(wf.film, render(s, dev, o).film)) << "generic";
+}
+
+// What the loader refuses, with the element named.
+std::string load_error(const std::string& bsdf) {
+    std::string file = scene_file("<shape type=\"rectangle\">" + bsdf + "</shape>");
+    std::string what = "(no error)";
+    try {
+        load_mitsuba(file, {});
+    } catch (const Error& e) {
+        what = e.what();
+    }
+    std::filesystem::remove(file);
+    return what;
+}
+#define EXPECT_HAS(text, part) EXPECT_NE((text).find(part), std::string::npos) << (text)
+
+TEST(NormalMap, UnsupportedNestingsAndTexturesAreErrors) {
+    EXPECT_HAS(load_error("<bsdf type=\"normalmap\">TEX</bsdf>"),
+               "normalmap needs a nested <bsdf>");
+    EXPECT_HAS(load_error("<bsdf type=\"normalmap\"><bsdf type=\"diffuse\"/></bsdf>"),
+               "normalmap needs the texture 'normalmap'");
+    EXPECT_HAS(load_error("<bsdf type=\"normalmap\">TEX<bsdf type=\"dielectric\"/></bsdf>"),
+               "normalmap around a transmissive BSDF is not supported");
+    EXPECT_HAS(load_error("<bsdf type=\"normalmap\">TEX<bsdf type=\"normalmap\">TEX<bsdf "
+                          "type=\"diffuse\"/></bsdf></bsdf>"),
+               "a normalmap or bumpmap inside another is not supported");
+    EXPECT_HAS(load_error("<bsdf type=\"twosided\"><bsdf type=\"normalmap\">TEX<bsdf "
+                          "type=\"twosided\"><bsdf type=\"diffuse\"/></bsdf></bsdf></bsdf>"),
+               "twosided around a map around a twosided is not supported");
+    EXPECT_HAS(load_error("<bsdf type=\"bumpmap\"><bsdf type=\"diffuse\"/></bsdf>"),
+               "bumpmap needs a nested texture");
+    EXPECT_HAS(load_error("<bsdf type=\"bumpmap\"><texture type=\"checkerboard\"/><bsdf "
+                          "type=\"diffuse\"/></bsdf>"),
+               "bumpmap needs a bitmap");
+    EXPECT_HAS(load_error("<bsdf type=\"bumpmap\">TEX<texture type=\"checkerboard\"/><bsdf "
+                          "type=\"diffuse\"/></bsdf>"),
+               "bumpmap takes one texture");
+    EXPECT_HAS(load_error("<bsdf type=\"normalmap\">TEX<bsdf type=\"diffuse\"/><float "
+                          "name=\"scale\" value=\"2\"/></bsdf>"),
+               "unsupported property 'scale'");
+    // The ones that load: both nestings of twosided, a bumpmap's texture of any name.
+    EXPECT_EQ(load_error("<bsdf type=\"twosided\"><bsdf type=\"normalmap\">TEX<bsdf "
+                         "type=\"roughplastic\"/></bsdf></bsdf>"),
+              "(no error)");
+    EXPECT_EQ(load_error("<bsdf type=\"bumpmap\">TEX<float name=\"scale\" value=\"0.3\"/><bsdf "
+                         "type=\"twosided\"><bsdf type=\"diffuse\"/></bsdf></bsdf>"),
+              "(no error)");
+}
+
+// The flags and texture a map leaves on the material, as the kernels read them.
+TEST(NormalMap, LoaderSetsTheMaterialsMap) {
+    Scene s = load_mitsuba(kCases + "/bumpmap.xml", {{"scale", "0.3"}});
+    ASSERT_EQ(s.materials.size(), 4u);
+    for (const SceneMaterial& m : s.materials) {
+        EXPECT_TRUE(m.flags & TIDE_BRDF_F_BUMP_MAP) << m.name;
+        EXPECT_FLOAT_EQ(m.bump_scale, 0.3f);
+        EXPECT_GE(m.map_tex, 0);
+    }
+    EXPECT_TRUE(s.materials[1].flags & TIDE_BRDF_F_ONE_SIDED);   // bumpmap around diffuse
+    EXPECT_FALSE(s.materials[2].flags & TIDE_BRDF_F_ONE_SIDED);  // twosided around bumpmap
+    EXPECT_TRUE(s.materials[3].flags & TIDE_BRDF_F_TWOSIDED_INSIDE);
+    EXPECT_TRUE(s.materials[3].flags & TIDE_BRDF_F_NO_SHADOWING);
+    EXPECT_FALSE(s.materials[3].flags & TIDE_BRDF_F_ONE_SIDED);
 }
 }  // namespace
 }  // namespace tide

@@ -138,9 +138,9 @@ void pack_materials(const Scene& scene, DeviceScene& d) {
         const SceneMaterial& m = scene.materials[i];
         check_texture(scene, m.albedo_tex, "material '" + m.name + "'");
         check_texture(scene, m.specular_tex, "material '" + m.name + "'");
-        check_texture(scene, m.perturb_tex, "material '" + m.name + "'");
+        check_texture(scene, m.map_tex, "material '" + m.name + "'");
         d.material_type.push_back(pack_material(m, d.materials, d.material_count, i));
-        if (m.albedo_tex >= 0 || m.specular_tex >= 0 || m.perturb_tex >= 0)
+        if (m.albedo_tex >= 0 || m.specular_tex >= 0 || m.map_tex >= 0)
             d.features.textures = true;
         if (m.flags & TIDE_BRDF_F_NORMAL_MAP) d.features.normal_map = true;
         if (m.flags & TIDE_BRDF_F_BUMP_MAP) d.features.bump_map = true;
@@ -602,7 +602,7 @@ uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32
     set(TIDE_MAT_IOR, m.ior);
     set(TIDE_MAT_ALBEDO_TEX, static_cast<float>(m.albedo_tex));
     set(TIDE_MAT_SPEC_TEX, static_cast<float>(m.specular_tex));
-    set(TIDE_MAT_MAP_TEX, static_cast<float>(m.perturb_tex));
+    set(TIDE_MAT_MAP_TEX, static_cast<float>(m.map_tex));
     set(TIDE_MAT_BUMP_SCALE, m.bump_scale);
     set(TIDE_MAT_COAT, 0.0f);
     if (m.type == TIDE_BRDF_ROUGH_PLASTIC) {

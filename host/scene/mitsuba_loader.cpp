@@ -315,7 +315,7 @@ class Parser : public XmlReader {
                                           ? "normalmap needs the texture 'normalmap'"
                                           : "bumpmap needs a nested texture");
         const SceneTexture* t = nullptr;
-        m.perturb_tex = texture_of(tex, &t);
+        m.map_tex = texture_of(tex, &t);
         if (type == "bumpmap") {
             if (t->kind != SceneTexture::Bitmap)
                 throw fail(tex,

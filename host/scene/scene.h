@@ -32,7 +32,7 @@ struct SceneMaterial {
     int32_t albedo_tex = -1, specular_tex = -1;
     // Mitsuba's normalmap or bumpmap around the BRDF (flags TIDE_BRDF_F_NORMAL_MAP, _BUMP_MAP):
     // the texture of tangent-space normals or of heights, and the bump map's scale.
-    int32_t perturb_tex = -1;
+    int32_t map_tex = -1;
     float bump_scale = 1.0f;
 };
 
