@@ -91,6 +91,7 @@ TEST(TextureGradient, IsTheDerivativeOfTheBilinearLookup) {
         return tex_luminance(tex_eval(info.data(), params.data(), texels.data(), 1, &env, 0, u, v));
     };
     const float d = 1e-3f;
+    int compared = 0;
     for (int i = 0; i < 20; ++i) {
         float u = unit(rng) * 3.0f - 1.0f, v = unit(rng) * 3.0f - 1.0f;
         Vec3 g = tex_grad(info.data(), params.data(), texels.data(), 1, &env, 0, u, v);
@@ -102,7 +103,9 @@ TEST(TextureGradient, IsTheDerivativeOfTheBilinearLookup) {
         if (std::fabs(fu - fu1) > 0.05f || std::fabs(fv - fv1) > 0.05f) continue;
         EXPECT_NEAR(g.x, fu, 0.02f) << u << " " << v;
         EXPECT_NEAR(g.y, fv, 0.02f) << u << " " << v;
+        ++compared;
     }
+    EXPECT_GE(compared, 10);
     info[TIDE_TEXI_FLAGS] = TIDE_TEX_F_NEAREST;
     Vec3 g = tex_grad(info.data(), params.data(), texels.data(), 1, &env, 0, 0.3f, 0.6f);
     EXPECT_EQ(g.x, 0.0f);
