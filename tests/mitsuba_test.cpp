@@ -172,8 +172,8 @@ TEST(MitsubaLoader, ErrorsNameFileLineAndElement) {
         "<scene version=\"3.0.0\">\n<shape type=\"cube\"><transform name=\"to_world\">\n"
         "<translate x=\"\"/></transform></shape></scene>");
     EXPECT_NE(e.find(":3: <translate>: x: one number expected"), std::string::npos) << e;
-    e = error_of("<scene version=\"3.0.0\">\n<emitter type=\"projector\"/></scene>");
-    EXPECT_NE(e.find(":2: <emitter type=\"projector\">: unsupported emitter"), std::string::npos)
+    e = error_of("<scene version=\"3.0.0\">\n<emitter type=\"sunsky\"/></scene>");
+    EXPECT_NE(e.find(":2: <emitter type=\"sunsky\">: unsupported emitter"), std::string::npos)
         << e;
 }
 }  // namespace

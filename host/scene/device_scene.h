@@ -39,6 +39,8 @@ struct SceneFeatures {
     bool sphere_frames = false;    // TIDE_SPHERE_FRAMES: a rotated sphere in a textured scene
     bool mask = false;             // TIDE_MASK: a null or mask material (opacity below 1)
     bool mask_seen = false;        // TIDE_MASK_SEEN: with a mask, no visible environment
+    bool normal_map = false;       // TIDE_NORMAL_MAP: Mitsuba's normalmap (TIDE_PSG_DPDU)
+    bool bump_map = false;         // TIDE_BUMP_MAP: Mitsuba's bumpmap (TIDE_PSG_DPDU, _DPDV)
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
 };
 

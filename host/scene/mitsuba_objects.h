@@ -23,8 +23,11 @@ void read_emitter(const XmlReader& xml, pugi::xml_node n, Scene& scene);
 // default of both) on a 36 x 24 mm film, which gives the angle along the diagonal.
 float vfov_degrees(const XmlReader& xml, pugi::xml_node n, float aspect);
 
-// <texture type="bitmap"> or <texture type="checkerboard">, as a reflectance.
+// <texture type="bitmap"> or <texture type="checkerboard">: a reflectance, or a normal or bump
+// map's texture, whose values are unbounded.
 SceneTexture read_texture(const XmlReader& xml, pugi::xml_node n);
+// A reflectance's texture must lie in [0, 1]: else an error at node `at` (where it is used).
+void check_reflectance(const XmlReader& xml, pugi::xml_node at, const SceneTexture& t);
 // The largest value of each channel a texture takes.
 glm::vec3 texture_max(const SceneTexture& t);
 // A texture as a mask's opacity, one value in every channel: Mitsuba reads a bitmap's

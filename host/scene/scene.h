@@ -34,6 +34,10 @@ struct SceneMaterial {
     // the path crosses the surface; a texture (its r channel) replaces it where >= 0.
     float opacity = 1.0f;
     int32_t opacity_tex = -1;
+    // Mitsuba's normalmap or bumpmap around the BRDF (flags TIDE_BRDF_F_NORMAL_MAP, _BUMP_MAP):
+    // the texture of tangent-space normals or of heights, and the bump map's scale.
+    int32_t map_tex = -1;
+    float bump_scale = 1.0f;
 };
 
 // Shading attributes of one triangle, parallel to Scene::triangles: vertex normals (all zero:

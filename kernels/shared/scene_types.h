@@ -30,7 +30,9 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_MAT_COAT 21u        // rough plastic: offset of its coat table in the material table
 #define TIDE_MAT_OPACITY 22u     // null and mask (TIDE_MASK, mask.h): opacity, 1 for the others
 #define TIDE_MAT_MASK_TEX 23u    // texture replacing the opacity (its r), -1: none
-#define TIDE_MAT_FIELDS 24u
+#define TIDE_MAT_MAP_TEX 24u     // normal or bump map: its texture (an index as a float), -1: none
+#define TIDE_MAT_BUMP_SCALE 25u  // bump map: Mitsuba's scale of the height's gradient
+#define TIDE_MAT_FIELDS 26u
 // Rough plastics' coat tables (TIDE_COAT_TABLE_SIZE floats each, brdf_common.h) follow the
 // fields of every material.
 #define TIDE_MAT_TYPE_OF(word) ((word)&0xffu)
