@@ -173,8 +173,7 @@ TEST(MitsubaLoader, ErrorsNameFileLineAndElement) {
         "<translate x=\"\"/></transform></shape></scene>");
     EXPECT_NE(e.find(":3: <translate>: x: one number expected"), std::string::npos) << e;
     e = error_of("<scene version=\"3.0.0\">\n<emitter type=\"sunsky\"/></scene>");
-    EXPECT_NE(e.find(":2: <emitter type=\"sunsky\">: unsupported emitter"), std::string::npos)
-        << e;
+    EXPECT_NE(e.find(":2: <emitter type=\"sunsky\">: unsupported emitter"), std::string::npos) << e;
 }
 }  // namespace
 }  // namespace tide
