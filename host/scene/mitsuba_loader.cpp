@@ -136,13 +136,9 @@ class Parser : public XmlReader {
     // moment: the nested integrator renders the image, and the EXR gets its first and second
     // moments as layers named as Mitsuba names them (docs/numerics.md, "The moment integrator").
     void moment(pugi::xml_node n) {
-        pugi::xml_node inner = n.child("integrator");
-        if (!inner) throw fail(n, "moment needs a nested <integrator>");
-        if (inner.next_sibling("integrator"))
-            throw fail(inner.next_sibling("integrator"),
-                       "moment with a second nested integrator (Tide renders one)");
+        pugi::xml_node inner = one_nested(
+            n, "integrator", "moment with a second nested integrator (Tide renders one)");
         if (attr(inner, "type") == "moment") throw fail(inner, "a moment inside a moment");
-        mark_read(inner);
         integrator(inner);
         // Mitsuba names an unnamed nested object by its position among the arguments.
         scene_.moment = inner.attribute("name") ? attr(inner, "name") : "_arg_0";
@@ -326,17 +322,22 @@ class Parser : public XmlReader {
         if (n.attribute("id")) bsdfs_[attr(n, "id")] = m;
         return m;
     }
+    // The one child <tag> of n, marked read: an error at n without one, and at the second
+    // one (saying `second`) when there are more.
+    pugi::xml_node one_nested(pugi::xml_node n, const char* tag, const std::string& second) {
+        pugi::xml_node inner = n.child(tag);
+        if (!inner) throw fail(n, attr(n, "type") + " needs a nested <" + tag + ">");
+        if (inner.next_sibling(tag)) throw fail(inner.next_sibling(tag), second);
+        mark_read(inner);
+        return inner;
+    }
     // The one nested <bsdf> of a twosided, mask, normalmap or bumpmap (`inner` gets its node).
     SceneMaterial nested_bsdf(pugi::xml_node n, pugi::xml_node& inner) {
-        inner = n.child("bsdf");
         const std::string type = attr(n, "type");
-        if (!inner) throw fail(n, type + " needs a nested <bsdf>");
-        if (inner.next_sibling("bsdf"))
-            throw fail(inner.next_sibling("bsdf"),
-                       type == "twosided"
-                           ? "twosided with a second bsdf (one per side) is not supported"
-                           : type + " takes one nested bsdf");
-        mark_read(inner);
+        inner = one_nested(n, "bsdf",
+                           type == "twosided"
+                               ? "twosided with a second bsdf (one per side) is not supported"
+                               : type + " takes one nested bsdf");
         return bsdf(inner);
     }
     static bool masked(const SceneMaterial& m) { return m.opacity < 1.0f || m.opacity_tex >= 0; }
