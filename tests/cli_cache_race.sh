@@ -7,6 +7,7 @@ set -u
 tide=$1 dir=$2/cache-race
 rm -rf "$dir" && mkdir -p "$dir"
 export TIDE_CACHE_DIR=$dir/cache
+export TIDE_BINARY_CACHE=on  # on PoCL it is off by default (host/cl/kernel_cache.h)
 fail=0
 pids=()
 for i in 1 2 3 4; do

@@ -64,8 +64,10 @@ class KernelCache : public ::testing::Test {
                ("cache_test_" + std::to_string(::getpid()));
         fs::remove_all(dir_);
         ::setenv("TIDE_CACHE_DIR", dir_.c_str(), 1);
+        ::setenv("TIDE_BINARY_CACHE", "on", 1);  // off by default on PoCL
     }
     void TearDown() override {
+        ::unsetenv("TIDE_BINARY_CACHE");
         fs::remove_all(dir_);
         if (saved_.empty())
             ::unsetenv("TIDE_CACHE_DIR");
@@ -127,6 +129,28 @@ TEST_F(KernelCache, CorruptEntriesAreRebuilt) {
     int files = 0;
     for (const auto& e : fs::directory_iterator(dir_)) files += e.is_regular_file();
     EXPECT_EQ(files, 1);
+}
+// By default Tide leaves PoCL's programs to PoCL's own cache: nothing is stored, every build
+// reports it; `off` stores nothing anywhere, and another value is an error naming it.
+TEST_F(KernelCache, AutoLeavesPoclToItsOwnCache) {
+    const std::string platform =
+        cl::Platform(dev_.device.getInfo<CL_DEVICE_PLATFORM>()).getInfo<CL_PLATFORM_NAME>();
+    ASSERT_NE(platform.find("Portable Computing Language"), std::string::npos) << platform;
+    for (const char* mode : {"auto", "off"}) {
+        ::setenv("TIDE_BINARY_CACHE", mode, 1);
+        BuildReport r = build();
+        EXPECT_FALSE(r.cached) << mode;
+        EXPECT_STREQ(cache_state(r), "the driver's kernel cache");
+        EXPECT_FALSE(fs::exists(entry())) << mode;
+    }
+    ::setenv("TIDE_BINARY_CACHE", "yes", 1);
+    try {
+        build_program(ctx_, dev_.device, {"shade_lambert.cl"}, kOptions);
+        FAIL() << "no error for TIDE_BINARY_CACHE=yes";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("TIDE_BINARY_CACHE=yes"), std::string::npos)
+            << e.what();
+    }
 }
 }  // namespace
 }  // namespace tide

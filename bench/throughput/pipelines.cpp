@@ -69,9 +69,8 @@ void print_pipelines(const std::string& scene, const PipelineComparison& c) {
         "(s): wavefront %.2f (%s), megakernel %.2f (%s)\n",
         scene.c_str(), c.size, c.size, c.spp, static_cast<unsigned long long>(c.samples), c.paths,
         c.brdf_types, c.timing[0].first_ms - c.timing[0].median_ms,
-        c.timing[1].first_ms - c.timing[1].median_ms, c.build[0].seconds,
-        c.build[0].cache_hit ? "cache hit" : "cache miss", c.build[1].seconds,
-        c.build[1].cache_hit ? "cache hit" : "cache miss");
+        c.timing[1].first_ms - c.timing[1].median_ms, c.build[0].seconds, cache_state(c.build[0]),
+        c.build[1].seconds, cache_state(c.build[1]));
     std::printf("%-10s %-12s %9s %9s | %s\n", "pipelines", "scene", "wavefront", "megakernel",
                 "wavefront/megakernel (M samples/s, median)");
     std::printf("%-10s %-12s %9.3f %9.3f | %.2f\n", "pipelines", scene.c_str(),

@@ -28,8 +28,7 @@ void print_scene(const SceneResult& s) {
     std::printf(
         "OpenCL build %.3f s (%s), counters build %.3f s; first launch (ms, beyond a "
         "median pass):",
-        s.opencl_build.seconds, s.opencl_build.cache_hit ? "cache hit" : "cache miss",
-        s.counters_build_seconds);
+        s.opencl_build.seconds, cache_state(s.opencl_build), s.counters_build_seconds);
     for (const BatchResult& b : s.batches) {
         const Timing& t = b.tracers[0].timing;
         std::printf(" %s %s %.1f", b.name.c_str(), b.kernel.c_str(), t.first_ms - t.median_ms);

@@ -77,10 +77,9 @@ void print_summary(const RenderOptions& o, const RenderResult& r, const DeviceIn
         format_bytes(r.film_bytes).c_str(),
         format_bytes(pool + r.scene_bytes + r.film_bytes).c_str(),
         format_bytes(device.global_mem).c_str(), enum_name(r.sort));
-    std::printf("kernels: %s, %s pipeline, %s precision, built in %.2f s (kernel cache %s)\n",
+    std::printf("kernels: %s, %s pipeline, %s precision, built in %.2f s (%s)\n",
                 enum_name(o.pipeline.kernels), enum_name(o.pipeline.pipeline),
-                enum_name(o.integrator.precision), r.build.seconds,
-                r.build.cache_hit ? "hit" : "miss");
+                enum_name(o.integrator.precision), r.build.seconds, cache_state(r.build));
     std::printf("rendered %dx%d, %.2f spp in %.2f s (setup %.2f s): %s samples/s\n", film.width,
                 film.height, static_cast<double>(film.samples()) / npix, r.seconds, r.setup_seconds,
                 format_count(r.samples / r.seconds).c_str());

@@ -1,5 +1,7 @@
 #include "cl/kernel_cache.h"
 
+#include "error.h"
+
 #include <unistd.h>
 
 #include <atomic>
@@ -46,6 +48,19 @@ std::string kernel_cache_dir() {
     if (std::string d = env("XDG_CACHE_HOME"); !d.empty()) return d + "/tide";
     if (std::string d = env("HOME"); !d.empty()) return d + "/.cache/tide";
     return "";
+}
+
+bool binary_cache_enabled(const cl::Device& device) {
+    const std::string mode = env("TIDE_BINARY_CACHE");
+    if (mode != "" && mode != "auto" && mode != "on" && mode != "off")
+        throw Error("TIDE_BINARY_CACHE=" + mode + ": expected on, off or auto");
+    if (mode == "off" || kernel_cache_dir().empty()) return false;
+    if (mode == "on") return true;
+    const std::string platform =
+        cl::Platform(device.getInfo<CL_DEVICE_PLATFORM>()).getInfo<CL_PLATFORM_NAME>();
+    const bool pocl_caches = platform.find("Portable Computing Language") != std::string::npos &&
+                             env("POCL_KERNEL_CACHE") != "0";
+    return !pocl_caches;
 }
 
 std::string kernel_cache_path(const cl::Device& device, const std::string& source,

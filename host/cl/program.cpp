@@ -128,6 +128,11 @@ cl::Program load_cached(const cl::Context& context, const cl::Device& device,
 }
 }  // namespace
 
+const char* cache_state(const BuildReport& report) {
+    if (!report.cached) return "the driver's kernel cache";
+    return report.cache_hit ? "kernel cache hit" : "kernel cache miss";
+}
+
 cl::Program build_program_source(const cl::Context& context, const cl::Device& device,
                                  const std::string& source, const std::string& options,
                                  BuildReport* report) {
@@ -138,7 +143,7 @@ cl::Program build_program_source(const cl::Context& context, const cl::Device& d
     const std::string platform =
         cl::Platform(device.getInfo<CL_DEVICE_PLATFORM>()).getInfo<CL_PLATFORM_NAME>();
     if (platform.find("Oclgrind") != std::string::npos) opts += " -DTIDE_NO_INLINE";
-    const bool cached = !kernel_cache_dir().empty();
+    const bool cached = binary_cache_enabled(device);
     const std::string path = cached ? kernel_cache_path(device, source, opts) : "";
     cl::Program program = cached ? load_cached(context, device, path, opts) : cl::Program();
     const bool hit = program() != nullptr;
@@ -161,6 +166,7 @@ cl::Program build_program_source(const cl::Context& context, const cl::Device& d
         }
     }
     if (report) {
+        report->cached = cached;
         report->cache_hit = hit;
         report->seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

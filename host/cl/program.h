@@ -26,12 +26,16 @@ std::string assemble_source(const std::vector<std::string>& files);
 // its #include "..." lines resolve against kernels/.
 std::string assemble_source_text(const std::string& name, const std::string& text);
 
-// How a build went: wall time of building (or loading) the program, and whether the kernel
-// binary cache (cl/kernel_cache.h) had it.
+// How a build went: wall time of building (or loading) the program, whether Tide's kernel
+// binary cache (cl/kernel_cache.h) was used for this device and whether it had the program.
 struct BuildReport {
     double seconds = 0.0;
+    bool cached = true;  // false: the cache is off for this device (binary_cache_enabled)
     bool cache_hit = false;
 };
+
+// "kernel cache hit", "kernel cache miss", or "the driver's kernel cache" when Tide's is off.
+const char* cache_state(const BuildReport& report);
 
 // Builds with "-cl-std=CL1.2" plus `options` (all -D options come through here), from the
 // kernel binary cache when it has this build, else from source (and stores it there). On
