@@ -446,9 +446,40 @@ TEST(MitsubaValues, OneSidedUnlessTwosided) {
     EXPECT_TRUE(prepare_scene(s).features.one_sided);
 }
 
+// twosided with two BSDFs (docs/numerics.md, "Sides"): the back's material right after the
+// front's, both two-sided, the primitives flagged; a pair inside another BSDF, a third bsdf
+// and a transmissive side are errors.
+TEST(MitsubaLoader, TwosidedWithTwoBsdfsGivesTheBackTheNextMaterial) {
+    Scene s = load_body(
+        "<shape type=\"rectangle\"><bsdf type=\"twosided\"><bsdf type=\"diffuse\"/>"
+        "<bsdf type=\"roughconductor\"/></bsdf></shape>\n");
+    ASSERT_EQ(s.materials.size(), 2u);
+    EXPECT_EQ(s.materials[0].type, static_cast<uint32_t>(TIDE_BRDF_LAMBERT));
+    EXPECT_EQ(s.materials[0].back, 1);
+    EXPECT_EQ(s.materials[1].type, static_cast<uint32_t>(TIDE_BRDF_ROUGH_CONDUCTOR));
+    EXPECT_EQ(s.materials[1].back, -1);
+    for (const SceneMaterial& m : s.materials) EXPECT_EQ(m.flags & TIDE_BRDF_F_ONE_SIDED, 0u);
+    DeviceScene d = prepare_scene(s);
+    EXPECT_TRUE(d.features.two_bsdfs);
+    EXPECT_EQ(d.brdf_types.size(), 2u);  // the back's shade kernel is built too
+    for (uint32_t info : d.prim_info) EXPECT_EQ(info, 0u | TIDE_PRIM_BACK);
+    EXPECT_FALSE(prepare_scene(load_body("<shape type=\"cube\"/>\n")).features.two_bsdfs);
+    const std::string pair =
+        "<bsdf type=\"twosided\"><bsdf type=\"diffuse\"/><bsdf type=\"diffuse\"/></bsdf>";
+    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"mask\">\n" + pair + "</bsdf></shape>"),
+               "err.xml:3: <bsdf type=\"twosided\">: twosided with two BSDFs is supported on a "
+               "shape, not nested in another bsdf");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"twosided\"><bsdf type=\"diffuse\"/>"
+                          "<bsdf type=\"diffuse\"/>\n<bsdf type=\"diffuse\"/></bsdf></shape>"),
+               "err.xml:3: <bsdf type=\"diffuse\">: twosided takes two bsdfs at most");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"twosided\"><bsdf type=\"diffuse\"/>"
+                          "\n<bsdf type=\"dielectric\"/></bsdf></shape>"),
+               "err.xml:3: <bsdf type=\"dielectric\">: twosided wraps opaque BSDFs only");
+}
+
 // null and mask (docs/brdfs.md, "Null and mask"): the opacity (Mitsuba's default 0.5, an rgb's
-// channel mean, a texture as a grey copy: a checkerboard's means, exchanged), the nested material
-// as it is, the features; nested masks and a twosided around one are errors.
+// channel mean, a texture as a grey copy: a checkerboard's means, exchanged), the nested
+// material as it is, the features; nested masks and a twosided around one are errors.
 TEST(MitsubaValues, NullAndMask) {
     auto mat = [](const std::string& bsdf) {
         return load_body("<shape type=\"sphere\">" + bsdf + "</shape>\n").materials.back();
@@ -782,8 +813,8 @@ TEST(MitsubaSpectrum, WavelengthValuePairsConvertAsMitsubaRgb) {
     EXPECT_EQ(s.materials[4].albedo, glm::vec3(0.3f));  // a constant reflectance is grey
 }
 
-// Spectrum files: the values Mitsuba 3.9.1's scalar_rgb gives for the same files (read back with
-// mi.traverse), as a reflectance, a conductor's eta and a point light's intensity.
+// Spectrum files: the values Mitsuba 3.9.1's scalar_rgb gives for the same files (read back
+// with mi.traverse), as a reflectance, a conductor's eta and a point light's intensity.
 TEST(MitsubaSpectrum, SpectrumFilesConvertAsMitsuba) {
     write_file("r.spd", "# a reflectance\n360 0.1\n450 0.3\n  550   0.8 \n650 0.5\n830 0.2\n");
     write_file("e.spd", "360 0.2\n500 1.5\n830 2.5\n");
@@ -792,7 +823,8 @@ TEST(MitsubaSpectrum, SpectrumFilesConvertAsMitsuba) {
         "filename=\"r.spd\"/></bsdf></shape>\n"
         "<shape type=\"sphere\"><bsdf type=\"conductor\"><spectrum name=\"eta\" "
         "filename=\"e.spd\"/></bsdf></shape>\n"
-        "<emitter type=\"point\"><spectrum name=\"intensity\" filename=\"e.spd\"/></emitter>\n");
+        "<emitter type=\"point\"><spectrum name=\"intensity\" "
+        "filename=\"e.spd\"/></emitter>\n");
     const glm::vec3 albedo(0.604917f, 0.732413f, 0.291454f), eta(1.91141f, 1.65295f, 0.994143f),
         intensity(2.28107f, 1.57292f, 0.882203f);
     // eta and k (not emitted) convert as a reflectance does, D65-weighted, without its bound;
@@ -1449,10 +1481,6 @@ TEST(MitsubaValidation, UnreadPropertiesAreErrorsOrWarnings) {
     EXPECT_HAS(body_error("<shape type=\"rectangle\">\n<float name=\"radius\" value=\"1\"/>"
                           "</shape>"),
                "err.xml:3: <shape type=\"rectangle\">: unsupported property 'radius'");
-    EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"twosided\"><bsdf type=\"diffuse\"/>\n"
-                          "<bsdf type=\"conductor\"/></bsdf></shape>"),
-               "err.xml:3: <bsdf type=\"conductor\">: twosided with a second bsdf (one per side) "
-               "is not supported");
     EXPECT_HAS(body_error("<shape type=\"cube\"><emitter type=\"area\">\n<rgb name=\"radiance\" "
                           "value=\"1\"/><rgb name=\"radiance\" value=\"2\"/></emitter></shape>"),
                "err.xml:3: <emitter type=\"area\">: property 'radiance' is given twice");

@@ -267,6 +267,7 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.orthographic) o += " -DTIDE_ORTHOGRAPHIC";
     if (f.thin_lens) o += " -DTIDE_THIN_LENS";
     if (f.one_sided) o += " -DTIDE_ONE_SIDED";
+    if (f.two_bsdfs) o += " -DTIDE_TWO_BSDFS";
     if (f.tex_mirror) o += " -DTIDE_TEX_MIRROR";
     if (f.sphere_frames) o += " -DTIDE_SPHERE_FRAMES";
     if (f.mask) o += " -DTIDE_MASK";
@@ -290,6 +291,7 @@ std::string DeviceScene::build_options(bool generic) const {
 SceneFeatures DeviceScene::generic_features() const {
     SceneFeatures f = features;
     f.spheres = f.shading_normals = f.textures = f.far_clip = f.one_sided = f.tex_mirror = true;
+    f.two_bsdfs = true;
     f.sphere_frames = f.normal_map = f.bump_map = true;
     f.beckmann = (1u << TIDE_BRDF_ROUGH_CONDUCTOR) | (1u << TIDE_BRDF_ROUGH_PLASTIC) |
                  (1u << TIDE_BRDF_ROUGH_DIELECTRIC);
@@ -313,6 +315,7 @@ std::string DeviceScene::feature_list() const {
     add(features.orthographic, "orthographic camera");
     add(features.thin_lens, "thin-lens camera");
     add(features.one_sided, "one-sided materials");
+    add(features.two_bsdfs, "a BSDF per side");
     add(features.tex_mirror, "mirrored textures");
     add(features.sphere_frames, "rotated sphere textures");
     add(features.mask, "null or masked materials");
@@ -409,6 +412,9 @@ uint32_t add_triangle_light(const Triangle& t, const glm::vec3& le, LightRows& l
 // kernels read them, and its light row where it emits.
 void primitive_attributes(const Scene& scene, DeviceScene& d, LightRows& lights) {
     const size_t ntri = scene.triangles.size();
+    if (scene.materials.size() > TIDE_PRIM_MATERIAL(~0u))
+        throw Error("scene '" + scene.name + "': " + std::to_string(scene.materials.size()) +
+                    " materials (at most " + std::to_string(TIDE_PRIM_MATERIAL(~0u)) + ")");
     size_t zero_area_emitters = 0;
     for (uint32_t i = 0; i < d.bvh.order.size(); ++i) {
         uint32_t src = d.bvh.order[i];
@@ -417,8 +423,15 @@ void primitive_attributes(const Scene& scene, DeviceScene& d, LightRows& lights)
         if (mi >= scene.materials.size())
             throw Error("scene '" + scene.name + "': primitive with material index " +
                         std::to_string(mi) + " of " + std::to_string(scene.materials.size()));
-        d.prim_info.push_back(mi | (sphere ? TIDE_PRIM_SPHERE : 0u));
+        const int32_t back = scene.materials[mi].back;
+        if (back >= 0 && static_cast<uint32_t>(back) != mi + 1u)
+            throw Error("scene '" + scene.name + "': material " + std::to_string(mi) +
+                        "'s back must be the next material, not " + std::to_string(back));
+        d.prim_info.push_back(mi | (sphere ? TIDE_PRIM_SPHERE : 0u) |
+                              (back >= 0 ? TIDE_PRIM_BACK : 0u));
         d.brdf_types.push_back(scene.materials[mi].type);
+        if (back >= 0) d.brdf_types.push_back(scene.materials[back].type);
+        d.features.two_bsdfs = d.features.two_bsdfs || back >= 0;
         if (d.features.shading_normals) {
             const TriangleShading sh = sphere ? TriangleShading{} : scene.shading[src];
             for (const glm::vec3& n : sh.n)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <glm/gtc/matrix_inverse.hpp>
+#include <optional>
 #include <set>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -62,7 +63,7 @@ class Parser : public XmlReader {
             shape(n);
             check_read(n);
         } else if (tag == "bsdf") {
-            bsdf(n);  // with an id, for later references
+            bsdf_sides(n);  // with an id, for later references
         } else if (tag == "texture") {
             if (!n.attribute("id")) throw fail(n, "a texture outside a bsdf needs an id");
             define_texture(n);
@@ -200,25 +201,61 @@ class Parser : public XmlReader {
         return texture_max(*t);
     }
 
+    // A shape's BSDF: one material, or Mitsuba's twosided with two BSDFs, the first on the
+    // side of the winding normal and the second behind it (kernels/shared/extend_path.h).
+    struct Sides {
+        SceneMaterial front;
+        std::optional<SceneMaterial> back;
+    };
+    bool two_bsdfs(pugi::xml_node n) const {
+        return attr(n, "type") == "twosided" && n.child("bsdf").next_sibling("bsdf");
+    }
+    // A <bsdf> that a shape uses or an id names: a twosided with two BSDFs, else bsdf(n).
+    Sides bsdf_sides(pugi::xml_node n) {
+        if (!two_bsdfs(n)) return {bsdf(n), std::nullopt};
+        if (n.attribute("id")) define_id(n);
+        pugi::xml_node front = n.child("bsdf"), back = front.next_sibling("bsdf");
+        if (back.next_sibling("bsdf"))
+            throw fail(back.next_sibling("bsdf"), "twosided takes two bsdfs at most");
+        mark_read(front);
+        mark_read(back);
+        Sides sides{twosided_side(front, bsdf(front)), twosided_side(back, bsdf(back))};
+        for (const SceneMaterial& m : {sides.front, *sides.back})
+            if (m.flags & (TIDE_BRDF_F_NORMAL_MAP | TIDE_BRDF_F_BUMP_MAP))
+                throw fail(
+                    n, "twosided with two BSDFs around a normalmap or bumpmap is not supported");
+        check_read(n);
+        if (n.attribute("id")) bsdfs_[attr(n, "id")] = sides;
+        return sides;
+    }
+    // The BSDF of one side of a twosided (read from `inner`): opaque, no mask, and shading
+    // the side it is seen from.
+    SceneMaterial twosided_side(pugi::xml_node inner, SceneMaterial m) {
+        if (brdf_transmissive(m.type))
+            throw fail(inner, "twosided wraps opaque BSDFs only (as in Mitsuba)");
+        if (masked(m))
+            throw fail(inner,
+                       "twosided around a null or mask is not supported (put the "
+                       "twosided inside the mask)");
+        if (m.flags & TIDE_BRDF_F_TWOSIDED_INSIDE)
+            throw fail(inner, "twosided around a map around a twosided is not supported");
+        m.flags &= ~TIDE_BRDF_F_ONE_SIDED;
+        return m;
+    }
+
     SceneMaterial bsdf(pugi::xml_node n) {
         std::string type = attr(n, "type");
         SceneMaterial m;
         std::string name = n.attribute("id") ? attr(n, "id") : type;
+        if (two_bsdfs(n))
+            throw fail(
+                n, "twosided with two BSDFs is supported on a shape, not nested in another bsdf");
         if (n.attribute("id")) define_id(n);
         if (type == "twosided") {
-            // Mitsuba's twosided: the nested opaque BSDF on both sides (two different BSDFs,
-            // one per side, are not supported yet).
+            // Mitsuba's twosided: the nested opaque BSDF on both sides.
             pugi::xml_node inner;
             m = nested_bsdf(n, inner);
-            if (brdf_transmissive(m.type))
-                throw fail(inner, "twosided wraps opaque BSDFs only (as in Mitsuba)");
-            if (masked(m))
-                throw fail(inner,
-                           "twosided around a null or mask is not supported (put the "
-                           "twosided inside the mask)");
-            if (m.flags & TIDE_BRDF_F_TWOSIDED_INSIDE)
-                throw fail(inner, "twosided around a map around a twosided is not supported");
-            m.flags &= ~TIDE_BRDF_F_ONE_SIDED;
+            m = twosided_side(inner, m);
         } else if (type == "null") {
             // Never scatters: every hit is crossed (kernels/shared/mask.h).
             m = lambert(name, glm::vec3(0.0f));
@@ -319,7 +356,7 @@ class Parser : public XmlReader {
             throw fail(n, "reflectance above 1 creates energy");
         if (one_sided(type)) m.flags |= TIDE_BRDF_F_ONE_SIDED;
         check_read(n);
-        if (n.attribute("id")) bsdfs_[attr(n, "id")] = m;
+        if (n.attribute("id")) bsdfs_[attr(n, "id")] = {m, std::nullopt};
         return m;
     }
     // The one child <tag> of n, marked read: an error at n without one, and at the second
@@ -334,10 +371,7 @@ class Parser : public XmlReader {
     // The one nested <bsdf> of a twosided, mask, normalmap or bumpmap (`inner` gets its node).
     SceneMaterial nested_bsdf(pugi::xml_node n, pugi::xml_node& inner) {
         const std::string type = attr(n, "type");
-        inner = one_nested(n, "bsdf",
-                           type == "twosided"
-                               ? "twosided with a second bsdf (one per side) is not supported"
-                               : type + " takes one nested bsdf");
+        inner = one_nested(n, "bsdf", type + " takes one nested bsdf");
         return bsdf(inner);
     }
     static bool masked(const SceneMaterial& m) { return m.opacity < 1.0f || m.opacity_tex >= 0; }
@@ -441,8 +475,9 @@ class Parser : public XmlReader {
     // The material of a shape: its one nested or referenced bsdf (else Mitsuba's default, a
     // diffuse 0.5, black on an emitter: Mitsuba's area lights reflect nothing unless given a
     // bsdf) with the radiance of its nested area emitter, if any.
-    SceneMaterial shape_material(pugi::xml_node n) {
-        SceneMaterial mat = lambert("default", glm::vec3(0.5f));
+    Sides shape_material(pugi::xml_node n) {
+        Sides sides{lambert("default", glm::vec3(0.5f)), std::nullopt};
+        SceneMaterial& mat = sides.front;
         mat.flags |= TIDE_BRDF_F_ONE_SIDED;  // Mitsuba's default: a one-sided diffuse
         bool have_bsdf = false, have_emitter = false;
         for (pugi::xml_node c : n.children()) {
@@ -452,14 +487,14 @@ class Parser : public XmlReader {
                 have_bsdf = true;
                 mark_read(c);
                 if (tag == "bsdf") {
-                    mat = bsdf(c);
+                    sides = bsdf_sides(c);
                 } else {
                     auto it = bsdfs_.find(attr(c, "id"));
                     if (textures_.count(attr(c, "id")))
                         throw fail(c, "'" + attr(c, "id") + "' is a texture, not a bsdf");
                     if (it == bsdfs_.end())
                         throw fail(c, "no bsdf with id '" + attr(c, "id") + "'");
-                    mat = it->second;
+                    sides = it->second;
                 }
             } else if (tag == "emitter") {
                 if (have_emitter) throw fail(c, "a second emitter for one shape");
@@ -472,7 +507,7 @@ class Parser : public XmlReader {
             }
         }
         if (have_emitter && !have_bsdf) mat.albedo = glm::vec3(0.0f);
-        return mat;
+        return sides;
     }
 
     // <shape type="sphere">: center, radius, then to_world, which may translate, rotate and
@@ -582,7 +617,11 @@ class Parser : public XmlReader {
     uint32_t material_index(pugi::xml_node n) {
         auto it = material_of_node_.find(n.internal_object());
         if (it != material_of_node_.end()) return it->second;
-        uint32_t i = scene_.add_material(shape_material(n));
+        Sides sides = shape_material(n);
+        uint32_t i = scene_.add_material(sides.front);
+        if (sides.back) {
+            scene_.materials[i].back = static_cast<int32_t>(scene_.add_material(*sides.back));
+        }
         material_of_node_[n.internal_object()] = i;
         return i;
     }
@@ -708,7 +747,7 @@ class Parser : public XmlReader {
     std::map<std::string, std::vector<pugi::xml_node>> groups_;  // shapegroups by id
     glm::mat4 placement_{1.0f};  // the instance being placed: its to_world, else the identity
     std::map<const void*, uint32_t> material_of_node_;
-    std::map<std::string, SceneMaterial> bsdfs_;
+    std::map<std::string, Sides> bsdfs_;
     std::map<std::string, Texture> textures_;
     std::set<std::string> ids_;
     std::vector<std::string> including_;  // canonical paths of the files being read

@@ -200,7 +200,8 @@ const std::vector<Plugin> kPlugins = {
       {"specular_transmittance", "texture:checkerboard"}}},
     {"bsdf",
      "twosided",
-     "one nested opaque bsdf on both sides (bare, Mitsuba's opaque BSDFs are black from behind)",
+     "one nested opaque bsdf on both sides (bare, Mitsuba's opaque BSDFs are black from behind), "
+     "or two, the first in front and the second behind (on a shape, not inside another bsdf)",
      {},
      "<bsdf type=\"diffuse\"/>"},
     {"bsdf",

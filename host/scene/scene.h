@@ -38,6 +38,9 @@ struct SceneMaterial {
     // the texture of tangent-space normals or of heights, and the bump map's scale.
     int32_t map_tex = -1;
     float bump_scale = 1.0f;
+    // Mitsuba's twosided with two BSDFs: the material (an index into Scene::materials, this
+    // one's + 1) that hits on the back of the winding normal use; -1: none.
+    int32_t back = -1;
 };
 
 // Shading attributes of one triangle, parallel to Scene::triangles: vertex normals (all zero:

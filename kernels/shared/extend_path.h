@@ -3,7 +3,8 @@
 // Reads the org/dir of `slot`; writes its hit_t, hit_prim, hit_mat, and for hits the point,
 // the unit geometric normal (winding order; outwards for spheres, inwards with flip_normals),
 // the unit shading normal (interpolated vertex normals with TIDE_SHADING_NORMALS, else the
-// geometric one), the texture coordinates (with TIDE_TEXTURES) and, for normal and bump maps
+// geometric one), the material (TIDE_TWO_BSDFS: the back's on a back face), the texture
+// coordinates (with TIDE_TEXTURES) and, for normal and bump maps
 // (TIDE_PERTURB), Mitsuba's dp/du and dp/dv (geometry.h, sphere.h). Traversal never vectorizes
 // across work-items, so the primitive's data is read here, keeping the shade kernels free of
 // vertex loads. OpenCL only: the path state is kernel parameters.
@@ -84,7 +85,11 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
         }
 #endif
     }
-    ps_hit_mat[slot] = TIDE_PRIM_MATERIAL(info);
+    uint mi = TIDE_PRIM_MATERIAL(info);
+#ifdef TIDE_TWO_BSDFS  // Mitsuba's twosided with two BSDFs: the next material on the back
+    mi += (info & TIDE_PRIM_BACK) != 0u && v_dot(ng, dir) > RL(0.0) ? 1u : 0u;
+#endif
+    ps_hit_mat[slot] = mi;
     ps_hit_px[slot] = p.x;
     ps_hit_py[slot] = p.y;
     ps_hit_pz[slot] = p.z;

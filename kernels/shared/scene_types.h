@@ -43,7 +43,8 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 // quaternion x, y, z, w of its texture frame's rotation in v1z, v2x, v2y, v2z). prim_info[i]
 // of leaf-order primitive i is its material index, with TIDE_PRIM_SPHERE set for a sphere.
 #define TIDE_PRIM_SPHERE 0x80000000u
-#define TIDE_PRIM_MATERIAL(info) ((info)&0x7fffffffu)
+#define TIDE_PRIM_BACK 0x40000000u  // twosided with two BSDFs: back hits use material + 1
+#define TIDE_PRIM_MATERIAL(info) ((info)&0x3fffffffu)
 #define TIDE_NO_LIGHT 0xffffffffu  // prim_light[i] of a primitive that does not emit
 
 // Light table fields (float), one row per light; what a row holds depends on its kind.
