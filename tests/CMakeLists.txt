@@ -5,7 +5,7 @@ add_executable(tide_tests test_util.cpp shared_test.cpp program_test.cpp bvh_tes
                           brdf_test.cpp render_test.cpp light_test.cpp estimator_test.cpp
                           obj_test.cpp mitsuba_test.cpp plugins_test.cpp ply_test.cpp scenes_test.cpp serialized_test.cpp
                           reference_test.cpp image_io_test.cpp hard_test.cpp
-                          megakernel_test.cpp perturb_test.cpp
+                          megakernel_test.cpp perturb_test.cpp principled_test.cpp
                           sobol_test.cpp options_test.cpp)
 target_compile_definitions(tide_tests PRIVATE TIDE_TEST_KERNEL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kernels"
                                              TIDE_SCENE_DIR="${CMAKE_SOURCE_DIR}/scenes"

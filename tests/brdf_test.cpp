@@ -505,14 +505,15 @@ std::vector<Case> smooth_cases() {
 // normals of its reflection and refraction, around the normal on wo's side), Phong around the
 // mirror direction, the rest around the normal.
 int binning(const BrdfParams& m) {
-    if (m.type == TIDE_BRDF_ROUGH_DIELECTRIC) return kGlass;
+    if (m.type == TIDE_BRDF_ROUGH_DIELECTRIC || m.type == TIDE_BRDF_PRINCIPLED_TRANS) return kGlass;
     return m.type == TIDE_BRDF_BLINN_PHONG || m.type == TIDE_BRDF_ROUGH_CONDUCTOR ||
-                   m.type == TIDE_BRDF_ROUGH_PLASTIC
+                   m.type == TIDE_BRDF_ROUGH_PLASTIC || m.type == TIDE_BRDF_PRINCIPLED
                ? kHalf
                : kDirection;
 }
 Vec3 lobe_axis(const BrdfParams& m, Vec3 wo) {
-    if (m.type == TIDE_BRDF_ROUGH_DIELECTRIC) return vec3(0, 0, wo.z < 0.0f ? -1.0f : 1.0f);
+    if (m.type == TIDE_BRDF_ROUGH_DIELECTRIC || m.type == TIDE_BRDF_PRINCIPLED_TRANS)
+        return vec3(0, 0, wo.z < 0.0f ? -1.0f : 1.0f);
     return m.type == TIDE_BRDF_PHONG ? reflect_z(wo) : vec3(0, 0, 1);
 }
 
@@ -1335,6 +1336,110 @@ TEST(RoughCoat, TableMatchesMitsuba) {
         EXPECT_GT(worst_off, 1e-3) << "control, alpha " << w.alpha << " eta " << w.eta;
         std::printf("coat alpha %.2f eta %.2f %s: |Tide - Mitsuba| <= %.1e (10%% rougher: %.1e)\n",
                     w.alpha, w.eta, w.beckmann ? "beckmann" : "ggx", worst, worst_off);
+    }
+}
+// ---- Mitsuba's principled (brdf_principled.h; its values against Mitsuba's: principled_test) ----
+// Opaque: an anisotropic tinted metal, and sheen, flatness and a clearcoat over a diffuse base;
+// transmissive: mostly refracting with a clearcoat, seen from outside and inside (180: normal
+// incidence from inside, 135: beyond the critical angle).
+std::vector<Case> principled_cases() {
+    std::vector<Case> c;
+    Principled metal;
+    metal.base_color = glm::vec3(0.9f, 0.6f, 0.3f);
+    metal.roughness = 0.3f;
+    metal.metallic = 0.8f;
+    metal.spec_tint = 0.4f;
+    metal.anisotropic = 0.6f;
+    Principled coat;
+    coat.base_color = glm::vec3(0.2f, 0.4f, 0.7f);
+    coat.roughness = 0.6f;
+    coat.sheen = 1.0f;
+    coat.sheen_tint = 0.5f;
+    coat.flatness = 0.3f;
+    coat.clearcoat = 1.0f;
+    coat.clearcoat_gloss = 0.5f;
+    Principled glass;
+    glass.base_color = glm::vec3(0.9f, 0.8f, 0.6f);
+    glass.roughness = 0.35f;
+    glass.spec_trans = 0.7f;
+    glass.eta = 1.45f;
+    glass.clearcoat = 0.5f;
+    for (float deg : {0.0f, 45.0f, 80.0f}) {
+        std::string a = " @" + std::to_string(deg).substr(0, 4);
+        c.push_back({"principled metal" + a, principled("pm", metal), deg});
+        c.push_back({"principled coat sheen" + a, principled("pc", coat), deg});
+    }
+    for (float deg : {0.0f, 45.0f, 80.0f, 180.0f, 135.0f})
+        c.push_back({"principled glass @" + std::to_string(deg).substr(0, 4),
+                     principled("pg", glass), deg});
+    return c;
+}
+
+TEST(BrdfChiSquare, PrincipledSamplesFollowPdf) {
+    std::vector<Case> cases = principled_cases();
+    const double alpha = 1.0 - std::pow(1.0 - kAlpha, 1.0 / cases.size());
+    for (size_t i = 0; i < cases.size(); ++i) {
+        std::string why;
+        double p = case_chi_square(cases[i], 11000 + i, &why);
+        EXPECT_GE(p, alpha) << cases[i].label << ": p " << p << " (" << why << ")";
+        std::printf("%-36s p %.3g\n", cases[i].label.c_str(), p);
+    }
+}
+
+// The sample record is eval / pdf at the sampled direction, its pdf that of brdf_pdf, within
+// 1e-3 relative (eval and pdf themselves are checked against Mitsuba's in principled_test).
+TEST(BrdfConsistency, PrincipledWeightIsEvalOverPdf) {
+    for (const Case& c : principled_cases()) {
+        BrdfParams m = brdf_params(c.material);
+        Vec3 wo = incidence(c.degrees);
+        Samples s = draw(Device::get().program, m, wo, 100000, 81);
+        size_t checked = 0, bad = 0;
+        for (size_t i = 0; i < s.pdf.size(); ++i) {
+            if (s.lobe[i] == 0) continue;
+            ++checked;
+            float e2 = s.wi[3 * i + 2] * wo.z < 0.0f ? (wo.z > 0.0f ? m.ior : 1.0f / m.ior) : 1.0f;
+            bool ok = std::fabs(s.pdf[i] - s.pdf_again[i]) <= 1e-3f * s.pdf_again[i];
+            for (int k = 0; k < 3; ++k) {
+                float want = s.eval[3 * i + k] / s.pdf_again[i] * e2 * e2;
+                ok = ok && std::fabs(s.weight[3 * i + k] - want) <= 1e-3f * want + 1e-7f;
+            }
+            bad += !ok;
+        }
+        EXPECT_GT(checked, 50000u) << c.label;
+        EXPECT_EQ(bad, 0u) << c.label;
+    }
+}
+
+// Reciprocity: the opaque lobes are symmetric; refraction in the rough glass's form
+// (f / n_o^2 symmetric, RoughGlassIsReciprocalOverIndexSquared), 1e-4 relative on random pairs.
+TEST(BrdfReciprocity, PrincipledIsReciprocal) {
+    std::mt19937 rng(8);
+    const int n = 20000;
+    std::vector<float> a, b;
+    random_pairs(rng, n, true, a, b);
+    for (const Case& c : principled_cases()) {
+        if (c.degrees != 0.0f) continue;
+        BrdfParams m = brdf_params(c.material);
+        std::vector<float> fab, fba, pab, pba;
+        eval_device(Device::get().program, m, a, b, fab, pab);
+        eval_device(Device::get().program, m, b, a, fba, pba);
+        float peak = 0.0f;
+        for (float v : fab) peak = std::max(peak, v);
+        int bad = 0, nonzero = 0;
+        for (int i = 0; i < n; ++i) {
+            float za = a[3 * i + 2], zb = b[3 * i + 2];
+            float na2 = za > 0.0f ? 1.0f : m.ior * m.ior, nb2 = zb > 0.0f ? 1.0f : m.ior * m.ior;
+            for (int k = 0; k < 3; ++k) {
+                float g1 = fab[3 * i + k] / std::fabs(zb) / na2,
+                      g2 = fba[3 * i + k] / std::fabs(za) / nb2;
+                nonzero += k == 0 && fab[3 * i] > 1e-5f * peak;
+                if (std::fabs(g1 - g2) > 1e-4f * std::max(g1, g2) + 1e-7f * peak && ++bad <= 3)
+                    ADD_FAILURE() << c.label << ": " << g1 << " against " << g2 << " (wo.z " << za
+                                  << ", wi.z " << zb << ")";
+            }
+        }
+        EXPECT_EQ(bad, 0) << c.label;
+        EXPECT_GT(nonzero, n / 20) << c.label;
     }
 }
 }  // namespace

@@ -1699,5 +1699,56 @@ TEST(MitsubaLoader, BuiltInShapesHaveMitsubasUVs) {
         }
     }
 }
+// Mitsuba's principled as its plugin reads it (docs/brdfs.md, "Principled"): specular 0.5 is
+// eta 1.5, roughness^2 stretched by anisotropic, opaque (one-sided) without transmission,
+// transmissive with it; eta and specular together, a texture on a float weight and weights
+// outside [0, 1] are errors.
+TEST(MitsubaValues, Principled) {
+    auto bsdf = [](const std::string& b) {
+        return load_body("<shape type=\"sphere\"><bsdf type=\"principled\">" + b +
+                         "</bsdf></shape>\n")
+            .materials.back();
+    };
+    SceneMaterial d = bsdf("");
+    EXPECT_EQ(d.type, TIDE_BRDF_PRINCIPLED);
+    EXPECT_EQ(d.flags & TIDE_BRDF_F_ONE_SIDED, TIDE_BRDF_F_ONE_SIDED);
+    EXPECT_NEAR(d.ior, 1.5f, 1e-6f);
+    EXPECT_FLOAT_EQ(d.alpha_x, 0.25f);
+    EXPECT_EQ(d.albedo, glm::vec3(0.5f));
+    SceneMaterial a = bsdf(
+        "<float name=\"roughness\" value=\"0.4\"/><float "
+        "name=\"anisotropic\" value=\"0.5\"/><float name=\"specular\" "
+        "value=\"0\"/>");
+    EXPECT_NEAR(a.alpha_x, 0.16f / std::sqrt(0.55f), 1e-6f);
+    EXPECT_NEAR(a.alpha_y, 0.16f * std::sqrt(0.55f), 1e-6f);
+    EXPECT_FLOAT_EQ(a.ior, 1.0f);
+    SceneMaterial t = bsdf(
+        "<float name=\"spec_trans\" value=\"0.5\"/><float name=\"eta\" "
+        "value=\"1\"/><texture type=\"checkerboard\" name=\"base_color\"/>");
+    EXPECT_EQ(t.type, TIDE_BRDF_PRINCIPLED_TRANS);
+    EXPECT_EQ(t.flags & TIDE_BRDF_F_ONE_SIDED, 0u);
+    EXPECT_FLOAT_EQ(t.ior, 1.001f);  // Mitsuba's: no index 1 where light passes
+    EXPECT_GE(t.albedo_tex, 0);
+    SceneMaterial s = bsdf(
+        "<float name=\"spec_trans\" value=\"0.5\"/><float "
+        "name=\"specular\" value=\"0\"/><float name=\"metallic\" "
+        "value=\"1\"/>");
+    EXPECT_EQ(s.type, TIDE_BRDF_PRINCIPLED);  // metallic 1: nothing passes
+    EXPECT_NEAR(s.ior, principled_eta(1e-3f), 1e-6f);
+    EXPECT_FLOAT_EQ(s.principled[TIDE_PRN_SPEC_TRANS], 0.5f);
+    auto error = [](const std::string& b) {
+        return body_error("<shape type=\"sphere\"><bsdf type=\"principled\">" + b +
+                          "</bsdf></shape>\n");
+    };
+    EXPECT_HAS(error("<float name=\"eta\" value=\"1.4\"/><float name=\"specular\" "
+                     "value=\"0.4\"/>"),
+               "eta or specular, not both");
+    EXPECT_HAS(error("<texture type=\"checkerboard\" name=\"roughness\"/>"),
+               "a texture for 'roughness' is not supported");
+    EXPECT_HAS(error("<float name=\"sheen\" value=\"1.5\"/>"), "sheen must be in [0, 1]");
+    EXPECT_HAS(error("<boolean name=\"sample_visible\" value=\"false\"/>"), "sample_visible");
+    EXPECT_HAS(error("<float name=\"main_specular_sampling_rate\" value=\"0\"/>"),
+               "must be positive");
+}
 }  // namespace
 }  // namespace tide

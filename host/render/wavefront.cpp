@@ -50,14 +50,17 @@ std::string IntegratorSettings::build_options(const DeviceScene& scene,
                                               bool fixed_light_count) const {
     const uint32_t light_count = scene.lights.count;
     // Picking by contribution bounds each light's cosine on the front of the shading normal;
-    // rough glass takes light through its back as well, which that bound would never pick.
+    // rough glass (and a transmitting principled) takes light through its back as well, which
+    // that bound would never pick.
+    auto through = [](uint32_t t) {
+        return t == TIDE_BRDF_ROUGH_DIELECTRIC || t == TIDE_BRDF_PRINCIPLED_TRANS;
+    };
     if (light_pick == LightPick::Contribution &&
-        std::find(scene.brdf_types.begin(), scene.brdf_types.end(), TIDE_BRDF_ROUGH_DIELECTRIC) !=
-            scene.brdf_types.end())
+        std::any_of(scene.brdf_types.begin(), scene.brdf_types.end(), through))
         throw Error(
-            "--light-pick contribution does not support a rough dielectric (roughdielectric "
-            "takes light through its back, which the pick's cosine bound leaves out): use power "
-            "or uniform");
+            "--light-pick contribution does not support a rough dielectric or a principled "
+            "with spec_trans (they take light through their back, which the pick's cosine bound "
+            "leaves out): use power or uniform");
     std::string o = " -DTIDE_ESTIMATOR=" + std::to_string(static_cast<int>(estimator));
     if (precision == Precision::Double) o += " -DTIDE_DOUBLE";
     if (light_pick == LightPick::Contribution && light_count <= kMaxContributionLights) {

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
+#include <set>
 #include <glm/gtc/constants.hpp>
 
 #include "error.h"
@@ -146,6 +148,7 @@ void pack_materials(const Scene& scene, DeviceScene& d) {
         if (m.opacity < 1.0f || m.opacity_tex >= 0) d.features.mask = true;
         if (m.flags & TIDE_BRDF_F_NORMAL_MAP) d.features.normal_map = true;
         if (m.flags & TIDE_BRDF_F_BUMP_MAP) d.features.bump_map = true;
+        if (is_principled(m.type)) d.features.principled = true;
         if ((m.type == TIDE_BRDF_ROUGH_CONDUCTOR || m.type == TIDE_BRDF_ROUGH_PLASTIC ||
              m.type == TIDE_BRDF_ROUGH_DIELECTRIC) &&
             (m.flags & TIDE_BRDF_F_BECKMANN))
@@ -273,6 +276,7 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.mask_seen) o += " -DTIDE_MASK_SEEN";
     if (f.normal_map) o += " -DTIDE_NORMAL_MAP";
     if (f.bump_map) o += " -DTIDE_BUMP_MAP";
+    if (f.principled) o += " -DTIDE_PRINCIPLED";
     if (f.env_map && !generic) {  // the sampling search's steps (kernels/shared/lights.h)
         uint32_t id = static_cast<uint32_t>(lights.env_tex), n = texture_count, env_pow2 = 1;
         uint32_t size = std::max(TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
@@ -290,7 +294,7 @@ std::string DeviceScene::build_options(bool generic) const {
 SceneFeatures DeviceScene::generic_features() const {
     SceneFeatures f = features;
     f.spheres = f.shading_normals = f.textures = f.far_clip = f.one_sided = f.tex_mirror = true;
-    f.sphere_frames = f.normal_map = f.bump_map = true;
+    f.sphere_frames = f.normal_map = f.bump_map = f.principled = true;
     f.beckmann = (1u << TIDE_BRDF_ROUGH_CONDUCTOR) | (1u << TIDE_BRDF_ROUGH_PLASTIC) |
                  (1u << TIDE_BRDF_ROUGH_DIELECTRIC);
     f.light_kinds = TIDE_LIGHT_KINDS_ALL;
@@ -318,6 +322,7 @@ std::string DeviceScene::feature_list() const {
     add(features.mask, "null or masked materials");
     add(features.normal_map, "normal maps");
     add(features.bump_map, "bump maps");
+    add(features.principled, "principled materials");
     return s.empty() ? "none beyond triangles" : s;
 }
 
@@ -645,14 +650,33 @@ uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32
     set(TIDE_MAT_COAT, 0.0f);
     set(TIDE_MAT_OPACITY, m.opacity);
     set(TIDE_MAT_MASK_TEX, static_cast<float>(m.opacity_tex));
-    if (m.type == TIDE_BRDF_ROUGH_PLASTIC) {
+    set(TIDE_MAT_PRINCIPLED, 0.0f);
+    // A side table after the rows; its offset in `field`.
+    auto append = [&](uint32_t field, const float* v, size_t n) {
         if (table.size() >= (1u << 24))
             throw Error("materials: the table outgrows its float offsets (2^24 values)");
-        set(TIDE_MAT_COAT, static_cast<float>(table.size()));
-        const std::vector<float>& coat = coat_table(m);
-        table.insert(table.end(), coat.begin(), coat.end());
-    }
+        set(field, static_cast<float>(table.size()));
+        table.insert(table.end(), v, v + n);
+    };
+    if (m.type == TIDE_BRDF_ROUGH_PLASTIC)
+        append(TIDE_MAT_COAT, coat_table(m).data(), TIDE_COAT_TABLE_SIZE);
+    if (is_principled(m.type))
+        append(TIDE_MAT_PRINCIPLED, principled_table(m), TIDE_PRN_TABLE_SIZE);
     return m.type | (m.flags << 8);
+}
+
+bool is_principled(uint32_t type) {
+    return type == TIDE_BRDF_PRINCIPLED || type == TIDE_BRDF_PRINCIPLED_TRANS;
+}
+
+const float* principled_table(const SceneMaterial& m) {
+    if (m.principled.size() != TIDE_PRN_TABLE_SIZE)
+        throw Error("material '" + m.name + "': no principled parameters");
+    // Interned: the table outlives the material (brdf_params' pointer).
+    static std::mutex lock;
+    static std::set<std::vector<float>> tables;
+    std::lock_guard<std::mutex> hold(lock);
+    return tables.insert(m.principled).first->data();
 }
 
 const std::vector<float>& coat_table(const SceneMaterial& m) {
@@ -664,6 +688,7 @@ BrdfParams brdf_params(const SceneMaterial& m) {
     const uint32_t word = pack_material(m, table, 1, 0);
     BrdfParams p = material_params(table.data(), 1, word, 0);
     p.coat = m.type == TIDE_BRDF_ROUGH_PLASTIC ? coat_table(m).data() : nullptr;
+    if (is_principled(m.type)) p.coat = principled_table(m);
     return p;
 }
 

@@ -41,6 +41,7 @@ struct SceneFeatures {
     bool mask_seen = false;        // TIDE_MASK_SEEN: with a mask, no visible environment
     bool normal_map = false;       // TIDE_NORMAL_MAP: Mitsuba's normalmap (TIDE_PSG_DPDU)
     bool bump_map = false;         // TIDE_BUMP_MAP: Mitsuba's bumpmap (TIDE_PSG_DPDU, _DPDV)
+    bool principled = false;       // TIDE_PRINCIPLED: Mitsuba's principled (its parameter table)
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
 };
 
@@ -84,7 +85,8 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick = false);
 bool triangle_can_emit(const Triangle& t);
 
 // Packs material m into row i of a field-major material table of `count` rows (the layout of
-// kernels/shared/scene_types.h), appends a rough plastic's coat table after the rows, and
+// kernels/shared/scene_types.h), appends a rough plastic's coat table or a principled
+// material's parameter table after the rows, and
 // returns its type word (type | flags << 8).
 uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32_t count,
                        uint32_t i);
@@ -93,6 +95,11 @@ uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32
 BrdfParams brdf_params(const SceneMaterial& m);
 // A rough plastic's coat table (host/scene/rough_coat.h).
 const std::vector<float>& coat_table(const SceneMaterial& m);
+// Whether a BRDF type is Mitsuba's principled (opaque or transmissive).
+bool is_principled(uint32_t type);
+// A principled material's parameter table (TIDE_PRN_TABLE_SIZE floats), interned: it outlives
+// the material.
+const float* principled_table(const SceneMaterial& m);
 
 struct SceneBuffers {
     cl::Buffer nodes, tris, prim_info, prim_light, tri_normals, tri_uvs, material_type, materials,

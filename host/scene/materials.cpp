@@ -1,5 +1,8 @@
 #include "scene/materials.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "error.h"
 
 namespace tide {
@@ -122,6 +125,38 @@ SceneMaterial plastic(const std::string& name, glm::vec3 kd, float ior) {
     m.type = TIDE_BRDF_PLASTIC;
     m.albedo = kd;
     m.ior = ior;
+    return m;
+}
+
+float principled_eta(float specular) {
+    return 2.0f / (1.0f - std::sqrt(0.08f * specular)) - 1.0f;
+}
+
+SceneMaterial principled(const std::string& name, const Principled& p) {
+    SceneMaterial m;
+    m.name = name;
+    bool transmits = (1.0f - p.metallic) * p.spec_trans > 0.0f;
+    m.type = transmits ? TIDE_BRDF_PRINCIPLED_TRANS : TIDE_BRDF_PRINCIPLED;
+    m.albedo = p.base_color;
+    m.ior = p.eta;
+    // Mitsuba's roughness: alpha = roughness^2, stretched by the aspect sqrt(1 - 0.9
+    // anisotropic) along the tangent and shrunk along the bitangent, at least 0.001.
+    float r2 = p.roughness * p.roughness, aspect = std::sqrt(1.0f - 0.9f * p.anisotropic);
+    m.alpha_x = std::max(0.001f, r2 / aspect);
+    m.alpha_y = std::max(0.001f, r2 * aspect);
+    m.principled.assign(TIDE_PRN_TABLE_SIZE, 0.0f);
+    m.principled[TIDE_PRN_ROUGHNESS] = p.roughness;
+    m.principled[TIDE_PRN_METALLIC] = p.metallic;
+    m.principled[TIDE_PRN_SPEC_TRANS] = p.spec_trans;
+    m.principled[TIDE_PRN_SPEC_TINT] = p.spec_tint;
+    m.principled[TIDE_PRN_SHEEN] = p.sheen;
+    m.principled[TIDE_PRN_SHEEN_TINT] = p.sheen_tint;
+    m.principled[TIDE_PRN_FLATNESS] = p.flatness;
+    m.principled[TIDE_PRN_CLEARCOAT] = p.clearcoat;
+    m.principled[TIDE_PRN_CC_ALPHA] = 0.1f + (0.001f - 0.1f) * p.clearcoat_gloss;
+    m.principled[TIDE_PRN_RATE_SPECULAR] = p.rate_specular;
+    m.principled[TIDE_PRN_RATE_CLEARCOAT] = p.rate_clearcoat;
+    m.principled[TIDE_PRN_RATE_DIFFUSE] = p.rate_diffuse;
     return m;
 }
 

@@ -44,4 +44,19 @@ SceneMaterial plastic(const std::string& name, glm::vec3 kd, float ior);
 // Mitsuba's roughplastic: isotropic GGX (or Beckmann) coat, its transmittance tabulated.
 SceneMaterial rough_plastic(const std::string& name, glm::vec3 kd, float ior, float alpha,
                             bool beckmann = false);
+
+// Mitsuba's principled, its parameters and their defaults (eta 1.5 is specular 0.5).
+struct Principled {
+    glm::vec3 base_color{0.5f};
+    float roughness = 0.5f, anisotropic = 0.0f, metallic = 0.0f, spec_trans = 0.0f;
+    float eta = 1.5f, spec_tint = 0.0f, sheen = 0.0f, sheen_tint = 0.0f, flatness = 0.0f;
+    float clearcoat = 0.0f, clearcoat_gloss = 0.0f;
+    float rate_specular = 1.0f, rate_clearcoat = 1.0f, rate_diffuse = 1.0f;  // lobe sampling
+};
+// Mitsuba's index of a principled `specular`: 2 / (1 - sqrt(0.08 specular)) - 1.
+float principled_eta(float specular);
+// The material (brdf_principled.h): transmissive (TIDE_BRDF_PRINCIPLED_TRANS) where
+// (1 - metallic) spec_trans > 0, the GGX roughness from roughness and anisotropic as Mitsuba
+// maps them.
+SceneMaterial principled(const std::string& name, const Principled& p);
 }  // namespace tide

@@ -307,7 +307,7 @@ void XmlReader::no_texture(pugi::xml_node p, const char* name) const {
     if (is(p, "texture") || is(p, "ref"))
         throw fail(p, std::string("a texture for '") + name +
                           "' is not supported (Tide's textures: reflectance, "
-                          "diffuse_reflectance, specular_reflectance)");
+                          "diffuse_reflectance, specular_reflectance, base_color)");
 }
 
 float XmlReader::get_float(pugi::xml_node n, const char* name, float def) const {

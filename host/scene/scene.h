@@ -38,6 +38,8 @@ struct SceneMaterial {
     // the texture of tangent-space normals or of heights, and the bump map's scale.
     int32_t map_tex = -1;
     float bump_scale = 1.0f;
+    // Mitsuba's principled: its parameter table (TIDE_PRN_*, kernels/shared/brdf_common.h).
+    std::vector<float> principled;
 };
 
 // Shading attributes of one triangle, parallel to Scene::triangles: vertex normals (all zero:

@@ -15,6 +15,7 @@
 #include "brdf_microfacet.h"
 #include "brdf_phong.h"
 #include "brdf_plastic.h"
+#include "brdf_principled.h"
 #include "brdf_rough_dielectric.h"
 #include "brdf_thin.h"
 

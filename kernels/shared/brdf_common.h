@@ -34,6 +34,22 @@
 #define TIDE_COAT_RES 64u
 #define TIDE_COAT_TABLE_SIZE (TIDE_COAT_RES + 1u)
 
+// A principled material's parameter table (host/scene/materials.cpp, principled), after the
+// material rows like a coat table; kd is base_color, (ax, ay) the GGX roughness, ior eta.
+#define TIDE_PRN_ROUGHNESS 0u
+#define TIDE_PRN_METALLIC 1u
+#define TIDE_PRN_SPEC_TRANS 2u
+#define TIDE_PRN_SPEC_TINT 3u
+#define TIDE_PRN_SHEEN 4u
+#define TIDE_PRN_SHEEN_TINT 5u
+#define TIDE_PRN_FLATNESS 6u
+#define TIDE_PRN_CLEARCOAT 7u
+#define TIDE_PRN_CC_ALPHA 8u  // the clearcoat's GTR1 roughness, 0.1 to 0.001 by clearcoat_gloss
+#define TIDE_PRN_RATE_SPECULAR 9u  // Mitsuba's main_specular_sampling_rate
+#define TIDE_PRN_RATE_CLEARCOAT 10u
+#define TIDE_PRN_RATE_DIFFUSE 11u
+#define TIDE_PRN_TABLE_SIZE 12u
+
 typedef struct {
     uint type, flags;
     Vec3 kd;        // diffuse albedo (Lambert, Phong, plastic base)
@@ -42,7 +58,8 @@ typedef struct {
     real exponent;  // Phong and Blinn-Phong exponent
     real ax, ay;    // microfacet roughness along the tangent and the bitangent
     real ior;       // dielectric and plastic coat: inside over outside
-    // Rough plastic: its coat table (TIDE_COAT_TABLE_SIZE floats, scene_types.h).
+    // Rough plastic: its coat table (TIDE_COAT_TABLE_SIZE floats, scene_types.h); principled:
+    // its parameter table (TIDE_PRN_TABLE_SIZE floats, read with TIDE_PRINCIPLED).
     TIDE_GLOBAL const float* coat;
 #ifdef TIDE_MASK
     real opacity;  // null and mask (mask.h): the chance that a hit scatters, else it is crossed

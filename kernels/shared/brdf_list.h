@@ -27,7 +27,9 @@
     X(PLASTIC, plastic, 1, 0)                   /* diffuse under a smooth dielectric coat */ \
     X(ROUGH_PLASTIC, rough_plastic, 1, 0)       /* diffuse under a GGX dielectric coat */    \
     X(THIN_DIELECTRIC, thin_dielectric, 0, 1)   /* a thin slab: reflect or pass straight */  \
-    X(ROUGH_DIELECTRIC, rough_dielectric, 1, 1) /* rough glass: GGX or Beckmann, Walter */
+    X(ROUGH_DIELECTRIC, rough_dielectric, 1, 1) /* rough glass: GGX or Beckmann, Walter */   \
+    X(PRINCIPLED, principled, 1, 0)             /* Mitsuba's principled, opaque */           \
+    X(PRINCIPLED_TRANS, principled_trans, 1, 1) /* principled with spec_trans (same code) */
 
 #define TIDE_BRDF_ID_(ID, name, smooth, transmissive) TIDE_BRDF_##ID,
 enum { TIDE_BRDF_LIST(TIDE_BRDF_ID_) TIDE_BRDF_TYPES };

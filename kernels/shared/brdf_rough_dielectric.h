@@ -68,21 +68,30 @@ TIDE_FN real rough_dielectric_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
     return pdf_h * (RL(1.0) - f) * p.eta * p.eta * fabs(p.lh) / (den * den);
 }
 
+// The refraction of wo through a facet of normal h (either orientation) from wo's side of the
+// macro surface: the tangential part scaled by 1 / eta, eta (set) the far side's index over
+// wo's side's; *sin2_t >= 1 is total internal reflection.
+TIDE_FN Vec3 refract_about(Vec3 wo, Vec3 h, real ior, real* eta, real* sin2_t) {
+    real c = v_dot(wo, h);
+    real e = wo.z > RL(0.0) ? ior : RL(1.0) / ior;
+    real ac = fabs(c), s2 = (RL(1.0) - ac * ac) / (e * e);
+    real cos_t = safe_sqrt(RL(1.0) - s2);
+    Vec3 hv = v_scale(h, c < RL(0.0) ? -RL(1.0) : RL(1.0));  // h turned to wo's side
+    *eta = e;
+    *sin2_t = s2;
+    return v_add(v_scale(wo, -RL(1.0) / e), v_scale(hv, ac / e - cos_t));
+}
+
 // u1, u2 draw the visible normal, u3 picks reflection (u3 < F) or refraction.
 TIDE_FN BrdfSample rough_dielectric_sample(BrdfParams m, Vec3 wo, real u1, real u2, real u3) {
     BrdfSample s = brdf_sample_none();
     if (wo.z == RL(0.0)) return s;
     real side = wo.z > RL(0.0) ? RL(1.0) : -RL(1.0);
     Vec3 h = mf_sample_h(microfacet_of(m), v_scale(wo, side), u1, u2);
-    real c = v_dot(wo, h);
-    real f = fresnel_dielectric(c, m.ior);
+    real f = fresnel_dielectric(v_dot(wo, h), m.ior);
     int reflect = u3 < f;
-    // Refraction about h turned to wo's side (hv): the tangential part scaled by 1 / eta.
-    real eta = wo.z > RL(0.0) ? m.ior : RL(1.0) / m.ior;
-    real ac = fabs(c), sin2_t = (RL(1.0) - ac * ac) / (eta * eta);
-    real cos_t = safe_sqrt(RL(1.0) - sin2_t);
-    Vec3 hv = v_scale(h, c < RL(0.0) ? -RL(1.0) : RL(1.0));
-    Vec3 wt = v_add(v_scale(wo, -RL(1.0) / eta), v_scale(hv, ac / eta - cos_t));
+    real eta, sin2_t;
+    Vec3 wt = refract_about(wo, h, m.ior, &eta, &sin2_t);
     Vec3 wi = v_select(reflect, reflect_about(wo, h), wt);
     // The sampled lobe must leave on its side of the macro surface (else the pair means the
     // other lobe, whose density this sample does not follow: a failed sample, as Mitsuba's G1

@@ -17,6 +17,11 @@ TIDE_FN BrdfParams material_params(TIDE_GLOBAL const float* table, uint count, u
     m.ay = TIDE_SOA(table, count, TIDE_MAT_ALPHA + 1u, i);
     m.ior = TIDE_SOA(table, count, TIDE_MAT_IOR, i);
     m.coat = table + (uint)TIDE_SOA(table, count, TIDE_MAT_COAT, i);
+#ifdef TIDE_PRINCIPLED
+    // A principled material's parameter table takes the coat table's place (brdf_principled.h).
+    if (m.type == TIDE_BRDF_PRINCIPLED || m.type == TIDE_BRDF_PRINCIPLED_TRANS)
+        m.coat = table + (uint)TIDE_SOA(table, count, TIDE_MAT_PRINCIPLED, i);
+#endif
 #ifdef TIDE_MASK
     m.opacity = clamp01(TIDE_SOA(table, count, TIDE_MAT_OPACITY, i));
     m.cross = 0;
