@@ -1746,7 +1746,9 @@ TEST(MitsubaValues, Principled) {
     EXPECT_HAS(error("<texture type=\"checkerboard\" name=\"roughness\"/>"),
                "a texture for 'roughness' is not supported");
     EXPECT_HAS(error("<float name=\"sheen\" value=\"1.5\"/>"), "sheen must be in [0, 1]");
-    EXPECT_HAS(error("<boolean name=\"sample_visible\" value=\"false\"/>"), "sample_visible");
+    // Mitsuba's principled has no sample_visible (it refuses the file); Tide ignores it with a
+    // warning, as every sampling strategy (host/scene/mitsuba_ignored.cpp).
+    EXPECT_EQ(error("<boolean name=\"sample_visible\" value=\"false\"/>"), "(no error)");
     EXPECT_HAS(error("<float name=\"main_specular_sampling_rate\" value=\"0\"/>"),
                "must be positive");
 }

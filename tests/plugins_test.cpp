@@ -95,8 +95,8 @@ TEST(MitsubaPlugins, UnlistedParametersAreRefused) {
         EXPECT_NE(std::string(x.what()).find("plugin table"), std::string::npos) << x.what();
     }
     fs::remove(path);
-    EXPECT_EQ(find_plugin("bsdf", "principled"), nullptr);
-    EXPECT_NE(load_error(scene_with(Plugin{"bsdf", "principled", "", {}}, ""))
+    EXPECT_EQ(find_plugin("bsdf", "hair"), nullptr);
+    EXPECT_NE(load_error(scene_with(Plugin{"bsdf", "hair", "", {}}, ""))
                   .find("Tide reads: diffuse, conductor"),
               std::string::npos);
 }

@@ -5,7 +5,8 @@
 #include "shared/rng.h"
 
 // Each test kernel reads its material as the shade kernels do (material_params): a one-row
-// material table `mat` (a rough plastic's coat table after it) and its type word.
+// material table `mat` (a rough plastic's coat table or a principled's parameter table after
+// it) and its type word.
 
 // n samples of one (material, wo): wi, weight, pdf and lobe from brdf_sample, and pdf(wo, wi)
 // and eval(wo, wi) recomputed for the consistency check.
@@ -63,7 +64,8 @@ TIDE_FN int bad3(Vec3 v) {
 }
 
 // Random (wo, wi, parameters) of one model, many near-grazing; out[i] != 0 flags a NaN, Inf
-// or negative value from eval, pdf or sample. `coat`: a rough plastic's coat table.
+// or negative value from eval, pdf or sample. `coat`: a rough plastic's coat table (a
+// principled's parameter table for those types).
 __kernel void stress_brdf(uint type, uint seed, uint n, __global const float* restrict coat,
                           __global uint* restrict out) {
     uint i = get_global_id(0);
