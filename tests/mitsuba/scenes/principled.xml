@@ -1,15 +1,19 @@
 <!-- Mitsuba's principled on four spheres before an anisotropic wall, under a rectangular area
      light and a dim sky:
      - a tinted metal (metallic 0.85, spec_tint 0.5, roughness 0.3);
-     - sheen 1 tinted towards a red base, flatness 0.3, roughness 0.8;
-     - a blue base under clearcoat $cc (a control perturbs it), clearcoat_gloss 0.85;
+     - sheen $sh (1) tinted towards a red base, flatness 0.3, roughness 0.8;
+     - a blue base under clearcoat $cc, clearcoat_gloss 0.85;
      - mostly transmissive (spec_trans 0.9, eta 1.45, roughness 0.2): light reaches the floor
        through it;
      and the wall facing +z (where Tide's shading frame and Mitsuba's dp/du frame agree): an
-     anisotropic half metal (anisotropic 0.8, roughness 0.45, specular 0.6) whose base_color
-     is a checkerboard. -->
+     anisotropic half metal (anisotropic 0.8, roughness $wr: the control perturbs it, specular
+     0.6) whose base_color is a checkerboard. $sh and $wm (the sheen and the wall's metallic)
+     are for trying other controls. -->
 <scene version="3.0.0">
     <default name="cc" value="0.8"/>
+    <default name="wr" value="0.45"/>
+    <default name="sh" value="1"/>
+    <default name="wm" value="0.5"/>
     <integrator type="path"><integer name="max_depth" value="8"/></integrator>
     <sensor type="perspective">
         <float name="fov" value="46"/>
@@ -40,8 +44,8 @@
                 <rgb name="color1" value="0.2, 0.35, 0.3"/>
                 <transform name="to_uv"><scale x="6" y="4"/></transform>
             </texture>
-            <float name="metallic" value="0.5"/>
-            <float name="roughness" value="0.45"/>
+            <float name="metallic" value="$wm"/>
+            <float name="roughness" value="$wr"/>
             <float name="anisotropic" value="0.8"/>
             <float name="specular" value="0.6"/>
         </bsdf>
@@ -62,7 +66,7 @@
         <bsdf type="principled">
             <rgb name="base_color" value="0.6, 0.15, 0.2"/>
             <float name="roughness" value="0.8"/>
-            <float name="sheen" value="1"/>
+            <float name="sheen" value="$sh"/>
             <float name="sheen_tint" value="0.6"/>
             <float name="flatness" value="0.3"/>
         </bsdf>
