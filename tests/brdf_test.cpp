@@ -1272,16 +1272,19 @@ TEST(BrdfStability, NoNanInfOrNegativeOnHardInputs) {
     hard.metallic = 0.3f;
     hard.spec_trans = 0.6f;
     hard.spec_tint = hard.sheen = hard.sheen_tint = hard.flatness = 0.5f;
-    hard.clearcoat = hard.clearcoat_gloss = 1.0f;
-    std::vector<float> pt(principled_table(principled("h", hard)),
-                          principled_table(principled("h", hard)) + TIDE_PRN_TABLE_SIZE);
-    cl::Buffer params(d.ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, 4 * pt.size(), pt.data());
+    hard.clearcoat = hard.clearcoat_gloss = hard.diff_trans = 1.0f;
+    auto table = [&](const SceneMaterial& m) {
+        const float* t = principled_table(m);
+        return cl::Buffer(d.ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, 4 * TIDE_PRN_TABLE_SIZE,
+                          const_cast<float*>(t));
+    };
+    cl::Buffer params = table(principled("h", hard)), thin = table(principled_thin("t", hard));
     for (uint32_t type = 0; type < TIDE_BRDF_TYPES; ++type) {
         cl::Kernel k(d.program, "stress_brdf");
         k.setArg(0, type);
         k.setArg(1, 31u + type);
         k.setArg(2, n);
-        k.setArg(3, is_principled(type) ? params : coat);
+        k.setArg(3, type == TIDE_BRDF_PRINCIPLED_THIN ? thin : is_principled(type) ? params : coat);
         k.setArg(4, out);
         d.q.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(pad(n)), cl::NDRange(64));
         d.q.enqueueReadBuffer(out, CL_TRUE, 0, 4 * n, flags.data());
@@ -1389,6 +1392,22 @@ std::vector<Case> principled_cases() {
     for (float deg : {0.0f, 45.0f, 80.0f, 180.0f, 135.0f})
         c.push_back({"principled glass @" + std::to_string(deg).substr(0, 4),
                      principled("pg", glass), deg});
+    // principledthin: every lobe, from both sides, binned by direction over the sphere around
+    // the normal. Not at normal incidence: the straight-through lobe then sits at the far pole
+    // of those bins, too coarse there to integrate it (expected counts 4 to 9% low in the last
+    // ring, the totals within 1e-4).
+    Principled thin;
+    thin.base_color = glm::vec3(0.8f, 0.5f, 0.3f);
+    thin.roughness = 0.4f;
+    thin.spec_trans = 0.5f;
+    thin.spec_tint = 0.3f;
+    thin.sheen = 0.5f;
+    thin.eta = 1.4f;
+    thin.diff_trans = 0.8f;
+    thin.anisotropic = 0.4f;
+    for (float deg : {30.0f, 45.0f, 80.0f, 135.0f})
+        c.push_back({"principled thin @" + std::to_string(deg).substr(0, 4),
+                     principled_thin("pt", thin), deg});
     return c;
 }
 
@@ -1414,7 +1433,8 @@ TEST(BrdfConsistency, PrincipledWeightIsEvalOverPdf) {
         for (size_t i = 0; i < s.pdf.size(); ++i) {
             if (s.lobe[i] == 0) continue;
             ++checked;
-            float e2 = s.wi[3 * i + 2] * wo.z < 0.0f ? (wo.z > 0.0f ? m.ior : 1.0f / m.ior) : 1.0f;
+            bool bent = m.type == TIDE_BRDF_PRINCIPLED_TRANS && s.wi[3 * i + 2] * wo.z < 0.0f;
+            float e2 = bent ? (wo.z > 0.0f ? m.ior : 1.0f / m.ior) : 1.0f;
             bool ok = std::fabs(s.pdf[i] - s.pdf_again[i]) <= 1e-3f * s.pdf_again[i];
             for (int k = 0; k < 3; ++k) {
                 float want = s.eval[3 * i + k] / s.pdf_again[i] * e2 * e2;
@@ -1436,7 +1456,9 @@ TEST(BrdfReciprocity, PrincipledIsReciprocal) {
     std::vector<float> a, b;
     random_pairs(rng, n, true, a, b);
     for (const Case& c : principled_cases()) {
-        if (c.degrees != 0.0f) continue;
+        // principledthin is not: its transmission counts where wi leaves the facet from behind,
+        // a condition on wi's cosine that swapping the pair turns into one on wo's (Mitsuba's).
+        if (c.degrees != 0.0f || c.material.type == TIDE_BRDF_PRINCIPLED_THIN) continue;
         BrdfParams m = brdf_params(c.material);
         std::vector<float> fab, fba, pab, pba;
         eval_device(Device::get().program, m, a, b, fab, pab);

@@ -1699,10 +1699,10 @@ TEST(MitsubaLoader, BuiltInShapesHaveMitsubasUVs) {
         }
     }
 }
-// Mitsuba's principled as its plugin reads it (docs/brdfs.md, "Principled"): specular 0.5 is
-// eta 1.5, roughness^2 stretched by anisotropic, opaque (one-sided) without transmission,
-// transmissive with it; eta and specular together, a texture on a float weight and weights
-// outside [0, 1] are errors.
+// Mitsuba's principled and principledthin as their plugins read them (docs/brdfs.md,
+// "Principled", "Principled thin"): specular 0.5 is eta 1.5, roughness^2 stretched by
+// anisotropic, opaque (one-sided) without transmission, transmissive with it; eta and specular
+// together, a texture on a float weight and weights outside [0, 1] are errors.
 TEST(MitsubaValues, Principled) {
     auto bsdf = [](const std::string& b) {
         return load_body("<shape type=\"sphere\"><bsdf type=\"principled\">" + b +
@@ -1751,6 +1751,22 @@ TEST(MitsubaValues, Principled) {
     EXPECT_EQ(error("<boolean name=\"sample_visible\" value=\"false\"/>"), "(no error)");
     EXPECT_HAS(error("<float name=\"main_specular_sampling_rate\" value=\"0\"/>"),
                "must be positive");
+    // principledthin: transmissive, diff_trans from 0 to 2 (half of it weighs the lobe), its
+    // transmission's roughness scaled by 0.65 eta - 0.35; no metallic.
+    auto thin = [](const std::string& b) {
+        return "<shape type=\"sphere\"><bsdf type=\"principledthin\">" + b + "</bsdf></shape>\n";
+    };
+    SceneMaterial h = load_body(thin("<float name=\"diff_trans\" value=\"1.5\"/><float "
+                                     "name=\"eta\" value=\"1.3\"/>"))
+                          .materials.back();
+    EXPECT_EQ(h.type, TIDE_BRDF_PRINCIPLED_THIN);
+    EXPECT_EQ(h.flags & TIDE_BRDF_F_ONE_SIDED, 0u);
+    EXPECT_FLOAT_EQ(h.principled[TIDE_PRN_DIFF_TRANS], 0.75f);
+    float rs = (0.65f * 1.3f - 0.35f) * 0.5f;
+    EXPECT_NEAR(h.principled[TIDE_PRN_THIN_AX], rs * rs, 1e-6f);
+    EXPECT_HAS(body_error(thin("<float name=\"diff_trans\" value=\"2.5\"/>")),
+               "diff_trans must be in [0, 2]");
+    EXPECT_HAS(body_error(thin("<float name=\"metallic\" value=\"0.5\"/>")), "metallic");
 }
 }  // namespace
 }  // namespace tide

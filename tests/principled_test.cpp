@@ -1,8 +1,8 @@
-// Mitsuba's principled BSDF (kernels/shared/brdf_principled.h) compiled as C++, against values
-// Mitsuba 3.9.1 computed for the same inputs (scalar_rgb, its eval and pdf of a principled
-// loaded by mi.load_dict, the shading frame z up; tests/principled_test.cpp's cases), and the
-// loader's reading of Mitsuba's rules. The sampler's agreement with the pdf, reciprocity and
-// stability are brdf_test.cpp's (BrdfChiSquare, BrdfConsistency, BrdfStability).
+// Mitsuba's principled and principledthin BSDFs (kernels/shared/brdf_principled.h) compiled as C++,
+// against values Mitsuba 3.9.1 computed for the same inputs (scalar_rgb, its eval and pdf of a
+// principled loaded by mi.load_dict, the shading frame z up; tests/principled_test.cpp's cases),
+// and the loader's reading of Mitsuba's rules. The sampler's agreement with the pdf, reciprocity
+// and stability are brdf_test.cpp's (BrdfChiSquare, BrdfConsistency, BrdfStability).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,8 +28,8 @@ struct Value {
     float pdf;
 };
 
-void expect_mitsuba(const Principled& p, const std::vector<Value>& values, const char* name) {
-    SceneMaterial mat = principled(name, p);
+void expect_values(const SceneMaterial& mat, const std::vector<Value>& values) {
+    const char* name = mat.name.c_str();
     BrdfParams m = brdf_params(mat);
     for (const Value& v : values) {
         Vec3 f = brdf_eval(m, v.wo, v.wi);
@@ -40,6 +40,9 @@ void expect_mitsuba(const Principled& p, const std::vector<Value>& values, const
                 << name << " channel " << c << " at wo " << v.wo.z << " wi " << v.wi.z;
         EXPECT_NEAR(pdf, v.pdf, 1e-6f + 2e-3f * v.pdf) << name << " pdf at wi.z " << v.wi.z;
     }
+}
+void expect_mitsuba(const Principled& p, const std::vector<Value>& values, const char* name) {
+    expect_values(principled(name, p), values);
 }
 
 TEST(PrincipledValues, MetallicAnisotropicTintedMatchesMitsuba) {
@@ -232,6 +235,74 @@ TEST(PrincipledValues, TransmissionMatchesMitsuba) {
                         2.177281f},
                    },
                    "glass");
+}
+// principledthin from both sides: reflection, transmission straight through (near -wo), diffuse
+// transmission.
+TEST(PrincipledValues, ThinMatchesMitsuba) {
+    Principled p;
+    p.base_color = glm::vec3(0.8f, 0.5f, 0.3f);
+    p.roughness = 0.35f;
+    p.spec_trans = 0.6f;
+    p.spec_tint = 0.4f;
+    p.anisotropic = 0.5f;
+    p.eta = 1.3f;
+    p.sheen = 0.7f;
+    p.sheen_tint = 0.5f;
+    p.flatness = 0.3f;
+    p.diff_trans = 0.8f;
+    p.rate_transmit = 2.0f;
+    SceneMaterial mat = principled_thin("thin", p);
+    ASSERT_EQ(mat.type, TIDE_BRDF_PRINCIPLED_THIN);
+    expect_values(mat, {
+                           {{-0.21492f, 0.9124331f, 0.3482459f},
+                            {-0.03469814f, -0.842331f, 0.5378425f},
+                            {0.07197828f, 0.05608411f, 0.04548801f},
+                            0.218669f},
+                           {{0.612139f, -0.7362337f, 0.2885237f},
+                            {-0.5853967f, 0.6899243f, -0.4258112f},
+                            {1.245849f, 0.7786553f, 0.4671932f},
+                            1.350285f},
+                           {{0.5747716f, 0.2493873f, 0.7793867f},
+                            {0.1404792f, 0.03772492f, 0.9893647f},
+                            {0.05626619f, 0.03537941f, 0.0214549f},
+                            0.07948266f},
+                           {{-0.2533858f, 0.7937146f, 0.5530034f},
+                            {0.4279767f, -0.7471488f, 0.5085319f},
+                            {0.08875686f, 0.07177188f, 0.06044856f},
+                            0.5006799f},
+                           {{0.9780238f, -0.08477694f, 0.190479f},
+                            {-0.9972329f, 0.02714888f, -0.06920616f},
+                            {0.01483935f, 0.009274596f, 0.005564758f},
+                            0.02460605f},
+                           {{0.6194055f, -0.3242889f, 0.714964f},
+                            {-0.2599313f, -0.1878251f, 0.947184f},
+                            {0.05417077f, 0.03397058f, 0.02050379f},
+                            0.06664057f},
+                           {{-0.248716f, -0.1025705f, -0.9631301f},
+                            {0.2436298f, 0.02595798f, -0.9695209f},
+                            {0.1000241f, 0.07147935f, 0.0524495f},
+                            0.9556541f},
+                           {{0.2223572f, -0.2166843f, -0.9505815f},
+                            {-0.3286932f, 0.2110607f, 0.920551f},
+                            {4.972574f, 3.107859f, 1.864716f},
+                            4.864604f},
+                           {{-0.07736592f, 0.960515f, -0.2672553f},
+                            {0.007089491f, -0.2980922f, -0.9545108f},
+                            {0.05701208f, 0.03579652f, 0.02165281f},
+                            0.06165363f},
+                           {{-0.02420091f, 0.2330649f, -0.97216f},
+                            {0.1783318f, -0.1189995f, -0.9767481f},
+                            {0.0781033f, 0.05354175f, 0.03716739f},
+                            0.5319917f},
+                           {{-0.7553854f, -0.3825279f, -0.5320389f},
+                            {0.7504599f, 0.4629955f, 0.4716409f},
+                            {0.40939f, 0.2558687f, 0.1535213f},
+                            0.4148926f},
+                           {{0.5086598f, 0.4582213f, -0.7289022f},
+                            {0.5298116f, 0.6499815f, -0.5448153f},
+                            {0.03319055f, 0.02075115f, 0.01245822f},
+                            0.03273135f},
+                       });
 }
 }  // namespace
 }  // namespace tide

@@ -53,14 +53,15 @@ std::string IntegratorSettings::build_options(const DeviceScene& scene,
     // rough glass (and a transmitting principled) takes light through its back as well, which
     // that bound would never pick.
     auto through = [](uint32_t t) {
-        return t == TIDE_BRDF_ROUGH_DIELECTRIC || t == TIDE_BRDF_PRINCIPLED_TRANS;
+        return t == TIDE_BRDF_ROUGH_DIELECTRIC || t == TIDE_BRDF_PRINCIPLED_TRANS ||
+               t == TIDE_BRDF_PRINCIPLED_THIN;
     };
     if (light_pick == LightPick::Contribution &&
         std::any_of(scene.brdf_types.begin(), scene.brdf_types.end(), through))
         throw Error(
-            "--light-pick contribution does not support a rough dielectric or a principled "
-            "with spec_trans (they take light through their back, which the pick's cosine bound "
-            "leaves out): use power or uniform");
+            "--light-pick contribution does not support a rough dielectric, a principled with "
+            "spec_trans or a principledthin (they take light through their back, which the "
+            "pick's cosine bound leaves out): use power or uniform");
     std::string o = " -DTIDE_ESTIMATOR=" + std::to_string(static_cast<int>(estimator));
     if (precision == Precision::Double) o += " -DTIDE_DOUBLE";
     if (light_pick == LightPick::Contribution && light_count <= kMaxContributionLights) {

@@ -666,7 +666,8 @@ uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32
 }
 
 bool is_principled(uint32_t type) {
-    return type == TIDE_BRDF_PRINCIPLED || type == TIDE_BRDF_PRINCIPLED_TRANS;
+    return type == TIDE_BRDF_PRINCIPLED || type == TIDE_BRDF_PRINCIPLED_TRANS ||
+           type == TIDE_BRDF_PRINCIPLED_THIN;
 }
 
 const float* principled_table(const SceneMaterial& m) {

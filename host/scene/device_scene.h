@@ -95,7 +95,7 @@ uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32
 BrdfParams brdf_params(const SceneMaterial& m);
 // A rough plastic's coat table (host/scene/rough_coat.h).
 const std::vector<float>& coat_table(const SceneMaterial& m);
-// Whether a BRDF type is Mitsuba's principled (opaque or transmissive).
+// Whether a BRDF type is Mitsuba's principled (opaque or transmissive) or principledthin.
 bool is_principled(uint32_t type);
 // A principled material's parameter table (TIDE_PRN_TABLE_SIZE floats), interned: it outlives
 // the material.

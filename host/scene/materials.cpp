@@ -132,6 +132,16 @@ float principled_eta(float specular) {
     return 2.0f / (1.0f - std::sqrt(0.08f * specular)) - 1.0f;
 }
 
+namespace {
+// Mitsuba's roughness: alpha = roughness^2, stretched by the aspect sqrt(1 - 0.9 anisotropic)
+// along the tangent and shrunk along the bitangent, at least 0.001.
+void principled_alpha(float roughness, float anisotropic, float& ax, float& ay) {
+    float r2 = roughness * roughness, aspect = std::sqrt(1.0f - 0.9f * anisotropic);
+    ax = std::max(0.001f, r2 / aspect);
+    ay = std::max(0.001f, r2 * aspect);
+}
+}  // namespace
+
 SceneMaterial principled(const std::string& name, const Principled& p) {
     SceneMaterial m;
     m.name = name;
@@ -139,11 +149,7 @@ SceneMaterial principled(const std::string& name, const Principled& p) {
     m.type = transmits ? TIDE_BRDF_PRINCIPLED_TRANS : TIDE_BRDF_PRINCIPLED;
     m.albedo = p.base_color;
     m.ior = p.eta;
-    // Mitsuba's roughness: alpha = roughness^2, stretched by the aspect sqrt(1 - 0.9
-    // anisotropic) along the tangent and shrunk along the bitangent, at least 0.001.
-    float r2 = p.roughness * p.roughness, aspect = std::sqrt(1.0f - 0.9f * p.anisotropic);
-    m.alpha_x = std::max(0.001f, r2 / aspect);
-    m.alpha_y = std::max(0.001f, r2 * aspect);
+    principled_alpha(p.roughness, p.anisotropic, m.alpha_x, m.alpha_y);
     m.principled.assign(TIDE_PRN_TABLE_SIZE, 0.0f);
     m.principled[TIDE_PRN_ROUGHNESS] = p.roughness;
     m.principled[TIDE_PRN_METALLIC] = p.metallic;
@@ -157,6 +163,19 @@ SceneMaterial principled(const std::string& name, const Principled& p) {
     m.principled[TIDE_PRN_RATE_SPECULAR] = p.rate_specular;
     m.principled[TIDE_PRN_RATE_CLEARCOAT] = p.rate_clearcoat;
     m.principled[TIDE_PRN_RATE_DIFFUSE] = p.rate_diffuse;
+    return m;
+}
+
+SceneMaterial principled_thin(const std::string& name, const Principled& p) {
+    Principled q = p;
+    q.metallic = q.clearcoat = 0.0f;
+    SceneMaterial m = principled(name, q);
+    m.type = TIDE_BRDF_PRINCIPLED_THIN;
+    m.principled[TIDE_PRN_DIFF_TRANS] = 0.5f * p.diff_trans;
+    principled_alpha((0.65f * p.eta - 0.35f) * p.roughness, p.anisotropic,
+                     m.principled[TIDE_PRN_THIN_AX], m.principled[TIDE_PRN_THIN_AY]);
+    m.principled[TIDE_PRN_RATE_TRANSMIT] = p.rate_transmit;
+    m.principled[TIDE_PRN_RATE_DIFF_TRANS] = p.rate_diff_trans;
     return m;
 }
 

@@ -52,6 +52,9 @@ struct Principled {
     float eta = 1.5f, spec_tint = 0.0f, sheen = 0.0f, sheen_tint = 0.0f, flatness = 0.0f;
     float clearcoat = 0.0f, clearcoat_gloss = 0.0f;
     float rate_specular = 1.0f, rate_clearcoat = 1.0f, rate_diffuse = 1.0f;  // lobe sampling
+    // principledthin's own: diffuse transmission (0 to 2) and its lobes' sampling rates (its
+    // specular reflection's is rate_specular, its diffuse reflection's rate_diffuse).
+    float diff_trans = 0.0f, rate_transmit = 1.0f, rate_diff_trans = 1.0f;
 };
 // Mitsuba's index of a principled `specular`: 2 / (1 - sqrt(0.08 specular)) - 1.
 float principled_eta(float specular);
@@ -59,4 +62,7 @@ float principled_eta(float specular);
 // (1 - metallic) spec_trans > 0, the GGX roughness from roughness and anisotropic as Mitsuba
 // maps them.
 SceneMaterial principled(const std::string& name, const Principled& p);
+// Mitsuba's principledthin (metallic and the clearcoat are not its parameters): a transmissive
+// sheet, its transmission's roughness scaled by 0.65 eta - 0.35.
+SceneMaterial principled_thin(const std::string& name, const Principled& p);
 }  // namespace tide

@@ -307,8 +307,8 @@ class Parser : public XmlReader {
             m = phong(name, kd, ks, e);
             m.albedo_tex = kd_tex;
             m.specular_tex = ks_tex;
-        } else if (type == "principled") {
-            m = principled_bsdf(n, name);
+        } else if (type == "principled" || type == "principledthin") {
+            m = principled_bsdf(n, name, type == "principledthin");
         } else if (type == "blinnphong") {
             float e = get_float(n, "exponent", 50.0f);
             if (!(e > 0.0f)) throw fail(n, "exponent must be positive");
@@ -324,26 +324,51 @@ class Parser : public XmlReader {
         if (n.attribute("id")) bsdfs_[attr(n, "id")] = m;
         return m;
     }
-    // Mitsuba's principled (docs/brdfs.md, "Principled"): constant weights in [0, 1], a base
-    // colour that may be textured, eta or specular (not both), as Mitsuba reads them.
-    SceneMaterial principled_bsdf(pugi::xml_node n, const std::string& name) {
+    // Mitsuba's principled and principledthin (docs/brdfs.md, "Principled", "Principled
+    // thin"): constant weights in [0, 1], a base colour that may be textured, eta or specular
+    // (principled: not both), sampling rates, as Mitsuba reads them.
+    SceneMaterial principled_bsdf(pugi::xml_node n, const std::string& name, bool thin) {
         Principled p;
         int32_t tex = -1;
         p.base_color = texturable(n, "base_color", p.base_color, tex);
-        auto weight = [&](const char* key, float def) {
+        auto weight = [&](const char* key, float def, float hi = 1.0f) {
             float v = get_float(n, key, def);
-            if (!(v >= 0.0f && v <= 1.0f))
-                throw fail(prop(n, key), std::string(key) + " must be in [0, 1]");
+            if (!(v >= 0.0f && v <= hi))
+                throw fail(prop(n, key),
+                           std::string(key) + " must be in [0, " + (hi == 1.0f ? "1" : "2") + "]");
             return v;
         };
         p.roughness = weight("roughness", p.roughness);
         p.anisotropic = weight("anisotropic", 0.0f);
-        p.metallic = weight("metallic", 0.0f);
         p.spec_trans = weight("spec_trans", 0.0f);
         p.spec_tint = weight("spec_tint", 0.0f);
         p.sheen = weight("sheen", 0.0f);
         p.sheen_tint = weight("sheen_tint", 0.0f);
         p.flatness = weight("flatness", 0.0f);
+        auto rate = [&](const char* key) {
+            float v = get_float(n, key, 1.0f);
+            if (!(v >= 0.0f)) throw fail(prop(n, key), std::string(key) + " must not be negative");
+            return v;
+        };
+        p.rate_diffuse = rate("diffuse_reflectance_sampling_rate");
+        if (thin) {
+            p.eta = get_float(n, "eta", 1.5f);
+            if (!(p.eta > 0.0f)) throw fail(prop(n, "eta"), "eta must be positive");
+            p.diff_trans = weight("diff_trans", 0.0f, 2.0f);
+            p.rate_specular = rate("specular_reflectance_sampling_rate");
+            p.rate_transmit = rate("specular_transmittance_sampling_rate");
+            p.rate_diff_trans = rate("diffuse_transmittance_sampling_rate");
+            float d = 0.5f * p.diff_trans;
+            if (!(p.spec_trans * (p.rate_specular + p.rate_transmit) +
+                      (1.0f - p.spec_trans) *
+                          ((1.0f - d) * p.rate_diffuse + d * p.rate_diff_trans) >
+                  0.0f))
+                throw fail(n, "the sampling rates leave no lobe to sample");
+            SceneMaterial m = principled_thin(name, p);
+            m.albedo_tex = tex;
+            return m;
+        }
+        p.metallic = weight("metallic", 0.0f);
         p.clearcoat = weight("clearcoat", 0.0f);
         p.clearcoat_gloss = weight("clearcoat_gloss", 0.0f);
         // Mitsuba moves an index of 1 (or a specular of 0) off that value when light may pass.
@@ -358,16 +383,11 @@ class Parser : public XmlReader {
             float s = weight("specular", 0.5f);
             p.eta = principled_eta(transmits && s == 0.0f ? 1e-3f : s);
         }
-        const char* rates[3] = {"main_specular_sampling_rate", "clearcoat_sampling_rate",
-                                "diffuse_reflectance_sampling_rate"};
-        float* rate[3] = {&p.rate_specular, &p.rate_clearcoat, &p.rate_diffuse};
-        for (int i = 0; i < 3; ++i) {
-            *rate[i] = get_float(n, rates[i], 1.0f);
-            if (!(*rate[i] >= 0.0f))
-                throw fail(prop(n, rates[i]), std::string(rates[i]) + " must not be negative");
-        }
+        p.rate_clearcoat = rate("clearcoat_sampling_rate");
+        p.rate_specular = rate("main_specular_sampling_rate");
         if (!(p.rate_specular > 0.0f))
-            throw fail(prop(n, rates[0]), "main_specular_sampling_rate must be positive");
+            throw fail(prop(n, "main_specular_sampling_rate"),
+                       "main_specular_sampling_rate must be positive");
         SceneMaterial m = principled(name, p);
         m.albedo_tex = tex;
         // Opaque without transmission: black from behind, as Mitsuba's principled there.

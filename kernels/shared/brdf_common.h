@@ -34,7 +34,8 @@
 #define TIDE_COAT_RES 64u
 #define TIDE_COAT_TABLE_SIZE (TIDE_COAT_RES + 1u)
 
-// A principled material's parameter table (host/scene/materials.cpp, principled), after the
+// A principled material's parameter table (host/scene/materials.cpp, principled and
+// principled_thin), after the
 // material rows like a coat table; kd is base_color, (ax, ay) the GGX roughness, ior eta.
 #define TIDE_PRN_ROUGHNESS 0u
 #define TIDE_PRN_METALLIC 1u
@@ -48,7 +49,13 @@
 #define TIDE_PRN_RATE_SPECULAR 9u  // Mitsuba's main_specular_sampling_rate
 #define TIDE_PRN_RATE_CLEARCOAT 10u
 #define TIDE_PRN_RATE_DIFFUSE 11u
-#define TIDE_PRN_TABLE_SIZE 12u
+// principledthin's own (its specular_reflectance_sampling_rate is RATE_SPECULAR):
+#define TIDE_PRN_DIFF_TRANS 12u  // diff_trans / 2
+#define TIDE_PRN_THIN_AX 13u     // the transmission's GGX roughness (ax, ay)
+#define TIDE_PRN_THIN_AY 14u
+#define TIDE_PRN_RATE_TRANSMIT 15u    // specular_transmittance_sampling_rate
+#define TIDE_PRN_RATE_DIFF_TRANS 16u  // diffuse_transmittance_sampling_rate
+#define TIDE_PRN_TABLE_SIZE 17u
 
 typedef struct {
     uint type, flags;

@@ -29,7 +29,8 @@
     X(THIN_DIELECTRIC, thin_dielectric, 0, 1)   /* a thin slab: reflect or pass straight */  \
     X(ROUGH_DIELECTRIC, rough_dielectric, 1, 1) /* rough glass: GGX or Beckmann, Walter */   \
     X(PRINCIPLED, principled, 1, 0)             /* Mitsuba's principled, opaque */           \
-    X(PRINCIPLED_TRANS, principled_trans, 1, 1) /* principled with spec_trans (same code) */
+    X(PRINCIPLED_TRANS, principled_trans, 1, 1) /* principled with spec_trans (same code) */ \
+    X(PRINCIPLED_THIN, principled_thin, 1, 1)   /* Mitsuba's principledthin: a thin sheet */
 
 #define TIDE_BRDF_ID_(ID, name, smooth, transmissive) TIDE_BRDF_##ID,
 enum { TIDE_BRDF_LIST(TIDE_BRDF_ID_) TIDE_BRDF_TYPES };

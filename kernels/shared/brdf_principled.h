@@ -98,8 +98,10 @@ TIDE_FN real clearcoat_g1(Vec3 w) {
     return RL(2.0) / (RL(1.0) + fast_sqrt(RL(1.0) + RL(0.0625) * t2));
 }
 
-// Diffuse, retro-reflection, flatness's fake subsurface and sheen: front-side reflection.
-TIDE_FN Vec3 principled_diffuse(BrdfParams m, Principled q, Vec3 wo, Vec3 wi, Vec3 h) {
+// Diffuse, retro-reflection, flatness's fake subsurface and sheen: front-side reflection, the
+// diffuse part weighted by `weight` (none where it is 0, sheen included), sheen by `sheen`.
+TIDE_FN Vec3 principled_diffuse(BrdfParams m, Principled q, real weight, real sheen_w, Vec3 wo,
+                                Vec3 wi, Vec3 h) {
     real fo = schlick_weight(wi.z), fi = schlick_weight(wo.z);
     real cd = v_dot(h, wi);
     real rr = RL(2.0) * q.rough * cd * cd;
@@ -108,12 +110,12 @@ TIDE_FN Vec3 principled_diffuse(BrdfParams m, Principled q, Vec3 wo, Vec3 wi, Ve
     real s90 = RL(0.5) * rr;
     real fss = (RL(1.0) + (s90 - RL(1.0)) * fo) * (RL(1.0) + (s90 - RL(1.0)) * fi);
     real ss = RL(1.25) * (fss * (RL(1.0) / (wi.z + wo.z) - RL(0.5)) + RL(0.5));
-    real k = q.brdf * wi.z * TIDE_INV_PI * ((diff + retro) * (RL(1.0) - q.flat) + ss * q.flat);
-    Vec3 f = v_scale(m.kd, q.brdf > RL(0.0) ? k : RL(0.0));
+    real k = weight * wi.z * TIDE_INV_PI * ((diff + retro) * (RL(1.0) - q.flat) + ss * q.flat);
+    Vec3 f = v_scale(m.kd, weight > RL(0.0) ? k : RL(0.0));
     // Sheen, tinted towards kd's hue; part of the diffuse lobe (none without it).
     Vec3 tint = principled_tint(m.kd);
-    real s = q.sheen * (RL(1.0) - q.metallic) * schlick_weight(fabs(cd)) * wi.z;
-    s = q.brdf > RL(0.0) && q.metallic < RL(1.0) ? s : RL(0.0);
+    real s = sheen_w * schlick_weight(fabs(cd)) * wi.z;
+    s = weight > RL(0.0) ? s : RL(0.0);
     Vec3 sheen = v_add(vec3(RL(1.0), RL(1.0), RL(1.0)),
                        v_scale(v_sub(tint, vec3(RL(1.0), RL(1.0), RL(1.0))), q.sheen_tint));
     return v_add(f, v_scale(sheen, s));
@@ -140,7 +142,8 @@ TIDE_FN Vec3 principled_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
     real cc = q.cc * RL(0.25) * (RL(0.04) + RL(0.96) * principled_schlick(p.vh, m.ior)) *
               gtr1_d(q.cc_alpha, p.h.z) * clearcoat_g1(wo) * clearcoat_g1(wi) * wi.z;
     spec = v_add(spec, vec3(cc, cc, cc));
-    return v_add(spec, principled_diffuse(m, q, wo, wi, p.h));
+    real sheen = q.sheen * (RL(1.0) - q.metallic);
+    return v_add(spec, principled_diffuse(m, q, q.brdf, sheen, wo, wi, p.h));
 }
 
 TIDE_FN real principled_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
@@ -206,5 +209,112 @@ TIDE_FN real principled_trans_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
 }
 TIDE_FN BrdfSample principled_trans_sample(BrdfParams m, Vec3 wo, real u1, real u2, real u3) {
     return principled_sample(m, wo, u1, u2, u3);
+}
+// ---- principledthin: Mitsuba's thin principled (docs/brdfs.md, "Principled thin") -----------
+// A two-sided sheet: both sides alike (wo turned to +z, wi with it), light passes straight
+// through (eta 1). With t = spec_trans and d = diff_trans / 2, f cos is the sum of
+//   reflection     t Ft D G1(wo) G1(wi) / (4 cos_o), Ft the dielectric F blended towards a
+//                  tinted Schlick term by spec_tint, h = normalize(wo + wi)
+//   transmission   t kd (1 - F) D' G1'(wo) G1'(wi) / (4 cos_o), D' of the roughness scaled by
+//                  0.65 eta - 0.35, h = normalize(wo + wi mirrored to wo's side)
+//   diffuse        principled's diffuse and sheen weighted (1 - t)(1 - d), reflection only
+//   diffuse trans  (1 - t) d kd / pi |cos_i|
+typedef struct {
+    Vec3 h;                    // of wo and wi mirrored to wo's side
+    Vec3 wo, wi;               // turned so that wo.z > 0
+    real w_r, w_t, w_d, w_dt;  // lobe selection weights: reflection, transmission, diffuse both
+    int reflect, valid;        // valid: wo.h > 0 and wi.h on the side of its lobe
+} ThinPair;
+
+TIDE_FN ThinPair thin_pair(BrdfParams m, Vec3 wo, Vec3 wi) {
+    ThinPair p;
+    real s = wo.z < RL(0.0) ? -RL(1.0) : RL(1.0);
+    p.wo = v_scale(wo, s);
+    p.wi = v_scale(wi, s);
+    p.reflect = p.wi.z > RL(0.0);
+    p.h = v_normalize(v_add(p.wo, vec3(p.wi.x, p.wi.y, fabs(p.wi.z))));
+    real lh = v_dot(p.wi, p.h);
+    p.valid = wo.z != RL(0.0) && p.wi.z != RL(0.0) && v_dot(p.wo, p.h) > RL(0.0) &&
+              (p.reflect ? lh > RL(0.0) : lh < RL(0.0));
+    real t = (real)m.coat[TIDE_PRN_SPEC_TRANS], d = (real)m.coat[TIDE_PRN_DIFF_TRANS];
+    p.w_r = RL(0.5) * t * (real)m.coat[TIDE_PRN_RATE_SPECULAR];
+    p.w_t = RL(0.5) * t * (real)m.coat[TIDE_PRN_RATE_TRANSMIT];
+    p.w_d = (RL(1.0) - t) * (RL(1.0) - d) * (real)m.coat[TIDE_PRN_RATE_DIFFUSE];
+    p.w_dt = (RL(1.0) - t) * d * (real)m.coat[TIDE_PRN_RATE_DIFF_TRANS];
+    return p;
+}
+
+// The transmission's distribution: the roughness scaled by 0.65 eta - 0.35 (its alphas in the
+// table).
+TIDE_FN Microfacet thin_transmission(BrdfParams m) {
+    BrdfParams s = m;
+    s.ax = (real)m.coat[TIDE_PRN_THIN_AX];
+    s.ay = (real)m.coat[TIDE_PRN_THIN_AY];
+    return microfacet_of(s);
+}
+
+TIDE_FN Vec3 principled_thin_eval(BrdfParams m, Vec3 wo, Vec3 wi) {
+    ThinPair p = thin_pair(m, wo, wi);
+    Principled q = principled_of(m, RL(1.0));
+    real t = (real)m.coat[TIDE_PRN_SPEC_TRANS], d = (real)m.coat[TIDE_PRN_DIFF_TRANS];
+    Vec3 zero = vec3(RL(0.0), RL(0.0), RL(0.0));
+    if (wo.z == RL(0.0) || p.wi.z == RL(0.0)) return zero;
+    real vh = v_dot(p.wo, p.h), f = fresnel_dielectric(vh, m.ior);
+    Microfacet dist = p.reflect ? microfacet_of(m) : thin_transmission(m);
+    real dg = mf_d(dist, p.h) * mf_g1(dist, p.wo) * mf_g1(dist, p.wi) / (RL(4.0) * p.wo.z);
+    dg = p.valid && t > RL(0.0) ? t * dg : RL(0.0);
+    if (!p.reflect) {
+        real dt = (RL(1.0) - t) * d * TIDE_INV_PI * fabs(p.wi.z);
+        real k = (RL(1.0) - f) * dg + (d > RL(0.0) ? dt : RL(0.0));
+        return v_scale(m.kd, k);
+    }
+    // Reflection: F towards the tinted Schlick term r0 kd / lum(kd) by spec_tint.
+    real r = (m.ior - RL(1.0)) / (m.ior + RL(1.0)), w = principled_schlick(vh, m.ior);
+    Vec3 f0 = v_scale(principled_tint(m.kd), r * r);
+    Vec3 fs = v_add(v_scale(f0, RL(1.0) - w), vec3(w, w, w));
+    real fd = f * (RL(1.0) - q.spec_tint);
+    Vec3 ft = v_add(v_scale(fs, q.spec_tint), vec3(fd, fd, fd));
+    real weight = (RL(1.0) - t) * (RL(1.0) - d);
+    Vec3 diffuse = principled_diffuse(m, q, weight, q.sheen * weight, p.wo, p.wi, p.h);
+    return v_add(v_scale(ft, dg), diffuse);
+}
+
+TIDE_FN real principled_thin_pdf(BrdfParams m, Vec3 wo, Vec3 wi) {
+    ThinPair p = thin_pair(m, wo, wi);
+    if (wo.z == RL(0.0) || p.wi.z == RL(0.0)) return RL(0.0);
+    real inv = RL(1.0) / (p.w_r + p.w_t + p.w_d + p.w_dt);
+    Microfacet dist = p.reflect ? microfacet_of(m) : thin_transmission(m);
+    real spec = (p.reflect ? p.w_r : p.w_t) * mf_pdf_h(dist, p.wo, p.h) /
+                (RL(4.0) * fabs(v_dot(vec3(p.wi.x, p.wi.y, fabs(p.wi.z)), p.h)));
+    spec = p.valid && p.w_r + p.w_t > RL(0.0) ? spec : RL(0.0);
+    return (spec + (p.reflect ? p.w_d : p.w_dt) * fabs(p.wi.z) * TIDE_INV_PI) * inv;
+}
+
+// u3 picks reflection, transmission, diffuse reflection or diffuse transmission.
+TIDE_FN BrdfSample principled_thin_sample(BrdfParams m, Vec3 wo, real u1, real u2, real u3) {
+    BrdfSample s = brdf_sample_none();
+    if (wo.z == RL(0.0)) return s;
+    ThinPair p = thin_pair(m, wo, wo);  // its weights and wo turned up
+    real x = u3 * (p.w_r + p.w_t + p.w_d + p.w_dt);
+    int spec = x < p.w_r + p.w_t, transmit = x >= p.w_r && (spec || x >= p.w_r + p.w_t + p.w_d);
+    Vec3 w = sample_cosine_hemisphere(u1, u2);
+    Vec3 h = vec3(RL(0.0), RL(0.0), RL(1.0));
+    if (spec) {
+        h = mf_sample_h(transmit ? thin_transmission(m) : microfacet_of(m), p.wo, u1, u2);
+        w = reflect_about(p.wo, h);
+    }
+    // Transmission mirrors its direction through the sheet; a specular one must then leave
+    // the facet from behind (else the pair belongs to no lobe: a failed sample).
+    int ok = w.z > RL(0.0);
+    w = transmit ? vec3(w.x, w.y, -w.z) : w;
+    ok = ok && (!(spec && transmit) || v_dot(w, h) < RL(0.0));
+    Vec3 wi = v_scale(w, wo.z < RL(0.0) ? -RL(1.0) : RL(1.0));
+    real pdf = principled_thin_pdf(m, wo, wi);
+    if (!(ok && pdf > RL(0.0))) return s;
+    s.wi = wi;
+    s.weight = v_scale(principled_thin_eval(m, wo, wi), RL(1.0) / pdf);
+    s.pdf = pdf;
+    s.lobe = transmit ? TIDE_LOBE_TRANSMIT : TIDE_LOBE_REFLECT;
+    return s;
 }
 #endif

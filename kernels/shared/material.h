@@ -19,7 +19,8 @@ TIDE_FN BrdfParams material_params(TIDE_GLOBAL const float* table, uint count, u
     m.coat = table + (uint)TIDE_SOA(table, count, TIDE_MAT_COAT, i);
 #ifdef TIDE_PRINCIPLED
     // A principled material's parameter table takes the coat table's place (brdf_principled.h).
-    if (m.type == TIDE_BRDF_PRINCIPLED || m.type == TIDE_BRDF_PRINCIPLED_TRANS)
+    if (m.type == TIDE_BRDF_PRINCIPLED || m.type == TIDE_BRDF_PRINCIPLED_TRANS ||
+        m.type == TIDE_BRDF_PRINCIPLED_THIN)
         m.coat = table + (uint)TIDE_SOA(table, count, TIDE_MAT_PRINCIPLED, i);
 #endif
 #ifdef TIDE_MASK
