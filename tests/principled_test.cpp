@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -303,6 +304,35 @@ TEST(PrincipledValues, ThinMatchesMitsuba) {
                             {0.03319055f, 0.02075115f, 0.01245822f},
                             0.03273135f},
                        });
+}
+// With spec_trans 1, metallic 0, a white base and no clearcoat, principled is exactly the GGX
+// rough dielectric of its index and roughness (the same lobes, Fresnel split and masking), so
+// that model's energy and reciprocity tests cover it; eval and pdf on random pairs over the
+// whole sphere, within 1e-4 relative (float rounding: 5e-5 seen at grazing angles).
+TEST(PrincipledValues, FullTransmissionIsTheRoughDielectric) {
+    Principled p;
+    p.base_color = glm::vec3(1.0f);
+    p.roughness = 0.4f;
+    p.anisotropic = 0.3f;
+    p.spec_trans = 1.0f;
+    p.eta = 1.45f;
+    SceneMaterial pm = principled("p", p);
+    BrdfParams a = brdf_params(pm);
+    BrdfParams b = brdf_params(rough_dielectric("r", p.eta, pm.alpha_x, pm.alpha_y));
+    std::mt19937 rng(4);
+    std::normal_distribution<float> g;
+    int nonzero = 0;
+    for (int i = 0; i < 20000; ++i) {
+        Vec3 wo = v_normalize(vec3(g(rng), g(rng), g(rng)));
+        Vec3 wi = v_normalize(vec3(g(rng), g(rng), g(rng)));
+        Vec3 fa = brdf_eval(a, wo, wi), fb = brdf_eval(b, wo, wi);
+        float pa = brdf_pdf(a, wo, wi), pb = brdf_pdf(b, wo, wi);
+        EXPECT_NEAR(fa.x, fb.x, 1e-4f * fb.x + 1e-9f) << wo.z << " " << wi.z;
+        EXPECT_NEAR(fa.z, fb.z, 1e-4f * fb.z + 1e-9f) << wo.z << " " << wi.z;
+        EXPECT_NEAR(pa, pb, 1e-4f * pb + 1e-9f) << wo.z << " " << wi.z;
+        nonzero += fb.x > 0.0f;
+    }
+    EXPECT_GT(nonzero, 5000);
 }
 }  // namespace
 }  // namespace tide

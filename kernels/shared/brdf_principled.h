@@ -12,6 +12,7 @@
 // whose transport conventions this model shares (principled_trans is transmissive).
 // Sampling picks diffuse, clearcoat or the main lobes with Mitsuba's weights; a visible normal
 // of the main lobes then reflects or refracts with the dielectric F at that normal.
+// principledthin (Mitsuba's thin sheet) follows at the end, sharing the diffuse lobe and table.
 #ifndef TIDE_SHARED_BRDF_PRINCIPLED_H
 #define TIDE_SHARED_BRDF_PRINCIPLED_H
 #include "brdf_common.h"
