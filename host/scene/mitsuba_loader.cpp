@@ -325,74 +325,81 @@ class Parser : public XmlReader {
         return m;
     }
     // Mitsuba's principled and principledthin (docs/brdfs.md, "Principled", "Principled
-    // thin"): constant weights in [0, 1], a base colour that may be textured, eta or specular
-    // (principled: not both), sampling rates, as Mitsuba reads them.
+    // thin"): constant weights in [0, 1], a base colour that may be textured, as Mitsuba reads
+    // them; the parameters both have here, the others in principled_bsdf and thin_bsdf.
     SceneMaterial principled_bsdf(pugi::xml_node n, const std::string& name, bool thin) {
         Principled p;
         int32_t tex = -1;
         p.base_color = texturable(n, "base_color", p.base_color, tex);
-        auto weight = [&](const char* key, float def, float hi = 1.0f) {
-            float v = get_float(n, key, def);
-            if (!(v >= 0.0f && v <= hi))
-                throw fail(prop(n, key),
-                           std::string(key) + " must be in [0, " + (hi == 1.0f ? "1" : "2") + "]");
-            return v;
-        };
-        p.roughness = weight("roughness", p.roughness);
-        p.anisotropic = weight("anisotropic", 0.0f);
-        p.spec_trans = weight("spec_trans", 0.0f);
-        p.spec_tint = weight("spec_tint", 0.0f);
-        p.sheen = weight("sheen", 0.0f);
-        p.sheen_tint = weight("sheen_tint", 0.0f);
-        p.flatness = weight("flatness", 0.0f);
-        auto rate = [&](const char* key) {
-            float v = get_float(n, key, 1.0f);
-            if (!(v >= 0.0f)) throw fail(prop(n, key), std::string(key) + " must not be negative");
-            return v;
-        };
-        p.rate_diffuse = rate("diffuse_reflectance_sampling_rate");
-        if (thin) {
-            p.eta = get_float(n, "eta", 1.5f);
-            if (!(p.eta > 0.0f)) throw fail(prop(n, "eta"), "eta must be positive");
-            p.diff_trans = weight("diff_trans", 0.0f, 2.0f);
-            p.rate_specular = rate("specular_reflectance_sampling_rate");
-            p.rate_transmit = rate("specular_transmittance_sampling_rate");
-            p.rate_diff_trans = rate("diffuse_transmittance_sampling_rate");
-            float d = 0.5f * p.diff_trans;
-            if (!(p.spec_trans * (p.rate_specular + p.rate_transmit) +
-                      (1.0f - p.spec_trans) *
-                          ((1.0f - d) * p.rate_diffuse + d * p.rate_diff_trans) >
-                  0.0f))
-                throw fail(n, "the sampling rates leave no lobe to sample");
-            SceneMaterial m = principled_thin(name, p);
-            m.albedo_tex = tex;
-            return m;
-        }
-        p.metallic = weight("metallic", 0.0f);
-        p.clearcoat = weight("clearcoat", 0.0f);
-        p.clearcoat_gloss = weight("clearcoat_gloss", 0.0f);
+        p.roughness = unit_float(n, "roughness", p.roughness);
+        p.anisotropic = unit_float(n, "anisotropic", 0.0f);
+        p.spec_trans = unit_float(n, "spec_trans", 0.0f);
+        p.spec_tint = unit_float(n, "spec_tint", 0.0f);
+        p.sheen = unit_float(n, "sheen", 0.0f);
+        p.sheen_tint = unit_float(n, "sheen_tint", 0.0f);
+        p.flatness = unit_float(n, "flatness", 0.0f);
+        p.rate_diffuse = sampling_rate(n, "diffuse_reflectance_sampling_rate");
+        SceneMaterial m = thin ? thin_bsdf(n, name, p) : opaque_bsdf(n, name, p);
+        m.albedo_tex = tex;
+        return m;
+    }
+    // principled's own: metallic, clearcoat, eta or specular (not both), its sampling rates.
+    SceneMaterial opaque_bsdf(pugi::xml_node n, const std::string& name, Principled& p) {
+        p.metallic = unit_float(n, "metallic", 0.0f);
+        p.clearcoat = unit_float(n, "clearcoat", 0.0f);
+        p.clearcoat_gloss = unit_float(n, "clearcoat_gloss", 0.0f);
         // Mitsuba moves an index of 1 (or a specular of 0) off that value when light may pass.
         bool transmits = p.spec_trans > 0.0f;
         if (given(n, "eta") && given(n, "specular"))
             throw fail(n, "principled takes eta or specular, not both (as in Mitsuba)");
         if (given(n, "eta")) {
-            p.eta = get_float(n, "eta", 1.5f);
-            if (!(p.eta > 0.0f)) throw fail(prop(n, "eta"), "eta must be positive");
+            p.eta = positive_float(n, "eta", 1.5f);
             if (transmits && p.eta == 1.0f) p.eta = 1.001f;
         } else {
-            float s = weight("specular", 0.5f);
+            float s = unit_float(n, "specular", 0.5f);
             p.eta = principled_eta(transmits && s == 0.0f ? 1e-3f : s);
         }
-        p.rate_clearcoat = rate("clearcoat_sampling_rate");
-        p.rate_specular = rate("main_specular_sampling_rate");
+        p.rate_clearcoat = sampling_rate(n, "clearcoat_sampling_rate");
+        p.rate_specular = sampling_rate(n, "main_specular_sampling_rate");
         if (!(p.rate_specular > 0.0f))
             throw fail(prop(n, "main_specular_sampling_rate"),
                        "main_specular_sampling_rate must be positive");
         SceneMaterial m = principled(name, p);
-        m.albedo_tex = tex;
         // Opaque without transmission: black from behind, as Mitsuba's principled there.
         if (!brdf_transmissive(m.type)) m.flags |= TIDE_BRDF_F_ONE_SIDED;
         return m;
+    }
+    // principledthin's own: eta, diff_trans (0 to 2), its sampling rates.
+    SceneMaterial thin_bsdf(pugi::xml_node n, const std::string& name, Principled& p) {
+        p.eta = positive_float(n, "eta", 1.5f);
+        p.diff_trans = unit_float(n, "diff_trans", 0.0f, 2.0f);
+        p.rate_specular = sampling_rate(n, "specular_reflectance_sampling_rate");
+        p.rate_transmit = sampling_rate(n, "specular_transmittance_sampling_rate");
+        p.rate_diff_trans = sampling_rate(n, "diffuse_transmittance_sampling_rate");
+        float d = 0.5f * p.diff_trans, t = p.spec_trans;
+        if (!(t * (p.rate_specular + p.rate_transmit) +
+                  (1.0f - t) * ((1.0f - d) * p.rate_diffuse + d * p.rate_diff_trans) >
+              0.0f))
+            throw fail(n, "the sampling rates leave no lobe to sample");
+        return principled_thin(name, p);
+    }
+    // A float in [0, hi] (1 or 2), a positive float, a sampling rate (not negative).
+    float unit_float(pugi::xml_node n, const char* key, float def, float hi = 1.0f) const {
+        float v = get_float(n, key, def);
+        if (!(v >= 0.0f && v <= hi))
+            throw fail(prop(n, key),
+                       std::string(key) + " must be in [0, " + (hi == 1.0f ? "1" : "2") + "]");
+        return v;
+    }
+    float positive_float(pugi::xml_node n, const char* key, float def) const {
+        float v = get_float(n, key, def);
+        if (!(v > 0.0f)) throw fail(prop(n, key), std::string(key) + " must be positive");
+        return v;
+    }
+    float sampling_rate(pugi::xml_node n, const char* key) const {
+        float v = get_float(n, key, 1.0f);
+        if (!(v >= 0.0f)) throw fail(prop(n, key), std::string(key) + " must not be negative");
+        return v;
     }
     // The one child <tag> of n, marked read: an error at n without one, and at the second
     // one (saying `second`) when there are more.
