@@ -30,7 +30,7 @@ set(TIDE_QUICK_TESTS
     "SphericalTriangle.*" "Program.*" "KernelCache.CorruptEntriesAreRebuilt" "BvhBuild.*"
     "BvhDevice.ClosedMeshesLetNoRayEscapeFromInside"
     # BRDFs
-    "FastMath.*" "BrdfChiSquare.SamplesFollowPdfOneCasePerModel"
+    "FastMath.*" "PrincipledValues.*" "BrdfChiSquare.SamplesFollowPdfOneCasePerModel"
     "BrdfChiSquare.RejectsTheLecturesPhongDensity" "BrdfConsistency.*" "BrdfReciprocity.*"
     # renders: determinism, analytic answers, one reference scene
     "Determinism.SameSeedSameBitsWhateverThePoolSize"
