@@ -1727,5 +1727,74 @@ TEST(MitsubaLoader, BuiltInShapesHaveMitsubasUVs) {
         }
     }
 }
+// Mitsuba's principled and principledthin as their plugins read them (docs/brdfs.md,
+// "Principled", "Principled thin"): specular 0.5 is eta 1.5, roughness^2 stretched by
+// anisotropic, opaque (one-sided) without transmission, transmissive with it; eta and specular
+// together, a texture on a float weight and weights outside [0, 1] are errors.
+TEST(MitsubaValues, Principled) {
+    auto bsdf = [](const std::string& b) {
+        return load_body("<shape type=\"sphere\"><bsdf type=\"principled\">" + b +
+                         "</bsdf></shape>\n")
+            .materials.back();
+    };
+    SceneMaterial d = bsdf("");
+    EXPECT_EQ(d.type, TIDE_BRDF_PRINCIPLED);
+    EXPECT_EQ(d.flags & TIDE_BRDF_F_ONE_SIDED, TIDE_BRDF_F_ONE_SIDED);
+    EXPECT_NEAR(d.ior, 1.5f, 1e-6f);
+    EXPECT_FLOAT_EQ(d.alpha_x, 0.25f);
+    EXPECT_EQ(d.albedo, glm::vec3(0.5f));
+    SceneMaterial a = bsdf(
+        "<float name=\"roughness\" value=\"0.4\"/><float "
+        "name=\"anisotropic\" value=\"0.5\"/><float name=\"specular\" "
+        "value=\"0\"/>");
+    EXPECT_NEAR(a.alpha_x, 0.16f / std::sqrt(0.55f), 1e-6f);
+    EXPECT_NEAR(a.alpha_y, 0.16f * std::sqrt(0.55f), 1e-6f);
+    EXPECT_FLOAT_EQ(a.ior, 1.0f);
+    SceneMaterial t = bsdf(
+        "<float name=\"spec_trans\" value=\"0.5\"/><float name=\"eta\" "
+        "value=\"1\"/><texture type=\"checkerboard\" name=\"base_color\"/>");
+    EXPECT_EQ(t.type, TIDE_BRDF_PRINCIPLED_TRANS);
+    EXPECT_EQ(t.flags & TIDE_BRDF_F_ONE_SIDED, 0u);
+    EXPECT_FLOAT_EQ(t.ior, 1.001f);  // Mitsuba's: no index 1 where light passes
+    EXPECT_GE(t.albedo_tex, 0);
+    SceneMaterial s = bsdf(
+        "<float name=\"spec_trans\" value=\"0.5\"/><float "
+        "name=\"specular\" value=\"0\"/><float name=\"metallic\" "
+        "value=\"1\"/>");
+    EXPECT_EQ(s.type, TIDE_BRDF_PRINCIPLED);  // metallic 1: nothing passes
+    EXPECT_NEAR(s.ior, principled_eta(1e-3f), 1e-6f);
+    EXPECT_FLOAT_EQ(s.principled[TIDE_PRN_SPEC_TRANS], 0.5f);
+    auto error = [](const std::string& b) {
+        return body_error("<shape type=\"sphere\"><bsdf type=\"principled\">" + b +
+                          "</bsdf></shape>\n");
+    };
+    EXPECT_HAS(error("<float name=\"eta\" value=\"1.4\"/><float name=\"specular\" "
+                     "value=\"0.4\"/>"),
+               "eta or specular, not both");
+    EXPECT_HAS(error("<texture type=\"checkerboard\" name=\"roughness\"/>"),
+               "a texture for 'roughness' is not supported");
+    EXPECT_HAS(error("<float name=\"sheen\" value=\"1.5\"/>"), "sheen must be in [0, 1]");
+    // Mitsuba's principled has no sample_visible (it refuses the file); Tide ignores it with a
+    // warning, as every sampling strategy (host/scene/mitsuba_ignored.cpp).
+    EXPECT_EQ(error("<boolean name=\"sample_visible\" value=\"false\"/>"), "(no error)");
+    EXPECT_HAS(error("<float name=\"main_specular_sampling_rate\" value=\"0\"/>"),
+               "must be positive");
+    // principledthin: transmissive, diff_trans from 0 to 2 (half of it weighs the lobe), its
+    // transmission's roughness scaled by 0.65 eta - 0.35; no metallic.
+    auto thin = [](const std::string& b) {
+        return "<shape type=\"sphere\"><bsdf type=\"principledthin\">" + b + "</bsdf></shape>\n";
+    };
+    SceneMaterial h = load_body(thin("<float name=\"diff_trans\" value=\"1.5\"/><float "
+                                     "name=\"eta\" value=\"1.3\"/>"))
+                          .materials.back();
+    EXPECT_EQ(h.type, TIDE_BRDF_PRINCIPLED_THIN);
+    EXPECT_EQ(h.flags & TIDE_BRDF_F_ONE_SIDED, 0u);
+    EXPECT_FLOAT_EQ(h.principled[TIDE_PRN_DIFF_TRANS], 0.75f);
+    float rs = (0.65f * 1.3f - 0.35f) * 0.5f;
+    EXPECT_NEAR(h.principled[TIDE_PRN_THIN_AX], rs * rs, 1e-6f);
+    EXPECT_HAS(body_error(thin("<float name=\"diff_trans\" value=\"2.5\"/>")),
+               "diff_trans must be in [0, 2]");
+    EXPECT_HAS(body_error(thin("<float name=\"metallic\" value=\"0.5\"/>")), "metallic");
+}
 }  // namespace
 }  // namespace tide

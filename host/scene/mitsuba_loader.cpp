@@ -344,6 +344,8 @@ class Parser : public XmlReader {
             m = phong(name, kd, ks, e);
             m.albedo_tex = kd_tex;
             m.specular_tex = ks_tex;
+        } else if (type == "principled" || type == "principledthin") {
+            m = principled_bsdf(n, name, type == "principledthin");
         } else if (type == "blinnphong") {
             float e = get_float(n, "exponent", 50.0f);
             if (!(e > 0.0f)) throw fail(n, "exponent must be positive");
@@ -358,6 +360,83 @@ class Parser : public XmlReader {
         check_read(n);
         if (n.attribute("id")) bsdfs_[attr(n, "id")] = {m, std::nullopt};
         return m;
+    }
+    // Mitsuba's principled and principledthin (docs/brdfs.md, "Principled", "Principled
+    // thin"): constant weights in [0, 1], a base colour that may be textured, as Mitsuba reads
+    // them; the parameters both have here, the others in principled_bsdf and thin_bsdf.
+    SceneMaterial principled_bsdf(pugi::xml_node n, const std::string& name, bool thin) {
+        Principled p;
+        int32_t tex = -1;
+        p.base_color = texturable(n, "base_color", p.base_color, tex);
+        p.roughness = unit_float(n, "roughness", p.roughness);
+        p.anisotropic = unit_float(n, "anisotropic", 0.0f);
+        p.spec_trans = unit_float(n, "spec_trans", 0.0f);
+        p.spec_tint = unit_float(n, "spec_tint", 0.0f);
+        p.sheen = unit_float(n, "sheen", 0.0f);
+        p.sheen_tint = unit_float(n, "sheen_tint", 0.0f);
+        p.flatness = unit_float(n, "flatness", 0.0f);
+        p.rate_diffuse = sampling_rate(n, "diffuse_reflectance_sampling_rate");
+        SceneMaterial m = thin ? thin_bsdf(n, name, p) : opaque_bsdf(n, name, p);
+        m.albedo_tex = tex;
+        return m;
+    }
+    // principled's own: metallic, clearcoat, eta or specular (not both), its sampling rates.
+    SceneMaterial opaque_bsdf(pugi::xml_node n, const std::string& name, Principled& p) {
+        p.metallic = unit_float(n, "metallic", 0.0f);
+        p.clearcoat = unit_float(n, "clearcoat", 0.0f);
+        p.clearcoat_gloss = unit_float(n, "clearcoat_gloss", 0.0f);
+        // Mitsuba moves an index of 1 (or a specular of 0) off that value when light may pass.
+        bool transmits = p.spec_trans > 0.0f;
+        if (given(n, "eta") && given(n, "specular"))
+            throw fail(n, "principled takes eta or specular, not both (as in Mitsuba)");
+        if (given(n, "eta")) {
+            p.eta = positive_float(n, "eta", 1.5f);
+            if (transmits && p.eta == 1.0f) p.eta = 1.001f;
+        } else {
+            float s = unit_float(n, "specular", 0.5f);
+            p.eta = principled_eta(transmits && s == 0.0f ? 1e-3f : s);
+        }
+        p.rate_clearcoat = sampling_rate(n, "clearcoat_sampling_rate");
+        p.rate_specular = sampling_rate(n, "main_specular_sampling_rate");
+        if (!(p.rate_specular > 0.0f))
+            throw fail(prop(n, "main_specular_sampling_rate"),
+                       "main_specular_sampling_rate must be positive");
+        SceneMaterial m = principled(name, p);
+        // Opaque without transmission: black from behind, as Mitsuba's principled there.
+        if (!brdf_transmissive(m.type)) m.flags |= TIDE_BRDF_F_ONE_SIDED;
+        return m;
+    }
+    // principledthin's own: eta, diff_trans (0 to 2), its sampling rates.
+    SceneMaterial thin_bsdf(pugi::xml_node n, const std::string& name, Principled& p) {
+        p.eta = positive_float(n, "eta", 1.5f);
+        p.diff_trans = unit_float(n, "diff_trans", 0.0f, 2.0f);
+        p.rate_specular = sampling_rate(n, "specular_reflectance_sampling_rate");
+        p.rate_transmit = sampling_rate(n, "specular_transmittance_sampling_rate");
+        p.rate_diff_trans = sampling_rate(n, "diffuse_transmittance_sampling_rate");
+        float d = 0.5f * p.diff_trans, t = p.spec_trans;
+        if (!(t * (p.rate_specular + p.rate_transmit) +
+                  (1.0f - t) * ((1.0f - d) * p.rate_diffuse + d * p.rate_diff_trans) >
+              0.0f))
+            throw fail(n, "the sampling rates leave no lobe to sample");
+        return principled_thin(name, p);
+    }
+    // A float in [0, hi] (1 or 2), a positive float, a sampling rate (not negative).
+    float unit_float(pugi::xml_node n, const char* key, float def, float hi = 1.0f) const {
+        float v = get_float(n, key, def);
+        if (!(v >= 0.0f && v <= hi))
+            throw fail(prop(n, key),
+                       std::string(key) + " must be in [0, " + (hi == 1.0f ? "1" : "2") + "]");
+        return v;
+    }
+    float positive_float(pugi::xml_node n, const char* key, float def) const {
+        float v = get_float(n, key, def);
+        if (!(v > 0.0f)) throw fail(prop(n, key), std::string(key) + " must be positive");
+        return v;
+    }
+    float sampling_rate(pugi::xml_node n, const char* key) const {
+        float v = get_float(n, key, 1.0f);
+        if (!(v >= 0.0f)) throw fail(prop(n, key), std::string(key) + " must not be negative");
+        return v;
     }
     // The one child <tag> of n, marked read: an error at n without one, and at the second
     // one (saying `second`) when there are more.

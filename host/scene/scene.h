@@ -41,6 +41,8 @@ struct SceneMaterial {
     // Mitsuba's twosided with two BSDFs: the material (an index into Scene::materials, this
     // one's + 1) that hits on the back of the winding normal use; -1: none.
     int32_t back = -1;
+    // Mitsuba's principled: its parameter table (TIDE_PRN_*, kernels/shared/brdf_common.h).
+    std::vector<float> principled;
 };
 
 // Shading attributes of one triangle, parallel to Scene::triangles: vertex normals (all zero:
