@@ -4,7 +4,11 @@
 // NaN/Inf samples are zeroed and counted; so are the samples a shade kernel ended at a NaN
 // (flag TIDE_PATH_NAN) and, with TIDE_CLAMP, those the firefly clamp cut: one atomic per
 // work-item and counter, only when its count is not zero.
-// Inputs: rad, flags, clamped of slots [0, n). Outputs: film, counters.
+// With TIDE_AOV (Mitsuba's aov integrator, shared/aov.h) it adds the first hits' values too,
+// into aov_film (TIDE_AOV_CHANNELS sums per pixel), with aov_ids (per primitive its shape and
+// primitive index).
+// Inputs: rad, flags, clamped of slots [0, n). Outputs: film, counters (and aov_film).
+#include "shared/aov.h"
 #include "shared/path_state.h"
 #include "shared/scene_types.h"
 
@@ -20,12 +24,21 @@ real film_value(real v) {
 }
 
 __kernel void accumulate(TIDE_PS_PARAMS uint n, ulong wave_begin, uint npix,
-                         __global FilmPixel* restrict film, __global Counters* restrict counters) {
+                         __global FilmPixel* restrict film, __global Counters* restrict counters
+#ifdef TIDE_AOV
+                         ,
+                         __global const uint* restrict aov_ids, __global long* restrict aov_film
+#endif
+) {
     uint i = get_global_id(0);
     if (i >= n || i >= npix) return;
     uint pixel = (uint)((wave_begin + i) % npix);
     FilmPixel fp = film[pixel];
     uint nan_accumulate = 0u, nan_shade = 0u, clamped = 0u;
+#ifdef TIDE_AOV
+    long aov[TIDE_AOV_CHANNELS];
+    for (uint c = 0u; c < TIDE_AOV_CHANNELS; ++c) aov[c] = aov_film[pixel * TIDE_AOV_CHANNELS + c];
+#endif
     for (uint s = i; s < n; s += npix) {
         real r = ps_rad_r[s], g = ps_rad_g[s], b = ps_rad_b[s];
         if (!is_finite_bits(r) || !is_finite_bits(g) || !is_finite_bits(b)) {
@@ -53,8 +66,14 @@ __kernel void accumulate(TIDE_PS_PARAMS uint n, ulong wave_begin, uint npix,
         fp.clamped = add_sat(fp.clamped, fixed_sum(film_value(ps_clamped[s])));
 #endif
         fp.count += 1;
+#ifdef TIDE_AOV
+        aov_add(TIDE_PS_ARGS s, aov_ids, aov);
+#endif
     }
     film[pixel] = fp;
+#ifdef TIDE_AOV
+    for (uint c = 0u; c < TIDE_AOV_CHANNELS; ++c) aov_film[pixel * TIDE_AOV_CHANNELS + c] = aov[c];
+#endif
     if (nan_accumulate) atomic_add(&counters->nan_accumulate, nan_accumulate);
     if (nan_shade) atomic_add(&counters->nan_shade, nan_shade);
     if (clamped) atomic_add(&counters->clamped, clamped);

@@ -124,6 +124,13 @@ JobResult render_to_files(const RenderArgs& a, const DeviceInfo& device,
         if (preview_light)
             md.emplace_back("tide:preview_radiance", std::to_string(kPreviewRadiance));
         if (!scene.moment.empty()) md.emplace_back("tide:moment", scene.moment);
+        if (scene.aov.present()) {  // Mitsuba's aov integrator (render/image_io.cpp)
+            md.emplace_back("tide:aov", scene.aov.spec());
+            if (scene.aov.nested) {
+                md.emplace_back("tide:aov_image", scene.aov.nested_name);
+                md.emplace_back("tide:aov_alpha", scene.aov.alpha_one ? "one" : "hits");
+            }
+        }
         md.insert(md.end(),
                   {{"tide:scene", a.scene},
                    {"tide:samples",

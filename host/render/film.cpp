@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "kernels/shared/aov.h"
+
 namespace tide {
 uint64_t Film::samples() const {
     uint64_t n = 0;
@@ -48,6 +50,14 @@ std::vector<float> Film::rgb() const {
     return out;
 }
 
+double Film::aov_mean(size_t i, uint32_t c) const {
+    const FilmPixel& p = pixels[i];
+    if (p.count == 0) return 0.0;
+    double scale = c < TIDE_AOV_REAL_CHANNELS ? TIDE_FILM_SUM_SCALE : 1.0;
+    return static_cast<double>(aov[i * TIDE_AOV_CHANNELS + c]) /
+           (scale * static_cast<double>(p.count));
+}
+
 Film::Summary Film::summary() const {
     Summary s;
     if (pixels.empty()) return s;
@@ -71,6 +81,8 @@ Film::Summary Film::summary() const {
 
 void Film::merge(const Film& o) {
     if (o.width != width || o.height != height) throw std::invalid_argument("film sizes differ");
+    if (o.aov.size() != aov.size()) throw std::invalid_argument("one film has AOV sums");
+    for (size_t k = 0; k < aov.size(); ++k) aov[k] = sat_add_long(aov[k], o.aov[k]);
     for (size_t i = 0; i < pixels.size(); ++i) {
         FilmPixel& a = pixels[i];
         const FilmPixel& b = o.pixels[i];

@@ -12,6 +12,9 @@ namespace tide {
 struct Film {
     int width = 0, height = 0;
     std::vector<FilmPixel> pixels;
+    // With Mitsuba's aov integrator: TIDE_AOV_CHANNELS exact sums per pixel, pixel-major
+    // (kernels/shared/aov.h); empty otherwise.
+    std::vector<int64_t> aov;
 
     size_t size() const { return pixels.size(); }
     uint64_t samples() const;                  // total over all pixels
@@ -20,6 +23,7 @@ struct Film {
     glm::dvec3 variance(size_t i) const;       // sample variance of pixel i (n - 1 denominator)
     glm::dvec3 std_error(size_t i) const;      // standard error of mean(i)
     std::vector<float> rgb() const;            // mean radiance, 3 floats per pixel, row by row
+    double aov_mean(size_t i, uint32_t channel) const;  // mean of an AOV channel at pixel i
 
     // Whole-image error estimate: the mean over pixels of the channel-averaged radiance, its
     // standard error (pixels are independent), and the root mean square over pixels and
@@ -36,8 +40,8 @@ struct Film {
     };
     ClampReport clamp_report() const;
 
-    // Adds another film of the same size: exact, so merging partial renders gives the bits of
-    // one render of all their samples.
+    // Adds another film of the same size (and the same AOV sums, or none): exact, so merging
+    // partial renders gives the bits of one render of all their samples.
     void merge(const Film& other);
 };
 }  // namespace tide

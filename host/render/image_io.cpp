@@ -13,6 +13,8 @@
 #include <unistd.h>
 
 #include "error.h"
+#include "kernels/shared/aov.h"
+#include "scene/scene.h"
 
 namespace tide {
 namespace {
@@ -37,6 +39,23 @@ std::string channel_name(size_t f, bool hi) {
     return std::string("film.") + kFilmFields[f] + (hi ? ".hi" : ".lo");
 }
 
+// The lossless AOV sums (Film::aov): film.aov<k>.lo / .hi.
+std::string aov_channel_name(size_t k, bool hi) {
+    return "film.aov" + std::to_string(k) + (hi ? ".hi" : ".lo");
+}
+
+// Each aov type's first channel in the AOV sums and its channels' names, as Mitsuba's.
+struct AovLayout {
+    const char* type;
+    uint32_t first;
+    const char* channels;
+};
+constexpr AovLayout kAovLayouts[] = {
+    {"albedo", TIDE_AOV_ALBEDO, "RGB"},         {"depth", TIDE_AOV_DEPTH, "T"},
+    {"position", TIDE_AOV_POSITION, "XYZ"},     {"uv", TIDE_AOV_UV, "UV"},
+    {"geo_normal", TIDE_AOV_GEO_NORMAL, "XYZ"}, {"sh_normal", TIDE_AOV_SH_NORMAL, "XYZ"},
+    {"shape_index", TIDE_AOV_SHAPE, "I"},       {"prim_index", TIDE_AOV_PRIM, "I"}};
+
 // One EXR channel: its name, its format (FLOAT or UINT32) and its 4-byte word at each pixel.
 struct ExrChannel {
     std::string name;
@@ -49,6 +68,39 @@ uint32_t float_word(double v) {
     uint32_t w;
     std::memcpy(&w, &f, sizeof w);
     return w;
+}
+
+// Mitsuba's aov integrator (tide:aov, its aovs string; tide:aov_image, the nested integrator's
+// name; tide:aov_alpha, "one" or "hits"): the nested integrator's layer NAME.R, G, B, A, the
+// layers of the aovs string, and the AOV sums losslessly.
+void aov_channels(const Film& film, const Metadata& md, std::vector<ExrChannel>& ch) {
+    auto value = [&film](uint32_t c) {
+        return [&film, c](size_t i) { return float_word(film.aov_mean(i, c)); };
+    };
+    const std::string image = metadata_value(md, "tide:aov_image");
+    if (!image.empty()) {
+        for (int c = 0; c < 3; ++c)
+            ch.push_back({image + "." + "RGB"[c], OIIO::TypeDesc::FLOAT,
+                          [&film, c](size_t i) { return float_word(film.mean(i)[c]); }});
+        if (metadata_value(md, "tide:aov_alpha") == "one")
+            ch.push_back(
+                {image + ".A", OIIO::TypeDesc::FLOAT, [](size_t) { return float_word(1); }});
+        else
+            ch.push_back({image + ".A", OIIO::TypeDesc::FLOAT, value(TIDE_AOV_HIT)});
+    }
+    for (const AovLayer& l : parse_aov_spec(metadata_value(md, "tide:aov")))
+        for (const AovLayout& a : kAovLayouts)
+            if (l.type == a.type)
+                for (uint32_t c = 0; a.channels[c]; ++c)
+                    ch.push_back(
+                        {l.name + "." + a.channels[c], OIIO::TypeDesc::FLOAT, value(a.first + c)});
+    for (size_t k = 0; k < TIDE_AOV_CHANNELS; ++k)
+        for (bool hi : {false, true})
+            ch.push_back(
+                {aov_channel_name(k, hi), OIIO::TypeDesc::UINT32, [&film, k, hi](size_t i) {
+                     uint64_t v = static_cast<uint64_t>(film.aov[i * TIDE_AOV_CHANNELS + k]);
+                     return static_cast<uint32_t>(hi ? v >> 32 : v);
+                 }});
 }
 
 // R, G, B (the mean) as FLOAT, the lossless film channels as UINT32, and the layers the scene's
@@ -73,6 +125,7 @@ std::vector<ExrChannel> exr_channels(const Film& film, const Metadata& md) {
         rgb_layer(moment + ".", &Film::mean);
         rgb_layer("m2_" + moment + ".", &Film::second_moment);
     }
+    if (!film.aov.empty()) aov_channels(film, md, ch);
     return ch;
 }
 
@@ -221,6 +274,23 @@ FilmFile read_film_file(const std::string& path) {
             v[k] = static_cast<int64_t>((static_cast<uint64_t>(hi) << 32) | lo);
         }
         std::memcpy(&f.film.pixels[i], v, sizeof v);
+    }
+    // The AOV sums, where the file has them (Mitsuba's aov integrator).
+    if (spec.channelindex(aov_channel_name(0, false)) < 0) return f;
+    f.film.aov.resize(npix * TIDE_AOV_CHANNELS);
+    for (size_t k = 0; k < TIDE_AOV_CHANNELS; ++k) {
+        int lo = spec.channelindex(aov_channel_name(k, false)),
+            hi = spec.channelindex(aov_channel_name(k, true));
+        if (lo < 0 || hi < 0)
+            throw Error(path + ": incomplete AOV sums (" + aov_channel_name(k, lo >= 0) + ")");
+        for (size_t i = 0; i < npix; ++i) {
+            const unsigned char* p = raw.data() + i * offset[spec.nchannels];
+            uint32_t wl, wh;
+            std::memcpy(&wl, p + offset[lo], 4);
+            std::memcpy(&wh, p + offset[hi], 4);
+            f.film.aov[i * TIDE_AOV_CHANNELS + k] =
+                static_cast<int64_t>((static_cast<uint64_t>(wh) << 32) | wl);
+        }
     }
     return f;
 }

@@ -43,6 +43,7 @@ Megakernel::Megakernel(const DeviceInfo& device, const DeviceScene& scene, const
         tri_uvs_ = va.uvs;
         state_.allocate(context_, paths_, groups, real_bytes(settings.precision));
         allocate_film(context_, queue_, npix, film_, counters_);
+        aov_ = allocate_aov(context_, queue_, npix, scene, scene_);
     } catch (const cl::Error& e) {
         throw allocation_error(e, paths_, per_path, npix, device);
     }
@@ -84,11 +85,7 @@ void Megakernel::run_wave(uint64_t begin, uint32_t n) {
     megakernel_.setArg(a + 1, cl_ulong(begin));
     launch(Stage::Megakernel, megakernel_, n);
     cl_uint npix = camera_.width * camera_.height;
-    accumulate_.setArg(a, n);
-    accumulate_.setArg(a + 1, cl_ulong(begin));
-    accumulate_.setArg(a + 2, npix);
-    accumulate_.setArg(a + 3, film_);
-    accumulate_.setArg(a + 4, counters_);
+    set_accumulate_args(accumulate_, a, n, begin, npix, film_, counters_, aov_);
     launch(Stage::Accumulate, accumulate_, std::min(n, npix));
 }
 
@@ -98,7 +95,7 @@ void Megakernel::launch(Stage s, cl::Kernel& k, uint32_t n) {
 }
 
 Film Megakernel::read_film() {
-    return read_device_film(queue_, film_, camera_);
+    return read_device_film(queue_, film_, camera_, aov_);
 }
 
 DropCounts Megakernel::drop_counts() {

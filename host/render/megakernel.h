@@ -49,6 +49,7 @@ class Megakernel {
     cl::Buffer tri_normals_, tri_uvs_;  // scene_'s, or zeros for generic kernels without them
     PathStateBuffers state_;
     cl::Buffer counters_, film_;
+    AovBuffers aov_;
     StageStats stats_;
 };
 }  // namespace tide

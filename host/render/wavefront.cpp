@@ -6,6 +6,7 @@
 
 #include "cl/program.h"
 #include "error.h"
+#include "kernels/shared/aov.h"
 #include "kernels/shared/sort.h"
 #include "render/memory_budget.h"
 
@@ -101,6 +102,7 @@ uint32_t path_state_groups(const SceneFeatures& f, const IntegratorSettings& s,
     if (f.far_clip) g |= TIDE_PSG_FAR_CLIP;
     if (f.normal_map || f.bump_map) g |= TIDE_PSG_DPDU;
     if (f.bump_map) g |= TIDE_PSG_DPDV;
+    if (f.aov) g |= TIDE_PSG_AOV;
     return g;
 }
 
@@ -167,6 +169,7 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
         shadow_queue_ = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         if (sort_ != SortMode::None) allocate_sort(scene);
         allocate_film(context_, queue_, npix, film_, counters_);
+        aov_ = allocate_aov(context_, queue_, npix, scene, scene_);
     } catch (const cl::Error& e) {
         throw allocation_error(e, paths_, bytes_per_path, npix, device);
     }
@@ -341,13 +344,8 @@ void Wavefront::connect(uint32_t n) {
 
 void Wavefront::accumulate(uint64_t begin, uint32_t n) {
     cl::Kernel& k = kernel(Stage::Accumulate);
-    cl_uint a = state_.field_count();
     cl_uint npix = camera_.width * camera_.height;
-    k.setArg(a++, n);
-    k.setArg(a++, cl_ulong(begin));
-    k.setArg(a++, npix);
-    k.setArg(a++, film_);
-    k.setArg(a++, counters_);
+    set_accumulate_args(k, state_.field_count(), n, begin, npix, film_, counters_, aov_);
     launch(Stage::Accumulate, std::min(n, npix));
 }
 
@@ -357,7 +355,7 @@ void Wavefront::launch(Stage s, uint32_t n, uint32_t offset) {
 }
 
 Film Wavefront::read_film() {
-    return read_device_film(queue_, film_, camera_);
+    return read_device_film(queue_, film_, camera_, aov_);
 }
 
 DropCounts Wavefront::drop_counts() {
@@ -392,6 +390,31 @@ void allocate_film(const cl::Context& context, cl::CommandQueue& queue, size_t n
     queue.enqueueWriteBuffer(film, CL_TRUE, 0, npix * sizeof(FilmPixel), black.data());
 }
 
+AovBuffers allocate_aov(const cl::Context& context, cl::CommandQueue& queue, size_t npix,
+                        const DeviceScene& scene, const SceneBuffers& buffers) {
+    AovBuffers b;
+    if (!scene.features.aov) return b;
+    std::vector<int64_t> zero(npix * TIDE_AOV_CHANNELS, 0);
+    b.film = cl::Buffer(context, CL_MEM_READ_WRITE, zero.size() * sizeof(int64_t));
+    queue.enqueueWriteBuffer(b.film, CL_TRUE, 0, zero.size() * sizeof(int64_t), zero.data());
+    b.ids = buffers.aov_ids;
+    return b;
+}
+
+void set_accumulate_args(cl::Kernel& k, cl_uint a, uint32_t n, uint64_t begin, cl_uint npix,
+                         const cl::Buffer& film, const cl::Buffer& counters,
+                         const AovBuffers& aov) {
+    k.setArg(a++, n);
+    k.setArg(a++, cl_ulong(begin));
+    k.setArg(a++, npix);
+    k.setArg(a++, film);
+    k.setArg(a++, counters);
+    if (aov.present()) {
+        k.setArg(a++, aov.ids);
+        k.setArg(a++, aov.film);
+    }
+}
+
 Error allocation_error(const cl::Error& e, size_t paths, size_t bytes_per_path, size_t npix,
                        const DeviceInfo& device) {
     return Error(std::string("device memory allocation failed (") + e.what() + " " +
@@ -401,12 +424,17 @@ Error allocation_error(const cl::Error& e, size_t paths, size_t bytes_per_path, 
                  format_bytes(device.global_mem));
 }
 
-Film read_device_film(cl::CommandQueue& queue, const cl::Buffer& film, const Camera& camera) {
+Film read_device_film(cl::CommandQueue& queue, const cl::Buffer& film, const Camera& camera,
+                      const AovBuffers& aov) {
     Film f;
     f.width = static_cast<int>(camera.width);
     f.height = static_cast<int>(camera.height);
     f.pixels.resize(static_cast<size_t>(f.width) * f.height);
     queue.enqueueReadBuffer(film, CL_TRUE, 0, f.pixels.size() * sizeof(FilmPixel), f.pixels.data());
+    if (aov.present()) {
+        f.aov.resize(f.pixels.size() * TIDE_AOV_CHANNELS);
+        queue.enqueueReadBuffer(aov.film, CL_TRUE, 0, f.aov.size() * sizeof(int64_t), f.aov.data());
+    }
     return f;
 }
 

@@ -134,13 +134,26 @@ struct StageStats {
 // waiting for it). allocate_film: a black film of npix pixels and zero drop counters.
 // allocation_error: the error for a failed device allocation, naming the sizes.
 // read_device_film, read_drop_counts: the film and the drop counters so far.
+// AovBuffers: with Mitsuba's aov integrator (kernels/shared/aov.h), the per-pixel AOV sums
+// and the primitives' indices, accumulate's last arguments; allocate_aov makes them (zero
+// sums) for a scene with aov, else none. set_accumulate_args: accumulate's arguments after
+// the path state.
+struct AovBuffers {
+    cl::Buffer film, ids;
+    bool present() const { return film() != nullptr; }
+};
 void launch_stage(cl::CommandQueue& queue, cl::Kernel& k, Stage s, uint32_t n, uint32_t offset,
                   bool profile, StageStats::Row& row);
 void allocate_film(const cl::Context& context, cl::CommandQueue& queue, size_t npix,
                    cl::Buffer& film, cl::Buffer& counters);
+AovBuffers allocate_aov(const cl::Context& context, cl::CommandQueue& queue, size_t npix,
+                        const DeviceScene& scene, const SceneBuffers& buffers);
+void set_accumulate_args(cl::Kernel& k, cl_uint a, uint32_t n, uint64_t begin, cl_uint npix,
+                         const cl::Buffer& film, const cl::Buffer& counters, const AovBuffers& aov);
 Error allocation_error(const cl::Error& e, size_t paths, size_t bytes_per_path, size_t npix,
                        const DeviceInfo& device);
-Film read_device_film(cl::CommandQueue& queue, const cl::Buffer& film, const Camera& camera);
+Film read_device_film(cl::CommandQueue& queue, const cl::Buffer& film, const Camera& camera,
+                      const AovBuffers& aov);
 DropCounts read_drop_counts(cl::CommandQueue& queue, const cl::Buffer& counters);
 
 class Wavefront {
@@ -211,6 +224,7 @@ class Wavefront {
     cl::Buffer tri_normals_, tri_uvs_;  // scene_'s, or zeros for generic kernels without them
     PathStateBuffers state_;
     cl::Buffer queues_[2], shadow_queue_, counters_, film_;
+    AovBuffers aov_;
     cl::Buffer sorted_, sort_hist_, sort_totals_, sort_offsets_, mat_key_;  // --sort type, material
     std::vector<uint32_t> totals_, offsets_;  // per key; offsets_ is written to sort_offsets_
     int current_ = 0, next_ = 1;

@@ -273,6 +273,7 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.mask_seen) o += " -DTIDE_MASK_SEEN";
     if (f.normal_map) o += " -DTIDE_NORMAL_MAP";
     if (f.bump_map) o += " -DTIDE_BUMP_MAP";
+    if (f.aov) o += " -DTIDE_AOV";
     if (f.env_map && !generic) {  // the sampling search's steps (kernels/shared/lights.h)
         uint32_t id = static_cast<uint32_t>(lights.env_tex), n = texture_count, env_pow2 = 1;
         uint32_t size = std::max(TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
@@ -318,6 +319,7 @@ std::string DeviceScene::feature_list() const {
     add(features.mask, "null or masked materials");
     add(features.normal_map, "normal maps");
     add(features.bump_map, "bump maps");
+    add(features.aov, "aov layers");
     return s.empty() ? "none beyond triangles" : s;
 }
 
@@ -440,6 +442,13 @@ void primitive_attributes(const Scene& scene, DeviceScene& d, LightRows& lights)
             zero_area_emitters += light == TIDE_NO_LIGHT;
         }
         d.prim_light.push_back(light);
+        if (d.features.aov) {
+            const bool has = !sphere && src < scene.shape_of.size();
+            d.aov_ids.push_back(sphere ? scene.spheres[src - ntri].shape_index
+                                : has  ? scene.shape_of[src]
+                                       : 0u);
+            d.aov_ids.push_back(has ? scene.prim_of[src] : 0u);
+        }
     }
     if (zero_area_emitters > 0)
         std::fprintf(stderr,
@@ -555,6 +564,9 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     for (const SceneMaterial& m : scene.materials)
         if (m.flags & TIDE_BRDF_F_ONE_SIDED) d.features.one_sided = true;
     if (scene.environment.present && scene.environment.texture >= 0) d.features.textures = true;
+    d.features.aov = scene.aov.present();
+    for (const AovLayer& l : scene.aov.layers)  // the hit's uv, computed where there are textures
+        if (l.type == "uv") d.features.textures = true;
     for (const SceneSphere& s : scene.spheres)
         if (d.features.textures && s.rotation != glm::quat(1.0f, 0.0f, 0.0f, 0.0f))
             d.features.sphere_frames = true;
@@ -619,6 +631,7 @@ SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s) {
     b.tex_params = make_buffer(context, s.tex_params);
     b.texels = make_buffer(context, s.texels);
     b.env_dist = make_buffer(context, s.env_dist);
+    if (s.features.aov) b.aov_ids = make_buffer(context, s.aov_ids);
     return b;
 }
 

@@ -42,6 +42,7 @@ struct SceneFeatures {
     bool normal_map = false;       // TIDE_NORMAL_MAP: Mitsuba's normalmap (TIDE_PSG_DPDU)
     bool bump_map = false;         // TIDE_BUMP_MAP: Mitsuba's bumpmap (TIDE_PSG_DPDU, _DPDV)
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
+    bool aov = false;              // TIDE_AOV: Mitsuba's aov integrator (TIDE_PSG_AOV)
 };
 
 struct DeviceScene {
@@ -50,6 +51,7 @@ struct DeviceScene {
     std::vector<uint32_t> prim_light;     // leaf order: light row, TIDE_NO_LIGHT
     std::vector<float> tri_normals;       // leaf order, 9 floats (only with shading normals)
     std::vector<float> tri_uvs;           // leaf order, 6 floats (only with textures)
+    std::vector<uint32_t> aov_ids;        // leaf order: shape and primitive index (with aov)
     std::vector<float> materials;         // TIDE_MAT_FIELDS x material count, field-major
     std::vector<uint32_t> material_type;  // type | flags << 8, per material
     uint32_t material_count = 0;
@@ -96,7 +98,8 @@ const std::vector<float>& coat_table(const SceneMaterial& m);
 
 struct SceneBuffers {
     cl::Buffer nodes, tris, prim_info, prim_light, tri_normals, tri_uvs, material_type, materials,
-        light_table, light_cdf, light_nodes, light_trail, tex_info, tex_params, texels, env_dist;
+        light_table, light_cdf, light_nodes, light_trail, tex_info, tex_params, texels, env_dist,
+        aov_ids;
 };
 SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s);
 

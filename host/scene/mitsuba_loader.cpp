@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <set>
+#include <stdexcept>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/quaternion.hpp>
 
@@ -40,6 +41,7 @@ class Parser : public XmlReader {
         for (pugi::xml_node c : root.children()) scene_child(c);
         if (scene_.triangles.empty() && scene_.spheres.empty())
             throw Error(path_ + ": the scene has no shapes");
+        finish_aov();
         scene_.name = fs::path(path_).filename().string();
         return scene_;
     }
@@ -112,6 +114,7 @@ class Parser : public XmlReader {
             throw fail(n, "unsupported integrator '" + type +
                               "' (Tide renders: " + plugin_types("integrator") + ")");
         if (type == "moment") return moment(n);
+        if (type == "aov") return aov(n);
         scene_.hide_emitters = get_bool(n, "hide_emitters", false);
         if (type == "direct") {
             int shading = get_int(n, "shading_samples", 1);
@@ -139,10 +142,54 @@ class Parser : public XmlReader {
         pugi::xml_node inner = one_nested(
             n, "integrator", "moment with a second nested integrator (Tide renders one)");
         if (attr(inner, "type") == "moment") throw fail(inner, "a moment inside a moment");
+        if (attr(inner, "type") == "aov")
+            throw fail(inner,
+                       "an aov inside a moment is not supported (the second moments of "
+                       "its layers)");
         integrator(inner);
         // Mitsuba names an unnamed nested object by its position among the arguments.
         scene_.moment = inner.attribute("name") ? attr(inner, "name") : "_arg_0";
         check_read(n);
+    }
+
+    // aov: Mitsuba's arbitrary output variables (docs/numerics.md, "The aov integrator"): the
+    // layers of the aovs string, and at most one nested integrator, which renders the image
+    // and its layer; without one the image is black (traced to the first hit only).
+    void aov(pugi::xml_node n) {
+        try {
+            scene_.aov.layers = parse_aov_spec(get_string(n, "aovs", ""));
+        } catch (const std::invalid_argument& e) {
+            throw fail(prop(n, "aovs"), std::string("aovs: ") + e.what());
+        }
+        pugi::xml_node inner = n.child("integrator");
+        if (inner) {
+            inner = one_nested(n, "integrator",
+                               "aov with a second nested integrator (Tide renders one image)");
+            const std::string type = attr(inner, "type");
+            if (type == "moment" || type == "aov")
+                throw fail(inner, "a " + type + " inside an aov is not supported");
+            integrator(inner);
+            scene_.aov.nested = true;
+            // Mitsuba names an unnamed nested object by its position among the arguments.
+            scene_.aov.nested_name = inner.attribute("name") ? attr(inner, "name") : "_arg_0";
+            aov_path_ = type == "path";
+        } else {
+            scene_.max_depth = 1;  // emitters only, and hidden: a black image
+            scene_.hide_emitters = true;
+        }
+        if (!scene_.aov.present()) throw fail(n, "aov without aovs or a nested integrator");
+        check_read(n);
+    }
+
+    // After the whole file: the nested path integrator's alpha is 1 where an environment is
+    // seen (Mitsuba's), and instances have no shape and primitive indices of their own yet.
+    void finish_aov() {
+        if (!scene_.aov.present()) return;
+        scene_.aov.alpha_one = aov_path_ && scene_.environment.present && !scene_.hide_emitters;
+        for (const AovLayer& l : scene_.aov.layers)
+            if (instance_ && (l.type == "shape_index" || l.type == "prim_index"))
+                throw fail(instance_,
+                           "the aov type " + l.type + " with instances is not supported");
     }
 
     // Ids name bsdfs and textures in one namespace, as in Mitsuba.
@@ -497,6 +544,7 @@ class Parser : public XmlReader {
         sp.radius = radius * s;
         sp.flip_normals = flip;
         sp.material = material_index(n);
+        sp.shape_index = ++shapes_;
         scene_.spheres.push_back(sp);
     }
 
@@ -571,6 +619,7 @@ class Parser : public XmlReader {
         if (group == groups_.end())
             throw fail(ref, "no shapegroup with id '" + attr(ref, "id") + "' before it");
         placement_ = transform(n);
+        if (!instance_) instance_ = n;
         for (pugi::xml_node c : group->second) {
             shape(c);
             check_read(c);
@@ -616,9 +665,10 @@ class Parser : public XmlReader {
             else
                 mesh = load_serialized(p.string(), get_int(n, "shape_index", 0));
         } else if (type == "rectangle") {  // uv = (x, y) / 2 + 1/2, as Mitsuba's
-            glm::vec3 a(-1, -1, 0), b(1, -1, 0), c(1, 1, 0), d(-1, 1, 0);
-            tri(a, b, c, {0, 0}, {1, 0}, {1, 1});
-            tri(a, c, d, {0, 0}, {1, 1}, {0, 1});
+            // Mitsuba's two triangles, in its order (its aov prim_index tells them apart).
+            glm::vec3 a(-1, -1, 0), b(1, -1, 0), c(-1, 1, 0), d(1, 1, 0);
+            tri(a, b, c, {0, 0}, {1, 0}, {0, 1});
+            tri(b, d, c, {1, 0}, {1, 1}, {0, 1});
         } else if (type == "disk") {  // unit disk in z = 0 facing +z, as a 64-triangle fan
             // Mitsuba's uv = (r, phi / 2 pi); the centre takes the middle phi of its triangle.
             const int k = 64;
@@ -687,10 +737,18 @@ class Parser : public XmlReader {
                     placed.vertex_ids.push_back(mesh.vertex_ids[3 * i + k]);
         }
         if (smooth) angle_weighted_normals(placed.triangles, placed.vertex_ids, placed.shading);
+        // Mitsuba's aov indices: the shape's number, and the triangle's in a mesh (the
+        // tessellated disk and cylinder are one analytic primitive in Mitsuba).
+        const uint32_t shape_index = ++shapes_;
+        const bool analytic = type == "disk" || type == "cylinder";
+        scene_.shape_of.resize(scene_.triangles.size(), 0);
+        scene_.prim_of.resize(scene_.triangles.size(), 0);
         for (size_t i = 0; i < placed.triangles.size(); ++i) {
             const Triangle& t = placed.triangles[i];
             scene_.add_triangle(glm::vec3(t.v0x, t.v0y, t.v0z), glm::vec3(t.v1x, t.v1y, t.v1z),
                                 glm::vec3(t.v2x, t.v2y, t.v2z), mi, placed.shading[i]);
+            scene_.shape_of.push_back(shape_index);
+            scene_.prim_of.push_back(analytic ? 0u : static_cast<uint32_t>(i));
         }
     }
 
@@ -713,6 +771,9 @@ class Parser : public XmlReader {
     std::set<std::string> ids_;
     std::vector<std::string> including_;  // canonical paths of the files being read
     int sensors_ = 0;
+    uint32_t shapes_ = 0;      // shape elements read so far (Mitsuba's aov shape_index)
+    pugi::xml_node instance_;  // the first instance, if any
+    bool aov_path_ = false;    // the aov's nested integrator is a path integrator
     Scene scene_;
 };
 }  // namespace

@@ -49,6 +49,11 @@ const std::vector<Plugin> kPlugins = {
      "pixel (layers NAME and m2_NAME, RGB where Mitsuba writes XYZ)",
      {},
      "<integrator type=\"path\"/>"},
+    {"integrator",
+     "aov",
+     "albedo, depth, position, uv, geo_normal, sh_normal, shape_index and prim_index of the "
+     "first hit as EXR layers; at most one nested integrator (the image), else a black image",
+     {{"aovs", "string:dd:depth,nn:sh_normal"}}},
 
     {"sensor",
      "perspective",

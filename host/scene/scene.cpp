@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <glm/gtc/type_ptr.hpp>
+#include <stdexcept>
 
 #include "error.h"
 #include "scene/builtin.h"
@@ -32,6 +33,57 @@ void Scene::add_quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
                      uint32_t mat) {
     add_triangle(a, b, c, mat);
     add_triangle(a, c, d, mat);
+}
+
+namespace {
+const char* const kAovTypes[] = {"albedo",     "depth",     "position",    "uv",
+                                 "geo_normal", "sh_normal", "shape_index", "prim_index"};
+// Mitsuba's other types, which Tide does not write.
+const char* const kAovRefused[] = {"dp_du", "dp_dv", "duv_dx", "duv_dy", "boundary_test"};
+}  // namespace
+
+std::string aov_types() {
+    std::string s;
+    for (const char* t : kAovTypes) s += (s.empty() ? "" : ", ") + std::string(t);
+    return s;
+}
+
+std::vector<AovLayer> parse_aov_spec(const std::string& spec) {
+    std::vector<AovLayer> layers;
+    std::string item;
+    // Items are separated by commas or white space, as Mitsuba tokenizes them.
+    for (size_t i = 0; i <= spec.size(); ++i) {
+        const char c = i < spec.size() ? spec[i] : ',';
+        if (c != ',' && !std::isspace(static_cast<unsigned char>(c))) {
+            item += c;
+            continue;
+        }
+        if (item.empty()) continue;
+        const size_t colon = item.find(':');
+        if (colon == std::string::npos || colon == 0 || colon + 1 == item.size() ||
+            item.find(':', colon + 1) != std::string::npos)
+            throw std::invalid_argument("'" + item + "' is not a NAME:TYPE pair");
+        AovLayer l{item.substr(0, colon), item.substr(colon + 1)};
+        item.clear();
+        for (const char* r : kAovRefused)
+            if (l.type == r)
+                throw std::invalid_argument("the AOV type '" + l.type +
+                                            "' is not supported (Tide writes: " + aov_types() +
+                                            ")");
+        bool known = false;
+        for (const char* k : kAovTypes) known = known || l.type == k;
+        if (!known)
+            throw std::invalid_argument("unknown AOV type '" + l.type +
+                                        "' (Tide writes: " + aov_types() + ")");
+        layers.push_back(l);
+    }
+    return layers;
+}
+
+std::string AovIntegrator::spec() const {
+    std::string s;
+    for (const AovLayer& l : layers) s += (s.empty() ? "" : ",") + l.name + ":" + l.type;
+    return s;
 }
 
 Bounds mesh_bounds(const std::vector<Triangle>& triangles) {

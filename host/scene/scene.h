@@ -66,6 +66,7 @@ struct SceneSphere {
     uint32_t material = 0;
     bool flip_normals = false;
     glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};  // of its texture frame (TIDE_SPHERE_FRAMES)
+    uint32_t shape_index = 0;                    // Mitsuba's aov shape_index (Scene::shape_of)
 };
 
 // A point light radiating `intensity` (W/sr per channel) uniformly in all directions; with
@@ -120,6 +121,27 @@ struct SceneEnvironment {
     glm::mat4 to_world{1.0f};
 };
 
+// Mitsuba's aov integrator (docs/numerics.md, "The aov integrator"): EXR layers of the first
+// hit's values beside the image. A layer NAME of type TYPE (albedo, depth, position, uv,
+// geo_normal, sh_normal, shape_index, prim_index) gets Mitsuba's channels (NAME.R, G, B;
+// NAME.T; ...); with a nested integrator its image is also the layer NESTED.R, G, B, A.
+struct AovLayer {
+    std::string name, type;
+};
+struct AovIntegrator {
+    std::vector<AovLayer> layers;  // in the order of the aovs string
+    bool nested = false;           // a nested integrator renders the image (else it is black)
+    std::string nested_name;       // its name, or Mitsuba's for an unnamed one (_arg_0)
+    bool alpha_one = false;        // its alpha is 1 everywhere (a visible environment), else hits
+    bool present() const { return !layers.empty() || nested; }
+    // The aovs string as Mitsuba reads it ("NAME:TYPE,..."), the form the EXR metadata carries.
+    std::string spec() const;
+};
+// Parses an aovs string; throws std::invalid_argument naming what is wrong.
+std::vector<AovLayer> parse_aov_spec(const std::string& spec);
+// The types parse_aov_spec accepts, for messages: "albedo, depth, ...".
+std::string aov_types();
+
 // Mitsuba's pixel filter when a film names none: a Gaussian of this sigma (pixels).
 constexpr float kMitsubaFilterStddev = 0.5f;
 
@@ -164,6 +186,10 @@ struct Scene {
     // Mitsuba's moment integrator around the scene's: the nested integrator's name, which names
     // the EXR layers of the first and second moments (render/image_io.h); "" without one.
     std::string moment;
+    AovIntegrator aov;  // Mitsuba's aov integrator around the scene's, when present()
+    // Per triangle (parallel to triangles, or empty: all 0): Mitsuba's shape_index (1, 2, ...
+    // by shape element) and prim_index (the triangle in its mesh) of the aov integrator.
+    std::vector<uint32_t> shape_of, prim_of;
     // Mitsuba's direct integrator: every sample counts, also where null and masked surfaces are
     // only crossed (its path integrator drops those: kernels/shared/mask.h).
     bool direct_integrator = false;

@@ -24,7 +24,8 @@
 #define TIDE_PSG_FAR_CLIP 64u        // camera rays end at the far clip, which cuts the scene
 #define TIDE_PSG_DPDU 128u           // normal or bump maps: the surface's dp/du at a hit
 #define TIDE_PSG_DPDV 256u           // bump maps: the surface's dp/dv at a hit
-#define TIDE_PSG_ALL 511u
+#define TIDE_PSG_AOV 512u            // TIDE_AOV: the first hit's values (Mitsuba's aov, aov.h)
+#define TIDE_PSG_ALL 1023u
 
 #define TIDE_PATH_STATE(X)                                                                         \
     X(uint, pixel, ALWAYS, "full-film pixel (y * film_width + x), the key of its randoms")         \
@@ -79,7 +80,23 @@
     X(real, sh_r, NEE, "shadow ray: radiance it adds when unoccluded (MIS-weighted)")              \
     X(real, sh_g, NEE, "")                                                                         \
     X(real, sh_b, NEE, "")                                                                         \
-    X(real, sh_clamped, CLAMP, "shadow ray: energy the clamp removed from its contribution")
+    X(real, sh_clamped, CLAMP, "shadow ray: energy the clamp removed from its contribution")   \
+    X(real, aov_t, AOV, "shade, depth 0: the first hit's distance from the ray origin, 0: miss") \
+    X(real, aov_px, AOV, "shade, depth 0: the first hit's point (0 on a miss, as all aov_*)")   \
+    X(real, aov_py, AOV, "")                                                                     \
+    X(real, aov_pz, AOV, "")                                                                     \
+    X(real, aov_nx, AOV, "shade, depth 0: the first hit's geometric normal")                     \
+    X(real, aov_ny, AOV, "")                                                                     \
+    X(real, aov_nz, AOV, "")                                                                     \
+    X(real, aov_snx, AOV, "shade, depth 0: the first hit's shading normal (interpolated)")       \
+    X(real, aov_sny, AOV, "")                                                                    \
+    X(real, aov_snz, AOV, "")                                                                    \
+    X(real, aov_u, AOV, "shade, depth 0: the first hit's texture coordinates")                   \
+    X(real, aov_v, AOV, "")                                                                      \
+    X(real, aov_r, AOV, "shade, depth 0: the first hit's albedo (aov.h)")                        \
+    X(real, aov_g, AOV, "")                                                                      \
+    X(real, aov_b, AOV, "")                                                                      \
+    X(uint, aov_prim, AOV, "shade, depth 0: the primitive of the first hit, TIDE_NO_HIT: miss")
 
 #define TIDE_PATH_ALIVE 1u     // set by shade: continue with the ray in org/dir
 #define TIDE_PATH_SHADOW 2u    // set by shade: trace the shadow ray in sh_*
@@ -141,6 +158,11 @@
 #else
 #define TIDE_PS_KEEP_DPDV TIDE_PS_DROP
 #endif
+#if TIDE_PS_GROUPS & TIDE_PSG_AOV
+#define TIDE_PS_KEEP_AOV TIDE_PS_KEEP
+#else
+#define TIDE_PS_KEEP_AOV TIDE_PS_DROP
+#endif
 #define TIDE_PS_PARAM(type, name, group, doc) \
     TIDE_PS_KEEP_##group(__global type* restrict ps_##name, )
 // First parameters of every stage kernel: `__kernel void k(TIDE_PS_PARAMS int other, ...)`,
@@ -169,6 +191,9 @@
 #endif
 #if defined(TIDE_BUMP_MAP) && !TIDE_PS_HAS(DPDV)
 #error "TIDE_BUMP_MAP needs TIDE_PSG_DPDV in TIDE_PS_GROUPS"
+#endif
+#if defined(TIDE_AOV) && !TIDE_PS_HAS(AOV)
+#error "TIDE_AOV needs TIDE_PSG_AOV in TIDE_PS_GROUPS"
 #endif
 #endif
 #endif

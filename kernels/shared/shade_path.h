@@ -18,6 +18,7 @@
 // OpenCL only: the path state is kernel parameters.
 #ifndef TIDE_SHARED_SHADE_PATH_H
 #define TIDE_SHARED_SHADE_PATH_H
+#include "aov.h"
 #include "mask.h"
 #include "shade_common.h"
 
@@ -324,6 +325,9 @@ TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
     bounce = bounce && !((m.flags & TIDE_BRDF_F_ONE_SIDED) != 0u && v_dot(ng, dir) > RL(0.0));
 #endif
     ShadingPoint sp = shading_point(TIDE_PS_ARGS slot, type, dir, ng, p);
+#ifdef TIDE_AOV
+    aov_record(TIDE_PS_ARGS slot, prim, depth, m, sp.wo, ng, dir);  // Mitsuba's aov (aov.h)
+#endif
 #ifdef TIDE_PERTURB
     perturb_shading_point(TIDE_PS_ARGS slot, &sp, m.flags, materials, mat_count, mi, TIDE_TEX_ARGS,
                           dir, ng);
