@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "error.h"
+#include "kernels/shared/aov.h"
 #include "render/image_io.h"
 
 namespace tide {
@@ -102,6 +103,58 @@ TEST(ImageIo, MomentLayersHoldTheFirstAndSecondMoments) {
     EXPECT_EQ(metadata_value(g.metadata, "tide:moment"), "nested");
     write_image(path.string(), f, {});
     EXPECT_TRUE(std::isnan(read(path, "m2_nested.B", 1)));
+    fs::remove(path);
+}
+
+// Mitsuba's aov integrator (tide:aov, tide:aov_image, tide:aov_alpha): the nested
+// integrator's layer NAME.R, G, B, A and the aovs string's layers with Mitsuba's channel names,
+// each the mean of its AOV sums; the sums themselves survive a write and a read.
+TEST(ImageIo, AovLayersHoldTheMeansOfTheAovSums) {
+    Film f;
+    f.width = f.height = 2;
+    f.pixels.resize(4);
+    f.aov.assign(4 * TIDE_AOV_CHANNELS, 0);
+    // Pixel 2: two samples, one hit at depth 3 on shape 2, triangle 7, and a miss.
+    f.pixels[2].count = 2;
+    f.pixels[2].sum_g = static_cast<long>(TIDE_FILM_SUM_SCALE);
+    int64_t* a = &f.aov[2 * TIDE_AOV_CHANNELS];
+    a[TIDE_AOV_DEPTH] = static_cast<int64_t>(3 * TIDE_FILM_SUM_SCALE);
+    a[TIDE_AOV_POSITION + 2] = static_cast<int64_t>(-1 * TIDE_FILM_SUM_SCALE);
+    a[TIDE_AOV_UV + 1] = static_cast<int64_t>(0.5 * TIDE_FILM_SUM_SCALE);
+    a[TIDE_AOV_ALBEDO] = static_cast<int64_t>(0.25 * TIDE_FILM_SUM_SCALE);
+    a[TIDE_AOV_SHAPE] = 2;
+    a[TIDE_AOV_PRIM] = 7;
+    a[TIDE_AOV_HIT] = 1;
+    a[TIDE_AOV_HIT - 1] = int64_t(1) << 40;  // the high word too
+    auto read = [](const fs::path& path, const std::string& channel, int pixel) {
+        auto in = OIIO::ImageInput::open(path.string());
+        EXPECT_TRUE(in);
+        int c = in->spec().channelindex(channel);
+        if (c < 0) return std::numeric_limits<float>::quiet_NaN();
+        float px[4];
+        EXPECT_TRUE(in->read_image(0, 0, c, c + 1, OIIO::TypeDesc::FLOAT, px));
+        return px[pixel];
+    };
+    fs::path path = temp_file("aov.exr");
+    const Metadata md = {{"tide:aov", "dd:depth,p:position,t:uv,alb:albedo,si:shape_index"},
+                         {"tide:aov_image", "img"},
+                         {"tide:aov_alpha", "hits"}};
+    write_image(path.string(), f, md);
+    EXPECT_FLOAT_EQ(read(path, "dd.T", 2), 1.5f);
+    EXPECT_FLOAT_EQ(read(path, "p.Z", 2), -0.5f);
+    EXPECT_FLOAT_EQ(read(path, "t.V", 2), 0.25f);
+    EXPECT_FLOAT_EQ(read(path, "alb.R", 2), 0.125f);
+    EXPECT_FLOAT_EQ(read(path, "si.I", 2), 1.0f);
+    EXPECT_FLOAT_EQ(read(path, "img.G", 2), 0.5f);
+    EXPECT_FLOAT_EQ(read(path, "img.A", 2), 0.5f);   // one sample of two hit
+    EXPECT_FLOAT_EQ(read(path, "dd.T", 0), 0.0f);    // no samples
+    EXPECT_TRUE(std::isnan(read(path, "pi.I", 2)));  // not asked for
+    FilmFile g = read_film_file(path.string());
+    EXPECT_EQ(g.film.aov, f.aov);
+    EXPECT_EQ(metadata_value(g.metadata, "tide:aov_image"), "img");
+    write_image(path.string(), f,
+                {{"tide:aov", ""}, {"tide:aov_image", "img"}, {"tide:aov_alpha", "one"}});
+    EXPECT_FLOAT_EQ(read(path, "img.A", 2), 1.0f);  // a visible environment
     fs::remove(path);
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "error.h"
+#include "kernels/shared/aov.h"
 #include "render/render.h"
 #include "scene/builtin.h"
 #include "test_util.h"
@@ -75,6 +76,23 @@ TEST(Determinism, MegakernelSampleRangesMergeToTheWavefrontsBits) {
     RenderResult first = render(s, test::device(), o);
     o.first_sample = 1;
     o.spp = 2;
+    RenderResult rest = render(s, test::device(), o);
+    first.film.merge(rest.film);
+    EXPECT_TRUE(test::bitwise_equal(whole.film, first.film));
+}
+
+// Mitsuba's aov integrator (the Mitsuba case's scene): the AOV sums are the wavefront's bits
+// too (test::bitwise_equal compares them), also in a render split into sample ranges.
+TEST(Determinism, MegakernelGivesTheWavefrontsAovBits) {
+    Scene s = load_scene(std::string(TIDE_SCENE_DIR) + "/../tests/mitsuba/scenes/aov.xml");
+    RenderOptions o = tiny(Pipeline::Wavefront);
+    expect_same_bits(s, o, "aov.xml");
+    RenderResult whole = render(s, test::device(), o);
+    ASSERT_EQ(whole.film.aov.size(), whole.film.size() * TIDE_AOV_CHANNELS);
+    o.pipeline.pipeline = Pipeline::Megakernel;
+    o.spp = 1;
+    RenderResult first = render(s, test::device(), o);
+    o.first_sample = 1;
     RenderResult rest = render(s, test::device(), o);
     first.film.merge(rest.film);
     EXPECT_TRUE(test::bitwise_equal(whole.film, first.film));

@@ -528,7 +528,7 @@ TEST(MitsubaValues, ConductorsAndHideEmitters) {
                           kShape)
                     .hide_emitters);
     EXPECT_HAS(body_error("<integrator type=\"volpath\"/>\n" + kShape),
-               "unsupported integrator 'volpath' (Tide renders: path, direct, moment)");
+               "unsupported integrator 'volpath' (Tide renders: path, direct, moment, aov)");
 }
 
 // Mitsuba's direct integrator is the path integrator's first two vertices; a zero sample
@@ -594,6 +594,72 @@ TEST(MitsubaValues, MomentIntegrator) {
                           "type=\"path\"/></integrator></integrator>\n" +
                           kShape),
                "a moment inside a moment");
+}
+
+// aov: the aovs string's layers in order, the nested integrator (its name, or Mitsuba's for an
+// unnamed one) and its depth; without one a black image (emitters only, hidden). Shapes are
+// numbered 1, 2, ... in the file's order, triangles within their mesh (the tessellated disk is
+// one primitive, as Mitsuba's analytic one). Unknown and unsupported types, a second nested
+// integrator and nesting with moment are errors naming the element.
+TEST(MitsubaValues, AovIntegrator) {
+    Scene s = load_body(
+        "<integrator type=\"aov\"><string name=\"aovs\" value=\"dd:depth, nn:sh_normal\"/>"
+        "<integrator type=\"path\" name=\"img\"><integer name=\"max_depth\" value=\"3\"/>"
+        "</integrator></integrator>\n<shape type=\"sphere\"/>\n<shape type=\"disk\"/>\n" +
+        kShape + "<emitter type=\"constant\"/>\n");
+    ASSERT_EQ(s.aov.layers.size(), 2u);
+    EXPECT_EQ(s.aov.layers[1].name, "nn");
+    EXPECT_EQ(s.aov.layers[1].type, "sh_normal");
+    EXPECT_EQ(s.aov.spec(), "dd:depth,nn:sh_normal");
+    EXPECT_TRUE(s.aov.nested);
+    EXPECT_EQ(s.aov.nested_name, "img");
+    EXPECT_TRUE(s.aov.alpha_one);  // a path integrator seeing an environment
+    EXPECT_EQ(s.max_depth, 3u);
+    EXPECT_EQ(s.spheres[0].shape_index, 1u);
+    ASSERT_EQ(s.shape_of.size(), 64u + 2u);
+    EXPECT_EQ(s.shape_of[0], 2u);
+    EXPECT_EQ(s.prim_of[63], 0u);  // the disk
+    EXPECT_EQ(s.shape_of[64], 3u);
+    EXPECT_EQ(s.prim_of[65], 1u);  // the rectangle's second triangle
+    Scene black = load_body(
+        "<integrator type=\"aov\"><string name=\"aovs\" value=\"a:albedo\"/></integrator>\n" +
+        kShape);
+    EXPECT_FALSE(black.aov.nested);
+    EXPECT_EQ(black.max_depth, 1u);
+    EXPECT_TRUE(black.hide_emitters);
+    Scene direct = load_body(
+        "<integrator type=\"aov\"><string name=\"aovs\" value=\"a:albedo\"/><integrator "
+        "type=\"direct\"/></integrator>\n<emitter type=\"constant\"/>\n" +
+        kShape);
+    EXPECT_EQ(direct.aov.nested_name, "_arg_0");
+    EXPECT_FALSE(direct.aov.alpha_one);  // Mitsuba's direct integrator: alpha where it hits
+    EXPECT_FALSE(load_body(kShape).aov.present());
+    auto aovs = [](const std::string& value) {
+        return body_error("<integrator type=\"aov\">\n<string name=\"aovs\" value=\"" + value +
+                          "\"/></integrator>\n" + kShape);
+    };
+    EXPECT_HAS(aovs("dd:depth,x:normal"),
+               "err.xml:3: <string>: aovs: unknown AOV type 'normal' (Tide writes: "
+               "albedo, depth, position, uv, geo_normal, sh_normal, shape_index, prim_index)");
+    EXPECT_HAS(aovs("d:dp_du"),
+               "err.xml:3: <string>: aovs: the AOV type 'dp_du' is "
+               "not supported");
+    EXPECT_HAS(aovs("d:duv_dy"), "the AOV type 'duv_dy' is not supported");
+    EXPECT_HAS(aovs("depth"), "'depth' is not a NAME:TYPE pair");
+    EXPECT_HAS(aovs(""), "aov without aovs or a nested integrator");
+    EXPECT_HAS(body_error("<integrator type=\"aov\"><string name=\"aovs\" value=\"d:depth\"/>"
+                          "<integrator type=\"path\"/>\n<integrator type=\"direct\"/>"
+                          "</integrator>\n" +
+                          kShape),
+               ":3: <integrator type=\"direct\">: aov with a second nested integrator");
+    EXPECT_HAS(body_error("<integrator type=\"aov\">\n<integrator type=\"moment\"><integrator "
+                          "type=\"path\"/></integrator></integrator>\n" +
+                          kShape),
+               ":3: <integrator type=\"moment\">: a moment inside an aov is not supported");
+    EXPECT_HAS(body_error("<integrator type=\"moment\">\n<integrator type=\"aov\"><string "
+                          "name=\"aovs\" value=\"d:depth\"/></integrator></integrator>\n" +
+                          kShape),
+               ":3: <integrator type=\"aov\">: an aov inside a moment is not supported");
 }
 
 // roughdielectric: Mitsuba's defaults (bk7 in air, Beckmann, alpha 0.1, reflectance and

@@ -23,10 +23,12 @@ inline bool small() {
     const char* s = std::getenv("TIDE_TEST_SMALL");
     return s && std::string(s) == "1";
 }
-// The two films hold the same bits (same size, every accumulator equal).
+// The two films hold the same bits (same size, every accumulator equal, the AOV sums too).
 inline bool bitwise_equal(const Film& a, const Film& b) {
     return a.pixels.size() == b.pixels.size() &&
-           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(FilmPixel)) == 0;
+           std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(FilmPixel)) ==
+               0 &&
+           a.aov == b.aov;
 }
 // Two-sided normal quantile z with P(|Z| > z) = p (bisection on erfc; tests only).
 double normal_two_sided_quantile(double p);

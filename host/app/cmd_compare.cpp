@@ -99,8 +99,57 @@ std::vector<float> rgb_of(const std::string& path, const OIIO::ROI* like, OIIO::
     return v;
 }
 
+// The layers of a reference beyond its colour (an aov integrator's: NAME.T, NAME.X, ...): its
+// channels grouped by the name before their last '.', in the file's order; film.* left out.
+using Layers = std::vector<std::pair<std::string, std::vector<std::string>>>;
+Layers layers_of(const OIIO::ImageSpec& s) {
+    Layers layers;
+    for (const std::string& name : s.channelnames) {
+        const size_t dot = name.rfind('.');
+        if (dot == std::string::npos || name.rfind("film.", 0) == 0) continue;
+        const std::string layer = name.substr(0, dot);
+        if (layers.empty() || layers.back().first != layer) layers.push_back({layer, {}});
+        layers.back().second.push_back(name);
+    }
+    return layers;
+}
+
+// The named channels of an image, pixel by pixel; a missing one is an error.
+std::vector<float> channel_values(const OIIO::ImageBuf& buf, const std::string& path,
+                                  const std::vector<std::string>& names) {
+    const size_t n = names.size(), npix = static_cast<size_t>(buf.roi().npixels());
+    std::vector<float> v(npix * n), one(npix);
+    for (size_t c = 0; c < n; ++c) {
+        OIIO::ROI roi = buf.roi();
+        roi.chbegin = buf.spec().channelindex(names[c]);
+        if (roi.chbegin < 0) throw Error(path + ": no channel " + names[c] + " (the reference's)");
+        roi.chend = roi.chbegin + 1;
+        if (!buf.get_pixels(roi, OIIO::TypeDesc::FLOAT, one.data()))
+            throw Error(path + ": " + buf.geterror());
+        for (size_t i = 0; i < npix; ++i) v[i * n + c] = one[i];
+    }
+    return v;
+}
+
+// Mitsuba's render test on every layer of the reference B beyond its colour: prints each
+// layer's result; whether all pass.
+bool layers_pass(const CompareArgs& a, double spp) {
+    OIIO::ImageBuf A = read(a.a), B = read(a.b), V = read(a.variance);
+    bool pass = true;
+    for (const auto& [layer, names] : layers_of(B.spec())) {
+        ZTest t = z_test_layer(channel_values(A, a.a, names), names.size(), spp,
+                               channel_values(B, a.b, names), channel_values(V, a.variance, names));
+        if (!a.quiet)
+            std::printf("  layer %s (%zu channels): %.2f%% passing (min p %.3g)\n", layer.c_str(),
+                        names.size(), 100.0 * t.fraction(), t.min_p);
+        pass = pass && t.pass();
+    }
+    return pass;
+}
+
 // Mitsuba's render test of A (rendered at --spp, else at its film's samples per pixel)
-// against the reference mean B and per-sample variance --variance.
+// against the reference mean B and per-sample variance --variance, on the colour and on every
+// other layer B has (layers_pass).
 int run_z_test(const CompareArgs& a) {
     if (!a.diff.empty()) check_outputs({a.diff}, "--diff");
     OIIO::ROI ra, rb, rv;
@@ -127,15 +176,16 @@ int run_z_test(const CompareArgs& a) {
         double se = t.mean_y_se > 0.0 ? (t.mean_y - t.ref_mean_y) / t.mean_y_se : 0.0;
         std::printf("  mean Y %.6g against %.6g (%+.2f%%, %+.1f standard errors)\n", t.mean_y,
                     t.ref_mean_y, 100.0 * rel, se);
-        std::printf("%s\n", t.pass() ? "PASS" : "FAILURE");
     }
+    const bool pass = layers_pass(a, spp) && t.pass();
+    if (!a.quiet) std::printf("%s\n", pass ? "PASS" : "FAILURE");
     if (!a.diff.empty()) {
         OIIO::ImageBuf d(OIIO::ImageSpec(ra.width(), ra.height(), 3, OIIO::TypeDesc::FLOAT));
         d.set_pixels(d.roi(), OIIO::TypeDesc::FLOAT, t.z.data());
         if (!d.write(a.diff)) throw Error(a.diff + ": cannot write (" + d.geterror() + ")");
         if (!a.quiet) std::printf("wrote %s (z of X, Y, Z per pixel)\n", a.diff.c_str());
     }
-    return t.pass() ? 0 : 1;
+    return pass ? 0 : 1;
 }
 
 int run_compare(const CompareArgs& a) {

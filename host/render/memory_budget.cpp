@@ -4,6 +4,7 @@
 #include <string>
 
 #include "error.h"
+#include "kernels/shared/aov.h"
 #include "render/megakernel.h"
 #include "render/render.h"
 #include "render/sort_keys.h"
@@ -52,6 +53,10 @@ uint64_t scene_bytes(const DeviceScene& s) {
            bytes(s.light_bvh.trail);
 }
 
+uint64_t film_pixel_bytes(const DeviceScene& scene) {
+    return sizeof(FilmPixel) + (scene.features.aov ? TIDE_AOV_CHANNELS * sizeof(int64_t) : 0);
+}
+
 size_t paths_for_budget(const DeviceScene& scene, const Camera& camera, const RenderOptions& o,
                         const DeviceInfo& device) {
     const SortMode sort = o.pipeline.sort == SortMode::Auto ? default_sort(scene) : o.pipeline.sort;
@@ -60,8 +65,8 @@ size_t paths_for_budget(const DeviceScene& scene, const Camera& camera, const Re
     const uint64_t per_path = o.pipeline.pipeline == Pipeline::Megakernel
                                   ? Megakernel::bytes_per_path(groups, precision)
                                   : Wavefront::bytes_per_path(groups, sort, precision);
-    const uint64_t fixed = scene_bytes(scene) +
-                           static_cast<uint64_t>(camera.width) * camera.height * sizeof(FilmPixel);
+    const uint64_t fixed = scene_bytes(scene) + static_cast<uint64_t>(camera.width) *
+                                                    camera.height * film_pixel_bytes(scene);
     const uint64_t budget = o.memory_budget;
     const uint64_t fit = budget > fixed ? (budget - fixed) / per_path : 0;
     std::string sizes = "scene " + format_bytes(scene_bytes(scene)) + " + film " +

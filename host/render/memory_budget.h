@@ -23,6 +23,9 @@ std::string format_bytes(uint64_t bytes);
 
 // Device bytes of the scene's buffers (BVH, primitives, materials, textures, lights).
 uint64_t scene_bytes(const DeviceScene& scene);
+// Device bytes of one film pixel: the FilmPixel, and with Mitsuba's aov integrator its AOV
+// sums (kernels/shared/aov.h).
+uint64_t film_pixel_bytes(const DeviceScene& scene);
 
 // The pool of a pipeline whose paths cost `per_path` device bytes each, its largest buffer
 // `field_bytes` per path (one path-state field): `paths` when given, else as many as fit in

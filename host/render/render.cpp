@@ -25,7 +25,7 @@ RenderResult run_waves(Pipe& pipe, const DeviceScene& ds, const Camera& cam,
     r.sort = pipe.sort_mode();
     r.bytes_per_path = pipe.bytes_per_path();
     r.scene_bytes = scene_bytes(ds);
-    r.film_bytes = npix * sizeof(FilmPixel);
+    r.film_bytes = npix * film_pixel_bytes(ds);
     r.build = pipe.build_report();
     r.device = device.name;
     auto t1 = clock::now();

@@ -9,7 +9,8 @@ width and height set to the case's and its integrator wrapped in Mitsuba's `mome
 per pixel in passes of --pass-spp with seeds 0, 1, ...; the passes' first and second moments
 (XYZ, as the moment integrator writes them) are averaged, and refs/NAME.exr (the mean) and
 refs/NAME_var.exr (the per-sample variance, second moment less the squared mean) are written
-as RGB float EXRs, the layout Mitsuba's own test reads. refs/refs.json records Mitsuba's
+as RGB float EXRs, the layout Mitsuba's own test reads. Around an aov integrator, both files
+also get its layers (dd.T, img.R, ...), each channel's mean and variance as it is. refs/refs.json records Mitsuba's
 version, the variant, the samples and the seconds of each case.
 """
 import argparse
@@ -75,6 +76,32 @@ def moment_xml(case):
     return ET.tostring(root, encoding="unicode")
 
 
+def moment_layers(case, bitmap):
+    """The moment integrator's first and second moments as dicts: "" maps to the image (XYZ,
+    an array (height, width, 3)), and for an aov integrator inside it, each channel of its
+    layers, named as Tide names it (dd.T, img.R, ...), to an array (height, width). Channels are
+    matched by name: Mitsuba's second-moment layers may list them in another order."""
+    layers = {n: b for n, b in bitmap.split() if n != "<root>"}
+    prefix = min((n for n in layers if not n.startswith("m2_")), key=len, default=None)
+    if prefix is None or "m2_" + prefix not in layers:
+        raise SystemExit(f"{case['name']}: unexpected moment layers {list(layers)}")
+    moments = ({}, {})
+    for n, b in layers.items():
+        second = n.startswith("m2_")
+        sub = n[3:] if second else n
+        if sub != prefix and not sub.startswith(prefix + "."):
+            raise SystemExit(f"{case['name']}: unexpected moment layer {n}")
+        x = np.array(b, copy=True, dtype=np.float64)
+        x = x.reshape(x.shape[0], x.shape[1], -1)
+        if sub == prefix:
+            moments[second][""] = x
+            continue
+        layer = sub[len(prefix) + 1:]
+        for i in range(b.channel_count()):
+            moments[second][f"{layer}.{b.struct_()[i].name}"] = x[:, :, i]
+    return moments
+
+
 def render_case(mi, dr, case, a):
     # Loaded from a file beside the scene's, so that relative names (<path>, <include>, meshes)
     # resolve as they do for the scene file itself.
@@ -90,28 +117,28 @@ def render_case(mi, dr, case, a):
     t = time.perf_counter()
     for seed in range(passes):
         mi.render(scene, seed=seed, spp=a.pass_spp)
-        layers = dict(scene.sensors()[0].film().bitmap(raw=False).split())
-        names = [n for n in layers if n != "<root>"]
-        first = [n for n in names if not n.startswith("m2_")]
-        second = [n for n in names if n.startswith("m2_")]
-        if len(first) != 1 or len(second) != 1:
-            raise SystemExit(f"{case['name']}: unexpected moment layers {names}")
-        x1 = np.array(layers[first[0]], copy=True, dtype=np.float64)
-        x2 = np.array(layers[second[0]], copy=True, dtype=np.float64)
-        m1 = x1 if m1 is None else m1 + x1
-        m2 = x2 if m2 is None else m2 + x2
+        x1, x2 = moment_layers(case, scene.sensors()[0].film().bitmap(raw=False))
+        m1 = x1 if m1 is None else {k: m1[k] + v for k, v in x1.items()}
+        m2 = x2 if m2 is None else {k: m2[k] + v for k, v in x2.items()}
     seconds = time.perf_counter() - t
-    m1 /= passes
-    m2 /= passes
-    var = m2 - m1 * m1
+    var = {k: m2[k] / passes - (m1[k] / passes) ** 2 for k in m1}
+    m1 = {k: v / passes for k, v in m1.items()}
 
-    def write_rgb(xyz, path):
-        b = mi.Bitmap(xyz.astype("float32"), mi.Bitmap.PixelFormat.XYZ)
-        b.convert(mi.Bitmap.PixelFormat.RGB, mi.Struct.Type.Float32, False).write(path)
+    def write(layers, path):
+        # The image (XYZ) as RGB, then the other channels as they are, in Mitsuba's order.
+        b = mi.Bitmap(layers[""].astype("float32"), mi.Bitmap.PixelFormat.XYZ)
+        rgb = b.convert(mi.Bitmap.PixelFormat.RGB, mi.Struct.Type.Float32, False)
+        names = [k for k in layers if k]
+        if not names:
+            rgb.write(path)
+            return
+        data = np.concatenate([np.array(rgb)] + [layers[k][:, :, None] for k in names], axis=2)
+        mi.Bitmap(data.astype("float32"), mi.Bitmap.PixelFormat.MultiChannel,
+                  ["R", "G", "B"] + names).write(path)
 
     os.makedirs(os.path.join(HERE, "refs"), exist_ok=True)
-    write_rgb(m1, os.path.join(HERE, "refs", case["name"] + ".exr"))
-    write_rgb(var, os.path.join(HERE, "refs", case["name"] + "_var.exr"))
+    write(m1, os.path.join(HERE, "refs", case["name"] + ".exr"))
+    write(var, os.path.join(HERE, "refs", case["name"] + "_var.exr"))
     return dict(spp=passes * a.pass_spp, seconds=round(seconds, 1))
 
 
