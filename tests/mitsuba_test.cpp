@@ -646,7 +646,8 @@ TEST(MitsubaValues, AovIntegrator) {
                "not supported");
     EXPECT_HAS(aovs("d:duv_dy"), "the AOV type 'duv_dy' is not supported");
     EXPECT_HAS(aovs("depth"), "'depth' is not a NAME:TYPE pair");
-    EXPECT_HAS(aovs(""), "aov without aovs or a nested integrator");
+    EXPECT_HAS(body_warnings("<integrator type=\"aov\"/>\n" + kShape),
+               "no AOVs and no nested integrator: a black image");
     EXPECT_HAS(body_error("<integrator type=\"aov\"><string name=\"aovs\" value=\"d:depth\"/>"
                           "<integrator type=\"path\"/>\n<integrator type=\"direct\"/>"
                           "</integrator>\n" +

@@ -177,7 +177,9 @@ class Parser : public XmlReader {
             scene_.max_depth = 1;  // emitters only, and hidden: a black image
             scene_.hide_emitters = true;
         }
-        if (!scene_.aov.present()) throw fail(n, "aov without aovs or a nested integrator");
+        scene_.aov.on = true;
+        if (scene_.aov.layers.empty() && !scene_.aov.nested)
+            warn(n, n, "no AOVs and no nested integrator: a black image (as Mitsuba's)");
         check_read(n);
     }
 

@@ -129,11 +129,12 @@ struct AovLayer {
     std::string name, type;
 };
 struct AovIntegrator {
+    bool on = false;               // the scene's integrator is an aov
     std::vector<AovLayer> layers;  // in the order of the aovs string
     bool nested = false;           // a nested integrator renders the image (else it is black)
     std::string nested_name;       // its name, or Mitsuba's for an unnamed one (_arg_0)
     bool alpha_one = false;        // its alpha is 1 everywhere (a visible environment), else hits
-    bool present() const { return !layers.empty() || nested; }
+    bool present() const { return on; }
     // The aovs string as Mitsuba reads it ("NAME:TYPE,..."), the form the EXR metadata carries.
     std::string spec() const;
 };
