@@ -3,7 +3,7 @@
 # --samples 0:64 and 64:128 merged by tide merge; a render stopped by its time limit and
 # resumed with --resume (with checkpoints on the way), also across pipelines (--pipeline
 # megakernel); a render stopped by SIGTERM (it writes its outputs marked partial and exits
-# 143) and resumed; --samples with --sampler sobol. Also merge's refusals (other seed, other
+# 143) and resumed; --samples with --sampler sobol; the layers of Mitsuba's aov integrator. Also merge's refusals (other seed, other
 # sampler, overlapping samples, not a Tide EXR) and tide compare's exit codes (0 pass, 1 fail,
 # 2 error).
 # Usage: cli_partial.sh path/to/tide
@@ -69,6 +69,24 @@ check "megakernel [64,128)" 0 "$tide" render "${scene[@]}" --samples 64:128 --pi
     --out mk-b.exr
 check "merge a wavefront and a megakernel range" 0 "$tide" merge a.exr mk-b.exr -o mk-merged.exr
 same "wavefront [0,64) + megakernel [64,128) = [0,128)" mk-merged.exr full.exr
+
+# Mitsuba's aov integrator: its layers come from sums of their own, which merge and resume
+# bit for bit as the film's (compare --exact compares them too), and merge keeps the layers.
+aov=("$(dirname "$0")/mitsuba/scenes/aov.xml" --width 16 --height 16 --quiet)
+check "aov render [0,8)" 0 "$tide" render "${aov[@]}" --spp 8 --out aov-full.exr
+check "aov render [0,3)" 0 "$tide" render "${aov[@]}" --samples 0:3 --out aov-a.exr
+check "aov render [3,8)" 0 "$tide" render "${aov[@]}" --samples 3:8 --pipeline megakernel \
+    --out aov-b.exr
+check "aov merge" 0 "$tide" merge aov-a.exr aov-b.exr -o aov-merged.exr
+same "aov: merged [0,3) + [3,8) = [0,8)" aov-merged.exr aov-full.exr
+check "aov render stopped by --time-limit" 0 "$tide" render "${aov[@]}" --spp 8 --paths 1024 \
+    --time-limit 0.000001 --out aov-part.exr
+check "aov resume" 0 "$tide" render "${aov[@]}" --spp 8 --resume aov-part.exr --out aov-resumed.exr
+same "aov: resumed = uninterrupted" aov-resumed.exr aov-full.exr
+for f in aov-merged.exr aov-resumed.exr; do
+    oiiotool --info -v $f | grep -q 'dd.T (float).*img.A (float)' ||
+        { echo "FAIL $f: no aov layers"; fail=1; }
+done
 
 # SIGTERM after the first checkpoint: the outputs are written, marked partial, exit 128 + 15.
 spp=512

@@ -64,12 +64,14 @@ OIIO::ImageBuf colour_channels(const OIIO::ImageBuf& buf, const OIIO::ROI& roi) 
     return OIIO::ImageBufAlgo::channels(buf, roi.nchannels(), order);
 }
 
-// -1: not both Tide EXRs; 0: the sums differ; 1: identical.
+// -1: not both Tide EXRs; 0: the sums (the film's and any AOV sums) differ; 1: identical.
 int sums_identical(const std::string& a, const std::string& b) {
     try {
         Film fa = read_film_file(a).film, fb = read_film_file(b).film;
         return fa.size() == fb.size() &&
-               std::memcmp(fa.pixels.data(), fb.pixels.data(), fa.size() * sizeof(FilmPixel)) == 0;
+               std::memcmp(fa.pixels.data(), fb.pixels.data(), fa.size() * sizeof(FilmPixel)) ==
+                   0 &&
+               fa.aov == fb.aov;
     } catch (const Error&) {
         return -1;
     }

@@ -137,8 +137,12 @@ def render_case(mi, dr, case, a):
                   ["R", "G", "B"] + names).write(path)
 
     os.makedirs(os.path.join(HERE, "refs"), exist_ok=True)
+    # Mitsuba 3.9.1 hangs writing an EXR of many channels with a pool of 1 or 2 threads (here,
+    # 30 channels); it writes with 4.
+    dr.set_thread_count(max(4, a.threads))
     write(m1, os.path.join(HERE, "refs", case["name"] + ".exr"))
     write(var, os.path.join(HERE, "refs", case["name"] + "_var.exr"))
+    dr.set_thread_count(a.threads)
     return dict(spp=passes * a.pass_spp, seconds=round(seconds, 1))
 
 
