@@ -89,6 +89,10 @@ TEST(Determinism, MegakernelGivesTheWavefrontsAovBits) {
     expect_same_bits(s, o, "aov.xml");
     RenderResult whole = render(s, test::device(), o);
     ASSERT_EQ(whole.film.aov.size(), whole.film.size() * TIDE_AOV_CHANNELS);
+    int64_t hits = 0;  // not all misses: the camera rays hit the scene's shapes
+    for (size_t i = 0; i < whole.film.size(); ++i)
+        hits += whole.film.aov[i * TIDE_AOV_CHANNELS + TIDE_AOV_HIT];
+    EXPECT_GT(hits, 0);
     o.pipeline.pipeline = Pipeline::Megakernel;
     o.spp = 1;
     RenderResult first = render(s, test::device(), o);
