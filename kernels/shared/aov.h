@@ -87,10 +87,10 @@ TIDE_FN long aov_fixed(real v) {
 // accumulate: adds the AOV values of slot s to a pixel's sums; ids: per primitive (leaf
 // order) its shape index and primitive index (Mitsuba's).
 TIDE_FN void aov_add(TIDE_PS_PARAMS uint s, __global const uint* restrict ids, long* sum) {
-    real v[TIDE_AOV_REAL_CHANNELS] = {
-        ps_aov_t[s],   ps_aov_px[s],  ps_aov_py[s],  ps_aov_pz[s], ps_aov_nx[s],
-        ps_aov_ny[s],  ps_aov_nz[s],  ps_aov_snx[s], ps_aov_sny[s], ps_aov_snz[s],
-        ps_aov_u[s],   ps_aov_v[s],   ps_aov_r[s],   ps_aov_g[s],  ps_aov_b[s]};
+    real v[TIDE_AOV_REAL_CHANNELS] = {ps_aov_t[s],   ps_aov_px[s],  ps_aov_py[s], ps_aov_pz[s],
+                                      ps_aov_nx[s],  ps_aov_ny[s],  ps_aov_nz[s], ps_aov_snx[s],
+                                      ps_aov_sny[s], ps_aov_snz[s], ps_aov_u[s],  ps_aov_v[s],
+                                      ps_aov_r[s],   ps_aov_g[s],   ps_aov_b[s]};
     for (uint c = 0u; c < TIDE_AOV_REAL_CHANNELS; ++c) sum[c] = add_sat(sum[c], aov_fixed(v[c]));
     uint prim = ps_aov_prim[s];
     int hit = prim != TIDE_NO_HIT;

@@ -80,22 +80,22 @@
     X(real, sh_r, NEE, "shadow ray: radiance it adds when unoccluded (MIS-weighted)")              \
     X(real, sh_g, NEE, "")                                                                         \
     X(real, sh_b, NEE, "")                                                                         \
-    X(real, sh_clamped, CLAMP, "shadow ray: energy the clamp removed from its contribution")   \
-    X(real, aov_t, AOV, "shade, depth 0: the first hit's distance from the ray origin, 0: miss") \
-    X(real, aov_px, AOV, "shade, depth 0: the first hit's point (0 on a miss, as all aov_*)")   \
-    X(real, aov_py, AOV, "")                                                                     \
-    X(real, aov_pz, AOV, "")                                                                     \
-    X(real, aov_nx, AOV, "shade, depth 0: the first hit's geometric normal")                     \
-    X(real, aov_ny, AOV, "")                                                                     \
-    X(real, aov_nz, AOV, "")                                                                     \
-    X(real, aov_snx, AOV, "shade, depth 0: the first hit's shading normal (interpolated)")       \
-    X(real, aov_sny, AOV, "")                                                                    \
-    X(real, aov_snz, AOV, "")                                                                    \
-    X(real, aov_u, AOV, "shade, depth 0: the first hit's texture coordinates")                   \
-    X(real, aov_v, AOV, "")                                                                      \
-    X(real, aov_r, AOV, "shade, depth 0: the first hit's albedo (aov.h)")                        \
-    X(real, aov_g, AOV, "")                                                                      \
-    X(real, aov_b, AOV, "")                                                                      \
+    X(real, sh_clamped, CLAMP, "shadow ray: energy the clamp removed from its contribution")       \
+    X(real, aov_t, AOV, "shade, depth 0: the first hit's distance from the ray origin, 0: miss")   \
+    X(real, aov_px, AOV, "shade, depth 0: the first hit's point (0 on a miss, as all aov_*)")      \
+    X(real, aov_py, AOV, "")                                                                       \
+    X(real, aov_pz, AOV, "")                                                                       \
+    X(real, aov_nx, AOV, "shade, depth 0: the first hit's geometric normal")                       \
+    X(real, aov_ny, AOV, "")                                                                       \
+    X(real, aov_nz, AOV, "")                                                                       \
+    X(real, aov_snx, AOV, "shade, depth 0: the first hit's shading normal (interpolated)")         \
+    X(real, aov_sny, AOV, "")                                                                      \
+    X(real, aov_snz, AOV, "")                                                                      \
+    X(real, aov_u, AOV, "shade, depth 0: the first hit's texture coordinates")                     \
+    X(real, aov_v, AOV, "")                                                                        \
+    X(real, aov_r, AOV, "shade, depth 0: the first hit's albedo (aov.h)")                          \
+    X(real, aov_g, AOV, "")                                                                        \
+    X(real, aov_b, AOV, "")                                                                        \
     X(uint, aov_prim, AOV, "shade, depth 0: the primitive of the first hit, TIDE_NO_HIT: miss")
 
 #define TIDE_PATH_ALIVE 1u     // set by shade: continue with the ray in org/dir
