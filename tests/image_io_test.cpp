@@ -71,6 +71,17 @@ TEST(ImageIo, FloatMeanBesideTheSums) {
     EXPECT_FLOAT_EQ(px[0][0], 0.0f);
 }
 
+// Channel `channel` of pixel `pixel` (of the first four) of an image file; NaN when it lacks it.
+float read_channel(const fs::path& path, const std::string& channel, int pixel) {
+    auto in = OIIO::ImageInput::open(path.string());
+    EXPECT_TRUE(in);
+    int c = in->spec().channelindex(channel);
+    if (c < 0) return std::numeric_limits<float>::quiet_NaN();
+    float px[4];
+    EXPECT_TRUE(in->read_image(0, 0, c, c + 1, OIIO::TypeDesc::FLOAT, px));
+    return px[pixel];
+}
+
 // Mitsuba's moment integrator (tide:moment): the layers NAME (the mean) and m2_NAME (the mean
 // squared radiance) beside the root image, made from the same sums; no layers without it.
 TEST(ImageIo, MomentLayersHoldTheFirstAndSecondMoments) {
@@ -81,28 +92,19 @@ TEST(ImageIo, MomentLayersHoldTheFirstAndSecondMoments) {
     f.pixels[1].sum_b = static_cast<long>(4 * TIDE_FILM_SUM_SCALE);
     f.pixels[1].sq_b = static_cast<long>(10 * TIDE_FILM_SQ_SCALE);
     f.pixels[1].count = 2;
-    auto read = [](const fs::path& path, const std::string& channel, int pixel) {
-        auto in = OIIO::ImageInput::open(path.string());
-        EXPECT_TRUE(in);
-        int c = in->spec().channelindex(channel);
-        if (c < 0) return std::numeric_limits<float>::quiet_NaN();
-        float px[4];
-        EXPECT_TRUE(in->read_image(0, 0, c, c + 1, OIIO::TypeDesc::FLOAT, px));
-        return px[pixel];
-    };
     fs::path path = temp_file("moment.exr");
     write_image(path.string(), f, {{"tide:moment", "nested"}});
-    EXPECT_FLOAT_EQ(read(path, "B", 1), 2.0f);
-    EXPECT_FLOAT_EQ(read(path, "nested.B", 1), 2.0f);
-    EXPECT_FLOAT_EQ(read(path, "m2_nested.B", 1), 5.0f);
-    EXPECT_FLOAT_EQ(read(path, "m2_nested.R", 1), 0.0f);
-    EXPECT_FLOAT_EQ(read(path, "m2_nested.B", 0), 0.0f);  // no samples
+    EXPECT_FLOAT_EQ(read_channel(path, "B", 1), 2.0f);
+    EXPECT_FLOAT_EQ(read_channel(path, "nested.B", 1), 2.0f);
+    EXPECT_FLOAT_EQ(read_channel(path, "m2_nested.B", 1), 5.0f);
+    EXPECT_FLOAT_EQ(read_channel(path, "m2_nested.R", 1), 0.0f);
+    EXPECT_FLOAT_EQ(read_channel(path, "m2_nested.B", 0), 0.0f);  // no samples
     // The sums are still there: the file merges and resumes as any other.
     FilmFile g = read_film_file(path.string());
     EXPECT_EQ(std::memcmp(g.film.pixels.data(), f.pixels.data(), f.size() * sizeof(FilmPixel)), 0);
     EXPECT_EQ(metadata_value(g.metadata, "tide:moment"), "nested");
     write_image(path.string(), f, {});
-    EXPECT_TRUE(std::isnan(read(path, "m2_nested.B", 1)));
+    EXPECT_TRUE(std::isnan(read_channel(path, "m2_nested.B", 1)));
     fs::remove(path);
 }
 
@@ -126,35 +128,26 @@ TEST(ImageIo, AovLayersHoldTheMeansOfTheAovSums) {
     a[TIDE_AOV_PRIM] = 7;
     a[TIDE_AOV_HIT] = 1;
     a[TIDE_AOV_HIT - 1] = int64_t(1) << 40;  // the high word too
-    auto read = [](const fs::path& path, const std::string& channel, int pixel) {
-        auto in = OIIO::ImageInput::open(path.string());
-        EXPECT_TRUE(in);
-        int c = in->spec().channelindex(channel);
-        if (c < 0) return std::numeric_limits<float>::quiet_NaN();
-        float px[4];
-        EXPECT_TRUE(in->read_image(0, 0, c, c + 1, OIIO::TypeDesc::FLOAT, px));
-        return px[pixel];
-    };
     fs::path path = temp_file("aov.exr");
     const Metadata md = {{"tide:aov", "dd:depth,p:position,t:uv,alb:albedo,si:shape_index"},
                          {"tide:aov_image", "img"},
                          {"tide:aov_alpha", "hits"}};
     write_image(path.string(), f, md);
-    EXPECT_FLOAT_EQ(read(path, "dd.T", 2), 1.5f);
-    EXPECT_FLOAT_EQ(read(path, "p.Z", 2), -0.5f);
-    EXPECT_FLOAT_EQ(read(path, "t.V", 2), 0.25f);
-    EXPECT_FLOAT_EQ(read(path, "alb.R", 2), 0.125f);
-    EXPECT_FLOAT_EQ(read(path, "si.I", 2), 1.0f);
-    EXPECT_FLOAT_EQ(read(path, "img.G", 2), 0.5f);
-    EXPECT_FLOAT_EQ(read(path, "img.A", 2), 0.5f);   // one sample of two hit
-    EXPECT_FLOAT_EQ(read(path, "dd.T", 0), 0.0f);    // no samples
-    EXPECT_TRUE(std::isnan(read(path, "pi.I", 2)));  // not asked for
+    EXPECT_FLOAT_EQ(read_channel(path, "dd.T", 2), 1.5f);
+    EXPECT_FLOAT_EQ(read_channel(path, "p.Z", 2), -0.5f);
+    EXPECT_FLOAT_EQ(read_channel(path, "t.V", 2), 0.25f);
+    EXPECT_FLOAT_EQ(read_channel(path, "alb.R", 2), 0.125f);
+    EXPECT_FLOAT_EQ(read_channel(path, "si.I", 2), 1.0f);
+    EXPECT_FLOAT_EQ(read_channel(path, "img.G", 2), 0.5f);
+    EXPECT_FLOAT_EQ(read_channel(path, "img.A", 2), 0.5f);   // one sample of two hit
+    EXPECT_FLOAT_EQ(read_channel(path, "dd.T", 0), 0.0f);    // no samples
+    EXPECT_TRUE(std::isnan(read_channel(path, "pi.I", 2)));  // not asked for
     FilmFile g = read_film_file(path.string());
     EXPECT_EQ(g.film.aov, f.aov);
     EXPECT_EQ(metadata_value(g.metadata, "tide:aov_image"), "img");
     write_image(path.string(), f,
                 {{"tide:aov", ""}, {"tide:aov_image", "img"}, {"tide:aov_alpha", "one"}});
-    EXPECT_FLOAT_EQ(read(path, "img.A", 2), 1.0f);  // a visible environment
+    EXPECT_FLOAT_EQ(read_channel(path, "img.A", 2), 1.0f);  // a visible environment
     fs::remove(path);
 }
 
