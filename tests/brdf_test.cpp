@@ -734,12 +734,11 @@ struct FcosPdf {
 // Microfacet reflection with visible-normal sampling: f cos = F D G2 / (4 cos_o), pdf =
 // G1(wo) D / (4 cos_o) (the half-vector density G1 (wo.h) D / cos_o over 4 wo.h).
 void add_visible_normal_lobe(FcosPdf& r, dvec3 fresnel, double ax, double ay, bool beckmann,
-                             dvec3 wo, dvec3 wi, double lobe_prob, bool separable = false) {
+                             dvec3 wo, dvec3 wi, double lobe_prob) {
     dvec3 h = glm::normalize(wo + wi);
     double d = mf_d(ax, ay, beckmann, h);
     double lo = mf_lambda(ax, ay, beckmann, wo), li = mf_lambda(ax, ay, beckmann, wi);
-    // Smith's G2: height-correlated, or separable G1(wo) G1(wi) (Mitsuba's, for the coat).
-    double g = separable ? 1.0 / ((1.0 + lo) * (1.0 + li)) : 1.0 / (1.0 + lo + li);
+    double g = 1.0 / ((1.0 + lo) * (1.0 + li));  // Smith's G2, separable: G1(wo) G1(wi)
     r.f_cos += fresnel * d * g / (4.0 * wo.z);
     r.pdf += lobe_prob * d / (1.0 + lo) / (4.0 * wo.z);
 }
@@ -891,7 +890,7 @@ FcosPdf reference(const BrdfParams& m, Vec3 wo_f, Vec3 wi_f) {
             if (rough) {
                 double fh = fresnel(glm::dot(wo, glm::normalize(wo + wi)), m.ior);
                 add_visible_normal_lobe(r, dvec3(fh), m.ax, m.ay,
-                                        (m.flags & TIDE_BRDF_F_BECKMANN) != 0, wo, wi, pc, true);
+                                        (m.flags & TIDE_BRDF_F_BECKMANN) != 0, wo, wi, pc);
             }
             break;
         }

@@ -102,8 +102,9 @@ TIDE_FN real mf_lambda(Microfacet d, Vec3 w) {
 TIDE_FN real mf_g1(Microfacet d, Vec3 w) {
     return RL(1.0) / (RL(1.0) + mf_lambda(d, w));
 }
+// Smith's G2 in the separable form G1(wo) G1(wi), Mitsuba's (docs/brdfs.md, "Rough conductor").
 TIDE_FN real mf_g2(Microfacet d, Vec3 wo, Vec3 wi) {
-    return RL(1.0) / (RL(1.0) + mf_lambda(d, wo) + mf_lambda(d, wi));
+    return mf_g1(d, wo) * mf_g1(d, wi);
 }
 
 // Density of sampled half vectors: the visible normals, G1(wo) max(0, wo.h) D(h) / cos_o.
