@@ -92,16 +92,22 @@ TIDE_FN BrdfSample brdf_sample_none(void) {
     return s;
 }
 
-// The record of a sampled non-delta reflection: weight = f cos / pdf. A direction below the
-// surface or without density (also a NaN pdf) is a failed sample.
-TIDE_FN BrdfSample reflection_sample(Vec3 wi, Vec3 f_cos, real pdf) {
+// The record of a sampled non-delta lobe, a reflection or a transmission across relative
+// index eta: weight = f cos / pdf. A sample that is not `ok` or has no density (also a NaN
+// pdf) is a failed sample.
+TIDE_FN BrdfSample lobe_sample(int ok, Vec3 wi, Vec3 f_cos, real pdf, int transmit, real eta) {
     BrdfSample s = brdf_sample_none();
-    if (!(wi.z > RL(0.0) && pdf > RL(0.0))) return s;
+    if (!(ok && pdf > RL(0.0))) return s;
     s.wi = wi;
     s.weight = v_scale(f_cos, RL(1.0) / pdf);
     s.pdf = pdf;
-    s.lobe = TIDE_LOBE_REFLECT;
+    s.lobe = transmit ? TIDE_LOBE_TRANSMIT : TIDE_LOBE_REFLECT;
+    s.eta = transmit ? eta : RL(1.0);
     return s;
+}
+// A reflection: a direction below the surface is a failed sample.
+TIDE_FN BrdfSample reflection_sample(Vec3 wi, Vec3 f_cos, real pdf) {
+    return lobe_sample(wi.z > RL(0.0), wi, f_cos, pdf, 0, RL(1.0));
 }
 
 TIDE_FN Vec3 reflect_z(Vec3 w) {

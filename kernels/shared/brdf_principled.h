@@ -191,14 +191,8 @@ TIDE_FN BrdfSample principled_sample(BrdfParams m, Vec3 wo, real u1, real u2, re
     }
     // Each lobe leaves on its side (else the pair belongs to another lobe: a failed sample).
     int ok = transmit ? wi.z * wo.z < RL(0.0) && sin2_t < RL(1.0) : wi.z * wo.z > RL(0.0);
-    real pdf = principled_pdf(m, wo, wi);
-    if (!(ok && pdf > RL(0.0))) return s;
-    s.wi = wi;
-    s.weight = v_scale(principled_eval(m, wo, wi), RL(1.0) / pdf);
-    s.pdf = pdf;
-    s.lobe = transmit ? TIDE_LOBE_TRANSMIT : TIDE_LOBE_REFLECT;
-    s.eta = transmit ? eta : RL(1.0);
-    return s;
+    return lobe_sample(ok, wi, principled_eval(m, wo, wi), principled_pdf(m, wo, wi), transmit,
+                       eta);
 }
 
 // The transmissive variant (spec_trans > 0: the normal keeps its winding) is the same code.
@@ -310,12 +304,7 @@ TIDE_FN BrdfSample principled_thin_sample(BrdfParams m, Vec3 wo, real u1, real u
     w = transmit ? vec3(w.x, w.y, -w.z) : w;
     ok = ok && (!(spec && transmit) || v_dot(w, h) < RL(0.0));
     Vec3 wi = v_scale(w, wo.z < RL(0.0) ? -RL(1.0) : RL(1.0));
-    real pdf = principled_thin_pdf(m, wo, wi);
-    if (!(ok && pdf > RL(0.0))) return s;
-    s.wi = wi;
-    s.weight = v_scale(principled_thin_eval(m, wo, wi), RL(1.0) / pdf);
-    s.pdf = pdf;
-    s.lobe = transmit ? TIDE_LOBE_TRANSMIT : TIDE_LOBE_REFLECT;
-    return s;
+    return lobe_sample(ok, wi, principled_thin_eval(m, wo, wi), principled_thin_pdf(m, wo, wi),
+                       transmit, RL(1.0));
 }
 #endif

@@ -97,13 +97,7 @@ TIDE_FN BrdfSample rough_dielectric_sample(BrdfParams m, Vec3 wo, real u1, real 
     // other lobe, whose density this sample does not follow: a failed sample, as Mitsuba's G1
     // makes it).
     int ok = reflect ? wi.z * wo.z > RL(0.0) : wi.z * wo.z < RL(0.0) && sin2_t < RL(1.0);
-    real pdf = rough_dielectric_pdf(m, wo, wi);
-    if (!(ok && pdf > RL(0.0))) return s;
-    s.wi = wi;
-    s.weight = v_scale(rough_dielectric_eval(m, wo, wi), RL(1.0) / pdf);
-    s.pdf = pdf;
-    s.lobe = reflect ? TIDE_LOBE_REFLECT : TIDE_LOBE_TRANSMIT;
-    s.eta = reflect ? RL(1.0) : eta;
-    return s;
+    return lobe_sample(ok, wi, rough_dielectric_eval(m, wo, wi), rough_dielectric_pdf(m, wo, wi),
+                       !reflect, eta);
 }
 #endif
