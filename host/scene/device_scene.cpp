@@ -142,9 +142,14 @@ void pack_materials(const Scene& scene, DeviceScene& d) {
         check_texture(scene, m.specular_tex, "material '" + m.name + "'");
         check_texture(scene, m.opacity_tex, "material '" + m.name + "'");
         check_texture(scene, m.map_tex, "material '" + m.name + "'");
+        check_texture(scene, m.alpha_x_tex, "material '" + m.name + "'");
+        check_texture(scene, m.alpha_y_tex, "material '" + m.name + "'");
         d.material_type.push_back(pack_material(m, d.materials, d.material_count, i));
-        if (m.albedo_tex >= 0 || m.specular_tex >= 0 || m.opacity_tex >= 0 || m.map_tex >= 0)
+        const bool alpha_tex = m.alpha_x_tex >= 0 || m.alpha_y_tex >= 0;
+        if (m.albedo_tex >= 0 || m.specular_tex >= 0 || m.opacity_tex >= 0 || m.map_tex >= 0 ||
+            alpha_tex)
             d.features.textures = true;
+        if (alpha_tex) d.features.alpha_tex = true;
         if (m.opacity < 1.0f || m.opacity_tex >= 0) d.features.mask = true;
         if (m.flags & TIDE_BRDF_F_NORMAL_MAP) d.features.normal_map = true;
         if (m.flags & TIDE_BRDF_F_BUMP_MAP) d.features.bump_map = true;
@@ -271,6 +276,7 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.thin_lens) o += " -DTIDE_THIN_LENS";
     if (f.one_sided) o += " -DTIDE_ONE_SIDED";
     if (f.two_bsdfs) o += " -DTIDE_TWO_BSDFS";
+    if (f.alpha_tex) o += " -DTIDE_ALPHA_TEX";
     if (f.tex_mirror) o += " -DTIDE_TEX_MIRROR";
     if (f.sphere_frames) o += " -DTIDE_SPHERE_FRAMES";
     if (f.mask) o += " -DTIDE_MASK";
@@ -296,7 +302,7 @@ std::string DeviceScene::build_options(bool generic) const {
 SceneFeatures DeviceScene::generic_features() const {
     SceneFeatures f = features;
     f.spheres = f.shading_normals = f.textures = f.far_clip = f.one_sided = f.tex_mirror = true;
-    f.two_bsdfs = true;
+    f.two_bsdfs = f.alpha_tex = true;
     f.sphere_frames = f.normal_map = f.bump_map = f.principled = true;
     f.beckmann = (1u << TIDE_BRDF_ROUGH_CONDUCTOR) | (1u << TIDE_BRDF_ROUGH_PLASTIC) |
                  (1u << TIDE_BRDF_ROUGH_DIELECTRIC);
@@ -321,6 +327,7 @@ std::string DeviceScene::feature_list() const {
     add(features.thin_lens, "thin-lens camera");
     add(features.one_sided, "one-sided materials");
     add(features.two_bsdfs, "a BSDF per side");
+    add(features.alpha_tex, "textured roughness");
     add(features.tex_mirror, "mirrored textures");
     add(features.sphere_frames, "rotated sphere textures");
     add(features.mask, "null or masked materials");
@@ -677,6 +684,8 @@ uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32
     set(TIDE_MAT_OPACITY, m.opacity);
     set(TIDE_MAT_MASK_TEX, static_cast<float>(m.opacity_tex));
     set(TIDE_MAT_PRINCIPLED, 0.0f);
+    set(TIDE_MAT_ALPHA_TEX, static_cast<float>(m.alpha_x_tex));
+    set(TIDE_MAT_ALPHA_TEX + 1, static_cast<float>(m.alpha_y_tex));
     // A side table after the rows; its offset in `field`.
     auto append = [&](uint32_t field, const float* v, size_t n) {
         if (table.size() >= (1u << 24))

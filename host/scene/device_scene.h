@@ -36,6 +36,7 @@ struct SceneFeatures {
     bool thin_lens = false;        // TIDE_THIN_LENS: camera rays from a lens aperture
     bool one_sided = false;        // TIDE_ONE_SIDED: some material is black from behind
     bool two_bsdfs = false;        // TIDE_TWO_BSDFS: some primitive has a BSDF per side
+    bool alpha_tex = false;        // TIDE_ALPHA_TEX: some microfacet roughness is a texture
     bool tex_mirror = false;       // TIDE_TEX_MIRROR: some bitmap has wrap_mode mirror
     bool sphere_frames = false;    // TIDE_SPHERE_FRAMES: a rotated sphere in a textured scene
     bool mask = false;             // TIDE_MASK: a null or mask material (opacity below 1)

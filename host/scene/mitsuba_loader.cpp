@@ -318,10 +318,7 @@ class Parser : public XmlReader {
             int32_t tex = -1;
             glm::vec3 a = texturable(n, "opacity", glm::vec3(0.5f), tex);
             m.opacity = (a.r + a.g + a.b) / 3.0f;  // Mitsuba's scalar of an rgb opacity
-            if (tex >= 0) {
-                m.opacity_tex = static_cast<int32_t>(scene_.textures.size());
-                scene_.textures.push_back(scalar_texture(scene_.textures[tex]));
-            }
+            if (tex >= 0) m.opacity_tex = grey_copy(tex);
         } else if (type == "normalmap" || type == "bumpmap") {
             m = perturbed(n, type);
             m.name = name;
@@ -339,10 +336,11 @@ class Parser : public XmlReader {
             m.specular_tex = tex;
         } else if (type == "roughconductor") {
             bool beckmann = is_beckmann(n);
-            float a = get_float(n, "alpha", 0.1f);
-            float au = get_float(n, "alpha_u", a), av = get_float(n, "alpha_v", a);
-            if (!(au > 0.0f) || !(av > 0.0f)) throw fail(n, "alpha must be positive");
-            m = rough_conductor(name, conductor_index(n), au, av, beckmann);
+            Roughness au, av;
+            roughness(n, au, av);
+            m = rough_conductor(name, conductor_index(n), au.value, av.value, beckmann);
+            m.alpha_x_tex = au.tex;
+            m.alpha_y_tex = av.tex;
         } else if (type == "dielectric" || type == "thindielectric") {
             float ii = get_ior(n, "int_ior", 1.5046f), ei = get_ior(n, "ext_ior", 1.000277f);
             if (!(ii > 0.0f && ei > 0.0f)) throw fail(n, "indices of refraction must be positive");
@@ -355,13 +353,14 @@ class Parser : public XmlReader {
                 throw fail(n, "indices of refraction must be positive and differ (as in Mitsuba)");
             bool beckmann = is_beckmann(n);
             get_bool(n, "sample_visible", true);
-            float a = get_float(n, "alpha", 0.1f);
-            float au = get_float(n, "alpha_u", a), av = get_float(n, "alpha_v", a);
-            if (!(au > 0.0f) || !(av > 0.0f)) throw fail(n, "alpha must be positive");
+            Roughness au, av;
+            roughness(n, au, av);
             int32_t ks_tex = -1, kt_tex = -1;
             glm::vec3 ks = texturable(n, "specular_reflectance", glm::vec3(1.0f), ks_tex);
             glm::vec3 kt = texturable(n, "specular_transmittance", glm::vec3(1.0f), kt_tex);
-            m = rough_dielectric(name, ii / ei, au, av, beckmann, ks, kt);
+            m = rough_dielectric(name, ii / ei, au.value, av.value, beckmann, ks, kt);
+            m.alpha_x_tex = au.tex;
+            m.alpha_y_tex = av.tex;
             m.specular_tex = ks_tex;
             m.albedo_tex = kt_tex;  // the transmittance is the model's kd
         } else if (type == "plastic" || type == "roughplastic") {
@@ -501,6 +500,41 @@ class Parser : public XmlReader {
         const std::string type = attr(n, "type");
         inner = one_nested(n, "bsdf", type + " takes one nested bsdf");
         return bsdf(inner);
+    }
+    // A grey copy of texture `tex` for a float parameter (Mitsuba's scalar lookup: a bitmap's
+    // luminance, a checkerboard's channel means, exchanged): its index in Scene::textures.
+    int32_t grey_copy(int32_t tex) {
+        scene_.textures.push_back(scalar_texture(scene_.textures[tex]));
+        return static_cast<int32_t>(scene_.textures.size() - 1);
+    }
+    // A microfacet roughness: a positive float, or a texture (`tex` its grey copy, `value` its
+    // largest value, for the host's checks; kernels/shared/shade_common.h looks it up).
+    struct Roughness {
+        float value = 0.1f;
+        int32_t tex = -1;
+    };
+    Roughness roughness_param(pugi::xml_node n, const char* name, Roughness def) {
+        pugi::xml_node p = prop(n, name);
+        std::string tag = p ? p.name() : "";
+        if (tag != "texture" && tag != "ref") {
+            def.value = get_float(n, name, def.value);
+            if (p) def.tex = -1;
+            if (!(def.value > 0.0f)) throw fail(p ? p : n, "alpha must be positive");
+            return def;
+        }
+        const SceneTexture* t = nullptr;
+        Roughness r;
+        r.tex = grey_copy(texture_of(p, &t));
+        r.value = texture_max(scene_.textures[r.tex]).r;
+        if (!(r.value > 0.0f)) throw fail(p, "alpha must be positive");
+        return r;
+    }
+    // Mitsuba's alpha, alpha_u and alpha_v (each a float or a texture; alpha_u and alpha_v
+    // default to alpha, 0.1 by default).
+    void roughness(pugi::xml_node n, Roughness& u, Roughness& v) {
+        Roughness a = roughness_param(n, "alpha", Roughness{});
+        u = roughness_param(n, "alpha_u", a);
+        v = roughness_param(n, "alpha_v", a);
     }
     static bool masked(const SceneMaterial& m) { return m.opacity < 1.0f || m.opacity_tex >= 0; }
     // Mitsuba's normalmap and bumpmap: the one nested opaque BSDF, its frame turned by a normal

@@ -43,6 +43,8 @@ struct SceneMaterial {
     int32_t back = -1;
     // Mitsuba's principled: its parameter table (TIDE_PRN_*, kernels/shared/brdf_common.h).
     std::vector<float> principled;
+    // Microfacet roughness textures (grey: their r channel) replacing alpha_x and alpha_y.
+    int32_t alpha_x_tex = -1, alpha_y_tex = -1;
 };
 
 // Shading attributes of one triangle, parallel to Scene::triangles: vertex normals (all zero:

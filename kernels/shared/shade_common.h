@@ -145,7 +145,8 @@ TIDE_FN Vec3 clamp_contribution(Vec3 c, real* removed) {
 #endif
 }
 
-// Textured kd and ks (TIDE_TEXTURES): the material's texture indices, -1 for none.
+// Textured kd and ks (TIDE_TEXTURES), opacity (TIDE_MASK) and roughness (TIDE_ALPHA_TEX): the
+// material's texture indices, -1 for none.
 TIDE_FN void apply_textures(BrdfParams* m, TIDE_GLOBAL const float* materials, uint mat_count,
                             uint mi, TIDE_TEX_PARAMS, real u, real v) {
     int ta = (int)TIDE_SOA(materials, mat_count, TIDE_MAT_ALBEDO_TEX, mi);
@@ -155,6 +156,12 @@ TIDE_FN void apply_textures(BrdfParams* m, TIDE_GLOBAL const float* materials, u
 #ifdef TIDE_MASK
     int to = (int)TIDE_SOA(materials, mat_count, TIDE_MAT_MASK_TEX, mi);
     if (to >= 0) m->opacity = clamp01(tex_eval(TIDE_TEX_ARGS, (uint)to, u, v).x);
+#endif
+#ifdef TIDE_ALPHA_TEX  // textured roughness, kept off zero (a guard: the lobe's density)
+    int tx = (int)TIDE_SOA(materials, mat_count, TIDE_MAT_ALPHA_TEX, mi);
+    int ty = (int)TIDE_SOA(materials, mat_count, TIDE_MAT_ALPHA_TEX + 1u, mi);
+    if (tx >= 0) m->ax = fmax(tex_eval(TIDE_TEX_ARGS, (uint)tx, u, v).x, RL(1e-4));
+    if (ty >= 0) m->ay = fmax(tex_eval(TIDE_TEX_ARGS, (uint)ty, u, v).x, RL(1e-4));
 #endif
 }
 #endif
