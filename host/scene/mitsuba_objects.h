@@ -30,9 +30,9 @@ SceneTexture read_texture(const XmlReader& xml, pugi::xml_node n);
 void check_reflectance(const XmlReader& xml, pugi::xml_node at, const SceneTexture& t);
 // The largest value of each channel a texture takes.
 glm::vec3 texture_max(const SceneTexture& t);
-// A texture as a mask's opacity, one value in every channel: Mitsuba reads a bitmap's
-// luminance and a checkerboard colour's channel mean, its colours exchanged (docs/brdfs.md,
-// "Null and mask").
+// A texture as a float parameter (a mask's opacity, a roughness), one value in every channel:
+// Mitsuba reads a bitmap's luminance and a checkerboard colour's channel mean, its colours
+// exchanged (docs/brdfs.md, "Null and mask").
 SceneTexture scalar_texture(const SceneTexture& t);
 
 // For m = s R with R a rotation: s (> 0); for m = s R times a mirror: -s; for any other m

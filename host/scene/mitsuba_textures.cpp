@@ -59,7 +59,7 @@ SceneTexture read_texture(const XmlReader& x, pugi::xml_node n) {
 
 SceneTexture scalar_texture(const SceneTexture& t) {
     SceneTexture s = t;
-    s.name += " (opacity)";
+    s.name += " (grey)";
     auto mean = [](glm::vec3 c) { return glm::vec3((c.r + c.g + c.b) / 3.0f); };
     // Mitsuba's scalar lookup of a checkerboard takes colour1 where its colour lookup takes
     // colour0 and the other way round (measured: docs/brdfs.md, "Null and mask").

@@ -1,10 +1,13 @@
 <!-- Textured roughness (Mitsuba's alpha as a texture, its scalar lookup): a GGX copper sphere
      whose alpha is the tile bitmap's luminance (scenes/textures/tiles.png), a Beckmann gold
      sphere whose alpha is a checkerboard (0.05 and $c1 = 0.4), and a rough glass sphere with a
-     checkerboard alpha in front. A floor, a ceiling light and a dim sky. The control makes the
+     checkerboard alpha in front. A floor, a ceiling light, a light behind the camera (its highlights show the
+     roughness) and a dim sky. The control makes the
      gold's rough squares smoother (0.4 -> 0.36). -->
 <scene version="3.0.0">
+    <default name="c0" value="0.05"/>
     <default name="c1" value="0.4"/>
+    <default name="g1" value="0.3"/>
     <sensor type="perspective">
         <float name="fov" value="40"/>
         <transform name="to_world">
@@ -30,6 +33,12 @@
         </transform>
         <emitter type="area"><rgb name="radiance" value="5"/></emitter>
     </shape>
+    <shape type="rectangle">  <!-- a light behind the camera, for highlights -->
+        <transform name="to_world">
+            <scale value="1"/><lookat origin="0.5, 2.5, 6" target="0, 0, 0" up="0, 1, 0"/>
+        </transform>
+        <emitter type="area"><rgb name="radiance" value="4"/></emitter>
+    </shape>
     <shape type="sphere">
         <point name="center" x="-0.65" y="0" z="0"/>
         <float name="radius" value="0.6"/>
@@ -45,7 +54,7 @@
         <bsdf type="roughconductor">
             <string name="material" value="Au"/>
             <texture type="checkerboard" name="alpha">
-                <rgb name="color0" value="0.05"/>
+                <rgb name="color0" value="$c0"/>
                 <rgb name="color1" value="$c1"/>
                 <transform name="to_uv"><scale x="4" y="3"/></transform>
             </texture>
@@ -57,7 +66,7 @@
         <bsdf type="roughdielectric">
             <texture type="checkerboard" name="alpha">
                 <rgb name="color0" value="0.1"/>
-                <rgb name="color1" value="0.3"/>
+                <rgb name="color1" value="$g1"/>
                 <transform name="to_uv"><scale x="4" y="2"/></transform>
             </texture>
         </bsdf>
