@@ -31,9 +31,14 @@ std::string scene_with(const Plugin& p, const std::string& inner) {
         body = group + inner + "</shape><shape type=\"instance\"><ref id=\"group\"/></shape>" + sky;
     if (t == "instance") body = group + "<shape type=\"sphere\"/></shape>" + self + sky;
     if (e == "bsdf") body = "<shape type=\"sphere\">" + self + "</shape>" + sky;
+    // A mesh_attribute needs a mesh with colours.
+    const std::string mesh = t == "mesh_attribute"
+                                 ? "<shape type=\"ply\"><string name=\"filename\" "
+                                   "value=\"$assets/colour-ico.ply\"/>"
+                                 : "<shape type=\"rectangle\">";
     if (e == "texture")
-        body = "<shape type=\"rectangle\"><bsdf type=\"diffuse\"><texture type=\"" + t +
-               "\" name=\"reflectance\">" + inner + "</texture></bsdf></shape>" + sky;
+        body = mesh + "<bsdf type=\"diffuse\"><texture type=\"" + t + "\" name=\"reflectance\">" +
+               inner + "</texture></bsdf></shape>" + sky;
     if (e == "emitter")
         body = t == "area" ? "<shape type=\"rectangle\">" + self + "</shape>" : ball + self;
     if (e == "sensor") body = self + ball + sky;

@@ -160,6 +160,59 @@ TEST(PlyLoader, FacesWithoutThreeCornersAreDropped) {
     EXPECT_EQ(m.triangles.size(), 3u);
 }
 
+// Mitsuba's vertex_color and face_color: float colours as they are, per corner and per
+// triangle, from ASCII and binary files; integer colours and partial colours are errors.
+TEST(PlyLoader, ColoursForMeshAttributes) {
+    TempDir t;
+    const std::string head =
+        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+        "property float z\nproperty float red\nproperty float green\nproperty float blue\n"
+        "element face 2\nproperty list uchar int vertex_indices\nproperty double r\n"
+        "property double g\nproperty double b\nend_header\n";
+    MeshData m = load_ply(t.write("c.ply", head + "0 0 0 0.1 0.2 0.3\n1 0 0 0.4 0.5 0.6\n"
+                                                  "1 1 0 0.7 0.8 0.9\n0 1 0 1 0 0.5\n"
+                                                  "3 0 1 2 0.25 0.5 0.75\n3 0 2 3 0 1 0\n"));
+    ASSERT_EQ(m.vertex_color.size(), 6u);
+    ASSERT_EQ(m.face_color.size(), 2u);
+    EXPECT_FLOAT_EQ(m.vertex_color[1].g, 0.5f);  // triangle 0, corner 1: vertex 1
+    EXPECT_FLOAT_EQ(m.vertex_color[5].r, 1.0f);  // triangle 1, corner 2: vertex 3
+    EXPECT_FLOAT_EQ(m.face_color[0].b, 0.75f);
+    EXPECT_FLOAT_EQ(m.face_color[1].g, 1.0f);
+    EXPECT_TRUE(load_ply(t.write("none.ply", ascii_quad())).vertex_color.empty());
+
+    // The same in binary: every value read where it lies.
+    std::string bin =
+        "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty float x\n"
+        "property float y\nproperty float z\nproperty float r\nproperty float g\n"
+        "property float b\nelement face 1\nproperty list uchar int vertex_indices\n"
+        "property float red\nproperty float green\nproperty float blue\nend_header\n";
+    const float v[3][6] = {
+        {0, 0, 0, 0.1f, 0.2f, 0.3f}, {1, 0, 0, 0.4f, 0.5f, 0.6f}, {1, 1, 0, 0.7f, 0.8f, 0.9f}};
+    for (const auto& row : v)
+        for (float x : row) put(bin, x, true);
+    put(bin, uint8_t(3), true);
+    for (int32_t i : {0, 1, 2}) put(bin, i, true);
+    for (float c : {0.3f, 0.2f, 0.1f}) put(bin, c, true);
+    m = load_ply(t.write("b.ply", bin));
+    ASSERT_EQ(m.vertex_color.size(), 3u);
+    EXPECT_FLOAT_EQ(m.vertex_color[2].b, 0.9f);
+    EXPECT_FLOAT_EQ(m.face_color.at(0).r, 0.3f);
+
+    std::string e =
+        error_of(t.write("int.ply",
+                         "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                         "property float y\nproperty float z\nproperty uchar red\nend_header\n"));
+    EXPECT_NE(e.find("int.ply:7: colour property 'red' is an integer"), std::string::npos) << e;
+    e = error_of(t.write("part.ply",
+                         "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                         "property float y\nproperty float z\nproperty float r\n"
+                         "element face 1\nproperty list uchar int vertex_indices\n"
+                         "end_header\n0 0 0 1\n1 0 0 1\n1 1 0 1\n3 0 1 2\n"));
+    EXPECT_NE(e.find("part.ply:3: element 'vertex' has some colour channels but not all three"),
+              std::string::npos)
+        << e;
+}
+
 // Layouts that Assimp 5.2 misreads (a write past an array, a read past one, a leak) are errors
 // before Assimp sees them.
 TEST(PlyLoader, RejectsLayoutsAssimpMisreads) {

@@ -107,6 +107,7 @@ uint32_t path_state_groups(const SceneFeatures& f, const IntegratorSettings& s,
     if (f.normal_map || f.bump_map) g |= TIDE_PSG_DPDU;
     if (f.bump_map) g |= TIDE_PSG_DPDV;
     if (f.aov) g |= TIDE_PSG_AOV;
+    if (f.mesh_attr) g |= TIDE_PSG_ATTR;
     return g;
 }
 

@@ -109,7 +109,9 @@ void pack_textures(const Scene& scene, DeviceScene& d) {
         uint32_t flags = (t.nearest ? TIDE_TEX_F_NEAREST : 0u) |
                          (t.clamp ? TIDE_TEX_F_CLAMP_U | TIDE_TEX_F_CLAMP_V : 0u) |
                          (t.mirror ? TIDE_TEX_F_MIRROR : 0u) | (env ? TIDE_TEX_F_CLAMP_V : 0u);
-        uint32_t kind = t.kind == SceneTexture::Bitmap ? TIDE_TEX_BITMAP : TIDE_TEX_CHECKERBOARD;
+        uint32_t kind = t.kind == SceneTexture::Bitmap         ? TIDE_TEX_BITMAP
+                        : t.kind == SceneTexture::Checkerboard ? TIDE_TEX_CHECKERBOARD
+                                                               : TIDE_TEX_ATTRIBUTE;
         if (kind == TIDE_TEX_BITMAP &&
             (t.width <= 0 || t.height <= 0 || t.rgb.size() != size_t(t.width) * t.height * 3))
             throw Error("texture '" + t.name + "': pixel data does not match its size");
@@ -150,6 +152,13 @@ void pack_materials(const Scene& scene, DeviceScene& d) {
             alpha_tex)
             d.features.textures = true;
         if (alpha_tex) d.features.alpha_tex = true;
+        for (int32_t t : {m.albedo_tex, m.specular_tex})
+            if (t >= 0 && scene.textures[t].kind == SceneTexture::MeshAttribute)
+                d.features.mesh_attr = true;
+        for (int32_t t : {m.opacity_tex, m.map_tex, m.alpha_x_tex, m.alpha_y_tex})
+            if (t >= 0 && scene.textures[t].kind == SceneTexture::MeshAttribute)
+                throw Error("material '" + m.name +
+                            "': a mesh attribute is read only as a colour (kd or ks)");
         if (m.opacity < 1.0f || m.opacity_tex >= 0) d.features.mask = true;
         if (m.flags & TIDE_BRDF_F_NORMAL_MAP) d.features.normal_map = true;
         if (m.flags & TIDE_BRDF_F_BUMP_MAP) d.features.bump_map = true;
@@ -277,6 +286,7 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.one_sided) o += " -DTIDE_ONE_SIDED";
     if (f.two_bsdfs) o += " -DTIDE_TWO_BSDFS";
     if (f.alpha_tex) o += " -DTIDE_ALPHA_TEX";
+    if (f.mesh_attr) o += " -DTIDE_MESH_ATTR";
     if (f.tex_mirror) o += " -DTIDE_TEX_MIRROR";
     if (f.sphere_frames) o += " -DTIDE_SPHERE_FRAMES";
     if (f.mask) o += " -DTIDE_MASK";
@@ -328,6 +338,7 @@ std::string DeviceScene::feature_list() const {
     add(features.one_sided, "one-sided materials");
     add(features.two_bsdfs, "a BSDF per side");
     add(features.alpha_tex, "textured roughness");
+    add(features.mesh_attr, "mesh attributes");
     add(features.tex_mirror, "mirrored textures");
     add(features.sphere_frames, "rotated sphere textures");
     add(features.mask, "null or masked materials");
@@ -458,6 +469,9 @@ void primitive_attributes(const Scene& scene, DeviceScene& d, LightRows& lights)
                 d.tri_uvs.push_back(uv.x);
                 d.tri_uvs.push_back(uv.y);
             }
+            if (d.features.mesh_attr)  // TIDE_UV_STRIDE, kernels/shared/extend_path.h
+                for (const glm::vec3& a : sh.attr)
+                    d.tri_uvs.insert(d.tri_uvs.end(), {a.r, a.g, a.b});
         }
         uint32_t light = TIDE_NO_LIGHT;
         const glm::vec3& le = scene.materials[mi].emission;
@@ -635,7 +649,8 @@ VertexAttributes vertex_attributes(const cl::Context& context, const SceneBuffer
     };
     const size_t prims = s.prim_info.size();
     return {zeros_unless(b.tri_normals, !generic || s.features.shading_normals, 9 * prims),
-            zeros_unless(b.tri_uvs, !generic || s.features.textures, 6 * prims)};
+            zeros_unless(b.tri_uvs, !generic || s.features.textures,
+                         (s.features.mesh_attr ? 15 : 6) * prims)};
 }
 
 SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s) {

@@ -46,16 +46,17 @@ struct SceneFeatures {
     bool principled = false;       // TIDE_PRINCIPLED: Mitsuba's principled (its parameter table)
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
     bool aov = false;              // TIDE_AOV: Mitsuba's aov integrator (TIDE_PSG_AOV)
+    bool mesh_attr = false;        // TIDE_MESH_ATTR: a mesh_attribute texture (TIDE_PSG_ATTR)
 };
 
 struct DeviceScene {
-    Bvh bvh;                              // bvh.tris: primitive records in leaf order
-    std::vector<uint32_t> prim_info;      // leaf order: material | TIDE_PRIM_SPHERE
-    std::vector<uint32_t> prim_light;     // leaf order: light row, TIDE_NO_LIGHT
-    std::vector<float> tri_normals;       // leaf order, 9 floats (only with shading normals)
-    std::vector<float> tri_uvs;           // leaf order, 6 floats (only with textures)
-    std::vector<uint32_t> aov_ids;        // leaf order: shape and primitive index (with aov)
-    std::vector<float> materials;         // TIDE_MAT_FIELDS x material count, field-major
+    Bvh bvh;                           // bvh.tris: primitive records in leaf order
+    std::vector<uint32_t> prim_info;   // leaf order: material | TIDE_PRIM_SPHERE
+    std::vector<uint32_t> prim_light;  // leaf order: light row, TIDE_NO_LIGHT
+    std::vector<float> tri_normals;    // leaf order, 9 floats (only with shading normals)
+    std::vector<float> tri_uvs;     // leaf order, 6 floats (only with textures), + 9 with mesh_attr
+    std::vector<uint32_t> aov_ids;  // leaf order: shape and primitive index (with aov)
+    std::vector<float> materials;   // TIDE_MAT_FIELDS x material count, field-major
     std::vector<uint32_t> material_type;  // type | flags << 8, per material
     uint32_t material_count = 0;
     std::vector<uint32_t> brdf_types;  // the BRDF types present, ascending

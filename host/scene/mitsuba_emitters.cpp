@@ -79,6 +79,7 @@ void read_projector(const XmlReader& x, pugi::xml_node n, Scene& s) {
     float aspect = 1.0f;
     if (image && std::string(image.name()) == "texture") {
         SceneTexture t = read_texture(x, image);
+        colour_only(x, image, t, "a projector's irradiance");
         if (t.kind == SceneTexture::Bitmap) aspect = float(t.width) / float(t.height);
         l.texture = static_cast<int32_t>(s.textures.size());
         s.textures.push_back(std::move(t));

@@ -318,7 +318,7 @@ class Parser : public XmlReader {
             int32_t tex = -1;
             glm::vec3 a = texturable(n, "opacity", glm::vec3(0.5f), tex);
             m.opacity = (a.r + a.g + a.b) / 3.0f;  // Mitsuba's scalar of an rgb opacity
-            if (tex >= 0) m.opacity_tex = grey_copy(tex);
+            if (tex >= 0) m.opacity_tex = grey_copy(tex, prop(n, "opacity"), "an opacity");
         } else if (type == "normalmap" || type == "bumpmap") {
             m = perturbed(n, type);
             m.name = name;
@@ -503,7 +503,8 @@ class Parser : public XmlReader {
     }
     // A grey copy of texture `tex` for a float parameter (Mitsuba's scalar lookup: a bitmap's
     // luminance, a checkerboard's channel means, exchanged): its index in Scene::textures.
-    int32_t grey_copy(int32_t tex) {
+    int32_t grey_copy(int32_t tex, pugi::xml_node at, const std::string& what) {
+        colour_only(*this, at, scene_.textures[tex], what);
         scene_.textures.push_back(scalar_texture(scene_.textures[tex]));
         return static_cast<int32_t>(scene_.textures.size() - 1);
     }
@@ -524,7 +525,7 @@ class Parser : public XmlReader {
         }
         const SceneTexture* t = nullptr;
         Roughness r;
-        r.tex = grey_copy(texture_of(p, &t));
+        r.tex = grey_copy(texture_of(p, &t), p, "a roughness");
         r.value = texture_max(scene_.textures[r.tex]).r;
         if (!(r.value > 0.0f)) throw fail(p, "alpha must be positive");
         return r;
@@ -558,6 +559,7 @@ class Parser : public XmlReader {
                                           : "bumpmap needs a nested texture");
         const SceneTexture* t = nullptr;
         m.map_tex = texture_of(tex, &t);
+        colour_only(*this, tex, *t, "a " + type);
         if (type == "bumpmap") {
             if (t->kind != SceneTexture::Bitmap)
                 throw fail(tex,
@@ -688,6 +690,8 @@ class Parser : public XmlReader {
                        "non-uniform scale and shear are not allowed");
         if (s < 0.0f) throw fail(prop(n, "to_world"), "a sphere's to_world must not mirror");
         bool flip = get_bool(n, "flip_normals", false);
+        if (!mesh_attribute_of(n, material_index(n)).name.empty())
+            throw fail(n, "a sphere has no mesh attributes (its BSDF reads a mesh_attribute)");
         SceneSphere sp;
         if (!is_identity(linear / s)) sp.rotation = glm::quat_cast(linear / s);
         sp.center = glm::vec3(m * glm::vec4(center, 1.0f));
@@ -869,10 +873,14 @@ class Parser : public XmlReader {
         // computes them after to_world); the built-in shapes are flat.
         bool smooth = !face_normals && mesh_file && !has_normals(mesh) &&
                       mesh.vertex_ids.size() == 3 * mesh.triangles.size();
+        const MeshAttribute attribute = mesh_attribute_of(n, mi);
+        const std::vector<glm::vec3>* colours = attribute_colours(n, attribute, mesh);
         MeshData placed;
         for (size_t i = 0; i < mesh.triangles.size(); ++i) {
             const Triangle& t = mesh.triangles[i];
             TriangleShading sh = mesh.shading[i];
+            for (int k = 0; colours && k < 3; ++k)
+                sh.attr[k] = (*colours)[colours == &mesh.face_color ? i : 3 * i + k];
             glm::vec3 a = glm::vec3(m * glm::vec4(t.v0x, t.v0y, t.v0z, 1));
             glm::vec3 b = glm::vec3(m * glm::vec4(t.v1x, t.v1y, t.v1z, 1));
             glm::vec3 c = glm::vec3(m * glm::vec4(t.v2x, t.v2y, t.v2z, 1));
@@ -883,6 +891,7 @@ class Parser : public XmlReader {
                 std::swap(b, c);
                 std::swap(sh.n[1], sh.n[2]);
                 std::swap(sh.uv[1], sh.uv[2]);
+                std::swap(sh.attr[1], sh.attr[2]);
             }
             placed.triangles.push_back({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z});
             placed.shading.push_back(sh);
@@ -904,6 +913,48 @@ class Parser : public XmlReader {
             scene_.shape_of.push_back(shape_index);
             scene_.prim_of.push_back(analytic ? 0u : static_cast<uint32_t>(i));
         }
+    }
+
+    // The mesh attribute that the BSDF of material mi (both sides of a pair) reads through
+    // mesh_attribute textures, "" for none, and the largest scale it is read with.
+    struct MeshAttribute {
+        std::string name;
+        float scale = 0.0f;
+    };
+    MeshAttribute mesh_attribute_of(pugi::xml_node n, uint32_t mi) const {
+        MeshAttribute a;
+        auto take = [&](const SceneMaterial& m) {
+            for (int32_t t : {m.albedo_tex, m.specular_tex}) {
+                if (t < 0 || scene_.textures[t].kind != SceneTexture::MeshAttribute) continue;
+                const SceneTexture& tex = scene_.textures[t];
+                if (!a.name.empty() && a.name != tex.attribute)
+                    throw fail(n, "the shape's BSDF reads two mesh attributes (" + a.name +
+                                      " and " + tex.attribute + "); Tide reads one per shape");
+                a.name = tex.attribute;
+                a.scale = std::max(a.scale, tex.color0.r);
+            }
+        };
+        take(scene_.materials[mi]);
+        if (scene_.materials[mi].back >= 0) take(scene_.materials[mi + 1]);
+        return a;
+    }
+    // The colours of `mesh` that attribute a names (nullptr for none), checked as reflectances.
+    const std::vector<glm::vec3>* attribute_colours(pugi::xml_node n, const MeshAttribute& a,
+                                                    const MeshData& mesh) const {
+        if (a.name.empty()) return nullptr;
+        const std::vector<glm::vec3>& c =
+            a.name == "face_color" ? mesh.face_color : mesh.vertex_color;
+        if (c.empty())
+            throw fail(n, "the shape's BSDF reads the mesh attribute " + a.name +
+                              ", which this shape does not have (Tide reads PLY colours)");
+        for (const glm::vec3& v : c)
+            if (!(glm::min(v.r, glm::min(v.g, v.b)) >= 0.0f &&
+                  glm::max(v.r, glm::max(v.g, v.b)) * a.scale <= 1.0f))
+                throw fail(n, a.name + " (" + std::to_string(v.r) + ", " + std::to_string(v.g) +
+                                  ", " + std::to_string(v.b) + ") x scale " +
+                                  std::to_string(a.scale) +
+                                  ": a reflectance must lie in [0, 1] (above 1 creates energy)");
+        return &c;
     }
 
     static bool has_normals(const MeshData& mesh) {

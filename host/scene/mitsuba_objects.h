@@ -34,6 +34,9 @@ glm::vec3 texture_max(const SceneTexture& t);
 // Mitsuba reads a bitmap's luminance and a checkerboard colour's channel mean, its colours
 // exchanged (docs/brdfs.md, "Null and mask").
 SceneTexture scalar_texture(const SceneTexture& t);
+// Refuses a mesh_attribute where Tide reads textures by (u, v) only (`what`: the use).
+void colour_only(const XmlReader& xml, pugi::xml_node at, const SceneTexture& t,
+                 const std::string& what);
 
 // For m = s R with R a rotation: s (> 0); for m = s R times a mirror: -s; for any other m
 // (non-uniform scale, shear, singular): 0. Relative tolerance 1e-5.

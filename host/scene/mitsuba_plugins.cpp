@@ -117,7 +117,8 @@ const std::vector<Plugin> kPlugins = {
      "<string name=\"filename\" value=\"$scenes/obj-demo.obj\"/>"},
     {"shape",
      "ply",
-     "binary or ASCII; vertex normals and uv",
+     "binary or ASCII; vertex normals, uv, and float vertex and face colours (r, g, b or red, "
+     "green, blue) for mesh_attribute",
      {{"filename", "string:$scenes/ply-demo.ply"}, kToWorld, kFlip, kFaceNormals},
      "<string name=\"filename\" value=\"$scenes/ply-demo.ply\"/>"},
     {"shape",
@@ -295,6 +296,12 @@ const std::vector<Plugin> kPlugins = {
       {"wrap_mode", "string:clamp"},
       {"to_uv", "transform:<scale x=\"2\" y=\"3\"/>"}},
      "<string name=\"filename\" value=\"$scenes/textures/tiles.png\"/>"},
+    {"texture",
+     "mesh_attribute",
+     "a PLY mesh's vertex_color (interpolated) or face_color, as a BSDF colour (not as a float "
+     "parameter, a map or an emitter's)",
+     {{"name", "string:face_color"}, {"scale", "float:0.5"}},
+     "<string name=\"name\" value=\"vertex_color\"/>"},
     {"texture",
      "checkerboard",
      "",

@@ -43,6 +43,20 @@ SceneTexture read_texture(const XmlReader& x, pugi::xml_node n) {
     SceneTexture t;
     if (type == "bitmap") {
         read_bitmap(x, n, t);
+    } else if (type == "mesh_attribute") {
+        // The shape's vertex_color or face_color (its placement checks it has one) x scale.
+        t.kind = SceneTexture::MeshAttribute;
+        t.attribute = x.get_string(n, "name", "");
+        t.name = "mesh_attribute " + t.attribute;
+        if (t.attribute != "vertex_color" && t.attribute != "face_color")
+            throw x.fail(x.prop(n, "name") ? x.prop(n, "name") : n,
+                         "mesh_attribute: name must be vertex_color or face_color (the PLY "
+                         "colours Tide reads), not '" +
+                             t.attribute + "'");
+        t.color0 = glm::vec3(x.get_float(n, "scale", 1.0f));
+        if (!(t.color0.r >= 0.0f)) throw x.fail(x.prop(n, "scale"), "scale must be >= 0");
+        x.check_read(n);
+        return t;
     } else if (type == "checkerboard") {
         t.kind = SceneTexture::Checkerboard;
         t.name = n.attribute("id") ? x.attr(n, "id") : "checkerboard";
@@ -55,6 +69,13 @@ SceneTexture read_texture(const XmlReader& x, pugi::xml_node n) {
     t.to_uv = x.uv_transform(n);
     x.check_read(n);
     return t;
+}
+
+void colour_only(const XmlReader& x, pugi::xml_node at, const SceneTexture& t,
+                 const std::string& what) {
+    if (t.kind == SceneTexture::MeshAttribute)
+        throw x.fail(at, "a mesh_attribute as " + what +
+                             " is not supported (Tide reads one as a BSDF colour only)");
 }
 
 SceneTexture scalar_texture(const SceneTexture& t) {
@@ -83,6 +104,7 @@ void check_reflectance(const XmlReader& x, pugi::xml_node at, const SceneTexture
 
 glm::vec3 texture_max(const SceneTexture& t) {
     if (t.kind == SceneTexture::Checkerboard) return glm::max(t.color0, t.color1);
+    if (t.kind == SceneTexture::MeshAttribute) return t.color0;  // placement checks colours <= 1
     glm::vec3 m(0.0f);
     for (size_t i = 0; i + 2 < t.rgb.size(); i += 3)
         m = glm::max(m, glm::vec3(t.rgb[i], t.rgb[i + 1], t.rgb[i + 2]));

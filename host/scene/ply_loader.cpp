@@ -25,7 +25,8 @@ struct Property {
     std::string name;
     Type type;  // the value's type; for a list, its items' type
     bool list = false;
-    Type count;  // a list's length type
+    Type count;        // a list's length type
+    int channel = -1;  // a colour's r, g, b (0, 1, 2) on the vertex or face element; else -1
 };
 
 struct Element {
@@ -116,6 +117,26 @@ bool next_line(const std::string& b, size_t& pos, std::string& line) {
     return true;
 }
 
+// Mitsuba's PLY colours: vertex or face properties r, g, b or red, green, blue become its
+// vertex_color and face_color attributes, values as they are (it does not scale integers to
+// [0, 1], so they are refused here). The channel, or -1 for any other property.
+int colour_channel(const std::string& element, const Property& p, const std::string& name,
+                   int line) {
+    static const char* names[3][2] = {{"r", "red"}, {"g", "green"}, {"b", "blue"}};
+    if (p.list || (element != "vertex" && element != "face")) return -1;
+    for (int c = 0; c < 3; ++c)
+        if (p.name == names[c][0] || p.name == names[c][1]) {
+            if (p.type.integer)
+                throw fail(name, line,
+                           "colour property '" + p.name +
+                               "' is an integer: Mitsuba reads it as "
+                               "it is (0 to 255 as a reflectance), so write colours as float or "
+                               "double in [0, 1]");
+            return c;
+        }
+    return -1;
+}
+
 Header read_header(const std::string& b, const std::string& name) {
     Header h;
     size_t pos = 0;
@@ -177,6 +198,7 @@ Header read_header(const std::string& b, const std::string& name) {
             if (p.list && (!type_named(t[2], p.count) || !p.count.integer))
                 throw fail(name, line_no,
                            "a list's length type must be an integer type, not '" + t[2] + "'");
+            p.channel = colour_channel(h.elements.back().name, p, name, line_no);
             h.elements.back().props.push_back(p);
         } else {
             throw fail(name, line_no, "unknown header line " + shown(line));
@@ -251,9 +273,43 @@ struct FaceLists {
     }
 };
 
+// The colours of the vertex and face elements (colour_channel), one per entry, filled by the
+// walks below, which read every value anyway.
+struct Colours {
+    std::vector<glm::vec3> vertex, face;
+    std::vector<glm::vec3>* of(const Element& e, const std::string& name) {
+        int channels = 0;
+        for (const Property& p : e.props) channels |= p.channel >= 0 ? 1 << p.channel : 0;
+        if (channels == 0) return nullptr;
+        if (channels != 7)
+            throw fail(name, e.line,
+                       "element '" + e.name +
+                           "' has some colour channels but not "
+                           "all three (r, g, b or red, green, blue)");
+        std::vector<glm::vec3>& c = e.name == "vertex" ? vertex : face;
+        c.assign(e.count, glm::vec3(0.0f));
+        return &c;
+    }
+};
+
+// A binary float or double.
+double read_real(const std::string& b, size_t pos, const Type& t, bool big_endian) {
+    uint64_t bits = static_cast<uint64_t>(read_int(b, pos, Type{t.size, true, false}, big_endian));
+    if (t.size == 4) {
+        uint32_t u = static_cast<uint32_t>(bits);
+        float f;
+        std::memcpy(&f, &u, 4);
+        return f;
+    }
+    double d;
+    std::memcpy(&d, &bits, 8);
+    return d;
+}
+
 // Walks the binary data element by element so that every list fits in the file: Assimp sizes
 // a list by its length field before reading it.
-void check_binary(const std::string& b, const Header& h, const std::string& name) {
+void check_binary(const std::string& b, const Header& h, const std::string& name,
+                  Colours& colours) {
     const bool big = h.format == Format::BinaryBig;
     uint64_t pos = h.data_start;
     const uint64_t size = b.size();
@@ -270,7 +326,8 @@ void check_binary(const std::string& b, const Header& h, const std::string& name
                             " of " + std::to_string(e.count) + " runs past the end of the file (" +
                             std::to_string(size) + " bytes)");
         };
-        if (!lists) {  // fixed stride (no overflow: check_sizes has bounded count x stride)
+        std::vector<glm::vec3>* colour = colours.of(e, name);
+        if (!lists && !colour) {  // fixed stride (no overflow: check_sizes has bounded the size)
             pos += e.count * stride;
             if (pos > size) throw truncated(e.count - 1);
             continue;
@@ -280,8 +337,11 @@ void check_binary(const std::string& b, const Header& h, const std::string& name
             faces.start(e);
             for (const Property& p : e.props) {
                 if (!p.list) {
+                    if (pos + p.type.size > size) throw truncated(i);
+                    if (p.channel >= 0)
+                        (*colour)[i][p.channel] =
+                            static_cast<float>(read_real(b, pos, p.type, big));
                     pos += p.type.size;
-                    if (pos > size) throw truncated(i);
                     continue;
                 }
                 if (pos + p.count.size > size) throw truncated(i);
@@ -309,12 +369,13 @@ bool is_number(const std::string& s) {
 
 // Walks the ASCII data as Assimp reads it, one line per element: every value a number, every
 // list no longer than what its line holds.
-void check_ascii(const std::string& b, const Header& h, const std::string& name) {
+void check_ascii(const std::string& b, const Header& h, const std::string& name, Colours& colours) {
     size_t pos = h.data_start;
     int line_no = h.data_line - 1;
     std::string line;
     FaceLists faces;
-    for (const Element& e : h.elements)
+    for (const Element& e : h.elements) {
+        std::vector<glm::vec3>* colour = colours.of(e, name);
         for (uint64_t i = 0; i < e.count; ++i) {
             faces.start(e);
             // Built only for messages: this loop runs once per vertex and face.
@@ -333,6 +394,8 @@ void check_ascii(const std::string& b, const Header& h, const std::string& name)
                 if (!p.list) {
                     if (!is_number(t[k]))
                         throw fail(name, line_no, "'" + t[k] + "' is not a number");
+                    if (p.channel >= 0)
+                        (*colour)[i][p.channel] = std::strtof(t[k].c_str(), nullptr);
                     ++k;
                     continue;
                 }
@@ -355,9 +418,10 @@ void check_ascii(const std::string& b, const Header& h, const std::string& name)
             }
             faces.check(name, line_no, i);
         }
+    }
 }
 
-void check_layout(const std::string& b, const Header& h, const std::string& name) {
+Colours check_layout(const std::string& b, const Header& h, const std::string& name) {
     const Element* v = find(h, "vertex");
     if (!v) throw fail(name, 0, "no vertex element");
     for (const char* axis : {"x", "y", "z"}) {
@@ -378,10 +442,12 @@ void check_layout(const std::string& b, const Header& h, const std::string& name
         if (p.list && (p.name == "vertex_indices" || p.name == "vertex_index") && !p.type.integer)
             throw fail(name, f->line, "element face: list '" + p.name + "' must hold integers");
     check_sizes(b, h, name);
+    Colours colours;
     if (h.format == Format::Ascii)
-        check_ascii(b, h, name);
+        check_ascii(b, h, name, colours);
     else
-        check_binary(b, h, name);
+        check_binary(b, h, name, colours);
+    return colours;
 }
 
 bool finite(const aiVector3D& v) {
@@ -412,7 +478,7 @@ void check_mesh(const aiMesh& m, const std::string& name) {
 
 MeshData load_ply_memory(const std::string& bytes, const std::string& name) {
     Header h = read_header(bytes, name);
-    check_layout(bytes, h, name);
+    const Colours colours = check_layout(bytes, h, name);
 
     Assimp::Importer importer;
     // No post-processing at first: positions stay as in the file, in file order, for the checks.
@@ -427,6 +493,11 @@ MeshData load_ply_memory(const std::string& bytes, const std::string& name) {
     // Only where there is something to cut: Assimp's triangulation asserts (and aborts the
     // process) on a mesh it marked as polygons without a face above three corners, which a
     // face with no corners makes (found by tests/fuzz/fuzz_ply).
+    // Face colours follow Assimp's faces one to one, which its triangulation would cut.
+    if (polygons && !colours.face.empty())
+        throw fail(name, 0,
+                   "face colours on faces of more than three corners are not supported "
+                   "(triangulate the mesh first)");
     if (polygons) scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
     if (!scene) throw fail(name, 0, std::string("cannot read PLY: ") + importer.GetErrorString());
 
@@ -453,6 +524,15 @@ MeshData load_ply_memory(const std::string& bytes, const std::string& name) {
             clean_normals(sh);
             out.triangles.push_back(t);
             out.shading.push_back(sh);
+            for (int k = 0; k < 3 && !colours.vertex.empty(); ++k) {
+                size_t j = first_vertex + face.mIndices[k];
+                if (j >= colours.vertex.size())
+                    throw fail(name, 0,
+                               "vertex colours: vertex " + std::to_string(j) + " of " +
+                                   std::to_string(colours.vertex.size()));
+                out.vertex_color.push_back(colours.vertex[j]);
+            }
+            if (!colours.face.empty()) out.face_color.push_back(colours.face.at(f));
             for (int k = 0; k < 3; ++k) out.vertex_ids.push_back(first_vertex + face.mIndices[k]);
         }
         first_vertex += m.mNumVertices;

@@ -53,6 +53,9 @@ struct SceneMaterial {
 struct TriangleShading {
     glm::vec3 n[3] = {glm::vec3(0.0f), glm::vec3(0.0f), glm::vec3(0.0f)};
     glm::vec2 uv[3] = {glm::vec2(0.0f, 0.0f), glm::vec2(1.0f, 0.0f), glm::vec2(0.0f, 1.0f)};
+    // The mesh attribute its material's mesh_attribute texture reads (Mitsuba's vertex_color
+    // or face_color), per corner; zero where none is read.
+    glm::vec3 attr[3] = {glm::vec3(0.0f), glm::vec3(0.0f), glm::vec3(0.0f)};
 };
 
 // Triangles read from a mesh file (OBJ, PLY) with their shading attributes, in parallel arrays.
@@ -62,6 +65,9 @@ struct MeshData {
     // The file's vertex of each corner, 3 per triangle (the same id: the same vertex), where
     // the format indexes its vertices; empty otherwise.
     std::vector<uint32_t> vertex_ids;
+    // PLY colours, which Mitsuba's mesh_attribute reads: vertex_color per corner (3 per
+    // triangle), face_color per triangle; empty where the file has none.
+    std::vector<glm::vec3> vertex_color, face_color;
 };
 
 // An analytic sphere, intersected exactly. Its emission (the material's) faces outwards, or
@@ -106,7 +112,10 @@ struct DirectionalLight {
 // or a checkerboard of two colours with 2x2 squares over the unit uv square. to_uv maps the
 // surface's uv before lookup (Mitsuba's to_uv; a 2D affine map as a 3x3 matrix).
 struct SceneTexture {
-    enum Kind { Bitmap, Checkerboard } kind = Bitmap;
+    // MeshAttribute: Mitsuba's mesh_attribute, the shape's `attribute` (vertex_color or
+    // face_color, TriangleShading::attr) times color0 (its scale).
+    enum Kind { Bitmap, Checkerboard, MeshAttribute } kind = Bitmap;
+    std::string attribute;
     std::string name;  // file name or id, for messages and `tide info`
     int width = 0, height = 0;
     std::vector<float> rgb;                // bitmap: width x height x 3, linear

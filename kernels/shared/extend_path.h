@@ -4,7 +4,7 @@
 // the unit geometric normal (winding order; outwards for spheres, inwards with flip_normals),
 // the unit shading normal (interpolated vertex normals with TIDE_SHADING_NORMALS, else the
 // geometric one), the material (TIDE_TWO_BSDFS: the back's on a back face), the texture
-// coordinates (with TIDE_TEXTURES) and, for normal and bump maps
+// coordinates (with TIDE_TEXTURES), the mesh attribute (TIDE_MESH_ATTR) and, for normal and bump maps
 // (TIDE_PERTURB), Mitsuba's dp/du and dp/dv (geometry.h, sphere.h). Traversal never vectorizes
 // across work-items, so the primitive's data is read here, keeping the shade kernels free of
 // vertex loads. OpenCL only: the path state is kernel parameters.
@@ -12,6 +12,14 @@
 #define TIDE_SHARED_EXTEND_PATH_H
 #include "bvh.h"
 #include "path_state.h"
+
+// tri_uvs per primitive: its corners' (u, v), then with TIDE_MESH_ATTR their attribute colours
+// (r, g, b each; host/scene/device_scene.cpp).
+#ifdef TIDE_MESH_ATTR
+#define TIDE_UV_STRIDE 15u
+#else
+#define TIDE_UV_STRIDE 6u
+#endif
 
 #ifdef __OPENCL_C_VERSION__
 TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restrict nodes,
@@ -33,6 +41,9 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
     // Misses get defined values too: shade computes on every lane and masks the results.
     Vec3 p = org, ng = vec3(RL(0.0), RL(0.0), RL(1.0)), ns = ng;
     real u = RL(0.0), v = RL(0.0);
+#ifdef TIDE_MESH_ATTR
+    Vec3 attr = vec3(RL(0.0), RL(0.0), RL(0.0));
+#endif
 #if TIDE_PS_HAS(DPDU)
     Vec3 dpdu = vec3(RL(1.0), RL(0.0), RL(0.0)), dpdv = vec3(RL(0.0), RL(1.0), RL(0.0));
 #endif
@@ -54,9 +65,15 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
         ns = len2 > RL(1e-20) ? v_scale(nsum, fast_rsqrt(len2)) : ng;  // zero: no vertex normals
 #endif
 #ifdef TIDE_TEXTURES
-        uint j = 6u * h.prim;
+        uint j = TIDE_UV_STRIDE * h.prim;
         u = b0 * tri_uvs[j] + h.b1 * tri_uvs[j + 2u] + h.b2 * tri_uvs[j + 4u];
         v = b0 * tri_uvs[j + 1u] + h.b1 * tri_uvs[j + 3u] + h.b2 * tri_uvs[j + 5u];
+#endif
+#ifdef TIDE_MESH_ATTR  // barycentric, as Mitsuba's vertex attributes (a face's: three equal)
+        Vec3 a0 = vec3(tri_uvs[j + 6u], tri_uvs[j + 7u], tri_uvs[j + 8u]);
+        Vec3 a1 = vec3(tri_uvs[j + 9u], tri_uvs[j + 10u], tri_uvs[j + 11u]);
+        Vec3 a2 = vec3(tri_uvs[j + 12u], tri_uvs[j + 13u], tri_uvs[j + 14u]);
+        attr = v_add(v_scale(a0, b0), v_add(v_scale(a1, h.b1), v_scale(a2, h.b2)));
 #endif
 #ifdef TIDE_PERTURB
         tri_dp_duv(tri, tri_uvs[j], tri_uvs[j + 1u], tri_uvs[j + 2u], tri_uvs[j + 3u],
@@ -104,6 +121,11 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
 #if TIDE_PS_HAS(UV)
     ps_hit_u[slot] = u;
     ps_hit_v[slot] = v;
+#endif
+#ifdef TIDE_MESH_ATTR
+    ps_hit_attr_r[slot] = attr.x;
+    ps_hit_attr_g[slot] = attr.y;
+    ps_hit_attr_b[slot] = attr.z;
 #endif
 #if TIDE_PS_HAS(DPDU)
     ps_hit_dpdu_x[slot] = dpdu.x;

@@ -25,7 +25,8 @@
 #define TIDE_PSG_DPDU 128u           // normal or bump maps: the surface's dp/du at a hit
 #define TIDE_PSG_DPDV 256u           // bump maps: the surface's dp/dv at a hit
 #define TIDE_PSG_AOV 512u            // TIDE_AOV: the first hit's values (Mitsuba's aov, aov.h)
-#define TIDE_PSG_ALL 1023u
+#define TIDE_PSG_ATTR 1024u          // TIDE_MESH_ATTR: a mesh attribute (vertex or face colour)
+#define TIDE_PSG_ALL 2047u
 
 #define TIDE_PATH_STATE(X)                                                                         \
     X(uint, pixel, ALWAYS, "full-film pixel (y * film_width + x), the key of its randoms")         \
@@ -65,6 +66,9 @@
     X(real, hit_snz, SHADING_NORMALS, "")                                                          \
     X(real, hit_u, UV, "extend: texture coordinates of the hit point")                             \
     X(real, hit_v, UV, "")                                                                         \
+    X(real, hit_attr_r, ATTR, "extend: the mesh attribute at the hit (Mitsuba's mesh_attribute)") \
+    X(real, hit_attr_g, ATTR, "")                                                                  \
+    X(real, hit_attr_b, ATTR, "")                                                                  \
     X(real, hit_dpdu_x, DPDU, "extend: dp/du of the hit (Mitsuba's, for normal and bump maps)")    \
     X(real, hit_dpdu_y, DPDU, "")                                                                  \
     X(real, hit_dpdu_z, DPDU, "")                                                                  \
@@ -163,6 +167,11 @@
 #else
 #define TIDE_PS_KEEP_AOV TIDE_PS_DROP
 #endif
+#if TIDE_PS_GROUPS & TIDE_PSG_ATTR
+#define TIDE_PS_KEEP_ATTR TIDE_PS_KEEP
+#else
+#define TIDE_PS_KEEP_ATTR TIDE_PS_DROP
+#endif
 #define TIDE_PS_PARAM(type, name, group, doc) \
     TIDE_PS_KEEP_##group(__global type* restrict ps_##name, )
 // First parameters of every stage kernel: `__kernel void k(TIDE_PS_PARAMS int other, ...)`,
@@ -191,6 +200,9 @@
 #endif
 #if defined(TIDE_BUMP_MAP) && !TIDE_PS_HAS(DPDV)
 #error "TIDE_BUMP_MAP needs TIDE_PSG_DPDV in TIDE_PS_GROUPS"
+#endif
+#if defined(TIDE_MESH_ATTR) && (!defined(TIDE_TEXTURES) || !TIDE_PS_HAS(ATTR))
+#error "TIDE_MESH_ATTR needs TIDE_TEXTURES and TIDE_PSG_ATTR in TIDE_PS_GROUPS"
 #endif
 #if defined(TIDE_AOV) && !TIDE_PS_HAS(AOV)
 #error "TIDE_AOV needs TIDE_PSG_AOV in TIDE_PS_GROUPS"

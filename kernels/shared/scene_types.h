@@ -86,6 +86,7 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 // Textures: int fields in one field-major uint table, float fields in another.
 #define TIDE_TEX_BITMAP 0u
 #define TIDE_TEX_CHECKERBOARD 1u
+#define TIDE_TEX_ATTRIBUTE 2u  // Mitsuba's mesh_attribute (TIDE_MESH_ATTR): the hit's, x COLOR0
 #define TIDE_TEXI_KIND 0u
 #define TIDE_TEXI_OFFSET 1u  // first float of the bitmap in the texel array (RGB, row-major)
 #define TIDE_TEXI_WIDTH 2u

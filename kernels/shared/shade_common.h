@@ -145,14 +145,32 @@ TIDE_FN Vec3 clamp_contribution(Vec3 c, real* removed) {
 #endif
 }
 
-// Textured kd and ks (TIDE_TEXTURES), opacity (TIDE_MASK) and roughness (TIDE_ALPHA_TEX): the
-// material's texture indices, -1 for none.
+// A colour texture at the hit: texture id at (u, v), or with TIDE_MESH_ATTR, for Mitsuba's
+// mesh_attribute, the hit's attribute times the texture's scale (its COLOR0).
+#ifdef TIDE_MESH_ATTR
+#define TIDE_ATTR_PARAM , Vec3 attr
+#define TIDE_ATTR_ARG , attr
+#else
+#define TIDE_ATTR_PARAM
+#define TIDE_ATTR_ARG
+#endif
+TIDE_FN Vec3 surface_tex(TIDE_TEX_PARAMS, uint id, real u, real v TIDE_ATTR_PARAM) {
+    Vec3 c = tex_eval(TIDE_TEX_ARGS, id, u, v);
+#ifdef TIDE_MESH_ATTR
+    int is_attr = TIDE_SOA(tex_info, tex_count, TIDE_TEXI_KIND, id) == TIDE_TEX_ATTRIBUTE;
+    c = v_select(is_attr, v_mul(attr, soa_vec3(tex_params, tex_count, TIDE_TEXF_COLOR0, id)), c);
+#endif
+    return c;
+}
+
+// Textured kd and ks (TIDE_TEXTURES, or mesh attributes with TIDE_MESH_ATTR), opacity
+// (TIDE_MASK) and roughness (TIDE_ALPHA_TEX): the material's texture indices, -1 for none.
 TIDE_FN void apply_textures(BrdfParams* m, TIDE_GLOBAL const float* materials, uint mat_count,
-                            uint mi, TIDE_TEX_PARAMS, real u, real v) {
+                            uint mi, TIDE_TEX_PARAMS, real u, real v TIDE_ATTR_PARAM) {
     int ta = (int)TIDE_SOA(materials, mat_count, TIDE_MAT_ALBEDO_TEX, mi);
     int ts = (int)TIDE_SOA(materials, mat_count, TIDE_MAT_SPEC_TEX, mi);
-    if (ta >= 0) m->kd = tex_eval(TIDE_TEX_ARGS, (uint)ta, u, v);
-    if (ts >= 0) m->ks = tex_eval(TIDE_TEX_ARGS, (uint)ts, u, v);
+    if (ta >= 0) m->kd = surface_tex(TIDE_TEX_ARGS, (uint)ta, u, v TIDE_ATTR_ARG);
+    if (ts >= 0) m->ks = surface_tex(TIDE_TEX_ARGS, (uint)ts, u, v TIDE_ATTR_ARG);
 #ifdef TIDE_MASK
     int to = (int)TIDE_SOA(materials, mat_count, TIDE_MAT_MASK_TEX, mi);
     if (to >= 0) m->opacity = clamp01(tex_eval(TIDE_TEX_ARGS, (uint)to, u, v).x);

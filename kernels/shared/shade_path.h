@@ -300,8 +300,12 @@ TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
     uint mi = ps_hit_mat[slot];
     BrdfParams m = material_params(materials, mat_count, word, mi);
     m.type = type;
+#ifdef TIDE_MESH_ATTR
+    Vec3 attr = vec3(ps_hit_attr_r[slot], ps_hit_attr_g[slot], ps_hit_attr_b[slot]);
+#endif
 #ifdef TIDE_TEXTURES
-    apply_textures(&m, materials, mat_count, mi, TIDE_TEX_ARGS, ps_hit_u[slot], ps_hit_v[slot]);
+    apply_textures(&m, materials, mat_count, mi, TIDE_TEX_ARGS, ps_hit_u[slot],
+                   ps_hit_v[slot] TIDE_ATTR_ARG);
 #endif
     uint depth = ps_depth[slot], pixel = ps_pixel[slot], sample = ps_sample[slot];
     uint prev_flags = ps_flags[slot];

@@ -89,7 +89,7 @@ TIDE_FN Vec3 tex_eval(TIDE_TEX_PARAMS, uint id, real u0, real v0) {
     int even = (fu > RL(0.5)) == (fv > RL(0.5));
     Vec3 checker = v_select(even, soa_vec3(tex_params, n, TIDE_TEXF_COLOR0, id),
                             soa_vec3(tex_params, n, TIDE_TEXF_COLOR1, id));
-    int bitmap = kind != TIDE_TEX_CHECKERBOARD;
+    int bitmap = kind == TIDE_TEX_BITMAP;  // a mesh attribute too reads a 1 x 1 texel 0
     TexTaps t = tex_taps(TIDE_TEX_ARGS, id, u, v, fu, fv, bitmap);
     Vec3 top = v_add(v_scale(tex_texel(texels, t.offset, t.w, t.x0, t.y0), RL(1.0) - t.ax),
                      v_scale(tex_texel(texels, t.offset, t.w, t.x1, t.y0), t.ax));
