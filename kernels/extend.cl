@@ -6,8 +6,8 @@ __kernel void extend(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
                      __global const BvhNode* restrict nodes, __global const Triangle* restrict tris,
                      __global const uint* restrict prim_info,
                      __global const float* restrict tri_normals,
-                     __global const float* restrict tri_uvs) {
+                     __global const float* restrict tri_uvs TIDE_BLEND_PARAMS) {
     uint i = get_global_id(0);
     if (i >= n) return;
-    extend_path(TIDE_PS_ARGS queue[i], nodes, tris, prim_info, tri_normals, tri_uvs);
+    extend_path(TIDE_PS_ARGS queue[i], nodes, tris, prim_info, tri_normals, tri_uvs TIDE_BLEND_ARGS);
 }

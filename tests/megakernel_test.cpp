@@ -4,7 +4,12 @@
 // BRDF type, textures, an environment map, sphere lights and MIS.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "error.h"
@@ -100,6 +105,44 @@ TEST(Determinism, MegakernelGivesTheWavefrontsAovBits) {
     RenderResult rest = render(s, test::device(), o);
     first.film.merge(rest.film);
     EXPECT_TRUE(test::bitwise_equal(whole.film, first.film));
+}
+
+// Mitsuba's blendbsdf (the Mitsuba case's scene: constant, textured and nested blends): extend
+// chooses the component from the sample's own random numbers, so every pipeline, sort and
+// kernel build renders the same bits.
+TEST(Determinism, BlendsGiveTheSameBitsInEveryPipeline) {
+    Scene s = load_scene(std::string(TIDE_SCENE_DIR) + "/../tests/mitsuba/scenes/blend.xml");
+    RenderOptions o = tiny(Pipeline::Wavefront);
+    expect_same_bits(s, o, "blend.xml");
+    o.pipeline.sort = SortMode::Material;
+    expect_same_bits(s, o, "blend.xml, sorted by material");
+    o.pipeline.sort = SortMode::None;
+    o.pipeline.kernels = KernelMode::Generic;
+    expect_same_bits(s, o, "blend.xml, generic kernels");
+}
+
+// A blend of two equal materials draws its choice from a dimension of its own: the image is
+// the plain material's, bit for bit.
+TEST(Determinism, BlendOfTwoEqualMaterialsGivesTheMaterialsBits) {
+    auto scene = [](const std::string& bsdf) {
+        const std::string path = (std::filesystem::temp_directory_path() /
+                                  ("tide_blend_" + std::to_string(::getpid()) + ".xml"))
+                                     .string();
+        std::ofstream(path) << "<scene version=\"3.0.0\"><shape type=\"sphere\">" << bsdf
+                            << "</shape><emitter type=\"constant\"/></scene>";
+        Scene sc = load_scene(path);
+        std::remove(path.c_str());
+        return sc;
+    };
+    const std::string d = "<bsdf type=\"roughplastic\"/>";
+    Scene plain = scene(d);
+    Scene blend = scene("<bsdf type=\"blendbsdf\"><float name=\"weight\" value=\"0.4\"/>" + d + d +
+                        "</bsdf>");
+    RenderOptions o = tiny(Pipeline::Wavefront);
+    RenderResult a = render(plain, test::device(), o);
+    RenderResult b = render(blend, test::device(), o);
+    EXPECT_GT(a.film.summary().mean, 0.0);
+    EXPECT_TRUE(test::bitwise_equal(a.film, b.film));
 }
 
 TEST(Megakernel, RefusesASortMode) {

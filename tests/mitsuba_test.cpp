@@ -528,6 +528,101 @@ TEST(MitsubaValues, NullAndMask) {
         "err.xml:3: <float>");
 }
 
+// blendbsdf (docs/brdfs.md, "blendbsdf"): the blend and its components as materials (each after
+// its blend, a shape's emission on every one), the weight (a float, an rgb's mean, a texture's
+// grey copy), twosided and mask around a blend reaching its components, the nesting depth and
+// the BRDF types of the features; what is not supported is an error at the element.
+TEST(MitsubaValues, BlendBsdf) {
+    const std::string rc = "<bsdf type=\"roughconductor\"/>", dif = "<bsdf type=\"diffuse\"/>";
+    auto blend = [](const std::string& weight, const std::string& a, const std::string& b) {
+        return "<bsdf type=\"blendbsdf\">" + weight + a + b + "</bsdf>";
+    };
+    const std::string w3 = "<float name=\"weight\" value=\"0.3\"/>";
+    Scene s = load_body("<shape type=\"sphere\">" + blend(w3, dif, rc) +
+                        "<emitter type=\"area\"><rgb name=\"radiance\" value=\"2\"/></emitter>"
+                        "</shape>\n");
+    ASSERT_EQ(s.materials.size(), 3u);
+    const SceneMaterial& b = s.materials[0];
+    EXPECT_FLOAT_EQ(b.blend_weight, 0.3f);
+    EXPECT_EQ(b.blend_index[0], 1);
+    EXPECT_EQ(b.blend_index[1], 2);
+    EXPECT_TRUE(b.blend.empty());
+    EXPECT_EQ(s.materials[1].type, static_cast<uint32_t>(TIDE_BRDF_LAMBERT));
+    EXPECT_EQ(s.materials[2].type, static_cast<uint32_t>(TIDE_BRDF_ROUGH_CONDUCTOR));
+    for (const SceneMaterial& m : s.materials) EXPECT_EQ(m.emission, glm::vec3(2.0f));
+    for (int i : {1, 2}) EXPECT_NE(s.materials[i].flags & TIDE_BRDF_F_ONE_SIDED, 0u);
+    DeviceScene d = prepare_scene(s);
+    EXPECT_EQ(d.features.blend, 1u);
+    EXPECT_EQ(d.brdf_types, (std::vector<uint32_t>{TIDE_BRDF_LAMBERT, TIDE_BRDF_ROUGH_CONDUCTOR}));
+    EXPECT_HAS(d.build_options(), "-DTIDE_BLEND=1u");
+    EXPECT_EQ(prepare_scene(load_body(kShape)).features.blend, 0u);
+    EXPECT_EQ(prepare_scene(load_body(kShape)).build_options().find("TIDE_BLEND"),
+              std::string::npos);
+
+    // Nested, around twosided and inside twosided and mask: the components carry the sides
+    // and the opacity; an rgb weight is its mean; the depth is 2.
+    Scene n = load_body(
+        "<shape type=\"sphere\"><bsdf type=\"mask\"><float name=\"opacity\" value=\"0.7\"/>"
+        "<bsdf type=\"twosided\">" +
+        blend("<rgb name=\"weight\" value=\"0.1, 0.2, 0.6\"/>", blend(w3, dif, rc),
+              "<bsdf type=\"plastic\"/>") +
+        "</bsdf></bsdf></shape>\n");
+    ASSERT_EQ(n.materials.size(), 5u);
+    EXPECT_FLOAT_EQ(n.materials[0].blend_weight, 0.3f);
+    EXPECT_EQ(n.materials[0].blend_index[0], 1);  // the inner blend, then the plastic
+    EXPECT_EQ(n.materials[1].blend_index[0], 3);
+    for (int i : {2, 3, 4}) {
+        EXPECT_EQ(n.materials[i].flags & TIDE_BRDF_F_ONE_SIDED, 0u) << i;
+        EXPECT_FLOAT_EQ(n.materials[i].opacity, 0.7f) << i;
+    }
+    DeviceScene dn = prepare_scene(n);
+    EXPECT_EQ(dn.features.blend, 2u);
+    EXPECT_TRUE(dn.features.mask);
+    Scene t = load_body(
+        "<shape type=\"sphere\"><bsdf type=\"blendbsdf\"><texture "
+        "type=\"checkerboard\" name=\"weight\"><rgb name=\"color0\" value=\"1, 0, "
+        "0\"/></texture><bsdf type=\"twosided\">" +
+        dif + "</bsdf>" + rc + "</bsdf></shape>\n");
+    const SceneMaterial& tb = t.materials[0];
+    ASSERT_GE(tb.blend_tex, 0);
+    EXPECT_FLOAT_EQ(t.textures[tb.blend_tex].color1.g, 1.0f / 3.0f);  // exchanged, as a mask's
+    EXPECT_EQ(t.materials[1].flags & TIDE_BRDF_F_ONE_SIDED, 0u);      // the twosided diffuse
+    EXPECT_NE(t.materials[2].flags & TIDE_BRDF_F_ONE_SIDED, 0u);      // the bare conductor
+    EXPECT_TRUE(prepare_scene(t).features.textures);
+
+    // A twosided pair of blends: the back right after the front, the components after both.
+    Scene p = load_body("<shape type=\"rectangle\"><bsdf type=\"twosided\">" + blend(w3, dif, rc) +
+                        blend(w3, rc, dif) + "</bsdf></shape>\n");
+    ASSERT_EQ(p.materials.size(), 6u);
+    EXPECT_EQ(p.materials[0].back, 1);
+    EXPECT_EQ(p.materials[1].blend_index[0], 4);
+
+    EXPECT_HAS(body_error("<shape type=\"sphere\">\n" + blend("", dif, rc) + "</shape>"),
+               "err.xml:3: <bsdf type=\"blendbsdf\">: blendbsdf needs a weight");
+    EXPECT_HAS(body_error("<shape type=\"sphere\">\n" + blend(w3, dif, "") + "</shape>"),
+               "err.xml:3: <bsdf type=\"blendbsdf\">: blendbsdf needs two nested bsdfs");
+    EXPECT_HAS(body_error("<shape type=\"sphere\">" + blend(w3, dif + rc, "\n" + dif) + "</shape>"),
+               "err.xml:3: <bsdf type=\"diffuse\">: blendbsdf takes two nested bsdfs, not more");
+    EXPECT_HAS(body_error("<shape type=\"sphere\">" +
+                          blend("\n<float name=\"weight\" value=\"1.5\"/>", dif, rc) + "</shape>"),
+               "err.xml:3: <float>");
+    EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"normalmap\">\n" +
+                          blend(w3, dif, rc) + "</bsdf></shape>"),
+               "err.xml:3: <bsdf type=\"blendbsdf\">: normalmap around a blendbsdf is not "
+               "supported");
+    EXPECT_HAS(body_error("<shape type=\"sphere\">" +
+                          blend(w3, "\n<bsdf type=\"twosided\">" + dif + rc + "</bsdf>", dif) +
+                          "</shape>"),
+               "err.xml:3: <bsdf type=\"twosided\">: twosided with two BSDFs is supported on a "
+               "shape, not nested in another bsdf");
+    EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"twosided\">\n" +
+                          blend(w3, dif, "<bsdf type=\"dielectric\"/>") + "</bsdf></shape>"),
+               "err.xml:3: <bsdf type=\"blendbsdf\">: twosided wraps opaque BSDFs only");
+    EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"mask\">" +
+                          blend(w3, dif, "\n<bsdf type=\"null\"/>") + "</bsdf></shape>"),
+               "a null or mask inside a mask is not supported");
+}
+
 // Conductors as Mitsuba reads them: the exact Fresnel term of a named material or of eta and k;
 // "none" (the default of both) reflects everything; hide_emitters reaches the scene.
 TEST(MitsubaValues, ConductorsAndHideEmitters) {

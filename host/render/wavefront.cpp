@@ -140,6 +140,7 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
       lights_(scene.lights),
       material_count_(scene.material_count),
       texture_count_(scene.texture_count),
+      blend_(scene.features.blend != 0),
       profile_(profile) {
     if (settings.precision == Precision::Double) require_fp64(device);
     sort_ = pipeline.sort == SortMode::Auto ? default_sort(scene) : pipeline.sort;
@@ -218,7 +219,21 @@ void Wavefront::extend(uint32_t n) {
     k.setArg(a++, scene_.prim_info);
     k.setArg(a++, tri_normals_);
     k.setArg(a++, tri_uvs_);
+    if (blend_) {  // TIDE_BLEND_PARAMS (kernels/shared/blend.h)
+        k.setArg(a++, scene_.materials);
+        k.setArg(a++, material_count_);
+        set_texture_args(k, a);
+        k.setArg(a++, settings_.seed);
+    }
     launch(Stage::Extend, n);
+}
+
+void Wavefront::set_texture_args(cl::Kernel& k, cl_uint& a) {
+    k.setArg(a++, scene_.tex_info);
+    k.setArg(a++, scene_.tex_params);
+    k.setArg(a++, scene_.texels);
+    k.setArg(a++, texture_count_);
+    k.setArg(a++, scene_.env_dist);
 }
 
 void Wavefront::allocate_sort(const DeviceScene& scene) {
@@ -306,11 +321,7 @@ void Wavefront::shade_type(Stage s, const ShadeRange& r) {
     k.setArg(a++, scene_.light_nodes);
     k.setArg(a++, scene_.light_trail);
     k.setArg(a++, lights_);
-    k.setArg(a++, scene_.tex_info);
-    k.setArg(a++, scene_.tex_params);
-    k.setArg(a++, scene_.texels);
-    k.setArg(a++, texture_count_);
-    k.setArg(a++, scene_.env_dist);
+    set_texture_args(k, a);
     k.setArg(a++, settings_.max_depth);
     k.setArg(a++, settings_.rr_depth);
     k.setArg(a++, settings_.seed);

@@ -202,6 +202,7 @@ class Wavefront {
     void accumulate(uint64_t begin, uint32_t n);
     void swap_queues() { std::swap(current_, next_); }
     void launch(Stage s, uint32_t n, uint32_t offset = 0);  // n work-items from id `offset`
+    void set_texture_args(cl::Kernel& k, cl_uint& a);       // TIDE_TEX_PARAMS from arg a on
     cl::Kernel& kernel(Stage s) { return kernels_[static_cast<int>(s)]; }
 
     DeviceInfo device_;
@@ -212,6 +213,7 @@ class Wavefront {
     LightInfo lights_;
     cl_uint material_count_ = 0;
     cl_uint texture_count_ = 0;
+    bool blend_ = false;  // extend chooses blends' components (TIDE_BLEND)
     std::vector<uint32_t> brdf_types_;
     SortMode sort_ = SortMode::None;
     KernelMode kernel_mode_ = KernelMode::Specialized;

@@ -10,6 +10,7 @@
 #include <glm/gtc/constants.hpp>
 
 #include "error.h"
+#include "kernels/shared/blend.h"
 #include "scene/rough_coat.h"
 
 namespace tide {
@@ -133,17 +134,40 @@ void pack_textures(const Scene& scene, DeviceScene& d) {
     if (d.texels.size() < 3) d.texels.resize(3, 0.0f);
 }
 
+// The blends' nesting depth (TIDE_BLEND: 1 for a blend of models, 0 without a blend). A
+// blend's components come after it (Scene::add_blend_components), so the tree has no cycle.
+uint32_t blend_levels(const Scene& scene) {
+    const size_t n = scene.materials.size();
+    std::vector<uint32_t> levels(n, 0u);
+    uint32_t deepest = 0;
+    for (size_t i = n; i-- > 0;) {
+        const SceneMaterial& m = scene.materials[i];
+        if (m.blend_index[0] < 0) continue;
+        for (int32_t c : m.blend_index) {
+            if (c <= static_cast<int32_t>(i) || c >= static_cast<int32_t>(n))
+                throw Error("material '" + m.name + "': blend component " + std::to_string(c) +
+                            " must be a later material (of " + std::to_string(n) + ")");
+            levels[i] = std::max(levels[i], levels[c] + 1u);
+        }
+        deepest = std::max(deepest, levels[i]);
+    }
+    return deepest;
+}
+
 void pack_materials(const Scene& scene, DeviceScene& d) {
     d.material_count = static_cast<uint32_t>(scene.materials.size());
     d.materials.assign(TIDE_MAT_FIELDS * d.material_count, 0.0f);
+    d.features.blend = blend_levels(scene);
     for (uint32_t i = 0; i < d.material_count; ++i) {
         const SceneMaterial& m = scene.materials[i];
+        check_texture(scene, m.blend_tex, "material '" + m.name + "'");
         check_texture(scene, m.albedo_tex, "material '" + m.name + "'");
         check_texture(scene, m.specular_tex, "material '" + m.name + "'");
         check_texture(scene, m.opacity_tex, "material '" + m.name + "'");
         check_texture(scene, m.map_tex, "material '" + m.name + "'");
         d.material_type.push_back(pack_material(m, d.materials, d.material_count, i));
-        if (m.albedo_tex >= 0 || m.specular_tex >= 0 || m.opacity_tex >= 0 || m.map_tex >= 0)
+        if (m.albedo_tex >= 0 || m.specular_tex >= 0 || m.opacity_tex >= 0 || m.map_tex >= 0 ||
+            m.blend_tex >= 0)
             d.features.textures = true;
         if (m.opacity < 1.0f || m.opacity_tex >= 0) d.features.mask = true;
         if (m.flags & TIDE_BRDF_F_NORMAL_MAP) d.features.normal_map = true;
@@ -279,6 +303,7 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.bump_map) o += " -DTIDE_BUMP_MAP";
     if (f.principled) o += " -DTIDE_PRINCIPLED";
     if (f.aov) o += " -DTIDE_AOV";
+    if (f.blend) o += " -DTIDE_BLEND=" + std::to_string(f.blend) + "u";
     if (f.env_map && !generic) {  // the sampling search's steps (kernels/shared/lights.h)
         uint32_t id = static_cast<uint32_t>(lights.env_tex), n = texture_count, env_pow2 = 1;
         uint32_t size = std::max(TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
@@ -328,6 +353,7 @@ std::string DeviceScene::feature_list() const {
     add(features.bump_map, "bump maps");
     add(features.principled, "principled materials");
     add(features.aov, "aov layers");
+    add(features.blend != 0, "blended materials");
     return s.empty() ? "none beyond triangles" : s;
 }
 
@@ -415,6 +441,13 @@ uint32_t add_triangle_light(const Triangle& t, const glm::vec3& le, LightRows& l
     return lights.add(TIDE_LIGHT_TRIANGLE, row, area * kPowerPi * mean(le));
 }
 
+// The BRDF types that shade material mi: its own, or a blend's components' (blend.h).
+void add_brdf_types(const Scene& scene, uint32_t mi, std::vector<uint32_t>& types) {
+    const SceneMaterial& m = scene.materials[mi];
+    if (m.blend_index[0] < 0) return types.push_back(m.type);
+    for (int32_t c : m.blend_index) add_brdf_types(scene, static_cast<uint32_t>(c), types);
+}
+
 // Per primitive in leaf order: its material and kind, its shading attributes where the
 // kernels read them, and its light row where it emits.
 void primitive_attributes(const Scene& scene, DeviceScene& d, LightRows& lights) {
@@ -436,8 +469,8 @@ void primitive_attributes(const Scene& scene, DeviceScene& d, LightRows& lights)
                         "'s back must be the next material, not " + std::to_string(back));
         d.prim_info.push_back(mi | (sphere ? TIDE_PRIM_SPHERE : 0u) |
                               (back >= 0 ? TIDE_PRIM_BACK : 0u));
-        d.brdf_types.push_back(scene.materials[mi].type);
-        if (back >= 0) d.brdf_types.push_back(scene.materials[back].type);
+        add_brdf_types(scene, mi, d.brdf_types);
+        if (back >= 0) add_brdf_types(scene, static_cast<uint32_t>(back), d.brdf_types);
         d.features.two_bsdfs = d.features.two_bsdfs || back >= 0;
         if (d.features.shading_normals) {
             const TriangleShading sh = sphere ? TriangleShading{} : scene.shading[src];
@@ -677,6 +710,7 @@ uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32
     set(TIDE_MAT_OPACITY, m.opacity);
     set(TIDE_MAT_MASK_TEX, static_cast<float>(m.opacity_tex));
     set(TIDE_MAT_PRINCIPLED, 0.0f);
+    set(TIDE_MAT_BLEND, -1.0f);
     // A side table after the rows; its offset in `field`.
     auto append = [&](uint32_t field, const float* v, size_t n) {
         if (table.size() >= (1u << 24))
@@ -688,6 +722,12 @@ uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32
         append(TIDE_MAT_COAT, coat_table(m).data(), TIDE_COAT_TABLE_SIZE);
     if (is_principled(m.type))
         append(TIDE_MAT_PRINCIPLED, principled_table(m), TIDE_PRN_TABLE_SIZE);
+    if (m.blend_index[0] >= 0) {  // kernels/shared/blend.h
+        const float blend[TIDE_BLEND_TABLE_SIZE] = {m.blend_weight, static_cast<float>(m.blend_tex),
+                                                    static_cast<float>(m.blend_index[0]),
+                                                    static_cast<float>(m.blend_index[1])};
+        append(TIDE_MAT_BLEND, blend, TIDE_BLEND_TABLE_SIZE);
+    }
     return m.type | (m.flags << 8);
 }
 

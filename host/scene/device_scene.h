@@ -45,6 +45,7 @@ struct SceneFeatures {
     bool principled = false;       // TIDE_PRINCIPLED: Mitsuba's principled (its parameter table)
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
     bool aov = false;              // TIDE_AOV: Mitsuba's aov integrator (TIDE_PSG_AOV)
+    uint32_t blend = 0;            // TIDE_BLEND: blendbsdf's deepest nesting (0: no blend)
 };
 
 struct DeviceScene {

@@ -270,7 +270,7 @@ class Parser : public XmlReader {
         mark_read(back);
         Sides sides{twosided_side(front, bsdf(front)), twosided_side(back, bsdf(back))};
         for (const SceneMaterial& m : {sides.front, *sides.back})
-            if (m.flags & (TIDE_BRDF_F_NORMAL_MAP | TIDE_BRDF_F_BUMP_MAP))
+            if (any_leaf(m, perturbs))
                 throw fail(
                     n, "twosided with two BSDFs around a normalmap or bumpmap is not supported");
         check_read(n);
@@ -280,6 +280,8 @@ class Parser : public XmlReader {
     // The BSDF of one side of a twosided (read from `inner`): opaque, no mask, and shading
     // the side it is seen from.
     SceneMaterial twosided_side(pugi::xml_node inner, SceneMaterial m) {
+        for (SceneMaterial& c : m.blend) c = twosided_side(inner, c);  // a blend's components
+        if (m.is_blend()) return m;
         if (brdf_transmissive(m.type))
             throw fail(inner, "twosided wraps opaque BSDFs only (as in Mitsuba)");
         if (masked(m))
@@ -313,15 +315,16 @@ class Parser : public XmlReader {
             pugi::xml_node inner;
             m = nested_bsdf(n, inner);
             if (masked(m)) throw fail(inner, "a null or mask inside a mask is not supported");
-            if (m.flags & (TIDE_BRDF_F_NORMAL_MAP | TIDE_BRDF_F_BUMP_MAP))
+            if (any_leaf(m, perturbs))
                 throw fail(inner, "a mask around a normalmap or bumpmap is not supported yet");
             int32_t tex = -1;
-            glm::vec3 a = texturable(n, "opacity", glm::vec3(0.5f), tex);
-            m.opacity = (a.r + a.g + a.b) / 3.0f;  // Mitsuba's scalar of an rgb opacity
-            if (tex >= 0) {
-                m.opacity_tex = static_cast<int32_t>(scene_.textures.size());
-                scene_.textures.push_back(scalar_texture(scene_.textures[tex]));
-            }
+            float opacity = scalar(n, "opacity", 0.5f, tex);
+            for_leaves(m, [&](SceneMaterial& l) {  // around a blend: each of its components
+                l.opacity = opacity;
+                l.opacity_tex = tex;
+            });
+        } else if (type == "blendbsdf") {
+            m = blend_bsdf(n, name);
         } else if (type == "normalmap" || type == "bumpmap") {
             m = perturbed(n, type);
             m.name = name;
@@ -502,7 +505,54 @@ class Parser : public XmlReader {
         inner = one_nested(n, "bsdf", type + " takes one nested bsdf");
         return bsdf(inner);
     }
-    static bool masked(const SceneMaterial& m) { return m.opacity < 1.0f || m.opacity_tex >= 0; }
+    static bool masked(const SceneMaterial& m) {
+        return any_leaf(
+            m, [](const SceneMaterial& l) { return l.opacity < 1.0f || l.opacity_tex >= 0; });
+    }
+    static bool perturbs(const SceneMaterial& m) {
+        return (m.flags & (TIDE_BRDF_F_NORMAL_MAP | TIDE_BRDF_F_BUMP_MAP)) != 0u;
+    }
+    // Whether `pred` holds for m, or for a blend for one of its components (at any depth).
+    template <typename Pred>
+    static bool any_leaf(const SceneMaterial& m, const Pred& pred) {
+        if (!m.is_blend()) return pred(m);
+        return any_leaf(m.blend[0], pred) || any_leaf(m.blend[1], pred);
+    }
+    // Applies f to m, or for a blend to each of its components (at any depth).
+    template <typename F>
+    static void for_leaves(SceneMaterial& m, const F& f) {
+        if (!m.is_blend()) return f(m);
+        for (SceneMaterial& c : m.blend) for_leaves(c, f);
+    }
+    // A scalar that may be textured, as Mitsuba reads one: a float (an rgb: its channel mean)
+    // in [0, 1], or a texture, whose grey copy (scalar_texture) `tex` gets; a mask's opacity,
+    // a blend's weight.
+    float scalar(pugi::xml_node n, const char* key, float def, int32_t& tex) {
+        int32_t t = -1;
+        glm::vec3 a = texturable(n, key, glm::vec3(def), t);
+        if (t >= 0) {
+            tex = static_cast<int32_t>(scene_.textures.size());
+            scene_.textures.push_back(scalar_texture(scene_.textures[t]));
+        }
+        return (a.r + a.g + a.b) / 3.0f;
+    }
+    // Mitsuba's blendbsdf (docs/brdfs.md, "blendbsdf"): two nested bsdfs of any kind, the
+    // second weighted by `weight` (required, as in Mitsuba) and the first by 1 - weight. It
+    // takes its first component's type, which the sort keys see (it is never shaded).
+    SceneMaterial blend_bsdf(pugi::xml_node n, const std::string& name) {
+        SceneMaterial m;
+        for (pugi::xml_node c : n.children("bsdf")) {
+            if (m.blend.size() == 2) throw fail(c, "blendbsdf takes two nested bsdfs, not more");
+            mark_read(c);
+            m.blend.push_back(bsdf(c));
+        }
+        if (m.blend.size() != 2) throw fail(n, "blendbsdf needs two nested bsdfs");
+        if (!prop(n, "weight")) throw fail(n, "blendbsdf needs a weight (as in Mitsuba)");
+        m.blend_weight = scalar(n, "weight", 0.5f, m.blend_tex);
+        m.name = name;
+        m.type = m.blend[0].type;
+        return m;
+    }
     // Mitsuba's normalmap and bumpmap: the one nested opaque BSDF, its frame turned by a normal
     // from a texture (kernels/shared/perturb.h; docs/numerics.md, "Normal and bump maps"): the
     // normalmap's texture `normalmap`, or the bumpmap's one nested texture (of any name, or a
@@ -510,6 +560,9 @@ class Parser : public XmlReader {
     SceneMaterial perturbed(pugi::xml_node n, const std::string& type) {
         pugi::xml_node inner;
         SceneMaterial m = nested_bsdf(n, inner);
+        if (m.is_blend())
+            throw fail(inner, type + " around a blendbsdf is not supported (put the " + type +
+                                  " inside the blend)");
         if (masked(m)) throw fail(inner, type + " around a null or mask is not supported yet");
         if (m.flags & (TIDE_BRDF_F_NORMAL_MAP | TIDE_BRDF_F_BUMP_MAP))
             throw fail(inner, "a normalmap or bumpmap inside another is not supported");
@@ -752,6 +805,7 @@ class Parser : public XmlReader {
         if (sides.back) {
             scene_.materials[i].back = static_cast<int32_t>(scene_.add_material(*sides.back));
         }
+        scene_.add_blend_components(i);  // after the pair, which must be adjacent
         material_of_node_[n.internal_object()] = i;
         return i;
     }

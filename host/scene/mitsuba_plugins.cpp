@@ -258,6 +258,14 @@ const std::vector<Plugin> kPlugins = {
      {{"opacity", "texture:checkerboard"}},
      "<bsdf type=\"diffuse\"/>"},
     {"bsdf",
+     "blendbsdf",
+     "two nested bsdfs of any kind, blends too (not twosided with two bsdfs; not inside a "
+     "normalmap or bumpmap); weight, of the second, a float in [0, 1] or a texture (bitmap: "
+     "luminance): one component is chosen per hit",
+     {{"weight", "texture:checkerboard"}},
+     "<float name=\"weight\" value=\"0.3\"/><bsdf type=\"diffuse\"/><bsdf "
+     "type=\"roughconductor\"/>"},
+    {"bsdf",
      "normalmap",
      "one nested opaque bsdf (inside or around twosided); the texture's 2 rgb - 1 is the "
      "normal in the shading frame (say raw for an 8-bit image)",

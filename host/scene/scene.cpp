@@ -22,6 +22,17 @@ uint32_t Scene::add_material(const SceneMaterial& m) {
     return static_cast<uint32_t>(materials.size() - 1);
 }
 
+void Scene::add_blend_components(uint32_t first) {
+    for (size_t i = first; i < materials.size(); ++i) {  // appended ones are visited in turn
+        std::vector<SceneMaterial> parts = std::move(materials[i].blend);
+        materials[i].blend.clear();
+        for (size_t k = 0; k < parts.size(); ++k) {
+            parts[k].emission = materials[i].emission;
+            materials[i].blend_index[k] = static_cast<int32_t>(add_material(parts[k]));
+        }
+    }
+}
+
 void Scene::add_triangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, uint32_t mat,
                          const TriangleShading& sh) {
     triangles.push_back(Triangle{a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z});

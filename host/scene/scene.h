@@ -43,6 +43,15 @@ struct SceneMaterial {
     int32_t back = -1;
     // Mitsuba's principled: its parameter table (TIDE_PRN_*, kernels/shared/brdf_common.h).
     std::vector<float> principled;
+    // Mitsuba's blendbsdf (kernels/shared/blend.h): a material never shaded itself, whose hits
+    // take its second component with probability blend_weight (blend_tex's grey value where
+    // >= 0) and its first otherwise. The reader gives the two components in `blend`;
+    // Scene::add_blend_components makes them materials of their own, at blend_index.
+    std::vector<SceneMaterial> blend;
+    float blend_weight = 0.5f;
+    int32_t blend_tex = -1;
+    int32_t blend_index[2] = {-1, -1};
+    bool is_blend() const { return !blend.empty() || blend_index[0] >= 0; }
 };
 
 // Shading attributes of one triangle, parallel to Scene::triangles: vertex normals (all zero:
@@ -205,6 +214,9 @@ struct Scene {
     bool bare_mesh = false;
 
     uint32_t add_material(const SceneMaterial& m);
+    // The components of the blends among materials[first...] (and theirs) appended as
+    // materials, each with its blend's emission (a shape's emitter, whichever is chosen).
+    void add_blend_components(uint32_t first);
     void add_triangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, uint32_t mat,
                       const TriangleShading& shading = {});
     // Quad a-b-c-d (in order around its edge) as two triangles with the winding of a-b-c.

@@ -3,13 +3,15 @@
 // Reads the org/dir of `slot`; writes its hit_t, hit_prim, hit_mat, and for hits the point,
 // the unit geometric normal (winding order; outwards for spheres, inwards with flip_normals),
 // the unit shading normal (interpolated vertex normals with TIDE_SHADING_NORMALS, else the
-// geometric one), the material (TIDE_TWO_BSDFS: the back's on a back face), the texture
+// geometric one), the material (TIDE_TWO_BSDFS: the back's on a back face; TIDE_BLEND: the
+// component of a blend chosen for this hit, blend.h), the texture
 // coordinates (with TIDE_TEXTURES) and, for normal and bump maps
 // (TIDE_PERTURB), Mitsuba's dp/du and dp/dv (geometry.h, sphere.h). Traversal never vectorizes
 // across work-items, so the primitive's data is read here, keeping the shade kernels free of
 // vertex loads. OpenCL only: the path state is kernel parameters.
 #ifndef TIDE_SHARED_EXTEND_PATH_H
 #define TIDE_SHARED_EXTEND_PATH_H
+#include "blend.h"
 #include "bvh.h"
 #include "path_state.h"
 
@@ -18,7 +20,7 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
                          __global const Triangle* restrict tris,
                          __global const uint* restrict prim_info,
                          __global const float* restrict tri_normals,
-                         __global const float* restrict tri_uvs) {
+                         __global const float* restrict tri_uvs TIDE_BLEND_PARAMS) {
     Vec3 org = vec3(ps_org_x[slot], ps_org_y[slot], ps_org_z[slot]);
     Vec3 dir = vec3(ps_dir_x[slot], ps_dir_y[slot], ps_dir_z[slot]);
     // Camera rays end at the far clip plane (ps_tmax, written by generate) where it cuts the
@@ -88,6 +90,10 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
     uint mi = TIDE_PRIM_MATERIAL(info);
 #ifdef TIDE_TWO_BSDFS  // Mitsuba's twosided with two BSDFs: the next material on the back
     mi += (info & TIDE_PRIM_BACK) != 0u && v_dot(ng, dir) > RL(0.0) ? 1u : 0u;
+#endif
+#ifdef TIDE_BLEND  // Mitsuba's blendbsdf: one component per hit (blend.h)
+    mi = blend_component(materials, mat_count, TIDE_TEX_ARGS, mi, u, v, seed, ps_pixel[slot],
+                         ps_sample[slot], ps_depth[slot]);
 #endif
     ps_hit_mat[slot] = mi;
     ps_hit_px[slot] = p.x;

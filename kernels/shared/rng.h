@@ -35,6 +35,7 @@ TIDE_FN Uint4 pcg4d(Uint4 v) {
 #define TIDE_RNG_LIGHT 1u   // light pick, point on light (b1, b2)
 #define TIDE_RNG_BSDF 2u    // BSDF sample (u1, u2), Russian roulette
 #define TIDE_RNG_MASK 3u    // a mask's choice: cross or scatter (TIDE_MASK, mask.h)
+#define TIDE_RNG_BLEND 4u   // a blend's choice of component (TIDE_BLEND, blend.h)
 
 // Four uniforms in [0, 1) for one (seed, pixel, sample, bounce, group) key. 24 bits each, so
 // 1 - u is exact and never 0.

@@ -33,9 +33,11 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_MAT_MAP_TEX 24u     // normal or bump map: its texture (an index as a float), -1: none
 #define TIDE_MAT_BUMP_SCALE 25u  // bump map: Mitsuba's scale of the height's gradient
 #define TIDE_MAT_PRINCIPLED 26u  // principled: offset of its parameter table in the material table
-#define TIDE_MAT_FIELDS 27u
+#define TIDE_MAT_BLEND 29u       // blendbsdf (TIDE_BLEND, blend.h): offset of its table, -1: none
+#define TIDE_MAT_FIELDS 30u
 // Rough plastics' coat tables (TIDE_COAT_TABLE_SIZE floats each, brdf_common.h) and principled
-// materials' parameter tables (TIDE_PRN_TABLE_SIZE) follow the fields of every material.
+// materials' parameter tables (TIDE_PRN_TABLE_SIZE) and blends' tables (TIDE_BLEND_TABLE_SIZE)
+// follow the fields of every material.
 #define TIDE_MAT_TYPE_OF(word) ((word)&0xffu)
 #define TIDE_MAT_FLAGS_OF(word) ((word) >> 8)
 
