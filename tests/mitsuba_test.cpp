@@ -565,7 +565,7 @@ TEST(MitsubaValues, BlendBsdf) {
         "<shape type=\"sphere\"><bsdf type=\"mask\"><float name=\"opacity\" value=\"0.7\"/>"
         "<bsdf type=\"twosided\">" +
         blend("<rgb name=\"weight\" value=\"0.1, 0.2, 0.6\"/>", blend(w3, dif, rc),
-              "<bsdf type=\"plastic\"/>") +
+              "<bsdf type=\"roughplastic\"/>") +
         "</bsdf></bsdf></shape>\n");
     ASSERT_EQ(n.materials.size(), 5u);
     EXPECT_FLOAT_EQ(n.materials[0].blend_weight, 0.3f);
@@ -616,8 +616,26 @@ TEST(MitsubaValues, BlendBsdf) {
                "err.xml:3: <bsdf type=\"twosided\">: twosided with two BSDFs is supported on a "
                "shape, not nested in another bsdf");
     EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"twosided\">\n" +
-                          blend(w3, dif, "<bsdf type=\"dielectric\"/>") + "</bsdf></shape>"),
+                          blend(w3, "<bsdf type=\"conductor\"/>", "<bsdf type=\"dielectric\"/>") +
+                          "</bsdf></shape>"),
                "err.xml:3: <bsdf type=\"blendbsdf\">: twosided wraps opaque BSDFs only");
+    // Mitsuba weights a delta sample by the other component's density: not supported.
+    const std::string mixes = "blendbsdf of a bsdf with a delta lobe";
+    EXPECT_HAS(body_error("<shape type=\"sphere\">\n" +
+                          blend(w3, dif, "<bsdf type=\"dielectric\"/>") + "</shape>"),
+               "err.xml:3: <bsdf type=\"blendbsdf\">: " + mixes);
+    const std::string pc = blend(w3, "<bsdf type=\"plastic\"/>", "<bsdf type=\"conductor\"/>");
+    EXPECT_HAS(body_error("<shape type=\"sphere\">" + pc + "</shape>"), mixes);
+    EXPECT_HAS(body_error("<shape type=\"sphere\">" +
+                          blend(w3, "<bsdf type=\"mask\">" + dif + "</bsdf>",
+                                "<bsdf type=\"roughdielectric\"/>") +
+                          "</shape>"),
+               mixes);
+    for (const std::string& ok :
+         {blend(w3, "<bsdf type=\"dielectric\"/>", "<bsdf type=\"conductor\"/>"),
+          blend(w3, "<bsdf type=\"mask\">" + dif + "</bsdf>", rc),
+          blend(w3, "<bsdf type=\"null\"/>", "<bsdf type=\"conductor\"/>")})
+        EXPECT_EQ(body_error("<shape type=\"sphere\">" + ok + "</shape>"), "(no error)") << ok;
     EXPECT_HAS(body_error("<shape type=\"sphere\"><bsdf type=\"mask\">" +
                           blend(w3, dif, "\n<bsdf type=\"null\"/>") + "</bsdf></shape>"),
                "a null or mask inside a mask is not supported");

@@ -61,6 +61,13 @@ constexpr bool brdf_transmissive(uint32_t brdf_type) {
 #undef TIDE_BRDF_TRANSMISSIVE_
     return column[brdf_type];
 }
+// The registry's smooth column: whether type t has a non-delta lobe.
+constexpr bool brdf_smooth(uint32_t brdf_type) {
+#define TIDE_BRDF_SMOOTH_(ID, name, smooth, transmissive) smooth != 0,
+    constexpr bool column[] = {TIDE_BRDF_LIST(TIDE_BRDF_SMOOTH_)};
+#undef TIDE_BRDF_SMOOTH_
+    return column[brdf_type];
+}
 constexpr const char* brdf_id_name(uint32_t brdf_type) {
 #define TIDE_BRDF_ID_NAME_(ID, name, smooth, transmissive) #ID,
     constexpr const char* names[] = {TIDE_BRDF_LIST(TIDE_BRDF_ID_NAME_)};

@@ -536,6 +536,21 @@ class Parser : public XmlReader {
         }
         return (a.r + a.g + a.b) / 3.0f;
     }
+    // Whether Mitsuba's blend of a and b weights a delta sample of a with b's density in that
+    // direction (docs/brdfs.md, "blendbsdf"): a has a delta lobe (a mask's crossing straight
+    // on: one where b transmits) and b a smooth lobe.
+    static bool mitsuba_mixes_delta(const SceneMaterial& a, const SceneMaterial& b) {
+        auto delta = [](const SceneMaterial& l) {
+            return !brdf_smooth(l.type) || l.type == TIDE_BRDF_PLASTIC;
+        };
+        auto smooth = [](const SceneMaterial& l) {  // a null has no lobe at all
+            return brdf_smooth(l.type) && (l.opacity > 0.0f || l.opacity_tex >= 0);
+        };
+        auto through = [](const SceneMaterial& l) {
+            return brdf_smooth(l.type) && brdf_transmissive(l.type);
+        };
+        return (any_leaf(a, delta) && any_leaf(b, smooth)) || (masked(a) && any_leaf(b, through));
+    }
     // Mitsuba's blendbsdf (docs/brdfs.md, "blendbsdf"): two nested bsdfs of any kind, the
     // second weighted by `weight` (required, as in Mitsuba) and the first by 1 - weight. It
     // takes its first component's type, which the sort keys see (it is never shaded).
@@ -547,6 +562,14 @@ class Parser : public XmlReader {
             m.blend.push_back(bsdf(c));
         }
         if (m.blend.size() != 2) throw fail(n, "blendbsdf needs two nested bsdfs");
+        if (mitsuba_mixes_delta(m.blend[0], m.blend[1]) ||
+            mitsuba_mixes_delta(m.blend[1], m.blend[0]))
+            throw fail(
+                n,
+                "blendbsdf of a bsdf with a delta lobe (conductor, dielectric, "
+                "thindielectric, plastic, a mask's crossing) and one with a smooth lobe there "
+                "is not supported: Mitsuba weights the delta sample with the other's density "
+                "(docs/brdfs.md, \"blendbsdf\")");
         if (!prop(n, "weight")) throw fail(n, "blendbsdf needs a weight (as in Mitsuba)");
         m.blend_weight = scalar(n, "weight", 0.5f, m.blend_tex);
         m.name = name;

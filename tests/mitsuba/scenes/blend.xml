@@ -1,11 +1,13 @@
 <!-- Mitsuba's blendbsdf: four spheres on a grey floor under an area light and a dim sky. From
-     left to right: a diffuse and a rough gold blended with a constant weight ($w, default 0.5),
-     a twosided diffuse and a rough copper blended by a checkerboard weight (0.9 and 0.15), a
-     diffuse and a smooth glass blended 0.4, and a nested blend: a bitmap-weighted blend of a
-     plastic and an aluminium conductor (tiles.png: Mitsuba takes its luminance), blended 0.6
-     with a rough plastic. Control: the constant weight 0.5 -> 0.45. -->
+     left to right: a blue diffuse and a rough gold blended with a constant weight ($w, default 0.5),
+     a twosided diffuse and a rough copper blended by a checkerboard weight (0.9 and $c1, default 0.15), a
+     smooth glass and a smooth copper blended 0.4 (delta lobes only), and a nested blend: a
+     bitmap-weighted blend of a rough plastic and a rough aluminium (tiles.png: Mitsuba takes its
+     luminance), blended 0.6 with a blue diffuse. No blend mixes a delta lobe with a smooth one,
+     which Tide refuses (docs/brdfs.md, "blendbsdf"). Control: the constant weight 0.5 -> 0.45. -->
 <scene version="3.0.0">
     <default name="w" value="0.5"/>
+    <default name="c1" value="0.15"/>
     <path value="../../../scenes/textures"/>
     <integrator type="path"><integer name="max_depth" value="6"/></integrator>
     <sensor type="perspective">
@@ -34,7 +36,7 @@
         <float name="radius" value="0.45"/>
         <bsdf type="blendbsdf">
             <float name="weight" value="$w"/>
-            <bsdf type="diffuse"><rgb name="reflectance" value="0.8, 0.3, 0.2"/></bsdf>
+            <bsdf type="diffuse"><rgb name="reflectance" value="0.05, 0.1, 0.4"/></bsdf>
             <bsdf type="roughconductor">
                 <string name="material" value="Au"/>
                 <string name="distribution" value="ggx"/>
@@ -48,7 +50,7 @@
         <bsdf type="blendbsdf">
             <texture type="checkerboard" name="weight">
                 <float name="color0" value="0.9"/>
-                <float name="color1" value="0.15"/>
+                <float name="color1" value="$c1"/>
                 <transform name="to_uv"><scale x="4" y="2"/></transform>
             </texture>
             <bsdf type="twosided">
@@ -66,8 +68,8 @@
         <float name="radius" value="0.45"/>
         <bsdf type="blendbsdf">
             <float name="weight" value="0.4"/>
-            <bsdf type="diffuse"><rgb name="reflectance" value="0.7"/></bsdf>
             <bsdf type="dielectric"/>
+            <bsdf type="conductor"><string name="material" value="Cu"/></bsdf>
         </bsdf>
     </shape>
     <shape type="sphere">
@@ -79,14 +81,18 @@
                 <texture type="bitmap" name="weight">
                     <string name="filename" value="tiles.png"/>
                 </texture>
-                <bsdf type="plastic"><rgb name="diffuse_reflectance" value="0.7, 0.1, 0.1"/></bsdf>
-                <bsdf type="conductor"><string name="material" value="Al"/></bsdf>
+                <bsdf type="roughplastic">
+                    <rgb name="diffuse_reflectance" value="0.7, 0.1, 0.1"/>
+                    <float name="alpha" value="0.3"/>
+                    <string name="distribution" value="ggx"/>
+                </bsdf>
+                <bsdf type="roughconductor">
+                    <string name="material" value="Al"/>
+                    <string name="distribution" value="ggx"/>
+                    <float name="alpha" value="0.15"/>
+                </bsdf>
             </bsdf>
-            <bsdf type="roughplastic">
-                <rgb name="diffuse_reflectance" value="0.1, 0.2, 0.8"/>
-                <float name="alpha" value="0.2"/>
-                <string name="distribution" value="ggx"/>
-            </bsdf>
+            <bsdf type="diffuse"><rgb name="reflectance" value="0.1, 0.2, 0.8"/></bsdf>
         </bsdf>
     </shape>
 </scene>
