@@ -128,8 +128,10 @@ TEST(Determinism, BlendOfTwoEqualMaterialsGivesTheMaterialsBits) {
         const std::string path = (std::filesystem::temp_directory_path() /
                                   ("tide_blend_" + std::to_string(::getpid()) + ".xml"))
                                      .string();
-        std::ofstream(path) << "<scene version=\"3.0.0\"><shape type=\"sphere\">" << bsdf
-                            << "</shape><emitter type=\"constant\"/></scene>";
+        std::ofstream(path) << "<scene version=\"3.0.0\"><sensor type=\"perspective\"><transform "
+                               "name=\"to_world\"><lookat origin=\"0, 1, 4\" target=\"0, 0, "
+                               "0\"/></transform></sensor><shape type=\"sphere\">"
+                            << bsdf << "</shape><emitter type=\"constant\"/></scene>";
         Scene sc = load_scene(path);
         std::remove(path.c_str());
         return sc;

@@ -259,9 +259,10 @@ const std::vector<Plugin> kPlugins = {
      "<bsdf type=\"diffuse\"/>"},
     {"bsdf",
      "blendbsdf",
-     "two nested bsdfs of any kind, blends too (not twosided with two bsdfs; not inside a "
-     "normalmap or bumpmap); weight, of the second, a float in [0, 1] or a texture (bitmap: "
-     "luminance): one component is chosen per hit",
+     "two nested bsdfs, blends too (not a twosided with two bsdfs; not inside a normalmap or "
+     "bumpmap; not a delta lobe, as a conductor's, a dielectric's or a plastic's, beside a smooth "
+     "one, where Mitsuba's estimator has another mean); weight, of the second, a float in [0, 1] "
+     "or a texture (bitmap: luminance); one component is chosen per hit",
      {{"weight", "texture:checkerboard"}},
      "<float name=\"weight\" value=\"0.3\"/><bsdf type=\"diffuse\"/><bsdf "
      "type=\"roughconductor\"/>"},
