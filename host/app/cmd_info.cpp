@@ -53,10 +53,12 @@ int run_info(const std::string& spec, const std::vector<std::string>& defines) {
     }
     std::printf("features: %s\n", d.feature_list().c_str());
     std::vector<int> count(TIDE_BRDF_TYPES, 0);
-    for (const SceneMaterial& m : scene.materials) count[m.type]++;
+    int blends = 0;  // never shaded: their components are counted (kernels/shared/blend.h)
+    for (const SceneMaterial& m : scene.materials) m.is_blend() ? ++blends : count[m.type]++;
     std::printf("materials by type:");
     for (uint32_t t = 0; t < TIDE_BRDF_TYPES; ++t)
         if (count[t]) std::printf(" %s %d", brdf_name(t), count[t]);
+    if (blends) std::printf(" (and %d blends of them)", blends);
     std::printf("\nshade kernels:");
     for (uint32_t t : d.brdf_types) std::printf(" %s", stage_name(shade_stage(t)));
     std::printf("\nbuild options: %s\n", d.build_options().c_str());
