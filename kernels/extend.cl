@@ -9,5 +9,6 @@ __kernel void extend(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
                      __global const float* restrict tri_uvs TIDE_BLEND_PARAMS) {
     uint i = get_global_id(0);
     if (i >= n) return;
-    extend_path(TIDE_PS_ARGS queue[i], nodes, tris, prim_info, tri_normals, tri_uvs TIDE_BLEND_ARGS);
+    extend_path(TIDE_PS_ARGS queue[i], nodes, tris, prim_info, tri_normals,
+                tri_uvs TIDE_BLEND_ARGS);
 }
