@@ -113,7 +113,6 @@ TEST(Determinism, MegakernelGivesTheWavefrontsAovBits) {
 TEST(Determinism, BlendsGiveTheSameBitsInEveryPipeline) {
     Scene s = load_scene(std::string(TIDE_SCENE_DIR) + "/../tests/mitsuba/scenes/blend.xml");
     RenderOptions o = tiny(Pipeline::Wavefront);
-    expect_same_bits(s, o, "blend.xml");
     o.pipeline.sort = SortMode::Material;
     expect_same_bits(s, o, "blend.xml, sorted by material");
     o.pipeline.sort = SortMode::None;
