@@ -47,6 +47,7 @@ struct SceneFeatures {
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
     bool aov = false;              // TIDE_AOV: Mitsuba's aov integrator (TIDE_PSG_AOV)
     bool mesh_attr = false;        // TIDE_MESH_ATTR: a mesh_attribute texture (TIDE_PSG_ATTR)
+    uint32_t blend = 0;            // TIDE_BLEND: blendbsdf's deepest nesting (0: no blend)
 };
 
 struct DeviceScene {
