@@ -10,6 +10,11 @@
 #include <glm/gtc/constants.hpp>
 
 #include "error.h"
+// The kernels' lookup (textured emitters' powers); tex_taps passes the tables it does not read.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#include "kernels/shared/texture.h"
+#pragma GCC diagnostic pop
 #include "scene/rough_coat.h"
 
 namespace tide {
@@ -29,6 +34,50 @@ bool positive(const glm::vec3& c) {
 }
 void put(Row& row, uint32_t field, const glm::vec3& v) {
     for (int c = 0; c < 3; ++c) row[field + c] = v[c];
+}
+// An empty light row: no texture.
+Row light_row() {
+    Row row{};
+    row[TIDE_LIGHT_TEX] = -1.0f;
+    return row;
+}
+
+// The value of texture id at (u, v) by the kernels' lookup (kernels/shared/texture.h).
+glm::vec3 texture_at(const DeviceScene& d, uint32_t id, float u, float v) {
+    Vec3 c = tex_eval(d.tex_info.data(), d.tex_params.data(), d.texels.data(), d.texture_count,
+                      nullptr, id, u, v);
+    return glm::vec3(c.x, c.y, c.z);
+}
+// The mean of texture id over the uv triangle (a, b, c): its values at the centroids of the
+// n^2 equal triangles of an n-fold subdivision.
+glm::vec3 texture_mean_over(const DeviceScene& d, uint32_t id, glm::vec2 a, glm::vec2 b,
+                            glm::vec2 c) {
+    const int n = 16;
+    glm::dvec3 sum(0.0);
+    auto at = [&](double b1, double b2) {
+        glm::vec2 uv = float(1.0 - b1 - b2) * a + float(b1) * b + float(b2) * c;
+        sum += glm::dvec3(texture_at(d, id, uv.x, uv.y));
+    };
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; i + j < n; ++j) {
+            at((i + 1.0 / 3.0) / n, (j + 1.0 / 3.0) / n);
+            if (i + j + 1 < n) at((i + 2.0 / 3.0) / n, (j + 2.0 / 3.0) / n);
+        }
+    return glm::vec3(sum / double(n * n));
+}
+// The mean of texture id over a sphere in Mitsuba's parameterization (u = phi / 2 pi,
+// v = theta / pi): a grid in (u, v) weighted by sin(theta).
+glm::vec3 texture_mean_sphere(const DeviceScene& d, uint32_t id) {
+    const int nu = 64, nv = 32;
+    glm::dvec3 sum(0.0);
+    double weight = 0.0;
+    for (int j = 0; j < nv; ++j) {
+        double v = (j + 0.5) / nv, w = std::sin(kPi * v);
+        for (int i = 0; i < nu; ++i)
+            sum += w * glm::dvec3(texture_at(d, id, float((i + 0.5) / nu), float(v)));
+        weight += w * nu;
+    }
+    return glm::vec3(sum / weight);
 }
 
 // Sphere record in a Triangle (scene_types.h): centre, radius, normal sign, the rotation of its
@@ -142,9 +191,11 @@ void pack_materials(const Scene& scene, DeviceScene& d) {
         check_texture(scene, m.specular_tex, "material '" + m.name + "'");
         check_texture(scene, m.opacity_tex, "material '" + m.name + "'");
         check_texture(scene, m.map_tex, "material '" + m.name + "'");
+        check_texture(scene, m.emission_tex, "material '" + m.name + "'");
         d.material_type.push_back(pack_material(m, d.materials, d.material_count, i));
         if (m.albedo_tex >= 0 || m.specular_tex >= 0 || m.opacity_tex >= 0 || m.map_tex >= 0)
             d.features.textures = true;
+        if (m.emission_tex >= 0) d.features.textures = d.features.emit_tex = true;
         if (m.opacity < 1.0f || m.opacity_tex >= 0) d.features.mask = true;
         if (m.flags & TIDE_BRDF_F_NORMAL_MAP) d.features.normal_map = true;
         if (m.flags & TIDE_BRDF_F_BUMP_MAP) d.features.bump_map = true;
@@ -212,7 +263,7 @@ void add_environment(const Scene& scene, DeviceScene& d, LightRows& lights, floa
     if (!env.present) return;
     check_texture(scene, env.texture, "the environment");
     glm::vec3 level = env.radiance;
-    Row row{};
+    Row row = light_row();
     if (env.texture >= 0) {
         const SceneTexture& t = scene.textures[env.texture];
         if (t.kind != SceneTexture::Bitmap) throw Error("the environment map must be a bitmap");
@@ -279,6 +330,8 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.bump_map) o += " -DTIDE_BUMP_MAP";
     if (f.principled) o += " -DTIDE_PRINCIPLED";
     if (f.aov) o += " -DTIDE_AOV";
+    if (f.emit_tex) o += " -DTIDE_EMIT_TEX";
+    if (f.spot_tex) o += " -DTIDE_SPOT_TEX";
     if (f.env_map && !generic) {  // the sampling search's steps (kernels/shared/lights.h)
         uint32_t id = static_cast<uint32_t>(lights.env_tex), n = texture_count, env_pow2 = 1;
         uint32_t size = std::max(TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
@@ -298,6 +351,7 @@ SceneFeatures DeviceScene::generic_features() const {
     f.spheres = f.shading_normals = f.textures = f.far_clip = f.one_sided = f.tex_mirror = true;
     f.two_bsdfs = true;
     f.sphere_frames = f.normal_map = f.bump_map = f.principled = true;
+    f.emit_tex = f.spot_tex = true;
     f.beckmann = (1u << TIDE_BRDF_ROUGH_CONDUCTOR) | (1u << TIDE_BRDF_ROUGH_PLASTIC) |
                  (1u << TIDE_BRDF_ROUGH_DIELECTRIC);
     f.light_kinds = TIDE_LIGHT_KINDS_ALL;
@@ -328,6 +382,8 @@ std::string DeviceScene::feature_list() const {
     add(features.bump_map, "bump maps");
     add(features.principled, "principled materials");
     add(features.aov, "aov layers");
+    add(features.emit_tex, "textured area emitters");
+    add(features.spot_tex, "textured spots");
     return s.empty() ? "none beyond triangles" : s;
 }
 
@@ -386,8 +442,17 @@ float scene_extent(const Scene& scene, glm::vec3 lo, glm::vec3 hi, DeviceScene& 
 }
 
 // The light row of an emitting sphere.
-uint32_t add_sphere_light(const SceneSphere& s, const glm::vec3& le, LightRows& lights) {
-    Row row{};
+// With a textured radiance (tex >= 0) its emission is the texture's mean over the sphere, for
+// the light pick; the row holds the texture and the sphere's texture frame.
+uint32_t add_sphere_light(const SceneSphere& s, glm::vec3 le, int32_t tex, const DeviceScene& d,
+                          LightRows& lights) {
+    Row row = light_row();
+    if (tex >= 0) {
+        le = texture_mean_sphere(d, static_cast<uint32_t>(tex));
+        row[TIDE_LIGHT_TEX] = static_cast<float>(tex);
+        const float q[4] = {s.rotation.x, s.rotation.y, s.rotation.z, s.rotation.w};
+        for (int k = 0; k < 4; ++k) row[TIDE_LIGHT_UV + k] = q[k];
+    }
     put(row, TIDE_LIGHT_EMIT, le);
     double area = 4.0 * kPi * double(s.radius) * s.radius;
     put(row, TIDE_LIGHT_P, s.center);
@@ -398,14 +463,25 @@ uint32_t add_sphere_light(const SceneSphere& s, const glm::vec3& le, LightRows& 
 }
 
 // The light row of an emitting triangle; TIDE_NO_LIGHT for a degenerate one, which is never
-// hit (sampling it would divide by zero).
-uint32_t add_triangle_light(const Triangle& t, const glm::vec3& le, LightRows& lights) {
+// hit (sampling it would divide by zero). With a textured radiance (tex >= 0) its emission is
+// the texture's mean over the triangle's uvs `sh.uv`, for the light pick; the row holds the
+// texture and the uvs.
+uint32_t add_triangle_light(const Triangle& t, glm::vec3 le, int32_t tex, const TriangleShading& sh,
+                            const DeviceScene& d, LightRows& lights) {
     glm::vec3 v0(t.v0x, t.v0y, t.v0z), e1 = glm::vec3(t.v1x, t.v1y, t.v1z) - v0,
                                        e2 = glm::vec3(t.v2x, t.v2y, t.v2z) - v0,
                                        n = glm::cross(e1, e2);
     if (!triangle_can_emit(t)) return TIDE_NO_LIGHT;
     double area = 0.5 * glm::length(glm::dvec3(n));
-    Row row{};
+    Row row = light_row();
+    if (tex >= 0) {
+        le = texture_mean_over(d, static_cast<uint32_t>(tex), sh.uv[0], sh.uv[1], sh.uv[2]);
+        row[TIDE_LIGHT_TEX] = static_cast<float>(tex);
+        for (int k = 0; k < 3; ++k) {
+            row[TIDE_LIGHT_UV + 2 * k] = sh.uv[k].x;
+            row[TIDE_LIGHT_UV + 2 * k + 1] = sh.uv[k].y;
+        }
+    }
     put(row, TIDE_LIGHT_EMIT, le);
     put(row, TIDE_LIGHT_P, v0);
     put(row, TIDE_LIGHT_E1, e1);
@@ -444,9 +520,9 @@ void primitive_attributes(const Scene& scene, DeviceScene& d, LightRows& lights)
             for (const glm::vec3& n : sh.n)
                 for (int c = 0; c < 3; ++c) d.tri_normals.push_back(n[c]);
         }
+        const TriangleShading sh =
+            sphere || scene.shading.empty() ? TriangleShading{} : scene.shading[src];
         if (d.features.textures) {
-            const TriangleShading sh =
-                sphere || scene.shading.empty() ? TriangleShading{} : scene.shading[src];
             for (const glm::vec2& uv : sh.uv) {
                 d.tri_uvs.push_back(uv.x);
                 d.tri_uvs.push_back(uv.y);
@@ -454,9 +530,11 @@ void primitive_attributes(const Scene& scene, DeviceScene& d, LightRows& lights)
         }
         uint32_t light = TIDE_NO_LIGHT;
         const glm::vec3& le = scene.materials[mi].emission;
-        if (positive(le) && sphere) light = add_sphere_light(scene.spheres[src - ntri], le, lights);
+        const int32_t tex = scene.materials[mi].emission_tex;
+        if (positive(le) && sphere)
+            light = add_sphere_light(scene.spheres[src - ntri], le, tex, d, lights);
         if (positive(le) && !sphere) {
-            light = add_triangle_light(d.bvh.tris[i], le, lights);
+            light = add_triangle_light(d.bvh.tris[i], le, tex, sh, d, lights);
             zero_area_emitters += light == TIDE_NO_LIGHT;
         }
         d.prim_light.push_back(light);
@@ -475,11 +553,21 @@ void primitive_attributes(const Scene& scene, DeviceScene& d, LightRows& lights)
                      scene.name.c_str(), zero_area_emitters);
 }
 
-// Point and spot lights' rows; a spot's power is that of its cone at full intensity.
+// The mean texel of a texture (a checkerboard's two colours cover it equally).
+glm::vec3 texture_mean(const SceneTexture& t) {
+    if (t.kind == SceneTexture::Checkerboard) return 0.5f * (t.color0 + t.color1);
+    glm::dvec3 sum(0.0);
+    for (size_t i = 0; i + 2 < t.rgb.size(); i += 3)
+        sum += glm::dvec3(t.rgb[i], t.rgb[i + 1], t.rgb[i + 2]);
+    return glm::vec3(sum / std::max<double>(1.0, t.rgb.size() / 3));
+}
+
+// Point and spot lights' rows; a spot's power is that of its cone at full intensity (times
+// its texture's mean texel).
 void add_point_lights(const Scene& scene, LightRows& lights) {
     for (const PointLight& pl : scene.point_lights) {
         if (!positive(pl.intensity)) continue;
-        Row row{};
+        Row row = light_row();
         put(row, TIDE_LIGHT_P, pl.position);
         put(row, TIDE_LIGHT_EMIT, pl.intensity);
         if (!pl.spot) {
@@ -491,29 +579,28 @@ void add_point_lights(const Scene& scene, LightRows& lights) {
         put(row, TIDE_LIGHT_N, glm::normalize(pl.axis));
         put(row, TIDE_LIGHT_E1, glm::vec3(std::cos(cutoff), std::cos(beam), cutoff));
         row[TIDE_LIGHT_E2] = cutoff > beam ? static_cast<float>(1.0 / (cutoff - beam)) : 0.0f;
+        double image_mean = 1.0;
+        if (pl.texture >= 0) {  // its image spans the cone: axes over -2 tan(cutoff)
+            const float k = static_cast<float>(-0.5 / std::tan(cutoff));
+            put(row, TIDE_LIGHT_UV, pl.x_axis * k);
+            put(row, TIDE_LIGHT_UV + 3, pl.y_axis * k);
+            row[TIDE_LIGHT_TEX] = static_cast<float>(pl.texture);
+            image_mean = mean(texture_mean(scene.textures[pl.texture]));
+        }
         lights.add(TIDE_LIGHT_SPOT, row,
-                   2.0 * kPowerPi * (1.0 - std::cos(cutoff)) * mean(pl.intensity));
+                   2.0 * kPowerPi * (1.0 - std::cos(cutoff)) * mean(pl.intensity) * image_mean);
     }
 }
 
 // Projectors' rows (scene_types.h, TIDE_LIGHT_PROJECTOR); the power is pi scale times the
 // irradiance integrated over the image plane one unit in front of the pinhole.
-// The mean texel of a texture (a checkerboard's two colours cover it equally).
-glm::vec3 texture_mean(const SceneTexture& t) {
-    if (t.kind == SceneTexture::Checkerboard) return 0.5f * (t.color0 + t.color1);
-    glm::dvec3 sum(0.0);
-    for (size_t i = 0; i + 2 < t.rgb.size(); i += 3)
-        sum += glm::dvec3(t.rgb[i], t.rgb[i + 1], t.rgb[i + 2]);
-    return glm::vec3(sum / std::max<double>(1.0, t.rgb.size() / 3));
-}
-
 void add_projectors(const Scene& scene, LightRows& lights) {
     for (const ProjectorLight& pl : scene.projectors) {
         glm::vec3 e = pl.irradiance * pl.scale * glm::pi<float>();
         double image_mean = 1.0;
         if (pl.texture >= 0) image_mean = mean(texture_mean(scene.textures[pl.texture]));
         if (!positive(e) || !(image_mean > 0.0)) continue;
-        Row row{};
+        Row row = light_row();
         put(row, TIDE_LIGHT_P, pl.position);
         put(row, TIDE_LIGHT_E1, pl.frame[0] * (0.5f / pl.tan_x));
         put(row, TIDE_LIGHT_E2, pl.frame[1] * (0.5f / pl.tan_y));
@@ -529,7 +616,7 @@ void add_projectors(const Scene& scene, LightRows& lights) {
 void add_directional_lights(const Scene& scene, glm::vec3 lo, glm::vec3 hi, LightRows& lights) {
     for (const DirectionalLight& dl : scene.directional_lights) {
         if (!positive(dl.irradiance)) continue;
-        Row row{};
+        Row row = light_row();
         put(row, TIDE_LIGHT_P, 0.5f * (lo + hi));
         put(row, TIDE_LIGHT_E1, 0.5f * (hi - lo));
         put(row, TIDE_LIGHT_N, glm::normalize(dl.direction));
@@ -596,13 +683,17 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     scene_box(d, lo, hi);
     const float diameter = scene_extent(scene, lo, hi, d);
 
+    pack_textures(scene, d);  // first: textured emitters' powers read them
+    for (const PointLight& pl : scene.point_lights) {
+        check_texture(scene, pl.texture, "a spot light");
+        if (pl.texture >= 0) d.features.spot_tex = true;
+    }
     LightRows lights;
     primitive_attributes(scene, d, lights);
     add_point_lights(scene, lights);
     add_projectors(scene, lights);
     add_directional_lights(scene, lo, hi, lights);
     add_environment(scene, d, lights, 0.5f * diameter);
-    pack_textures(scene, d);
     std::sort(d.brdf_types.begin(), d.brdf_types.end());
     d.brdf_types.erase(std::unique(d.brdf_types.begin(), d.brdf_types.end()), d.brdf_types.end());
     light_tables(lights, uniform_pick, d);
@@ -677,6 +768,7 @@ uint32_t pack_material(const SceneMaterial& m, std::vector<float>& table, uint32
     set(TIDE_MAT_OPACITY, m.opacity);
     set(TIDE_MAT_MASK_TEX, static_cast<float>(m.opacity_tex));
     set(TIDE_MAT_PRINCIPLED, 0.0f);
+    set(TIDE_MAT_EMIT_TEX, static_cast<float>(m.emission_tex));
     // A side table after the rows; its offset in `field`.
     auto append = [&](uint32_t field, const float* v, size_t n) {
         if (table.size() >= (1u << 24))

@@ -43,6 +43,8 @@ struct SceneFeatures {
     bool normal_map = false;       // TIDE_NORMAL_MAP: Mitsuba's normalmap (TIDE_PSG_DPDU)
     bool bump_map = false;         // TIDE_BUMP_MAP: Mitsuba's bumpmap (TIDE_PSG_DPDU, _DPDV)
     bool principled = false;       // TIDE_PRINCIPLED: Mitsuba's principled (its parameter table)
+    bool emit_tex = false;         // TIDE_EMIT_TEX: an area emitter's radiance is a texture
+    bool spot_tex = false;         // TIDE_SPOT_TEX: a spot projects a texture
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
     bool aov = false;              // TIDE_AOV: Mitsuba's aov integrator (TIDE_PSG_AOV)
 };

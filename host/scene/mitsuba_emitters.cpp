@@ -98,6 +98,21 @@ void read_projector(const XmlReader& x, pugi::xml_node n, Scene& s) {
     l.tan_x = l.tan_y * aspect;
     s.projectors.push_back(l);
 }
+
+// Mitsuba's spot texture, projected over the cone (kernels/shared/lights.h, spot_texture): a
+// nested bitmap or checkerboard.
+void read_spot_texture(const XmlReader& x, pugi::xml_node n, PointLight& l, Scene& s) {
+    pugi::xml_node p = x.prop(n, "texture");
+    if (!p) return;
+    if (std::string(p.name()) != "texture")
+        throw x.fail(p, "a spot's texture must be a nested <texture> (bitmap or checkerboard)");
+    if (!(l.cutoff_degrees < 90.0f))
+        throw x.fail(p, "a spot's texture needs a cutoff_angle below 90 degrees");
+    SceneTexture t = read_texture(x, p);
+    check_radiance(x, p, t);
+    l.texture = static_cast<int32_t>(s.textures.size());
+    s.textures.push_back(std::move(t));
+}
 }  // namespace
 
 void read_emitter(const XmlReader& x, pugi::xml_node n, Scene& s) {
@@ -133,7 +148,9 @@ void read_emitter(const XmlReader& x, pugi::xml_node n, Scene& s) {
             throw x.fail(n, "cutoff_angle must lie in (0, 180] degrees");
         if (!(l.beam_degrees >= 0.0f && l.beam_degrees <= l.cutoff_degrees))
             throw x.fail(n, "beam_width must lie in [0, cutoff_angle]");
-        if (x.given(n, "texture")) throw x.fail(n, "a spot's projected texture is not supported");
+        l.x_axis = c0 / k;
+        l.y_axis = c1 / k;
+        read_spot_texture(x, n, l, s);
         s.point_lights.push_back(l);
     } else if (type == "directional") {
         // Mitsuba: `direction`, or to_world's +z; not both.

@@ -237,16 +237,21 @@ class Parser : public XmlReader {
         return static_cast<int32_t>(scene_.textures.size() - 1);
     }
 
-    // A BSDF colour that may be textured: a nested <texture name=...>, a <ref name=... id=...>
-    // to a texture, or a colour. For a texture, `tex` is its index and the colour returned is
-    // the texture's maximum per channel (which the energy checks use).
-    glm::vec3 texturable(pugi::xml_node n, const char* name, glm::vec3 def, int32_t& tex) {
+    // A BSDF colour (or with `use` Emission an area emitter's radiance) that may be textured:
+    // a nested <texture name=...>, a <ref name=... id=...> to a texture, or a colour. For a
+    // texture, `tex` is its index and the colour returned is the texture's maximum per channel
+    // (which the energy checks use).
+    glm::vec3 texturable(pugi::xml_node n, const char* name, glm::vec3 def, int32_t& tex,
+                         ColorUse use = ColorUse::Reflectance) {
         pugi::xml_node p = prop(n, name);
         std::string tag = p ? p.name() : "";
-        if (tag != "texture" && tag != "ref") return get_rgb(n, name, def);
+        if (tag != "texture" && tag != "ref") return get_rgb(n, name, def, use);
         const SceneTexture* t = nullptr;
         tex = texture_of(p, &t);
-        check_reflectance(*this, p, *t);
+        if (use == ColorUse::Emission)
+            check_radiance(*this, p, *t);
+        else
+            check_reflectance(*this, p, *t);
         return texture_max(*t);
     }
 
@@ -630,7 +635,8 @@ class Parser : public XmlReader {
                 mark_read(c);
                 if (attr(c, "type") != "area")
                     throw fail(c, "unsupported emitter on a shape (area only)");
-                mat.emission = get_rgb(c, "radiance", glm::vec3(1.0f), ColorUse::Emission);
+                mat.emission = texturable(c, "radiance", glm::vec3(1.0f), mat.emission_tex,
+                                          ColorUse::Emission);
                 check_read(c);
             }
         }

@@ -28,6 +28,8 @@ float vfov_degrees(const XmlReader& xml, pugi::xml_node n, float aspect);
 SceneTexture read_texture(const XmlReader& xml, pugi::xml_node n);
 // A reflectance's texture must lie in [0, 1]: else an error at node `at` (where it is used).
 void check_reflectance(const XmlReader& xml, pugi::xml_node at, const SceneTexture& t);
+// An emitted radiance's texture must not be negative: else an error at node `at`.
+void check_radiance(const XmlReader& xml, pugi::xml_node at, const SceneTexture& t);
 // The largest value of each channel a texture takes.
 glm::vec3 texture_max(const SceneTexture& t);
 // A texture as a mask's opacity, one value in every channel: Mitsuba reads a bitmap's

@@ -302,13 +302,19 @@ const std::vector<Plugin> kPlugins = {
 
     {"emitter",
      "area",
-     "inside a shape; one-sided (the winding's front)",
-     {{"radiance", "rgb:2, 3, 4"}}},
+     "inside a shape; one-sided (the winding's front); a textured radiance is sampled by area "
+     "(spheres: by solid angle), the texture at the point's uv",
+     {{"radiance", "texture:checkerboard"}}},
     {"emitter", "point", "", {{"position", "point:1, 2, 3"}, kToWorld, {"intensity", "rgb:5"}}},
     {"emitter",
      "spot",
-     "to_world rotates, translates and scales uniformly; no texture",
-     {kToWorld, {"intensity", "rgb:5"}, {"cutoff_angle", "float:30"}, {"beam_width", "float:10"}}},
+     "to_world rotates, translates and scales uniformly; a texture (a nested bitmap or "
+     "checkerboard) spans the cone, with cutoff_angle below 90",
+     {kToWorld,
+      {"intensity", "rgb:5"},
+      {"cutoff_angle", "float:30"},
+      {"beam_width", "float:10"},
+      {"texture", "texture:checkerboard"}}},
     {"emitter",
      "directional",
      "",

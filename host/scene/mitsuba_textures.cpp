@@ -81,6 +81,12 @@ void check_reflectance(const XmlReader& x, pugi::xml_node at, const SceneTexture
                              "; a reflectance must lie in [0, 1] (above 1 creates energy)");
 }
 
+void check_radiance(const XmlReader& x, pugi::xml_node at, const SceneTexture& t) {
+    if (t.kind == SceneTexture::Bitmap && !t.rgb.empty() &&
+        *std::min_element(t.rgb.begin(), t.rgb.end()) < 0.0f)
+        throw x.fail(at, t.name + ": negative radiance in the texture");
+}
+
 glm::vec3 texture_max(const SceneTexture& t) {
     if (t.kind == SceneTexture::Checkerboard) return glm::max(t.color0, t.color1);
     glm::vec3 m(0.0f);

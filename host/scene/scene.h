@@ -22,6 +22,9 @@ struct SceneMaterial {
     uint32_t flags = 0;        // TIDE_BRDF_F_*
     glm::vec3 albedo{0.0f};    // kd
     glm::vec3 emission{0.0f};  // radiance, emitted along the winding normal only
+    // A texture (an index into Scene::textures, -1: none) replacing the radiance, looked up at
+    // the emitting point's uv; emission then holds its largest value per channel.
+    int32_t emission_tex = -1;
     glm::vec3 specular{0.0f};  // ks / F0 / tint
     glm::vec3 eta{1.0f}, k{0.0f};
     float exponent = 1.0f;
@@ -77,11 +80,15 @@ struct SceneSphere {
 // A point light radiating `intensity` (W/sr per channel) uniformly in all directions; with
 // `spot`, Mitsuba's spot light: `intensity` along `axis` (unit), falling linearly in angle from
 // the beam width to 0 at the cutoff (degrees).
+// A spot's texture (an index into Scene::textures, -1: none) multiplies its intensity,
+// projected over its cone in its frame (x_axis, y_axis, axis).
 struct PointLight {
     glm::vec3 position{0.0f}, intensity{1.0f};
     bool spot = false;
     glm::vec3 axis{0.0f, 0.0f, 1.0f};
     float cutoff_degrees = 20.0f, beam_degrees = 15.0f;
+    glm::vec3 x_axis{1.0f, 0.0f, 0.0f}, y_axis{0.0f, 1.0f, 0.0f};
+    int32_t texture = -1;
 };
 
 // Mitsuba's projector: a pinhole at `position` looking along frame[2] (frame: unit x, y, z

@@ -173,6 +173,20 @@ TIDE_FN real spot_falloff(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3
     return c > cos_cutoff ? (c >= cos_beam ? RL(1.0) : ramp) : RL(0.0);
 }
 
+// Where q (a point less a pinhole's position) falls on the pinhole's image, as Mitsuba's
+// projector and spot map it: depth z = q . axis (TIDE_LIGHT_N), u = 1/2 - (q . a1) / z,
+// v = 1/2 - (q . a2) / z, with a1, a2 at fields f1, f2 of row li (the image's axes scaled by
+// 1 / (2 tan) of half its field of view, pointing where u and v decrease). Returns 1 / z, 0 at
+// and behind the pinhole.
+TIDE_FN real pinhole_uv(TIDE_GLOBAL const float* table, uint lc, uint li, uint f1, uint f2, Vec3 q,
+                        real* u, real* v) {
+    real z = v_dot(q, soa_vec3(table, lc, TIDE_LIGHT_N, li));
+    real iz = z > RL(0.0) ? RL(1.0) / z : RL(0.0);
+    *u = RL(0.5) - v_dot(q, soa_vec3(table, lc, f1, li)) * iz;
+    *v = RL(0.5) - v_dot(q, soa_vec3(table, lc, f2, li)) * iz;
+    return iz;
+}
+
 // What projector li casts on a point at q from it (q = p - its position), as Mitsuba's: the
 // image (or the constant) at the point's pinhole uv, times scale pi / (z^2 cos theta) with z the
 // depth along the axis (irradiance `E` on the plane z = 1), already over the squared distance:
@@ -180,16 +194,60 @@ TIDE_FN real spot_falloff(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3
 // "Projector").
 TIDE_FN Vec3 projector_radiance(TIDE_GLOBAL const float* table, uint lc, uint li, TIDE_TEX_PARAMS,
                                 Vec3 q) {
-    real z = v_dot(q, soa_vec3(table, lc, TIDE_LIGHT_N, li));
-    real iz = z > RL(0.0) ? RL(1.0) / z : RL(0.0);
-    real u = RL(0.5) - v_dot(q, soa_vec3(table, lc, TIDE_LIGHT_E1, li)) * iz;
-    real v = RL(0.5) - v_dot(q, soa_vec3(table, lc, TIDE_LIGHT_E2, li)) * iz;
-    int inside = z > RL(0.0) && u >= RL(0.0) && u <= RL(1.0) && v >= RL(0.0) && v <= RL(1.0);
+    real u, v;
+    real iz = pinhole_uv(table, lc, li, TIDE_LIGHT_E1, TIDE_LIGHT_E2, q, &u, &v);
+    int inside = iz > RL(0.0) && u >= RL(0.0) && u <= RL(1.0) && v >= RL(0.0) && v <= RL(1.0);
     Vec3 le = soa_vec3(table, lc, TIDE_LIGHT_EMIT, li);
     real tex = TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
     if (tex >= RL(0.0)) le = v_mul(le, tex_eval(TIDE_TEX_ARGS, (uint)tex, u, v));
     return v_scale(le, inside ? sqrt(v_length2(q)) * iz * iz * iz : RL(0.0));
 }
+
+#ifdef TIDE_SPOT_TEX
+// Mitsuba's spot texture: the texture of spot li (none: 1) at the uv of q (from the spot to
+// the lit point) on the image spanning its cone, u = 1/2 + x / (2 z tan(cutoff)) and v likewise
+// in y, (x, y, z) q in the spot's frame (docs/numerics.md, "Textured emitters").
+TIDE_FN Vec3 spot_texture(TIDE_GLOBAL const float* table, uint lc, uint li, TIDE_TEX_PARAMS,
+                          Vec3 q) {
+    real u, v;
+    pinhole_uv(table, lc, li, TIDE_LIGHT_UV, TIDE_LIGHT_UV + 3u, q, &u, &v);
+    real tex = TIDE_SOA(table, lc, TIDE_LIGHT_TEX, li);
+    Vec3 k = vec3(RL(1.0), RL(1.0), RL(1.0));
+    if (tex >= RL(0.0)) k = tex_eval(TIDE_TEX_ARGS, (uint)tex, u, v);
+    return k;
+}
+#endif
+
+#ifdef TIDE_EMIT_TEX
+// Barycentrics (of v1 and v2) of point v0 + d in the plane of triangle (v0, v0 + e1, v0 + e2).
+TIDE_FN Bary triangle_barycentrics(Vec3 d, Vec3 e1, Vec3 e2) {
+    real d11 = v_dot(e1, e1), d12 = v_dot(e1, e2), d22 = v_dot(e2, e2);
+    real r1 = v_dot(d, e1), r2 = v_dot(d, e2);
+    real inv = RL(1.0) / (d11 * d22 - d12 * d12);
+    Bary b;
+    b.b1 = (d22 * r1 - d12 * r2) * inv;
+    b.b2 = (d11 * r2 - d12 * r1) * inv;
+    return b;
+}
+// The radiance of textured area light li (TIDE_LIGHT_TEX >= 0, else le) at its point of
+// barycentrics b (a triangle) or of unit outward direction n from its centre (a sphere): the
+// texture at the uv extend gives a hit there (docs/numerics.md, "Textured emitters").
+TIDE_FN Vec3 area_light_radiance(TIDE_GLOBAL const float* table, uint lc, uint li, TIDE_TEX_PARAMS,
+                                 int sphere, Bary b, Vec3 n, Vec3 le) {
+    real tex = TIDE_SOA(table, lc, TIDE_LIGHT_TEX, li);
+    real k[6];  // the uvs of a triangle's vertices, a sphere's quaternion
+    for (uint i = 0; i < 6u; ++i) k[i] = TIDE_SOA(table, lc, TIDE_LIGHT_UV + i, li);
+    real b0 = RL(1.0) - b.b1 - b.b2;
+    real u = b0 * k[0] + b.b1 * k[2] + b.b2 * k[4], v = b0 * k[1] + b.b1 * k[3] + b.b2 * k[5];
+    Vec3 f = n;
+#ifdef TIDE_SPHERE_FRAMES  // the rotation of its texture frame
+    f = quat_rotate_inverse(k[0], k[1], k[2], k[3], n);
+#endif
+    u = sphere ? sphere_u(f) : u;
+    v = sphere ? sphere_v(f) : v;
+    return tex >= RL(0.0) ? tex_eval(TIDE_TEX_ARGS, (uint)fmax(tex, RL(0.0)), u, v) : le;
+}
+#endif
 
 // Next-event sample of light li from p: the shading point offset to the side it leaves on,
 // so an emitting sphere through the shading point knows which side it is seen from.
@@ -206,6 +264,11 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
     Vec3 y = lp, ny = vec3(RL(0.0), RL(0.0), RL(1.0));
     real pdf_area = RL(0.0), cone_pdf = RL(0.0);
     int area_light = 0, cone = 0;
+#ifdef TIDE_EMIT_TEX
+    Bary eb;  // the point: a triangle's barycentrics, a sphere's unit direction from its centre
+    eb.b1 = eb.b2 = RL(0.0);
+    Vec3 out = ny;
+#endif
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_TRIANGLE)) {
         Vec3 e1 = soa_vec3(table, lc, TIDE_LIGHT_E1, li),
              e2 = soa_vec3(table, lc, TIDE_LIGHT_E2, li);
@@ -225,7 +288,13 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
             y = v_add(p, v_scale(w, tt));
             cone_pdf = RL(1.0) / omega;
             cone = 1;
+#ifdef TIDE_EMIT_TEX
+            b = triangle_barycentrics(v_sub(y, lp), e1, e2);
+#endif
         }
+#endif
+#ifdef TIDE_EMIT_TEX
+        eb = b;
 #endif
     }
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPHERE)) {
@@ -234,12 +303,20 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
         Vec3 n = sphere_sample_normal(lp, r, p, u1, u2);
         y = v_add(lp, v_scale(n, r));
         ny = v_scale(n, sign);
+#ifdef TIDE_EMIT_TEX
+        out = n;
+#endif
         real d2 = v_length2(v_sub(p, lp));
         cone = d2 > r * r;
         cone_pdf = sphere_cone_pdf(r * r, d2);
         pdf_area = TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
         area_light = 1;
     }
+#ifdef TIDE_EMIT_TEX
+    if (area_light)
+        s.le = area_light_radiance(table, lc, li, TIDE_TEX_ARGS,
+                                   TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPHERE), eb, out, s.le);
+#endif
     Vec3 d = v_sub(y, p);
     real dist2 = v_length2(d);
     Vec3 wi = v_scale(d, fast_rsqrt(dist2));
@@ -259,6 +336,10 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
         s.valid = dist2 > RL(0.0);
     }
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPOT)) s.le = v_scale(s.le, spot_falloff(table, lc, li, wi));
+#ifdef TIDE_SPOT_TEX
+    if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPOT))
+        s.le = v_mul(s.le, spot_texture(table, lc, li, TIDE_TEX_ARGS, v_scale(d, -RL(1.0))));
+#endif
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_PROJECTOR)) {
         s.le = projector_radiance(table, lc, li, TIDE_TEX_ARGS, v_scale(d, -RL(1.0)));
         s.valid = s.valid && v_length2(s.le) > RL(0.0);

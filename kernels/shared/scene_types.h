@@ -33,7 +33,8 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_MAT_MAP_TEX 24u     // normal or bump map: its texture (an index as a float), -1: none
 #define TIDE_MAT_BUMP_SCALE 25u  // bump map: Mitsuba's scale of the height's gradient
 #define TIDE_MAT_PRINCIPLED 26u  // principled: offset of its parameter table in the material table
-#define TIDE_MAT_FIELDS 27u
+#define TIDE_MAT_EMIT_TEX 30u    // texture replacing the emitted radiance (TIDE_EMIT_TEX), -1: none
+#define TIDE_MAT_FIELDS 31u
 // Rough plastics' coat tables (TIDE_COAT_TABLE_SIZE floats each, brdf_common.h) and principled
 // materials' parameter tables (TIDE_PRN_TABLE_SIZE) follow the fields of every material.
 #define TIDE_MAT_TYPE_OF(word) ((word)&0xffu)
@@ -80,7 +81,13 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_LIGHT_KIND 15u      // TIDE_LIGHT_* kind, as a float
 #define TIDE_LIGHT_PICK 16u      // probability that light picking chooses this light
 #define TIDE_LIGHT_INV_AREA 17u  // 1 / area (triangles, spheres); projector: its texture or -1
-#define TIDE_LIGHT_FIELDS 18u
+#define TIDE_LIGHT_UV \
+    18u  // triangle: its vertices' uvs (u0, v0, u1, v1, u2, v2); sphere: the unit quaternion
+         // x, y, z, w of its texture frame; spot: its x and y axes over -2 tan(cutoff)
+#define TIDE_LIGHT_TEX \
+    24u  // triangle, sphere: radiance texture (TIDE_EMIT_TEX); spot: its
+         // projected texture (TIDE_SPOT_TEX); -1: none
+#define TIDE_LIGHT_FIELDS 25u
 
 // Textures: int fields in one field-major uint table, float fields in another.
 #define TIDE_TEX_BITMAP 0u

@@ -31,6 +31,9 @@
     (defined(TIDE_PICK_CONTRIBUTION) || defined(TIDE_PICK_BVH)) && !TIDE_PS_HAS(PICK)
 #error "MIS with contribution picking needs TIDE_PSG_PICK in TIDE_PS_GROUPS"
 #endif
+#if defined(TIDE_EMIT_TEX) && !TIDE_PS_HAS(UV)
+#error "textured emitters need TIDE_PSG_UV in TIDE_PS_GROUPS"
+#endif
 #if TIDE_ESTIMATOR != TIDE_ESTIMATOR_BSDF && !TIDE_PS_HAS(NEE)
 #error "next-event estimation needs TIDE_PSG_NEE in TIDE_PS_GROUPS"
 #endif
@@ -53,6 +56,11 @@ TIDE_FN int add_emission(TIDE_PS_PARAMS uint slot, uint prim, uint mi, uint dept
                          TIDE_LIGHT_PARAMS, TIDE_TEX_PARAMS) {
     int hit = prim != TIDE_NO_HIT;
     Vec3 le = soa_vec3(materials, mat_count, TIDE_MAT_EMIT, mi);
+#ifdef TIDE_EMIT_TEX  // a textured radiance: the texture at the hit's uv (lights.h, the same uv)
+    real etex = TIDE_SOA(materials, mat_count, TIDE_MAT_EMIT_TEX, mi);
+    if (etex >= RL(0.0))
+        le = tex_eval(TIDE_TEX_ARGS, (uint)fmax(etex, RL(0.0)), ps_hit_u[slot], ps_hit_v[slot]);
+#endif
     real cos_emit = -v_dot(ng, dir);
     real t = ps_hit_t[slot];
     int emits = hit && cos_emit > RL(0.0) && v_max_component(le) > RL(0.0);

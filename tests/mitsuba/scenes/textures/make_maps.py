@@ -8,6 +8,8 @@ only: the PNG is zlib-compressed scanlines).
   domes-dx.png   the same with the green channel inverted (the other common convention): the
                  negative control's map
   ridges.png     a height map for bumpmap, 16 x 16, grey: diagonal ridges and a dimple
+  glow.png       an emitter's radiance for emit-texture, 16 x 8: warm and cool bands with a
+                 brighter spot, every texel between 0.35 and 1 (sRGB-decoded when read)
 """
 import math
 import os
@@ -72,6 +74,17 @@ def main():
             row.append(max(0.0, min(1.0, 0.25 + 0.5 * ridge + dimple)))
         rows.append(row)
     write_png(os.path.join(here, "ridges.png"), n, n, 1, rows)
+    rows = []
+    for y in range(8):
+        row = []
+        for x in range(16):
+            band = (x // 4) % 2
+            spot = 0.3 if (x - 11) ** 2 + (y - 2) ** 2 <= 2 else 0.0
+            warm, cool = (1.0, 0.75, 0.45), (0.45, 0.65, 1.0)
+            c = warm if band == 0 else cool
+            row += [min(1.0, 0.7 * ch + spot) for ch in c]
+        rows.append(row)
+    write_png(os.path.join(here, "glow.png"), 16, 8, 3, rows)
 
 
 if __name__ == "__main__":
