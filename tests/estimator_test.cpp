@@ -103,6 +103,24 @@ TEST(Estimators, MisNeeAndBsdfAgreeOnTheVeachScene) {
     expect_agree(render_blocks(s, mis, 48, 128), render_blocks(s, bsdf, 48, 512), "mis vs bsdf");
 }
 
+// Textured emitters (a checkerboard rectangle, a bitmap sphere: tests/mitsuba/scenes): the
+// radiance a hit sees and the one next-event estimation samples must agree, or MIS and its
+// parts part; so must spherical triangle sampling, which finds the uv from the point.
+TEST(Estimators, MisNeeAndBsdfAgreeWithTexturedEmitters) {
+    Scene s = load_scene(std::string(TIDE_REFERENCE_DIR) + "/../mitsuba/scenes/emit-texture.xml");
+    IntegratorSettings mis = settings(23), nee = settings(24), bsdf = settings(25),
+                       sph = settings(26), pick = settings(27);
+    nee.estimator = Estimator::Nee;
+    bsdf.estimator = Estimator::Bsdf;
+    sph.spherical_triangles = true;
+    pick.light_pick = LightPick::Contribution;
+    Blocks a = render_blocks(s, mis, 48, 128);
+    expect_agree(a, render_blocks(s, nee, 48, 128), "mis vs nee");
+    expect_agree(a, render_blocks(s, bsdf, 48, 256), "mis vs bsdf");
+    expect_agree(a, render_blocks(s, sph, 48, 128), "area vs spherical");
+    expect_agree(a, render_blocks(s, pick, 48, 128), "power vs contribution pick");
+}
+
 // A scene with every light kind and shape: sphere lights, an emissive quad, a point light and
 // a constant environment, over spheres and a floor of several models.
 Scene mixed_lights_scene() {

@@ -1283,6 +1283,96 @@ TEST(MitsubaEmitters, Projector) {
     EXPECT_HAS(error("<float name=\"fov\" value=\"190\"/>"), "fov must be in (0, 180)");
 }
 
+// Textured emitters (docs/numerics.md, "Textured emitters"): an area emitter's radiance as a
+// texture (nested or by reference) and a spot's projected texture, their light rows, and the
+// errors.
+TEST(MitsubaEmitters, TexturedAreaEmittersAndSpots) {
+    std::vector<float> img = {0.5f, 1.0f, 2.0f, 4.0f, 0.0f, 1.0f};
+    write_image_file("glow.exr", 2, 1, 3, OIIO::TypeDesc::FLOAT, img);
+    Scene s = load_body(
+        "<texture type=\"bitmap\" id=\"glow\"><string name=\"filename\" value=\"glow.exr\"/>"
+        "</texture>\n"
+        "<shape type=\"rectangle\"><emitter type=\"area\"><texture type=\"checkerboard\" "
+        "name=\"radiance\"><rgb name=\"color0\" value=\"0.8\"/><rgb name=\"color1\" "
+        "value=\"0.2\"/></texture></emitter></shape>\n"
+        "<shape type=\"sphere\"><emitter type=\"area\"><ref name=\"radiance\" id=\"glow\"/>"
+        "</emitter></shape>\n"
+        "<emitter type=\"spot\"><float name=\"cutoff_angle\" value=\"30\"/><texture "
+        "type=\"bitmap\" name=\"texture\"><string name=\"filename\" value=\"glow.exr\"/>"
+        "</texture><transform name=\"to_world\"><rotate z=\"1\" angle=\"90\"/></transform>"
+        "</emitter>\n");
+    ASSERT_EQ(s.materials.size(), 2u);
+    const SceneMaterial& board = s.materials[s.material_of[0]];
+    ASSERT_GE(board.emission_tex, 0);
+    EXPECT_EQ(s.textures[board.emission_tex].kind, SceneTexture::Checkerboard);
+    EXPECT_EQ(board.emission, glm::vec3(0.8f));  // the texture's largest value
+    const SceneMaterial& ball = s.materials[s.spheres[0].material];
+    ASSERT_GE(ball.emission_tex, 0);
+    EXPECT_EQ(ball.emission, glm::vec3(4.0f, 1.0f, 2.0f));
+    ASSERT_EQ(s.point_lights.size(), 1u);
+    const PointLight& spot = s.point_lights[0];
+    ASSERT_GE(spot.texture, 0);
+    EXPECT_EQ(s.textures[spot.texture].width, 2);
+    EXPECT_NEAR(spot.x_axis.y, 1.0f, 1e-6f);  // x turned 90 degrees about z
+    EXPECT_NEAR(spot.y_axis.x, -1.0f, 1e-6f);
+
+    DeviceScene d = prepare_scene(s);
+    EXPECT_TRUE(d.features.emit_tex && d.features.spot_tex && d.features.textures);
+    EXPECT_NE(d.build_options().find("-DTIDE_EMIT_TEX"), std::string::npos);
+    EXPECT_NE(d.build_options().find("-DTIDE_SPOT_TEX"), std::string::npos);
+    const uint32_t n = d.lights.count;
+    ASSERT_EQ(n, 4u);  // two triangles, the sphere, the spot
+    int triangles = 0;
+    for (uint32_t i = 0; i < n; ++i) {
+        const float kind = TIDE_SOA(d.light_table, n, TIDE_LIGHT_KIND, i);
+        const float tex = TIDE_SOA(d.light_table, n, TIDE_LIGHT_TEX, i);
+        if (kind == TIDE_LIGHT_TRIANGLE) {
+            ++triangles;
+            EXPECT_EQ(tex, static_cast<float>(board.emission_tex));
+            // Either half of the 2 x 2 board covers both colours equally: mean 0.5.
+            EXPECT_NEAR(TIDE_SOA(d.light_table, n, TIDE_LIGHT_EMIT, i), 0.5f, 0.01f);
+        } else if (kind == TIDE_LIGHT_SPHERE) {
+            EXPECT_EQ(tex, static_cast<float>(ball.emission_tex));
+            EXPECT_EQ(TIDE_SOA(d.light_table, n, TIDE_LIGHT_UV + 3, i), 1.0f);  // quaternion w
+            // The two texels each cover half the sphere (u < 1/2 and above, bilinear between).
+            EXPECT_NEAR(TIDE_SOA(d.light_table, n, TIDE_LIGHT_EMIT + 2, i), 1.5f, 0.1f);
+        } else {
+            EXPECT_EQ(kind, static_cast<float>(TIDE_LIGHT_SPOT));
+            EXPECT_EQ(tex, static_cast<float>(spot.texture));
+            // The image spans the cone: its x axis over -2 tan(cutoff).
+            const float k = -0.5f / std::tan(glm::radians(30.0f));
+            EXPECT_NEAR(TIDE_SOA(d.light_table, n, TIDE_LIGHT_UV + 1, i), k, 1e-5f);
+            EXPECT_NEAR(TIDE_SOA(d.light_table, n, TIDE_LIGHT_UV + 3, i), -k, 1e-5f);
+        }
+    }
+    EXPECT_EQ(triangles, 2);
+    // Without textured emitters: no new options, every light row untextured.
+    DeviceScene plain = prepare_scene(load_body(
+        "<shape type=\"rectangle\"><emitter type=\"area\"/></shape>\n<emitter type=\"spot\"/>"));
+    EXPECT_FALSE(plain.features.emit_tex || plain.features.spot_tex || plain.features.textures);
+    for (uint32_t i = 0; i < plain.lights.count; ++i)
+        EXPECT_EQ(TIDE_SOA(plain.light_table, plain.lights.count, TIDE_LIGHT_TEX, i), -1.0f);
+
+    std::vector<float> neg = {0.5f, -1.0f, 0.5f};
+    write_image_file("neg.exr", 1, 1, 3, OIIO::TypeDesc::FLOAT, neg);
+    EXPECT_HAS(body_error("<shape type=\"rectangle\"><emitter type=\"area\">\n<texture "
+                          "type=\"bitmap\" name=\"radiance\"><string name=\"filename\" "
+                          "value=\"neg.exr\"/></texture></emitter></shape>"),
+               "err.xml:3: <texture type=\"bitmap\">: neg.exr: negative radiance in the texture");
+    auto spot_error = [](const std::string& inner) {
+        return body_error(kShape + "<emitter type=\"spot\">\n" + inner + "</emitter>\n");
+    };
+    EXPECT_HAS(spot_error("<rgb name=\"texture\" value=\"0.5\"/>"),
+               "err.xml:4: <rgb>: a spot's texture must be a nested <texture>");
+    EXPECT_HAS(spot_error("<float name=\"cutoff_angle\" value=\"90\"/>\n<texture "
+                          "type=\"checkerboard\" name=\"texture\"/>"),
+               "err.xml:5: <texture type=\"checkerboard\">: a spot's texture needs a cutoff_angle "
+               "below 90 degrees");
+    EXPECT_HAS(spot_error("<texture type=\"bitmap\" name=\"texture\"><string name=\"filename\" "
+                          "value=\"neg.exr\"/></texture>"),
+               "negative radiance in the texture");
+}
+
 TEST(MitsubaEmitters, BadEmittersAreErrors) {
     write_image_file("sky.exr", 1, 1, 3, OIIO::TypeDesc::FLOAT, std::vector<float>(3, 1.0f));
     EXPECT_HAS(body_error(kShape + "<emitter type=\"constant\"/>\n<emitter type=\"envmap\">"
