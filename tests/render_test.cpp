@@ -124,13 +124,16 @@ TEST(Determinism, SortModesGiveTheSameBits) {
 // specialized for the scene: exact, because every feature the generic build adds is a no-op
 // for a scene without it (zero vertex normals give the geometric normal bit for bit, material
 // texture index -1 skips the lookup, the light-kind branches pick the code the single-kind
-// build runs) and the loops over lights add in the same order. One caveat, not met by these
+// build runs) and the loops over lights add in the same order; the textured-emitter scenes hold
+// the feature, so generic kernels run it as specialized ones do. One caveat, not met by these
 // renders: same_side() under TIDE_SHADING_NORMALS compares the sign of a sampled direction's
 // world-space cosine with its local one; a direction within rounding of the horizon can then
 // be dropped by the generic build only (probability about 1e-7 per sample).
 TEST(Determinism, GenericKernelsGiveTheSameBits) {
     DeviceInfo dev = test::device();
-    for (Scene s : {make_gallery(), make_cornell_box()}) {
+    const std::string cases = std::string(TIDE_REFERENCE_DIR) + "/../mitsuba/scenes/";
+    for (Scene s : {make_gallery(), make_cornell_box(), load_scene(cases + "emit-texture.xml"),
+                    load_scene(cases + "spot-texture.xml")}) {
         RenderOptions o;
         o.width = 32;
         o.height = 16;

@@ -286,7 +286,8 @@ const std::vector<Plugin> kPlugins = {
     {"texture",
      "bitmap",
      "in reflectance slots: diffuse and plastic kd, phong and conductor ks, and as a mask's "
-     "opacity; wrap_mode repeat, mirror or clamp",
+     "opacity, an area emitter's radiance or a spot's texture; wrap_mode repeat, mirror or "
+     "clamp",
      {{"filename", "string:$scenes/textures/tiles.png"},
       {"raw", "boolean:true"},
       {"filter_type", "string:nearest"},
@@ -314,7 +315,7 @@ const std::vector<Plugin> kPlugins = {
       {"intensity", "rgb:5"},
       {"cutoff_angle", "float:30"},
       {"beam_width", "float:10"},
-      {"texture", "texture:checkerboard"}}},
+      {"texture", "xml:<texture type=\"checkerboard\" name=\"texture\"/>"}}},
     {"emitter",
      "directional",
      "",
