@@ -1359,6 +1359,21 @@ TEST(MitsubaEmitters, TexturedAreaEmittersAndSpots) {
                           "type=\"bitmap\" name=\"radiance\"><string name=\"filename\" "
                           "value=\"neg.exr\"/></texture></emitter></shape>"),
                "err.xml:3: <texture type=\"bitmap\">: neg.exr: negative radiance in the texture");
+    // A mesh file without uvs: Mitsuba cannot sample its texture (uv space), Tide says so.
+    write_file("tri.ply",
+               "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+               "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+               "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    EXPECT_HAS(body_error("<shape type=\"ply\"><string name=\"filename\" value=\"tri.ply\"/>"
+                          "<emitter type=\"area\"><texture type=\"checkerboard\" "
+                          "name=\"radiance\"/></emitter></shape>"),
+               "a textured area emitter on a mesh without texture coordinates");
+    EXPECT_HAS(body_error("<shape type=\"cube\"><emitter type=\"area\"><texture "
+                          "type=\"checkerboard\" name=\"radiance\"/></emitter></shape>"),
+               "a textured area emitter on a cube is not supported");
+    EXPECT_NO_THROW(
+        load_body("<shape type=\"ply\"><string name=\"filename\" value=\"tri.ply\"/>"
+                  "<emitter type=\"area\"/></shape>"));
     auto spot_error = [](const std::string& inner) {
         return body_error(kShape + "<emitter type=\"spot\">\n" + inner + "</emitter>\n");
     };

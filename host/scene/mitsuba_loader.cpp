@@ -830,6 +830,7 @@ class Parser : public XmlReader {
         glm::mat4 m = placement_ * transform(n) * object;
         bool flip = get_bool(n, "flip_normals", false);
         uint32_t mi = material_index(n);
+        if (scene_.materials[mi].emission_tex >= 0) check_emitter_uvs(n, type, mesh);
         bool mirror_m = glm::determinant(m) < 0.0f;  // a mirroring transform flips the winding
         // Vertex normals go through the inverse transpose (a singular to_world leaves none);
         // face_normals drops them, as in Mitsuba.
@@ -882,6 +883,29 @@ class Parser : public XmlReader {
         for (const TriangleShading& sh : mesh.shading)
             for (const glm::vec3& v : sh.n)
                 if (v != glm::vec3(0.0f)) return true;
+        return false;
+    }
+    // Mitsuba samples a textured area emitter in uv space (docs/numerics.md, "Textured
+    // emitters"): a mesh without uvs cannot be (an error when Mitsuba renders it), and on a
+    // cube, whose six faces share the unit square, it finds one face only. Both are refused.
+    void check_emitter_uvs(pugi::xml_node n, const std::string& type, const MeshData& mesh) const {
+        const bool mesh_file = type == "obj" || type == "ply" || type == "serialized";
+        if (mesh_file && !has_uvs(mesh))
+            throw fail(n,
+                       "a textured area emitter on a mesh without texture coordinates (Mitsuba "
+                       "samples its texture in uv space) is not supported");
+        if (type == "cube")
+            throw fail(n,
+                       "a textured area emitter on a cube is not supported: Mitsuba samples its "
+                       "texture in uv space, where the six faces overlap, and reaches one face");
+    }
+    // Whether a mesh file gave texture coordinates: without, every triangle has the default
+    // (its barycentrics, TriangleShading).
+    static bool has_uvs(const MeshData& mesh) {
+        const TriangleShading none;
+        for (const TriangleShading& sh : mesh.shading)
+            for (int k = 0; k < 3; ++k)
+                if (sh.uv[k] != none.uv[k]) return true;
         return false;
     }
 

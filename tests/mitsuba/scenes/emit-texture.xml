@@ -1,7 +1,8 @@
 <!-- Textured area emitters: a rectangle whose radiance is a checkerboard (4 x 4 squares, the
-     control darkens its colour0 by 5%), tilted towards the camera and the floor, and a rotated
-     sphere whose radiance is a bitmap (textures/glow.png), seen directly and lighting a
-     diffuse floor and back wall. Mitsuba samples such emitters in their uv space (uniformly
+     control darkens its colour0 by 5%), tilted towards the camera and the floor, a bent mesh
+     strip with another checkerboard (assets/strip.ply: its uvs stretch unevenly over its area)
+     and a rotated sphere whose radiance is a bitmap (textures/glow.png), seen directly and
+     lighting a diffuse floor and back wall. Mitsuba samples such emitters in their uv space (uniformly
      for a checkerboard, by the bitmap's texels), Tide by area or solid angle with the texture
      at the point's uv (docs/numerics.md, "Textured emitters"). -->
 <scene version="3.0.0">
@@ -37,6 +38,21 @@
                 <rgb name="color0" value="$c0"/>
                 <rgb name="color1" value="0.1, 0.3, 1.0"/>
                 <transform name="to_uv"><scale value="2"/></transform>
+            </texture>
+        </emitter>
+    </shape>
+    <shape type="ply">  <!-- a mesh light: its uv density varies over its area -->
+        <string name="filename" value="assets/strip.ply"/>
+        <boolean name="face_normals" value="true"/>
+        <transform name="to_world">
+            <rotate x="1" angle="25"/>
+            <translate x="0.5" y="1.12" z="-0.9"/>
+        </transform>
+        <emitter type="area">
+            <texture type="checkerboard" name="radiance">
+                <rgb name="color0" value="0.9, 0.45, 0.8"/>
+                <rgb name="color1" value="0.3, 0.9, 0.4"/>
+                <transform name="to_uv"><scale x="3" y="1"/></transform>
             </texture>
         </emitter>
     </shape>
