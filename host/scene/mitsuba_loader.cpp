@@ -830,7 +830,7 @@ class Parser : public XmlReader {
         glm::mat4 m = placement_ * transform(n) * object;
         bool flip = get_bool(n, "flip_normals", false);
         uint32_t mi = material_index(n);
-        if (scene_.materials[mi].emission_tex >= 0) check_emitter_uvs(n, type, mesh);
+        if (scene_.materials[mi].emission_tex >= 0) check_emitter_uvs(n, type, mesh_file, mesh);
         bool mirror_m = glm::determinant(m) < 0.0f;  // a mirroring transform flips the winding
         // Vertex normals go through the inverse transpose (a singular to_world leaves none);
         // face_normals drops them, as in Mitsuba.
@@ -888,8 +888,8 @@ class Parser : public XmlReader {
     // Mitsuba samples a textured area emitter in uv space (docs/numerics.md, "Textured
     // emitters"): a mesh without uvs cannot be (an error when Mitsuba renders it), and on a
     // cube, whose six faces share the unit square, it finds one face only. Both are refused.
-    void check_emitter_uvs(pugi::xml_node n, const std::string& type, const MeshData& mesh) const {
-        const bool mesh_file = type == "obj" || type == "ply" || type == "serialized";
+    void check_emitter_uvs(pugi::xml_node n, const std::string& type, bool mesh_file,
+                           const MeshData& mesh) const {
         if (mesh_file && !has_uvs(mesh))
             throw fail(n,
                        "a textured area emitter on a mesh without texture coordinates (Mitsuba "

@@ -213,7 +213,7 @@ TIDE_FN Vec3 spot_texture(TIDE_GLOBAL const float* table, uint lc, uint li, TIDE
     pinhole_uv(table, lc, li, TIDE_LIGHT_UV, TIDE_LIGHT_UV + 3u, q, &u, &v);
     real tex = TIDE_SOA(table, lc, TIDE_LIGHT_TEX, li);
     Vec3 k = vec3(RL(1.0), RL(1.0), RL(1.0));
-    if (tex >= RL(0.0)) k = tex_eval(TIDE_TEX_ARGS, (uint)tex, u, v);
+    if (tex >= RL(0.0)) k = tex_eval(TIDE_TEX_ARGS, (uint)fmax(tex, RL(0.0)), u, v);
     return k;
 }
 #endif
@@ -265,9 +265,9 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
     real pdf_area = RL(0.0), cone_pdf = RL(0.0);
     int area_light = 0, cone = 0;
 #ifdef TIDE_EMIT_TEX
-    Bary eb;  // the point: a triangle's barycentrics, a sphere's unit direction from its centre
+    Bary eb;  // the point for its texture: a triangle's barycentrics,
     eb.b1 = eb.b2 = RL(0.0);
-    Vec3 out = ny;
+    Vec3 out = ny;  // a sphere's unit direction from its centre
 #endif
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_TRIANGLE)) {
         Vec3 e1 = soa_vec3(table, lc, TIDE_LIGHT_E1, li),
