@@ -1597,9 +1597,10 @@ TEST(MitsubaTextures, BadTexturesAreErrors) {
     EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"diffuse\">\n<texture name=\"bump\" "
                           "type=\"checkerboard\"/></bsdf></shape>"),
                "err.xml:3: <bsdf type=\"diffuse\">: unsupported property 'bump' (<texture>)");
-    EXPECT_HAS(body_error("<shape type=\"cube\"><emitter type=\"area\">\n<texture "
-                          "name=\"radiance\" type=\"checkerboard\"/></emitter></shape>"),
-               "a texture for 'radiance' is not supported");
+    EXPECT_HAS(body_error(kShape + "<emitter type=\"point\">\n<texture name=\"intensity\" "
+                                   "type=\"checkerboard\"/></emitter>"),
+               "err.xml:4: <texture type=\"checkerboard\">: a texture for 'intensity' is not "
+               "supported");
     EXPECT_HAS(body_error("<shape type=\"cube\"><bsdf type=\"diffuse\">\n<ref "
                           "name=\"reflectance\" id=\"nothing\"/></bsdf></shape>"),
                "err.xml:3: <ref>: no texture with id 'nothing'");

@@ -301,13 +301,14 @@ float XmlReader::one_number(pugi::xml_node n, const std::string& text, const cha
     return v[0];
 }
 
-// Tide reads textures in the colour slots of BSDFs only (see the loader); anywhere else one is
-// an error that names the slot.
+// Tide reads textures in the colour slots of BSDFs and in emitters' radiance, irradiance and
+// texture only (see the loader); anywhere else one is an error that names the slot.
 void XmlReader::no_texture(pugi::xml_node p, const char* name) const {
     if (is(p, "texture") || is(p, "ref"))
         throw fail(p, std::string("a texture for '") + name +
                           "' is not supported (Tide's textures: reflectance, "
-                          "diffuse_reflectance, specular_reflectance, base_color)");
+                          "diffuse_reflectance, specular_reflectance, base_color; an area "
+                          "emitter's radiance, a projector's irradiance, a spot's texture)");
 }
 
 float XmlReader::get_float(pugi::xml_node n, const char* name, float def) const {
