@@ -238,16 +238,21 @@ class Parser : public XmlReader {
         return static_cast<int32_t>(scene_.textures.size() - 1);
     }
 
-    // A BSDF colour that may be textured: a nested <texture name=...>, a <ref name=... id=...>
-    // to a texture, or a colour. For a texture, `tex` is its index and the colour returned is
-    // the texture's maximum per channel (which the energy checks use).
-    glm::vec3 texturable(pugi::xml_node n, const char* name, glm::vec3 def, int32_t& tex) {
+    // A BSDF colour (or with `use` Emission an area emitter's radiance) that may be textured:
+    // a nested <texture name=...>, a <ref name=... id=...> to a texture, or a colour. For a
+    // texture, `tex` is its index and the colour returned is the texture's maximum per channel
+    // (which the energy checks use).
+    glm::vec3 texturable(pugi::xml_node n, const char* name, glm::vec3 def, int32_t& tex,
+                         ColorUse use = ColorUse::Reflectance) {
         pugi::xml_node p = prop(n, name);
         std::string tag = p ? p.name() : "";
-        if (tag != "texture" && tag != "ref") return get_rgb(n, name, def);
+        if (tag != "texture" && tag != "ref") return get_rgb(n, name, def, use);
         const SceneTexture* t = nullptr;
         tex = texture_of(p, &t);
-        check_reflectance(*this, p, *t);
+        if (use == ColorUse::Emission)
+            check_radiance(*this, p, *t);
+        else
+            check_reflectance(*this, p, *t);
         return texture_max(*t);
     }
 
@@ -744,7 +749,8 @@ class Parser : public XmlReader {
                 mark_read(c);
                 if (attr(c, "type") != "area")
                     throw fail(c, "unsupported emitter on a shape (area only)");
-                mat.emission = get_rgb(c, "radiance", glm::vec3(1.0f), ColorUse::Emission);
+                mat.emission = texturable(c, "radiance", glm::vec3(1.0f), mat.emission_tex,
+                                          ColorUse::Emission);
                 check_read(c);
             }
         }
@@ -941,6 +947,7 @@ class Parser : public XmlReader {
         glm::mat4 m = placement_ * transform(n) * object;
         bool flip = get_bool(n, "flip_normals", false);
         uint32_t mi = material_index(n);
+        if (scene_.materials[mi].emission_tex >= 0) check_emitter_uvs(n, type, mesh_file, mesh);
         bool mirror_m = glm::determinant(m) < 0.0f;  // a mirroring transform flips the winding
         // Vertex normals go through the inverse transpose (a singular to_world leaves none);
         // face_normals drops them, as in Mitsuba.
@@ -1042,6 +1049,29 @@ class Parser : public XmlReader {
         for (const TriangleShading& sh : mesh.shading)
             for (const glm::vec3& v : sh.n)
                 if (v != glm::vec3(0.0f)) return true;
+        return false;
+    }
+    // Mitsuba samples a textured area emitter in uv space (docs/numerics.md, "Textured
+    // emitters"): a mesh without uvs cannot be (an error when Mitsuba renders it), and on a
+    // cube, whose six faces share the unit square, it finds one face only. Both are refused.
+    void check_emitter_uvs(pugi::xml_node n, const std::string& type, bool mesh_file,
+                           const MeshData& mesh) const {
+        if (mesh_file && !has_uvs(mesh))
+            throw fail(n,
+                       "a textured area emitter on a mesh without texture coordinates (Mitsuba "
+                       "samples its texture in uv space) is not supported");
+        if (type == "cube")
+            throw fail(n,
+                       "a textured area emitter on a cube is not supported: Mitsuba samples its "
+                       "texture in uv space, where the six faces overlap, and reaches one face");
+    }
+    // Whether a mesh file gave texture coordinates: without, every triangle has the default
+    // (its barycentrics, TriangleShading).
+    static bool has_uvs(const MeshData& mesh) {
+        const TriangleShading none;
+        for (const TriangleShading& sh : mesh.shading)
+            for (int k = 0; k < 3; ++k)
+                if (sh.uv[k] != none.uv[k]) return true;
         return false;
     }
 

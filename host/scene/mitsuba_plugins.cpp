@@ -298,7 +298,8 @@ const std::vector<Plugin> kPlugins = {
     {"texture",
      "bitmap",
      "in reflectance slots: diffuse and plastic kd, phong and conductor ks, and as a mask's "
-     "opacity; wrap_mode repeat, mirror or clamp",
+     "opacity, an area emitter's radiance or a spot's texture; wrap_mode repeat, mirror or "
+     "clamp",
      {{"filename", "string:$scenes/textures/tiles.png"},
       {"raw", "boolean:true"},
       {"filter_type", "string:nearest"},
@@ -320,13 +321,19 @@ const std::vector<Plugin> kPlugins = {
 
     {"emitter",
      "area",
-     "inside a shape; one-sided (the winding's front)",
-     {{"radiance", "rgb:2, 3, 4"}}},
+     "inside a shape; one-sided (the winding's front); a textured radiance is sampled by area "
+     "(spheres: by solid angle), the texture at the point's uv",
+     {{"radiance", "texture:checkerboard"}}},
     {"emitter", "point", "", {{"position", "point:1, 2, 3"}, kToWorld, {"intensity", "rgb:5"}}},
     {"emitter",
      "spot",
-     "to_world rotates, translates and scales uniformly; no texture",
-     {kToWorld, {"intensity", "rgb:5"}, {"cutoff_angle", "float:30"}, {"beam_width", "float:10"}}},
+     "to_world rotates, translates and scales uniformly; a texture (a nested bitmap or "
+     "checkerboard) spans the cone, with cutoff_angle below 90",
+     {kToWorld,
+      {"intensity", "rgb:5"},
+      {"cutoff_angle", "float:30"},
+      {"beam_width", "float:10"},
+      {"texture", "xml:<texture type=\"checkerboard\" name=\"texture\"/>"}}},
     {"emitter",
      "directional",
      "",

@@ -102,6 +102,13 @@ void check_reflectance(const XmlReader& x, pugi::xml_node at, const SceneTexture
                              "; a reflectance must lie in [0, 1] (above 1 creates energy)");
 }
 
+void check_radiance(const XmlReader& x, pugi::xml_node at, const SceneTexture& t) {
+    colour_only(x, at, t, "an emitter's radiance or image");
+    if (t.kind == SceneTexture::Bitmap && !t.rgb.empty() &&
+        *std::min_element(t.rgb.begin(), t.rgb.end()) < 0.0f)
+        throw x.fail(at, t.name + ": negative radiance in the texture");
+}
+
 glm::vec3 texture_max(const SceneTexture& t) {
     if (t.kind == SceneTexture::Checkerboard) return glm::max(t.color0, t.color1);
     if (t.kind == SceneTexture::MeshAttribute) return t.color0;  // placement checks colours <= 1

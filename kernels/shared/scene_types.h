@@ -35,7 +35,8 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_MAT_PRINCIPLED 26u  // principled: offset of its parameter table in the material table
 #define TIDE_MAT_ALPHA_TEX 27u   // textures replacing ax, ay (their r; TIDE_ALPHA_TEX), -1: none
 #define TIDE_MAT_BLEND 29u       // blendbsdf (TIDE_BLEND, blend.h): offset of its table, -1: none
-#define TIDE_MAT_FIELDS 30u
+#define TIDE_MAT_EMIT_TEX 30u    // texture replacing the emitted radiance (TIDE_EMIT_TEX), -1: none
+#define TIDE_MAT_FIELDS 31u
 // Rough plastics' coat tables (TIDE_COAT_TABLE_SIZE floats each, brdf_common.h) and principled
 // materials' parameter tables (TIDE_PRN_TABLE_SIZE) and blends' tables (TIDE_BLEND_TABLE_SIZE)
 // follow the fields of every material.
@@ -83,7 +84,13 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 #define TIDE_LIGHT_KIND 15u      // TIDE_LIGHT_* kind, as a float
 #define TIDE_LIGHT_PICK 16u      // probability that light picking chooses this light
 #define TIDE_LIGHT_INV_AREA 17u  // 1 / area (triangles, spheres); projector: its texture or -1
-#define TIDE_LIGHT_FIELDS 18u
+#define TIDE_LIGHT_UV \
+    18u  // triangle: its vertices' uvs (u0, v0, u1, v1, u2, v2); sphere: the unit quaternion
+         // x, y, z, w of its texture frame; spot: its x and y axes over -2 tan(cutoff)
+#define TIDE_LIGHT_TEX \
+    24u  // triangle, sphere: radiance texture (TIDE_EMIT_TEX); spot: its
+         // projected texture (TIDE_SPOT_TEX); -1: none
+#define TIDE_LIGHT_FIELDS 25u
 
 // Textures: int fields in one field-major uint table, float fields in another.
 #define TIDE_TEX_BITMAP 0u
