@@ -22,9 +22,11 @@ line=$(grep "paths in flight" "$tmp/out")
 echo "     $line"
 python3 - "$line" <<'PY' || fail=1
 import re, sys
-m = re.search(r"paths in flight: (\d+) \((\d+) bytes per path: .*total ([\d.]+) KiB", sys.argv[1])
+m = re.search(r"paths in flight: (\d+) \((\d+) bytes per path: .*total ([\d.]+) (KiB|MiB)", sys.argv[1])
 assert m, "no paths / bytes per path / total in the report"
-paths, per_path, total_kib = int(m[1]), int(m[2]), float(m[3])
+# Just under 1 MiB prints as 1.0 MiB.
+paths, per_path = int(m[1]), int(m[2])
+total_kib = float(m[3]) * (1024.0 if m[4] == "MiB" else 1.0)
 assert 1024 <= paths and total_kib <= 1024.0, (paths, total_kib)
 assert (paths + 1) * per_path + 256 * 1024 > 1024 * 1024 - 64 * 1024, "the pool should fill the budget"
 print(f"ok   1 MiB budget: {paths} paths x {per_path} bytes, total {total_kib} KiB")
