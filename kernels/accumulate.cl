@@ -9,6 +9,7 @@
 // primitive index).
 // Inputs: rad, flags, clamped of slots [0, n). Outputs: film, counters (and aov_film).
 #include "shared/aov.h"
+#include "shared/kernel_args.h"
 #include "shared/path_state.h"
 #include "shared/scene_types.h"
 
@@ -23,13 +24,8 @@ real film_value(real v) {
     return clamp(v, RL(0.0), TIDE_FILM_MAX_VALUE);
 }
 
-__kernel void accumulate(TIDE_PS_PARAMS uint n, ulong wave_begin, uint npix,
-                         __global FilmPixel* restrict film, __global Counters* restrict counters
-#ifdef TIDE_AOV
-                         ,
-                         __global const uint* restrict aov_ids, __global long* restrict aov_film
-#endif
-) {
+__kernel void accumulate(TIDE_PS_PARAMS uint n, ulong wave_begin,
+                         uint npix TIDE_KA_PARAMS(TIDE_KA_ACCUMULATE)) {
     uint i = get_global_id(0);
     if (i >= n || i >= npix) return;
     uint pixel = (uint)((wave_begin + i) % npix);

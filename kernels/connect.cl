@@ -3,12 +3,10 @@
 // Inputs: shadow queue[0, n) of slots; their sh_*. Outputs: rad_rgb, clamped, counters
 // (nan_connect).
 #include "shared/connect_path.h"
+#include "shared/kernel_args.h"
 
-__kernel void connect(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
-                      __global const BvhNode* restrict nodes,
-                      __global const Triangle* restrict tris,
-                      __global const uint* restrict prim_info,
-                      __global Counters* restrict counters) {
+__kernel void connect(TIDE_PS_PARAMS __global const uint* restrict queue,
+                      uint n TIDE_KA_PARAMS(TIDE_KA_CONNECT)) {
     uint i = get_global_id(0);
     if (i >= n) return;
     connect_path(TIDE_PS_ARGS queue[i], nodes, tris, prim_info, counters);

@@ -1,12 +1,10 @@
 // extend: closest hit for every ray in the current extension queue (shared/extend_path.h).
 // Inputs: queue[0, n) of slots; their org/dir. Outputs per slot: the hit record (hit_*).
 #include "shared/extend_path.h"
+#include "shared/kernel_args.h"
 
-__kernel void extend(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
-                     __global const BvhNode* restrict nodes, __global const Triangle* restrict tris,
-                     __global const uint* restrict prim_info,
-                     __global const float* restrict tri_normals,
-                     __global const float* restrict tri_uvs TIDE_BLEND_PARAMS) {
+__kernel void extend(TIDE_PS_PARAMS __global const uint* restrict queue,
+                     uint n TIDE_KA_PARAMS(TIDE_KA_EXTEND)) {
     uint i = get_global_id(0);
     if (i >= n) return;
     extend_path(TIDE_PS_ARGS queue[i], nodes, tris, prim_info, tri_normals,

@@ -4,9 +4,10 @@
 // Outputs: the path state of slots [0, n) (shared/generate_path.h) and the extension queue
 // holding slots 0..n-1.
 #include "shared/generate_path.h"
+#include "shared/kernel_args.h"
 
-__kernel void generate(TIDE_PS_PARAMS __global uint* restrict queue, uint n, ulong wave_begin,
-                       Camera cam, uint seed) {
+__kernel void generate(TIDE_PS_PARAMS __global uint* restrict queue, uint n,
+                       ulong wave_begin TIDE_KA_PARAMS(TIDE_KA_GENERATE)) {
     uint slot = get_global_id(0);
     if (slot >= n) return;
     generate_path(TIDE_PS_ARGS slot, wave_begin, cam, seed);

@@ -12,15 +12,11 @@
 #include "shared/connect_path.h"
 #include "shared/extend_path.h"
 #include "shared/generate_path.h"
+#include "shared/kernel_args.h"
 #include "shared/shade_path.h"
 
-__kernel void megakernel(
-    TIDE_PS_PARAMS uint n, ulong wave_begin, Camera cam, __global const BvhNode* restrict nodes,
-    __global const Triangle* restrict tris, __global const uint* restrict prim_info,
-    __global const float* restrict tri_normals, __global const float* restrict tri_uvs,
-    __global const uint* restrict prim_light, __global const uint* restrict mat_type,
-    __global const float* restrict materials, uint mat_count, TIDE_LIGHT_PARAMS, TIDE_TEX_PARAMS,
-    uint max_depth, uint rr_depth, uint seed, __global Counters* restrict counters) {
+__kernel void megakernel(TIDE_PS_PARAMS uint n,
+                         ulong wave_begin TIDE_KA_PARAMS(TIDE_KA_MEGAKERNEL)) {
     uint slot = get_global_id(0);
     if (slot >= n) return;
     generate_path(TIDE_PS_ARGS slot, wave_begin, cam, seed);

@@ -12,13 +12,10 @@
 // One early exit and masked stores, so PoCL can vectorize the loop over work-items (more
 // early returns become a switch the vectorizer rejects).
 #include "shared/shade_path.h"
+#include "shared/kernel_args.h"
 
-__kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict queue, uint n,
-                                __global const uint* restrict prim_light,
-                                __global const uint* restrict mat_type,
-                                __global const float* restrict materials, uint mat_count,
-                                TIDE_LIGHT_PARAMS, TIDE_TEX_PARAMS, uint max_depth, uint rr_depth,
-                                uint seed) {
+__kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict queue,
+                                uint n TIDE_KA_PARAMS(TIDE_KA_SHADE)) {
     uint i = get_global_id(0);
     if (i >= n) return;
     uint slot = queue[i];

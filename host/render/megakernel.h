@@ -11,7 +11,7 @@
 #include "render/wavefront.h"
 
 namespace tide {
-class Megakernel {
+class Megakernel : public PipelineBase {
   public:
     // `paths`: the most samples in one wave (work-items of one launch); 0 sizes it from
     // device memory to at most `max_paths`, as Wavefront's pool (pool_paths). Throws
@@ -20,36 +20,16 @@ class Megakernel {
                const IntegratorSettings& settings, const PipelineSettings& pipeline, size_t paths,
                bool profile = false, uint64_t max_paths = UINT64_MAX);
 
-    size_t paths() const { return paths_; }
     SortMode sort_mode() const { return SortMode::None; }
-    const BuildReport& build_report() const { return build_; }
     // Device memory per path: the path state only (no queues).
     static size_t bytes_per_path(uint32_t groups, Precision precision);
     size_t bytes_per_path() const { return state_.bytes_per_path(); }
 
-    // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film.
+    // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film;
+    // the stats count the megakernel and accumulate at bounce 0.
     void run_wave(uint64_t begin, uint32_t n);
-    void finish() { queue_.finish(); }  // waits for the waves enqueued
-
-    Film read_film();
-    DropCounts drop_counts();
-    const StageStats& stats() const { return stats_; }  // megakernel, accumulate (bounce 0)
 
   private:
-    void launch(Stage s, cl::Kernel& k, uint32_t n);
-
-    cl::Context context_;
-    cl::CommandQueue queue_;
-    Camera camera_;
-    BuildReport build_;
-    size_t paths_ = 0;
-    bool profile_ = false;
     cl::Kernel megakernel_, accumulate_;
-    SceneBuffers scene_;
-    cl::Buffer tri_normals_, tri_uvs_;  // scene_'s, or zeros for generic kernels without them
-    PathStateBuffers state_;
-    cl::Buffer counters_, film_;
-    AovBuffers aov_;
-    StageStats stats_;
 };
 }  // namespace tide

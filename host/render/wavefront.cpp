@@ -132,28 +132,119 @@ size_t Wavefront::bytes_per_path(uint32_t groups, SortMode sort, Precision preci
            queues * sizeof(uint32_t);
 }
 
+namespace {
+// The shared kernel arguments of a scene's buffers (the vertex attributes va), the film and
+// counters left for allocate.
+KernelArgs scene_kernel_args(const SceneBuffers& b, const VertexAttributes& va,
+                             const DeviceScene& scene, const Camera& camera,
+                             const IntegratorSettings& s) {
+    KernelArgs a;
+    a.cam = camera;
+    a.nodes = b.nodes;
+    a.tris = b.tris;
+    a.prim_info = b.prim_info;
+    a.tri_normals = va.normals;
+    a.tri_uvs = va.uvs;
+    a.prim_light = b.prim_light;
+    a.mat_type = b.material_type;
+    a.materials = b.materials;
+    a.mat_count = scene.material_count;
+    a.light_table = b.light_table;
+    a.light_cdf = b.light_cdf;
+    a.light_nodes = b.light_nodes;
+    a.light_trail = b.light_trail;
+    a.lights = scene.lights;
+    a.tex_info = b.tex_info;
+    a.tex_params = b.tex_params;
+    a.texels = b.texels;
+    a.tex_count = scene.texture_count;
+    a.env_dist = b.env_dist;
+    a.max_depth = s.max_depth;
+    a.rr_depth = s.rr_depth;
+    a.seed = s.seed;
+    a.aov_ids = b.aov_ids;
+    a.blend = scene.features.blend != 0;
+    a.aov = scene.features.aov != 0;
+    return a;
+}
+
+void allocate_film(const cl::Context& context, cl::CommandQueue& queue, size_t npix,
+                   cl::Buffer& film, cl::Buffer& counters) {
+    counters = cl::Buffer(context, CL_MEM_READ_WRITE, sizeof(Counters));
+    film = cl::Buffer(context, CL_MEM_READ_WRITE, npix * sizeof(FilmPixel));
+    // Writes, not clEnqueueFillBuffer: Oclgrind 21.10 does not count fills as initialization.
+    Counters zero{};
+    std::vector<FilmPixel> black(npix);
+    queue.enqueueWriteBuffer(counters, CL_TRUE, 0, sizeof(Counters), &zero);
+    queue.enqueueWriteBuffer(film, CL_TRUE, 0, npix * sizeof(FilmPixel), black.data());
+}
+
+// With Mitsuba's aov integrator (kernels/shared/aov.h), the per-pixel AOV sums (zero).
+cl::Buffer allocate_aov(const cl::Context& context, cl::CommandQueue& queue, size_t npix) {
+    std::vector<int64_t> zero(npix * TIDE_AOV_CHANNELS, 0);
+    cl::Buffer film(context, CL_MEM_READ_WRITE, zero.size() * sizeof(int64_t));
+    queue.enqueueWriteBuffer(film, CL_TRUE, 0, zero.size() * sizeof(int64_t), zero.data());
+    return film;
+}
+
+Error allocation_error(const cl::Error& e, size_t paths, size_t bytes_per_path, size_t npix,
+                       const DeviceInfo& device) {
+    return Error(std::string("device memory allocation failed (") + e.what() + " " +
+                 std::to_string(e.err()) + "): " + std::to_string(paths) + " paths x " +
+                 std::to_string(bytes_per_path) + " bytes + film " +
+                 format_bytes(npix * sizeof(FilmPixel)) + " on a device with " +
+                 format_bytes(device.global_mem));
+}
+}  // namespace
+
+void PipelineBase::open(const DeviceInfo& device, const IntegratorSettings& settings,
+                        size_t bytes_per_path, size_t paths, uint64_t max_paths) {
+    if (settings.precision == Precision::Double) require_fp64(device);
+    paths_ = pool_paths(device, bytes_per_path, real_bytes(settings.precision), paths, max_paths);
+    context_ = cl::Context(device.device);
+    queue_ =
+        cl::CommandQueue(context_, device.device,
+                         profile_ ? CL_QUEUE_PROFILING_ENABLE : cl_command_queue_properties(0));
+}
+
+void PipelineBase::allocate(const DeviceInfo& device, const DeviceScene& scene,
+                            const IntegratorSettings& settings, KernelMode mode, uint32_t groups,
+                            size_t bytes_per_path, const std::function<void()>& more) {
+    size_t npix = static_cast<size_t>(camera_.width) * camera_.height;
+    try {
+        scene_ = upload_scene(context_, scene);
+        VertexAttributes va =
+            vertex_attributes(context_, scene_, scene, mode == KernelMode::Generic);
+        args_ = scene_kernel_args(scene_, va, scene, camera_, settings);
+        state_.allocate(context_, paths_, groups, real_bytes(settings.precision));
+        if (more) more();
+        allocate_film(context_, queue_, npix, args_.film, args_.counters);
+        if (args_.aov) args_.aov_film = allocate_aov(context_, queue_, npix);
+    } catch (const cl::Error& e) {
+        throw allocation_error(e, paths_, bytes_per_path, npix, device);
+    }
+}
+
+void PipelineBase::accumulate(cl::Kernel& k, uint64_t begin, uint32_t n) {
+    cl_uint a = state_.field_count();
+    cl_uint npix = camera_.width * camera_.height;
+    k.setArg(a++, n);
+    k.setArg(a++, cl_ulong(begin));
+    k.setArg(a++, npix);
+    args_.set_accumulate(k, a);
+    launch(k, Stage::Accumulate, std::min(n, npix), 0, 0);
+}
+
 Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
                      const IntegratorSettings& settings, const PipelineSettings& pipeline,
                      size_t paths, bool profile, uint64_t max_paths)
-    : device_(device),
-      camera_(camera),
-      settings_(settings),
-      lights_(scene.lights),
-      material_count_(scene.material_count),
-      texture_count_(scene.texture_count),
-      blend_(scene.features.blend != 0),
-      profile_(profile) {
-    if (settings.precision == Precision::Double) require_fp64(device);
+    : PipelineBase(camera, profile), settings_(settings) {
     sort_ = pipeline.sort == SortMode::Auto ? default_sort(scene) : pipeline.sort;
     if (sort_ != SortMode::None)
         keys_ = make_sort_keys(sort_, scene.material_type, scene.brdf_types.front());
-    const bool generic = pipeline.kernels == KernelMode::Generic;
     const uint32_t groups = path_state_groups(scene, settings, pipeline.kernels);
     const size_t bytes_per_path = Wavefront::bytes_per_path(groups, sort_, settings.precision);
-    paths_ = pool_paths(device, bytes_per_path, real_bytes(settings.precision), paths, max_paths);
-    context_ = cl::Context(device.device);
-    queue_ = cl::CommandQueue(context_, device.device,
-                              profile ? CL_QUEUE_PROFILING_ENABLE : cl_command_queue_properties(0));
+    open(device, settings, bytes_per_path, paths, max_paths);
     kernel_mode_ = pipeline.kernels;
     const std::vector<Stage> stages = build_stages(scene, sort_, kernel_mode_);
     std::vector<std::string> files;
@@ -164,21 +255,11 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     for (Stage s : stages) kernel(s) = cl::Kernel(program, stage_name(s));
     brdf_types_ = scene.brdf_types;
 
-    size_t npix = static_cast<size_t>(camera.width) * camera.height;
-    try {
-        scene_ = upload_scene(context_, scene);
-        VertexAttributes va = vertex_attributes(context_, scene_, scene, generic);
-        tri_normals_ = va.normals;
-        tri_uvs_ = va.uvs;
-        state_.allocate(context_, paths_, groups, real_bytes(settings.precision));
+    allocate(device, scene, settings, kernel_mode_, groups, bytes_per_path, [&] {
         for (cl::Buffer& q : queues_) q = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         shadow_queue_ = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         if (sort_ != SortMode::None) allocate_sort(scene);
-        allocate_film(context_, queue_, npix, film_, counters_);
-        aov_ = allocate_aov(context_, queue_, npix, scene, scene_);
-    } catch (const cl::Error& e) {
-        throw allocation_error(e, paths_, bytes_per_path, npix, device);
-    }
+    });
     for (cl::Kernel& k : kernels_)
         if (k()) state_.set_args(k);
 }
@@ -196,7 +277,7 @@ void Wavefront::run_wave(uint64_t begin, uint32_t n) {
         count = c.next_count;
     }
     bounce_ = 0;
-    accumulate(begin, n);  // finished radiance into the film
+    accumulate(kernel(Stage::Accumulate), begin, n);  // finished radiance into the film
 }
 
 void Wavefront::generate(uint64_t begin, uint32_t n) {
@@ -205,8 +286,7 @@ void Wavefront::generate(uint64_t begin, uint32_t n) {
     k.setArg(a++, queues_[current_]);
     k.setArg(a++, n);
     k.setArg(a++, cl_ulong(begin));
-    k.setArg(a++, camera_);
-    k.setArg(a++, settings_.seed);
+    args_.set_generate(k, a);
     launch(Stage::Generate, n);
 }
 
@@ -215,26 +295,8 @@ void Wavefront::extend(uint32_t n) {
     cl_uint a = state_.field_count();
     k.setArg(a++, queues_[current_]);
     k.setArg(a++, n);
-    k.setArg(a++, scene_.nodes);
-    k.setArg(a++, scene_.tris);
-    k.setArg(a++, scene_.prim_info);
-    k.setArg(a++, tri_normals_);
-    k.setArg(a++, tri_uvs_);
-    if (blend_) {  // TIDE_BLEND_PARAMS (kernels/shared/blend.h)
-        k.setArg(a++, scene_.materials);
-        k.setArg(a++, material_count_);
-        set_texture_args(k, a);
-        k.setArg(a++, settings_.seed);
-    }
+    args_.set_extend(k, a);
     launch(Stage::Extend, n);
-}
-
-void Wavefront::set_texture_args(cl::Kernel& k, cl_uint& a) {
-    k.setArg(a++, scene_.tex_info);
-    k.setArg(a++, scene_.tex_params);
-    k.setArg(a++, scene_.texels);
-    k.setArg(a++, texture_count_);
-    k.setArg(a++, scene_.env_dist);
 }
 
 void Wavefront::allocate_sort(const DeviceScene& scene) {
@@ -313,35 +375,23 @@ void Wavefront::shade_type(Stage s, const ShadeRange& r) {
     cl_uint a = state_.field_count();
     k.setArg(a++, *r.queue);
     k.setArg(a++, r.begin + r.count);  // n: the end; work-item ids start at r.begin (the offset)
-    k.setArg(a++, scene_.prim_light);
-    k.setArg(a++, scene_.material_type);
-    k.setArg(a++, scene_.materials);
-    k.setArg(a++, material_count_);
-    k.setArg(a++, scene_.light_table);
-    k.setArg(a++, scene_.light_cdf);
-    k.setArg(a++, scene_.light_nodes);
-    k.setArg(a++, scene_.light_trail);
-    k.setArg(a++, lights_);
-    set_texture_args(k, a);
-    k.setArg(a++, settings_.max_depth);
-    k.setArg(a++, settings_.rr_depth);
-    k.setArg(a++, settings_.seed);
+    args_.set_shade(k, a);
     launch(s, r.count, r.begin);
 }
 
 Counters Wavefront::compact(uint32_t n) {
     static const cl_uint zero[2] = {0, 0};  // reset the queue counts, keep the cumulative ones
-    queue_.enqueueWriteBuffer(counters_, CL_FALSE, 0, sizeof zero, zero);
+    queue_.enqueueWriteBuffer(args_.counters, CL_FALSE, 0, sizeof zero, zero);
     cl::Kernel& k = kernel(Stage::Compact);
     cl_uint a = state_.field_count();
     k.setArg(a++, queues_[current_]);
     k.setArg(a++, n);
     k.setArg(a++, queues_[next_]);
     k.setArg(a++, shadow_queue_);
-    k.setArg(a++, counters_);
+    k.setArg(a++, args_.counters);
     launch(Stage::Compact, n);
     Counters c{};
-    queue_.enqueueReadBuffer(counters_, CL_TRUE, 0, sizeof(Counters), &c);
+    queue_.enqueueReadBuffer(args_.counters, CL_TRUE, 0, sizeof(Counters), &c);
     return c;
 }
 
@@ -351,43 +401,22 @@ void Wavefront::connect(uint32_t n) {
     cl_uint a = state_.field_count();
     k.setArg(a++, shadow_queue_);
     k.setArg(a++, n);
-    k.setArg(a++, scene_.nodes);
-    k.setArg(a++, scene_.tris);
-    k.setArg(a++, scene_.prim_info);
-    k.setArg(a++, counters_);
+    args_.set_connect(k, a);
     launch(Stage::Connect, n);
 }
 
-void Wavefront::accumulate(uint64_t begin, uint32_t n) {
-    cl::Kernel& k = kernel(Stage::Accumulate);
-    cl_uint npix = camera_.width * camera_.height;
-    set_accumulate_args(k, state_.field_count(), n, begin, npix, film_, counters_, aov_);
-    launch(Stage::Accumulate, std::min(n, npix));
-}
-
-void Wavefront::launch(Stage s, uint32_t n, uint32_t offset) {
-    if (stats_.bounce.size() <= bounce_) stats_.bounce.resize(bounce_ + 1);
-    launch_stage(queue_, kernel(s), s, n, offset, profile_, stats_.bounce[bounce_]);
-}
-
-Film Wavefront::read_film() {
-    return read_device_film(queue_, film_, camera_, aov_);
-}
-
-DropCounts Wavefront::drop_counts() {
-    return read_drop_counts(queue_, counters_);
-}
-
-void launch_stage(cl::CommandQueue& queue, cl::Kernel& k, Stage s, uint32_t n, uint32_t offset,
-                  bool profile, StageStats::Row& row) {
+void PipelineBase::launch(cl::Kernel& k, Stage s, uint32_t n, uint32_t offset, uint32_t bounce) {
+    if (stats_.bounce.size() <= bounce) stats_.bounce.resize(bounce + 1);
+    StageStats::Row& row = stats_.bounce[bounce];
     size_t global = (n + kLocalSize - 1) / kLocalSize * kLocalSize;
     cl::Event ev;
-    queue.enqueueNDRangeKernel(k, offset ? cl::NDRange(offset) : cl::NullRange, cl::NDRange(global),
-                               cl::NDRange(kLocalSize), nullptr, profile ? &ev : nullptr);
+    queue_.enqueueNDRangeKernel(k, offset ? cl::NDRange(offset) : cl::NullRange,
+                                cl::NDRange(global), cl::NDRange(kLocalSize), nullptr,
+                                profile_ ? &ev : nullptr);
     int i = static_cast<int>(s);
     row.items[i] += n;
     row.launches[i] += 1;
-    if (profile) {
+    if (profile_) {
         ev.wait();
         cl_ulong t0 = ev.getProfilingInfo<CL_PROFILING_COMMAND_START>();
         cl_ulong t1 = ev.getProfilingInfo<CL_PROFILING_COMMAND_END>();
@@ -395,68 +424,24 @@ void launch_stage(cl::CommandQueue& queue, cl::Kernel& k, Stage s, uint32_t n, u
     }
 }
 
-void allocate_film(const cl::Context& context, cl::CommandQueue& queue, size_t npix,
-                   cl::Buffer& film, cl::Buffer& counters) {
-    counters = cl::Buffer(context, CL_MEM_READ_WRITE, sizeof(Counters));
-    film = cl::Buffer(context, CL_MEM_READ_WRITE, npix * sizeof(FilmPixel));
-    // Writes, not clEnqueueFillBuffer: Oclgrind 21.10 does not count fills as initialization.
-    Counters zero{};
-    std::vector<FilmPixel> black(npix);
-    queue.enqueueWriteBuffer(counters, CL_TRUE, 0, sizeof(Counters), &zero);
-    queue.enqueueWriteBuffer(film, CL_TRUE, 0, npix * sizeof(FilmPixel), black.data());
-}
-
-AovBuffers allocate_aov(const cl::Context& context, cl::CommandQueue& queue, size_t npix,
-                        const DeviceScene& scene, const SceneBuffers& buffers) {
-    AovBuffers b;
-    if (!scene.features.aov) return b;
-    std::vector<int64_t> zero(npix * TIDE_AOV_CHANNELS, 0);
-    b.film = cl::Buffer(context, CL_MEM_READ_WRITE, zero.size() * sizeof(int64_t));
-    queue.enqueueWriteBuffer(b.film, CL_TRUE, 0, zero.size() * sizeof(int64_t), zero.data());
-    b.ids = buffers.aov_ids;
-    return b;
-}
-
-void set_accumulate_args(cl::Kernel& k, cl_uint a, uint32_t n, uint64_t begin, cl_uint npix,
-                         const cl::Buffer& film, const cl::Buffer& counters,
-                         const AovBuffers& aov) {
-    k.setArg(a++, n);
-    k.setArg(a++, cl_ulong(begin));
-    k.setArg(a++, npix);
-    k.setArg(a++, film);
-    k.setArg(a++, counters);
-    if (aov.present()) {
-        k.setArg(a++, aov.ids);
-        k.setArg(a++, aov.film);
-    }
-}
-
-Error allocation_error(const cl::Error& e, size_t paths, size_t bytes_per_path, size_t npix,
-                       const DeviceInfo& device) {
-    return Error(std::string("device memory allocation failed (") + e.what() + " " +
-                 std::to_string(e.err()) + "): " + std::to_string(paths) + " paths x " +
-                 std::to_string(bytes_per_path) + " bytes + film " +
-                 format_bytes(npix * sizeof(FilmPixel)) + " on a device with " +
-                 format_bytes(device.global_mem));
-}
-
-Film read_device_film(cl::CommandQueue& queue, const cl::Buffer& film, const Camera& camera,
-                      const AovBuffers& aov) {
+Film PipelineBase::read_film() {
     Film f;
-    f.width = static_cast<int>(camera.width);
-    f.height = static_cast<int>(camera.height);
+    f.width = static_cast<int>(camera_.width);
+    f.height = static_cast<int>(camera_.height);
     f.pixels.resize(static_cast<size_t>(f.width) * f.height);
-    queue.enqueueReadBuffer(film, CL_TRUE, 0, f.pixels.size() * sizeof(FilmPixel), f.pixels.data());
-    if (aov.present()) {
+    queue_.enqueueReadBuffer(args_.film, CL_TRUE, 0, f.pixels.size() * sizeof(FilmPixel),
+                             f.pixels.data());
+    if (args_.aov) {
         f.aov.resize(f.pixels.size() * TIDE_AOV_CHANNELS);
-        queue.enqueueReadBuffer(aov.film, CL_TRUE, 0, f.aov.size() * sizeof(int64_t), f.aov.data());
+        queue_.enqueueReadBuffer(args_.aov_film, CL_TRUE, 0, f.aov.size() * sizeof(int64_t),
+                                 f.aov.data());
     }
     return f;
 }
 
-DropCounts read_drop_counts(cl::CommandQueue& queue, const cl::Buffer& counters) {
+DropCounts PipelineBase::drop_counts() {
     Counters c{};
-    queue.enqueueReadBuffer(counters, CL_TRUE, 0, sizeof(Counters), &c);
+    queue_.enqueueReadBuffer(args_.counters, CL_TRUE, 0, sizeof(Counters), &c);
     return {c.nan_shade, c.nan_connect, c.nan_accumulate, c.clamped};
 }
 }  // namespace tide

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "kernels/shared/options.h"
 #include "render/enum_names.h"
 #include "render/film.h"
+#include "render/kernel_args.h"
 #include "render/path_state.h"
 #include "render/sort_keys.h"
 #include "scene/device_scene.h"
@@ -129,34 +131,52 @@ struct StageStats {
     Row total() const;
 };
 
-// Shared by the two pipelines (Wavefront, Megakernel). launch_stage: n work-items of k from
-// id `offset`, in work-groups of 64, counted in `row` (with profiling, also the kernel's time,
-// waiting for it). allocate_film: a black film of npix pixels and zero drop counters.
-// allocation_error: the error for a failed device allocation, naming the sizes.
-// read_device_film, read_drop_counts: the film and the drop counters so far.
-// AovBuffers: with Mitsuba's aov integrator (kernels/shared/aov.h), the per-pixel AOV sums
-// and the primitives' indices, accumulate's last arguments; allocate_aov makes them (zero
-// sums) for a scene with aov, else none. set_accumulate_args: accumulate's arguments after
-// the path state.
-struct AovBuffers {
-    cl::Buffer film, ids;
-    bool present() const { return film() != nullptr; }
-};
-void launch_stage(cl::CommandQueue& queue, cl::Kernel& k, Stage s, uint32_t n, uint32_t offset,
-                  bool profile, StageStats::Row& row);
-void allocate_film(const cl::Context& context, cl::CommandQueue& queue, size_t npix,
-                   cl::Buffer& film, cl::Buffer& counters);
-AovBuffers allocate_aov(const cl::Context& context, cl::CommandQueue& queue, size_t npix,
-                        const DeviceScene& scene, const SceneBuffers& buffers);
-void set_accumulate_args(cl::Kernel& k, cl_uint a, uint32_t n, uint64_t begin, cl_uint npix,
-                         const cl::Buffer& film, const cl::Buffer& counters, const AovBuffers& aov);
-Error allocation_error(const cl::Error& e, size_t paths, size_t bytes_per_path, size_t npix,
-                       const DeviceInfo& device);
-Film read_device_film(cl::CommandQueue& queue, const cl::Buffer& film, const Camera& camera,
-                      const AovBuffers& aov);
-DropCounts read_drop_counts(cl::CommandQueue& queue, const cl::Buffer& counters);
+// What the two pipelines (Wavefront, Megakernel) share: the device's context and queue, the
+// camera, the program's build report, the scene's buffers, the path state, the kernels'
+// shared arguments (render/kernel_args.h: the scene's tables, the vertex attributes, the
+// film, the counters, the AOV sums) and the stage totals. render() drives either pipeline
+// through the same interface: paths, build_report, run_wave, finish, read_film, drop_counts,
+// stats.
+class PipelineBase {
+  public:
+    size_t paths() const { return paths_; }
+    const BuildReport& build_report() const { return build_; }  // program build, cache hit
+    void finish() { queue_.finish(); }                          // waits for the waves enqueued
+    Film read_film();
+    DropCounts drop_counts();  // dropped for NaN/Inf per stage and clamped, so far
+    const StageStats& stats() const { return stats_; }
 
-class Wavefront {
+  protected:
+    PipelineBase(const Camera& camera, bool profile) : camera_(camera), profile_(profile) {}
+    // Checks double support, sizes the pool from device memory (`paths` 0, at most
+    // `max_paths`) at `bytes_per_path`, and makes the context and queue.
+    void open(const DeviceInfo& device, const IntegratorSettings& settings, size_t bytes_per_path,
+              size_t paths, uint64_t max_paths);
+    // Uploads the scene, allocates the path state of `groups`, the film (black), the counters
+    // (zero) and the AOV sums, and fills args_; `more` allocates the pipeline's own buffers.
+    // A failed allocation throws the error naming the sizes.
+    void allocate(const DeviceInfo& device, const DeviceScene& scene,
+                  const IntegratorSettings& settings, KernelMode mode, uint32_t groups,
+                  size_t bytes_per_path, const std::function<void()>& more = {});
+    // n work-items of k from id `offset`, in work-groups of 64, counted in bounce `bounce`
+    // of the stats (with profiling, also the kernel's time, waiting for it).
+    void launch(cl::Kernel& k, Stage s, uint32_t n, uint32_t offset, uint32_t bounce);
+    // Adds the finished samples [begin, begin + n) of the path state into the film.
+    void accumulate(cl::Kernel& k, uint64_t begin, uint32_t n);
+
+    cl::Context context_;
+    cl::CommandQueue queue_;
+    Camera camera_;
+    BuildReport build_;
+    size_t paths_ = 0;
+    bool profile_ = false;
+    SceneBuffers scene_;
+    PathStateBuffers state_;
+    KernelArgs args_;  // tri_normals, tri_uvs: scene_'s, or zeros for generic kernels without them
+    StageStats stats_;
+};
+
+class Wavefront : public PipelineBase {
   public:
     // `paths` is the pool size (paths in flight); 0 sizes it from device memory, to at most
     // `max_paths` (the samples of the render: a pool larger than them would never fill).
@@ -164,10 +184,8 @@ class Wavefront {
               const IntegratorSettings& settings, const PipelineSettings& pipeline, size_t paths,
               bool profile = false, uint64_t max_paths = UINT64_MAX);
 
-    size_t paths() const { return paths_; }
     SortMode sort_mode() const { return sort_; }  // --sort resolved (never Auto)
     KernelMode kernel_mode() const { return kernel_mode_; }
-    const BuildReport& build_report() const { return build_; }  // program build, cache hit
     // Device memory per path in flight: the path state (its TIDE_PSG_* groups, its `real`
     // fields in the kernels' precision) and the queues' slot indices.
     static size_t bytes_per_path(uint32_t groups, SortMode sort, Precision precision);
@@ -177,11 +195,6 @@ class Wavefront {
 
     // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film.
     void run_wave(uint64_t begin, uint32_t n);
-    void finish() { queue_.finish(); }  // waits for the waves enqueued
-
-    Film read_film();
-    DropCounts drop_counts();  // dropped for NaN/Inf per stage and clamped, so far
-    const StageStats& stats() const { return stats_; }
 
   private:
     // Where shade kernel t finds its paths: queue[begin, begin + count).
@@ -199,38 +212,22 @@ class Wavefront {
     void shade_type(Stage s, const ShadeRange& r);
     Counters compact(uint32_t n);
     void connect(uint32_t n);
-    void accumulate(uint64_t begin, uint32_t n);
     void swap_queues() { std::swap(current_, next_); }
-    void launch(Stage s, uint32_t n, uint32_t offset = 0);  // n work-items from id `offset`
-    void set_texture_args(cl::Kernel& k, cl_uint& a);       // TIDE_TEX_PARAMS from arg a on
+    void launch(Stage s, uint32_t n, uint32_t offset = 0) {  // n work-items from id `offset`
+        PipelineBase::launch(kernel(s), s, n, offset, bounce_);
+    }
     cl::Kernel& kernel(Stage s) { return kernels_[static_cast<int>(s)]; }
 
-    DeviceInfo device_;
-    cl::Context context_;
-    cl::CommandQueue queue_;
-    Camera camera_;
     IntegratorSettings settings_;
-    LightInfo lights_;
-    cl_uint material_count_ = 0;
-    cl_uint texture_count_ = 0;
-    bool blend_ = false;  // extend chooses blends' components (TIDE_BLEND)
     std::vector<uint32_t> brdf_types_;
     SortMode sort_ = SortMode::None;
     KernelMode kernel_mode_ = KernelMode::Specialized;
-    BuildReport build_;
     SortKeys keys_;
-    size_t paths_ = 0;
-    bool profile_ = false;
     std::array<cl::Kernel, kStageCount> kernels_;
-    SceneBuffers scene_;
-    cl::Buffer tri_normals_, tri_uvs_;  // scene_'s, or zeros for generic kernels without them
-    PathStateBuffers state_;
-    cl::Buffer queues_[2], shadow_queue_, counters_, film_;
-    AovBuffers aov_;
+    cl::Buffer queues_[2], shadow_queue_;
     cl::Buffer sorted_, sort_hist_, sort_totals_, sort_offsets_, mat_key_;  // --sort type, material
     std::vector<uint32_t> totals_, offsets_;  // per key; offsets_ is written to sort_offsets_
     int current_ = 0, next_ = 1;
     uint32_t bounce_ = 0;  // bounce of the wave in flight, for the stats
-    StageStats stats_;
 };
 }  // namespace tide

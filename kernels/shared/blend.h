@@ -10,6 +10,7 @@
 // TIDE_BLEND is the deepest nesting in the scene (1: no blend inside a blend).
 #ifndef TIDE_SHARED_BLEND_H
 #define TIDE_SHARED_BLEND_H
+#include "kernel_args.h"  // TIDE_KA_BLEND
 #include "sampler.h"
 #include "texture.h"
 
@@ -22,10 +23,10 @@
 #define TIDE_BLEND_TABLE_SIZE 4u
 
 #ifdef TIDE_BLEND
-// What extend needs for the choice, after its other parameters (none without TIDE_BLEND).
-#define TIDE_BLEND_PARAMS \
-    , TIDE_GLOBAL const float *restrict materials, uint mat_count, TIDE_TEX_PARAMS, uint seed
-#define TIDE_BLEND_ARGS , materials, mat_count, TIDE_TEX_ARGS, seed
+// What extend needs for the choice, after its other parameters (none without TIDE_BLEND):
+// kernel_args.h's TIDE_KA_BLEND.
+#define TIDE_BLEND_PARAMS TIDE_KA_BLEND(TIDE_KA_PARAM)
+#define TIDE_BLEND_ARGS TIDE_KA_BLEND(TIDE_KA_NAME)
 
 // The model material that a hit on material mi at texture coordinates (u, v) is shaded with:
 // mi itself, or the component chosen at each level of its blends.

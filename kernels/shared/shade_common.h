@@ -2,7 +2,8 @@
 #ifndef TIDE_SHARED_SHADE_COMMON_H
 #define TIDE_SHARED_SHADE_COMMON_H
 #include "brdf.h"
-#include "bvh.h"  // TIDE_NO_HIT
+#include "bvh.h"          // TIDE_NO_HIT
+#include "kernel_args.h"  // TIDE_LIGHT_PARAMS, TIDE_LIGHT_ARGS
 #include "light_bvh.h"
 #include "lights.h"
 #include "material.h"
@@ -60,13 +61,6 @@ TIDE_FN real nee_mis_weight(int delta, real pdf_l, real pdf_b) {
     return RL(1.0);
 #endif
 }
-
-// The light tables as shade kernel parameters: rows, static cdf, light BVH and trails.
-#define TIDE_LIGHT_PARAMS                                                          \
-    TIDE_GLOBAL const float *light_table, TIDE_GLOBAL const float *light_cdf,      \
-        TIDE_GLOBAL const float *light_nodes, TIDE_GLOBAL const uint *light_trail, \
-        LightInfo lights
-#define TIDE_LIGHT_ARGS light_table, light_cdf, light_nodes, light_trail, lights
 
 // With the light BVH (TIDE_PICK_BVH), the environment is picked against the tree with
 // probability w_env / (w_env + importance of the root).

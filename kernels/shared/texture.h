@@ -4,16 +4,13 @@
 // uv ((x + 0.5) / width, (y + 0.5) / height); v = 0 is the top row.
 #ifndef TIDE_SHARED_TEXTURE_H
 #define TIDE_SHARED_TEXTURE_H
+#include "kernel_args.h"  // TIDE_TEX_PARAMS, TIDE_TEX_ARGS
 #include "scene_types.h"
 
 // The texture tables travel as separate parameters (not a struct of pointers, which
 // Oclgrind's uninitialized-value tracking loses): tex_info is TIDE_TEXI_FIELDS x tex_count,
 // tex_params TIDE_TEXF_FIELDS x tex_count, both field-major; texels holds every bitmap, RGB;
 // env_dist is the environment map's sampling distribution (lights.h).
-#define TIDE_TEX_PARAMS                                                    \
-    TIDE_GLOBAL const uint *tex_info, TIDE_GLOBAL const float *tex_params, \
-        TIDE_GLOBAL const float *texels, uint tex_count, TIDE_GLOBAL const float *env_dist
-#define TIDE_TEX_ARGS tex_info, tex_params, texels, tex_count, env_dist
 
 TIDE_FN int tex_wrap(int i, int n, int clamp, int mirror) {
     int period = mirror ? 2 * n : n;
