@@ -10,6 +10,8 @@
 #include "cl/kernel_cache.h"
 #include "cl/program.h"
 #include "error.h"
+#include "render/kernel_args.h"
+#include "render/path_state.h"
 #include "test_util.h"
 
 namespace tide {
@@ -150,6 +152,48 @@ TEST_F(KernelCache, AutoLeavesPoclToItsOwnCache) {
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("TIDE_BINARY_CACHE=yes"), std::string::npos)
             << e.what();
+    }
+}
+
+// The stage kernels' shared arguments (kernels/shared/kernel_args.h) as the host binds them
+// (host/render/kernel_args.h): every argument fits its parameter (setArg throws otherwise)
+// and they end at the kernel's last parameter, with and without the conditional parts.
+TEST(KernelArgs, BindersFillEveryParameter) {
+    DeviceInfo dev = test::device();
+    cl::Context ctx(dev.device);
+    struct Case {
+        const char* options;
+        uint32_t groups;
+        bool blend, aov;
+    };
+    const uint32_t base = TIDE_PSG_MIS | TIDE_PSG_NEE;
+    for (const Case& c :
+         {Case{"", base, false, false}, Case{" -DTIDE_BLEND=1 -DTIDE_TEXTURES -DTIDE_AOV",
+                                             base | TIDE_PSG_UV | TIDE_PSG_AOV, true, true}}) {
+        const std::string opts = std::string("-DTIDE_LIGHT_POW2=1u -DTIDE_MISS_TYPE=0u ") +
+                                 "-DTIDE_ESTIMATOR=0 -DTIDE_PS_GROUPS=" + std::to_string(c.groups) +
+                                 "u" + c.options;
+        cl::Program p = build_program(ctx, dev.device,
+                                      {"generate.cl", "extend.cl", "shade_lambert.cl", "connect.cl",
+                                       "accumulate.cl", "megakernel.cl"},
+                                      opts);
+        KernelArgs args;
+        args.blend = c.blend;
+        args.aov = c.aov;
+        // The path state, then the per-launch arguments the pipelines set themselves.
+        const cl_uint ps = static_cast<cl_uint>(PathStateBuffers::field_count(c.groups));
+        using Binder = cl_uint (KernelArgs::*)(cl::Kernel&, cl_uint) const;
+        auto expect_all = [&](const char* name, cl_uint per_launch, Binder set) {
+            cl::Kernel k(p, name);
+            EXPECT_EQ((args.*set)(k, ps + per_launch), k.getInfo<CL_KERNEL_NUM_ARGS>())
+                << name << ", " << opts;
+        };
+        expect_all("generate", 3, &KernelArgs::set_generate);
+        expect_all("extend", 2, &KernelArgs::set_extend);
+        expect_all("shade_lambert", 2, &KernelArgs::set_shade);
+        expect_all("connect", 2, &KernelArgs::set_connect);
+        expect_all("accumulate", 3, &KernelArgs::set_accumulate);
+        expect_all("megakernel", 2, &KernelArgs::set_megakernel);
     }
 }
 }  // namespace
