@@ -98,6 +98,7 @@
 #define TIDE_KA_PARAM_OUT(type, name) , TIDE_GLOBAL type* restrict name
 #define TIDE_KA_PARAM_VAL(type, name) , type name
 #define TIDE_KA_PARAM(kind, type, name) TIDE_KA_PARAM_##kind(type, name)
+// An entry's name, for passing a group on to a shared function (TIDE_BLEND_ARGS).
 #define TIDE_KA_NAME(kind, type, name) , name
 #define TIDE_KA_PARAMS(list) list(TIDE_KA_PARAM, TIDE_KA_IF)
 // A list without its leading comma: the first parameters of a function.
