@@ -66,7 +66,7 @@
     X(real, hit_snz, SHADING_NORMALS, "")                                                          \
     X(real, hit_u, UV, "extend: texture coordinates of the hit point")                             \
     X(real, hit_v, UV, "")                                                                         \
-    X(real, hit_attr_r, ATTR, "extend: the mesh attribute at the hit (Mitsuba's mesh_attribute)") \
+    X(real, hit_attr_r, ATTR, "extend: the mesh attribute at the hit (mesh_attribute)")            \
     X(real, hit_attr_g, ATTR, "")                                                                  \
     X(real, hit_attr_b, ATTR, "")                                                                  \
     X(real, hit_dpdu_x, DPDU, "extend: dp/du of the hit (Mitsuba's, for normal and bump maps)")    \
