@@ -19,10 +19,6 @@ template <class T>
 void fill(cl::CommandQueue& q, cl::Buffer& b, size_t n, T value) {
     write(q, b, std::vector<T>(n, value));
 }
-cl::Buffer zeros(const cl::Context& ctx, size_t n) {
-    std::vector<float> z(std::max<size_t>(1, n), 0.0f);
-    return cl::Buffer(ctx, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, z.size() * 4, z.data());
-}
 }  // namespace
 
 ClTracer::ClTracer(const DeviceInfo& device, const DeviceScene& scene, size_t capacity)
@@ -43,9 +39,9 @@ ClTracer::ClTracer(const DeviceInfo& device, const DeviceScene& scene, size_t ca
     counters_ = cl::Kernel(counters, "trace_counters");
 
     scene_ = upload_scene(context_, scene);
-    const size_t prims = scene.prim_info.size();
-    tri_normals_ = scene.features.shading_normals ? scene_.tri_normals : zeros(context_, 9 * prims);
-    tri_uvs_ = scene.features.textures ? scene_.tri_uvs : zeros(context_, 6 * prims);
+    // The render's arguments (zeros for absent vertex attributes, as generic kernels get).
+    args_ = scene_kernel_args(scene_, vertex_attributes(context_, scene_, scene, true), scene,
+                              Camera{}, IntegratorSettings{});
     // Every path-state field (no TIDE_PS_GROUPS in the options): the batches set the far-clip
     // and clamp fields too; traversal is the same code whatever the fields.
     state_.allocate(context_, capacity, TIDE_PSG_ALL);
@@ -57,20 +53,19 @@ ClTracer::ClTracer(const DeviceInfo& device, const DeviceScene& scene, size_t ca
     tests_ = cl::Buffer(context_, CL_MEM_READ_WRITE, capacity * 4);
     Counters zero{};  // connect counts overflowing sums (none here)
     drops_ = cl::Buffer(context_, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, sizeof zero, &zero);
-    // Every traversal kernel takes the path state, two per-batch or queue arguments, then the
-    // scene's nodes, triangles and primitive info.
+    args_.counters = drops_;
+    // Every traversal kernel takes the path state, two per-batch or queue arguments, then
+    // extend and connect their declared arguments (render/kernel_args.h) and trace_counters
+    // the scene's nodes, triangles and primitive info.
     cl_uint a = state_.field_count();
-    for (cl::Kernel* k : {&extend_, &connect_, &counters_}) {
-        state_.set_args(*k);
-        k->setArg(a + 2, scene_.nodes);
-        k->setArg(a + 3, scene_.tris);
-        k->setArg(a + 4, scene_.prim_info);
-    }
+    for (cl::Kernel* k : {&extend_, &connect_, &counters_}) state_.set_args(*k);
     extend_.setArg(a + 0, slots_);
-    extend_.setArg(a + 5, tri_normals_);
-    extend_.setArg(a + 6, tri_uvs_);
+    args_.set_extend(extend_, a + 2);
     connect_.setArg(a + 0, slots_);
-    connect_.setArg(a + 5, drops_);
+    args_.set_connect(connect_, a + 2);
+    counters_.setArg(a + 2, scene_.nodes);
+    counters_.setArg(a + 3, scene_.tris);
+    counters_.setArg(a + 4, scene_.prim_info);
     counters_.setArg(a + 5, visits_);
     counters_.setArg(a + 6, tests_);
 }

@@ -7,6 +7,7 @@
 
 #include "cl/device.h"
 #include "cl/program.h"
+#include "render/kernel_args.h"
 #include "render/path_state.h"
 #include "scene/device_scene.h"
 #include "throughput/native.h"
@@ -39,7 +40,8 @@ class ClTracer {
     cl::CommandQueue queue_;
     cl::Kernel extend_, connect_, counters_;
     SceneBuffers scene_;
-    cl::Buffer tri_normals_, tri_uvs_, slots_, visits_, tests_, drops_;
+    KernelArgs args_;  // extend's and connect's, as the render sets them
+    cl::Buffer slots_, visits_, tests_, drops_;
     PathStateBuffers state_;
     size_t capacity_;
     BuildReport build_, counters_build_;

@@ -132,9 +132,6 @@ size_t Wavefront::bytes_per_path(uint32_t groups, SortMode sort, Precision preci
            queues * sizeof(uint32_t);
 }
 
-namespace {
-// The shared kernel arguments of a scene's buffers (the vertex attributes va), the film and
-// counters left for allocate.
 KernelArgs scene_kernel_args(const SceneBuffers& b, const VertexAttributes& va,
                              const DeviceScene& scene, const Camera& camera,
                              const IntegratorSettings& s) {
@@ -164,9 +161,11 @@ KernelArgs scene_kernel_args(const SceneBuffers& b, const VertexAttributes& va,
     a.seed = s.seed;
     a.aov_ids = b.aov_ids;
     a.blend = scene.features.blend != 0;
-    a.aov = scene.features.aov != 0;
+    a.aov = scene.features.aov;
     return a;
 }
+
+namespace {
 
 void allocate_film(const cl::Context& context, cl::CommandQueue& queue, size_t npix,
                    cl::Buffer& film, cl::Buffer& counters) {

@@ -131,6 +131,12 @@ struct StageStats {
     Row total() const;
 };
 
+// The shared kernel arguments of a scene's buffers b (with its vertex attributes va), the
+// camera and the settings; the film, counters and AOV sums are left to the caller (allocate).
+KernelArgs scene_kernel_args(const SceneBuffers& b, const VertexAttributes& va,
+                             const DeviceScene& scene, const Camera& camera,
+                             const IntegratorSettings& s);
+
 // What the two pipelines (Wavefront, Megakernel) share: the device's context and queue, the
 // camera, the program's build report, the scene's buffers, the path state, the kernels'
 // shared arguments (render/kernel_args.h: the scene's tables, the vertex attributes, the
