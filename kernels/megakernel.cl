@@ -19,7 +19,7 @@ __kernel void megakernel(TIDE_PS_PARAMS uint n,
                          ulong wave_begin TIDE_KA_PARAMS(TIDE_KA_MEGAKERNEL)) {
     uint slot = get_global_id(0);
     if (slot >= n) return;
-    generate_path(TIDE_PS_ARGS slot, wave_begin, cam, seed);
+    generate_path(TIDE_PS_ARGS slot, wave_begin + slot, cam, seed);
     for (;;) {  // shade ends every path: at max_depth, by Russian roulette, or on a miss
         extend_path(TIDE_PS_ARGS slot, nodes, tris, prim_info, tri_normals,
                     tri_uvs TIDE_BLEND_ARGS);

@@ -39,7 +39,7 @@ set(TIDE_QUICK_TESTS
     "Estimators.CosineAndUniformHemisphereAgree" "EnvironmentMap.*"
     "LightPick.ContributionFrequenciesMatchTheirProbability" "Megakernel.RefusesASortMode"
     "Sobol.DimensionsZeroAndOneAreSobols" "Sobol.PointIsTheScrambledSobolPoint"
-    "Sobol.OpenCLGivesTheCppValues" "ReferencesList.*"
+    "Sobol.OpenCLGivesTheCppValues" "ReferencesList.*" "PathPool.*"
     "Scenes/References.RenderMatchesTheReference/cornell_box"
     # loaders and image files
     "ObjLoader.*" "Mitsuba*" "PlyLoader.*" "ImageIo.*"

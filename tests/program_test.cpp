@@ -175,7 +175,7 @@ TEST(KernelArgs, BindersFillEveryParameter) {
                                  "u" + c.options;
         cl::Program p = build_program(ctx, dev.device,
                                       {"generate.cl", "extend.cl", "shade_lambert.cl", "connect.cl",
-                                       "accumulate.cl", "megakernel.cl"},
+                                       "accumulate.cl", "regenerate.cl", "megakernel.cl"},
                                       opts);
         KernelArgs args;
         args.blend = c.blend;
@@ -193,6 +193,7 @@ TEST(KernelArgs, BindersFillEveryParameter) {
         expect_all("shade_lambert", 2, &KernelArgs::set_shade);
         expect_all("connect", 2, &KernelArgs::set_connect);
         expect_all("accumulate", 3, &KernelArgs::set_accumulate);
+        expect_all("regenerate", 3, &KernelArgs::set_regenerate);
         expect_all("megakernel", 2, &KernelArgs::set_megakernel);
     }
 }

@@ -3,9 +3,11 @@
 
 #include <cmath>
 #include <cstring>
+#include <functional>
 
 #include "error.h"
 #include "render/render.h"
+#include "render/wavefront.h"
 #include "scene/builtin.h"
 #include "test_util.h"
 
@@ -78,6 +80,73 @@ TEST(Determinism, SameSeedSameBitsWhateverThePoolSize) {
     o.integrator.seed = 12;
     RenderResult d = render(s, dev, o);
     EXPECT_FALSE(test::bitwise_equal(a.film, d.film));
+}
+
+// The persistent pool's schedule (kernels/shared/pool.h), replayed on the host: within a
+// wave [begin, end) every linear sample is traced by exactly one slot, each slot's samples come
+// in increasing order, and no two slots add into one pixel of one film layer, so the film
+// needs no atomics. Pools above, below and equal to the pixel count, waves that start and end
+// mid-row. The control, slots that simply take every paths-th sample (one film), must share
+// pixels.
+TEST(PathPool, EverySampleOnceAndEveryFilmPixelOneSlot) {
+    struct Case {
+        uint32_t npix;
+        size_t paths;
+        uint64_t begin, end;
+    };
+    // Slot `slot`'s samples, first(slot) and then next(slot, previous), added into film layer
+    // layer(slot); true where two slots add into one (layer, pixel).
+    using First = std::function<uint64_t(uint32_t)>;
+    using Next = std::function<uint64_t(uint32_t, uint64_t)>;
+    using Layer = std::function<uint32_t(uint32_t)>;
+    auto shares_pixels = [](const Case& c, size_t slots, uint32_t layers, First first, Next next,
+                            Layer layer) {
+        std::vector<int> traced(c.end - c.begin, 0);
+        std::vector<int64_t> owner(static_cast<size_t>(layers) * c.npix, -1);
+        bool shared = false;
+        for (uint32_t slot = 0; slot < slots; ++slot) {
+            uint64_t last = 0;
+            bool started = false;
+            for (uint64_t j = first(slot); j != TIDE_POOL_DONE; j = next(slot, j)) {
+                EXPECT_TRUE(j >= c.begin && j < c.end) << j;
+                EXPECT_TRUE(!started || j > last) << "slot " << slot;
+                started = true;
+                last = j;
+                ++traced[j - c.begin];
+                int64_t& o = owner[layer(slot) * size_t(c.npix) + j % c.npix];
+                shared = shared || (o >= 0 && o != slot);
+                o = slot;
+            }
+        }
+        for (size_t i = 0; i < traced.size(); ++i)
+            EXPECT_EQ(traced[i], 1) << "sample " << c.begin + i << " of " << c.npix << " pixels, "
+                                    << c.paths << " paths";
+        return shared;
+    };
+    for (const Case& c :
+         {Case{64, 256, 0, 64 * 9}, Case{64, 100, 0, 64 * 7}, Case{100, 64, 37, 100 * 5 + 11},
+          Case{97, 13, 5, 97 * 3}, Case{10, 10, 3, 97}, Case{1000, 999, 1500, 5999}}) {
+        const Wavefront::PoolShape shape = Wavefront::pool_shape(c.paths, c.npix);
+        EXPECT_LE(shape.slots(), c.paths);
+        EXPECT_GT(shape.slots() * 2, std::min<size_t>(c.paths, c.npix));  // never half idle
+        const PoolChunk chunk = {c.begin, c.end, shape.groups, shape.layers, c.npix, 0};
+        EXPECT_FALSE(shares_pixels(
+            c, shape.slots(), shape.layers, [&](uint32_t slot) { return pool_first(chunk, slot); },
+            [&](uint32_t slot, uint64_t j) {
+                return pool_after(chunk, slot, static_cast<uint32_t>(j / c.npix),
+                                  static_cast<uint32_t>(j % c.npix));
+            },
+            [&](uint32_t slot) { return pool_layer(chunk, slot); }))
+            << c.npix << " pixels, " << c.paths << " paths";
+    }
+    const Case naive{64, 100, 0, 64 * 7};
+    EXPECT_TRUE(shares_pixels(
+        naive, naive.paths, 1,
+        [&](uint32_t slot) -> uint64_t { return slot < naive.end ? slot : TIDE_POOL_DONE; },
+        [&](uint32_t, uint64_t j) -> uint64_t {
+            return j + naive.paths < naive.end ? j + naive.paths : TIDE_POOL_DONE;
+        },
+        [](uint32_t) { return 0u; }));
 }
 
 TEST(Determinism, SplitSampleRangesMergeToTheSameBits) {

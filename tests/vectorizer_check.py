@@ -47,6 +47,9 @@ CONTRIBUTION = ("--light-pick contribution loops over the lights (light_weight_s
 BECKMANN = ("Beckmann visible-normal sampling (a scene with a Beckmann material, "
             "TIDE_BECKMANN): the Newton iteration of beckmann_visible_slopes is a "
             "data-dependent loop, 'could not determine number of loop iterations'")
+HOST_DEPENDENT = ("scalar on some AVX-512 hosts of the same target name only (docs/pocl.md, "
+                  "Vectorization): 'could not determine number of loop iterations', "
+                  "'instruction return type cannot be vectorized'")
 # kernel: (runs where it may stay scalar, why)
 EXCEPTIONS = {
     "extend": (ALL, TRAVERSAL),
@@ -60,7 +63,8 @@ EXCEPTIONS = {
     "sort_scan": (ALL, "serial prefix sum of one key's row per work-item"),
     "sort_scatter": (ALL, "serial per block by design, as sort_count"),
     "shade_lambert": ({"cornell-contribution"}, CONTRIBUTION),
-    "shade_rough_conductor": ({"gallery", "gallery-sobol"}, BECKMANN),
+    "shade_rough_conductor": (ALL, BECKMANN + "; elsewhere " + HOST_DEPENDENT),
+    "shade_rough_plastic": (ALL, HOST_DEPENDENT),
 }
 
 

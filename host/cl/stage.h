@@ -4,7 +4,8 @@
 // from kernels/shade_surface.inc (host/cl/program.h, shade_kernel_source); the sort by shading
 // key three (histogram, scan, scatter), launched only with --sort type or material. The
 // megakernel (--pipeline megakernel) is all of generate, extend, shade and connect in one
-// kernel, for comparison; it is no stage of the wavefront.
+// kernel, for comparison, and accumulate adds its waves into the film: neither is a stage of
+// the wavefront, whose regenerate stage adds each ended path and restarts its slot.
 #pragma once
 #include <cstdint>
 
@@ -21,6 +22,7 @@ enum class Stage {
     ShadeLast = Shade + TIDE_BRDF_TYPES - 1,
     Compact,
     Connect,
+    Regenerate,
     Accumulate,
     Megakernel
 };
@@ -41,7 +43,7 @@ constexpr uint32_t shade_stage_type(Stage s) {
     return static_cast<uint32_t>(static_cast<int>(s) - static_cast<int>(Stage::Shade));
 }
 constexpr bool is_wavefront_stage(Stage s) {
-    return s != Stage::Megakernel;
+    return s != Stage::Megakernel && s != Stage::Accumulate;
 }
 constexpr bool is_sort_stage(Stage s) {
     return s >= Stage::SortCount && s <= Stage::SortScatter;
@@ -94,6 +96,8 @@ constexpr const char* stage_name(Stage s) {
             return "compact";
         case Stage::Connect:
             return "connect";
+        case Stage::Regenerate:
+            return "regenerate";
         case Stage::Accumulate:
             return "accumulate";
         case Stage::Megakernel:
@@ -102,5 +106,5 @@ constexpr const char* stage_name(Stage s) {
             return shade[shade_stage_type(s)];
     }
 }
-static_assert(kStageCount == 9 + TIDE_BRDF_TYPES, "every stage named in stage_name");
+static_assert(kStageCount == 10 + TIDE_BRDF_TYPES, "every stage named in stage_name");
 }  // namespace tide

@@ -28,13 +28,14 @@ namespace tide {
 struct KernelArgs {
     TIDE_KA_GROUPS(TIDE_KA_MEMBER)
     bool blend = false;  // extend's blend part (kernels built with TIDE_BLEND)
-    bool aov = false;    // accumulate's aov part (kernels built with TIDE_AOV)
+    bool aov = false;    // accumulate's and regenerate's aov part (kernels built with TIDE_AOV)
 
     TIDE_KA_BINDER(set_generate, TIDE_KA_GENERATE)
     TIDE_KA_BINDER(set_extend, TIDE_KA_EXTEND)
     TIDE_KA_BINDER(set_shade, TIDE_KA_SHADE)
     TIDE_KA_BINDER(set_connect, TIDE_KA_CONNECT)
     TIDE_KA_BINDER(set_accumulate, TIDE_KA_ACCUMULATE)
+    TIDE_KA_BINDER(set_regenerate, TIDE_KA_REGENERATE)
     TIDE_KA_BINDER(set_megakernel, TIDE_KA_MEGAKERNEL)
 };
 }  // namespace tide

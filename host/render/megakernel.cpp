@@ -35,7 +35,8 @@ Megakernel::Megakernel(const DeviceInfo& device, const DeviceScene& scene, const
 }
 
 // One wave: every path from the camera to its end in one launch, then the film.
-void Megakernel::run_wave(uint64_t begin, uint32_t n) {
+void Megakernel::run_wave(uint64_t begin, uint64_t wave) {
+    const uint32_t n = static_cast<uint32_t>(wave);  // at most paths()
     cl_uint a = state_.field_count();
     megakernel_.setArg(a, n);
     megakernel_.setArg(a + 1, cl_ulong(begin));

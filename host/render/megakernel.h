@@ -1,11 +1,12 @@
 // The megakernel pipeline (--pipeline megakernel): the wavefront's path tracer as one kernel
 // (kernels/megakernel.cl) in which a work-item traces one path from the camera to its end,
-// then the wavefront's accumulate kernel. Built with the same -D options as the wavefront's
-// kernels and the same path-state layout, it renders the same image bit for bit; it is there
-// to measure what the wavefront's queues and per-type kernels buy (tide bench throughput).
+// then the accumulate kernel, which adds the wave into the film. Built with the same -D options as
+// the wavefront's kernels and the same path-state layout, it renders the same image bit for bit; it
+// is there to measure what the wavefront's queues and per-type kernels buy (tide bench throughput).
 // The same interface as Wavefront, so render() drives either.
 #pragma once
 #include <CL/opencl.hpp>
+#include <algorithm>
 #include <cstdint>
 
 #include "render/wavefront.h"
@@ -25,9 +26,11 @@ class Megakernel : public PipelineBase {
     static size_t bytes_per_path(uint32_t groups, Precision precision);
     size_t bytes_per_path() const { return state_.bytes_per_path(); }
 
+    // The end of the wave that starts at linear sample `begin`: one sample per slot.
+    uint64_t wave_end(uint64_t begin, uint64_t end) const { return std::min(end, begin + paths_); }
     // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film;
     // the stats count the megakernel and accumulate at bounce 0.
-    void run_wave(uint64_t begin, uint32_t n);
+    void run_wave(uint64_t begin, uint64_t n);
 
   private:
     cl::Kernel megakernel_, accumulate_;

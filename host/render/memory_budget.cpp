@@ -62,9 +62,10 @@ size_t paths_for_budget(const DeviceScene& scene, const Camera& camera, const Re
     const SortMode sort = o.pipeline.sort == SortMode::Auto ? default_sort(scene) : o.pipeline.sort;
     const uint32_t groups = path_state_groups(scene, o.integrator, o.pipeline.kernels);
     const Precision precision = o.integrator.precision;
-    const uint64_t per_path = o.pipeline.pipeline == Pipeline::Megakernel
-                                  ? Megakernel::bytes_per_path(groups, precision)
-                                  : Wavefront::bytes_per_path(groups, sort, precision);
+    const uint64_t per_path =
+        o.pipeline.pipeline == Pipeline::Megakernel
+            ? Megakernel::bytes_per_path(groups, precision)
+            : Wavefront::bytes_per_path(groups, sort, precision, film_pixel_bytes(scene));
     const uint64_t fixed = scene_bytes(scene) + static_cast<uint64_t>(camera.width) *
                                                     camera.height * film_pixel_bytes(scene);
     const uint64_t budget = o.memory_budget;

@@ -34,9 +34,9 @@ RenderResult run_waves(Pipe& pipe, const DeviceScene& ds, const Camera& cam,
     uint64_t begin = npix * o.first_sample, done = std::min(o.skip, total);
     double last_checkpoint = 0.0;
     while (done < total && !(o.stop && o.stop->load())) {
-        uint32_t n = static_cast<uint32_t>(std::min<uint64_t>(pool, total - done));
-        pipe.run_wave(begin + done, n);
-        done += n;
+        const uint64_t end = pipe.wave_end(begin + done, begin + total);
+        pipe.run_wave(begin + done, end - (begin + done));
+        done = end - begin;
         double elapsed = std::chrono::duration<double>(clock::now() - t1).count();
         if (progress) progress(done, total, elapsed);
         if (o.checkpoint && done < total && elapsed - last_checkpoint >= o.checkpoint_seconds) {

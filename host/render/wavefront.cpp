@@ -7,12 +7,14 @@
 #include "cl/program.h"
 #include "error.h"
 #include "kernels/shared/aov.h"
+#include "kernels/shared/queue.h"
 #include "kernels/shared/sort.h"
 #include "render/memory_budget.h"
 
 namespace tide {
 namespace {
-constexpr size_t kLocalSize = 64;  // every stage; compact requires exactly this
+constexpr size_t kLocalSize = 64;  // every stage; compact, generate and regenerate require it
+static_assert(kLocalSize == TIDE_QUEUE_GROUP, "queue_push's work-group is every stage's");
 
 // The stages to build: every stage but shade and sort, the sort's with a sort, and the shade
 // kernels of the BRDF types present (docs/architecture.md: model only what a scene needs), or
@@ -124,12 +126,26 @@ std::string program_options(const DeviceScene& scene, const IntegratorSettings& 
            " -DTIDE_PS_GROUPS=" + std::to_string(groups) + "u";
 }
 
-size_t Wavefront::bytes_per_path(uint32_t groups, SortMode sort, Precision precision) {
+size_t Wavefront::bytes_per_path(uint32_t groups, SortMode sort, Precision precision,
+                                 size_t film_pixel) {
     // Path state plus the slot index in both extension queues and the shadow queue, and in the
-    // sorted queue with a sort (its histogram is per block of TIDE_SORT_BLOCK paths: ignored).
+    // sorted queue with a sort (its histogram is per block of TIDE_SORT_BLOCK paths: ignored),
+    // and the slot's film-layer pixel.
     size_t queues = sort == SortMode::None ? 3 : 4;
     return PathStateBuffers::bytes_per_path(groups, real_bytes(precision)) +
-           queues * sizeof(uint32_t);
+           queues * sizeof(uint32_t) + film_pixel;
+}
+
+Wavefront::PoolShape Wavefront::pool_shape(size_t paths, uint64_t npix) {
+    PoolShape p;
+    p.groups = static_cast<uint32_t>(std::min<uint64_t>(paths, npix));
+    p.layers = static_cast<uint32_t>(std::max<uint64_t>(1, paths / npix));
+    return p;
+}
+
+uint64_t Wavefront::wave_end(uint64_t begin, uint64_t end) const {
+    const uint64_t round = static_cast<uint64_t>(shape_.layers) * film_pixels();
+    return std::min(end, (begin / round + kWaveRounds) * round);
 }
 
 KernelArgs scene_kernel_args(const SceneBuffers& b, const VertexAttributes& va,
@@ -209,7 +225,7 @@ void PipelineBase::open(const DeviceInfo& device, const IntegratorSettings& sett
 void PipelineBase::allocate(const DeviceInfo& device, const DeviceScene& scene,
                             const IntegratorSettings& settings, KernelMode mode, uint32_t groups,
                             size_t bytes_per_path, const std::function<void()>& more) {
-    size_t npix = static_cast<size_t>(camera_.width) * camera_.height;
+    const size_t npix = film_pixels() * film_layers_;
     try {
         scene_ = upload_scene(context_, scene);
         VertexAttributes va =
@@ -242,8 +258,12 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     if (sort_ != SortMode::None)
         keys_ = make_sort_keys(sort_, scene.material_type, scene.brdf_types.front());
     const uint32_t groups = path_state_groups(scene, settings, pipeline.kernels);
-    const size_t bytes_per_path = Wavefront::bytes_per_path(groups, sort_, settings.precision);
-    open(device, settings, bytes_per_path, paths, max_paths);
+    bytes_per_path_ =
+        Wavefront::bytes_per_path(groups, sort_, settings.precision, film_pixel_bytes(scene));
+    open(device, settings, bytes_per_path_, paths, max_paths);
+    shape_ = pool_shape(paths_, film_pixels());
+    paths_ = shape_.slots();
+    film_layers_ = shape_.layers;
     kernel_mode_ = pipeline.kernels;
     const std::vector<Stage> stages = build_stages(scene, sort_, kernel_mode_);
     std::vector<std::string> files;
@@ -254,7 +274,7 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
     for (Stage s : stages) kernel(s) = cl::Kernel(program, stage_name(s));
     brdf_types_ = scene.brdf_types;
 
-    allocate(device, scene, settings, kernel_mode_, groups, bytes_per_path, [&] {
+    allocate(device, scene, settings, kernel_mode_, groups, bytes_per_path_, [&] {
         for (cl::Buffer& q : queues_) q = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         shadow_queue_ = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
         if (sort_ != SortMode::None) allocate_sort(scene);
@@ -263,30 +283,50 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
         if (k()) state_.set_args(k);
 }
 
-// One wave: the bounce loop. Every stage reads and writes the path state of queued slots.
-void Wavefront::run_wave(uint64_t begin, uint32_t n) {
+// One wave: the bounce loop. Every stage reads and writes the path state of queued slots. The
+// slots whose paths ended are refilled with their next samples of the wave (kernels/shared/
+// pool.h) once they are half of the pool, so launches run at half the pool's size or more until
+// the wave's last samples, and each refill's pass over the pool serves many ended paths.
+void Wavefront::run_wave(uint64_t begin, uint64_t n) {
+    const PoolChunk chunk = {
+        begin, begin + n, shape_.groups, shape_.layers, static_cast<uint32_t>(film_pixels()), 0};
     bounce_ = 0;
-    generate(begin, n);  // camera rays; the current queue holds all n slots
-    for (uint32_t count = n; count > 0; ++bounce_) {
+    uint32_t count = generate(chunk);  // each slot's first camera ray of the wave
+    size_t ended = 0;                  // paths ended since the last refill
+    while (count > 0) {
         extend(count);                // closest hits
         shade(sort(count));           // emission, shadow ray, continuation or termination
         Counters c = compact(count);  // flags -> next extension queue, shadow queue
         connect(c.shadow_count);      // unoccluded shadow rays add their light
         swap_queues();
+        ended += count - c.next_count;
         count = c.next_count;
+        if (count == 0 || ended >= paths_ / 2) {
+            count = regenerate(chunk);  // ended paths into the film, their slots restarted
+            ended = 0;
+        }
+        ++bounce_;
     }
-    bounce_ = 0;
-    accumulate(kernel(Stage::Accumulate), begin, n);  // finished radiance into the film
 }
 
-void Wavefront::generate(uint64_t begin, uint32_t n) {
-    cl::Kernel& k = kernel(Stage::Generate);
+// Every slot of the pool: `fill` (generate or regenerate) with the chunk; the slots it leaves
+// alive form the current queue, whose length it returns.
+uint32_t Wavefront::fill(Stage fill, const PoolChunk& chunk) {
+    static const cl_uint zero = 0;  // the queue's count
+    queue_.enqueueWriteBuffer(args_.counters, CL_FALSE, 0, sizeof zero, &zero);
+    cl::Kernel& k = kernel(fill);
     cl_uint a = state_.field_count();
     k.setArg(a++, queues_[current_]);
-    k.setArg(a++, n);
-    k.setArg(a++, cl_ulong(begin));
-    args_.set_generate(k, a);
-    launch(Stage::Generate, n);
+    k.setArg(a++, static_cast<cl_uint>(paths_));
+    k.setArg(a++, chunk);
+    if (fill == Stage::Generate)
+        args_.set_generate(k, a);
+    else
+        args_.set_regenerate(k, a);
+    launch(fill, static_cast<uint32_t>(paths_));
+    cl_uint count = 0;
+    queue_.enqueueReadBuffer(args_.counters, CL_TRUE, 0, sizeof count, &count);
+    return count;
 }
 
 void Wavefront::extend(uint32_t n) {
@@ -423,17 +463,27 @@ void PipelineBase::launch(cl::Kernel& k, Stage s, uint32_t n, uint32_t offset, u
     }
 }
 
+// Each film layer read and added to the first: exact integer sums, so the same bits as one film.
 Film PipelineBase::read_film() {
+    const size_t npix = film_pixels();
     Film f;
-    f.width = static_cast<int>(camera_.width);
-    f.height = static_cast<int>(camera_.height);
-    f.pixels.resize(static_cast<size_t>(f.width) * f.height);
-    queue_.enqueueReadBuffer(args_.film, CL_TRUE, 0, f.pixels.size() * sizeof(FilmPixel),
-                             f.pixels.data());
-    if (args_.aov) {
-        f.aov.resize(f.pixels.size() * TIDE_AOV_CHANNELS);
-        queue_.enqueueReadBuffer(args_.aov_film, CL_TRUE, 0, f.aov.size() * sizeof(int64_t),
-                                 f.aov.data());
+    for (uint32_t l = 0; l < film_layers_; ++l) {
+        Film layer;
+        layer.width = static_cast<int>(camera_.width);
+        layer.height = static_cast<int>(camera_.height);
+        layer.pixels.resize(npix);
+        queue_.enqueueReadBuffer(args_.film, CL_TRUE, l * npix * sizeof(FilmPixel),
+                                 npix * sizeof(FilmPixel), layer.pixels.data());
+        if (args_.aov) {
+            const size_t channels = npix * TIDE_AOV_CHANNELS;
+            layer.aov.resize(channels);
+            queue_.enqueueReadBuffer(args_.aov_film, CL_TRUE, l * channels * sizeof(int64_t),
+                                     channels * sizeof(int64_t), layer.aov.data());
+        }
+        if (l == 0)
+            f = std::move(layer);
+        else
+            f.merge(layer);
     }
     return f;
 }

@@ -1,6 +1,8 @@
 // The wavefront integrator: path-state pool, queues and stage kernels on one device, and the
 // bounce loop that launches them. A wave is a run of consecutive linear sample indices
-// j = sample * npix + pixel; each slot of the pool traces the path of one j.
+// j = sample * npix + pixel. The megakernel traces one j per slot per wave; the wavefront's pool
+// is persistent: a slot whose path ended takes its next sample of the wave (kernels/shared/
+// pool.h), so a wave is several times the pool and every launch runs near the pool's size.
 #pragma once
 #include <CL/opencl.hpp>
 #include <array>
@@ -15,6 +17,7 @@
 #include "cl/program.h"
 #include "cl/stage.h"
 #include "kernels/shared/options.h"
+#include "kernels/shared/pool.h"
 #include "render/enum_names.h"
 #include "render/film.h"
 #include "render/kernel_args.h"
@@ -153,12 +156,15 @@ class PipelineBase {
     const StageStats& stats() const { return stats_; }
 
   protected:
+    // The film's pixels (the crop window's), times film_layers_.
+    size_t film_pixels() const { return static_cast<size_t>(camera_.width) * camera_.height; }
     PipelineBase(const Camera& camera, bool profile) : camera_(camera), profile_(profile) {}
     // Checks double support, sizes the pool from device memory (`paths` 0, at most
     // `max_paths`) at `bytes_per_path`, and makes the context and queue.
     void open(const DeviceInfo& device, const IntegratorSettings& settings, size_t bytes_per_path,
               size_t paths, uint64_t max_paths);
-    // Uploads the scene, allocates the path state of `groups`, the film (black), the counters
+    // Uploads the scene, allocates the path state of `groups`, the film (black, film_layers_
+    // layers), the counters
     // (zero) and the AOV sums, and fills args_; `more` allocates the pipeline's own buffers.
     // A failed allocation throws the error naming the sizes.
     void allocate(const DeviceInfo& device, const DeviceScene& scene,
@@ -175,6 +181,7 @@ class PipelineBase {
     Camera camera_;
     BuildReport build_;
     size_t paths_ = 0;
+    uint32_t film_layers_ = 1;  // films the device adds into; read_film sums them
     bool profile_ = false;
     SceneBuffers scene_;
     PathStateBuffers state_;
@@ -185,7 +192,8 @@ class PipelineBase {
 class Wavefront : public PipelineBase {
   public:
     // `paths` is the pool size (paths in flight); 0 sizes it from device memory, to at most
-    // `max_paths` (the samples of the render: a pool larger than them would never fill).
+    // `max_paths` (the samples of the render: a pool larger than them would never fill). The
+    // pool is then shaped (pool_shape), which may make it a little smaller.
     Wavefront(const DeviceInfo& device, const DeviceScene& scene, const Camera& camera,
               const IntegratorSettings& settings, const PipelineSettings& pipeline, size_t paths,
               bool profile = false, uint64_t max_paths = UINT64_MAX);
@@ -193,14 +201,29 @@ class Wavefront : public PipelineBase {
     SortMode sort_mode() const { return sort_; }  // --sort resolved (never Auto)
     KernelMode kernel_mode() const { return kernel_mode_; }
     // Device memory per path in flight: the path state (its TIDE_PSG_* groups, its `real`
-    // fields in the kernels' precision) and the queues' slot indices.
-    static size_t bytes_per_path(uint32_t groups, SortMode sort, Precision precision);
-    size_t bytes_per_path() const {
-        return bytes_per_path(state_.groups, sort_, settings_.precision);
-    }
+    // fields in the kernels' precision), the queues' slot indices and a film pixel of
+    // `film_pixel` bytes (a slot's film layer, pool.h: at most one pixel per slot).
+    static size_t bytes_per_path(uint32_t groups, SortMode sort, Precision precision,
+                                 size_t film_pixel);
+    size_t bytes_per_path() const { return bytes_per_path_; }
 
-    // Traces linear samples [begin, begin + n) with n <= paths() and adds them to the film.
-    void run_wave(uint64_t begin, uint32_t n);
+    // The pool's shape for `paths` slots and a crop window of npix pixels (pool.h): with at
+    // least one slot per pixel, npix groups (a pixel each) of floor(paths / npix) layers, so
+    // the film takes one pixel per slot and up to half of a pool below 2 npix goes unused;
+    // with fewer slots than pixels, one layer of `paths` groups (ceil or floor of
+    // npix / paths pixels each).
+    struct PoolShape {
+        uint32_t groups = 1, layers = 1;
+        size_t slots() const { return static_cast<size_t>(groups) * layers; }
+    };
+    static PoolShape pool_shape(size_t paths, uint64_t npix);
+    // Waves end on multiples of kWaveRounds rounds (a round: one sample per pixel and layer),
+    // so a wave is about kWaveRounds times the pool, and only its last round drains the pool.
+    static constexpr uint64_t kWaveRounds = 4;
+    // The end of the wave that starts at linear sample `begin`, at most `end`.
+    uint64_t wave_end(uint64_t begin, uint64_t end) const;
+    // Traces linear samples [begin, begin + n) and adds them to the film.
+    void run_wave(uint64_t begin, uint64_t n);
 
   private:
     // Where shade kernel t finds its paths: queue[begin, begin + count).
@@ -210,7 +233,9 @@ class Wavefront : public PipelineBase {
     };
     using ShadeRanges = std::array<ShadeRange, TIDE_BRDF_TYPES>;
 
-    void generate(uint64_t begin, uint32_t n);
+    uint32_t fill(Stage fill, const PoolChunk& chunk);
+    uint32_t generate(const PoolChunk& chunk) { return fill(Stage::Generate, chunk); }
+    uint32_t regenerate(const PoolChunk& chunk) { return fill(Stage::Regenerate, chunk); }
     void extend(uint32_t n);
     void allocate_sort(const DeviceScene& scene);
     ShadeRanges sort(uint32_t n);
@@ -225,6 +250,8 @@ class Wavefront : public PipelineBase {
     cl::Kernel& kernel(Stage s) { return kernels_[static_cast<int>(s)]; }
 
     IntegratorSettings settings_;
+    PoolShape shape_;
+    size_t bytes_per_path_ = 0;
     std::vector<uint32_t> brdf_types_;
     SortMode sort_ = SortMode::None;
     KernelMode kernel_mode_ = KernelMode::Specialized;
@@ -234,6 +261,6 @@ class Wavefront : public PipelineBase {
     cl::Buffer sorted_, sort_hist_, sort_totals_, sort_offsets_, mat_key_;  // --sort type, material
     std::vector<uint32_t> totals_, offsets_;  // per key; offsets_ is written to sort_offsets_
     int current_ = 0, next_ = 1;
-    uint32_t bounce_ = 0;  // bounce of the wave in flight, for the stats
+    uint32_t bounce_ = 0;  // step of the wave's bounce loop, for the stats
 };
 }  // namespace tide

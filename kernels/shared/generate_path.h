@@ -1,7 +1,7 @@
 // generate_path: the camera ray of one linear sample, the body of the generate stage
 // (kernels/generate.cl) and the start of every megakernel path (kernels/megakernel.cl).
-// Sample j = wave_begin + slot covers pixel j % npix of the crop window (npix pixels), sample
-// j / npix. Writes the path state of `slot`. OpenCL only: the path state is kernel parameters.
+// Linear sample j covers pixel j % npix of the crop window (npix pixels), sample j / npix.
+// Writes the path state of `slot`. OpenCL only: the path state is kernel parameters.
 #ifndef TIDE_SHARED_GENERATE_PATH_H
 #define TIDE_SHARED_GENERATE_PATH_H
 #include "path_state.h"
@@ -39,11 +39,17 @@ TIDE_FN real2 filter_offset(Camera cam, uint px, uint py, real u1, real u2) {
 #endif
 }
 
+// The crop-window pixel of the path slot traces (generate_path's inverse; its sample index is
+// ps_sample[slot]).
+TIDE_FN uint traced_pixel(TIDE_PS_PARAMS uint slot, Camera cam) {
+    uint fy = ps_pixel[slot] / cam.film_width, fx = ps_pixel[slot] - fy * cam.film_width;
+    return (fy - cam.crop_y) * cam.width + (fx - cam.crop_x);
+}
+
 // Remainders are computed from the quotients: LLVM turns a div/rem pair into a `freeze`
 // instruction that Oclgrind 21.10's uninitialized-value checker cannot handle.
-TIDE_FN void generate_path(TIDE_PS_PARAMS uint slot, ulong wave_begin, Camera cam, uint seed) {
+TIDE_FN void generate_path(TIDE_PS_PARAMS uint slot, ulong j, Camera cam, uint seed) {
     uint npix = cam.width * cam.height;
-    ulong j = wave_begin + slot;
     uint sample = (uint)(j / npix);
     uint pixel = (uint)(j - (ulong)sample * npix);
     // Pixel of the crop window -> pixel of the full film, which keys the random numbers, so a

@@ -65,7 +65,7 @@
 
 // The kernels' lists: each kernel's arguments after the path state and its per-launch ones
 // (queue, n, the wave's start, npix), which the pipelines set themselves.
-#define TIDE_KA_GENERATE(X, IF) TIDE_KA_CAMERA(X) TIDE_KA_SEED(X)
+#define TIDE_KA_GENERATE(X, IF) TIDE_KA_CAMERA(X) TIDE_KA_SEED(X) TIDE_KA_COUNTERS(X)
 #define TIDE_KA_EXTEND(X, IF) TIDE_KA_GEOMETRY(X) TIDE_KA_VERTEX(X) IF(blend, TIDE_KA_BLEND(X))
 #define TIDE_KA_SHADE(X, IF)                           \
     TIDE_KA_MATERIAL_KEYS(X) TIDE_KA_MATERIAL_TABLE(X) \
@@ -73,6 +73,8 @@
     TIDE_KA_DEPTH(X) TIDE_KA_SEED(X)
 #define TIDE_KA_CONNECT(X, IF) TIDE_KA_GEOMETRY(X) TIDE_KA_COUNTERS(X)
 #define TIDE_KA_ACCUMULATE(X, IF) TIDE_KA_FILM(X) TIDE_KA_COUNTERS(X) IF(aov, TIDE_KA_AOV(X))
+#define TIDE_KA_REGENERATE(X, IF) \
+    TIDE_KA_CAMERA(X) TIDE_KA_SEED(X) TIDE_KA_FILM(X) TIDE_KA_COUNTERS(X) IF(aov, TIDE_KA_AOV(X))
 #define TIDE_KA_MEGAKERNEL(X, IF)                           \
     TIDE_KA_CAMERA(X) TIDE_KA_GEOMETRY(X) TIDE_KA_VERTEX(X) \
     TIDE_KA_MATERIAL_KEYS(X) TIDE_KA_MATERIAL_TABLE(X)      \

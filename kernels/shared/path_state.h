@@ -107,6 +107,7 @@
 #define TIDE_PATH_SPECULAR 4u  // set by shade: the continuation came from a delta lobe (no MIS)
 #define TIDE_PATH_NAN 8u       // set by shade, kept to the end: a NaN/Inf ended the path there
 #define TIDE_PATH_SEEN 16u     // TIDE_MASK_SEEN (mask.h): the sample counts; kept to the end
+#define TIDE_PATH_IDLE 32u     // set by generate and regenerate: in the film, no sample left
 
 #ifdef __OPENCL_C_VERSION__
 #ifndef TIDE_PS_GROUPS
