@@ -179,25 +179,65 @@ TEST(HardGeometry, NanVertexIsRejectedAtLoadNamingFileAndLine) {
 
 // Shading normals -----------------------------------------------------------------------------
 
-// A Lambertian plane (albedo 0.5) in a constant sky of 1: with the rule of shade_common.h,
-// directions below the geometric surface are dropped (no leak: at most 0.5) and the lobe
-// around a normal leaning 80 degrees keeps at least (1 + cos 80) / 2 of it above the surface
-// (no black fringe: at least 0.5 x 0.58 = 0.29).
+// The scene of `file` shaded with `rule` (shade_common.h: Mitsuba's, the default of Mitsuba
+// scenes, or Tide's, --shading-normals tide).
+Scene with_rule(const char* file, NormalRule rule) {
+    Scene s = load_scene(hard(file));
+    EXPECT_EQ(s.normal_rule, NormalRule::Mitsuba) << "a Mitsuba scene's default";
+    s.normal_rule = rule;
+    return s;
+}
+
+// A Lambertian plane (albedo 0.5) in a constant sky of 1, its vertex normals leaning 80
+// degrees. Tide's rule: directions below the geometric surface are dropped (no leak: at most
+// 0.5) and the lobe around a normal leaning 80 degrees keeps at least (1 + cos 80) / 2 of it
+// above the surface (no black fringe: at least 0.5 x 0.58 = 0.29). Mitsuba's rule: a sample
+// is 0.5 where the viewer is above the interpolated normal's horizon (the whole sky around it
+// counts, below the plane too) and black below it (the diffuse is one-sided): no pixel above
+// 0.5, and black fringes (Mitsuba 3.9.1 renders about 2.5% of the pixels below 0.05).
 TEST(HardShading, BentNormalsNeitherLeakNorLeaveBlackFringes) {
     Settings st;
     st.spp = 32;
-    RenderResult r = render_file("bent-normals.xml", st);
-    expect_bounded(r, 0.29, 0.5, "bent normals");
+    RenderResult r = render_scene(with_rule("bent-normals.xml", NormalRule::Tide), st);
+    expect_bounded(r, 0.29, 0.5, "bent normals, Tide's rule");
+}
+TEST(HardShading, BentNormalsUnderMitsubasRuleDoNotLeakAndTurnBlackBelowTheHorizon) {
+    Settings st;
+    st.spp = 32;
+    RenderResult r = render_scene(with_rule("bent-normals.xml", NormalRule::Mitsuba), st);
+    expect_bounded(r, 0.0, 0.5, "bent normals, Mitsuba's rule");
+    const double z = std::max(3.0, test::sidak_z(0.01, 3.0 * r.film.size()));
+    int dark = 0;  // pixels surely below Tide's lower bound
+    for (size_t i = 0; i < r.film.size(); ++i)
+        dark += r.film.mean(i).g + z * std_error(r.film, i).g < 0.29;
+    EXPECT_GE(dark, 5) << "no black fringe: the viewer below the shading horizon sees light";
 }
 
+// A plane whose vertex normals point down (-z) under a viewer above it, against the same plane
+// with normals up. Tide's rule turns them to the viewer's side: the upright image bit for bit,
+// 0.5 everywhere. Mitsuba's rule: the viewer is below the shading horizon of a one-sided
+// diffuse, so every pixel is black (Mitsuba 3.9.1 renders flipped-normals.xml black), and the
+// upright plane is still 0.5.
 TEST(HardShading, BackFacingShadingNormalsShadeAsTheirFrontFace) {
     Settings st;
-    RenderResult up = render_file("upright-normals.xml", st),
-                 down = render_file("flipped-normals.xml", st);
+    RenderResult up = render_scene(with_rule("upright-normals.xml", NormalRule::Tide), st),
+                 down = render_scene(with_rule("flipped-normals.xml", NormalRule::Tide), st);
     ASSERT_EQ(up.film.size(), down.film.size());
     for (size_t i = 0; i < up.film.size(); ++i)
         ASSERT_EQ(std::memcmp(&up.film.pixels[i], &down.film.pixels[i], sizeof(FilmPixel)), 0)
             << "pixel " << i;
+    Scene s = load_scene(hard("upright-normals.xml"));
+    expect_exact(
+        s, up, [](const Ray&) { return std::optional<dvec3>(dvec3(0.5)); }, 0.0, 500);
+}
+TEST(HardShading, BackFacingShadingNormalsUnderMitsubasRuleAreBlack) {
+    Settings st;
+    RenderResult up = render_scene(with_rule("upright-normals.xml", NormalRule::Mitsuba), st),
+                 down = render_scene(with_rule("flipped-normals.xml", NormalRule::Mitsuba), st);
+    for (size_t i = 0; i < down.film.size(); ++i) {
+        const dvec3 m = down.film.mean(i);
+        ASSERT_EQ(m, dvec3(0.0)) << "pixel " << i;
+    }
     Scene s = load_scene(hard("upright-normals.xml"));
     expect_exact(
         s, up, [](const Ray&) { return std::optional<dvec3>(dvec3(0.5)); }, 0.0, 500);

@@ -1957,6 +1957,41 @@ TEST(MitsubaLoader, MeshShapesTransformNormalsAndKeepUVs) {
     }
 }
 
+// The shading-normal rule (kernels/shared/shade_common.h): Mitsuba scenes get Mitsuba's, Tide's
+// own scenes Tide's, and the kernels differ (-DTIDE_TIDE_NORMALS) only where some triangle has
+// vertex normals: a scene without any builds the same either way (generic kernels, which always
+// have shading normals on, follow the scene's rule; zero normals make both rules the same).
+TEST(MitsubaLoader, ShadingNormalRuleIsMitsubasAndOnlyMattersWithVertexNormals) {
+    write_file("tetra.ply",
+               "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+               "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+               "end_header\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n3 0 1 2\n3 0 3 1\n3 0 2 3\n"
+               "3 1 3 2\n");
+    Scene smooth = load_body(
+        "<shape type=\"ply\"><string name=\"filename\" "
+        "value=\"tetra.ply\"/></shape>\n");
+    EXPECT_EQ(smooth.normal_rule, NormalRule::Mitsuba);
+    for (bool generic : {false, true}) {
+        SCOPED_TRACE(generic ? "generic" : "specialized");
+        DeviceScene d = prepare_scene(smooth);
+        ASSERT_TRUE(d.features.shading_normals) << "computed normals";
+        EXPECT_HAS(d.build_options(generic), "-DTIDE_SHADING_NORMALS");
+        EXPECT_EQ(d.build_options(generic).find("TIDE_TIDE_NORMALS"), std::string::npos);
+        Scene tide = smooth;
+        tide.normal_rule = NormalRule::Tide;
+        EXPECT_HAS(prepare_scene(tide).build_options(generic), "-DTIDE_TIDE_NORMALS");
+
+        Scene flat = load_body(kShape), flat_tide = flat;
+        flat_tide.normal_rule = NormalRule::Tide;
+        EXPECT_FALSE(prepare_scene(flat).features.shading_normals);
+        const std::string o = prepare_scene(flat).build_options(generic);
+        EXPECT_EQ(o.find("TIDE_TIDE_NORMALS"), std::string::npos);
+        // Generic kernels have shading normals on: the rule follows the scene there.
+        if (!generic) EXPECT_EQ(prepare_scene(flat_tide).build_options(generic), o);
+    }
+    EXPECT_EQ(load_scene("cornell").normal_rule, NormalRule::Tide);
+}
+
 // Nesting deep enough to overflow the parser's recursion is an error, not a crash.
 TEST(MitsubaLoader, DeepNestingIsAnError) {
     std::string deep;

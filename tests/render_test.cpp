@@ -126,9 +126,11 @@ TEST(Determinism, SortModesGiveTheSameBits) {
 // texture index -1 skips the lookup, the light-kind branches pick the code the single-kind
 // build runs) and the loops over lights add in the same order; the textured-emitter scenes hold
 // the feature, so generic kernels run it as specialized ones do. One caveat, not met by these
-// renders: same_side() under TIDE_SHADING_NORMALS compares the sign of a sampled direction's
-// world-space cosine with its local one; a direction within rounding of the horizon can then
-// be dropped by the generic build only (probability about 1e-7 per sample).
+// renders: same_side() under Tide's shading-normal rule (the built-ins', TIDE_TIDE_NORMALS)
+// compares the sign of a sampled direction's world-space cosine with its local one; a
+// direction within rounding of the horizon can then be dropped by the generic build only
+// (probability about 1e-7 per sample). Mitsuba's rule (the XML scenes') drops none, and places
+// a ray's origin by the same dot product as the frame's cosine (kernels/shared/shade_common.h).
 TEST(Determinism, GenericKernelsGiveTheSameBits) {
     DeviceInfo dev = test::device();
     const std::string cases = std::string(TIDE_REFERENCE_DIR) + "/../mitsuba/scenes/";

@@ -104,6 +104,15 @@ std::string image_size(const ResolvedRender& r) {
     return std::to_string(r.width) + "x" + std::to_string(r.height);
 }
 
+// --shading-normals: a rule (scene/scene.h), or auto for the scene's own.
+constexpr EnumName<NormalRule> kNormalRuleNames[] = {{NormalRule::Mitsuba, "mitsuba"},
+                                                     {NormalRule::Tide, "tide"}};
+std::vector<std::string> shading_normals_values() {
+    std::vector<std::string> v = {"auto"};
+    for (const std::string& n : names_of(kNormalRuleNames)) v.push_back(n);
+    return v;
+}
+
 using Args = RenderArgs;
 using Opts = RenderOptions;
 using Self = RenderOption;
@@ -112,7 +121,8 @@ constexpr auto kImage = Effect::Image, kSamples = Effect::Samples, kNever = Effe
 
 // Each entry: flag, help, effect, attribute, example; add, apply, value.
 const std::vector<RenderOption> kTable = {
-    {"scene", "scene file or built-in name (cornell, furnace, gallery)", kImage, "scene_hash", "gallery",
+    {"scene", "scene file or built-in name (cornell, furnace, gallery)", kImage, "scene_hash",
+     "gallery",
      [](CLI::App* c, Args& a, const Self& s) {
          return plain(c, s, a.scene)->capture_default_str();
      },
@@ -260,6 +270,19 @@ const std::vector<RenderOption> kTable = {
      [](const R& r) -> std::string {
          return name_of(kHemisphereNames, r.options.integrator.uniform_hemisphere);
      }},
+    {"--shading-normals",
+     "how interpolated normals shade: mitsuba (the shading frame alone, as Mitsuba 3), tide (the "
+     "geometric normal where the viewer is below the shading horizon, directions only on the "
+     "geometric side), auto (mitsuba for Mitsuba XML scenes, tide for OBJ/PLY files and the "
+     "built-ins); scenes without vertex normals render the same with either",
+     kImage, "shading_normals", "tide",
+     [](CLI::App* c, Args& a, const Self& s) {
+         return c->add_option(s.flag, a.shading_normals, s.help)
+             ->check(CLI::IsMember(shading_normals_values()))
+             ->capture_default_str();
+     },
+     nullptr,  // decides the scene's rule: apply_scene_options
+     [](const R& r) { return r.args.shading_normals; }},  // with the scene's hash: the rule
     {"--clamp", "firefly clamp: the longest contribution (RGB length) a light path adds; inf: none",
      kImage, "clamp", "10",
      [](CLI::App* c, Args& a, const Self& s) {
@@ -335,6 +358,11 @@ void note_given_options(const CLI::App* cmd, RenderArgs& a) {
     a.spp_given = cmd->count("--spp") > 0;
     a.depth_given = cmd->count("--max-depth") > 0;
     a.seed_given = cmd->count("--seed") > 0;
+}
+
+void apply_scene_options(const RenderArgs& a, Scene& scene) {
+    if (a.shading_normals != "auto")
+        scene.normal_rule = named_value(kNormalRuleNames, a.shading_normals);
 }
 
 RenderOptions make_render_options(const RenderArgs& a, const Scene& scene) {

@@ -32,6 +32,7 @@ struct RenderArgs {
     std::string hemisphere = "cosine";
     Sampler sampler = Sampler::Independent;
     std::string triangle_sampling = "area";
+    std::string shading_normals = "auto";  // --shading-normals: auto (the scene's), mitsuba, tide
     std::string clamp = "inf";
     std::string precision = "float";
     int rr_depth = -1;  // -1: the scene's, else 5
@@ -92,6 +93,10 @@ const std::vector<RenderOption>& render_option_table();
 void add_render_options(CLI::App* cmd, RenderArgs& a);
 // After parsing: records which options were given (the scene's own settings apply otherwise).
 void note_given_options(const CLI::App* cmd, RenderArgs& a);
+
+// What the options decide in the scene itself, before prepare_scene: --shading-normals, the
+// rule the kernels are built with (Scene::normal_rule). render_to_files calls it after loading.
+void apply_scene_options(const RenderArgs& a, Scene& scene);
 
 // The options for `scene` (loaded from a.scene): the scene file's settings (sampler,
 // integrator) unless given on the command line. Throws tide::Error on bad values.

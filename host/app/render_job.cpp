@@ -103,6 +103,7 @@ void print_summary(const RenderOptions& o, const RenderResult& r, const DeviceIn
 JobResult render_to_files(const RenderArgs& a, const DeviceInfo& device,
                           const std::atomic<bool>* stop) {
     Scene scene = load_scene(a.scene, parse_defines(a.defines));
+    apply_scene_options(a, scene);
     const bool preview_light = !a.no_preview_light && add_preview_light(scene);
     RenderOptions o = make_render_options(a, scene);
     Camera cam = make_camera(scene.camera, o.width > 0 ? o.width : scene.width,

@@ -349,6 +349,8 @@ std::string DeviceScene::build_options(bool generic) const {
     }
     if (f.spheres) o += " -DTIDE_SPHERES";
     if (f.shading_normals) o += " -DTIDE_SHADING_NORMALS";
+    // The rule only matters with vertex normals: other scenes keep the same kernels either way.
+    if (f.shading_normals && f.tide_normals) o += " -DTIDE_TIDE_NORMALS";
     if (f.textures) o += " -DTIDE_TEXTURES";
     if (f.environment) o += " -DTIDE_ENVIRONMENT";
     if (f.env_map) o += " -DTIDE_ENV_MAP";
@@ -404,7 +406,8 @@ std::string DeviceScene::feature_list() const {
         if (on) s += (s.empty() ? "" : ", ") + std::string(name);
     };
     add(features.spheres, "analytic spheres");
-    add(features.shading_normals, "shading normals");
+    add(features.shading_normals,
+        features.tide_normals ? "shading normals (Tide's rule)" : "shading normals");
     add(features.textures, "textures");
     add(features.environment, features.env_map ? "environment map" : "constant environment");
     add(features.gaussian_filter, "Gaussian pixel filter");
@@ -714,6 +717,7 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     d.features.orthographic = scene.camera.ortho_half_width > 0.0f;
     d.features.thin_lens = scene.camera.lens_radius > 0.0f;
     d.features.spheres = !scene.spheres.empty();
+    d.features.tide_normals = scene.normal_rule == NormalRule::Tide;
     pack_materials(scene, d);
     // Mitsuba's path integrator counts every sample where an environment is seen (even a black
     // one), else only those whose path scattered (kernels/shared/mask.h); its direct one all.

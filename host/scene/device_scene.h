@@ -25,6 +25,7 @@ static_assert(sizeof(Counters) == 32, "Counters layout differs between C++ and O
 struct SceneFeatures {
     bool spheres = false;          // TIDE_SPHERES: analytic spheres among the primitives
     bool shading_normals = false;  // TIDE_SHADING_NORMALS: some triangle has vertex normals
+    bool tide_normals = false;     // TIDE_TIDE_NORMALS (with shading normals): Tide's rule
     bool textures = false;         // TIDE_TEXTURES: some material or the environment has one
     bool environment = false;      // TIDE_ENVIRONMENT: escaped rays see light
     bool env_map = false;          // TIDE_ENV_MAP: the environment is a map

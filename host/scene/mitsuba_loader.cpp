@@ -40,6 +40,7 @@ class Parser : public XmlReader {
         std::error_code ec;
         including_.push_back(fs::weakly_canonical(path_, ec).string());
         scene_.max_depth = UINT32_MAX;  // Mitsuba's path integrator, with or without <integrator>
+        scene_.normal_rule = NormalRule::Mitsuba;  // shaded as Mitsuba renders it
         for (pugi::xml_node c : root.children()) scene_child(c);
         if (scene_.triangles.empty() && scene_.spheres.empty())
             throw Error(path_ + ": the scene has no shapes");

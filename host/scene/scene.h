@@ -199,6 +199,12 @@ struct CameraDesc {
     int crop_x = 0, crop_y = 0, crop_width = 0, crop_height = 0;
 };
 
+// How interpolated (shading) normals are used (kernels/shared/shade_common.h,
+// docs/numerics.md "Mesh normals"): Mitsuba's rule, the shading frame alone, or Tide's, which
+// falls back to the geometric normal where the viewer is below the shading horizon and keeps
+// only directions on the geometric side. Only scenes with vertex normals differ.
+enum class NormalRule { Mitsuba, Tide };
+
 struct Scene {
     std::string name;
     std::vector<Triangle> triangles;
@@ -230,6 +236,9 @@ struct Scene {
     // An OBJ or PLY file given as the whole scene: its camera is camera_for_mesh's, and with no
     // emitter of its own it may get a preview light (scene/preview.h).
     bool bare_mesh = false;
+    // Tide's own scenes keep Tide's rule; the Mitsuba reader sets Mitsuba's (--shading-normals
+    // overrides either).
+    NormalRule normal_rule = NormalRule::Tide;
 
     uint32_t add_material(const SceneMaterial& m);
     // The components of the blends among materials[first...] (and theirs) appended as

@@ -51,7 +51,11 @@ TIDE_FN void aov_record(TIDE_PS_PARAMS uint slot, uint prim, uint depth, BrdfPar
 #if TIDE_PS_HAS(SHADING_NORMALS)
         ns = vec3(ps_hit_snx[slot], ps_hit_sny[slot], ps_hit_snz[slot]);
 #endif
-        int back = (m.flags & TIDE_BRDF_F_ONE_SIDED) != 0u && v_dot(ng, dir) > RL(0.0);
+        Vec3 n_side = ng;  // as shade_path's side test: ns with Mitsuba's rule (shade_common.h)
+#if defined(TIDE_SHADING_NORMALS) && !defined(TIDE_TIDE_NORMALS)
+        n_side = ns;
+#endif
+        int back = (m.flags & TIDE_BRDF_F_ONE_SIDED) != 0u && v_dot(n_side, dir) > RL(0.0);
         Vec3 a = v_scale(aov_albedo(m, wo, back), on);
         ps_aov_t[slot] = hit ? ps_hit_t[slot] : RL(0.0);
         ps_aov_px[slot] = on * ps_hit_px[slot];

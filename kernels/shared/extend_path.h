@@ -106,7 +106,11 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
     }
     uint mi = TIDE_PRIM_MATERIAL(info);
 #ifdef TIDE_TWO_BSDFS  // Mitsuba's twosided with two BSDFs: the next material on the back
-    mi += (info & TIDE_PRIM_BACK) != 0u && v_dot(ng, dir) > RL(0.0) ? 1u : 0u;
+    Vec3 n_side = ng;  // the back: of the shading normal with Mitsuba's rule (shade_common.h)
+#if defined(TIDE_SHADING_NORMALS) && !defined(TIDE_TIDE_NORMALS)
+    n_side = ns;
+#endif
+    mi += (info & TIDE_PRIM_BACK) != 0u && v_dot(n_side, dir) > RL(0.0) ? 1u : 0u;
 #endif
 #ifdef TIDE_BLEND  // Mitsuba's blendbsdf: one component per hit (blend.h)
     mi = blend_component(materials, mat_count, TIDE_TEX_ARGS, mi, u, v, seed, ps_pixel[slot],

@@ -19,22 +19,50 @@ TIDE_FN Vec3 facing_normal(Vec3 n, Vec3 dir) {
     return v_scale(n, v_dot(n, dir) < RL(0.0) ? RL(1.0) : -RL(1.0));
 }
 
-// Shading normals (TIDE_SHADING_NORMALS), the rule: the interpolated normal ns is turned to the
-// side of the geometric frame normal nf and used for the BRDF frame, unless the viewer (wo,
-// world space) sees its back while seeing nf's front: then nf is used for this hit, so views
-// below the shading horizon never turn black. Directions are then kept only when they leave on
-// the side of the geometric surface that their shading-frame cosine claims (same_side), so no
-// light leaks through the surface and no path continues into it.
-TIDE_FN Vec3 shading_normal(Vec3 ns, Vec3 nf, Vec3 wo) {
+// Shading normals (TIDE_SHADING_NORMALS): two rules (docs/numerics.md, "Mesh normals").
+// Mitsuba's (the default; Mitsuba 3's shading frame alone): the BRDF frame is the interpolated
+// normal ns as it is, turned towards the viewer for two-sided models (as Mitsuba's twosided
+// does) and kept for transmissive ones (wo.z < 0: inside); a one-sided model seen below it is
+// black (the side test in shade_path.h); every direction the BRDF gives counts, also below the
+// geometric surface, and its ray leaves on its own side of the geometric normal (as Mitsuba's
+// spawn_ray). Tide's (TIDE_TIDE_NORMALS): ns is turned to the side of the geometric frame
+// normal nf, unless the viewer (wo, world space) sees its back while seeing nf's front: then nf
+// is used for this hit, so views below the shading horizon never turn black; directions are
+// then kept only when they leave on the side of the geometric surface that their shading-frame
+// cosine claims (same_side), so no light leaks through the surface and no path continues into
+// it. Both give nf itself where ns is the geometric normal (no vertex normals).
+TIDE_FN Vec3 shading_normal(Vec3 ns, Vec3 nf, Vec3 wo, int transmissive) {
+#ifdef TIDE_TIDE_NORMALS
+    (void)transmissive;
     Vec3 o = v_scale(ns, v_dot(ns, nf) < RL(0.0) ? -RL(1.0) : RL(1.0));
     int agree = (v_dot(o, wo) > RL(0.0)) == (v_dot(nf, wo) > RL(0.0));
     return v_select(agree, o, nf);
+#else
+    (void)nf;
+    return v_select(transmissive, ns, facing_normal(ns, v_neg(wo)));
+#endif
 }
 TIDE_FN int same_side(Vec3 w, Vec3 nf, real local_z) {
-#ifdef TIDE_SHADING_NORMALS
+#if defined(TIDE_SHADING_NORMALS) && defined(TIDE_TIDE_NORMALS)
     return (v_dot(w, nf) > RL(0.0)) == (local_z > RL(0.0));
 #else
-    return 1;  // the frame normal is nf itself
+    (void)w;
+    (void)nf;
+    (void)local_z;
+    return 1;  // Mitsuba's rule, or the frame normal is nf itself
+#endif
+}
+// Whether a direction w (local_z: its cosine in the BRDF frame) leaves below the geometric
+// surface nf, so its ray starts on nf's back. With Mitsuba's rule w's own side of nf, else the
+// frame's side (same_side held, or the frame normal is nf).
+TIDE_FN int leaves_below(Vec3 w, Vec3 nf, real local_z) {
+#if defined(TIDE_SHADING_NORMALS) && !defined(TIDE_TIDE_NORMALS)
+    (void)local_z;
+    return v_dot(w, nf) < RL(0.0);
+#else
+    (void)w;
+    (void)nf;
+    return local_z < RL(0.0);
 #endif
 }
 

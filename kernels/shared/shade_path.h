@@ -119,7 +119,7 @@ TIDE_FN int add_emission(TIDE_PS_PARAMS uint slot, uint prim, uint mi, uint dept
 // Where a hit is shaded. Opaque models are two-sided (normal turned towards the viewer);
 // transmissive ones keep the winding normal, so wo.z < 0 means inside. nf is the geometric
 // normal of that side, which places ray origins (org); the BRDF frame uses the shading normal
-// ns (shade_common.h has the rule).
+// ns (shade_common.h has the two rules: Mitsuba's, Tide's with TIDE_TIDE_NORMALS).
 typedef struct {
     Vec3 nf, ns;
     Frame frame;
@@ -136,7 +136,7 @@ TIDE_FN ShadingPoint shading_point(TIDE_PS_PARAMS uint slot, uint type, Vec3 dir
     sp.ns = sp.nf;
 #ifdef TIDE_SHADING_NORMALS
     sp.ns = shading_normal(vec3(ps_hit_snx[slot], ps_hit_sny[slot], ps_hit_snz[slot]), sp.nf,
-                           v_neg(dir));
+                           v_neg(dir), brdf_is_transmissive(type));
 #endif
     sp.frame = frame_from_normal(sp.ns);
     sp.wo = frame_to_local(sp.frame, v_neg(dir));
@@ -210,8 +210,11 @@ TIDE_FN int direct_light(TIDE_PS_PARAMS uint slot, BrdfParams m, uint type, Shad
                  (wl.z > RL(0.0) || through) && v_max_component(f) > RL(0.0) &&
                  same_side(ls.wi, sp.nf, wl.z);
         if (shadow) {
-            // A shadow ray through the surface leaves from its other side (as bsdf_bounce's).
-            Vec3 o = v_select(through, offset_ray_origin(p, v_neg(sp.nf)), sp.org);
+            // A shadow ray below the geometric surface (through it, or with Mitsuba's rule
+            // below it but above the shading horizon) leaves from its other side, as
+            // bsdf_bounce's.
+            Vec3 o = v_select(leaves_below(ls.wi, sp.nf, wl.z), offset_ray_origin(p, v_neg(sp.nf)),
+                              sp.org);
             real pdf_l = pick * ls.pdf;
             real k = nee_mis_weight(ls.delta, pdf_l, pdf_b) / pdf_l;
             real removed = RL(0.0);
@@ -333,8 +336,13 @@ TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
 #endif
 #ifdef TIDE_ONE_SIDED
     // A one-sided material (Mitsuba's opaque BSDFs outside a twosided) seen from behind its
-    // winding normal reflects nothing: the path ends there (docs/numerics.md, "Sides").
-    bounce = bounce && !((m.flags & TIDE_BRDF_F_ONE_SIDED) != 0u && v_dot(ng, dir) > RL(0.0));
+    // winding normal reflects nothing: the path ends there (docs/numerics.md, "Sides"). With
+    // Mitsuba's rule the side is the shading normal's (shade_common.h).
+    Vec3 n_side = ng;
+#if defined(TIDE_SHADING_NORMALS) && !defined(TIDE_TIDE_NORMALS)
+    n_side = vec3(ps_hit_snx[slot], ps_hit_sny[slot], ps_hit_snz[slot]);
+#endif
+    bounce = bounce && !((m.flags & TIDE_BRDF_F_ONE_SIDED) != 0u && v_dot(n_side, dir) > RL(0.0));
 #endif
     ShadingPoint sp = shading_point(TIDE_PS_ARGS slot, type, dir, ng, p);
 #ifdef TIDE_AOV
