@@ -1,4 +1,4 @@
-<!-- Interpolated normals far from the geometric normal: a plane (bent-normals.obj) whose vertex normals lean 80 degrees, in a constant sky of radiance 1, seen from above. Shading follows the rule of kernels/shared/shade_common.h: no light leaks below the geometric surface (nothing above albedo x 1 = 0.5) and no black fringes (every pixel lit). -->
+<!-- Interpolated normals far from the geometric normal: a plane (bent-normals.obj) whose vertex normals lean 80 degrees, in a constant sky of radiance 1, seen from above. Under Tide's shading-normal rule (kernels/shared/shade_common.h, --shading-normals tide) no light leaks below the geometric surface (nothing above albedo x 1 = 0.5) and no black fringes (every pixel lit); under Mitsuba's, this file's default, a pixel is 0.5 where the viewer is above the leaning normals' horizon and black where it is below (as Mitsuba 3 renders it). -->
 <scene version="3.0.0">
     <default name="spp" value="16"/>
     <integrator type="path"><integer name="max_depth" value="2"/></integrator>

@@ -1,4 +1,4 @@
-<!-- Back-facing shading normals: the plane of upright-normals.obj with every vertex normal pointing down. The shading-normal rule turns them to the viewer's side: the image of upright-normals.xml, bit for bit. -->
+<!-- Back-facing shading normals: the plane of upright-normals.obj with every vertex normal pointing down. Tide's shading-normal rule (kernels/shared/shade_common.h, --shading-normals tide) turns them to the viewer's side: the image of upright-normals.xml, bit for bit. Under Mitsuba's, this file's default, the one-sided diffuse is seen below its shading horizon: black, as Mitsuba 3 renders it. -->
 <scene version="3.0.0">
     <default name="spp" value="16"/>
     <integrator type="path"><integer name="max_depth" value="2"/></integrator>
