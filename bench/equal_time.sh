@@ -3,8 +3,8 @@
 # (cached in $OUT by scene, size and spp), then each configuration rendered for the same wall
 # time; prints the RMS error of R, G, B against the reference (tide compare: idiff's
 # measure; idiff itself would also count the EXR's exact-sum channels), its square
-# (the MSE) and the samples per pixel reached (waves of 65536 paths, so the time limit bites
-# finely). The configurations differ in one option each
+# (the MSE) and the samples per pixel reached (a pool of 65536 paths, whose waves are 4 x 65536
+# samples or 4 spp, whichever is more, so the time limit bites finely). The configurations differ in one option each
 # from the default (MIS, light picking by power, triangle lights by area, cosine
 # hemisphere). Usage: bench/equal_time.sh [tide] [seconds] [out dir] [scene: all, cornell,
 # veach-mis or many-lights]

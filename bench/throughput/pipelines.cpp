@@ -17,9 +17,9 @@ const char* const kNames[2] = {enum_name(Pipeline::Wavefront), enum_name(Pipelin
 template <typename Pipe>
 void render_pass(Pipe& pipe, uint64_t samples) {
     for (uint64_t done = 0; done < samples;) {
-        uint32_t n = static_cast<uint32_t>(std::min<uint64_t>(pipe.paths(), samples - done));
-        pipe.run_wave(done, n);
-        done += n;
+        const uint64_t end = pipe.wave_end(done, samples);  // as render() cuts them
+        pipe.run_wave(done, end - done);
+        done = end;
     }
     pipe.finish();
 }
@@ -49,7 +49,8 @@ PipelineComparison compare_pipelines(const Scene& scene, const DeviceInfo& devic
     Wavefront wf(device, ds, cam, settings, wp, 0);
     c.setup_s[0] = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
-    // Waves of the wavefront's pool size, so both launch the same number of paths at once.
+    // The megakernel's waves are the wavefront's pool size, so both have as many paths in
+    // flight.
     Megakernel mk(device, ds, cam, settings, mp, wf.paths());
     c.setup_s[1] = seconds_since(t0);
     c.paths = static_cast<size_t>(std::min<uint64_t>(wf.paths(), c.samples));
@@ -64,7 +65,7 @@ PipelineComparison compare_pipelines(const Scene& scene, const DeviceInfo& devic
 
 void print_pipelines(const std::string& scene, const PipelineComparison& c) {
     std::printf(
-        "pipelines: %s %dx%d, %u spp (%llu samples per pass, waves of %zu paths), %zu BRDF "
+        "pipelines: %s %dx%d, %u spp (%llu samples per pass, %zu paths in flight), %zu BRDF "
         "types; first pass beyond a median one (ms): wavefront %.1f, megakernel %.1f; builds "
         "(s): wavefront %.2f (%s), megakernel %.2f (%s)\n",
         scene.c_str(), c.size, c.size, c.spp, static_cast<unsigned long long>(c.samples), c.paths,
