@@ -18,6 +18,7 @@
 #include "kernels/shared/sphere.h"
 #include "kernels/shared/texture.h"
 #include "render/render.h"
+#include "scene/device_scene.h"
 #include "scene/mitsuba_loader.h"
 #include "test_util.h"
 
@@ -348,6 +349,95 @@ TEST(NormalMap, LoaderSetsTheMaterialsMap) {
     EXPECT_TRUE(s.materials[3].flags & TIDE_BRDF_F_TWOSIDED_INSIDE);
     EXPECT_TRUE(s.materials[3].flags & TIDE_BRDF_F_NO_SHADOWING);
     EXPECT_FALSE(s.materials[3].flags & TIDE_BRDF_F_ONE_SIDED);
+}
+// A mask around a normalmap or bumpmap (docs/brdfs.md, "Null and mask"): the material keeps
+// both its opacity and its map, the kernels get TIDE_MASK_PERTURB only then (not for a scene
+// with a mask and a map on different materials), and a map around a mask is still refused.
+TEST(MaskAroundMap, LoaderKeepsTheOpacityAndTheMap) {
+    auto load = [](const std::string& body) {
+        std::string file = scene_file(body);
+        Scene s = load_mitsuba(file, {});
+        std::filesystem::remove(file);
+        return s;
+    };
+    Scene s = load(
+        "<shape type=\"rectangle\"><bsdf type=\"mask\"><float name=\"opacity\" value=\"0.3\"/>"
+        "<bsdf type=\"normalmap\">TEX<bsdf type=\"diffuse\"/></bsdf></bsdf></shape>"
+        "<shape type=\"sphere\"><bsdf type=\"mask\"><bsdf type=\"twosided\"><bsdf "
+        "type=\"bumpmap\">HEIGHT<bsdf type=\"roughconductor\"/></bsdf></bsdf></bsdf></shape>");
+    ASSERT_EQ(s.materials.size(), 2u);
+    EXPECT_FLOAT_EQ(s.materials[0].opacity, 0.3f);
+    EXPECT_TRUE(s.materials[0].flags & TIDE_BRDF_F_NORMAL_MAP);
+    EXPECT_TRUE(s.materials[0].flags & TIDE_BRDF_F_ONE_SIDED);
+    EXPECT_FLOAT_EQ(s.materials[1].opacity, 0.5f);
+    EXPECT_TRUE(s.materials[1].flags & TIDE_BRDF_F_BUMP_MAP);
+    EXPECT_FALSE(s.materials[1].flags & TIDE_BRDF_F_ONE_SIDED);
+    DeviceScene d = prepare_scene(s);
+    EXPECT_TRUE(d.features.mask_perturb);
+    EXPECT_HAS(d.build_options(), "-DTIDE_MASK_PERTURB");
+    DeviceScene apart = prepare_scene(
+        load("<shape type=\"rectangle\"><bsdf type=\"mask\"><bsdf type=\"diffuse\"/></bsdf>"
+             "</shape><shape type=\"sphere\"><bsdf type=\"normalmap\">TEX<bsdf "
+             "type=\"diffuse\"/></bsdf></shape>"));
+    EXPECT_TRUE(apart.features.mask && apart.features.normal_map);
+    EXPECT_FALSE(apart.features.mask_perturb);
+    EXPECT_EQ(apart.build_options().find("TIDE_MASK_PERTURB"), std::string::npos);
+    EXPECT_EQ(apart.build_options(true).find("TIDE_MASK_PERTURB"), std::string::npos);
+    EXPECT_HAS(load_error("<bsdf type=\"normalmap\">TEX<bsdf type=\"mask\"><bsdf "
+                          "type=\"diffuse\"/></bsdf></bsdf>"),
+               "normalmap around a null or mask is not supported");
+}
+
+// A crossing of a masked map goes straight on with weight 1, whatever the perturbed frame:
+// behind masks of opacity 0 around a normal-mapped and a bump-mapped diffuse that fill the
+// view, every sample sees the sky (0.2) and nothing else (the point light's shadow rays carry
+// the nested BSDF times 0). Weighting the crossing with the map's shadowing function or
+// testing it against the perturbed normal, as the map's own directions are, darkens it.
+TEST(MaskAroundMap, ACrossingGoesStraightOnWithWeightOne) {
+    std::string file = scene_file(
+        "<shape type=\"rectangle\"><transform name=\"to_world\"><scale x=\"5\" y=\"10\"/>"
+        "<translate x=\"-5\"/></transform><bsdf type=\"mask\"><float name=\"opacity\" "
+        "value=\"0\"/><bsdf type=\"normalmap\">TEX<bsdf type=\"diffuse\"/></bsdf></bsdf></shape>"
+        "<shape type=\"rectangle\"><transform name=\"to_world\"><scale x=\"5\" y=\"10\"/>"
+        "<translate x=\"5\"/></transform><bsdf type=\"mask\"><float name=\"opacity\" "
+        "value=\"0\"/><bsdf type=\"bumpmap\">HEIGHT<float name=\"scale\" value=\"4\"/><bsdf "
+        "type=\"diffuse\"/></bsdf></bsdf></shape>");
+    Scene s = load_mitsuba(file, {});
+    std::filesystem::remove(file);
+    RenderOptions o;
+    o.width = 16;
+    o.height = 16;
+    o.spp = 4;
+    RenderResult r = render(s, test::device(), o);
+    for (size_t i = 0; i < r.film.size(); ++i)
+        for (int c = 0; c < 3; ++c) ASSERT_NEAR(r.film.mean(i)[c], 0.2, 1e-6) << i;
+}
+
+// The masked maps render the same bits in the megakernel and with the generic kernels.
+TEST(Determinism, MasksAroundMapsGiveTheSameBitsInEveryPipeline) {
+    std::string file = scene_file(
+        "<shape type=\"rectangle\"><transform name=\"to_world\"><translate x=\"-1\"/></transform>"
+        "<bsdf type=\"mask\"><float name=\"opacity\" value=\"0.6\"/><bsdf "
+        "type=\"normalmap\">TEX<bsdf type=\"diffuse\"/></bsdf></bsdf></shape>"
+        "<shape type=\"sphere\"><point name=\"center\" x=\"1\" y=\"0\" z=\"0\"/><bsdf "
+        "type=\"mask\"><bsdf type=\"bumpmap\">HEIGHT<bsdf type=\"roughconductor\"/></bsdf>"
+        "</bsdf></shape>");
+    Scene s = load_mitsuba(file, {});
+    std::filesystem::remove(file);
+    DeviceInfo dev = test::device();
+    RenderOptions o;
+    o.width = 24;
+    o.height = 16;
+    o.spp = 2;
+    o.paths = 500;  // several waves
+    o.integrator.seed = 5;
+    RenderResult wf = render(s, dev, o);
+    EXPECT_GT(wf.film.summary().mean, 0.0);
+    o.pipeline.pipeline = Pipeline::Megakernel;
+    EXPECT_TRUE(test::bitwise_equal(wf.film, render(s, dev, o).film)) << "megakernel";
+    o.pipeline.pipeline = Pipeline::Wavefront;
+    o.pipeline.kernels = KernelMode::Generic;
+    EXPECT_TRUE(test::bitwise_equal(wf.film, render(s, dev, o).film)) << "generic";
 }
 }  // namespace
 }  // namespace tide

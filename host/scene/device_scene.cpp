@@ -236,6 +236,9 @@ void pack_materials(const Scene& scene, DeviceScene& d) {
         if (m.opacity < 1.0f || m.opacity_tex >= 0) d.features.mask = true;
         if (m.flags & TIDE_BRDF_F_NORMAL_MAP) d.features.normal_map = true;
         if (m.flags & TIDE_BRDF_F_BUMP_MAP) d.features.bump_map = true;
+        if ((m.opacity < 1.0f || m.opacity_tex >= 0) &&
+            (m.flags & (TIDE_BRDF_F_NORMAL_MAP | TIDE_BRDF_F_BUMP_MAP)))
+            d.features.mask_perturb = true;
         if (is_principled(m.type)) d.features.principled = true;
         if ((m.type == TIDE_BRDF_ROUGH_CONDUCTOR || m.type == TIDE_BRDF_ROUGH_PLASTIC ||
              m.type == TIDE_BRDF_ROUGH_DIELECTRIC) &&
@@ -367,6 +370,7 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.sphere_frames) o += " -DTIDE_SPHERE_FRAMES";
     if (f.mask) o += " -DTIDE_MASK";
     if (f.mask_seen) o += " -DTIDE_MASK_SEEN";
+    if (f.mask_perturb) o += " -DTIDE_MASK_PERTURB";
     if (f.normal_map) o += " -DTIDE_NORMAL_MAP";
     if (f.bump_map) o += " -DTIDE_BUMP_MAP";
     if (f.principled) o += " -DTIDE_PRINCIPLED";
@@ -425,6 +429,7 @@ std::string DeviceScene::feature_list() const {
     add(features.mask, "null or masked materials");
     add(features.normal_map, "normal maps");
     add(features.bump_map, "bump maps");
+    add(features.mask_perturb, "masks around normal or bump maps");
     add(features.principled, "principled materials");
     add(features.aov, "aov layers");
     add(features.blend != 0, "blended materials");

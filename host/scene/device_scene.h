@@ -42,6 +42,7 @@ struct SceneFeatures {
     bool sphere_frames = false;    // TIDE_SPHERE_FRAMES: a rotated sphere in a textured scene
     bool mask = false;             // TIDE_MASK: a null or mask material (opacity below 1)
     bool mask_seen = false;        // TIDE_MASK_SEEN: with a mask, no visible environment
+    bool mask_perturb = false;     // TIDE_MASK_PERTURB: a mask around a normal or bump map
     bool normal_map = false;       // TIDE_NORMAL_MAP: Mitsuba's normalmap (TIDE_PSG_DPDU)
     bool bump_map = false;         // TIDE_BUMP_MAP: Mitsuba's bumpmap (TIDE_PSG_DPDU, _DPDV)
     bool principled = false;       // TIDE_PRINCIPLED: Mitsuba's principled (its parameter table)

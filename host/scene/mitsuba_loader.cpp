@@ -321,9 +321,9 @@ class Parser : public XmlReader {
         } else if (type == "mask") {
             pugi::xml_node inner;
             m = nested_bsdf(n, inner);
+            // Around a normalmap or bumpmap too: a crossing goes straight on whatever the
+            // perturbed frame (TIDE_MASK_PERTURB, kernels/shared/shade_path.h).
             if (masked(m)) throw fail(inner, "a null or mask inside a mask is not supported");
-            if (any_leaf(m, perturbs))
-                throw fail(inner, "a mask around a normalmap or bumpmap is not supported yet");
             int32_t tex = -1;
             float opacity = scalar(n, "opacity", 0.5f, tex, "an opacity");
             for_leaves(m, [&](SceneMaterial& l) {  // around a blend: each of its components

@@ -257,7 +257,8 @@ const std::vector<Plugin> kPlugins = {
      {}},
     {"bsdf",
      "mask",
-     "one nested bsdf (not null or mask); opacity a float or a texture (bitmap: luminance)",
+     "one nested bsdf, a normalmap or bumpmap too (not null or mask); opacity a float or a "
+     "texture (bitmap: luminance)",
      {{"opacity", "texture:checkerboard"}},
      "<bsdf type=\"diffuse\"/>"},
     {"bsdf",

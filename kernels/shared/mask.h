@@ -5,6 +5,9 @@
 // the hit sees the model's eval and pdf times the opacity; shadow rays are blocked by every
 // surface, masked or not, as in Mitsuba (the light behind a mask arrives through crossings).
 // A crossing is a bounce: the depth grows by one and the next hit gets no MIS (a delta lobe).
+// Around a normalmap or bumpmap (TIDE_MASK_PERTURB: a material with both) the crossing is
+// still straight on with weight 1: shade_path.h's bsdf_bounce keeps the map's checks and
+// shadowing function (perturb.h) for the nested BSDF's samples only.
 //
 // With TIDE_MASK_SEEN (a scene with masks and no visible environment) a sample counts only when
 // its path made a sample that was not a crossing, or stopped at max_depth on an emitter's shape

@@ -263,7 +263,14 @@ TIDE_FN uint bsdf_bounce(TIDE_PS_PARAMS uint slot, BrdfParams m, ShadingPoint sp
 #endif
     Vec3 wi = frame_to_world(sp.frame, s.wi);
 #ifdef TIDE_PERTURB
+#ifdef TIDE_MASK_PERTURB
+    // A mask's crossing (mask.h) is no direction of the map's BSDF: weight 1, and below nf
+    // (same_side) whatever its cosine in the perturbed frame.
+    s.weight = v_scale(s.weight, m.cross ? RL(1.0) : perturb_weight(sp.pert, wi));
+    s.wi.z = m.cross ? -RL(1.0) : s.wi.z;
+#else
     s.weight = v_scale(s.weight, perturb_weight(sp.pert, wi));
+#endif
 #endif
     real q = survival_probability(s, depth, rr_depth);
     Vec3 tp_next = v_scale(v_mul(tp, s.weight), RL(1.0) / q);
