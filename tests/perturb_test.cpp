@@ -262,6 +262,27 @@ std::string scene_file(const std::string& body) {
     return path.string();
 }
 
+// The scene of `file` (removed after loading): the megakernel and the generic kernels give the
+// specialized wavefront's bits.
+void expect_same_bits_in_every_pipeline(const std::string& file, uint32_t seed) {
+    Scene s = load_mitsuba(file, {});
+    std::filesystem::remove(file);
+    DeviceInfo dev = test::device();
+    RenderOptions o;
+    o.width = 24;
+    o.height = 16;
+    o.spp = 2;
+    o.paths = 500;  // one layer of 384 slots: each traces both of its samples (refills)
+    o.integrator.seed = seed;
+    RenderResult wf = render(s, dev, o);
+    EXPECT_GT(wf.film.summary().mean, 0.0);
+    o.pipeline.pipeline = Pipeline::Megakernel;
+    EXPECT_TRUE(test::bitwise_equal(wf.film, render(s, dev, o).film)) << "megakernel";
+    o.pipeline.pipeline = Pipeline::Wavefront;
+    o.pipeline.kernels = KernelMode::Generic;
+    EXPECT_TRUE(test::bitwise_equal(wf.film, render(s, dev, o).film)) << "generic";
+}
+
 // A normal-mapped diffuse panel and a bump-mapped rough conductor sphere: the megakernel and
 // the generic kernels give the specialized wavefront's bits.
 TEST(Determinism, NormalAndBumpMapsGiveTheSameBitsInEveryPipeline) {
@@ -270,22 +291,7 @@ TEST(Determinism, NormalAndBumpMapsGiveTheSameBitsInEveryPipeline) {
         "<bsdf type=\"normalmap\">TEX<bsdf type=\"diffuse\"/></bsdf></shape>"
         "<shape type=\"sphere\"><point name=\"center\" x=\"1\" y=\"0\" z=\"0\"/><bsdf "
         "type=\"bumpmap\">HEIGHT<bsdf type=\"roughconductor\"/></bsdf></shape>");
-    Scene s = load_mitsuba(file, {});
-    std::filesystem::remove(file);
-    DeviceInfo dev = test::device();
-    RenderOptions o;
-    o.width = 24;
-    o.height = 16;
-    o.spp = 2;
-    o.paths = 500;  // several waves
-    o.integrator.seed = 4;
-    RenderResult wf = render(s, dev, o);
-    EXPECT_GT(wf.film.summary().mean, 0.0);
-    o.pipeline.pipeline = Pipeline::Megakernel;
-    EXPECT_TRUE(test::bitwise_equal(wf.film, render(s, dev, o).film)) << "megakernel";
-    o.pipeline.pipeline = Pipeline::Wavefront;
-    o.pipeline.kernels = KernelMode::Generic;
-    EXPECT_TRUE(test::bitwise_equal(wf.film, render(s, dev, o).film)) << "generic";
+    expect_same_bits_in_every_pipeline(file, 4);
 }
 
 // What the loader refuses, with the element named.
@@ -422,22 +428,7 @@ TEST(Determinism, MasksAroundMapsGiveTheSameBitsInEveryPipeline) {
         "<shape type=\"sphere\"><point name=\"center\" x=\"1\" y=\"0\" z=\"0\"/><bsdf "
         "type=\"mask\"><bsdf type=\"bumpmap\">HEIGHT<bsdf type=\"roughconductor\"/></bsdf>"
         "</bsdf></shape>");
-    Scene s = load_mitsuba(file, {});
-    std::filesystem::remove(file);
-    DeviceInfo dev = test::device();
-    RenderOptions o;
-    o.width = 24;
-    o.height = 16;
-    o.spp = 2;
-    o.paths = 500;  // several waves
-    o.integrator.seed = 5;
-    RenderResult wf = render(s, dev, o);
-    EXPECT_GT(wf.film.summary().mean, 0.0);
-    o.pipeline.pipeline = Pipeline::Megakernel;
-    EXPECT_TRUE(test::bitwise_equal(wf.film, render(s, dev, o).film)) << "megakernel";
-    o.pipeline.pipeline = Pipeline::Wavefront;
-    o.pipeline.kernels = KernelMode::Generic;
-    EXPECT_TRUE(test::bitwise_equal(wf.film, render(s, dev, o).film)) << "generic";
+    expect_same_bits_in_every_pipeline(file, 5);
 }
 }  // namespace
 }  // namespace tide
