@@ -145,7 +145,9 @@ Wavefront::PoolShape Wavefront::pool_shape(size_t paths, uint64_t npix) {
 
 uint64_t Wavefront::wave_end(uint64_t begin, uint64_t end) const {
     const uint64_t round = static_cast<uint64_t>(shape_.layers) * film_pixels();
-    return std::min(end, (begin / round + kWaveRounds) * round);
+    const uint64_t rounds =
+        std::clamp<uint64_t>((end - begin) / (kMinWaves * round), 1, kWaveRounds);
+    return std::min(end, (begin / round + rounds) * round);
 }
 
 KernelArgs scene_kernel_args(const SceneBuffers& b, const VertexAttributes& va,

@@ -217,9 +217,11 @@ class Wavefront : public PipelineBase {
         size_t slots() const { return static_cast<size_t>(groups) * layers; }
     };
     static PoolShape pool_shape(size_t paths, uint64_t npix);
-    // Waves end on multiples of kWaveRounds rounds (a round: one sample per pixel and layer),
-    // so a wave is about kWaveRounds times the pool, and only its last round drains the pool.
-    static constexpr uint64_t kWaveRounds = 4;
+    // Waves end on multiples of a round (one sample per pixel and layer, about the pool): up to
+    // kWaveRounds rounds, so only a wave's last round drains the pool, and fewer where the
+    // range is under kMinWaves waves of that, so that progress, checkpoints and the time limit
+    // still come several times per render.
+    static constexpr uint64_t kWaveRounds = 4, kMinWaves = 8;
     // The end of the wave that starts at linear sample `begin`, at most `end`.
     uint64_t wave_end(uint64_t begin, uint64_t end) const;
     // Traces linear samples [begin, begin + n) and adds them to the film.
