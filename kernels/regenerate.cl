@@ -1,5 +1,5 @@
 // regenerate: the pool's refill (docs/architecture.md, "Path pool"), run over every slot of the
-// pool when the extension queue has fallen below half of it, and once more when it is empty.
+// pool when half of it has ended since the last refill, and when the queue is empty.
 // Each slot whose path ended since the last refill adds its sample into its film layer
 // (shared/pool.h: no other slot writes it, so no atomics) and starts its next sample of the
 // chunk, or goes idle when it has none; the slots whose paths are alive, going on or restarted,

@@ -15,6 +15,7 @@ namespace tide {
 namespace {
 constexpr size_t kLocalSize = 64;  // every stage; compact, generate and regenerate require it
 static_assert(kLocalSize == TIDE_QUEUE_GROUP, "queue_push's work-group is every stage's");
+static_assert(sizeof(PoolChunk) == 32, "PoolChunk layout differs between C++ and OpenCL");
 
 // The stages to build: every stage but shade and sort, the sort's with a sort, and the shade
 // kernels of the BRDF types present (docs/architecture.md: model only what a scene needs), or
@@ -311,21 +312,21 @@ void Wavefront::run_wave(uint64_t begin, uint64_t n) {
     }
 }
 
-// Every slot of the pool: `fill` (generate or regenerate) with the chunk; the slots it leaves
+// Every slot of the pool: `stage` (generate or regenerate) with the chunk; the slots it leaves
 // alive form the current queue, whose length it returns.
-uint32_t Wavefront::fill(Stage fill, const PoolChunk& chunk) {
+uint32_t Wavefront::fill(Stage stage, const PoolChunk& chunk) {
     static const cl_uint zero = 0;  // the queue's count
     queue_.enqueueWriteBuffer(args_.counters, CL_FALSE, 0, sizeof zero, &zero);
-    cl::Kernel& k = kernel(fill);
+    cl::Kernel& k = kernel(stage);
     cl_uint a = state_.field_count();
     k.setArg(a++, queues_[current_]);
     k.setArg(a++, static_cast<cl_uint>(paths_));
     k.setArg(a++, chunk);
-    if (fill == Stage::Generate)
+    if (stage == Stage::Generate)
         args_.set_generate(k, a);
     else
         args_.set_regenerate(k, a);
-    launch(fill, static_cast<uint32_t>(paths_));
+    launch(stage, static_cast<uint32_t>(paths_));
     cl_uint count = 0;
     queue_.enqueueReadBuffer(args_.counters, CL_TRUE, 0, sizeof count, &count);
     return count;

@@ -156,7 +156,7 @@ class PipelineBase {
     const StageStats& stats() const { return stats_; }
 
   protected:
-    // The film's pixels (the crop window's), times film_layers_.
+    // The crop window's pixels: one film layer (the film has film_layers_ of them).
     size_t film_pixels() const { return static_cast<size_t>(camera_.width) * camera_.height; }
     PipelineBase(const Camera& camera, bool profile) : camera_(camera), profile_(profile) {}
     // Checks double support, sizes the pool from device memory (`paths` 0, at most
@@ -164,8 +164,8 @@ class PipelineBase {
     void open(const DeviceInfo& device, const IntegratorSettings& settings, size_t bytes_per_path,
               size_t paths, uint64_t max_paths);
     // Uploads the scene, allocates the path state of `groups`, the film (black, film_layers_
-    // layers), the counters
-    // (zero) and the AOV sums, and fills args_; `more` allocates the pipeline's own buffers.
+    // layers), the counters (zero) and the AOV sums, and fills args_; `more` allocates the
+    // pipeline's own buffers.
     // A failed allocation throws the error naming the sizes.
     void allocate(const DeviceInfo& device, const DeviceScene& scene,
                   const IntegratorSettings& settings, KernelMode mode, uint32_t groups,
@@ -235,7 +235,7 @@ class Wavefront : public PipelineBase {
     };
     using ShadeRanges = std::array<ShadeRange, TIDE_BRDF_TYPES>;
 
-    uint32_t fill(Stage fill, const PoolChunk& chunk);
+    uint32_t fill(Stage stage, const PoolChunk& chunk);
     uint32_t generate(const PoolChunk& chunk) { return fill(Stage::Generate, chunk); }
     uint32_t regenerate(const PoolChunk& chunk) { return fill(Stage::Regenerate, chunk); }
     void extend(uint32_t n);

@@ -64,7 +64,8 @@
 #define TIDE_KA_BLEND(X) TIDE_KA_MATERIAL_TABLE(X) TIDE_KA_TEXTURES(X) TIDE_KA_SEED(X)
 
 // The kernels' lists: each kernel's arguments after the path state and its per-launch ones
-// (queue, n, the wave's start, npix), which the pipelines set themselves.
+// (queue and n; the wave as a PoolChunk, shared/pool.h, or the megakernel's wave start and
+// npix), which the pipelines set themselves.
 #define TIDE_KA_GENERATE(X, IF) TIDE_KA_CAMERA(X) TIDE_KA_SEED(X) TIDE_KA_COUNTERS(X)
 #define TIDE_KA_EXTEND(X, IF) TIDE_KA_GEOMETRY(X) TIDE_KA_VERTEX(X) IF(blend, TIDE_KA_BLEND(X))
 #define TIDE_KA_SHADE(X, IF)                           \

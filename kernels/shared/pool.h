@@ -51,7 +51,7 @@ TIDE_FN ulong pool_first(PoolChunk c, uint slot) {
 
 // The slot's sample after its sample of row `row` (the sample index) at crop-window pixel
 // `pixel`, or TIDE_POOL_DONE: the next of its pixels on that row, else its first pixel on its
-// next row. Only multiplications: the stages call it per path.
+// next row. Multiplications only, no 64-bit division: regenerate calls it per ended path.
 TIDE_FN ulong pool_after(PoolChunk c, uint slot, uint row, uint pixel) {
     ulong r = row;
     uint p = pixel + c.groups;
