@@ -9,5 +9,5 @@ __kernel void connect(TIDE_PS_PARAMS __global const uint* restrict queue,
                       uint n TIDE_KA_PARAMS(TIDE_KA_CONNECT)) {
     uint i = get_global_id(0);
     if (i >= n) return;
-    connect_path(TIDE_PS_ARGS queue[i], nodes, tris, prim_info, counters);
+    connect_path(TIDE_PS_ARGS queue[i], nodes, tris, prim_info TIDE_INSTANCE_ARG, counters);
 }

@@ -7,6 +7,6 @@ __kernel void extend(TIDE_PS_PARAMS __global const uint* restrict queue,
                      uint n TIDE_KA_PARAMS(TIDE_KA_EXTEND)) {
     uint i = get_global_id(0);
     if (i >= n) return;
-    extend_path(TIDE_PS_ARGS queue[i], nodes, tris, prim_info, tri_normals,
+    extend_path(TIDE_PS_ARGS queue[i], nodes, tris, prim_info TIDE_INSTANCE_ARG, tri_normals,
                 tri_uvs TIDE_BLEND_ARGS);
 }

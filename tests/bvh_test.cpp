@@ -7,6 +7,8 @@
 #include <random>
 #include <thread>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "bvh/bvh.h"
 #include "cl/program.h"
 #include "cl/stage.h"
@@ -105,12 +107,40 @@ class BvhDevice : public ::testing::Test {
         q_.enqueueWriteBuffer(ps.tmax, CL_TRUE, 0, n * 4, unbounded.data());
         return ps;
     }
-    // The kernels are built with the tree's own stack size, as renders build them.
+    // Shadow rays along r (s = d tmax, since connect traces (0, 1]); unoccluded rays add
+    // sh_r = 1 to rad_r = 0.
+    void shadow_rays(PathStateBuffers& ps, const Rays& r, std::vector<float>& sx,
+                     std::vector<float>& sy, std::vector<float>& sz) {
+        const size_t n = r.ox.size();
+        std::vector<float> one(n, 1.0f), zero(n, 0.0f);
+        sx.resize(n);
+        sy.resize(n);
+        sz.resize(n);
+        for (size_t i = 0; i < n; ++i) {
+            sx[i] = r.dx[i] * r.tmax[i];
+            sy[i] = r.dy[i] * r.tmax[i];
+            sz[i] = r.dz[i] * r.tmax[i];
+        }
+        q_.enqueueWriteBuffer(ps.sh_org_x, CL_TRUE, 0, n * 4, r.ox.data());
+        q_.enqueueWriteBuffer(ps.sh_org_y, CL_TRUE, 0, n * 4, r.oy.data());
+        q_.enqueueWriteBuffer(ps.sh_org_z, CL_TRUE, 0, n * 4, r.oz.data());
+        q_.enqueueWriteBuffer(ps.sh_dir_x, CL_TRUE, 0, n * 4, sx.data());
+        q_.enqueueWriteBuffer(ps.sh_dir_y, CL_TRUE, 0, n * 4, sy.data());
+        q_.enqueueWriteBuffer(ps.sh_dir_z, CL_TRUE, 0, n * 4, sz.data());
+        for (cl::Buffer* b : {&ps.sh_r, &ps.sh_g, &ps.sh_b})
+            q_.enqueueWriteBuffer(*b, CL_TRUE, 0, n * 4, one.data());
+        for (cl::Buffer* b : {&ps.rad_r, &ps.rad_g, &ps.rad_b, &ps.clamped, &ps.sh_clamped})
+            q_.enqueueWriteBuffer(*b, CL_TRUE, 0, n * 4, zero.data());
+    }
+    // The kernels are built with the tree's own stack size, as renders build them, and with
+    // TIDE_INSTANCES for a two-level tree (prim_info then marks its instance records).
     void run(const char* name, PathStateBuffers& ps, const Bvh& bvh, uint32_t n) {
-        if (program_stack_ != bvh.stack) {
-            program_ = build_program(ctx_, dev_.device, {"extend.cl", "connect.cl"},
-                                     "-DTIDE_BVH_STACK=" + std::to_string(bvh.stack));
-            program_stack_ = bvh.stack;
+        const bool two_level = !bvh.instances.empty();
+        const std::string options = "-DTIDE_BVH_STACK=" + std::to_string(bvh.stack) +
+                                    (two_level ? " -DTIDE_INSTANCES" : "");
+        if (program_options_ != options) {
+            program_ = build_program(ctx_, dev_.device, {"extend.cl", "connect.cl"}, options);
+            program_options_ = options;
         }
         cl::Kernel k(program_, name);
         ps.set_args(k);
@@ -122,8 +152,14 @@ class BvhDevice : public ::testing::Test {
         k.setArg(a++, n);
         k.setArg(a++, nodes);
         k.setArg(a++, tris);
-        cl::Buffer info = upload(std::vector<uint32_t>(bvh.tris.size(), 0u));  // all triangles
+        std::vector<uint32_t> kinds(bvh.tris.size(), 0u);  // all triangles, or instances
+        const uint32_t inputs = static_cast<uint32_t>(bvh.tris.size() - bvh.instances.size());
+        for (size_t i = 0; two_level && i < kinds.size(); ++i)
+            if (bvh.order[i] >= inputs) kinds[i] = TIDE_PRIM_INSTANCE | (bvh.order[i] - inputs);
+        cl::Buffer info = upload(kinds);
         k.setArg(a++, info);
+        cl::Buffer instances = upload(two_level ? bvh.instances : std::vector<Instance>(1));
+        if (two_level) k.setArg(a++, instances);
         cl::Buffer unused = upload(std::vector<float>(1, 0.0f));  // normals, uvs: not built
         if (std::string(name) == "extend") {
             k.setArg(a++, unused);
@@ -139,7 +175,7 @@ class BvhDevice : public ::testing::Test {
     cl::Context ctx_;
     cl::CommandQueue q_;
     cl::Program program_;
-    int program_stack_ = 0;
+    std::string program_options_;
 };
 
 TEST_F(BvhDevice, ClosestAndAnyHitMatchBruteForce) {
@@ -156,24 +192,8 @@ TEST_F(BvhDevice, ClosestAndAnyHitMatchBruteForce) {
     std::vector<float> t = download<float>(ps.hit_t, n_rays);
     std::vector<uint32_t> prim = download<uint32_t>(ps.hit_prim, n_rays);
 
-    // Shadow rays: direction scaled by tmax, since connect traces (0, 1]; unoccluded rays add
-    // sh_r = 1 to rad_r = 0.
-    std::vector<float> sx(n_rays), sy(n_rays), sz(n_rays), one(n_rays, 1.0f), zero(n_rays, 0.0f);
-    for (uint32_t i = 0; i < n_rays; ++i) {
-        sx[i] = r.dx[i] * r.tmax[i];
-        sy[i] = r.dy[i] * r.tmax[i];
-        sz[i] = r.dz[i] * r.tmax[i];
-    }
-    q_.enqueueWriteBuffer(ps.sh_org_x, CL_TRUE, 0, n_rays * 4, r.ox.data());
-    q_.enqueueWriteBuffer(ps.sh_org_y, CL_TRUE, 0, n_rays * 4, r.oy.data());
-    q_.enqueueWriteBuffer(ps.sh_org_z, CL_TRUE, 0, n_rays * 4, r.oz.data());
-    q_.enqueueWriteBuffer(ps.sh_dir_x, CL_TRUE, 0, n_rays * 4, sx.data());
-    q_.enqueueWriteBuffer(ps.sh_dir_y, CL_TRUE, 0, n_rays * 4, sy.data());
-    q_.enqueueWriteBuffer(ps.sh_dir_z, CL_TRUE, 0, n_rays * 4, sz.data());
-    for (cl::Buffer* b : {&ps.sh_r, &ps.sh_g, &ps.sh_b})
-        q_.enqueueWriteBuffer(*b, CL_TRUE, 0, n_rays * 4, one.data());
-    for (cl::Buffer* b : {&ps.rad_r, &ps.rad_g, &ps.rad_b, &ps.clamped, &ps.sh_clamped})
-        q_.enqueueWriteBuffer(*b, CL_TRUE, 0, n_rays * 4, zero.data());
+    std::vector<float> sx, sy, sz;
+    shadow_rays(ps, r, sx, sy, sz);
     run("connect", ps, bvh, n_rays);
     std::vector<float> unoccluded = download<float>(ps.rad_r, n_rays);
 
@@ -218,6 +238,122 @@ TEST_F(BvhDevice, ClosestAndAnyHitMatchBruteForce) {
     EXPECT_LT(hits, static_cast<int>(n_rays));
     EXPECT_GT(occluded, static_cast<int>(n_rays / 10));
     EXPECT_LT(occluded, static_cast<int>(n_rays * 9 / 10));
+}
+
+// A two-level BVH (instances of two groups, placed by rotations, translations, uniform and
+// non-uniform scales and a mirror, beside world triangles) against brute force over the same
+// scene flattened into world space: the same hits (up to ties) and distances, the hit point
+// on the ray, the geometric normal the placed group's (Mitsuba's instance normal, the inverse
+// transpose: against the winding where the placement mirrors), the same shadow-ray verdicts.
+// Control: with one instance's world-to-group transform moved, the hits must differ.
+TEST_F(BvhDevice, TwoLevelTreesMatchTheFlattenedScene) {
+    const uint32_t n_rays = test::small() ? 512 : 20000;
+    std::mt19937 rng(777);
+    std::vector<Triangle> group_a = random_mesh(300, rng, 0.3f),
+                          group_b = random_mesh(150, rng, 0.3f), world = random_mesh(60, rng, 0.2f);
+    std::vector<Triangle> prims = world;
+    std::vector<uint32_t> group_of(world.size(), kNoGroup);
+    for (const Triangle& t : group_a) prims.push_back(t), group_of.push_back(0);
+    for (const Triangle& t : group_b) prims.push_back(t), group_of.push_back(1);
+    const glm::vec3 axis[3] = {{0, 1, 0}, {1, 1, 0}, {0.3f, -1, 2}};
+    const glm::vec3 scale[6] = {{1, 1, 1},  {0.5f, 0.5f, 0.5f}, {1.6f, 0.6f, 1.0f},
+                                {-1, 1, 1}, {0.8f, 1.3f, 0.4f}, {1, 1, 1}};
+    std::vector<BvhInstance> placed;
+    std::uniform_real_distribution<float> pos(-3.0f, 3.0f), angle(0.0f, 6.28f);
+    for (int i = 0; i < 6; ++i) {
+        glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(pos(rng), pos(rng), pos(rng)));
+        m = glm::rotate(m, angle(rng), glm::normalize(axis[i % 3]));
+        placed.push_back({static_cast<uint32_t>(i % 2), glm::scale(m, scale[i])});
+    }
+    Bvh bvh = build_two_level(prims, nullptr, group_of, 2, placed);
+    ASSERT_EQ(bvh.instances.size(), placed.size());
+    ASSERT_EQ(bvh.tris.size(), prims.size() + placed.size());  // each group stored once
+
+    // The flattened scene, with each triangle's source and whether its placement mirrors.
+    std::vector<Triangle> flat = world;
+    std::vector<uint32_t> source(world.size());
+    std::vector<float> side(world.size(), 1.0f);
+    for (uint32_t i = 0; i < world.size(); ++i) source[i] = i;
+    for (const BvhInstance& in : placed) {
+        const uint32_t first = in.group == 0 ? static_cast<uint32_t>(world.size())
+                                             : static_cast<uint32_t>(world.size() + group_a.size());
+        const std::vector<Triangle>& g = in.group == 0 ? group_a : group_b;
+        for (uint32_t k = 0; k < g.size(); ++k) {
+            const Triangle& t = g[k];
+            glm::vec3 v[3] = {{t.v0x, t.v0y, t.v0z}, {t.v1x, t.v1y, t.v1z}, {t.v2x, t.v2y, t.v2z}};
+            for (glm::vec3& p : v) p = glm::vec3(in.to_world * glm::vec4(p, 1.0f));
+            flat.push_back(
+                {v[0].x, v[0].y, v[0].z, v[1].x, v[1].y, v[1].z, v[2].x, v[2].y, v[2].z});
+            source.push_back(first + k);
+            side.push_back(glm::determinant(glm::mat3(in.to_world)) < 0.0f ? -1.0f : 1.0f);
+        }
+    }
+    Rays r;
+    std::uniform_real_distribution<float> o(-4.5f, 4.5f), t(0.5f, 6.0f);
+    std::normal_distribution<float> g;
+    for (uint32_t i = 0; i < n_rays; ++i) {
+        float x = g(rng), y = g(rng), z = g(rng), l = std::sqrt(x * x + y * y + z * z);
+        r.ox.push_back(o(rng) * 0.3f);
+        r.oy.push_back(o(rng) * 0.3f);
+        r.oz.push_back(o(rng) * 0.3f);
+        r.dx.push_back(x / l);
+        r.dy.push_back(y / l);
+        r.dz.push_back(z / l);
+        r.tmax.push_back(t(rng));
+    }
+    auto mismatches = [&](const Bvh& tree, int* hits, int* occluded) {
+        PathStateBuffers ps = camera_rays(r);
+        run("extend", ps, tree, n_rays);
+        std::vector<float> th = download<float>(ps.hit_t, n_rays);
+        std::vector<uint32_t> prim = download<uint32_t>(ps.hit_prim, n_rays);
+        std::vector<float> px = download<float>(ps.hit_px, n_rays),
+                           py = download<float>(ps.hit_py, n_rays),
+                           pz = download<float>(ps.hit_pz, n_rays),
+                           nx = download<float>(ps.hit_nx, n_rays),
+                           ny = download<float>(ps.hit_ny, n_rays),
+                           nz = download<float>(ps.hit_nz, n_rays);
+        std::vector<float> sx, sy, sz;
+        shadow_rays(ps, r, sx, sy, sz);
+        run("connect", ps, tree, n_rays);
+        std::vector<float> unoccluded = download<float>(ps.rad_r, n_rays);
+        int wrong = 0;
+        for (uint32_t i = 0; i < n_rays; ++i) {
+            Vec3 org = vec3(r.ox[i], r.oy[i], r.oz[i]), dir = vec3(r.dx[i], r.dy[i], r.dz[i]);
+            Hit ref = brute_force(flat, org, dir, TIDE_INF, false);
+            bool blocked =
+                brute_force(flat, org, vec3(sx[i], sy[i], sz[i]), 1.0f, true).prim != TIDE_NO_HIT;
+            *hits += ref.prim != TIDE_NO_HIT;
+            *occluded += blocked;
+            wrong += (unoccluded[i] == 0.0f) != blocked;
+            if ((prim[i] == TIDE_NO_HIT) != (ref.prim == TIDE_NO_HIT)) {
+                ++wrong;
+                continue;
+            }
+            if (ref.prim == TIDE_NO_HIT) continue;
+            const float tol = 1e-4f * ref.t + 1e-5f;
+            if (std::fabs(th[i] - ref.t) > tol) {
+                ++wrong;
+                continue;
+            }
+            if (tree.order[prim[i]] != source[ref.prim]) continue;  // a tie at the same t
+            Vec3 p = v_add(org, v_scale(dir, ref.t)), n = v_normalize(tri_normal(flat[ref.prim]));
+            float dist = std::sqrt(v_length2(v_sub(vec3(px[i], py[i], pz[i]), p)));
+            float cos = v_dot(vec3(nx[i], ny[i], nz[i]), n) * side[ref.prim];
+            wrong += dist > 1e-4f || cos < 0.9999f;
+        }
+        return wrong;
+    };
+    int hits = 0, occluded = 0;
+    EXPECT_EQ(mismatches(bvh, &hits, &occluded), 0);
+    EXPECT_GT(hits, static_cast<int>(n_rays / 5));
+    EXPECT_LT(hits, static_cast<int>(n_rays * 9 / 10));
+    EXPECT_GT(occluded, static_cast<int>(n_rays / 10));
+    EXPECT_LT(occluded, static_cast<int>(n_rays * 9 / 10));
+
+    Bvh moved = bvh;  // the control
+    moved.instances[2].to_group[3] += 0.05f;
+    int unused = 0;
+    EXPECT_GT(mismatches(moved, &unused, &unused), static_cast<int>(n_rays / 100));
 }
 
 // Closed meshes probed from inside (issue 8): the cube [-1, 1]^3 as an 8 x 8 grid per face and

@@ -120,6 +120,18 @@ TEST(Determinism, BlendsGiveTheSameBitsInEveryPipeline) {
     expect_same_bits(s, o, "blend.xml, generic kernels");
 }
 
+// Mitsuba's instances (the Mitsuba case's scene: a group of a cube, a sphere and a PLY mesh
+// placed three times) through the two-level BVH: every pipeline and kernel build renders the
+// same bits.
+TEST(Determinism, InstancesGiveTheSameBitsInEveryPipeline) {
+    Scene s = load_scene(std::string(TIDE_SCENE_DIR) + "/../tests/mitsuba/scenes/instances.xml");
+    ASSERT_EQ(s.instances.size(), 3u);
+    RenderOptions o = tiny(Pipeline::Wavefront);
+    expect_same_bits(s, o, "instances.xml");
+    o.pipeline.kernels = KernelMode::Generic;
+    expect_same_bits(s, o, "instances.xml, generic kernels");
+}
+
 // A blend of two equal materials draws its choice from a dimension of its own: the image is
 // the plain material's, bit for bit.
 TEST(Determinism, BlendOfTwoEqualMaterialsGivesTheMaterialsBits) {

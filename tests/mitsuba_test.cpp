@@ -1219,7 +1219,7 @@ TEST(MitsubaShapes, Spheres) {
 // shapegroup and instance: a group is not rendered by itself; each instance places a copy of
 // its shapes by the instance's to_world after their own, sharing the group's materials; the
 // errors Mitsuba gives (no emitters, no nesting, a ref to a group) name file and line.
-TEST(MitsubaShapes, InstancesPlaceCopiesOfTheirGroup) {
+TEST(MitsubaShapes, InstancesPlaceTheirGroupStoredOnce) {
     const std::string group =
         "<shape type=\"shapegroup\" id=\"g\">\n"
         "<shape type=\"rectangle\"><transform name=\"to_world\"><translate x=\"1\"/></transform>"
@@ -1232,19 +1232,27 @@ TEST(MitsubaShapes, InstancesPlaceCopiesOfTheirGroup) {
     };
     Scene s = load_body(group + instance("<scale value=\"2\"/>") +
                         instance("<rotate z=\"1\" angle=\"90\"/><translate y=\"5\"/>"));
-    ASSERT_EQ(s.triangles.size(), 4u);
-    ASSERT_EQ(s.spheres.size(), 2u);
-    EXPECT_EQ(s.materials.size(), 2u);  // the group's two, shared by both copies
-    EXPECT_EQ(s.material_of[0], s.material_of[2]);
-    EXPECT_EQ(s.spheres[0].material, s.spheres[1].material);
-    // The rectangle's corner (-1, -1, 0), moved to (0, -1, 0), then scaled by 2 ...
-    EXPECT_EQ(glm::vec3(s.triangles[0].v0x, s.triangles[0].v0y, s.triangles[0].v0z),
-              glm::vec3(0, -2, 0));
-    // ... or turned to (1, 0, 0) and moved up.
-    EXPECT_NEAR(s.triangles[2].v0x, 1.0f, 1e-6f);
-    EXPECT_NEAR(s.triangles[2].v0y, 5.0f, 1e-6f);
-    EXPECT_FLOAT_EQ(s.spheres[0].radius, 1.0f);
-    EXPECT_NEAR(s.spheres[1].center.y, 5.0f, 1e-6f);
+    // The group's primitives once, in its own space, and two instances of it.
+    ASSERT_EQ(s.triangles.size(), 2u);
+    ASSERT_EQ(s.spheres.size(), 1u);
+    ASSERT_EQ(s.groups.size(), 1u);
+    EXPECT_EQ(s.groups[0].tri_begin, 0u);
+    EXPECT_EQ(s.groups[0].tri_end, 2u);
+    EXPECT_EQ(s.groups[0].sphere_end, 1u);
+    ASSERT_EQ(s.instances.size(), 2u);
+    EXPECT_EQ(s.instances[1].group, 0u);
+    EXPECT_EQ(s.materials.size(), 2u);  // the group's two, shared by both instances
+    // The rectangle's corner (-1, -1, 0), moved to (0, -1, 0) in the group ...
+    const glm::vec4 corner(s.triangles[0].v0x, s.triangles[0].v0y, s.triangles[0].v0z, 1.0f);
+    EXPECT_EQ(glm::vec3(corner), glm::vec3(0, -1, 0));
+    // ... then scaled by 2, or turned to (1, 0, 0) and moved up.
+    EXPECT_EQ(glm::vec3(s.instances[0].to_world * corner), glm::vec3(0, -2, 0));
+    glm::vec3 turned = glm::vec3(s.instances[1].to_world * corner);
+    EXPECT_NEAR(turned.x, 1.0f, 1e-6f);
+    EXPECT_NEAR(turned.y, 5.0f, 1e-6f);
+    EXPECT_FLOAT_EQ(s.spheres[0].radius, 0.5f);
+    EXPECT_HAS(body_error(group + instance("<matrix value=\"1 0 0 0 0 1 0 0 0 1 0 0 0 0 0 1\"/>")),
+               "err.xml:6: <transform>: an instance's to_world must be invertible");
     EXPECT_EQ(load_body(group + kShape).triangles.size(), 2u);  // a group alone adds nothing
     EXPECT_HAS(body_error("<shape type=\"shapegroup\"><shape type=\"sphere\"/></shape>\n" + kShape),
                "err.xml:2: <shape type=\"shapegroup\">: a shapegroup needs an id");

@@ -54,6 +54,9 @@ run textured "$tide" render "$scenes/textured.xml" --width 8 --height 8 --spp 1 
     --out "$work/textured.exr"
 run env-lit "$tide" render "$scenes/env-lit.xml" --width 8 --height 8 --spp 1 --quiet \
     --out "$work/env-lit.exr"
+# Mitsuba's instances: the two-level BVH (the group's tree entered from the top-level one).
+run instances "$tide" render "$(dirname "$0")/mitsuba/scenes/instances.xml" --width 8 --height 8 \
+    --spp 1 --paths 16 --quiet --out "$work/instances.exr"
 # Every hard case of scenes/hard/ (issue 8), tiny: 4 x 4 pixels, 2 samples, depth 4, and a pool
 # of 16 paths (--paths: the default pool makes Oclgrind interpret thousands of idle
 # work-items per launch). About 1 s each; the tiny light again with the firefly clamp.

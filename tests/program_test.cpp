@@ -164,12 +164,12 @@ TEST(KernelArgs, BindersFillEveryParameter) {
     struct Case {
         const char* options;
         uint32_t groups;
-        bool blend, aov;
+        bool blend, aov, instanced;
     };
     const uint32_t base = TIDE_PSG_MIS | TIDE_PSG_NEE;
-    for (const Case& c :
-         {Case{"", base, false, false}, Case{" -DTIDE_BLEND=1 -DTIDE_TEXTURES -DTIDE_AOV",
-                                             base | TIDE_PSG_UV | TIDE_PSG_AOV, true, true}}) {
+    for (const Case& c : {Case{"", base, false, false, false},
+                          Case{" -DTIDE_BLEND=1 -DTIDE_TEXTURES -DTIDE_AOV -DTIDE_INSTANCES",
+                               base | TIDE_PSG_UV | TIDE_PSG_AOV, true, true, true}}) {
         const std::string opts = std::string("-DTIDE_LIGHT_POW2=1u -DTIDE_MISS_TYPE=0u ") +
                                  "-DTIDE_ESTIMATOR=0 -DTIDE_PS_GROUPS=" + std::to_string(c.groups) +
                                  "u" + c.options;
@@ -180,6 +180,7 @@ TEST(KernelArgs, BindersFillEveryParameter) {
         KernelArgs args;
         args.blend = c.blend;
         args.aov = c.aov;
+        args.instanced = c.instanced;
         // The path state, then the per-launch arguments the pipelines set themselves.
         const cl_uint ps = static_cast<cl_uint>(PathStateBuffers::field_count(c.groups));
         using Binder = cl_uint (KernelArgs::*)(cl::Kernel&, cl_uint) const;

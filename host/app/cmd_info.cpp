@@ -67,6 +67,9 @@ int run_info(const std::string& spec, const std::vector<std::string>& defines) {
         "%.3f s\n",
         d.bvh.nodes.size(), TIDE_BVH_WIDTH, d.bvh.depth, d.bvh.binary_depth, d.bvh.stack,
         d.build_seconds);
+    if (!scene.instances.empty())  // a two-level BVH (docs/architecture.md, "Instances")
+        std::printf("instances: %zu of %zu groups, each group's primitives stored once\n",
+                    scene.instances.size(), scene.groups.size());
     if (scene.camera.ortho_half_width > 0.0f)
         std::printf("camera: %dx%d default, orthographic, %.4g units wide\n", scene.width,
                     scene.height, 2.0 * scene.camera.ortho_half_width);

@@ -260,3 +260,120 @@ Bvh build_bvh(const std::vector<Triangle>& tris, const BvhOptions& options,
     return out;
 }
 }  // namespace tide
+
+namespace tide {
+namespace {
+// The box of a tree: the union of its root's child boxes (empty slots are inside out).
+PrimBounds tree_bounds(const Bvh& t) {
+    PrimBounds b{glm::vec3(std::numeric_limits<float>::infinity()),
+                 glm::vec3(-std::numeric_limits<float>::infinity())};
+    for (int i = 0; i < TIDE_BVH_WIDTH; ++i)
+        for (int a = 0; a < 3; ++a) {
+            b.lo[a] = std::min(b.lo[a], t.nodes[0].bounds[a][i]);
+            b.hi[a] = std::max(b.hi[a], t.nodes[0].bounds[3 + a][i]);
+        }
+    return b;
+}
+
+// The box around the eight corners of b placed by m.
+PrimBounds placed_bounds(const PrimBounds& b, const glm::mat4& m) {
+    PrimBounds out{glm::vec3(std::numeric_limits<float>::infinity()),
+                   glm::vec3(-std::numeric_limits<float>::infinity())};
+    for (int c = 0; c < 8; ++c) {
+        glm::vec3 p(c & 1 ? b.hi.x : b.lo.x, c & 2 ? b.hi.y : b.lo.y, c & 4 ? b.hi.z : b.lo.z);
+        glm::vec3 q = glm::vec3(m * glm::vec4(p, 1.0f));
+        out.lo = glm::min(out.lo, q);
+        out.hi = glm::max(out.hi, q);
+    }
+    // Rounding in the corners' transform must not cut the instance's rays: widen by a few ulps.
+    glm::vec3 pad =
+        4.0f * std::numeric_limits<float>::epsilon() * glm::max(glm::abs(out.lo), glm::abs(out.hi));
+    out.lo -= pad;
+    out.hi += pad;
+    return out;
+}
+
+// m's first three rows as the kernels' 3 x 4 row-major matrix.
+void put_rows(const glm::dmat4& m, float* rows) {
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 4; ++c) rows[4 * r + c] = static_cast<float>(m[c][r]);
+}
+
+// Appends tree t (its nodes and leaf records) to out, each index moved past out's.
+void append_tree(const Bvh& t, Bvh& out) {
+    const uint32_t node0 = static_cast<uint32_t>(out.nodes.size()),
+                   prim0 = static_cast<uint32_t>(out.tris.size());
+    for (BvhNode n : t.nodes) {
+        for (int i = 0; i < TIDE_BVH_WIDTH; ++i) n.child[i] += n.count[i] > 0 ? prim0 : node0;
+        out.nodes.push_back(n);
+    }
+    out.tris.insert(out.tris.end(), t.tris.begin(), t.tris.end());
+    out.order.insert(out.order.end(), t.order.begin(), t.order.end());
+}
+}  // namespace
+
+Bvh build_two_level(const std::vector<Triangle>& tris, const std::vector<PrimBounds>* bounds,
+                    const std::vector<uint32_t>& group_of, uint32_t groups,
+                    const std::vector<BvhInstance>& instances, const BvhOptions& options) {
+    if (group_of.size() != tris.size())
+        throw std::invalid_argument("build_two_level: one group entry per primitive expected");
+    if (bounds && bounds->size() != tris.size())
+        throw std::invalid_argument("build_two_level: one bounds entry per primitive expected");
+    std::vector<std::vector<uint32_t>> members(groups + 1);  // the world's last
+    for (uint32_t i = 0; i < tris.size(); ++i) {
+        uint32_t g = group_of[i] == kNoGroup ? groups : group_of[i];
+        if (g > groups) throw std::invalid_argument("build_two_level: group index out of range");
+        members[g].push_back(i);
+    }
+    auto subset = [&](const std::vector<uint32_t>& idx, std::vector<Triangle>& t,
+                      std::vector<PrimBounds>& b) {
+        for (uint32_t i : idx) {
+            t.push_back(tris[i]);
+            b.push_back(bounds ? (*bounds)[i] : PrimBounds{});
+        }
+    };
+    std::vector<Bvh> trees(groups);
+    for (uint32_t g = 0; g < groups; ++g) {
+        if (members[g].empty()) throw std::invalid_argument("build_two_level: an empty group");
+        std::vector<Triangle> t;
+        std::vector<PrimBounds> b;
+        subset(members[g], t, b);
+        trees[g] = build_bvh(t, options, &b);
+        for (uint32_t& o : trees[g].order) o = members[g][o];
+    }
+    // The top level: the world's records, then one per instance, boxed by its placed group.
+    std::vector<Triangle> top_tris;
+    std::vector<PrimBounds> top_bounds;
+    subset(members[groups], top_tris, top_bounds);
+    for (const BvhInstance& in : instances) {
+        if (in.group >= groups)
+            throw std::invalid_argument("build_two_level: instance of a missing group");
+        top_tris.push_back(Triangle{});
+        top_bounds.push_back(placed_bounds(tree_bounds(trees[in.group]), in.to_world));
+    }
+    Bvh out = build_bvh(top_tris, options, &top_bounds);
+    const uint32_t world = static_cast<uint32_t>(members[groups].size()),
+                   n = static_cast<uint32_t>(tris.size());
+    for (uint32_t& o : out.order) o = o < world ? members[groups][o] : n + (o - world);
+    std::vector<uint32_t> root(groups);
+    int deepest = 0, deepest_binary = 0;
+    for (uint32_t g = 0; g < groups; ++g) {
+        root[g] = static_cast<uint32_t>(out.nodes.size());
+        append_tree(trees[g], out);
+        out.stack = std::max(out.stack, trees[g].stack);  // each level has a stack of its own
+        deepest = std::max(deepest, trees[g].depth);
+        deepest_binary = std::max(deepest_binary, trees[g].binary_depth);
+    }
+    out.depth += deepest;
+    out.binary_depth += deepest_binary;
+    for (const BvhInstance& in : instances) {
+        Instance rec{};
+        glm::dmat4 to_world(in.to_world);
+        put_rows(to_world, rec.to_world);
+        put_rows(glm::inverse(to_world), rec.to_group);
+        rec.root = root[in.group];
+        out.instances.push_back(rec);
+    }
+    return out;
+}
+}  // namespace tide

@@ -27,8 +27,9 @@
 namespace tide {
 struct KernelArgs {
     TIDE_KA_GROUPS(TIDE_KA_MEMBER)
-    bool blend = false;  // extend's blend part (kernels built with TIDE_BLEND)
-    bool aov = false;    // accumulate's and regenerate's aov part (kernels built with TIDE_AOV)
+    bool blend = false;      // extend's blend part (kernels built with TIDE_BLEND)
+    bool aov = false;        // accumulate's and regenerate's aov part (kernels built with TIDE_AOV)
+    bool instanced = false;  // the traversal's instance table (kernels built with TIDE_INSTANCES)
 
     TIDE_KA_BINDER(set_generate, TIDE_KA_GENERATE)
     TIDE_KA_BINDER(set_extend, TIDE_KA_EXTEND)

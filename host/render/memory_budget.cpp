@@ -46,11 +46,11 @@ size_t pool_paths(const DeviceInfo& device, size_t per_path, size_t field_bytes,
 }
 
 uint64_t scene_bytes(const DeviceScene& s) {
-    return bytes(s.bvh.nodes) + bytes(s.bvh.tris) + bytes(s.prim_info) + bytes(s.prim_light) +
-           bytes(s.tri_normals) + bytes(s.tri_uvs) + bytes(s.materials) + bytes(s.material_type) +
-           bytes(s.tex_info) + bytes(s.tex_params) + bytes(s.texels) + bytes(s.env_dist) +
-           bytes(s.light_table) + bytes(s.light_cdf) + bytes(s.light_bvh.nodes) +
-           bytes(s.light_bvh.trail);
+    return bytes(s.bvh.nodes) + bytes(s.bvh.tris) + bytes(s.bvh.instances) + bytes(s.prim_info) +
+           bytes(s.prim_light) + bytes(s.tri_normals) + bytes(s.tri_uvs) + bytes(s.materials) +
+           bytes(s.material_type) + bytes(s.tex_info) + bytes(s.tex_params) + bytes(s.texels) +
+           bytes(s.env_dist) + bytes(s.light_table) + bytes(s.light_cdf) +
+           bytes(s.light_bvh.nodes) + bytes(s.light_bvh.trail);
 }
 
 uint64_t film_pixel_bytes(const DeviceScene& scene) {

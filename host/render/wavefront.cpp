@@ -159,6 +159,8 @@ KernelArgs scene_kernel_args(const SceneBuffers& b, const VertexAttributes& va,
     a.nodes = b.nodes;
     a.tris = b.tris;
     a.prim_info = b.prim_info;
+    a.instances = b.instances;
+    a.instanced = scene.features.instances;
     a.tri_normals = va.normals;
     a.tri_uvs = va.uvs;
     a.prim_light = b.prim_light;

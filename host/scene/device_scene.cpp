@@ -378,6 +378,7 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.blend) o += " -DTIDE_BLEND=" + std::to_string(f.blend) + "u";
     if (f.emit_tex) o += " -DTIDE_EMIT_TEX";
     if (f.spot_tex) o += " -DTIDE_SPOT_TEX";
+    if (f.instances) o += " -DTIDE_INSTANCES";
     if (f.env_map && !generic) {  // the sampling search's steps (kernels/shared/lights.h)
         uint32_t id = static_cast<uint32_t>(lights.env_tex), n = texture_count, env_pow2 = 1;
         uint32_t size = std::max(TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
@@ -388,9 +389,10 @@ std::string DeviceScene::build_options(bool generic) const {
     return o;
 }
 
-// The environment, its map and the pixel filter stay the scene's: they decide what is rendered
-// (the environment code reads the scene's environment row, which a scene without one lacks),
-// not how general the code is. The host then uploads zero vertex normals and uvs for scenes
+// The environment, its map, the pixel filter and instancing stay the scene's: they decide what
+// is rendered (the environment code reads the scene's environment row, which a scene without
+// one lacks; an instanced scene's top-level tree holds instance records), not how general the
+// code is. The host then uploads zero vertex normals and uvs for scenes
 // without them (Wavefront), which give the geometric normal and texture coordinate 0.
 SceneFeatures DeviceScene::generic_features() const {
     SceneFeatures f = features;
@@ -435,6 +437,7 @@ std::string DeviceScene::feature_list() const {
     add(features.blend != 0, "blended materials");
     add(features.emit_tex, "textured area emitters");
     add(features.spot_tex, "textured spots");
+    add(features.instances, "instances");
     return s.empty() ? "none beyond triangles" : s;
 }
 
@@ -445,6 +448,10 @@ void check_scene(const Scene& scene) {
     if (scene.material_of.size() != scene.triangles.size() ||
         (!scene.shading.empty() && scene.shading.size() != scene.triangles.size()))
         throw Error("scene '" + scene.name + "': per-triangle lists do not match the triangles");
+    for (const SceneGroup& g : scene.groups)  // lights live in world space (Mitsuba's too)
+        for (uint32_t i = g.tri_begin; i < g.tri_end; ++i)
+            if (positive(scene.materials[scene.material_of[i]].emission))
+                throw Error("scene '" + scene.name + "': an emitting shape in an instanced group");
     for (const SceneSphere& s : scene.spheres)
         if (!(s.radius > 0.0f) || !std::isfinite(s.radius))
             throw Error("scene '" + scene.name + "': sphere with radius " +
@@ -461,7 +468,22 @@ void build_primitives(const Scene& scene, DeviceScene& d) {
         bounds.push_back({s.center - glm::vec3(s.radius), s.center + glm::vec3(s.radius)});
     }
     auto t0 = std::chrono::steady_clock::now();
-    d.bvh = build_bvh(prims, BvhOptions{}, d.features.spheres ? &bounds : nullptr);
+    if (scene.instances.empty()) {
+        d.bvh = build_bvh(prims, BvhOptions{}, d.features.spheres ? &bounds : nullptr);
+    } else {  // each group under its own tree, placed by its instances (bvh/bvh.h)
+        const uint32_t ntri = static_cast<uint32_t>(scene.triangles.size());
+        std::vector<uint32_t> group_of(prims.size(), kNoGroup);
+        for (uint32_t g = 0; g < scene.groups.size(); ++g) {
+            const SceneGroup& sg = scene.groups[g];
+            std::fill(group_of.begin() + sg.tri_begin, group_of.begin() + sg.tri_end, g);
+            std::fill(group_of.begin() + ntri + sg.sphere_begin,
+                      group_of.begin() + ntri + sg.sphere_end, g);
+        }
+        std::vector<BvhInstance> placed;
+        for (const SceneInstance& in : scene.instances) placed.push_back({in.group, in.to_world});
+        d.bvh = build_two_level(prims, d.features.spheres ? &bounds : nullptr, group_of,
+                                static_cast<uint32_t>(scene.groups.size()), placed);
+    }
     d.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -549,6 +571,18 @@ void add_brdf_types(const Scene& scene, uint32_t mi, std::vector<uint32_t>& type
     for (int32_t c : m.blend_index) add_brdf_types(scene, static_cast<uint32_t>(c), types);
 }
 
+// The leaf-order entries of an instance's record (bvh.h): TIDE_PRIM_INSTANCE with its index,
+// and zero attributes, which no kernel reads.
+void instance_attributes(uint32_t index, DeviceScene& d) {
+    if (index > TIDE_PRIM_MATERIAL(~0u))
+        throw Error("more than " + std::to_string(TIDE_PRIM_MATERIAL(~0u)) + " instances");
+    d.prim_info.push_back(TIDE_PRIM_INSTANCE | index);
+    if (d.features.shading_normals) d.tri_normals.insert(d.tri_normals.end(), 9, 0.0f);
+    if (d.features.textures) d.tri_uvs.insert(d.tri_uvs.end(), d.features.mesh_attr ? 15 : 6, 0.0f);
+    d.prim_light.push_back(TIDE_NO_LIGHT);
+    if (d.features.aov) d.aov_ids.insert(d.aov_ids.end(), {0u, 0u});
+}
+
 // Per primitive in leaf order: its material and kind, its shading attributes where the
 // kernels read them, and its light row where it emits.
 void primitive_attributes(const Scene& scene, DeviceScene& d, LightRows& lights) {
@@ -557,8 +591,13 @@ void primitive_attributes(const Scene& scene, DeviceScene& d, LightRows& lights)
         throw Error("scene '" + scene.name + "': " + std::to_string(scene.materials.size()) +
                     " materials (at most " + std::to_string(TIDE_PRIM_MATERIAL(~0u)) + ")");
     size_t zero_area_emitters = 0;
+    const size_t nprim = ntri + scene.spheres.size();
     for (uint32_t i = 0; i < d.bvh.order.size(); ++i) {
         uint32_t src = d.bvh.order[i];
+        if (src >= nprim) {  // an instance's record in the top-level tree: no surface of its own
+            instance_attributes(static_cast<uint32_t>(src - nprim), d);
+            continue;
+        }
         bool sphere = src >= ntri;
         uint32_t mi = sphere ? scene.spheres[src - ntri].material : scene.material_of[src];
         if (mi >= scene.materials.size())
@@ -722,6 +761,7 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     d.features.orthographic = scene.camera.ortho_half_width > 0.0f;
     d.features.thin_lens = scene.camera.lens_radius > 0.0f;
     d.features.spheres = !scene.spheres.empty();
+    d.features.instances = !scene.instances.empty();
     d.features.tide_normals = scene.normal_rule == NormalRule::Tide;
     pack_materials(scene, d);
     // Mitsuba's path integrator counts every sample where an environment is seen (even a black
@@ -791,6 +831,7 @@ SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s) {
     b.tris = make_buffer(context, s.bvh.tris);
     b.prim_info = make_buffer(context, s.prim_info);
     b.prim_light = make_buffer(context, s.prim_light);
+    b.instances = make_buffer(context, s.bvh.instances);
     b.tri_normals = make_buffer(context, s.tri_normals);
     b.tri_uvs = make_buffer(context, s.tri_uvs);
     b.materials = make_buffer(context, s.materials);

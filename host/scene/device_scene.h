@@ -19,6 +19,7 @@ static_assert(sizeof(BvhNode) == 32 * TIDE_BVH_WIDTH,
 static_assert(sizeof(Camera) == 112, "Camera layout differs between C++ and OpenCL");
 static_assert(sizeof(LightInfo) == 64, "LightInfo layout differs between C++ and OpenCL");
 static_assert(sizeof(FilmPixel) == 64, "FilmPixel layout differs between C++ and OpenCL");
+static_assert(sizeof(Instance) == 112, "Instance layout differs between C++ and OpenCL");
 static_assert(sizeof(Counters) == 32, "Counters layout differs between C++ and OpenCL");
 
 // What the kernels are built for (docs/architecture.md: model only what a scene needs).
@@ -48,6 +49,7 @@ struct SceneFeatures {
     bool principled = false;       // TIDE_PRINCIPLED: Mitsuba's principled (its parameter table)
     bool emit_tex = false;         // TIDE_EMIT_TEX: an area emitter's radiance is a texture
     bool spot_tex = false;         // TIDE_SPOT_TEX: a spot projects a texture
+    bool instances = false;        // TIDE_INSTANCES: a two-level BVH (Mitsuba's instances)
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
     bool aov = false;              // TIDE_AOV: Mitsuba's aov integrator (TIDE_PSG_AOV)
     bool mesh_attr = false;        // TIDE_MESH_ATTR: a mesh_attribute texture (TIDE_PSG_ATTR)
@@ -112,9 +114,9 @@ bool is_principled(uint32_t type);
 const float* principled_table(const SceneMaterial& m);
 
 struct SceneBuffers {
-    cl::Buffer nodes, tris, prim_info, prim_light, tri_normals, tri_uvs, material_type, materials,
-        light_table, light_cdf, light_nodes, light_trail, tex_info, tex_params, texels, env_dist,
-        aov_ids;
+    cl::Buffer nodes, tris, prim_info, instances, prim_light, tri_normals, tri_uvs, material_type,
+        materials, light_table, light_cdf, light_nodes, light_trail, tex_info, tex_params, texels,
+        env_dist, aov_ids;
 };
 SceneBuffers upload_scene(const cl::Context& context, const DeviceScene& s);
 

@@ -766,7 +766,7 @@ class Parser : public XmlReader {
         glm::vec3 center = get_point(n, "center", glm::vec3(0.0f));
         float radius = get_float(n, "radius", 1.0f);
         if (!(radius > 0.0f)) throw fail(prop(n, "radius"), "radius must be positive");
-        glm::mat4 m = placement_ * transform(n);
+        glm::mat4 m = transform(n);
         glm::mat3 linear(m);
         float s = similarity_scale(linear);
         if (s == 0.0f)
@@ -797,7 +797,7 @@ class Parser : public XmlReader {
         float r = get_float(n, "radius", 1.0f), len = glm::length(p1 - p0);
         if (!(r > 0.0f)) throw fail(prop(n, "radius"), "radius must be positive");
         if (!(len > 0.0f)) throw fail(n, "p0 and p1 must differ");
-        float s = similarity_scale(glm::mat3(placement_ * transform(n)));
+        float s = similarity_scale(glm::mat3(transform(n)));
         if (s <= 0.0f)
             throw fail(prop(n, "to_world"),
                        "a cylinder's to_world may translate, rotate and scale uniformly");
@@ -847,9 +847,10 @@ class Parser : public XmlReader {
         groups_[attr(n, "id")] = shapes;
     }
 
-    // <shape type="instance">: the referenced shapegroup's shapes placed by the instance's
-    // to_world after their own. Each instance is a copy of the group's triangles and spheres
-    // (docs/architecture.md, "Instances"); its materials are the group's.
+    // <shape type="instance">: the referenced shapegroup placed by the instance's to_world. The
+    // group's shapes are read once, at its first instance, in the group's own space (so a mesh
+    // file's computed normals are the group's, as Mitsuba's), and traced through a tree of their
+    // own (docs/architecture.md, "Instances"); its materials are the group's.
     void instance(pugi::xml_node n) {
         pugi::xml_node ref = n.child("ref");
         if (!ref) throw fail(n, "an instance needs a <ref id=\"...\"/> to a shapegroup");
@@ -857,13 +858,29 @@ class Parser : public XmlReader {
         auto group = groups_.find(attr(ref, "id"));
         if (group == groups_.end())
             throw fail(ref, "no shapegroup with id '" + attr(ref, "id") + "' before it");
-        placement_ = transform(n);
+        SceneInstance placed;
+        placed.to_world = transform(n);
+        if (!(std::fabs(glm::determinant(glm::mat3(placed.to_world))) > 0.0f))
+            throw fail(prop(n, "to_world"), "an instance's to_world must be invertible");
         if (!instance_) instance_ = n;
-        for (pugi::xml_node c : group->second) {
-            shape(c);
-            check_read(c);
+        auto loaded = group_index_.find(group->first);
+        if (loaded == group_index_.end()) {
+            SceneGroup g;
+            g.tri_begin = static_cast<uint32_t>(scene_.triangles.size());
+            g.sphere_begin = static_cast<uint32_t>(scene_.spheres.size());
+            for (pugi::xml_node c : group->second) {
+                shape(c);
+                check_read(c);
+            }
+            g.tri_end = static_cast<uint32_t>(scene_.triangles.size());
+            g.sphere_end = static_cast<uint32_t>(scene_.spheres.size());
+            if (g.tri_end == g.tri_begin && g.sphere_end == g.sphere_begin)
+                throw fail(ref, "the shapegroup '" + group->first + "' has no primitives");
+            loaded = group_index_.emplace(group->first, scene_.groups.size()).first;
+            scene_.groups.push_back(g);
         }
-        placement_ = glm::mat4(1.0f);
+        placed.group = static_cast<uint32_t>(loaded->second);
+        scene_.instances.push_back(placed);
     }
 
     // A shape's material, added once per shape element (an instanced shape's copies share it).
@@ -945,7 +962,7 @@ class Parser : public XmlReader {
             throw fail(
                 n, "unsupported shape '" + type + "' (Tide reads: " + plugin_types("shape") + ")");
         }
-        glm::mat4 m = placement_ * transform(n) * object;
+        glm::mat4 m = transform(n) * object;
         bool flip = get_bool(n, "flip_normals", false);
         uint32_t mi = material_index(n);
         if (scene_.materials[mi].emission_tex >= 0) check_emitter_uvs(n, type, mesh_file, mesh);
@@ -1081,7 +1098,7 @@ class Parser : public XmlReader {
         int32_t index = -1;  // in Scene::textures, once used
     };
     std::map<std::string, std::vector<pugi::xml_node>> groups_;  // shapegroups by id
-    glm::mat4 placement_{1.0f};  // the instance being placed: its to_world, else the identity
+    std::map<std::string, size_t> group_index_;  // shapegroups read so far: Scene::groups
     std::map<const void*, uint32_t> material_of_node_;
     std::map<std::string, Sides> bsdfs_;
     std::map<std::string, Texture> textures_;

@@ -154,8 +154,9 @@ const std::vector<Plugin> kPlugins = {
      "<shape type=\"sphere\"/>"},
     {"shape",
      "instance",
-     "a ref to a shapegroup, placed by to_world after the group's own; a copy of the group's "
-     "triangles and spheres per instance (no two-level BVH yet)",
+     "a ref to a shapegroup, placed by an invertible to_world (any affine map: a sphere in a "
+     "scaled instance is an ellipsoid); the group is stored once under its own BVH, which the "
+     "instance's rays traverse in the group's space",
      {kToWorld},
      "<ref id=\"group\"/>"},
 

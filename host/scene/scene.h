@@ -94,6 +94,17 @@ struct SceneSphere {
     uint32_t shape_index = 0;                    // Mitsuba's aov shape_index (Scene::shape_of)
 };
 
+// Mitsuba's shapegroup: primitives stored once, in the group's own space, as ranges of
+// Scene::triangles and Scene::spheres, which only instances place (docs/architecture.md,
+// "Instances"); and an instance of one, placed by its to_world.
+struct SceneGroup {
+    uint32_t tri_begin = 0, tri_end = 0, sphere_begin = 0, sphere_end = 0;
+};
+struct SceneInstance {
+    uint32_t group = 0;
+    glm::mat4 to_world{1.0f};
+};
+
 // A point light radiating `intensity` (W/sr per channel) uniformly in all directions; with
 // `spot`, Mitsuba's spot light: `intensity` along `axis` (unit), falling linearly in angle from
 // the beam width to 0 at the cutoff (degrees).
@@ -212,6 +223,8 @@ struct Scene {
     std::vector<SceneMaterial> materials;
     std::vector<TriangleShading> shading;  // parallel to triangles
     std::vector<SceneSphere> spheres;
+    std::vector<SceneGroup> groups;  // their primitives are not in the world themselves
+    std::vector<SceneInstance> instances;
     std::vector<PointLight> point_lights;
     std::vector<DirectionalLight> directional_lights;
     std::vector<ProjectorLight> projectors;

@@ -84,83 +84,102 @@ TIDE_FN uint slab_test(SlabRay s, TIDE_GLOBAL const BvhNode* node, real tmax, re
 #define TIDE_COUNT(statement)
 #endif
 
+// Instances (TIDE_INSTANCES; docs/architecture.md, "Instances"): a group's primitives are
+// stored once, in group space, under their own tree; an instance is a record of the top-level
+// tree that places the group in the world. Its rows are 3 x 4 affine transforms, row-major
+// (the linear part, then the translation in the fourth column).
+typedef struct {
+    float to_group[12];  // world -> group space
+    float to_world[12];  // group -> world space
+    uint root;           // the root node of the group's tree
+    uint pad[3];
+} Instance;
+#define TIDE_NO_INSTANCE 0xffffffffu
+// The instance table as the last geometry parameter and argument of the traversal's callers.
+#ifdef TIDE_INSTANCES
+#define TIDE_INSTANCE_PARAM , TIDE_GLOBAL const Instance* instances
+#define TIDE_INSTANCE_ARG , instances
+#else
+#define TIDE_INSTANCE_PARAM
+#define TIDE_INSTANCE_ARG
+#endif
+
+// Closest hit with t in (0, tmax). any_hit != 0 stops at the first hit found (shadow rays).
+// With instances, prim is the group's primitive and inst the instance whose ray hit it (the hit's
+// t is the same along the instance's ray, which is not renormalized).
 typedef struct {
     real t, b1, b2;
     uint prim;  // index in leaf order, TIDE_NO_HIT for a miss
+#ifdef TIDE_INSTANCES
+    uint inst;  // TIDE_NO_INSTANCE for a primitive of the top-level tree
+#endif
 #ifdef TIDE_COUNTERS
     uint node_visits, tri_tests;  // nodes fetched (W box tests each), primitives tested
 #endif
 } Hit;
 #define TIDE_NO_HIT 0xffffffffu
 
-// Closest hit with t in (0, tmax). any_hit != 0 stops at the first hit found (shadow rays).
-// prim_info (scene_types.h) is read only in builds with TIDE_SPHERES, to tell spheres apart.
-// Per node: leaves are intersected at once, inner children go on the stack nearest on top,
-// and a stacked child whose entry lies beyond the closest hit found since is skipped.
-TIDE_FN Hit bvh_trace(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triangle* tris,
-                      TIDE_GLOBAL const uint* prim_info, Vec3 org, Vec3 dir, real tmax,
-                      int any_hit) {
-#ifndef TIDE_SPHERES
-    (void)prim_info;
+// The point, direction and normal transforms of a 3 x 4 row-major matrix m. A normal goes
+// through the inverse transpose: xform_normal takes the inverse (the other matrix of the pair).
+TIDE_FN Vec3 xform_vector(TIDE_GLOBAL const float* m, Vec3 v) {
+    return vec3(m[0] * v.x + m[1] * v.y + m[2] * v.z, m[4] * v.x + m[5] * v.y + m[6] * v.z,
+                m[8] * v.x + m[9] * v.y + m[10] * v.z);
+}
+TIDE_FN Vec3 xform_point(TIDE_GLOBAL const float* m, Vec3 p) {
+    return v_add(xform_vector(m, p), vec3(m[3], m[7], m[11]));
+}
+TIDE_FN Vec3 xform_normal(TIDE_GLOBAL const float* inverse, Vec3 n) {
+    const TIDE_GLOBAL float* m = inverse;
+    return vec3(m[0] * n.x + m[4] * n.y + m[8] * n.z, m[1] * n.x + m[5] * n.y + m[9] * n.z,
+                m[2] * n.x + m[6] * n.y + m[10] * n.z);
+}
+
+// A tree of primitives only: the whole scene's, or with instances a group's.
+#define TIDE_TREE_FN trace_tree
+#define TIDE_TREE_INSTANCE_PARAMS
+#include "bvh_tree.inc"
+#undef TIDE_TREE_FN
+#undef TIDE_TREE_INSTANCE_PARAMS
+
+#ifdef TIDE_INSTANCES
+// The ray of instance `index` in its group's space, traced through the group's tree; on a
+// closer hit, the hit records the instance.
+TIDE_FN int trace_instance(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triangle* tris,
+                           TIDE_GLOBAL const uint* prim_info, TIDE_GLOBAL const Instance* instances,
+                           uint index, Vec3 org, Vec3 dir, Hit* best, int any_hit) {
+    TIDE_GLOBAL const Instance* in = instances + index;
+    Vec3 o = xform_point(in->to_group, org), d = xform_vector(in->to_group, dir);
+    if (!trace_tree(nodes, tris, prim_info, in->root, o, d, best, any_hit)) return 0;
+    best->inst = index;
+    return 1;
+}
+// The top-level tree, whose leaves may hold instances.
+#define TIDE_TREE_FN trace_top
+#define TIDE_TREE_INSTANCES
+#define TIDE_TREE_INSTANCE_PARAMS TIDE_INSTANCE_PARAM
+#include "bvh_tree.inc"
+#undef TIDE_TREE_FN
+#undef TIDE_TREE_INSTANCES
+#undef TIDE_TREE_INSTANCE_PARAMS
 #endif
+
+// Closest hit with t in (0, tmax) from the root (node 0); any_hit != 0 stops at the first hit
+// found (shadow rays).
+TIDE_FN Hit bvh_trace(TIDE_GLOBAL const BvhNode* nodes, TIDE_GLOBAL const Triangle* tris,
+                      TIDE_GLOBAL const uint* prim_info TIDE_INSTANCE_PARAM, Vec3 org, Vec3 dir,
+                      real tmax, int any_hit) {
     Hit best;
     best.t = tmax;
     best.b1 = RL(0.0);
     best.b2 = RL(0.0);
     best.prim = TIDE_NO_HIT;
     TIDE_COUNT(best.node_visits = 0u; best.tri_tests = 0u;)
-    WatertightRay wr = watertight_setup(org, dir);
-    SlabRay sr = slab_setup(org, dir);
-    uint stack_node[TIDE_BVH_STACK];
-    real stack_t[TIDE_BVH_STACK];
-    int sp = 0;
-    uint node = 0;
-    for (;;) {
-        TIDE_GLOBAL const BvhNode* nd = nodes + node;
-        TIDE_COUNT(best.node_visits++;)
-        real entry[TIDE_BVH_WIDTH];
-        uint hits = slab_test(sr, nd, best.t, entry);
-        const int base = sp;
-        while (hits != 0u) {
-            uint c = lowest_bit(hits);
-            hits &= hits - 1u;
-            uint index = nd->child[c], count = nd->count[c];
-            if (count == 0u) {  // inner: insert into this node's run of the stack, by entry
-                real te = entry[c];
-                int j = sp++;
-                for (; j > base && stack_t[j - 1] < te; --j) {
-                    stack_t[j] = stack_t[j - 1];
-                    stack_node[j] = stack_node[j - 1];
-                }
-                stack_t[j] = te;
-                stack_node[j] = index;
-                continue;
-            }
-            for (uint i = index; i < index + count; ++i) {
-                TriHit h;
-                TIDE_COUNT(best.tri_tests++;)
-#ifdef TIDE_SPHERES
-                if ((prim_info[i] & TIDE_PRIM_SPHERE) != 0u) {
-                    h.t = sphere_intersect(sphere_center(tris[i]), tris[i].v1x, org, dir, best.t);
-                    h.b1 = RL(0.0);
-                    h.b2 = RL(0.0);
-                } else
+#ifdef TIDE_INSTANCES
+    best.inst = TIDE_NO_INSTANCE;
+    trace_top(nodes, tris, prim_info, instances, 0u, org, dir, &best, any_hit);
+#else
+    trace_tree(nodes, tris, prim_info, 0u, org, dir, &best, any_hit);
 #endif
-                    h = watertight_intersect(wr, tris[i], best.t);
-                if (h.t > RL(0.0)) {
-                    best.t = h.t;
-                    best.b1 = h.b1;
-                    best.b2 = h.b2;
-                    best.prim = i;
-                    if (any_hit) return best;
-                }
-            }
-        }
-        do {
-            if (sp == 0) return best;
-            --sp;
-        } while (stack_t[sp] > best.t * TIDE_SLAB_MARGIN);
-        node = stack_node[sp];
-    }
+    return best;
 }
 #endif

@@ -13,12 +13,12 @@
 #ifdef __OPENCL_C_VERSION__
 TIDE_FN void connect_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restrict nodes,
                           __global const Triangle* restrict tris,
-                          __global const uint* restrict prim_info,
+                          __global const uint* restrict prim_info TIDE_INSTANCE_PARAM,
                           __global Counters* restrict counters) {
 #if TIDE_PS_HAS(NEE)
     Vec3 org = vec3(ps_sh_org_x[slot], ps_sh_org_y[slot], ps_sh_org_z[slot]);
     Vec3 dir = vec3(ps_sh_dir_x[slot], ps_sh_dir_y[slot], ps_sh_dir_z[slot]);
-    Hit h = bvh_trace(nodes, tris, prim_info, org, dir, RL(1.0), 1);
+    Hit h = bvh_trace(nodes, tris, prim_info TIDE_INSTANCE_ARG, org, dir, RL(1.0), 1);
     if (h.prim != TIDE_NO_HIT) return;
     Vec3 rad = vec3(ps_rad_r[slot] + ps_sh_r[slot], ps_rad_g[slot] + ps_sh_g[slot],
                     ps_rad_b[slot] + ps_sh_b[slot]);

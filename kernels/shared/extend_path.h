@@ -26,7 +26,7 @@
 #ifdef __OPENCL_C_VERSION__
 TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restrict nodes,
                          __global const Triangle* restrict tris,
-                         __global const uint* restrict prim_info,
+                         __global const uint* restrict prim_info TIDE_INSTANCE_PARAM,
                          __global const float* restrict tri_normals,
                          __global const float* restrict tri_uvs TIDE_BLEND_PARAMS) {
     Vec3 org = vec3(ps_org_x[slot], ps_org_y[slot], ps_org_z[slot]);
@@ -37,7 +37,7 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
 #if TIDE_PS_HAS(FAR_CLIP)
     tmax = ps_depth[slot] == 0u ? ps_tmax[slot] : TIDE_INF;
 #endif
-    Hit h = bvh_trace(nodes, tris, prim_info, org, dir, tmax, 0);
+    Hit h = bvh_trace(nodes, tris, prim_info TIDE_INSTANCE_ARG, org, dir, tmax, 0);
     ps_hit_t[slot] = h.t;
     ps_hit_prim[slot] = h.prim;
     // Misses get defined values too: shade computes on every lane and masks the results.
@@ -52,6 +52,14 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
     uint info = 0u;
     if (h.prim != TIDE_NO_HIT) {
         info = prim_info[h.prim];
+        Vec3 ray_o = org, ray_d = dir;  // in the space of the primitive
+#ifdef TIDE_INSTANCES
+        __global const Instance* in = instances + (h.inst != TIDE_NO_INSTANCE ? h.inst : 0u);
+        if (h.inst != TIDE_NO_INSTANCE) {
+            ray_o = xform_point(in->to_group, org);
+            ray_d = xform_vector(in->to_group, dir);
+        }
+#endif
         Triangle tri = load_triangle(tris, h.prim);
         real b0 = RL(1.0) - h.b1 - h.b2;
         p = tri_point(tri, h.b1, h.b2);
@@ -84,7 +92,7 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
 #ifdef TIDE_SPHERES
         if ((info & TIDE_PRIM_SPHERE) != 0u) {
             Vec3 c = sphere_center(tri);
-            p = sphere_point(c, tri.v1x, v_add(org, v_scale(dir, h.t)));
+            p = sphere_point(c, tri.v1x, v_add(ray_o, v_scale(ray_d, h.t)));
             Vec3 out = v_scale(v_sub(p, c), RL(1.0) / tri.v1x);
             ng = v_scale(out, tri.v1y);
             ns = ng;
@@ -100,6 +108,17 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
             dpdu = quat_rotate_inverse(-tri.v1z, -tri.v2x, -tri.v2y, tri.v2z, dpdu);
             dpdv = quat_rotate_inverse(-tri.v1z, -tri.v2x, -tri.v2y, tri.v2z, dpdv);
 #endif
+#endif
+        }
+#endif
+#ifdef TIDE_INSTANCES  // from the group's space into the world (Mitsuba's instance)
+        if (h.inst != TIDE_NO_INSTANCE) {
+            p = xform_point(in->to_world, p);
+            ng = v_normalize(xform_normal(in->to_group, ng));
+            ns = v_normalize(xform_normal(in->to_group, ns));
+#if TIDE_PS_HAS(DPDU)
+            dpdu = xform_vector(in->to_world, dpdu);
+            dpdv = xform_vector(in->to_world, dpdv);
 #endif
         }
 #endif

@@ -10,8 +10,9 @@
 //    cl::Buffer, or the value's type) and, per kernel list, a binder that sets the arguments
 //    in list order.
 // A kernel's list, list(X, IF), is its groups in order; IF(cond, groups) is a part present
-// only with a feature: in the kernels (TIDE_KA_IF) cond `blend` is TIDE_BLEND and `aov` is
-// TIDE_AOV, the part compiled in or not; on the host, the binder's flag of that name.
+// only with a feature: in the kernels (TIDE_KA_IF) cond `blend` is TIDE_BLEND, `aov` TIDE_AOV
+// and `instanced` TIDE_INSTANCES, the part compiled in or not; on the host, the binder's flag
+// of that name.
 #ifndef TIDE_SHARED_KERNEL_ARGS_H
 #define TIDE_SHARED_KERNEL_ARGS_H
 #include "compat.h"
@@ -23,6 +24,7 @@
     X(BUF, BvhNode, nodes)                                      \
     X(BUF, Triangle, tris)                                      \
     X(BUF, uint, prim_info)
+#define TIDE_KA_INSTANCES(X) X(BUF, Instance, instances) /* bvh.h, with TIDE_INSTANCES */
 #define TIDE_KA_VERTEX(X)      /* vertex normals and uvs (host: zeros where absent) */ \
     X(BUF, float, tri_normals)                                                         \
     X(BUF, float, tri_uvs)
@@ -54,10 +56,10 @@
     X(BUF, uint, aov_ids)                         \
     X(OUT, long, aov_film)
 #define TIDE_KA_GROUPS(X)                                   \
-    TIDE_KA_CAMERA(X) TIDE_KA_GEOMETRY(X) TIDE_KA_VERTEX(X) \
-    TIDE_KA_MATERIAL_KEYS(X) TIDE_KA_MATERIAL_TABLE(X)      \
-    TIDE_KA_LIGHTS(X) TIDE_KA_TEXTURES(X)                   \
-    TIDE_KA_DEPTH(X) TIDE_KA_SEED(X)                        \
+    TIDE_KA_CAMERA(X) TIDE_KA_GEOMETRY(X) TIDE_KA_INSTANCES(X) \
+    TIDE_KA_VERTEX(X) TIDE_KA_MATERIAL_KEYS(X)                 \
+    TIDE_KA_MATERIAL_TABLE(X) TIDE_KA_LIGHTS(X)                \
+    TIDE_KA_TEXTURES(X) TIDE_KA_DEPTH(X) TIDE_KA_SEED(X)       \
     TIDE_KA_COUNTERS(X) TIDE_KA_FILM(X) TIDE_KA_AOV(X)
 
 // What extend needs to choose a blend's component (shared/blend.h), after its geometry.
@@ -67,17 +69,19 @@
 // (queue and n; the wave as a PoolChunk, shared/pool.h, or the megakernel's wave start and
 // npix), which the pipelines set themselves.
 #define TIDE_KA_GENERATE(X, IF) TIDE_KA_CAMERA(X) TIDE_KA_SEED(X) TIDE_KA_COUNTERS(X)
-#define TIDE_KA_EXTEND(X, IF) TIDE_KA_GEOMETRY(X) TIDE_KA_VERTEX(X) IF(blend, TIDE_KA_BLEND(X))
+#define TIDE_KA_EXTEND(X, IF) \
+    TIDE_KA_GEOMETRY(X) IF(instanced, TIDE_KA_INSTANCES(X)) TIDE_KA_VERTEX(X) IF(blend, TIDE_KA_BLEND(X))
 #define TIDE_KA_SHADE(X, IF)                           \
     TIDE_KA_MATERIAL_KEYS(X) TIDE_KA_MATERIAL_TABLE(X) \
     TIDE_KA_LIGHTS(X) TIDE_KA_TEXTURES(X)              \
     TIDE_KA_DEPTH(X) TIDE_KA_SEED(X)
-#define TIDE_KA_CONNECT(X, IF) TIDE_KA_GEOMETRY(X) TIDE_KA_COUNTERS(X)
+#define TIDE_KA_CONNECT(X, IF) \
+    TIDE_KA_GEOMETRY(X) IF(instanced, TIDE_KA_INSTANCES(X)) TIDE_KA_COUNTERS(X)
 #define TIDE_KA_ACCUMULATE(X, IF) TIDE_KA_FILM(X) TIDE_KA_COUNTERS(X) IF(aov, TIDE_KA_AOV(X))
 #define TIDE_KA_REGENERATE(X, IF) \
     TIDE_KA_CAMERA(X) TIDE_KA_SEED(X) TIDE_KA_FILM(X) TIDE_KA_COUNTERS(X) IF(aov, TIDE_KA_AOV(X))
-#define TIDE_KA_MEGAKERNEL(X, IF)                           \
-    TIDE_KA_CAMERA(X) TIDE_KA_GEOMETRY(X) TIDE_KA_VERTEX(X) \
+#define TIDE_KA_MEGAKERNEL(X, IF)                                                    \
+    TIDE_KA_CAMERA(X) TIDE_KA_GEOMETRY(X) IF(instanced, TIDE_KA_INSTANCES(X)) TIDE_KA_VERTEX(X) \
     TIDE_KA_MATERIAL_KEYS(X) TIDE_KA_MATERIAL_TABLE(X)      \
     TIDE_KA_LIGHTS(X) TIDE_KA_TEXTURES(X)                   \
     TIDE_KA_DEPTH(X) TIDE_KA_SEED(X) TIDE_KA_COUNTERS(X)
@@ -93,6 +97,11 @@
 #define TIDE_KA_IF_aov(...) __VA_ARGS__
 #else
 #define TIDE_KA_IF_aov(...)
+#endif
+#ifdef TIDE_INSTANCES
+#define TIDE_KA_IF_instanced(...) __VA_ARGS__
+#else
+#define TIDE_KA_IF_instanced(...)
 #endif
 #define TIDE_KA_IF(cond, ...) TIDE_KA_IF_##cond(__VA_ARGS__)
 

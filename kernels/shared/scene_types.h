@@ -47,9 +47,12 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
 // spheres (centre in v0, radius in v1x, normal sign in v1y: -1 for flip_normals, the unit
 // quaternion x, y, z, w of its texture frame's rotation in v1z, v2x, v2y, v2z). prim_info[i]
 // of leaf-order primitive i is its material index, with TIDE_PRIM_SPHERE set for a sphere.
+// With TIDE_INSTANCES a record of the top-level tree may stand for an instance (bvh.h): its
+// prim_info is TIDE_PRIM_INSTANCE with the instance's index in place of the material.
 #define TIDE_PRIM_SPHERE 0x80000000u
-#define TIDE_PRIM_BACK 0x40000000u  // twosided with two BSDFs: back hits use material + 1
-#define TIDE_PRIM_MATERIAL(info) ((info)&0x3fffffffu)
+#define TIDE_PRIM_BACK 0x40000000u      // twosided with two BSDFs: back hits use material + 1
+#define TIDE_PRIM_INSTANCE 0x20000000u  // an instance's record in the top-level tree
+#define TIDE_PRIM_MATERIAL(info) ((info)&0x1fffffffu)
 #define TIDE_NO_LIGHT 0xffffffffu  // prim_light[i] of a primitive that does not emit
 
 // Light table fields (float), one row per light; what a row holds depends on its kind.
