@@ -107,7 +107,7 @@ uint32_t path_state_groups(const SceneFeatures& f, const IntegratorSettings& s,
     if (std::isfinite(s.clamp)) g |= TIDE_PSG_CLAMP;
     if (s.estimator != Estimator::Bsdf) g |= TIDE_PSG_NEE;
     if (f.far_clip) g |= TIDE_PSG_FAR_CLIP;
-    if (f.normal_map || f.bump_map) g |= TIDE_PSG_DPDU;
+    if (f.normal_map || f.bump_map || f.aniso_frame) g |= TIDE_PSG_DPDU;
     if (f.bump_map) g |= TIDE_PSG_DPDV;
     if (f.aov) g |= TIDE_PSG_AOV;
     if (f.mesh_attr) g |= TIDE_PSG_ATTR;

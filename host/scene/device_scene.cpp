@@ -205,6 +205,13 @@ uint32_t blend_levels(const Scene& scene) {
     return deepest;
 }
 
+// A microfacet model with anisotropic roughness: its axes follow dp/du (TIDE_BRDF_F_ANISO).
+bool anisotropic(const SceneMaterial& m) {
+    const bool microfacet = m.type == TIDE_BRDF_ROUGH_CONDUCTOR ||
+                            m.type == TIDE_BRDF_ROUGH_DIELECTRIC || is_principled(m.type);
+    return microfacet && (m.alpha_x != m.alpha_y || m.alpha_x_tex != m.alpha_y_tex);
+}
+
 void pack_materials(const Scene& scene, DeviceScene& d) {
     d.material_count = static_cast<uint32_t>(scene.materials.size());
     d.materials.assign(TIDE_MAT_FIELDS * d.material_count, 0.0f);
@@ -219,7 +226,10 @@ void pack_materials(const Scene& scene, DeviceScene& d) {
         check_texture(scene, m.alpha_x_tex, "material '" + m.name + "'");
         check_texture(scene, m.alpha_y_tex, "material '" + m.name + "'");
         check_texture(scene, m.emission_tex, "material '" + m.name + "'");
-        d.material_type.push_back(pack_material(m, d.materials, d.material_count, i));
+        const bool aniso = anisotropic(m);
+        d.material_type.push_back(pack_material(m, d.materials, d.material_count, i) |
+                                  (aniso ? TIDE_BRDF_F_ANISO << 8 : 0u));
+        if (aniso) d.features.aniso_frame = d.features.textures = true;  // dp/du from the uvs
         const bool alpha_tex = m.alpha_x_tex >= 0 || m.alpha_y_tex >= 0;
         if (m.albedo_tex >= 0 || m.specular_tex >= 0 || m.opacity_tex >= 0 || m.map_tex >= 0 ||
             alpha_tex || m.blend_tex >= 0)
@@ -379,6 +389,7 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.emit_tex) o += " -DTIDE_EMIT_TEX";
     if (f.spot_tex) o += " -DTIDE_SPOT_TEX";
     if (f.instances) o += " -DTIDE_INSTANCES";
+    if (f.aniso_frame) o += " -DTIDE_ANISO_FRAME";
     if (f.env_map && !generic) {  // the sampling search's steps (kernels/shared/lights.h)
         uint32_t id = static_cast<uint32_t>(lights.env_tex), n = texture_count, env_pow2 = 1;
         uint32_t size = std::max(TIDE_SOA(tex_info, n, TIDE_TEXI_WIDTH, id),
@@ -398,7 +409,7 @@ SceneFeatures DeviceScene::generic_features() const {
     SceneFeatures f = features;
     f.spheres = f.shading_normals = f.textures = f.far_clip = f.one_sided = f.tex_mirror = true;
     f.two_bsdfs = f.alpha_tex = true;
-    f.sphere_frames = f.normal_map = f.bump_map = f.principled = true;
+    f.sphere_frames = f.normal_map = f.bump_map = f.principled = f.aniso_frame = true;
     f.emit_tex = f.spot_tex = true;
     f.beckmann = (1u << TIDE_BRDF_ROUGH_CONDUCTOR) | (1u << TIDE_BRDF_ROUGH_PLASTIC) |
                  (1u << TIDE_BRDF_ROUGH_DIELECTRIC);
@@ -438,6 +449,7 @@ std::string DeviceScene::feature_list() const {
     add(features.emit_tex, "textured area emitters");
     add(features.spot_tex, "textured spots");
     add(features.instances, "instances");
+    add(features.aniso_frame, "anisotropic frames by dp/du");
     return s.empty() ? "none beyond triangles" : s;
 }
 

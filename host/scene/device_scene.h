@@ -50,6 +50,7 @@ struct SceneFeatures {
     bool emit_tex = false;         // TIDE_EMIT_TEX: an area emitter's radiance is a texture
     bool spot_tex = false;         // TIDE_SPOT_TEX: a spot projects a texture
     bool instances = false;        // TIDE_INSTANCES: a two-level BVH (Mitsuba's instances)
+    bool aniso_frame = false;      // TIDE_ANISO_FRAME: anisotropic axes by dp/du (TIDE_PSG_DPDU)
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
     bool aov = false;              // TIDE_AOV: Mitsuba's aov integrator (TIDE_PSG_AOV)
     bool mesh_attr = false;        // TIDE_MESH_ATTR: a mesh_attribute texture (TIDE_PSG_ATTR)

@@ -19,6 +19,9 @@
 #define TIDE_BRDF_F_NO_FLIP 128u          // flip_invalid_normals false
 #define TIDE_BRDF_F_NO_SHADOWING 256u     // use_shadowing_function false
 #define TIDE_BRDF_F_TWOSIDED_INSIDE 512u  // the map wraps a twosided (not the other way round)
+// Anisotropic roughness (alpha_x != alpha_y, or two roughness textures): the frame's tangent is
+// dp/du's, as Mitsuba's shading frame (TIDE_ANISO_FRAME; set on the device table only).
+#define TIDE_BRDF_F_ANISO 1024u
 
 // Lobes of a sample.
 #define TIDE_LOBE_REFLECT 1u

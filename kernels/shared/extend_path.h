@@ -5,8 +5,9 @@
 // the unit shading normal (interpolated vertex normals with TIDE_SHADING_NORMALS, else the
 // geometric one), the material (TIDE_TWO_BSDFS: the back's on a back face; TIDE_BLEND: the
 // component of a blend chosen for this hit, blend.h), the texture coordinates (with
-// TIDE_TEXTURES), the mesh attribute (TIDE_MESH_ATTR) and, for normal and bump maps
-// (TIDE_PERTURB), Mitsuba's dp/du and dp/dv (geometry.h, sphere.h). Traversal never vectorizes
+// TIDE_TEXTURES), the mesh attribute (TIDE_MESH_ATTR) and, for normal and bump maps and
+// anisotropic frames (the DPDU path-state group), Mitsuba's dp/du and dp/dv (geometry.h,
+// sphere.h). Traversal never vectorizes
 // across work-items, so the primitive's data is read here, keeping the shade kernels free of
 // vertex loads. OpenCL only: the path state is kernel parameters.
 #ifndef TIDE_SHARED_EXTEND_PATH_H
@@ -85,7 +86,7 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
         Vec3 a2 = vec3(tri_uvs[j + 12u], tri_uvs[j + 13u], tri_uvs[j + 14u]);
         attr = v_add(v_scale(a0, b0), v_add(v_scale(a1, h.b1), v_scale(a2, h.b2)));
 #endif
-#ifdef TIDE_PERTURB
+#if TIDE_PS_HAS(DPDU)
         tri_dp_duv(tri, tri_uvs[j], tri_uvs[j + 1u], tri_uvs[j + 2u], tri_uvs[j + 3u],
                    tri_uvs[j + 4u], tri_uvs[j + 5u], &dpdu, &dpdv);
 #endif
@@ -102,7 +103,7 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
 #endif
             u = sphere_u(in_frame);
             v = sphere_v(in_frame);
-#ifdef TIDE_PERTURB
+#if TIDE_PS_HAS(DPDU)
             sphere_dp_duv(in_frame, tri.v1x, &dpdu, &dpdv);
 #ifdef TIDE_SPHERE_FRAMES  // from the sphere's frame: the inverse of the inverse rotation
             dpdu = quat_rotate_inverse(-tri.v1z, -tri.v2x, -tri.v2y, tri.v2z, dpdu);

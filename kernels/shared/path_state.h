@@ -22,7 +22,7 @@
 #define TIDE_PSG_CLAMP 16u           // TIDE_CLAMP: the energy the clamp removed
 #define TIDE_PSG_NEE 32u             // next-event estimation: the shadow ray
 #define TIDE_PSG_FAR_CLIP 64u        // camera rays end at the far clip, which cuts the scene
-#define TIDE_PSG_DPDU 128u           // normal or bump maps: the surface's dp/du at a hit
+#define TIDE_PSG_DPDU 128u           // maps, anisotropy: the surface's dp/du at a hit
 #define TIDE_PSG_DPDV 256u           // bump maps: the surface's dp/dv at a hit
 #define TIDE_PSG_AOV 512u            // TIDE_AOV: the first hit's values (Mitsuba's aov, aov.h)
 #define TIDE_PSG_ATTR 1024u          // TIDE_MESH_ATTR: a mesh attribute (vertex or face colour)
@@ -69,7 +69,7 @@
     X(real, hit_attr_r, ATTR, "extend: the mesh attribute at the hit (mesh_attribute)")            \
     X(real, hit_attr_g, ATTR, "")                                                                  \
     X(real, hit_attr_b, ATTR, "")                                                                  \
-    X(real, hit_dpdu_x, DPDU, "extend: dp/du of the hit (Mitsuba's, for normal and bump maps)")    \
+    X(real, hit_dpdu_x, DPDU, "extend: dp/du of the hit (Mitsuba's: maps, anisotropic frames)")    \
     X(real, hit_dpdu_y, DPDU, "")                                                                  \
     X(real, hit_dpdu_z, DPDU, "")                                                                  \
     X(real, hit_dpdv_x, DPDV, "extend: dp/dv of the hit (bump maps)")                              \
@@ -191,6 +191,12 @@
 #endif
 #if defined(TIDE_CLAMP) && !TIDE_PS_HAS(CLAMP)
 #error "TIDE_CLAMP needs TIDE_PSG_CLAMP in TIDE_PS_GROUPS"
+#endif
+#if TIDE_PS_HAS(DPDU) && !defined(TIDE_TEXTURES)
+#error "TIDE_PSG_DPDU needs TIDE_TEXTURES (dp/du comes from the uvs)"
+#endif
+#if defined(TIDE_ANISO_FRAME) && !TIDE_PS_HAS(DPDU)
+#error "TIDE_ANISO_FRAME needs TIDE_PSG_DPDU in TIDE_PS_GROUPS"
 #endif
 // Mitsuba's normalmap and bumpmap (kernels/shared/perturb.h): TIDE_PERTURB is either.
 #if defined(TIDE_NORMAL_MAP) || defined(TIDE_BUMP_MAP)

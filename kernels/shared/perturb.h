@@ -25,15 +25,6 @@ typedef struct {
     int on;   // the material is perturbed (else perturb_weight is 1)
 } Perturb;
 
-// The base frame's tangent: dp/du without its n0 component, normalized; where that has no
-// direction, the tangent of frame_from_normal(n0).
-TIDE_FN Vec3 base_tangent(Vec3 n0, Vec3 dpdu) {
-    Vec3 s = v_sub(dpdu, v_scale(n0, v_dot(n0, dpdu)));
-    real len2 = v_length2(s);
-    int ok = len2 > RL(1e-30) && is_finite_bits(len2);
-    return v_select(ok, v_scale(s, fast_rsqrt(ok ? len2 : RL(1.0))), frame_from_normal(n0).t);
-}
-
 // The bump map's normal in the base frame (s0, t0, n0), unnormalized: grad is scale x the
 // height's (d/du, d/dv); the surface derivatives lose their n0 components and gain the
 // height's, and their cross product is turned to the side of the geometric normal ng.

@@ -144,6 +144,21 @@ TIDE_FN ShadingPoint shading_point(TIDE_PS_PARAMS uint slot, uint type, Vec3 dir
     return sp;
 }
 
+#ifdef TIDE_ANISO_FRAME
+// An anisotropic BRDF's axes follow the surface: the frame's tangent is dp/du made orthogonal
+// to its normal (Mitsuba's shading frame); isotropic models keep frame_from_normal's, which
+// gives them the same distribution.
+TIDE_FN void aniso_shading_point(TIDE_PS_PARAMS uint slot, ShadingPoint* sp, uint flags, Vec3 dir) {
+    Vec3 dpdu = vec3(ps_hit_dpdu_x[slot], ps_hit_dpdu_y[slot], ps_hit_dpdu_z[slot]);
+    Frame f;
+    f.n = sp->frame.n;
+    f.t = v_select((flags & TIDE_BRDF_F_ANISO) != 0u, base_tangent(f.n, dpdu), sp->frame.t);
+    f.b = v_select((flags & TIDE_BRDF_F_ANISO) != 0u, v_cross(f.n, f.t), sp->frame.b);
+    sp->frame = f;
+    sp->wo = frame_to_local(f, v_neg(dir));
+}
+#endif
+
 #ifdef TIDE_PERTURB
 // A normal or bump map (Mitsuba's normalmap, bumpmap: kernels/shared/perturb.h) turns the
 // BRDF frame of material mi at the hit in `slot`; other materials keep theirs.
@@ -352,6 +367,9 @@ TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
     bounce = bounce && !((m.flags & TIDE_BRDF_F_ONE_SIDED) != 0u && v_dot(n_side, dir) > RL(0.0));
 #endif
     ShadingPoint sp = shading_point(TIDE_PS_ARGS slot, type, dir, ng, p);
+#ifdef TIDE_ANISO_FRAME
+    aniso_shading_point(TIDE_PS_ARGS slot, &sp, m.flags, dir);
+#endif
 #ifdef TIDE_AOV
     aov_record(TIDE_PS_ARGS slot, prim, depth, m, sp.wo, ng, dir);  // Mitsuba's aov (aov.h)
 #endif

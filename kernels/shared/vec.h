@@ -103,6 +103,15 @@ TIDE_FN Frame frame_from_normal(Vec3 n) {
     f.n = n;
     return f;
 }
+// A frame's tangent from a surface derivative: dp/du without its n component, normalized
+// (Mitsuba's shading frame; the base frame of normal and bump maps, perturb.h); where that has no
+// direction, the tangent of frame_from_normal(n).
+TIDE_FN Vec3 base_tangent(Vec3 n, Vec3 dpdu) {
+    Vec3 s = v_sub(dpdu, v_scale(n, v_dot(n, dpdu)));
+    real len2 = v_length2(s);
+    int ok = len2 > RL(1e-30) && is_finite_bits(len2);
+    return v_select(ok, v_scale(s, fast_rsqrt(ok ? len2 : RL(1.0))), frame_from_normal(n).t);
+}
 TIDE_FN Vec3 frame_to_world(Frame f, Vec3 v) {
     return v_add(v_add(v_scale(f.t, v.x), v_scale(f.b, v.y)), v_scale(f.n, v.z));
 }
