@@ -173,10 +173,11 @@ TEST(KernelArgs, BindersFillEveryParameter) {
         const std::string opts = std::string("-DTIDE_LIGHT_POW2=1u -DTIDE_MISS_TYPE=0u ") +
                                  "-DTIDE_ESTIMATOR=0 -DTIDE_PS_GROUPS=" + std::to_string(c.groups) +
                                  "u" + c.options;
-        cl::Program p = build_program(ctx, dev.device,
-                                      {"generate.cl", "extend.cl", "shade_lambert.cl", "connect.cl",
-                                       "accumulate.cl", "regenerate.cl", "megakernel.cl"},
-                                      opts);
+        cl::Program p = build_program(
+            ctx, dev.device,
+            {"generate.cl", "extend.cl", "shade_lambert.cl", "connect.cl", "accumulate.cl",
+             "regenerate.cl", "megakernel.cl", "sort_count.cl", "sort_scan.cl", "sort_scatter.cl"},
+            opts);
         KernelArgs args;
         args.blend = c.blend;
         args.aov = c.aov;
@@ -196,6 +197,9 @@ TEST(KernelArgs, BindersFillEveryParameter) {
         expect_all("accumulate", 3, &KernelArgs::set_accumulate);
         expect_all("regenerate", 3, &KernelArgs::set_regenerate);
         expect_all("megakernel", 2, &KernelArgs::set_megakernel);
+        expect_all("sort_count", 3, &KernelArgs::set_sort_count);  // queue, n, blocks
+        expect_all("sort_scan", 1, &KernelArgs::set_sort_scan);    // blocks
+        expect_all("sort_scatter", 3, &KernelArgs::set_sort_scatter);
     }
 }
 }  // namespace

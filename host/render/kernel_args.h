@@ -38,5 +38,8 @@ struct KernelArgs {
     TIDE_KA_BINDER(set_accumulate, TIDE_KA_ACCUMULATE)
     TIDE_KA_BINDER(set_regenerate, TIDE_KA_REGENERATE)
     TIDE_KA_BINDER(set_megakernel, TIDE_KA_MEGAKERNEL)
+    TIDE_KA_BINDER(set_sort_count, TIDE_KA_SORT_COUNT)
+    TIDE_KA_BINDER(set_sort_scan, TIDE_KA_SORT_SCAN)
+    TIDE_KA_BINDER(set_sort_scatter, TIDE_KA_SORT_SCATTER)
 };
 }  // namespace tide

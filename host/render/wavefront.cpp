@@ -345,14 +345,16 @@ void Wavefront::extend(uint32_t n) {
 
 void Wavefront::allocate_sort(const DeviceScene& scene) {
     size_t blocks = sort_blocks(static_cast<uint32_t>(paths_));
-    sorted_ = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
-    sort_hist_ = cl::Buffer(context_, CL_MEM_READ_WRITE, blocks * keys_.count * 4);
-    sort_totals_ = cl::Buffer(context_, CL_MEM_READ_WRITE, keys_.count * 4);
-    sort_offsets_ = cl::Buffer(context_, CL_MEM_READ_ONLY, keys_.count * 4);
+    args_.sorted = cl::Buffer(context_, CL_MEM_READ_WRITE, paths_ * 4);
+    args_.sort_hist = cl::Buffer(context_, CL_MEM_READ_WRITE, blocks * keys_.count * 4);
+    args_.sort_totals = cl::Buffer(context_, CL_MEM_READ_WRITE, keys_.count * 4);
+    args_.sort_offsets = cl::Buffer(context_, CL_MEM_READ_ONLY, keys_.count * 4);
     std::vector<uint32_t> of_material = keys_.of_material;
     of_material.resize(std::max<size_t>(1, scene.material_count));
-    mat_key_ = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR, of_material.size() * 4,
-                          of_material.data());
+    args_.mat_key = cl::Buffer(context_, CL_MEM_READ_ONLY | CL_MEM_COPY_HOST_PTR,
+                               of_material.size() * 4, of_material.data());
+    args_.miss_key = keys_.miss_key;
+    args_.key_count = keys_.count;
     totals_.resize(keys_.count);
     offsets_.resize(keys_.count + 1);
 }
@@ -367,40 +369,31 @@ Wavefront::ShadeRanges Wavefront::sort(uint32_t n) {
         for (uint32_t t : brdf_types_) r[t] = {&queues_[current_], 0, n};
         return r;
     }
-    cl_uint blocks = sort_blocks(n), a = state_.field_count();
+    const cl_uint blocks = sort_blocks(n), a = state_.field_count();
     cl::Kernel& count = kernel(Stage::SortCount);
     count.setArg(a, queues_[current_]);
     count.setArg(a + 1, n);
-    count.setArg(a + 2, mat_key_);
-    count.setArg(a + 3, keys_.miss_key);
-    count.setArg(a + 4, keys_.count);
-    count.setArg(a + 5, blocks);
-    count.setArg(a + 6, sort_hist_);
+    count.setArg(a + 2, blocks);
+    args_.set_sort_count(count, a + 3);
     launch(Stage::SortCount, blocks);
     cl::Kernel& scan = kernel(Stage::SortScan);
-    scan.setArg(a, sort_hist_);
-    scan.setArg(a + 1, keys_.count);
-    scan.setArg(a + 2, blocks);
-    scan.setArg(a + 3, sort_totals_);
+    scan.setArg(a, blocks);
+    args_.set_sort_scan(scan, a + 1);
     launch(Stage::SortScan, keys_.count);
-    queue_.enqueueReadBuffer(sort_totals_, CL_TRUE, 0, keys_.count * 4, totals_.data());
+    queue_.enqueueReadBuffer(args_.sort_totals, CL_TRUE, 0, keys_.count * 4, totals_.data());
     offsets_[0] = 0;
     for (uint32_t k = 0; k < keys_.count; ++k) offsets_[k + 1] = offsets_[k] + totals_[k];
     // offsets_ stays untouched until the next bounce's blocking read, so a non-blocking write.
-    queue_.enqueueWriteBuffer(sort_offsets_, CL_FALSE, 0, keys_.count * 4, offsets_.data());
+    queue_.enqueueWriteBuffer(args_.sort_offsets, CL_FALSE, 0, keys_.count * 4, offsets_.data());
     cl::Kernel& scatter = kernel(Stage::SortScatter);
     scatter.setArg(a, queues_[current_]);
     scatter.setArg(a + 1, n);
-    scatter.setArg(a + 2, mat_key_);
-    scatter.setArg(a + 3, keys_.miss_key);
-    scatter.setArg(a + 4, blocks);
-    scatter.setArg(a + 5, sort_hist_);
-    scatter.setArg(a + 6, sort_offsets_);
-    scatter.setArg(a + 7, sorted_);
+    scatter.setArg(a + 2, blocks);
+    args_.set_sort_scatter(scatter, a + 3);
     launch(Stage::SortScatter, blocks);
     for (uint32_t t : brdf_types_) {
         uint32_t b = offsets_[keys_.type_begin[t]], e = offsets_[keys_.type_begin[t + 1]];
-        r[t] = {&sorted_, b, e - b};
+        r[t] = {&args_.sorted, b, e - b};
     }
     return r;
 }

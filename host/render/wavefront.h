@@ -260,8 +260,8 @@ class Wavefront : public PipelineBase {
     SortKeys keys_;
     std::array<cl::Kernel, kStageCount> kernels_;
     cl::Buffer queues_[2], shadow_queue_;
-    cl::Buffer sorted_, sort_hist_, sort_totals_, sort_offsets_, mat_key_;  // --sort type, material
-    std::vector<uint32_t> totals_, offsets_;  // per key; offsets_ is written to sort_offsets_
+    // --sort type, material: per key; offsets_ is written to args_.sort_offsets.
+    std::vector<uint32_t> totals_, offsets_;
     int current_ = 0, next_ = 1;
     uint32_t bounce_ = 0;  // step of the wave's bounce loop, for the stats
 };

@@ -55,12 +55,23 @@
 #define TIDE_KA_AOV(X)         /* shared/aov.h */ \
     X(BUF, uint, aov_ids)                         \
     X(OUT, long, aov_film)
-#define TIDE_KA_GROUPS(X)                                   \
-    TIDE_KA_CAMERA(X) TIDE_KA_GEOMETRY(X) TIDE_KA_INSTANCES(X) \
-    TIDE_KA_VERTEX(X) TIDE_KA_MATERIAL_KEYS(X)                 \
-    TIDE_KA_MATERIAL_TABLE(X) TIDE_KA_LIGHTS(X)                \
-    TIDE_KA_TEXTURES(X) TIDE_KA_DEPTH(X) TIDE_KA_SEED(X)       \
-    TIDE_KA_COUNTERS(X) TIDE_KA_FILM(X) TIDE_KA_AOV(X)
+#define TIDE_KA_SORT_KEY_MAP(X) /* the counting sort's keys (shared/sort.h) */ \
+    X(BUF, uint, mat_key)                                                       \
+    X(VAL, uint, miss_key)
+#define TIDE_KA_SORT_KEY_COUNT(X) X(VAL, uint, key_count)
+#define TIDE_KA_SORT_HIST(X) X(OUT, uint, sort_hist) /* keys x blocks */
+#define TIDE_KA_SORT_TOTALS(X) X(OUT, uint, sort_totals)
+#define TIDE_KA_SORT_OUT(X)    /* each key's first position, the sorted queue */ \
+    X(BUF, uint, sort_offsets)                                                  \
+    X(OUT, uint, sorted)
+#define TIDE_KA_GROUPS(X)                                            \
+    TIDE_KA_CAMERA(X) TIDE_KA_GEOMETRY(X) TIDE_KA_INSTANCES(X)       \
+    TIDE_KA_VERTEX(X) TIDE_KA_MATERIAL_KEYS(X)                       \
+    TIDE_KA_MATERIAL_TABLE(X) TIDE_KA_LIGHTS(X)                      \
+    TIDE_KA_TEXTURES(X) TIDE_KA_DEPTH(X) TIDE_KA_SEED(X)             \
+    TIDE_KA_COUNTERS(X) TIDE_KA_FILM(X) TIDE_KA_AOV(X)               \
+    TIDE_KA_SORT_KEY_MAP(X) TIDE_KA_SORT_KEY_COUNT(X)                \
+    TIDE_KA_SORT_HIST(X) TIDE_KA_SORT_TOTALS(X) TIDE_KA_SORT_OUT(X)
 
 // What extend needs to choose a blend's component (shared/blend.h), after its geometry.
 #define TIDE_KA_BLEND(X) TIDE_KA_MATERIAL_TABLE(X) TIDE_KA_TEXTURES(X) TIDE_KA_SEED(X)
@@ -80,6 +91,12 @@
 #define TIDE_KA_ACCUMULATE(X, IF) TIDE_KA_FILM(X) TIDE_KA_COUNTERS(X) IF(aov, TIDE_KA_AOV(X))
 #define TIDE_KA_REGENERATE(X, IF) \
     TIDE_KA_CAMERA(X) TIDE_KA_SEED(X) TIDE_KA_FILM(X) TIDE_KA_COUNTERS(X) IF(aov, TIDE_KA_AOV(X))
+// The material sort's kernels (sort_*.cl), after their queue, n and blocks.
+#define TIDE_KA_SORT_COUNT(X, IF) \
+    TIDE_KA_SORT_KEY_MAP(X) TIDE_KA_SORT_KEY_COUNT(X) TIDE_KA_SORT_HIST(X)
+#define TIDE_KA_SORT_SCAN(X, IF) \
+    TIDE_KA_SORT_HIST(X) TIDE_KA_SORT_KEY_COUNT(X) TIDE_KA_SORT_TOTALS(X)
+#define TIDE_KA_SORT_SCATTER(X, IF) TIDE_KA_SORT_KEY_MAP(X) TIDE_KA_SORT_HIST(X) TIDE_KA_SORT_OUT(X)
 #define TIDE_KA_MEGAKERNEL(X, IF)                                                    \
     TIDE_KA_CAMERA(X) TIDE_KA_GEOMETRY(X) IF(instanced, TIDE_KA_INSTANCES(X)) TIDE_KA_VERTEX(X) \
     TIDE_KA_MATERIAL_KEYS(X) TIDE_KA_MATERIAL_TABLE(X)      \
