@@ -86,7 +86,7 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
         Vec3 a2 = vec3(tri_uvs[j + 12u], tri_uvs[j + 13u], tri_uvs[j + 14u]);
         attr = v_add(v_scale(a0, b0), v_add(v_scale(a1, h.b1), v_scale(a2, h.b2)));
 #endif
-#if TIDE_PS_HAS(DPDU)
+#if TIDE_PS_HAS(DPDU) && defined(TIDE_TEXTURES)  // a triangle's from its uvs
         tri_dp_duv(tri, tri_uvs[j], tri_uvs[j + 1u], tri_uvs[j + 2u], tri_uvs[j + 3u],
                    tri_uvs[j + 4u], tri_uvs[j + 5u], &dpdu, &dpdv);
 #endif

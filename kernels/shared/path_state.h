@@ -192,11 +192,8 @@
 #if defined(TIDE_CLAMP) && !TIDE_PS_HAS(CLAMP)
 #error "TIDE_CLAMP needs TIDE_PSG_CLAMP in TIDE_PS_GROUPS"
 #endif
-#if TIDE_PS_HAS(DPDU) && !defined(TIDE_TEXTURES)
-#error "TIDE_PSG_DPDU needs TIDE_TEXTURES (dp/du comes from the uvs)"
-#endif
-#if defined(TIDE_ANISO_FRAME) && !TIDE_PS_HAS(DPDU)
-#error "TIDE_ANISO_FRAME needs TIDE_PSG_DPDU in TIDE_PS_GROUPS"
+#if defined(TIDE_ANISO_FRAME) && (!defined(TIDE_TEXTURES) || !TIDE_PS_HAS(DPDU))
+#error "TIDE_ANISO_FRAME needs TIDE_TEXTURES and TIDE_PSG_DPDU in TIDE_PS_GROUPS"
 #endif
 // Mitsuba's normalmap and bumpmap (kernels/shared/perturb.h): TIDE_PERTURB is either.
 #if defined(TIDE_NORMAL_MAP) || defined(TIDE_BUMP_MAP)
