@@ -419,6 +419,43 @@ TEST(MaskAroundMap, ACrossingGoesStraightOnWithWeightOne) {
         for (int c = 0; c < 3; ++c) ASSERT_NEAR(r.film.mean(i)[c], 0.2, 1e-6) << i;
 }
 
+// The same on a mesh with vertex normals (a PLY quad whose normals lean 40 degrees), under both
+// shading-normal rules: Tide's (TIDE_TIDE_NORMALS, which turns and checks directions against
+// the geometric side) lets a crossing through with weight 1 too.
+TEST(MaskAroundMap, ACrossingGoesStraightOnUnderEitherNormalRule) {
+    namespace fs = std::filesystem;
+    const fs::path ply =
+        fs::temp_directory_path() / ("tide_mask_quad_" + std::to_string(::getpid()) + ".ply");
+    std::ofstream(ply) << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                          "property float y\nproperty float z\nproperty float nx\n"
+                          "property float ny\nproperty float nz\nproperty float u\n"
+                          "property float v\nelement face 2\nproperty list uchar int "
+                          "vertex_indices\nend_header\n"
+                          "-10 -10 0 0.64 0 0.77 0 0\n10 -10 0 -0.64 0 0.77 1 0\n"
+                          "10 10 0 0 0.64 0.77 1 1\n-10 10 0 0 -0.64 0.77 0 1\n"
+                          "3 0 1 2\n3 0 2 3\n";
+    for (const char* map : {"<bsdf type=\"normalmap\">TEX", "<bsdf type=\"bumpmap\">HEIGHT"})
+        for (NormalRule rule : {NormalRule::Mitsuba, NormalRule::Tide}) {
+            std::string file =
+                scene_file("<shape type=\"ply\"><string name=\"filename\" value=\"" + ply.string() +
+                           "\"/><bsdf type=\"mask\"><float name=\"opacity\" value=\"0\"/>" + map +
+                           "<bsdf type=\"diffuse\"/></bsdf></bsdf></shape>");
+            Scene s = load_mitsuba(file, {});
+            fs::remove(file);
+            s.normal_rule = rule;
+            RenderOptions o;
+            o.width = 16;
+            o.height = 16;
+            o.spp = 4;
+            RenderResult r = render(s, test::device(), o);
+            for (size_t i = 0; i < r.film.size(); ++i)
+                for (int c = 0; c < 3; ++c)
+                    ASSERT_NEAR(r.film.mean(i)[c], 0.2, 1e-6)
+                        << map << (rule == NormalRule::Tide ? ", Tide's rule" : "") << " " << i;
+        }
+    fs::remove(ply);
+}
+
 // The masked maps render the same bits in the megakernel and with the generic kernels.
 TEST(Determinism, MasksAroundMapsGiveTheSameBitsInEveryPipeline) {
     std::string file = scene_file(
