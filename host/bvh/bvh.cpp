@@ -263,18 +263,6 @@ Bvh build_bvh(const std::vector<Triangle>& tris, const BvhOptions& options,
 
 namespace tide {
 namespace {
-// The box of a tree: the union of its root's child boxes (empty slots are inside out).
-PrimBounds tree_bounds(const Bvh& t) {
-    PrimBounds b{glm::vec3(std::numeric_limits<float>::infinity()),
-                 glm::vec3(-std::numeric_limits<float>::infinity())};
-    for (int i = 0; i < TIDE_BVH_WIDTH; ++i)
-        for (int a = 0; a < 3; ++a) {
-            b.lo[a] = std::min(b.lo[a], t.nodes[0].bounds[a][i]);
-            b.hi[a] = std::max(b.hi[a], t.nodes[0].bounds[3 + a][i]);
-        }
-    return b;
-}
-
 // The box around the eight corners of b placed by m.
 PrimBounds placed_bounds(const PrimBounds& b, const glm::mat4& m) {
     PrimBounds out{glm::vec3(std::numeric_limits<float>::infinity()),
@@ -311,6 +299,17 @@ void append_tree(const Bvh& t, Bvh& out) {
     out.order.insert(out.order.end(), t.order.begin(), t.order.end());
 }
 }  // namespace
+
+PrimBounds tree_bounds(const Bvh& t) {
+    PrimBounds b{glm::vec3(std::numeric_limits<float>::infinity()),
+                 glm::vec3(-std::numeric_limits<float>::infinity())};
+    for (int i = 0; i < TIDE_BVH_WIDTH; ++i)
+        for (int a = 0; a < 3; ++a) {
+            b.lo[a] = std::min(b.lo[a], t.nodes[0].bounds[a][i]);
+            b.hi[a] = std::max(b.hi[a], t.nodes[0].bounds[3 + a][i]);
+        }
+    return b;
+}
 
 Bvh build_two_level(const std::vector<Triangle>& tris, const std::vector<PrimBounds>* bounds,
                     const std::vector<uint32_t>& group_of, uint32_t groups,

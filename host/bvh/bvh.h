@@ -36,6 +36,9 @@ struct PrimBounds {
 Bvh build_bvh(const std::vector<Triangle>& tris, const BvhOptions& options = {},
               const std::vector<PrimBounds>* bounds = nullptr);
 
+// The box of a tree: the union of its root's child boxes (empty slots are inside out).
+PrimBounds tree_bounds(const Bvh& t);
+
 // A two-level BVH (kernels/shared/bvh.h, Instance): each group's records (`group_of[i]`, kNoGroup
 // for the world's) under a tree of their own, and a top-level tree over the world's records and
 // one record per instance (group, to_world). One Bvh: the top-level tree first (root 0), then

@@ -499,17 +499,6 @@ void build_primitives(const Scene& scene, DeviceScene& d) {
     d.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The scene's bounding box: the BVH root's children (empty slots are inside out).
-void scene_box(const DeviceScene& d, glm::vec3& lo, glm::vec3& hi) {
-    lo = glm::vec3(INFINITY);
-    hi = glm::vec3(-INFINITY);
-    for (int i = 0; i < TIDE_BVH_WIDTH; ++i)
-        for (int a = 0; a < 3; ++a) {
-            lo[a] = std::min(lo[a], d.bvh.nodes[0].bounds[a][i]);
-            hi[a] = std::max(hi[a], d.bvh.nodes[0].bounds[3 + a][i]);
-        }
-}
-
 // The scene's extent from its box (lo, hi): the lights' scene diameter, and whether the
 // camera's far clip cuts the scene. Returns the diameter of the box.
 float scene_extent(const Scene& scene, glm::vec3 lo, glm::vec3 hi, DeviceScene& d) {
@@ -793,8 +782,8 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
         for (const glm::vec3& n : sh.n)
             if (n != glm::vec3(0.0f)) d.features.shading_normals = true;
     build_primitives(scene, d);
-    glm::vec3 lo, hi;
-    scene_box(d, lo, hi);
+    const PrimBounds box = tree_bounds(d.bvh);  // the scene's: the BVH root's
+    const glm::vec3 lo = box.lo, hi = box.hi;
     const float diameter = scene_extent(scene, lo, hi, d);
 
     pack_textures(scene, d);  // first: textured emitters' powers read them
