@@ -784,11 +784,24 @@ TEST(MitsubaValues, AovIntegrator) {
     };
     EXPECT_HAS(aovs("dd:depth,x:normal"),
                "err.xml:3: <string>: aovs: unknown AOV type 'normal' (Tide writes: "
-               "albedo, depth, position, uv, geo_normal, sh_normal, shape_index, prim_index)");
-    EXPECT_HAS(aovs("d:dp_du"),
-               "err.xml:3: <string>: aovs: the AOV type 'dp_du' is "
+               "albedo, depth, position, uv, geo_normal, sh_normal, dp_du, dp_dv, shape_index, "
+               "prim_index)");
+    EXPECT_HAS(aovs("d:duv_dx"),
+               "err.xml:3: <string>: aovs: the AOV type 'duv_dx' is "
                "not supported");
     EXPECT_HAS(aovs("d:duv_dy"), "the AOV type 'duv_dy' is not supported");
+    // dp_du and dp_dv pack the requested real types into the AOV sums' 15 real channels.
+    EXPECT_EQ(load_body("<integrator type=\"aov\"><string name=\"aovs\" value=\"a:albedo,"
+                        "p:position,g:geo_normal,s:sh_normal,u:dp_du\"/></integrator>\n" +
+                        kShape)
+                  .aov.layers.size(),
+              5u);
+    EXPECT_HAS(aovs("a:albedo,p:position,g:geo_normal,s:sh_normal,d:depth,u:dp_du"),
+               "with dp_du or dp_dv the real-valued types may take at most 15 channels (these "
+               "take 16;");
+    EXPECT_HAS(body_error("<integrator type=\"aov\"><string name=\"aovs\" value=\"u:dp_dv\"/>"
+                          "</integrator>\n<shape type=\"disk\"/>"),
+               ":3: <shape type=\"disk\">: the aov type dp_dv on a disk is not supported");
     EXPECT_HAS(aovs("depth"), "'depth' is not a NAME:TYPE pair");
     EXPECT_HAS(body_warnings("<integrator type=\"aov\"/>\n" + kShape),
                "no AOVs and no nested integrator: a black image");

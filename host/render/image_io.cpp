@@ -44,17 +44,16 @@ std::string aov_channel_name(size_t k, bool hi) {
     return "film.aov" + std::to_string(k) + (hi ? ".hi" : ".lo");
 }
 
-// Each aov type's first channel in the AOV sums and its channels' names, as Mitsuba's.
+// Each aov type's channels' names, as Mitsuba's (their place in the AOV sums:
+// aov_first_channel, host/scene/scene.h).
 struct AovLayout {
     const char* type;
-    uint32_t first;
     const char* channels;
 };
 constexpr AovLayout kAovLayouts[] = {
-    {"albedo", TIDE_AOV_ALBEDO, "RGB"},         {"depth", TIDE_AOV_DEPTH, "T"},
-    {"position", TIDE_AOV_POSITION, "XYZ"},     {"uv", TIDE_AOV_UV, "UV"},
-    {"geo_normal", TIDE_AOV_GEO_NORMAL, "XYZ"}, {"sh_normal", TIDE_AOV_SH_NORMAL, "XYZ"},
-    {"shape_index", TIDE_AOV_SHAPE, "I"},       {"prim_index", TIDE_AOV_PRIM, "I"}};
+    {"albedo", "RGB"},     {"depth", "T"},       {"position", "XYZ"}, {"uv", "UV"},
+    {"geo_normal", "XYZ"}, {"sh_normal", "XYZ"}, {"dp_du", "XYZ"},    {"dp_dv", "XYZ"},
+    {"shape_index", "I"},  {"prim_index", "I"}};
 
 // One EXR channel: its name, its format (FLOAT or UINT32) and its 4-byte word at each pixel.
 struct ExrChannel {
@@ -88,12 +87,15 @@ void aov_channels(const Film& film, const Metadata& md, std::vector<ExrChannel>&
         else
             ch.push_back({image + ".A", OIIO::TypeDesc::FLOAT, value(TIDE_AOV_HIT)});
     }
-    for (const AovLayer& l : parse_aov_spec(metadata_value(md, "tide:aov")))
+    const std::vector<AovLayer> layers = parse_aov_spec(metadata_value(md, "tide:aov"));
+    for (const AovLayer& l : layers)
         for (const AovLayout& a : kAovLayouts)
-            if (l.type == a.type)
+            if (l.type == a.type) {
+                const uint32_t first = static_cast<uint32_t>(aov_first_channel(layers, l.type));
                 for (uint32_t c = 0; a.channels[c]; ++c)
                     ch.push_back(
-                        {l.name + "." + a.channels[c], OIIO::TypeDesc::FLOAT, value(a.first + c)});
+                        {l.name + "." + a.channels[c], OIIO::TypeDesc::FLOAT, value(first + c)});
+            }
     for (size_t k = 0; k < TIDE_AOV_CHANNELS; ++k)
         for (bool hi : {false, true})
             ch.push_back(

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -374,7 +375,7 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.normal_map) o += " -DTIDE_NORMAL_MAP";
     if (f.bump_map) o += " -DTIDE_BUMP_MAP";
     if (f.principled) o += " -DTIDE_PRINCIPLED";
-    if (f.aov) o += " -DTIDE_AOV";
+    if (f.aov) o += " -DTIDE_AOV" + f.aov_packed;
     if (f.blend) o += " -DTIDE_BLEND=" + std::to_string(f.blend) + "u";
     if (f.emit_tex) o += " -DTIDE_EMIT_TEX";
     if (f.spot_tex) o += " -DTIDE_SPOT_TEX";
@@ -732,8 +733,25 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
         if (m.flags & TIDE_BRDF_F_ONE_SIDED) d.features.one_sided = true;
     if (scene.environment.present && scene.environment.texture >= 0) d.features.textures = true;
     d.features.aov = scene.aov.present();
-    for (const AovLayer& l : scene.aov.layers)  // the hit's uv, computed where there are textures
-        if (l.type == "uv") d.features.textures = true;
+    // The hit's uv, computed where there are textures; dp/du and dp/dv come from the uvs too.
+    for (const AovLayer& l : scene.aov.layers)
+        if (l.type == "uv" || l.type == "dp_du" || l.type == "dp_dv") d.features.textures = true;
+    if (aov_packed(scene.aov.layers)) {
+        d.features.aov_packed = " -DTIDE_AOV_PACKED";
+        int used = 0;
+        for (const char* t :
+             {"depth", "position", "geo_normal", "sh_normal", "uv", "albedo", "dp_du", "dp_dv"}) {
+            const int k = aov_first_channel(scene.aov.layers, t);
+            if (k < 0) continue;
+            used = std::max(used, k + (std::string(t) == "depth" ? 1
+                                       : std::string(t) == "uv"  ? 2
+                                                                 : 3));
+            std::string name = t;
+            for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+            d.features.aov_packed += " -DTIDE_AOV_AT_" + name + "=" + std::to_string(k) + "u";
+        }
+        d.features.aov_packed += " -DTIDE_AOV_USED=" + std::to_string(used) + "u";
+    }
     for (const SceneSphere& s : scene.spheres)
         if (d.features.textures && s.rotation != glm::quat(1.0f, 0.0f, 0.0f, 0.0f))
             d.features.sphere_frames = true;

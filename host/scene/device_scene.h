@@ -50,8 +50,11 @@ struct SceneFeatures {
     bool spot_tex = false;         // TIDE_SPOT_TEX: a spot projects a texture
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
     bool aov = false;              // TIDE_AOV: Mitsuba's aov integrator (TIDE_PSG_AOV)
-    bool mesh_attr = false;        // TIDE_MESH_ATTR: a mesh_attribute texture (TIDE_PSG_ATTR)
-    uint32_t blend = 0;            // TIDE_BLEND: blendbsdf's deepest nesting (0: no blend)
+    // With the aov types dp_du or dp_dv: " -DTIDE_AOV_PACKED -DTIDE_AOV_AT_<TYPE>=k ...", the
+    // first channel of each requested real type (kernels/shared/aov.h); empty otherwise.
+    std::string aov_packed;
+    bool mesh_attr = false;  // TIDE_MESH_ATTR: a mesh_attribute texture (TIDE_PSG_ATTR)
+    uint32_t blend = 0;      // TIDE_BLEND: blendbsdf's deepest nesting (0: no blend)
 };
 
 struct DeviceScene {

@@ -188,13 +188,21 @@ class Parser : public XmlReader {
 
     // After the whole file: the nested path integrator's alpha is 1 where an environment is
     // seen (Mitsuba's), and instances have no shape and primitive indices of their own yet.
+    // dp_du and dp_dv are the triangles' (and spheres'): Mitsuba's disk and cylinder are
+    // analytic shapes, whose derivatives Tide's triangles only approximate.
     void finish_aov() {
         if (!scene_.aov.present()) return;
         scene_.aov.alpha_one = aov_path_ && scene_.environment.present && !scene_.hide_emitters;
-        for (const AovLayer& l : scene_.aov.layers)
+        for (const AovLayer& l : scene_.aov.layers) {
             if (instance_ && (l.type == "shape_index" || l.type == "prim_index"))
                 throw fail(instance_,
                            "the aov type " + l.type + " with instances is not supported");
+            if (tessellated_ && (l.type == "dp_du" || l.type == "dp_dv"))
+                throw fail(tessellated_, "the aov type " + l.type + " on a " +
+                                             attr(tessellated_, "type") +
+                                             " is not supported (Tide's is triangles, "
+                                             "Mitsuba's analytic)");
+        }
     }
 
     // Ids name bsdfs and textures in one namespace, as in Mitsuba.
@@ -914,6 +922,7 @@ class Parser : public XmlReader {
             tri(a, b, c, {0, 0}, {1, 0}, {0, 1});
             tri(b, d, c, {1, 0}, {1, 1}, {0, 1});
         } else if (type == "disk") {  // unit disk in z = 0 facing +z, as a 64-triangle fan
+            if (!tessellated_) tessellated_ = n;
             // Mitsuba's uv = (r, phi / 2 pi); the centre takes the middle phi of its triangle.
             const int k = 64;
             for (int i = 0; i < k; ++i) {
@@ -923,6 +932,7 @@ class Parser : public XmlReader {
                     {0, (i + 0.5f) / k}, {1, float(i) / k}, {1, float(i + 1) / k});
             }
         } else if (type == "cylinder") {
+            if (!tessellated_) tessellated_ = n;
             object = cylinder(n, mesh);
         } else if (type == "cube") {
             // Mitsuba's cube: per face, corners c0..c3 with uv (0,1), (1,1), (1,0), (0,0) and
@@ -1090,7 +1100,9 @@ class Parser : public XmlReader {
     int sensors_ = 0;
     uint32_t shapes_ = 0;      // shape elements read so far (Mitsuba's aov shape_index)
     pugi::xml_node instance_;  // the first instance, if any
-    bool aov_path_ = false;    // the aov's nested integrator is a path integrator
+    pugi::xml_node
+        tessellated_;        // the first disk or cylinder (triangles here, analytic in Mitsuba)
+    bool aov_path_ = false;  // the aov's nested integrator is a path integrator
     Scene scene_;
 };
 }  // namespace

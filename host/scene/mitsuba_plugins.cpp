@@ -51,8 +51,10 @@ const std::vector<Plugin> kPlugins = {
      "<integrator type=\"path\"/>"},
     {"integrator",
      "aov",
-     "albedo, depth, position, uv, geo_normal, sh_normal, shape_index and prim_index of the "
-     "first hit as EXR layers; at most one nested integrator (the image), else a black image",
+     "albedo, depth, position, uv, geo_normal, sh_normal, dp_du, dp_dv (not on a disk or "
+     "cylinder), shape_index and prim_index of the first hit as EXR layers (with dp_du or "
+     "dp_dv at most 15 real channels); at most one nested integrator (the image), else a "
+     "black image",
      {{"aovs", "string:dd:depth,nn:sh_normal"}}},
 
     {"sensor",

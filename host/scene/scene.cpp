@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "error.h"
+#include "kernels/shared/aov.h"
 #include "scene/builtin.h"
 #include "scene/materials.h"
 #include "scene/mitsuba_loader.h"
@@ -47,11 +48,52 @@ void Scene::add_quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
 }
 
 namespace {
-const char* const kAovTypes[] = {"albedo",     "depth",     "position",    "uv",
-                                 "geo_normal", "sh_normal", "shape_index", "prim_index"};
+const char* const kAovTypes[] = {"albedo",    "depth", "position", "uv",          "geo_normal",
+                                 "sh_normal", "dp_du", "dp_dv",    "shape_index", "prim_index"};
 // Mitsuba's other types, which Tide does not write.
-const char* const kAovRefused[] = {"dp_du", "dp_dv", "duv_dx", "duv_dy", "boundary_test"};
+const char* const kAovRefused[] = {"duv_dx", "duv_dy", "boundary_test"};
+
+// The real-valued types in the order of their channels in the AOV sums (kernels/shared/aov.h):
+// the fixed layout's order, then the types that make the layout packed.
+struct AovRealType {
+    const char* type;
+    uint32_t fixed_first;  // the first channel in the fixed layout (packed: none)
+    uint32_t count;
+};
+constexpr AovRealType kAovRealTypes[] = {{"depth", TIDE_AOV_DEPTH, 1},
+                                         {"position", TIDE_AOV_POSITION, 3},
+                                         {"geo_normal", TIDE_AOV_GEO_NORMAL, 3},
+                                         {"sh_normal", TIDE_AOV_SH_NORMAL, 3},
+                                         {"uv", TIDE_AOV_UV, 2},
+                                         {"albedo", TIDE_AOV_ALBEDO, 3},
+                                         {"dp_du", TIDE_AOV_REAL_CHANNELS, 3},
+                                         {"dp_dv", TIDE_AOV_REAL_CHANNELS, 3}};
+
+bool aov_requested(const std::vector<AovLayer>& layers, const std::string& type) {
+    for (const AovLayer& l : layers)
+        if (l.type == type) return true;
+    return false;
+}
 }  // namespace
+
+bool aov_packed(const std::vector<AovLayer>& layers) {
+    return aov_requested(layers, "dp_du") || aov_requested(layers, "dp_dv");
+}
+
+int aov_first_channel(const std::vector<AovLayer>& layers, const std::string& type) {
+    if (type == "shape_index") return TIDE_AOV_SHAPE;
+    if (type == "prim_index") return TIDE_AOV_PRIM;
+    const bool packed = aov_packed(layers);
+    uint32_t next = 0;
+    for (const AovRealType& t : kAovRealTypes) {
+        if (!packed && t.fixed_first < TIDE_AOV_REAL_CHANNELS && type == t.type)
+            return static_cast<int>(t.fixed_first);
+        if (!packed || !aov_requested(layers, t.type)) continue;
+        if (type == t.type) return static_cast<int>(next);
+        next += t.count;
+    }
+    return -1;
+}
 
 std::string aov_types() {
     std::string s;
@@ -87,6 +129,16 @@ std::vector<AovLayer> parse_aov_spec(const std::string& spec) {
             throw std::invalid_argument("unknown AOV type '" + l.type +
                                         "' (Tide writes: " + aov_types() + ")");
         layers.push_back(l);
+    }
+    if (aov_packed(layers)) {  // the requested real types share the AOV sums' real channels
+        uint32_t channels = 0;
+        for (const AovRealType& t : kAovRealTypes)
+            if (aov_requested(layers, t.type)) channels += t.count;
+        if (channels > TIDE_AOV_REAL_CHANNELS)
+            throw std::invalid_argument(
+                "with dp_du or dp_dv the real-valued types may take at most " +
+                std::to_string(TIDE_AOV_REAL_CHANNELS) + " channels (these take " +
+                std::to_string(channels) + "; depth 1, uv 2, the others 3 each: leave some out)");
     }
     return layers;
 }

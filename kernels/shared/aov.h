@@ -6,10 +6,18 @@
 // +-TIDE_FILM_MAX_VALUE), the others integers: the shape index, the primitive index and whether
 // the ray hit anything. The host makes the EXR layers the scene asks for from these
 // (host/render/image_io.cpp).
+// Two layouts of the real channels: the fixed one below (every type of the first fifteen
+// channels recorded, whatever the scene asks for), and with the types dp_du or dp_dv the
+// packed one (TIDE_AOV_PACKED): the requested real types only, each from channel
+// TIDE_AOV_AT_<TYPE> on (host/scene/scene.cpp, aov_first_channel), TIDE_AOV_USED channels in
+// all, so that the AOV group and the sums keep their size. dp/du and dp/dv are extend's
+// (extend_path.h: Mitsuba's, of the triangle's uvs or the sphere's parameterization), recorded
+// there by aov_record_dp (aov_record.h).
 #ifndef TIDE_SHARED_AOV_H
 #define TIDE_SHARED_AOV_H
 #include "brdf.h"
-#include "bvh.h"  // TIDE_NO_HIT
+#include "bvh.h"         // TIDE_NO_HIT
+#include "aov_record.h"  // the packed layout's aov_put
 #include "path_state.h"
 #include "scene_types.h"
 
@@ -57,6 +65,40 @@ TIDE_FN void aov_record(TIDE_PS_PARAMS uint slot, uint prim, uint depth, BrdfPar
 #endif
         int back = (m.flags & TIDE_BRDF_F_ONE_SIDED) != 0u && v_dot(n_side, dir) > RL(0.0);
         Vec3 a = v_scale(aov_albedo(m, wo, back), on);
+        real u = RL(0.0), v = RL(0.0);
+#if TIDE_PS_HAS(UV)
+        u = ps_hit_u[slot];
+        v = ps_hit_v[slot];
+#endif
+#ifdef TIDE_AOV_PACKED  // only the requested types, at their channels
+        Vec3 p = vec3(ps_hit_px[slot], ps_hit_py[slot], ps_hit_pz[slot]);
+        (void)p;
+        (void)a;
+        (void)u;
+        (void)v;
+#ifdef TIDE_AOV_AT_DEPTH
+        aov_put(TIDE_PS_ARGS slot, TIDE_AOV_AT_DEPTH, hit ? ps_hit_t[slot] : RL(0.0));
+#endif
+#ifdef TIDE_AOV_AT_POSITION
+        aov_put3(TIDE_PS_ARGS slot, TIDE_AOV_AT_POSITION, v_scale(p, on));
+#endif
+#ifdef TIDE_AOV_AT_GEO_NORMAL
+        aov_put3(TIDE_PS_ARGS slot, TIDE_AOV_AT_GEO_NORMAL, v_scale(ng, on));
+#endif
+#ifdef TIDE_AOV_AT_SH_NORMAL
+        aov_put3(TIDE_PS_ARGS slot, TIDE_AOV_AT_SH_NORMAL, v_scale(ns, on));
+#endif
+#ifdef TIDE_AOV_AT_UV
+        aov_put(TIDE_PS_ARGS slot, TIDE_AOV_AT_UV, on * u);
+        aov_put(TIDE_PS_ARGS slot, TIDE_AOV_AT_UV + 1u, on * v);
+#endif
+#ifdef TIDE_AOV_AT_ALBEDO
+        aov_put3(TIDE_PS_ARGS slot, TIDE_AOV_AT_ALBEDO, a);
+#endif
+        // The channels no type takes (the types take 0 .. TIDE_AOV_USED - 1): defined zeros.
+        for (uint k = TIDE_AOV_USED; k < TIDE_AOV_REAL_CHANNELS; ++k)
+            aov_put(TIDE_PS_ARGS slot, k, RL(0.0));
+#else
         ps_aov_t[slot] = hit ? ps_hit_t[slot] : RL(0.0);
         ps_aov_px[slot] = on * ps_hit_px[slot];
         ps_aov_py[slot] = on * ps_hit_py[slot];
@@ -67,16 +109,12 @@ TIDE_FN void aov_record(TIDE_PS_PARAMS uint slot, uint prim, uint depth, BrdfPar
         ps_aov_snx[slot] = on * ns.x;
         ps_aov_sny[slot] = on * ns.y;
         ps_aov_snz[slot] = on * ns.z;
-        real u = RL(0.0), v = RL(0.0);
-#if TIDE_PS_HAS(UV)
-        u = ps_hit_u[slot];
-        v = ps_hit_v[slot];
-#endif
         ps_aov_u[slot] = on * u;
         ps_aov_v[slot] = on * v;
         ps_aov_r[slot] = a.x;
         ps_aov_g[slot] = a.y;
         ps_aov_b[slot] = a.z;
+#endif
         ps_aov_prim[slot] = prim;
     }
 }

@@ -6,7 +6,8 @@
 // geometric one), the material (TIDE_TWO_BSDFS: the back's on a back face; TIDE_BLEND: the
 // component of a blend chosen for this hit, blend.h), the texture coordinates (with
 // TIDE_TEXTURES), the mesh attribute (TIDE_MESH_ATTR) and, for normal and bump maps
-// (TIDE_PERTURB), Mitsuba's dp/du and dp/dv (geometry.h, sphere.h). Traversal never vectorizes
+// (TIDE_PERTURB) and the aov's (TIDE_AOV_DP, aov_record.h), Mitsuba's dp/du and dp/dv (geometry.h,
+// sphere.h). Traversal never vectorizes
 // across work-items, so the primitive's data is read here, keeping the shade kernels free of
 // vertex loads. OpenCL only: the path state is kernel parameters.
 #ifndef TIDE_SHARED_EXTEND_PATH_H
@@ -14,6 +15,7 @@
 #include "blend.h"
 #include "bvh.h"
 #include "path_state.h"
+#include "aov_record.h"  // the aov's dp_du and dp_dv (TIDE_AOV_DP)
 
 // tri_uvs per primitive: its corners' (u, v), then with TIDE_MESH_ATTR their attribute colours
 // (r, g, b each; host/scene/device_scene.cpp).
@@ -46,7 +48,7 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
 #ifdef TIDE_MESH_ATTR
     Vec3 attr = vec3(RL(0.0), RL(0.0), RL(0.0));
 #endif
-#if TIDE_PS_HAS(DPDU)
+#if TIDE_PS_HAS(DPDU) || defined(TIDE_AOV_DP)
     Vec3 dpdu = vec3(RL(1.0), RL(0.0), RL(0.0)), dpdv = vec3(RL(0.0), RL(1.0), RL(0.0));
 #endif
     uint info = 0u;
@@ -77,7 +79,7 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
         Vec3 a2 = vec3(tri_uvs[j + 12u], tri_uvs[j + 13u], tri_uvs[j + 14u]);
         attr = v_add(v_scale(a0, b0), v_add(v_scale(a1, h.b1), v_scale(a2, h.b2)));
 #endif
-#ifdef TIDE_PERTURB
+#if defined(TIDE_PERTURB) || defined(TIDE_AOV_DP)
         tri_dp_duv(tri, tri_uvs[j], tri_uvs[j + 1u], tri_uvs[j + 2u], tri_uvs[j + 3u],
                    tri_uvs[j + 4u], tri_uvs[j + 5u], &dpdu, &dpdv);
 #endif
@@ -94,7 +96,7 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
 #endif
             u = sphere_u(in_frame);
             v = sphere_v(in_frame);
-#ifdef TIDE_PERTURB
+#if defined(TIDE_PERTURB) || defined(TIDE_AOV_DP)
             sphere_dp_duv(in_frame, tri.v1x, &dpdu, &dpdv);
 #ifdef TIDE_SPHERE_FRAMES  // from the sphere's frame: the inverse of the inverse rotation
             dpdu = quat_rotate_inverse(-tri.v1z, -tri.v2x, -tri.v2y, tri.v2z, dpdu);
@@ -146,6 +148,9 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
     ps_hit_dpdv_x[slot] = dpdv.x;
     ps_hit_dpdv_y[slot] = dpdv.y;
     ps_hit_dpdv_z[slot] = dpdv.z;
+#endif
+#ifdef TIDE_AOV_DP
+    aov_record_dp(TIDE_PS_ARGS slot, h.prim != TIDE_NO_HIT, dpdu, dpdv);
 #endif
 }
 #endif
