@@ -28,7 +28,7 @@ expect_error "--paths too large" "^tide: error: --paths 4000000000 needs .* of d
     render cornell --spp 1 --width 8 --height 8 --paths 4000000000
 # Mitsuba's aov integrator: an unknown AOV type names the element's line and Tide's types.
 printf '<scene version="3.0.0">\n<integrator type="aov">\n<string name="aovs" value="d:depth,n:normals"/>\n</integrator>\n<shape type="sphere"/>\n</scene>\n' >"$tmp/aov.xml"
-expect_error "unknown aov type" "aov.xml:3: <string>: aovs: unknown AOV type 'normals' \(Tide writes: albedo, depth, position, uv, geo_normal, sh_normal, dp_du, dp_dv, shape_index, prim_index\)$" \
+expect_error "unknown aov type" "aov.xml:3: <string>: aovs: unknown AOV type 'normals' \(Tide writes: albedo, depth, position, uv, geo_normal, sh_normal, dp_du, dp_dv, duv_dx, duv_dy, shape_index, prim_index\)$" \
     render "$tmp/aov.xml" --spp 1 --width 8 --height 8
 expect_error "unknown output format" "" render cornell --spp 1 --width 8 --height 8 --out "$tmp/x.nosuchformat"
 expect_error "unwritable output" "" render cornell --spp 1 --width 8 --height 8 --out /nonexistent-dir/x.exr

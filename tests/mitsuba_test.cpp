@@ -784,24 +784,31 @@ TEST(MitsubaValues, AovIntegrator) {
     };
     EXPECT_HAS(aovs("dd:depth,x:normal"),
                "err.xml:3: <string>: aovs: unknown AOV type 'normal' (Tide writes: "
-               "albedo, depth, position, uv, geo_normal, sh_normal, dp_du, dp_dv, shape_index, "
-               "prim_index)");
-    EXPECT_HAS(aovs("d:duv_dx"),
-               "err.xml:3: <string>: aovs: the AOV type 'duv_dx' is "
+               "albedo, depth, position, uv, geo_normal, sh_normal, dp_du, dp_dv, duv_dx, duv_dy, "
+               "shape_index, prim_index)");
+    EXPECT_HAS(aovs("d:boundary_test"),
+               "err.xml:3: <string>: aovs: the AOV type 'boundary_test' is "
                "not supported");
-    EXPECT_HAS(aovs("d:duv_dy"), "the AOV type 'duv_dy' is not supported");
-    // dp_du and dp_dv pack the requested real types into the AOV sums' 15 real channels.
+    // dp_du, dp_dv, duv_dx and duv_dy pack the requested real types into the AOV sums' 15 real
+    // channels.
     EXPECT_EQ(load_body("<integrator type=\"aov\"><string name=\"aovs\" value=\"a:albedo,"
                         "p:position,g:geo_normal,s:sh_normal,u:dp_du\"/></integrator>\n" +
                         kShape)
                   .aov.layers.size(),
               5u);
     EXPECT_HAS(aovs("a:albedo,p:position,g:geo_normal,s:sh_normal,d:depth,u:dp_du"),
-               "with dp_du or dp_dv the real-valued types may take at most 15 channels (these "
-               "take 16;");
+               "with dp_du, dp_dv, duv_dx or duv_dy the real-valued types may take at most 15 "
+               "channels (these take 16;");
+    EXPECT_HAS(aovs("a:albedo,p:position,g:geo_normal,s:sh_normal,d:depth,t:uv,x:duv_dx"),
+               "(these take 17;");
     EXPECT_HAS(body_error("<integrator type=\"aov\"><string name=\"aovs\" value=\"u:dp_dv\"/>"
                           "</integrator>\n<shape type=\"disk\"/>"),
                ":3: <shape type=\"disk\">: the aov type dp_dv on a disk is not supported");
+    EXPECT_HAS(body_error("<integrator type=\"aov\"><string name=\"aovs\" value=\"x:duv_dy\"/>"
+                          "</integrator>\n<sensor type=\"orthographic\"/>\n" +
+                          kShape),
+               ":2: <integrator type=\"aov\">: the aov type duv_dy is supported with the "
+               "perspective sensor only");
     EXPECT_HAS(aovs("depth"), "'depth' is not a NAME:TYPE pair");
     EXPECT_HAS(body_warnings("<integrator type=\"aov\"/>\n" + kShape),
                "no AOVs and no nested integrator: a black image");

@@ -50,10 +50,10 @@ struct AovLayout {
     const char* type;
     const char* channels;
 };
-constexpr AovLayout kAovLayouts[] = {
-    {"albedo", "RGB"},     {"depth", "T"},       {"position", "XYZ"}, {"uv", "UV"},
-    {"geo_normal", "XYZ"}, {"sh_normal", "XYZ"}, {"dp_du", "XYZ"},    {"dp_dv", "XYZ"},
-    {"shape_index", "I"},  {"prim_index", "I"}};
+constexpr AovLayout kAovLayouts[] = {{"albedo", "RGB"}, {"depth", "T"},        {"position", "XYZ"},
+                                     {"uv", "UV"},      {"geo_normal", "XYZ"}, {"sh_normal", "XYZ"},
+                                     {"dp_du", "XYZ"},  {"dp_dv", "XYZ"},      {"duv_dx", "UV"},
+                                     {"duv_dy", "UV"},  {"shape_index", "I"},  {"prim_index", "I"}};
 
 // One EXR channel: its name, its format (FLOAT or UINT32) and its 4-byte word at each pixel.
 struct ExrChannel {

@@ -77,6 +77,8 @@ RenderResult render(const Scene& scene, const DeviceInfo& device, const RenderOp
     }
     DeviceScene ds = prepare_scene(*sc, o.integrator.light_pick == LightPick::Uniform);
     Camera cam = make_camera(scene.camera, width, height);
+    // Mitsuba's duv_dx and duv_dy: the camera's ray differentials, scaled for these samples.
+    if (ds.features.aov_uv_partials) ds.features.aov_packed += aov_differential_options(cam, o.spp);
     size_t paths = o.memory_budget ? paths_for_budget(ds, cam, o, device) : o.paths;
     const uint64_t total = static_cast<uint64_t>(cam.width) * cam.height * o.spp;
     if (o.pipeline.pipeline == Pipeline::Megakernel) {

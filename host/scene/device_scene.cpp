@@ -335,6 +335,32 @@ void add_environment(const Scene& scene, DeviceScene& d, LightRows& lights, floa
 }
 }  // namespace
 
+std::string aov_differential_options(const Camera& cam, uint32_t spp) {
+    // Mitsuba's perspective sensor: the rays of the next pixel in x and y have the directions
+    // d / (d . fwd) + dx and + dy (kernels/shared/generate_path.h: one pixel moves s by
+    // 1 / film_width, t by 1 / film_height), scaled by 1 / sqrt(spp) about the ray
+    // (docs/numerics.md, "The aov integrator").
+    const float w = static_cast<float>(cam.film_width), h = static_cast<float>(cam.film_height);
+    const float dx[3] = {cam.right_x * 2.0f / w, cam.right_y * 2.0f / w, cam.right_z * 2.0f / w};
+    const float dy[3] = {-cam.up_x * 2.0f / h, -cam.up_y * 2.0f / h, -cam.up_z * 2.0f / h};
+    const float fwd[3] = {cam.fwd_x, cam.fwd_y, cam.fwd_z};
+    auto num = [](double v) {
+        char b[40];
+        std::snprintf(b, sizeof b, "%.9g", v);
+        std::string t = b;
+        if (t.find_first_of(".e") == std::string::npos) t += ".0";
+        return t + "f";
+    };
+    std::string o;
+    const char* axis = "XYZ";
+    for (int i = 0; i < 3; ++i) {
+        o += std::string(" -DTIDE_AOV_DX_") + axis[i] + "=" + num(dx[i]);
+        o += std::string(" -DTIDE_AOV_DY_") + axis[i] + "=" + num(dy[i]);
+        o += std::string(" -DTIDE_AOV_FWD_") + axis[i] + "=" + num(fwd[i]);
+    }
+    return o + " -DTIDE_AOV_DIFF_SCALE=" + num(1.0 / std::sqrt(static_cast<double>(spp)));
+}
+
 std::string DeviceScene::build_options(bool generic) const {
     const SceneFeatures f = generic ? generic_features() : features;
     uint32_t pow2 = 1;
@@ -739,18 +765,19 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     if (aov_packed(scene.aov.layers)) {
         d.features.aov_packed = " -DTIDE_AOV_PACKED";
         int used = 0;
-        for (const char* t :
-             {"depth", "position", "geo_normal", "sh_normal", "uv", "albedo", "dp_du", "dp_dv"}) {
+        for (const char* t : {"depth", "position", "geo_normal", "sh_normal", "uv", "albedo",
+                              "dp_du", "dp_dv", "duv_dx", "duv_dy"}) {
             const int k = aov_first_channel(scene.aov.layers, t);
             if (k < 0) continue;
-            used = std::max(used, k + (std::string(t) == "depth" ? 1
-                                       : std::string(t) == "uv"  ? 2
-                                                                 : 3));
+            const std::string type = t;
+            const bool two = type == "uv" || type == "duv_dx" || type == "duv_dy";
+            used = std::max(used, k + (type == "depth" ? 1 : two ? 2 : 3));
             std::string name = t;
             for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
             d.features.aov_packed += " -DTIDE_AOV_AT_" + name + "=" + std::to_string(k) + "u";
         }
         d.features.aov_packed += " -DTIDE_AOV_USED=" + std::to_string(used) + "u";
+        d.features.aov_uv_partials = aov_uv_partials(scene.aov.layers);
     }
     for (const SceneSphere& s : scene.spheres)
         if (d.features.textures && s.rotation != glm::quat(1.0f, 0.0f, 0.0f, 0.0f))

@@ -53,9 +53,16 @@ struct SceneFeatures {
     // With the aov types dp_du or dp_dv: " -DTIDE_AOV_PACKED -DTIDE_AOV_AT_<TYPE>=k ...", the
     // first channel of each requested real type (kernels/shared/aov.h); empty otherwise.
     std::string aov_packed;
+    // With duv_dx or duv_dy: the camera's ray differentials are needed, which render() adds to
+    // aov_packed (aov_differential_options).
+    bool aov_uv_partials = false;
     bool mesh_attr = false;  // TIDE_MESH_ATTR: a mesh_attribute texture (TIDE_PSG_ATTR)
     uint32_t blend = 0;      // TIDE_BLEND: blendbsdf's deepest nesting (0: no blend)
 };
+
+// The build options of the aov's duv_dx and duv_dy for this camera and samples per pixel
+// (TIDE_AOV_DX_*, _DY_*, _FWD_*, TIDE_AOV_DIFF_SCALE: kernels/shared/aov_record.h).
+std::string aov_differential_options(const Camera& cam, uint32_t spp);
 
 struct DeviceScene {
     Bvh bvh;                           // bvh.tris: primitive records in leaf order

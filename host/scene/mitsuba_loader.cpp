@@ -181,6 +181,7 @@ class Parser : public XmlReader {
             scene_.hide_emitters = true;
         }
         scene_.aov.on = true;
+        aov_node_ = n;
         if (scene_.aov.layers.empty() && !scene_.aov.nested)
             warn(n, n, "no AOVs and no nested integrator: a black image (as Mitsuba's)");
         check_read(n);
@@ -197,7 +198,13 @@ class Parser : public XmlReader {
             if (instance_ && (l.type == "shape_index" || l.type == "prim_index"))
                 throw fail(instance_,
                            "the aov type " + l.type + " with instances is not supported");
-            if (tessellated_ && (l.type == "dp_du" || l.type == "dp_dv"))
+            const bool partials = l.type == "duv_dx" || l.type == "duv_dy";
+            if (partials &&
+                (scene_.camera.ortho_half_width > 0.0f || scene_.camera.lens_radius > 0.0f))
+                throw fail(aov_node_, "the aov type " + l.type +
+                                          " is supported with the perspective sensor only (its "
+                                          "ray differentials)");
+            if (tessellated_ && (partials || l.type == "dp_du" || l.type == "dp_dv"))
                 throw fail(tessellated_, "the aov type " + l.type + " on a " +
                                              attr(tessellated_, "type") +
                                              " is not supported (Tide's is triangles, "
@@ -1100,6 +1107,7 @@ class Parser : public XmlReader {
     int sensors_ = 0;
     uint32_t shapes_ = 0;      // shape elements read so far (Mitsuba's aov shape_index)
     pugi::xml_node instance_;  // the first instance, if any
+    pugi::xml_node aov_node_;  // the aov integrator, if any
     pugi::xml_node
         tessellated_;        // the first disk or cylinder (triangles here, analytic in Mitsuba)
     bool aov_path_ = false;  // the aov's nested integrator is a path integrator

@@ -51,10 +51,11 @@ const std::vector<Plugin> kPlugins = {
      "<integrator type=\"path\"/>"},
     {"integrator",
      "aov",
-     "albedo, depth, position, uv, geo_normal, sh_normal, dp_du, dp_dv (not on a disk or "
-     "cylinder), shape_index and prim_index of the first hit as EXR layers (with dp_du or "
-     "dp_dv at most 15 real channels); at most one nested integrator (the image), else a "
-     "black image",
+     "albedo, depth, position, uv, geo_normal, sh_normal, dp_du, dp_dv, duv_dx, duv_dy, "
+     "shape_index and prim_index of the first hit as EXR layers (dp_du and the rest not on a "
+     "disk or cylinder, with at most 15 real channels; duv_dx and duv_dy with a perspective "
+     "sensor, scaled by 1 / sqrt(spp) as Mitsuba's); at most one nested integrator (the "
+     "image), else a black image",
      {{"aovs", "string:dd:depth,nn:sh_normal"}}},
 
     {"sensor",

@@ -48,10 +48,11 @@ void Scene::add_quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
 }
 
 namespace {
-const char* const kAovTypes[] = {"albedo",    "depth", "position", "uv",          "geo_normal",
-                                 "sh_normal", "dp_du", "dp_dv",    "shape_index", "prim_index"};
+const char* const kAovTypes[] = {"albedo",     "depth",     "position",    "uv",
+                                 "geo_normal", "sh_normal", "dp_du",       "dp_dv",
+                                 "duv_dx",     "duv_dy",    "shape_index", "prim_index"};
 // Mitsuba's other types, which Tide does not write.
-const char* const kAovRefused[] = {"duv_dx", "duv_dy", "boundary_test"};
+const char* const kAovRefused[] = {"boundary_test"};
 
 // The real-valued types in the order of their channels in the AOV sums (kernels/shared/aov.h):
 // the fixed layout's order, then the types that make the layout packed.
@@ -67,7 +68,9 @@ constexpr AovRealType kAovRealTypes[] = {{"depth", TIDE_AOV_DEPTH, 1},
                                          {"uv", TIDE_AOV_UV, 2},
                                          {"albedo", TIDE_AOV_ALBEDO, 3},
                                          {"dp_du", TIDE_AOV_REAL_CHANNELS, 3},
-                                         {"dp_dv", TIDE_AOV_REAL_CHANNELS, 3}};
+                                         {"dp_dv", TIDE_AOV_REAL_CHANNELS, 3},
+                                         {"duv_dx", TIDE_AOV_REAL_CHANNELS, 2},
+                                         {"duv_dy", TIDE_AOV_REAL_CHANNELS, 2}};
 
 bool aov_requested(const std::vector<AovLayer>& layers, const std::string& type) {
     for (const AovLayer& l : layers)
@@ -76,8 +79,13 @@ bool aov_requested(const std::vector<AovLayer>& layers, const std::string& type)
 }
 }  // namespace
 
+bool aov_uv_partials(const std::vector<AovLayer>& layers) {
+    return aov_requested(layers, "duv_dx") || aov_requested(layers, "duv_dy");
+}
+
 bool aov_packed(const std::vector<AovLayer>& layers) {
-    return aov_requested(layers, "dp_du") || aov_requested(layers, "dp_dv");
+    return aov_requested(layers, "dp_du") || aov_requested(layers, "dp_dv") ||
+           aov_uv_partials(layers);
 }
 
 int aov_first_channel(const std::vector<AovLayer>& layers, const std::string& type) {
@@ -136,9 +144,10 @@ std::vector<AovLayer> parse_aov_spec(const std::string& spec) {
             if (aov_requested(layers, t.type)) channels += t.count;
         if (channels > TIDE_AOV_REAL_CHANNELS)
             throw std::invalid_argument(
-                "with dp_du or dp_dv the real-valued types may take at most " +
+                "with dp_du, dp_dv, duv_dx or duv_dy the real-valued types may take at most " +
                 std::to_string(TIDE_AOV_REAL_CHANNELS) + " channels (these take " +
-                std::to_string(channels) + "; depth 1, uv 2, the others 3 each: leave some out)");
+                std::to_string(channels) +
+                "; depth 1, uv, duv_dx and duv_dy 2 each, the others 3: leave some out)");
     }
     return layers;
 }

@@ -155,8 +155,9 @@ struct SceneEnvironment {
 
 // Mitsuba's aov integrator (docs/numerics.md, "The aov integrator"): EXR layers of the first
 // hit's values beside the image. A layer NAME of type TYPE (albedo, depth, position, uv,
-// geo_normal, sh_normal, dp_du, dp_dv, shape_index, prim_index) gets Mitsuba's channels (NAME.R, G,
-// B; NAME.T; ...); with a nested integrator its image is also the layer NESTED.R, G, B, A.
+// geo_normal, sh_normal, dp_du, dp_dv, duv_dx, duv_dy, shape_index, prim_index) gets Mitsuba's
+// channels (NAME.R, G, B; NAME.T; ...); with a nested integrator its image is also the layer
+// NESTED.R, G, B, A.
 struct AovLayer {
     std::string name, type;
 };
@@ -175,8 +176,10 @@ std::vector<AovLayer> parse_aov_spec(const std::string& spec);
 // The types parse_aov_spec accepts, for messages: "albedo, depth, ...".
 std::string aov_types();
 // Whether the layers' real-valued types are packed into the AOV sums' real channels (with
-// dp_du or dp_dv: kernels/shared/aov.h), else each type has its fixed channels.
+// dp_du, dp_dv, duv_dx or duv_dy: kernels/shared/aov.h), else each type has its fixed channels.
 bool aov_packed(const std::vector<AovLayer>& layers);
+// Whether the layers ask for duv_dx or duv_dy (the camera's ray differentials).
+bool aov_uv_partials(const std::vector<AovLayer>& layers);
 // The first channel of type's values in the AOV sums for these layers (-1: none).
 int aov_first_channel(const std::vector<AovLayer>& layers, const std::string& type);
 

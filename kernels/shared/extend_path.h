@@ -150,7 +150,7 @@ TIDE_FN void extend_path(TIDE_PS_PARAMS uint slot, __global const BvhNode* restr
     ps_hit_dpdv_z[slot] = dpdv.z;
 #endif
 #ifdef TIDE_AOV_DP
-    aov_record_dp(TIDE_PS_ARGS slot, h.prim != TIDE_NO_HIT, dpdu, dpdv);
+    aov_record_dp(TIDE_PS_ARGS slot, h.prim != TIDE_NO_HIT, p, ng, dpdu, dpdv);
 #endif
 }
 #endif
