@@ -2012,6 +2012,47 @@ TEST(MitsubaLoader, ShadingNormalRuleIsMitsubasAndOnlyMattersWithVertexNormals) 
     EXPECT_EQ(load_scene("cornell").normal_rule, NormalRule::Tide);
 }
 
+// An emitting mesh with vertex normals under Mitsuba's rule emits along its shading normal
+// (TIDE_EMIT_SMOOTH, docs/numerics.md "Mesh normals"): its light rows carry the vertex normals
+// (9 more fields); the same mesh with face normals, or under Tide's rule, keeps the 25 fields
+// and kernels without it, and so does a smooth mesh that does not emit.
+TEST(MitsubaLoader, SmoothEmittersUseTheirShadingNormalUnderMitsubasRule) {
+    write_file("tetra-emit.ply",
+               "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+               "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+               "end_header\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n3 0 1 2\n3 0 3 1\n3 0 2 3\n"
+               "3 1 3 2\n");
+    auto mesh = [](const std::string& inside) {
+        return "<shape type=\"ply\"><string name=\"filename\" value=\"tetra-emit.ply\"/>" + inside +
+               "</shape>\n";
+    };
+    const std::string emitter =
+        "<emitter type=\"area\"><rgb name=\"radiance\" value=\"1\"/></emitter>";
+    Scene smooth = load_body(mesh(emitter));
+    DeviceScene d = prepare_scene(smooth);
+    EXPECT_TRUE(d.features.emit_smooth);
+    EXPECT_HAS(d.build_options(false), "-DTIDE_EMIT_SMOOTH");
+    EXPECT_HAS(d.build_options(true), "-DTIDE_EMIT_SMOOTH");
+    ASSERT_EQ(d.lights.count, 4u);
+    EXPECT_EQ(d.light_table.size(), TIDE_LIGHT_FIELDS_SMOOTH * 4u);
+    for (uint32_t li = 0; li < 4u; ++li) {  // unit vertex normals, from the centre outwards
+        const float* t = d.light_table.data();
+        glm::vec3 n0(TIDE_SOA(t, 4u, TIDE_LIGHT_VN, li), TIDE_SOA(t, 4u, TIDE_LIGHT_VN + 1u, li),
+                     TIDE_SOA(t, 4u, TIDE_LIGHT_VN + 2u, li));
+        EXPECT_NEAR(glm::length(n0), 1.0f, 1e-5f);
+    }
+    Scene tide = smooth;
+    tide.normal_rule = NormalRule::Tide;
+    for (const Scene& s :
+         {tide, load_body(mesh("<boolean name=\"face_normals\" value=\"true\"/>" + emitter)),
+          load_body(mesh("") + "<shape type=\"sphere\">" + emitter + "</shape>\n")}) {
+        DeviceScene o = prepare_scene(s);
+        EXPECT_FALSE(o.features.emit_smooth);
+        EXPECT_EQ(o.build_options(false).find("TIDE_EMIT_SMOOTH"), std::string::npos);
+        EXPECT_EQ(o.light_table.size(), TIDE_LIGHT_FIELDS * o.lights.count);
+    }
+}
+
 // Nesting deep enough to overflow the parser's recursion is an error, not a crash.
 TEST(MitsubaLoader, DeepNestingIsAnError) {
     std::string deep;

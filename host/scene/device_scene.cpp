@@ -21,7 +21,7 @@
 
 namespace tide {
 namespace {
-using Row = std::array<float, TIDE_LIGHT_FIELDS>;
+using Row = std::array<float, TIDE_LIGHT_FIELDS_SMOOTH>;  // the first TIDE_LIGHT_FIELDS, or all
 constexpr double kPi = glm::pi<double>();
 // The pi of the light powers (picking weights only, so any positive scale is unbiased): pi to
 // nine digits, as they have always used it; with kPi a light BVH's float powers round apart and
@@ -131,6 +131,10 @@ struct LightRows {
             }
             b.axis = glm::vec3(r[TIDE_LIGHT_N], r[TIDE_LIGHT_N + 1], r[TIDE_LIGHT_N + 2]);
             b.cos_o = 1.0f;
+            // With vertex normals (TIDE_EMIT_SMOOTH) it emits where its shading normal faces,
+            // on either side of its plane: bounded as emitting in every direction.
+            for (uint32_t f = TIDE_LIGHT_VN; f < TIDE_LIGHT_FIELDS_SMOOTH; ++f)
+                if (r[f] != 0.0f) b.cos_o = -1.0f;
         } else if (kind == TIDE_LIGHT_SPHERE) {
             b.lo -= glm::vec3(r[TIDE_LIGHT_E1]);
             b.hi += glm::vec3(r[TIDE_LIGHT_E1]);
@@ -404,6 +408,7 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.aov) o += " -DTIDE_AOV" + f.aov_packed;
     if (f.blend) o += " -DTIDE_BLEND=" + std::to_string(f.blend) + "u";
     if (f.emit_tex) o += " -DTIDE_EMIT_TEX";
+    if (f.emit_smooth && f.shading_normals && !f.tide_normals) o += " -DTIDE_EMIT_SMOOTH";
     if (f.spot_tex) o += " -DTIDE_SPOT_TEX";
     if (f.env_map && !generic) {  // the sampling search's steps (kernels/shared/lights.h)
         uint32_t id = static_cast<uint32_t>(lights.env_tex), n = texture_count, env_pow2 = 1;
@@ -461,6 +466,7 @@ std::string DeviceScene::feature_list() const {
     add(features.aov, "aov layers");
     add(features.blend != 0, "blended materials");
     add(features.emit_tex, "textured area emitters");
+    add(features.emit_smooth, "smooth area emitters (Mitsuba's shading normal)");
     add(features.spot_tex, "textured spots");
     return s.empty() ? "none beyond triangles" : s;
 }
@@ -566,6 +572,8 @@ uint32_t add_triangle_light(const Triangle& t, glm::vec3 le, int32_t tex, const 
     put(row, TIDE_LIGHT_E2, e2);
     put(row, TIDE_LIGHT_N, glm::normalize(n));
     row[TIDE_LIGHT_INV_AREA] = static_cast<float>(1.0 / area);
+    if (d.features.emit_smooth)  // Mitsuba's rule: the interpolated normal emits (lights.h)
+        for (int k = 0; k < 3; ++k) put(row, TIDE_LIGHT_VN + 3 * k, sh.n[k]);
     return lights.add(TIDE_LIGHT_TRIANGLE, row, area * kPowerPi * mean(le));
 }
 
@@ -722,12 +730,13 @@ void light_tables(LightRows& lights, bool uniform_pick, DeviceScene& d) {
     double total = 0.0;
     for (double p : lights.power) total += p;
     double cum = 0.0;
-    d.light_table.assign(TIDE_LIGHT_FIELDS * count, 0.0f);
+    const uint32_t fields = d.features.emit_smooth ? TIDE_LIGHT_FIELDS_SMOOTH : TIDE_LIGHT_FIELDS;
+    d.light_table.assign(fields * count, 0.0f);
     for (uint32_t i = 0; i < count; ++i) {
         lights.rows[i][TIDE_LIGHT_PICK] = static_cast<float>(lights.power[i] / total);
         cum += lights.power[i];
         d.light_cdf.push_back(static_cast<float>(cum / total));
-        for (uint32_t f = 0; f < TIDE_LIGHT_FIELDS; ++f)
+        for (uint32_t f = 0; f < fields; ++f)
             TIDE_SOA(d.light_table, count, f, i) = lights.rows[i][f];
     }
     if (!d.light_cdf.empty()) d.light_cdf.back() = 1.0f;
@@ -785,6 +794,16 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
     for (const TriangleShading& sh : scene.shading)
         for (const glm::vec3& n : sh.n)
             if (n != glm::vec3(0.0f)) d.features.shading_normals = true;
+    // An emitting triangle with vertex normals under Mitsuba's rule: its shading normal emits.
+    if (d.features.shading_normals && scene.normal_rule == NormalRule::Mitsuba)
+        for (size_t i = 0; i < scene.shading.size() && i < scene.material_of.size(); ++i) {
+            const TriangleShading& sh = scene.shading[i];
+            const uint32_t mi = scene.material_of[i];
+            if (mi < scene.materials.size() && positive(scene.materials[mi].emission) &&
+                (sh.n[0] != glm::vec3(0.0f) || sh.n[1] != glm::vec3(0.0f) ||
+                 sh.n[2] != glm::vec3(0.0f)))
+                d.features.emit_smooth = true;
+        }
     build_primitives(scene, d);
     glm::vec3 lo, hi;
     scene_box(d, lo, hi);

@@ -47,6 +47,8 @@ struct SceneFeatures {
     bool bump_map = false;         // TIDE_BUMP_MAP: Mitsuba's bumpmap (TIDE_PSG_DPDU, _DPDV)
     bool principled = false;       // TIDE_PRINCIPLED: Mitsuba's principled (its parameter table)
     bool emit_tex = false;         // TIDE_EMIT_TEX: an area emitter's radiance is a texture
+    bool emit_smooth = false;      // TIDE_EMIT_SMOOTH: an emitting triangle has vertex normals
+                                   // and Mitsuba's rule holds: its shading normal emits
     bool spot_tex = false;         // TIDE_SPOT_TEX: a spot projects a texture
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
     bool aov = false;              // TIDE_AOV: Mitsuba's aov integrator (TIDE_PSG_AOV)
@@ -80,7 +82,7 @@ struct DeviceScene {
     std::vector<float> texels;         // every bitmap, RGB
     std::vector<float> env_dist;       // environment map sampling (kernels/shared/lights.h)
     uint32_t texture_count = 0;
-    std::vector<float> light_table;  // TIDE_LIGHT_FIELDS x light count, field-major
+    std::vector<float> light_table;  // TIDE_LIGHT_FIELDS (_SMOOTH) x light count, field-major
     std::vector<float> light_cdf;    // light picking, last entry 1
     LightBvh light_bvh;              // over the finite lights, for picking among many
     LightInfo lights{};

@@ -218,7 +218,7 @@ TIDE_FN Vec3 spot_texture(TIDE_GLOBAL const float* table, uint lc, uint li, TIDE
 }
 #endif
 
-#ifdef TIDE_EMIT_TEX
+#if defined(TIDE_EMIT_TEX) || defined(TIDE_EMIT_SMOOTH)
 // Barycentrics (of v1 and v2) of point v0 + d in the plane of triangle (v0, v0 + e1, v0 + e2).
 TIDE_FN Bary triangle_barycentrics(Vec3 d, Vec3 e1, Vec3 e2) {
     real d11 = v_dot(e1, e1), d12 = v_dot(e1, e2), d22 = v_dot(e2, e2);
@@ -229,6 +229,9 @@ TIDE_FN Bary triangle_barycentrics(Vec3 d, Vec3 e1, Vec3 e2) {
     b.b2 = (d11 * r2 - d12 * r1) * inv;
     return b;
 }
+#endif
+
+#ifdef TIDE_EMIT_TEX
 // The radiance of textured area light li (TIDE_LIGHT_TEX >= 0, else le) at its point of
 // barycentrics b (a triangle) or of unit outward direction n from its centre (a sphere): the
 // texture at the uv extend gives a hit there (docs/numerics.md, "Textured emitters").
@@ -246,6 +249,20 @@ TIDE_FN Vec3 area_light_radiance(TIDE_GLOBAL const float* table, uint lc, uint l
     u = sphere ? sphere_u(f) : u;
     v = sphere ? sphere_v(f) : v;
     return tex >= RL(0.0) ? tex_eval(TIDE_TEX_ARGS, (uint)fmax(tex, RL(0.0)), u, v) : le;
+}
+#endif
+
+#ifdef TIDE_EMIT_SMOOTH
+// The emitting normal of triangle light li at barycentrics b: its vertex normals interpolated
+// and normalized (Mitsuba's mesh sample_position), else (none, or they cancel) its face's ng.
+TIDE_FN Vec3 light_smooth_normal(TIDE_GLOBAL const float* table, uint lc, uint li, Bary b,
+                                 Vec3 ng) {
+    Vec3 n0 = soa_vec3(table, lc, TIDE_LIGHT_VN, li),
+         n1 = soa_vec3(table, lc, TIDE_LIGHT_VN + 3u, li),
+         n2 = soa_vec3(table, lc, TIDE_LIGHT_VN + 6u, li);
+    Vec3 n = v_add(v_scale(n0, RL(1.0) - b.b1 - b.b2), v_add(v_scale(n1, b.b1), v_scale(n2, b.b2)));
+    real len2 = v_length2(n);
+    return len2 > RL(1e-20) ? v_scale(n, fast_rsqrt(len2)) : ng;
 }
 #endif
 
@@ -269,6 +286,7 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
     eb.b1 = eb.b2 = RL(0.0);
     Vec3 out = ny;  // a sphere's unit direction from its centre
 #endif
+    Vec3 n_off = ny;  // the side the shadow ray's target leaves on: the emitting normal's
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_TRIANGLE)) {
         Vec3 e1 = soa_vec3(table, lc, TIDE_LIGHT_E1, li),
              e2 = soa_vec3(table, lc, TIDE_LIGHT_E2, li);
@@ -288,13 +306,20 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
             y = v_add(p, v_scale(w, tt));
             cone_pdf = RL(1.0) / omega;
             cone = 1;
-#ifdef TIDE_EMIT_TEX
+#if defined(TIDE_EMIT_TEX) || defined(TIDE_EMIT_SMOOTH)
             b = triangle_barycentrics(v_sub(y, lp), e1, e2);
 #endif
         }
 #endif
 #ifdef TIDE_EMIT_TEX
         eb = b;
+#endif
+        n_off = ny;
+#ifdef TIDE_EMIT_SMOOTH
+        // Mitsuba's mesh sample_position: the interpolated vertex normal at the point emits
+        // (its side and cosine); the target still leaves on the face's side towards p.
+        ny = light_smooth_normal(table, lc, li, b, ny);
+        n_off = v_dot(n_off, v_sub(p, y)) < RL(0.0) ? v_neg(n_off) : n_off;
 #endif
     }
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPHERE)) {
@@ -303,6 +328,7 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
         Vec3 n = sphere_sample_normal(lp, r, p, u1, u2);
         y = v_add(lp, v_scale(n, r));
         ny = v_scale(n, sign);
+        n_off = ny;
 #ifdef TIDE_EMIT_TEX
         out = n;
 #endif
@@ -322,7 +348,7 @@ TIDE_FN LightSample light_sample(TIDE_GLOBAL const float* table, LightInfo info,
     Vec3 wi = v_scale(d, fast_rsqrt(dist2));
     real cos_l = -v_dot(ny, wi);
     s.wi = wi;
-    s.target = offset_ray_origin(y, ny);
+    s.target = offset_ray_origin(y, n_off);
     s.pdf = cone ? cone_pdf : (cos_l > RL(0.0) ? pdf_area * dist2 / cos_l : RL(0.0));
     s.valid = area_light && cos_l > RL(0.0) && dist2 > RL(0.0);
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_POINT) || TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPOT) ||
@@ -420,6 +446,9 @@ TIDE_FN real light_weight(TIDE_GLOBAL const float* table, uint lc, uint li, Vec3
                                                     v_length2(v_sub(v_add(lp, e2), c)))));
         size = RL(1.0) / TIDE_SOA(table, lc, TIDE_LIGHT_INV_AREA, li);
         front = v_dot(soa_vec3(table, lc, TIDE_LIGHT_N, li), v_sub(x, lp)) > RL(0.0);
+#ifdef TIDE_EMIT_SMOOTH  // a shading normal may face x from behind the face
+        front = 1;
+#endif
     }
     if (TIDE_LIGHT_IS(kind, TIDE_LIGHT_SPHERE)) {
         r = TIDE_SOA(table, lc, TIDE_LIGHT_E1, li);

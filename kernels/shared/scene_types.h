@@ -91,6 +91,10 @@ TIDE_FN Vec3 soa_vec3(TIDE_GLOBAL const float* table, uint count, uint field, ui
     24u  // triangle, sphere: radiance texture (TIDE_EMIT_TEX); spot: its
          // projected texture (TIDE_SPOT_TEX); -1: none
 #define TIDE_LIGHT_FIELDS 25u
+// With TIDE_EMIT_SMOOTH (an emitting mesh with vertex normals, Mitsuba's shading-normal rule)
+// the rows have 9 more fields: a triangle's vertex normals n0, n1, n2 (zeros where it has none).
+#define TIDE_LIGHT_VN 25u
+#define TIDE_LIGHT_FIELDS_SMOOTH 34u
 
 // Textures: int fields in one field-major uint table, float fields in another.
 #define TIDE_TEX_BITMAP 0u

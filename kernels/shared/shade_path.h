@@ -45,7 +45,8 @@ TIDE_FN uint shade_type_of(uint prim, uint word) {
     return prim != TIDE_NO_HIT ? TIDE_MAT_TYPE_OF(word) : TIDE_MISS_TYPE;
 }
 
-// Emission reached by the ray that found this hit (one-sided along the winding normal), and
+// Emission reached by the ray that found this hit (one-sided along the winding normal, or with
+// TIDE_EMIT_SMOOTH along the interpolated one, as Mitsuba's area emitters), and
 // the environment for escaped rays, added to the path's radiance. BRDF-sampled hits are
 // weighted against the chance that next-event estimation at the previous vertex (the ray
 // origin x) picked the same light and point or direction. Returns whether the contribution
@@ -61,7 +62,11 @@ TIDE_FN int add_emission(TIDE_PS_PARAMS uint slot, uint prim, uint mi, uint dept
     if (etex >= RL(0.0))
         le = tex_eval(TIDE_TEX_ARGS, (uint)fmax(etex, RL(0.0)), ps_hit_u[slot], ps_hit_v[slot]);
 #endif
-    real cos_emit = -v_dot(ng, dir);
+    Vec3 n_emit = ng;
+#ifdef TIDE_EMIT_SMOOTH  // Mitsuba's rule: the shading normal's side and cosine (lights.h)
+    n_emit = vec3(ps_hit_snx[slot], ps_hit_sny[slot], ps_hit_snz[slot]);
+#endif
+    real cos_emit = -v_dot(n_emit, dir);
     real t = ps_hit_t[slot];
     int emits = hit && cos_emit > RL(0.0) && v_max_component(le) > RL(0.0);
     real pdf_light = RL(0.0);
