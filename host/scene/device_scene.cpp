@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,7 +21,7 @@
 
 namespace tide {
 namespace {
-using Row = std::array<float, TIDE_LIGHT_FIELDS>;
+using Row = std::array<float, TIDE_LIGHT_FIELDS_SMOOTH>;  // the first TIDE_LIGHT_FIELDS, or all
 constexpr double kPi = glm::pi<double>();
 // The pi of the light powers (picking weights only, so any positive scale is unbiased): pi to
 // nine digits, as they have always used it; with kPi a light BVH's float powers round apart and
@@ -130,6 +131,10 @@ struct LightRows {
             }
             b.axis = glm::vec3(r[TIDE_LIGHT_N], r[TIDE_LIGHT_N + 1], r[TIDE_LIGHT_N + 2]);
             b.cos_o = 1.0f;
+            // With vertex normals (TIDE_EMIT_SMOOTH) it emits where its shading normal faces,
+            // on either side of its plane: bounded as emitting in every direction.
+            for (uint32_t f = TIDE_LIGHT_VN; f < TIDE_LIGHT_FIELDS_SMOOTH; ++f)
+                if (r[f] != 0.0f) b.cos_o = -1.0f;
         } else if (kind == TIDE_LIGHT_SPHERE) {
             b.lo -= glm::vec3(r[TIDE_LIGHT_E1]);
             b.hi += glm::vec3(r[TIDE_LIGHT_E1]);
@@ -344,6 +349,32 @@ void add_environment(const Scene& scene, DeviceScene& d, LightRows& lights, floa
 }
 }  // namespace
 
+std::string aov_differential_options(const Camera& cam, uint32_t spp) {
+    // Mitsuba's perspective sensor: the rays of the next pixel in x and y have the directions
+    // d / (d . fwd) + dx and + dy (kernels/shared/generate_path.h: one pixel moves s by
+    // 1 / film_width, t by 1 / film_height), scaled by 1 / sqrt(spp) about the ray
+    // (docs/numerics.md, "The aov integrator").
+    const float w = static_cast<float>(cam.film_width), h = static_cast<float>(cam.film_height);
+    const float dx[3] = {cam.right_x * 2.0f / w, cam.right_y * 2.0f / w, cam.right_z * 2.0f / w};
+    const float dy[3] = {-cam.up_x * 2.0f / h, -cam.up_y * 2.0f / h, -cam.up_z * 2.0f / h};
+    const float fwd[3] = {cam.fwd_x, cam.fwd_y, cam.fwd_z};
+    auto num = [](double v) {
+        char b[40];
+        std::snprintf(b, sizeof b, "%.9g", v);
+        std::string t = b;
+        if (t.find_first_of(".e") == std::string::npos) t += ".0";
+        return t + "f";
+    };
+    std::string o;
+    const char* axis = "XYZ";
+    for (int i = 0; i < 3; ++i) {
+        o += std::string(" -DTIDE_AOV_DX_") + axis[i] + "=" + num(dx[i]);
+        o += std::string(" -DTIDE_AOV_DY_") + axis[i] + "=" + num(dy[i]);
+        o += std::string(" -DTIDE_AOV_FWD_") + axis[i] + "=" + num(fwd[i]);
+    }
+    return o + " -DTIDE_AOV_DIFF_SCALE=" + num(1.0 / std::sqrt(static_cast<double>(spp)));
+}
+
 std::string DeviceScene::build_options(bool generic) const {
     const SceneFeatures f = generic ? generic_features() : features;
     uint32_t pow2 = 1;
@@ -384,9 +415,10 @@ std::string DeviceScene::build_options(bool generic) const {
     if (f.normal_map) o += " -DTIDE_NORMAL_MAP";
     if (f.bump_map) o += " -DTIDE_BUMP_MAP";
     if (f.principled) o += " -DTIDE_PRINCIPLED";
-    if (f.aov) o += " -DTIDE_AOV";
+    if (f.aov) o += " -DTIDE_AOV" + f.aov_packed;
     if (f.blend) o += " -DTIDE_BLEND=" + std::to_string(f.blend) + "u";
     if (f.emit_tex) o += " -DTIDE_EMIT_TEX";
+    if (f.emit_smooth && f.shading_normals && !f.tide_normals) o += " -DTIDE_EMIT_SMOOTH";
     if (f.spot_tex) o += " -DTIDE_SPOT_TEX";
     if (f.instances) o += " -DTIDE_INSTANCES";
     if (f.aniso_frame) o += " -DTIDE_ANISO_FRAME";
@@ -447,6 +479,7 @@ std::string DeviceScene::feature_list() const {
     add(features.aov, "aov layers");
     add(features.blend != 0, "blended materials");
     add(features.emit_tex, "textured area emitters");
+    add(features.emit_smooth, "smooth area emitters (Mitsuba's shading normal)");
     add(features.spot_tex, "textured spots");
     add(features.instances, "instances");
     add(features.aniso_frame, "anisotropic frames by dp/du");
@@ -562,6 +595,8 @@ uint32_t add_triangle_light(const Triangle& t, glm::vec3 le, int32_t tex, const 
     put(row, TIDE_LIGHT_E2, e2);
     put(row, TIDE_LIGHT_N, glm::normalize(n));
     row[TIDE_LIGHT_INV_AREA] = static_cast<float>(1.0 / area);
+    if (d.features.emit_smooth)  // Mitsuba's rule: the interpolated normal emits (lights.h)
+        for (int k = 0; k < 3; ++k) put(row, TIDE_LIGHT_VN + 3 * k, sh.n[k]);
     return lights.add(TIDE_LIGHT_TRIANGLE, row, area * kPowerPi * mean(le));
 }
 
@@ -735,12 +770,13 @@ void light_tables(LightRows& lights, bool uniform_pick, DeviceScene& d) {
     double total = 0.0;
     for (double p : lights.power) total += p;
     double cum = 0.0;
-    d.light_table.assign(TIDE_LIGHT_FIELDS * count, 0.0f);
+    const uint32_t fields = d.features.emit_smooth ? TIDE_LIGHT_FIELDS_SMOOTH : TIDE_LIGHT_FIELDS;
+    d.light_table.assign(fields * count, 0.0f);
     for (uint32_t i = 0; i < count; ++i) {
         lights.rows[i][TIDE_LIGHT_PICK] = static_cast<float>(lights.power[i] / total);
         cum += lights.power[i];
         d.light_cdf.push_back(static_cast<float>(cum / total));
-        for (uint32_t f = 0; f < TIDE_LIGHT_FIELDS; ++f)
+        for (uint32_t f = 0; f < fields; ++f)
             TIDE_SOA(d.light_table, count, f, i) = lights.rows[i][f];
     }
     if (!d.light_cdf.empty()) d.light_cdf.back() = 1.0f;
@@ -773,14 +809,42 @@ DeviceScene prepare_scene(const Scene& scene, bool uniform_pick) {
         if (m.flags & TIDE_BRDF_F_ONE_SIDED) d.features.one_sided = true;
     if (scene.environment.present && scene.environment.texture >= 0) d.features.textures = true;
     d.features.aov = scene.aov.present();
-    for (const AovLayer& l : scene.aov.layers)  // the hit's uv, computed where there are textures
-        if (l.type == "uv") d.features.textures = true;
+    // The hit's uv, computed where there are textures; dp/du and dp/dv come from the uvs too.
+    for (const AovLayer& l : scene.aov.layers)
+        if (l.type == "uv" || l.type == "dp_du" || l.type == "dp_dv") d.features.textures = true;
+    if (aov_packed(scene.aov.layers)) {
+        d.features.aov_packed = " -DTIDE_AOV_PACKED";
+        int used = 0;
+        for (const char* t : {"depth", "position", "geo_normal", "sh_normal", "uv", "albedo",
+                              "dp_du", "dp_dv", "duv_dx", "duv_dy"}) {
+            const int k = aov_first_channel(scene.aov.layers, t);
+            if (k < 0) continue;
+            const std::string type = t;
+            const bool two = type == "uv" || type == "duv_dx" || type == "duv_dy";
+            used = std::max(used, k + (type == "depth" ? 1 : two ? 2 : 3));
+            std::string name = t;
+            for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+            d.features.aov_packed += " -DTIDE_AOV_AT_" + name + "=" + std::to_string(k) + "u";
+        }
+        d.features.aov_packed += " -DTIDE_AOV_USED=" + std::to_string(used) + "u";
+        d.features.aov_uv_partials = aov_uv_partials(scene.aov.layers);
+    }
     for (const SceneSphere& s : scene.spheres)
         if (d.features.textures && s.rotation != glm::quat(1.0f, 0.0f, 0.0f, 0.0f))
             d.features.sphere_frames = true;
     for (const TriangleShading& sh : scene.shading)
         for (const glm::vec3& n : sh.n)
             if (n != glm::vec3(0.0f)) d.features.shading_normals = true;
+    // An emitting triangle with vertex normals under Mitsuba's rule: its shading normal emits.
+    if (d.features.shading_normals && scene.normal_rule == NormalRule::Mitsuba)
+        for (size_t i = 0; i < scene.shading.size() && i < scene.material_of.size(); ++i) {
+            const TriangleShading& sh = scene.shading[i];
+            const uint32_t mi = scene.material_of[i];
+            if (mi < scene.materials.size() && positive(scene.materials[mi].emission) &&
+                (sh.n[0] != glm::vec3(0.0f) || sh.n[1] != glm::vec3(0.0f) ||
+                 sh.n[2] != glm::vec3(0.0f)))
+                d.features.emit_smooth = true;
+        }
     build_primitives(scene, d);
     const PrimBounds box = tree_bounds(d.bvh);  // the scene's: the BVH root's
     const glm::vec3 lo = box.lo, hi = box.hi;

@@ -48,14 +48,26 @@ struct SceneFeatures {
     bool bump_map = false;         // TIDE_BUMP_MAP: Mitsuba's bumpmap (TIDE_PSG_DPDU, _DPDV)
     bool principled = false;       // TIDE_PRINCIPLED: Mitsuba's principled (its parameter table)
     bool emit_tex = false;         // TIDE_EMIT_TEX: an area emitter's radiance is a texture
+    bool emit_smooth = false;      // TIDE_EMIT_SMOOTH: an emitting triangle has vertex normals
+                                   // and Mitsuba's rule holds: its shading normal emits
     bool spot_tex = false;         // TIDE_SPOT_TEX: a spot projects a texture
     bool instances = false;        // TIDE_INSTANCES: a two-level BVH (Mitsuba's instances)
     bool aniso_frame = false;      // TIDE_ANISO_FRAME: anisotropic axes by dp/du (TIDE_PSG_DPDU)
     uint32_t light_kinds = 0;      // TIDE_LIGHT_KINDS: bit mask of TIDE_LIGHT_* kinds present
     bool aov = false;              // TIDE_AOV: Mitsuba's aov integrator (TIDE_PSG_AOV)
-    bool mesh_attr = false;        // TIDE_MESH_ATTR: a mesh_attribute texture (TIDE_PSG_ATTR)
-    uint32_t blend = 0;            // TIDE_BLEND: blendbsdf's deepest nesting (0: no blend)
+    // With the aov types dp_du or dp_dv: " -DTIDE_AOV_PACKED -DTIDE_AOV_AT_<TYPE>=k ...", the
+    // first channel of each requested real type (kernels/shared/aov.h); empty otherwise.
+    std::string aov_packed;
+    // With duv_dx or duv_dy: the camera's ray differentials are needed, which render() adds to
+    // aov_packed (aov_differential_options).
+    bool aov_uv_partials = false;
+    bool mesh_attr = false;  // TIDE_MESH_ATTR: a mesh_attribute texture (TIDE_PSG_ATTR)
+    uint32_t blend = 0;      // TIDE_BLEND: blendbsdf's deepest nesting (0: no blend)
 };
+
+// The build options of the aov's duv_dx and duv_dy for this camera and samples per pixel
+// (TIDE_AOV_DX_*, _DY_*, _FWD_*, TIDE_AOV_DIFF_SCALE: kernels/shared/aov_record.h).
+std::string aov_differential_options(const Camera& cam, uint32_t spp);
 
 struct DeviceScene {
     Bvh bvh;                           // bvh.tris: primitive records in leaf order
@@ -73,7 +85,7 @@ struct DeviceScene {
     std::vector<float> texels;         // every bitmap, RGB
     std::vector<float> env_dist;       // environment map sampling (kernels/shared/lights.h)
     uint32_t texture_count = 0;
-    std::vector<float> light_table;  // TIDE_LIGHT_FIELDS x light count, field-major
+    std::vector<float> light_table;  // TIDE_LIGHT_FIELDS (_SMOOTH) x light count, field-major
     std::vector<float> light_cdf;    // light picking, last entry 1
     LightBvh light_bvh;              // over the finite lights, for picking among many
     LightInfo lights{};
