@@ -259,9 +259,7 @@ Bvh build_bvh(const std::vector<Triangle>& tris, const BvhOptions& options,
                                  std::to_string(TIDE_BVH_STACK));
     return out;
 }
-}  // namespace tide
 
-namespace tide {
 namespace {
 // The box around the eight corners of b placed by m.
 PrimBounds placed_bounds(const PrimBounds& b, const glm::mat4& m) {
