@@ -394,6 +394,17 @@ TEST(MaskAroundMap, LoaderKeepsTheOpacityAndTheMap) {
                "normalmap around a null or mask is not supported");
 }
 
+// Every pixel of a 16 x 16, 4 spp render of s is the sky of scene_file (0.2), exactly.
+void expect_only_sky(const Scene& s, const std::string& what) {
+    RenderOptions o;
+    o.width = 16;
+    o.height = 16;
+    o.spp = 4;
+    RenderResult r = render(s, test::device(), o);
+    for (size_t i = 0; i < r.film.size(); ++i)
+        for (int c = 0; c < 3; ++c) ASSERT_NEAR(r.film.mean(i)[c], 0.2, 1e-6) << what << " " << i;
+}
+
 // A crossing of a masked map goes straight on with weight 1, whatever the perturbed frame:
 // behind masks of opacity 0 around a normal-mapped and a bump-mapped diffuse that fill the
 // view, every sample sees the sky (0.2) and nothing else (the point light's shadow rays carry
@@ -410,13 +421,7 @@ TEST(MaskAroundMap, ACrossingGoesStraightOnWithWeightOne) {
         "type=\"diffuse\"/></bsdf></bsdf></shape>");
     Scene s = load_mitsuba(file, {});
     std::filesystem::remove(file);
-    RenderOptions o;
-    o.width = 16;
-    o.height = 16;
-    o.spp = 4;
-    RenderResult r = render(s, test::device(), o);
-    for (size_t i = 0; i < r.film.size(); ++i)
-        for (int c = 0; c < 3; ++c) ASSERT_NEAR(r.film.mean(i)[c], 0.2, 1e-6) << i;
+    expect_only_sky(s, "");
 }
 
 // The same on a mesh with vertex normals (a PLY quad whose normals lean 40 degrees), under both
@@ -443,15 +448,7 @@ TEST(MaskAroundMap, ACrossingGoesStraightOnUnderEitherNormalRule) {
             Scene s = load_mitsuba(file, {});
             fs::remove(file);
             s.normal_rule = rule;
-            RenderOptions o;
-            o.width = 16;
-            o.height = 16;
-            o.spp = 4;
-            RenderResult r = render(s, test::device(), o);
-            for (size_t i = 0; i < r.film.size(); ++i)
-                for (int c = 0; c < 3; ++c)
-                    ASSERT_NEAR(r.film.mean(i)[c], 0.2, 1e-6)
-                        << map << (rule == NormalRule::Tide ? ", Tide's rule" : "") << " " << i;
+            expect_only_sky(s, map + std::string(rule == NormalRule::Tide ? ", Tide's rule" : ""));
         }
     fs::remove(ply);
 }
