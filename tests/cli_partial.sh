@@ -4,7 +4,7 @@
 # resumed with --resume (with checkpoints on the way), also across pipelines (--pipeline
 # megakernel); a render stopped by SIGTERM (it writes its outputs marked partial and exits
 # 143) and resumed; --samples with --sampler sobol; the layers of Mitsuba's aov integrator. Also merge's refusals (other seed, other
-# sampler, overlapping samples, not a Tide EXR) and tide compare's exit codes (0 pass, 1 fail,
+# sampler, overlapping samples, not a Tide EXR, parts with duv_dx/duv_dy layers) and tide compare's exit codes (0 pass, 1 fail,
 # 2 error).
 # Usage: cli_partial.sh path/to/tide
 set -u
@@ -83,6 +83,13 @@ check "aov render stopped by --time-limit" 0 "$tide" render "${aov[@]}" --spp 8 
     --time-limit 0.000001 --out aov-part.exr
 check "aov resume" 0 "$tide" render "${aov[@]}" --spp 8 --resume aov-part.exr --out aov-resumed.exr
 same "aov: resumed = uninterrupted" aov-resumed.exr aov-full.exr
+# duv_dx and duv_dy scale with the render's spp: parts of such a render are refused by merge.
+duv=("$(dirname "$0")/mitsuba/scenes/aov-duv.xml" --width 8 --height 8 --quiet)
+check "duv render [0,2)" 0 "$tide" render "${duv[@]}" --samples 0:2 --out duv-a.exr
+check "duv render [2,4)" 0 "$tide" render "${duv[@]}" --samples 2:4 --out duv-b.exr
+check "merge refuses duv_dx parts" 1 "$tide" merge duv-a.exr duv-b.exr -o duv-merged.exr
+grep -q "duv-a.exr: its aov layers include duv_dx or duv_dy.*cannot be merged" "$tmp/err" ||
+    { echo "FAIL merge's duv message: $(cat "$tmp/err")"; fail=1; }
 for f in aov-merged.exr aov-resumed.exr; do
     oiiotool --info -v $f | grep -q 'dd.T (float).*img.A (float)' ||
         { echo "FAIL $f: no aov layers"; fail=1; }

@@ -10,6 +10,7 @@
 #include "app/partial.h"
 #include "error.h"
 #include "render/image_io.h"
+#include "scene/scene.h"
 
 namespace tide::app {
 namespace {
@@ -27,9 +28,22 @@ void set_value(Metadata& md, const std::string& key, const std::string& value) {
     md.emplace_back(key, value);
 }
 
+// Mitsuba's duv_dx and duv_dy scale with the spp of the render they come from (1 / sqrt(spp),
+// docs/numerics.md "The aov integrator"): parts of fewer samples carry a larger scale than
+// the whole render, so their sum is no render of the merged samples. Refused, naming the part.
+void check_mergeable_aov(const Metadata& md, const std::string& file) {
+    const std::string spec = metadata_value(md, "tide:aov");
+    if (!spec.empty() && aov_uv_partials(parse_aov_spec(spec)))
+        throw Error(file +
+                    ": its aov layers include duv_dx or duv_dy, which scale with the "
+                    "render's spp (Mitsuba's ray differentials), so parts of it cannot "
+                    "be merged; render it whole, or continue it with --resume");
+}
+
 int run_merge(const MergeArgs& a) {
     check_outputs(a.outputs, "-o");
     FilmFile first = read_film_file(a.parts[0]);
+    check_mergeable_aov(first.metadata, a.parts[0]);
     Film film = first.film;
     Ranges ranges = parse_ranges(metadata_value(first.metadata, "tide:sample_ranges"), a.parts[0]);
     std::string merged_names = a.parts[0];
