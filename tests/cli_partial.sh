@@ -90,6 +90,12 @@ check "duv render [2,4)" 0 "$tide" render "${duv[@]}" --samples 2:4 --out duv-b.
 check "merge refuses duv_dx parts" 1 "$tide" merge duv-a.exr duv-b.exr -o duv-merged.exr
 grep -q "duv-a.exr: its aov layers include duv_dx or duv_dy.*cannot be merged" "$tmp/err" ||
     { echo "FAIL merge's duv message: $(cat "$tmp/err")"; fail=1; }
+# --resume keeps the requested spp, and with it the scale: its bits are the whole render's.
+check "duv render [0,4)" 0 "$tide" render "${duv[@]}" --spp 4 --out duv-full.exr
+check "duv render stopped by --time-limit" 0 "$tide" render "${duv[@]}" --spp 4 --paths 16 \
+    --time-limit 0.000001 --out duv-part.exr
+check "duv resume" 0 "$tide" render "${duv[@]}" --spp 4 --resume duv-part.exr --out duv-res.exr
+same "duv: resumed = uninterrupted" duv-res.exr duv-full.exr
 for f in aov-merged.exr aov-resumed.exr; do
     oiiotool --info -v $f | grep -q 'dd.T (float).*img.A (float)' ||
         { echo "FAIL $f: no aov layers"; fail=1; }
