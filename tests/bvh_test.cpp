@@ -54,8 +54,10 @@ struct Rays {
     std::vector<float> ox, oy, oz, dx, dy, dz, tmax;
 };
 
-Rays random_rays(int n, std::mt19937& rng) {
-    std::uniform_real_distribution<float> u(-1.2f, 1.2f), t(0.05f, 2.0f);
+// Origins uniform in [-extent, extent]^3, directions uniform, tmax uniform in [t_lo, t_hi).
+Rays random_rays(int n, std::mt19937& rng, float extent = 1.2f, float t_lo = 0.05f,
+                 float t_hi = 2.0f) {
+    std::uniform_real_distribution<float> u(-extent, extent), t(t_lo, t_hi);
     std::normal_distribution<float> g;
     Rays r;
     for (int i = 0; i < n; ++i) {
@@ -288,19 +290,7 @@ TEST_F(BvhDevice, TwoLevelTreesMatchTheFlattenedScene) {
             side.push_back(glm::determinant(glm::mat3(in.to_world)) < 0.0f ? -1.0f : 1.0f);
         }
     }
-    Rays r;
-    std::uniform_real_distribution<float> o(-4.5f, 4.5f), t(0.5f, 6.0f);
-    std::normal_distribution<float> g;
-    for (uint32_t i = 0; i < n_rays; ++i) {
-        float x = g(rng), y = g(rng), z = g(rng), l = std::sqrt(x * x + y * y + z * z);
-        r.ox.push_back(o(rng) * 0.3f);
-        r.oy.push_back(o(rng) * 0.3f);
-        r.oz.push_back(o(rng) * 0.3f);
-        r.dx.push_back(x / l);
-        r.dy.push_back(y / l);
-        r.dz.push_back(z / l);
-        r.tmax.push_back(t(rng));
-    }
+    Rays r = random_rays(static_cast<int>(n_rays), rng, 1.35f, 0.5f, 6.0f);
     auto mismatches = [&](const Bvh& tree, int* hits, int* occluded) {
         PathStateBuffers ps = camera_rays(r);
         run("extend", ps, tree, n_rays);

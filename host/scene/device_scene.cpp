@@ -493,10 +493,6 @@ void check_scene(const Scene& scene) {
     if (scene.material_of.size() != scene.triangles.size() ||
         (!scene.shading.empty() && scene.shading.size() != scene.triangles.size()))
         throw Error("scene '" + scene.name + "': per-triangle lists do not match the triangles");
-    for (const SceneGroup& g : scene.groups)  // lights live in world space (Mitsuba's too)
-        for (uint32_t i = g.tri_begin; i < g.tri_end; ++i)
-            if (positive(scene.materials[scene.material_of[i]].emission))
-                throw Error("scene '" + scene.name + "': an emitting shape in an instanced group");
     for (const SceneSphere& s : scene.spheres)
         if (!(s.radius > 0.0f) || !std::isfinite(s.radius))
             throw Error("scene '" + scene.name + "': sphere with radius " +
