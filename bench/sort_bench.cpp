@@ -92,12 +92,12 @@ void stage_ms(const StageStats& st, double out[5]) {
     double bounces = std::max<size_t>(1, st.bounce.size());
     for (int i = 0; i < kStageCount; ++i) {
         Stage s = stage_at(i);
-        int g = s == Stage::Extend    ? 0
-                : is_sort_stage(s)    ? 1
-                : is_shade_stage(s)   ? 2
-                : s == Stage::Compact ? 3
-                : s == Stage::Connect ? 4
-                                      : -1;
+        int g = s == Stage::Extend                      ? 0
+                : is_sort_stage(s)                      ? 1
+                : is_shade_stage(s) || s == Stage::Miss ? 2
+                : s == Stage::Compact                   ? 3
+                : s == Stage::Connect                   ? 4
+                                                        : -1;
         if (g >= 0) out[g] += t.seconds[i] * 1e3 / bounces;
     }
 }

@@ -23,9 +23,9 @@ __kernel void megakernel(TIDE_PS_PARAMS uint n,
     for (;;) {  // shade ends every path: at max_depth, by Russian roulette, or on a miss
         extend_path(TIDE_PS_ARGS slot, nodes, tris, prim_info TIDE_INSTANCE_ARG, tri_normals,
                     tri_uvs TIDE_BLEND_ARGS);
-        uint word = mat_type[ps_hit_mat[slot]];
-        shade_path(TIDE_PS_ARGS slot, shade_type_of(ps_hit_prim[slot], word), word, prim_light,
-                   materials, mat_count, TIDE_LIGHT_ARGS, TIDE_TEX_ARGS, max_depth, rr_depth, seed);
+        uint word = mat_type[ps_hit_mat[slot]], prim = ps_hit_prim[slot];
+        shade_path(TIDE_PS_ARGS slot, shade_type_of(prim, word), word, prim, prim_light, materials,
+                   mat_count, TIDE_LIGHT_ARGS, TIDE_TEX_ARGS, max_depth, rr_depth, seed);
         uint flags = ps_flags[slot];
         if (flags & TIDE_PATH_SHADOW)
             connect_path(TIDE_PS_ARGS slot, nodes, tris, prim_info TIDE_INSTANCE_ARG, counters);

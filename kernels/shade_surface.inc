@@ -5,7 +5,9 @@
 //
 // For every path in the extension queue whose material has this kernel's type, the shade code
 // of shared/shade_path.h; compact then turns the flags into queues. Paths of other types are
-// left to their own kernel (escaped ones to the kernel of TIDE_MISS_TYPE).
+// left to their own kernel. Escaped paths are the miss stage's (kernels/miss.cl) with a sort,
+// which leaves them out of every shade kernel's range; without one, they are shaded here, in
+// the kernel of TIDE_MISS_TYPE.
 // Inputs: queue[o, n) of slots (o: the launch's global offset), their hit records. Outputs:
 // flags, rad, org/dir, tp, sh_*.
 //
@@ -19,8 +21,8 @@ __kernel void TIDE_SHADE_KERNEL(TIDE_PS_PARAMS __global const uint* restrict que
     uint i = get_global_id(0);
     if (i >= n) return;
     uint slot = queue[i];
-    uint word = mat_type[ps_hit_mat[slot]];
-    if (shade_type_of(ps_hit_prim[slot], word) != TIDE_SHADE_TYPE) return;
-    shade_path(TIDE_PS_ARGS slot, TIDE_SHADE_TYPE, word, prim_light, materials, mat_count,
+    uint word = mat_type[ps_hit_mat[slot]], prim = ps_hit_prim[slot];
+    if (shade_type_of(prim, word) != TIDE_SHADE_TYPE) return;
+    shade_path(TIDE_PS_ARGS slot, TIDE_SHADE_TYPE, word, prim, prim_light, materials, mat_count,
                TIDE_LIGHT_ARGS, TIDE_TEX_ARGS, max_depth, rr_depth, seed);
 }

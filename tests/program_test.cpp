@@ -173,11 +173,12 @@ TEST(KernelArgs, BindersFillEveryParameter) {
         const std::string opts = std::string("-DTIDE_LIGHT_POW2=1u -DTIDE_MISS_TYPE=0u ") +
                                  "-DTIDE_ESTIMATOR=0 -DTIDE_PS_GROUPS=" + std::to_string(c.groups) +
                                  "u" + c.options;
-        cl::Program p = build_program(
-            ctx, dev.device,
-            {"generate.cl", "extend.cl", "shade_lambert.cl", "connect.cl", "accumulate.cl",
-             "regenerate.cl", "megakernel.cl", "sort_count.cl", "sort_scan.cl", "sort_scatter.cl"},
-            opts);
+        cl::Program p =
+            build_program(ctx, dev.device,
+                          {"generate.cl", "extend.cl", "shade_lambert.cl", "connect.cl",
+                           "accumulate.cl", "regenerate.cl", "megakernel.cl", "sort_count.cl",
+                           "sort_scan.cl", "sort_scatter.cl", "miss.cl"},
+                          opts);
         KernelArgs args;
         args.blend = c.blend;
         args.aov = c.aov;
@@ -193,6 +194,7 @@ TEST(KernelArgs, BindersFillEveryParameter) {
         expect_all("generate", 3, &KernelArgs::set_generate);
         expect_all("extend", 2, &KernelArgs::set_extend);
         expect_all("shade_lambert", 2, &KernelArgs::set_shade);
+        expect_all("miss", 2, &KernelArgs::set_shade);
         expect_all("connect", 2, &KernelArgs::set_connect);
         expect_all("accumulate", 3, &KernelArgs::set_accumulate);
         expect_all("regenerate", 3, &KernelArgs::set_regenerate);

@@ -166,7 +166,8 @@ TEST(Determinism, SplitSampleRangesMergeToTheSameBits) {
 
 // The sort only reorders which work-item shades which slot: a path's state lives in its slot and
 // every random number is a function of (seed, pixel, sample, depth), so the image must not
-// change. The gallery has every BRDF type and misses; a pool of 1000 paths is not a multiple
+// change. The gallery has every BRDF type and misses (with a sort, the miss stage's; without,
+// the lowest type's kernel's); a pool of 1000 paths is not a multiple
 // of the sort's block (256) or of the work-group size.
 TEST(Determinism, SortModesGiveTheSameBits) {
     DeviceInfo dev = test::device();

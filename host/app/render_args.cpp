@@ -301,8 +301,9 @@ const std::vector<RenderOption> kTable = {
      [](const R& r) -> std::string { return enum_name(r.options.integrator.precision); }},
     {"--sort",
      "shade order: type or material (counting sort after extend, each shade kernel over its "
-     "range), none (each over the whole queue), auto (type when the scene has 2 or more BRDF "
-     "types, else none); never changes the image",
+     "range; escaped paths in their own stage), none (each over the whole queue), auto (type "
+     "when the scene has 2 or more BRDF types or an environment, else none); never changes the "
+     "image",
      kNever, nullptr, "type",
      [](CLI::App* c, Args& a, const Self& s) {
          return enumerated(c, s, a.pipeline.sort, kSortModeNames);

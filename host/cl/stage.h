@@ -1,5 +1,6 @@
 // The pipeline stages: one kernel and one .cl file each (kernels/<stage_name>.cl). Used for
-// kernel names, profiling timers and log lines. The shade stage has one kernel per BRDF type,
+// kernel names, profiling timers and log lines. Escaped paths have their own stage (miss);
+// the shade stage has one kernel per BRDF type,
 // in the order of the BRDF registry (kernels/shared/brdf_list.h), whose sources are generated
 // from kernels/shade_surface.inc (host/cl/program.h, shade_kernel_source); the sort by shading
 // key three (histogram, scan, scatter), launched only with --sort type or material. The
@@ -18,6 +19,7 @@ enum class Stage {
     SortCount,
     SortScan,
     SortScatter,
+    Miss,   // escaped paths: the shade code of TIDE_MISS_TYPE for a miss (kernels/miss.cl)
     Shade,  // the shade kernel of BRDF type 0; type t is Shade + t (shade_stage)
     ShadeLast = Shade + TIDE_BRDF_TYPES - 1,
     Compact,
@@ -92,6 +94,8 @@ constexpr const char* stage_name(Stage s) {
             return "sort_scan";
         case Stage::SortScatter:
             return "sort_scatter";
+        case Stage::Miss:
+            return "miss";
         case Stage::Compact:
             return "compact";
         case Stage::Connect:
@@ -106,5 +110,5 @@ constexpr const char* stage_name(Stage s) {
             return shade[shade_stage_type(s)];
     }
 }
-static_assert(kStageCount == 10 + TIDE_BRDF_TYPES, "every stage named in stage_name");
+static_assert(kStageCount == 11 + TIDE_BRDF_TYPES, "every stage named in stage_name");
 }  // namespace tide

@@ -49,14 +49,15 @@ struct PipelineSettings {
 };
 
 // The default sort for a scene (--sort auto): by type when the scene has 2 or more BRDF
-// types, else none; the measurements behind the rule are in sort_keys.cpp and bench/README.md.
+// types or an environment, else none; the measurements behind the rule are in sort_keys.cpp
+// and bench/README.md.
 SortMode default_sort(const DeviceScene& scene);
 
-// Keys in ascending BRDF type; within type t, with --sort material one key per material of
-// type t in index order (--sort type: one key for the type), and for the miss type
-// (TIDE_MISS_TYPE, whose kernel shades escaped rays) the miss key first. The keys of type t
-// are then [type_begin[t], type_begin[t + 1]), and its shade kernel's range of the sorted
-// queue runs from the first of them to the end of the last.
+// The miss key first (escaped paths, the miss stage's: kernels/miss.cl), then keys in
+// ascending BRDF type; within type t, with --sort material one key per material of type t in
+// index order (--sort type: one key for the type). The keys of type t are then
+// [type_begin[t], type_begin[t + 1]), and its shade kernel's range of the sorted queue runs
+// from the first of them to the end of the last.
 struct SortKeys {
     std::vector<uint32_t> of_material;  // key of each material
     uint32_t miss_key = 0;
@@ -64,8 +65,7 @@ struct SortKeys {
     std::array<uint32_t, TIDE_BRDF_TYPES + 1> type_begin{};
 };
 // `material_type`: type | flags << 8 per material (DeviceScene::material_type).
-SortKeys make_sort_keys(SortMode mode, const std::vector<uint32_t>& material_type,
-                        uint32_t miss_type);
+SortKeys make_sort_keys(SortMode mode, const std::vector<uint32_t>& material_type);
 
 // Above this many keys, --sort material is refused: the histogram has keys x blocks counters,
 // zeroed, scanned and read back every bounce.

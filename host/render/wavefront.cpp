@@ -17,7 +17,8 @@ constexpr size_t kLocalSize = 64;  // every stage; compact, generate and regener
 static_assert(kLocalSize == TIDE_QUEUE_GROUP, "queue_push's work-group is every stage's");
 static_assert(sizeof(PoolChunk) == 32, "PoolChunk layout differs between C++ and OpenCL");
 
-// The stages to build: every stage but shade and sort, the sort's with a sort, and the shade
+// The stages to build: every stage but shade, sort and miss, the sort's and miss with a sort
+// (without one, escaped paths are shaded in the kernel of TIDE_MISS_TYPE), and the shade
 // kernels of the BRDF types present (docs/architecture.md: model only what a scene needs), or
 // of every type for generic kernels.
 std::vector<Stage> build_stages(const DeviceScene& scene, SortMode sort, KernelMode mode) {
@@ -25,7 +26,7 @@ std::vector<Stage> build_stages(const DeviceScene& scene, SortMode sort, KernelM
     for (int i = 0; i < kStageCount; ++i) {
         Stage s = stage_at(i);
         if (is_wavefront_stage(s) && !is_shade_stage(s) &&
-            (!is_sort_stage(s) || sort != SortMode::None))
+            ((!is_sort_stage(s) && s != Stage::Miss) || sort != SortMode::None))
             stages.push_back(s);
     }
     for (uint32_t t = 0; t < TIDE_BRDF_TYPES; ++t)
@@ -260,8 +261,7 @@ Wavefront::Wavefront(const DeviceInfo& device, const DeviceScene& scene, const C
                      size_t paths, bool profile, uint64_t max_paths)
     : PipelineBase(camera, profile), settings_(settings) {
     sort_ = pipeline.sort == SortMode::Auto ? default_sort(scene) : pipeline.sort;
-    if (sort_ != SortMode::None)
-        keys_ = make_sort_keys(sort_, scene.material_type, scene.brdf_types.front());
+    if (sort_ != SortMode::None) keys_ = make_sort_keys(sort_, scene.material_type);
     const uint32_t groups = path_state_groups(scene, settings, pipeline.kernels);
     bytes_per_path_ =
         Wavefront::bytes_per_path(groups, sort_, settings.precision, film_pixel_bytes(scene));
@@ -366,8 +366,8 @@ void Wavefront::allocate_sort(const DeviceScene& scene) {
 Wavefront::ShadeRanges Wavefront::sort(uint32_t n) {
     ShadeRanges r;
     if (sort_ == SortMode::None) {
-        for (uint32_t t : brdf_types_) r[t] = {&queues_[current_], 0, n};
-        return r;
+        for (uint32_t t : brdf_types_) r.type[t] = {&queues_[current_], 0, n};
+        return r;  // escaped paths are shaded by the kernel of TIDE_MISS_TYPE
     }
     const cl_uint blocks = sort_blocks(n), a = state_.field_count();
     cl::Kernel& count = kernel(Stage::SortCount);
@@ -393,21 +393,23 @@ Wavefront::ShadeRanges Wavefront::sort(uint32_t n) {
     launch(Stage::SortScatter, blocks);
     for (uint32_t t : brdf_types_) {
         uint32_t b = offsets_[keys_.type_begin[t]], e = offsets_[keys_.type_begin[t + 1]];
-        r[t] = {&args_.sorted, b, e - b};
+        r.type[t] = {&args_.sorted, b, e - b};
     }
+    r.miss = {&args_.sorted, offsets_[keys_.miss_key], totals_[keys_.miss_key]};
     return r;
 }
 
-// One kernel per BRDF type in the scene, each shading its range of paths. A shade kernel reads
-// queue[get_global_id(0)] for ids below its n, so a range [begin, begin + count) is a launch
-// of count work-items at global offset begin with n = begin + count (the kernels need no
-// range parameter: with --sort none, the offset is 0 and n the queue length).
+// The miss stage, then one kernel per BRDF type in the scene, each shading its range of paths.
+// A shade kernel reads queue[get_global_id(0)] for ids below its n, so a range [begin, begin +
+// count) is a launch of count work-items at global offset begin with n = begin + count (the
+// kernels need no range parameter: with --sort none, the offset is 0 and n the queue length).
 void Wavefront::shade(const ShadeRanges& ranges) {
+    if (ranges.miss.count > 0) shade_range(Stage::Miss, ranges.miss);
     for (uint32_t t : brdf_types_)
-        if (ranges[t].count > 0) shade_type(shade_stage(t), ranges[t]);
+        if (ranges.type[t].count > 0) shade_range(shade_stage(t), ranges.type[t]);
 }
 
-void Wavefront::shade_type(Stage s, const ShadeRange& r) {
+void Wavefront::shade_range(Stage s, const ShadeRange& r) {
     cl::Kernel& k = kernel(s);
     cl_uint a = state_.field_count();
     k.setArg(a++, *r.queue);

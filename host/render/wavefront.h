@@ -228,12 +228,15 @@ class Wavefront : public PipelineBase {
     void run_wave(uint64_t begin, uint64_t n);
 
   private:
-    // Where shade kernel t finds its paths: queue[begin, begin + count).
+    // Where a shade kernel finds its paths: queue[begin, begin + count).
     struct ShadeRange {
         const cl::Buffer* queue = nullptr;
         uint32_t begin = 0, count = 0;
     };
-    using ShadeRanges = std::array<ShadeRange, TIDE_BRDF_TYPES>;
+    struct ShadeRanges {
+        std::array<ShadeRange, TIDE_BRDF_TYPES> type;  // shade kernel t's
+        ShadeRange miss;                               // the miss stage's
+    };
 
     uint32_t fill(Stage stage, const PoolChunk& chunk);
     uint32_t generate(const PoolChunk& chunk) { return fill(Stage::Generate, chunk); }
@@ -242,7 +245,7 @@ class Wavefront : public PipelineBase {
     void allocate_sort(const DeviceScene& scene);
     ShadeRanges sort(uint32_t n);
     void shade(const ShadeRanges& ranges);
-    void shade_type(Stage s, const ShadeRange& r);
+    void shade_range(Stage s, const ShadeRange& r);
     Counters compact(uint32_t n);
     void connect(uint32_t n);
     void swap_queues() { std::swap(current_, next_); }

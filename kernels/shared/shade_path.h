@@ -40,7 +40,9 @@
 
 // The type whose shade code handles a hit on primitive `prim` (TIDE_NO_HIT for a miss) with
 // material word `word`: the material's, and for escaped paths the scene's lowest type
-// (TIDE_MISS_TYPE, set by the host), whose code adds the environment and ends them.
+// (TIDE_MISS_TYPE, set by the host), whose code adds the environment and ends them: in the
+// wavefront that is the miss stage (kernels/miss.cl), which calls shade_path with that type
+// and prim TIDE_NO_HIT as constants, so only the miss's code is left in it.
 TIDE_FN uint shade_type_of(uint prim, uint word) {
     return prim != TIDE_NO_HIT ? TIDE_MAT_TYPE_OF(word) : TIDE_MISS_TYPE;
 }
@@ -329,11 +331,11 @@ TIDE_FN uint bsdf_bounce(TIDE_PS_PARAMS uint slot, BrdfParams m, ShadingPoint sp
 // The shade stage for one path: emission, direct light, the BRDF bounce, then the path's
 // flags. A NaN or Inf in a contribution, the throughput or the direction ends the path here:
 // what it carried so far is kept, the bad value never leaves this kernel (flag TIDE_PATH_NAN).
-TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word,
+// `prim` is the slot's ps_hit_prim, passed so that the miss stage's constant folds.
+TIDE_FN void shade_path(TIDE_PS_PARAMS uint slot, uint type, uint word, uint prim,
                         __global const uint* restrict prim_light,
                         __global const float* restrict materials, uint mat_count, TIDE_LIGHT_PARAMS,
                         TIDE_TEX_PARAMS, uint max_depth, uint rr_depth, uint seed) {
-    uint prim = ps_hit_prim[slot];
     int hit = prim != TIDE_NO_HIT;
     uint mi = ps_hit_mat[slot];
     BrdfParams m = material_params(materials, mat_count, word, mi);
