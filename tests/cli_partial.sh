@@ -92,6 +92,9 @@ grep -q "duv-a.exr: its aov layers include duv_dx or duv_dy.*cannot be merged" "
     { echo "FAIL merge's duv message: $(cat "$tmp/err")"; fail=1; }
 # --resume keeps the requested spp, and with it the scale: its bits are the whole render's.
 check "duv render [0,4)" 0 "$tide" render "${duv[@]}" --spp 4 --out duv-full.exr
+# A lone --samples A:B scales by its own count, 1 / sqrt(B - A): [0,4) is --spp 4's render.
+check "duv render --samples 0:4" 0 "$tide" render "${duv[@]}" --samples 0:4 --out duv-0-4.exr
+same "duv: --samples 0:4 = --spp 4" duv-0-4.exr duv-full.exr
 check "duv render stopped by --time-limit" 0 "$tide" render "${duv[@]}" --spp 4 --paths 16 \
     --time-limit 0.000001 --out duv-part.exr
 check "duv resume" 0 "$tide" render "${duv[@]}" --spp 4 --resume duv-part.exr --out duv-res.exr

@@ -49,7 +49,8 @@ BECKMANN = ("Beckmann visible-normal sampling (a scene with a Beckmann material,
             "data-dependent loop, 'could not determine number of loop iterations'")
 HOST_DEPENDENT = ("scalar on some AVX-512 hosts of the same target name only (docs/pocl.md, "
                   "Vectorization): 'could not determine number of loop iterations', "
-                  "'instruction return type cannot be vectorized'")
+                  "'instruction return type cannot be vectorized' (for rough_conductor, SLP "
+                  "packing in mf_g2, since undone: kept until other hosts confirm it)")
 # kernel: (runs where it may stay scalar, why)
 EXCEPTIONS = {
     "extend": (ALL, TRAVERSAL),

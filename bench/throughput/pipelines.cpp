@@ -46,7 +46,9 @@ PipelineComparison compare_pipelines(const Scene& scene, const DeviceInfo& devic
     c.brdf_types = ds.brdf_types.size();
     c.samples = static_cast<uint64_t>(size) * size * spp;
     auto t0 = std::chrono::steady_clock::now();
-    Wavefront wf(device, ds, cam, settings, wp, 0);
+    // The pool sized as render() sizes it: at most one slot per sample of the pass (a larger
+    // pool would make generate and regenerate walk slots that never start a path).
+    Wavefront wf(device, ds, cam, settings, wp, 0, false, c.samples);
     c.setup_s[0] = seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     // The megakernel's waves are the wavefront's pool size, so both have as many paths in

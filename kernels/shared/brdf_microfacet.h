@@ -103,8 +103,11 @@ TIDE_FN real mf_g1(Microfacet d, Vec3 w) {
     return RL(1.0) / (RL(1.0) + mf_lambda(d, w));
 }
 // Smith's G2 in the separable form G1(wo) G1(wi), Mitsuba's (docs/brdfs.md, "Rough conductor").
+// wi chained through G1(wo) (v_chain): otherwise LLVM's SLP pass packs the two G1 into
+// <2 x float>, which kept shade_rough_conductor scalar on some hosts (docs/pocl.md).
 TIDE_FN real mf_g2(Microfacet d, Vec3 wo, Vec3 wi) {
-    return mf_g1(d, wo) * mf_g1(d, wi);
+    real g_o = mf_g1(d, wo);
+    return g_o * mf_g1(d, v_chain(wi, g_o));
 }
 
 // Density of sampled half vectors: the visible normals, G1(wo) max(0, wo.h) D(h) / cos_o.
