@@ -146,7 +146,9 @@ TIDE_FN Vec3 beckmann_visible_slopes(real cos_t, real u1, real u2) {
     // fixed count with the steps after the stop masked (the values a loop with `break` leaves,
     // bit for bit), unrolled, so the shade loop can still vectorize (docs/pocl.md).
     int done = 0;
+#ifdef __OPENCL_C_VERSION__
 #pragma unroll
+#endif
     for (int it = 0; it < 10; ++it) {
         real bt = b >= a && b <= c ? b : RL(0.5) * (a + c);
         real ie = erf_inv(bt);
