@@ -45,8 +45,8 @@ CONTRIBUTION = ("--light-pick contribution loops over the lights (light_weight_s
                 "light_pick_weighted): 'call instruction cannot be vectorized', 'instruction "
                 "cannot be vectorized'")
 BECKMANN = ("Beckmann visible-normal sampling (a scene with a Beckmann material, "
-            "TIDE_BECKMANN): its full-precision erf, exp, pow and acos, 'call instruction "
-            "cannot be vectorized' (its Newton iteration has a fixed count since)")
+            "TIDE_BECKMANN): the Newton iteration of beckmann_visible_slopes is a "
+            "data-dependent loop, 'could not determine number of loop iterations'")
 HOST_DEPENDENT = ("scalar on some AVX-512 hosts of the same target name only (docs/pocl.md, "
                   "Vectorization): 'could not determine number of loop iterations', "
                   "'instruction return type cannot be vectorized' (for rough_conductor, SLP "

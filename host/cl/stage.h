@@ -50,6 +50,11 @@ constexpr bool is_wavefront_stage(Stage s) {
 constexpr bool is_sort_stage(Stage s) {
     return s >= Stage::SortCount && s <= Stage::SortScatter;
 }
+// The stages a wavefront builds and launches only with --sort type or material: the sort's,
+// and miss (without a sort, the shade kernel of TIDE_MISS_TYPE shades escaped paths).
+constexpr bool needs_sort(Stage s) {
+    return is_sort_stage(s) || s == Stage::Miss;
+}
 
 // The registry's name of BRDF type t ("lambert"), and its id's name ("LAMBERT").
 constexpr const char* brdf_name(uint32_t brdf_type) {

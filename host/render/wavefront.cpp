@@ -17,16 +17,15 @@ constexpr size_t kLocalSize = 64;  // every stage; compact, generate and regener
 static_assert(kLocalSize == TIDE_QUEUE_GROUP, "queue_push's work-group is every stage's");
 static_assert(sizeof(PoolChunk) == 32, "PoolChunk layout differs between C++ and OpenCL");
 
-// The stages to build: every stage but shade, sort and miss, the sort's and miss with a sort
-// (without one, escaped paths are shaded in the kernel of TIDE_MISS_TYPE), and the shade
-// kernels of the BRDF types present (docs/architecture.md: model only what a scene needs), or
-// of every type for generic kernels.
+// The stages to build: every stage but shade, those that need a sort only with one
+// (needs_sort), and the shade kernels of the BRDF types present (docs/architecture.md: model only
+// what a scene needs), or of every type for generic kernels.
 std::vector<Stage> build_stages(const DeviceScene& scene, SortMode sort, KernelMode mode) {
     std::vector<Stage> stages;
     for (int i = 0; i < kStageCount; ++i) {
         Stage s = stage_at(i);
         if (is_wavefront_stage(s) && !is_shade_stage(s) &&
-            ((!is_sort_stage(s) && s != Stage::Miss) || sort != SortMode::None))
+            (!needs_sort(s) || sort != SortMode::None))
             stages.push_back(s);
     }
     for (uint32_t t = 0; t < TIDE_BRDF_TYPES; ++t)
@@ -360,9 +359,9 @@ void Wavefront::allocate_sort(const DeviceScene& scene) {
 }
 
 // The counting sort of the current queue by shading key (kernels/sort_*.cl) and each shade
-// kernel's range of the sorted queue; with --sort none, the whole current queue for every
-// kernel. The host reads the per-key counts once and writes back their exclusive scan, the
-// start of each key's range.
+// kernel's range of the sorted queue, and the miss stage's (the miss key's); with --sort none,
+// the whole current queue for every shade kernel and none for miss. The host reads the per-key
+// counts once and writes back their exclusive scan, the start of each key's range.
 Wavefront::ShadeRanges Wavefront::sort(uint32_t n) {
     ShadeRanges r;
     if (sort_ == SortMode::None) {

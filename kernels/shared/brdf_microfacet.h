@@ -142,24 +142,17 @@ TIDE_FN Vec3 beckmann_visible_slopes(real cos_t, real u1, real u2) {
     real b = c - (RL(1.0) + c) * pow(RL(1.0) - sx, fit);
     const real inv_sqrt_pi = TIDE_INV_SQRT_PI;
     real norm = RL(1.0) / (RL(1.0) + c + inv_sqrt_pi * tan_t * exp(-cot_t * cot_t));
-    // Ten Newton steps, each once the bracket has kept b, stopping where |value| < 1e-5: a
-    // fixed count with the steps after the stop masked (the values a loop with `break` leaves,
-    // bit for bit), unrolled, so the shade loop can still vectorize (docs/pocl.md).
-    int done = 0;
-#ifdef __OPENCL_C_VERSION__
-#pragma unroll
-#endif
     for (int it = 0; it < 10; ++it) {
-        real bt = b >= a && b <= c ? b : RL(0.5) * (a + c);
-        real ie = erf_inv(bt);
-        real value = norm * (RL(1.0) + bt + inv_sqrt_pi * tan_t * exp(-ie * ie)) - sx;
+        if (!(b >= a && b <= c)) b = RL(0.5) * (a + c);
+        real ie = erf_inv(b);
+        real value = norm * (RL(1.0) + b + inv_sqrt_pi * tan_t * exp(-ie * ie)) - sx;
         real deriv = norm * (RL(1.0) - ie * tan_t);
-        int stop = done || fabs(value) < RL(1e-5);
-        b = done ? b : bt;
-        c = !stop && value > RL(0.0) ? b : c;
-        a = !stop && !(value > RL(0.0)) ? b : a;
-        b = stop ? b : b - value / deriv;
-        done = stop;
+        if (fabs(value) < RL(1e-5)) break;
+        if (value > RL(0.0))
+            c = b;
+        else
+            a = b;
+        b -= value / deriv;
     }
     return vec3(erf_inv(b), erf_inv(RL(2.0) * fmax(u2, RL(1e-6)) - RL(1.0)), RL(0.0));
 }
